@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.16)
+project(floor_features CXX)
+
+# Two ways to build:
+#  - as a catkin package (default): the core, the nodelets, floor_tool, gtests and rostests;
+#  - FLOOR_FEATURES_CORE_ONLY=ON: plain CMake, the ROS-free core, its gtests and floor_tool only
+#    (used for the sanitizer build of the core tests, and for quick work on the core).
+option(FLOOR_FEATURES_CORE_ONLY "Build only the ROS-free core, its tests and tools (no catkin)" OFF)
+option(FLOOR_FEATURES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+# The package's own code is warning-free; third-party headers come in as SYSTEM includes.
+set(FLOOR_FEATURES_WARNINGS -Wall -Wextra -Werror)
+if(FLOOR_FEATURES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 REQUIRED)
+# PCL's own io component drags in VTK (and on Debian a broken VTK::mpi target); the core only needs
+# pcl_common's headers and pcl_io's PCD reader, so it takes those two libraries directly.
+find_package(PCL REQUIRED COMPONENTS common)
+find_library(FLOOR_FEATURES_PCL_IO_LIBRARY NAMES pcl_io REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(TIFF REQUIRED)
+find_package(Threads REQUIRED)
+
+if(NOT FLOOR_FEATURES_CORE_ONLY)
+  set(FLOOR_FEATURES_CATKIN_COMPONENTS
+    roscpp nodelet pluginlib std_msgs std_srvs sensor_msgs nav_msgs geometry_msgs visualization_msgs
+    diagnostic_msgs diagnostic_updater dynamic_reconfigure tf2 tf2_ros tf2_eigen camera_info_manager
+    rosbag message_generation message_runtime)
+  find_package(catkin REQUIRED COMPONENTS ${FLOOR_FEATURES_CATKIN_COMPONENTS})
+  include(cmake/catkin_parts.cmake)
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# The ROS-free core: Eigen + PCL, plain structs and pure functions.
+file(GLOB FLOOR_FEATURES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+add_library(floor_features_core ${FLOOR_FEATURES_CORE_SOURCES})
+target_compile_options(floor_features_core PRIVATE ${FLOOR_FEATURES_WARNINGS})
+target_include_directories(floor_features_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(floor_features_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(floor_features_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS} ${TIFF_INCLUDE_DIRS})
+target_compile_definitions(floor_features_core PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(floor_features_core PRIVATE ${PCL_COMMON_LIBRARIES} ${FLOOR_FEATURES_PCL_IO_LIBRARY} yaml-cpp
+                      ${PNG_LIBRARIES} ${TIFF_LIBRARIES} Threads::Threads)
+set_target_properties(floor_features_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# floor_tool: calibrate / classify / benchmark on files (DESIGN.md, The file tool).
+file(GLOB FLOOR_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_tool/*.cpp)
+add_executable(floor_tool ${FLOOR_TOOL_SOURCES})
+target_compile_options(floor_tool PRIVATE ${FLOOR_FEATURES_WARNINGS})
+target_link_libraries(floor_tool PRIVATE floor_features_core)
+
+# ---------------------------------------------------------------------------------------------
+# Core unit tests: one gtest binary per test/core/*_test.cpp, no ROS master.
+find_package(GTest REQUIRED)
+set(FLOOR_FEATURES_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
+file(GLOB FLOOR_FEATURES_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/*_test.cpp)
+file(GLOB FLOOR_FEATURES_CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/support/*.cpp)
+if(FLOOR_FEATURES_CORE_TEST_SUPPORT)
+  add_library(floor_features_test_support STATIC ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
+  target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
+  target_link_libraries(floor_features_test_support PUBLIC floor_features_core GTest::gtest)
+  target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test/core)
+  set(FLOOR_FEATURES_TEST_SUPPORT_LIB floor_features_test_support)
+endif()
+
+if(FLOOR_FEATURES_CORE_ONLY)
+  enable_testing()
+endif()
+foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  if(FLOOR_FEATURES_CORE_ONLY)
+    add_executable(${test_name} ${test_source})
+    add_test(NAME ${test_name} COMMAND ${test_name} --gtest_output=xml:${CMAKE_BINARY_DIR}/test_results/${test_name}.xml
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  else()
+    catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+  target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
+  target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
+                             FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${test_name} floor_features_core ${FLOOR_FEATURES_TEST_SUPPORT_LIB} GTest::gtest GTest::gtest_main)
+endforeach()
+
+# Benchmarks (Google Benchmark): built, not run by the tests; see README.
+find_package(benchmark QUIET)
+file(GLOB FLOOR_FEATURES_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*.cpp)
+if(benchmark_FOUND AND FLOOR_FEATURES_BENCHMARKS)
+  add_executable(floor_benchmarks ${FLOOR_FEATURES_BENCHMARKS})
+  target_compile_options(floor_benchmarks PRIVATE ${FLOOR_FEATURES_WARNINGS})
+  target_compile_definitions(floor_benchmarks PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
+                             FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(floor_benchmarks floor_features_core benchmark::benchmark)
+endif()
+
+if(NOT FLOOR_FEATURES_CORE_ONLY)
+  include(cmake/catkin_targets.cmake)
+endif()

@@ -1,0 +1,33 @@
+#include "floor_features/core/grid.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace floor_features
+{
+std::string GridGeometry::validate() const
+{
+  std::ostringstream why;
+  if (!(std::isfinite(resolution_m) && resolution_m >= 0.002 && resolution_m <= 1.0))
+    why << "resolution must be within 0.002..1 m (" << resolution_m << " m); ";
+  if (!(std::isfinite(length_x_m) && length_x_m > 0.0 && length_x_m <= 50.0) ||
+      !(std::isfinite(length_y_m) && length_y_m > 0.0 && length_y_m <= 50.0))
+    why << "lengths must be within 0..50 m (" << length_x_m << " x " << length_y_m << " m); ";
+  if (!center_m.allFinite())
+    why << "centre must be finite; ";
+  if (why.tellp() == 0 && (rows() < 3 || cols() < 3))
+    why << "the grid must be at least 3x3 cells; ";
+  return why.str();
+}
+
+int GridGeometry::rows() const
+{
+  return static_cast<int>(std::lround(length_x_m / resolution_m));
+}
+
+int GridGeometry::cols() const
+{
+  return static_cast<int>(std::lround(length_y_m / resolution_m));
+}
+
+}  // namespace floor_features
