@@ -15,7 +15,7 @@ PACKAGES=(
   python3-roslaunch python3-rostest python3-rostopic python3-rosnode python3-rosservice
   python3-rosparam python3-rosbag python3-rosmsg rosbash
   # nodelets, plugins, parameters, diagnostics, tf
-  libnodelet-dev libnodeletlib-dev pluginlib-dev libbondcpp-dev
+  libnodelet-dev libnodeletlib-dev libnodeletlib-tools python3-nodelet pluginlib-dev libbondcpp-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
   libdiagnostic-updater-dev libdiagnostic-msgs-dev libstd-srvs-dev ros-std-srvs
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev python3-tf2-ros

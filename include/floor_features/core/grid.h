@@ -12,10 +12,10 @@ namespace floor_features
 /// of rows() x cols(), so a layer's data() is already grid_map's Float32MultiArray layout.
 struct GridGeometry
 {
-  double resolution_m = 0.02;  ///< cell edge [m]
-  double length_x_m = 3.5;     ///< extent along x [m]
-  double length_y_m = 3.0;     ///< extent along y [m]
-  Eigen::Vector2d center_m{ 1.75, 0.0 };  ///< centre of the grid in base_footprint [m]
+  double resolution_m = 0.02;              ///< cell edge [m]
+  double length_x_m = 3.5;                 ///< extent along x [m]
+  double length_y_m = 3.0;                 ///< extent along y [m]
+  Eigen::Vector2d center_m { 1.75, 0.0 };  ///< centre of the grid in base_footprint [m]
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;

@@ -12,7 +12,7 @@ namespace floor_features
 /// so d is the camera height above the floor [m].
 struct Plane
 {
-  Eigen::Vector3d normal{ 0.0, -1.0, 0.0 };
+  Eigen::Vector3d normal { 0.0, -1.0, 0.0 };
   double d = 0.0;  ///< [m]
 
   /// Signed distance of a point above the plane [m] (positive on the camera's side).
@@ -26,9 +26,9 @@ struct Plane
 /// Where the camera sits on the robot beyond what the floor tells (yaw is unobservable from the floor).
 struct MountOffsets
 {
-  double camera_x_m = 0.0;     ///< optical centre ahead of base_footprint's origin [m]
-  double camera_y_m = 0.0;     ///< optical centre left of base_footprint's origin [m]
-  double camera_yaw_rad = 0.0; ///< optical axis yaw relative to base_footprint's x axis [rad]
+  double camera_x_m = 0.0;      ///< optical centre ahead of base_footprint's origin [m]
+  double camera_y_m = 0.0;      ///< optical centre left of base_footprint's origin [m]
+  double camera_yaw_rad = 0.0;  ///< optical axis yaw relative to base_footprint's x axis [rad]
 };
 
 /// Pitch: angle of the optical axis below the horizontal [rad]. Roll: rotation about the optical axis [rad].

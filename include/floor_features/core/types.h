@@ -36,7 +36,8 @@ struct OrganizedCloud
 
   bool isOrganized() const
   {
-    return width > 1 && height > 1 && points.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    return width > 1 && height > 1 &&
+           points.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   }
   const Eigen::Vector3f& at(int row, int col) const
   {
@@ -85,7 +86,7 @@ struct DepthImage16
 {
   int width = 0;
   int height = 0;
-  double depth_scale_m = 0.001;  ///< metres per unit
+  double depth_scale_m = 0.001;     ///< metres per unit
   std::vector<std::uint16_t> data;  ///< row-major, 0 = no return
 
   DepthImageView view() const

@@ -23,7 +23,8 @@ void printUsage(std::FILE* out)
 {
   std::fprintf(out, "usage: floor_tool COMMAND [ARGS]\n\ncommands:\n");
   std::vector<Command> sorted = registry();
-  std::sort(sorted.begin(), sorted.end(), [](const Command& a, const Command& b) { return std::strcmp(a.name, b.name) < 0; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const Command& a, const Command& b) { return std::strcmp(a.name, b.name) < 0; });
   for (const Command& c : sorted)
     std::fprintf(out, "  %s %s\n      %s\n", c.name, c.usage, c.summary);
   std::fprintf(out, "\nfloor_tool COMMAND --help shows a command's options.\n");
