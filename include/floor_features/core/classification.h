@@ -2,6 +2,7 @@
 // level floor, ramp, bump, obstacle or unknown.
 #pragma once
 
+#include "floor_features/core/classification_steps.h"
 #include "floor_features/core/grid.h"
 #include "floor_features/core/types.h"
 
@@ -19,21 +20,84 @@ namespace floor_features
 struct ClassifierParams
 {
   GridGeometry grid;
-  // Tunable thresholds and sizes; the implementation documents each (units in the name).
-  double bump_gradient_m = 0.010;      ///< short-range gradient above which a cell is a bump [m]
-  double obstacle_gradient_m = 0.030;  ///< short-range gradient above which a cell is an obstacle [m]
-  double smoothing_window_m = 0.60;    ///< edge of the floor-only mean filter (thesis: 30 cells) [m]
-  double ramp_slope_min_rad = 0.044;   ///< long-range slope above which floor is ramp (~2.5 deg)
-  double ramp_slope_max_rad = 0.157;   ///< ramps steeper than this are obstacles (~9 deg)
-  double min_range_m = 0.0;            ///< points nearer the camera are ignored [m]
-  double max_range_m = 4.5;            ///< points farther are ignored [m]
-  double drop_depth_m = 0.05;          ///< points this far below the floor mark a drop or hole [m]
-  double max_height_m = 2.0;           ///< points higher above the floor are ignored (ceiling, door frames) [m]
-  int min_bump_cells = 3;              ///< smaller bump blobs are noise (thesis ch. 5) and become floor
-  int fill_max_iterations = 10;        ///< isolated-hole fill iterations (thesis: until nothing changes)
+  // Thesis steps 3-5. A sharp step of height h gives a short-range gradient of about h on both sides of
+  // the edge whatever the cell size, so these two thresholds are step heights.
+  double bump_gradient_m = 0.010;  ///< short-range gradient above which a cell is a bump [m] (a 5 mm sill stays below)
+  double obstacle_gradient_m =
+      0.035;  ///< ... above which it is an obstacle [m] (between a 25 mm bump and a 50 mm object)
+  double smoothing_window_m = 0.60;   ///< edge of the floor-only mean filter (thesis: 30 cells of 2 cm) [m]
+  double ramp_slope_min_rad = 0.044;  ///< long-range slope above which floor is ramp (~2.5 deg; ADA 1:12 is 4.8 deg)
+  double ramp_slope_max_rad = 0.157;  ///< ramps steeper than this are obstacles (~9 deg)
+  double min_range_m = 0.0;           ///< points nearer the camera are ignored [m]
+  double max_range_m = 4.5;           ///< points farther are ignored [m]
+  double drop_depth_m = 0.05;         ///< points this far below the floor mark a drop or hole [m]
+  double max_height_m = 2.0;          ///< points higher above the floor are ignored (ceiling, door frames) [m]
+  int min_bump_cells = 3;             ///< smaller bump blobs are noise (thesis ch. 5) and become floor
+  int fill_max_iterations = 10;       ///< isolated-hole fill iterations (thesis: until nothing changes)
+
+  // Beyond the thesis.
+  /// The same floor-noise suppression as an area, so it means the same at every resolution [m^2]:
+  /// bump blobs smaller than max(min_bump_cells cells, this) that touch no obstacle become floor.
+  double min_bump_area_m2 = 0.0012;
+  /// Depth noise of the sensor, sigma_z = k * z^2 per pixel (Kinect v1: 1.6e-3 /m); with the camera
+  /// pose it predicts the height noise of every cell, so far, sparse cells need a larger gradient to be
+  /// a bump. 0 disables the adaptation. Obstacles never use it: noise must not hide a real edge.
+  double depth_noise_per_m = 1.6e-3;
+  double bump_noise_sigmas = 5.0;  ///< bump threshold is at least this many predicted gradient sigmas
+  /// Heights within this of the robot's floor nearby count as "the same level" when a region cut off
+  /// from the robot by bump or obstacle edges is judged (box tops, stair treads) [m].
+  double level_tolerance_m = 0.008;
+  double island_reference_radius_m =
+      0.10;                          ///< how near reachable floor must be to serve as that region's reference [m]
+  double robot_half_width_m = 0.35;  ///< seeds of the reachable floor: |y| below this ... [m]
+  double seed_depth_m = 0.30;        ///< ... and within this beyond the nearest visible floor [m]
+  /// A missing floor cell is evidence of a drop only where the pixel rays would sample the floor
+  /// densely: predicted ray spacing on the floor below this fraction of a cell.
+  double drop_min_sampling = 0.8;
+  double occlusion_margin_m = 0.02;  ///< a cell this close below a ray still blocks it (noise) [m]
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;
+};
+
+/// Layer names (grid_map style) and their indices in ClassifiedGrid::layers.
+namespace layers
+{
+enum Index : int
+{
+  kElevation = 0,    ///< mean z of the points in the cell [m] (step 1)
+  kElevationFilled,  ///< after the isolated-hole fill [m] (step 2)
+  kGradient,         ///< short-range gradient [m] (step 3)
+  kElevationSmooth,  ///< floor-only mean [m] (step 4), floor/ramp candidates only
+  kSlope,            ///< long-range slope of elevation_smooth [rad] (step 5)
+  kClass,            ///< FloorClass id as float
+  kRampSlope,        ///< slope of ramp cells [rad], NaN elsewhere
+  kRampDirection,    ///< uphill direction of ramp cells in base_footprint, atan2(y, x) [rad], NaN elsewhere
+  kHazard,           ///< why a cell is an obstacle beyond the thesis: see HazardCode
+  kPointCount,       ///< points that fell in the cell
+  kCount
+};
+const char* name(int index);
+}  // namespace layers
+
+/// Values of the "hazard" layer.
+enum class HazardCode : int
+{
+  kNone = 0,
+  kBelowFloor = 1,    ///< points well below the floor: hole or drop seen from above
+  kDropEdge = 2,      ///< floor ends where the rays show it should have been seen: a drop in shadow
+  kSteepRamp = 3,     ///< ramp steeper than ramp_slope_max_rad
+  kRaisedRegion = 4,  ///< floor-like region cut off from the robot and above/below its floor (box top, tread)
+  kThinObject = 5     ///< (informative) obstacle-size gradient demoted to bump: a thin object below obstacle height
+};
+
+/// What the classifier knows about the camera, for the stages that reason about rays (drop edges,
+/// noise). Optional for classifyElevation().
+struct ViewModel
+{
+  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
+  CameraIntrinsics intrinsics;  ///< width/height = the valid image area
+  int valid_col_begin = 0, valid_col_end = 0, valid_row_begin = 0, valid_row_end = 0;  ///< pixels with returns [px)
 };
 
 /// Time per stage of one frame [ms].
@@ -43,7 +107,8 @@ struct StageTimes
   double fill_ms = 0.0;
   double gradient_ms = 0.0;
   double smooth_ms = 0.0;
-  double classify_ms = 0.0;
+  double classify_ms = 0.0;  ///< step 5
+  double hazards_ms = 0.0;   ///< beyond the thesis: drops, steep ramps, raised regions, reachability
   double total_ms = 0.0;
 };
 
@@ -52,10 +117,11 @@ struct StageTimes
 struct ClassifiedGrid
 {
   GridGeometry geometry;
-  std::vector<std::string> layer_names;  ///< "elevation", "elevation_filled", "gradient", "elevation_smooth", "slope", "class", ...
-  std::vector<Eigen::MatrixXf> layers;   ///< parallel to layer_names
+  std::vector<std::string>
+      layer_names;  ///< "elevation", "elevation_filled", "gradient", "elevation_smooth", "slope", "class", ...
+  std::vector<Eigen::MatrixXf> layers;                                  ///< parallel to layer_names
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> classes;  ///< FloorClass ids
-  std::array<int, kNumFloorClasses> class_counts{};
+  std::array<int, kNumFloorClasses> class_counts {};
   StageTimes times;
 
   /// The layer of that name; throws std::out_of_range when there is none.
@@ -77,15 +143,48 @@ public:
   /// A depth image straight to classes, without building a cloud.
   const ClassifiedGrid& classify(const DepthImageView& depth, const CameraIntrinsics& intrinsics,
                                  const Eigen::Isometry3d& base_from_camera);
+  /// Steps 2-5 and the hazards on a given height map (rows x cols of params().grid, NaN = no data), e.g.
+  /// analytic maps in tests. Without a view the ray-based stages (drop edges, noise model) are skipped.
+  const ClassifiedGrid& classifyElevation(const Eigen::MatrixXf& elevation_m, const ViewModel* view = nullptr);
   /// All cells unknown (stale input, bad data): the safe answer.
   const ClassifiedGrid& unknownGrid();
 
   const ClassifiedGrid& result() const { return grid_; }
 
 private:
+  void allocate();  // sizes every buffer for params_.grid (the only allocation)
+  template <typename DepthT>
+  void accumulateDepth(const DepthImageView& depth, const CameraIntrinsics& intrinsics,
+                       const Eigen::Isometry3d& base_from_camera, ViewModel& view);
+  void beginFrame();
+  void finishHeightMap();
+  void runStages(const ViewModel* view);
+  void classifyShortRange(const ViewModel* view);
+  void suppressSmallBumps();
+  void markBelowFloorAndSteep();
+  void markDropEdges(const ViewModel& view);
+  void judgeRegions(const ViewModel* view);
+  void countClasses();
+
   ClassifierParams params_;
   ClassifiedGrid grid_;
-  // The implementation adds its buffers here.
+  int rows_ = 0;
+  int cols_ = 0;
+  int half_window_cells_ = 0;
+  std::vector<double> sum_z_;       // per cell [m]
+  std::vector<int> count_;          // per cell
+  Eigen::MatrixXf step_;            // max - min of a cell and its 4 neighbours [m]
+  Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
+  std::vector<int> scratch_a_;      // cell lists, queues, labels
+  std::vector<int> scratch_b_;
+  std::vector<int> scratch_c_;
+  classification::SmoothingScratch smoothing_;  // also the integral images of judgeRegions()
+  std::vector<double> region_sum_;              // per region
+  std::vector<double> region_ref_;
+  std::vector<int> region_n_;
+  std::vector<int> region_nref_;
+  std::vector<std::uint8_t> reached_;
+  ViewModel view_;
 };
 
 }  // namespace floor_features

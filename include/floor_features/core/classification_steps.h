@@ -1,0 +1,58 @@
+// The thesis's chapter-5 steps 2-5 as free functions on height maps, so each can be tested on its own.
+// FloorClassifier chains them (classification.h). Maps are Eigen column-major rows x cols in the grid's
+// index convention (row toward -x, column toward -y); NaN = no data. No allocation once the scratch
+// vectors have grown to the grid's size.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace floor_features
+{
+namespace classification
+{
+using ClassMatrix = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// Step 2: a cell with no data whose 4 neighbours all have data gets their mean; else, if both vertical
+/// or both horizontal neighbours have data, the mean of that pair (vertical first). Each iteration reads
+/// the map as the previous one left it; iterates until nothing changes or `max_iterations`. Cells
+/// outside the grid have no data. Returns the number of cells filled. `scratch` holds cell lists.
+int fillIsolatedHoles(const Eigen::MatrixXf& elevation, int max_iterations, Eigen::MatrixXf& filled,
+                      std::vector<int>& scratch);
+
+/// Step 3: gradient = sqrt((|dx1|+|dx2|)^2 + (|dy1|+|dy2|)^2) with the absolute height differences to the
+/// 4 neighbours [m]; a neighbour without data contributes 0. NaN where the cell has no data.
+void shortRangeGradient(const Eigen::MatrixXf& height, Eigen::MatrixXf& gradient);
+
+/// Beyond the thesis: max - min height of a cell and its 4 neighbours with data [m]. Unlike the gradient
+/// (which sums both sides, so a one-cell cord of height h reads 2h) it reads h for a thin object and for an
+/// edge alike, so bump-or-obstacle can be decided on the object's height.
+void localStep(const Eigen::MatrixXf& height, Eigen::MatrixXf& step);
+
+/// Step 4: for every floor/ramp candidate (class kFloor or kRamp) the mean height of the candidates in
+/// the (2 half_window + 1)^2 window around it that are not cut off from it by an obstacle edge (thesis
+/// fig. 51). "Cut off" = in another 4-connected component of cells with data that are not obstacles
+/// (bump cells connect but never contribute; unknown cells cut, so a box top does not join the floor
+/// behind it through its shadow). NaN for every other cell. Components + per-component integral images
+/// over each component's bounding box: O(cells), independent of the window.
+struct SmoothingScratch
+{
+  std::vector<int> label;
+  std::vector<int> order;
+  std::vector<double> sum;
+  std::vector<double> count;
+};
+void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells,
+                   Eigen::MatrixXf& smooth, SmoothingScratch& scratch);
+
+/// Step 5: long-range gradient sqrt(dx^2 + dy^2) of the smoothed map with dx, dy the differences to the
+/// previous row and column (the next one where the previous has no value; 0 when neither has), as a slope
+/// angle atan(gradient / resolution) [rad]. `uphill_rad` is the direction of ascent in base_footprint
+/// (atan2 of the y and x height rates). NaN where `smooth` is NaN.
+void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::MatrixXf& slope_rad,
+                    Eigen::MatrixXf& uphill_rad);
+
+}  // namespace classification
+}  // namespace floor_features

@@ -1,0 +1,868 @@
+// FloorClassifier: the thesis's chapter 5 (height map, hole fill, short-range gradient, floor-only mean,
+// long-range gradient) and the hazards a wheelchair needs beyond it. Every buffer is sized in allocate();
+// a frame only writes into them.
+#include "floor_features/core/classification.h"
+
+#include "floor_features/core/classification_steps.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace floor_features
+{
+namespace
+{
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr auto kUnknown = static_cast<std::uint8_t>(FloorClass::kUnknown);
+constexpr auto kFloorId = static_cast<std::uint8_t>(FloorClass::kFloor);
+constexpr auto kRampId = static_cast<std::uint8_t>(FloorClass::kRamp);
+constexpr auto kBumpId = static_cast<std::uint8_t>(FloorClass::kBump);
+constexpr auto kObstacleId = static_cast<std::uint8_t>(FloorClass::kObstacle);
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+inline bool isDrivable(std::uint8_t c)
+{
+  return c == kFloorId || c == kRampId || c == kBumpId;
+}
+inline bool isLevelCandidate(std::uint8_t c)
+{
+  return c == kFloorId || c == kRampId;
+}
+}  // namespace
+
+namespace layers
+{
+const char* name(int index)
+{
+  static const char* const kNames[kCount] = {
+    "elevation", "elevation_filled", "gradient",       "elevation_smooth", "slope",
+    "class",     "ramp_slope",       "ramp_direction", "hazard",           "point_count"
+  };
+  return index >= 0 && index < kCount ? kNames[index] : "";
+}
+}  // namespace layers
+
+std::string ClassifierParams::validate() const
+{
+  std::ostringstream why;
+  why << grid.validate();
+  auto positive = [&why](double value, const char* name)
+  {
+    if (!(std::isfinite(value) && value > 0.0))
+      why << name << " must be positive (" << value << "); ";
+  };
+  positive(bump_gradient_m, "bump_gradient_m");
+  positive(obstacle_gradient_m, "obstacle_gradient_m");
+  positive(smoothing_window_m, "smoothing_window_m");
+  positive(ramp_slope_min_rad, "ramp_slope_min_rad");
+  positive(ramp_slope_max_rad, "ramp_slope_max_rad");
+  positive(max_range_m, "max_range_m");
+  positive(drop_depth_m, "drop_depth_m");
+  positive(max_height_m, "max_height_m");
+  positive(level_tolerance_m, "level_tolerance_m");
+  positive(island_reference_radius_m, "island_reference_radius_m");
+  positive(robot_half_width_m, "robot_half_width_m");
+  positive(seed_depth_m, "seed_depth_m");
+  positive(drop_min_sampling, "drop_min_sampling");
+  if (!(bump_gradient_m < obstacle_gradient_m))
+    why << "bump_gradient_m (" << bump_gradient_m << ") must be below obstacle_gradient_m (" << obstacle_gradient_m
+        << "); ";
+  if (!(ramp_slope_min_rad < ramp_slope_max_rad && ramp_slope_max_rad < 1.5))
+    why << "need ramp_slope_min_rad < ramp_slope_max_rad < 1.5 rad; ";
+  if (!(std::isfinite(min_range_m) && min_range_m >= 0.0 && min_range_m < max_range_m))
+    why << "need 0 <= min_range_m < max_range_m; ";
+  if (why.tellp() == 0 && !(smoothing_window_m >= 3.0 * grid.resolution_m))
+    why << "smoothing_window_m must span at least 3 cells; ";
+  if (min_bump_cells < 0 || !(std::isfinite(min_bump_area_m2) && min_bump_area_m2 >= 0.0))
+    why << "min_bump_cells and min_bump_area_m2 must not be negative; ";
+  if (fill_max_iterations < 0)
+    why << "fill_max_iterations must not be negative; ";
+  if (!(std::isfinite(depth_noise_per_m) && depth_noise_per_m >= 0.0) ||
+      !(std::isfinite(bump_noise_sigmas) && bump_noise_sigmas >= 0.0))
+    why << "depth_noise_per_m and bump_noise_sigmas must not be negative; ";
+  if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
+    why << "occlusion_margin_m must not be negative; ";
+  return why.str();
+}
+
+const Eigen::MatrixXf& ClassifiedGrid::layer(const std::string& name) const
+{
+  for (std::size_t i = 0; i < layer_names.size(); ++i)
+    if (layer_names[i] == name)
+      return layers[i];
+  throw std::out_of_range("no layer '" + name + "'");
+}
+
+FloorClassifier::FloorClassifier(const ClassifierParams& params)
+{
+  setParams(params);
+}
+
+void FloorClassifier::setParams(const ClassifierParams& params)
+{
+  const std::string why = params.validate();
+  if (!why.empty())
+    throw std::invalid_argument("classifier parameters: " + why);
+  params_ = params;
+  allocate();
+}
+
+const ClassifierParams& FloorClassifier::params() const
+{
+  return params_;
+}
+
+void FloorClassifier::allocate()
+{
+  rows_ = params_.grid.rows();
+  cols_ = params_.grid.cols();
+  const int n = rows_ * cols_;
+  // The thesis's window is 30 cells; an odd count keeps the cell at its centre.
+  half_window_cells_ =
+      std::max(1, static_cast<int>(std::lround(0.5 * params_.smoothing_window_m / params_.grid.resolution_m)));
+  grid_.geometry = params_.grid;
+  grid_.layer_names.clear();
+  for (int i = 0; i < layers::kCount; ++i)
+    grid_.layer_names.emplace_back(layers::name(i));
+  grid_.layers.assign(layers::kCount, Eigen::MatrixXf::Constant(rows_, cols_, kNaN));
+  grid_.classes.setConstant(rows_, cols_, kUnknown);
+  grid_.class_counts.fill(0);
+  grid_.class_counts[0] = n;
+  grid_.times = StageTimes();
+  sum_z_.assign(static_cast<std::size_t>(n), 0.0);
+  count_.assign(static_cast<std::size_t>(n), 0);
+  step_.setConstant(rows_, cols_, kNaN);
+  bump_threshold_.setConstant(rows_, cols_, static_cast<float>(params_.bump_gradient_m));
+  scratch_a_.assign(static_cast<std::size_t>(4 * n), 0);
+  scratch_b_.assign(static_cast<std::size_t>(n), 0);
+  scratch_c_.assign(static_cast<std::size_t>(n), 0);
+  smoothing_.label.assign(static_cast<std::size_t>(n), 0);
+  smoothing_.order.assign(static_cast<std::size_t>(n), 0);
+  smoothing_.sum.assign(static_cast<std::size_t>((rows_ + 1) * (cols_ + 1)), 0.0);
+  smoothing_.count.assign(smoothing_.sum.size(), 0.0);
+  region_sum_.assign(static_cast<std::size_t>(n), 0.0);
+  region_ref_.assign(static_cast<std::size_t>(n), 0.0);
+  region_n_.assign(static_cast<std::size_t>(n), 0);
+  region_nref_.assign(static_cast<std::size_t>(n), 0);
+  reached_.assign(static_cast<std::size_t>(n), 0);
+}
+
+void FloorClassifier::beginFrame()
+{
+  std::fill(sum_z_.begin(), sum_z_.end(), 0.0);
+  std::fill(count_.begin(), count_.end(), 0);
+}
+
+void FloorClassifier::finishHeightMap()
+{
+  float* elevation = grid_.layers[layers::kElevation].data();
+  float* point_count = grid_.layers[layers::kPointCount].data();
+  const int n = rows_ * cols_;
+  for (int i = 0; i < n; ++i)
+  {
+    elevation[i] = count_[i] > 0 ? static_cast<float>(sum_z_[i] / count_[i]) : kNaN;
+    point_count[i] = static_cast<float>(count_[i]);
+  }
+}
+
+namespace
+{
+// Where a base_footprint point falls in the grid: cell index or -1. Hot loop, so the geometry is flattened.
+struct CellLocator
+{
+  float top_x, left_y, inv_resolution;
+  int rows, cols;
+  explicit CellLocator(const GridGeometry& g, int rows_in, int cols_in)
+    : top_x(static_cast<float>(g.center_m.x() + 0.5 * g.length_x_m)),
+      left_y(static_cast<float>(g.center_m.y() + 0.5 * g.length_y_m)),
+      inv_resolution(static_cast<float>(1.0 / g.resolution_m)),
+      rows(rows_in),
+      cols(cols_in)
+  {
+  }
+  inline int index(float x, float y) const
+  {
+    const float fr = (top_x - x) * inv_resolution;
+    const float fc = (left_y - y) * inv_resolution;
+    if (!(fr >= 0.0f) || !(fc >= 0.0f))
+      return -1;
+    const int r = static_cast<int>(fr);
+    const int c = static_cast<int>(fc);
+    return (r < rows && c < cols) ? r + c * rows : -1;
+  }
+};
+
+template <typename DepthT>
+inline float depthAt(const std::uint8_t* row_ptr, int col, float scale);
+template <>
+inline float depthAt<std::uint16_t>(const std::uint8_t* row_ptr, int col, float scale)
+{
+  std::uint16_t raw;
+  __builtin_memcpy(&raw, row_ptr + static_cast<std::size_t>(col) * 2u, 2u);
+  return raw == 0 ? kNaN : static_cast<float>(raw) * scale;
+}
+template <>
+inline float depthAt<float>(const std::uint8_t* row_ptr, int col, float)
+{
+  float metres;
+  __builtin_memcpy(&metres, row_ptr + static_cast<std::size_t>(col) * 4u, 4u);
+  return (std::isfinite(metres) && metres > 0.0f) ? metres : kNaN;
+}
+}  // namespace
+
+template <typename DepthT>
+void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraIntrinsics& intrinsics,
+                                      const Eigen::Isometry3d& base_from_camera, ViewModel& view)
+{
+  const CellLocator locate(params_.grid, rows_, cols_);
+  const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
+  const Eigen::Vector3f translation = base_from_camera.translation().cast<float>();
+  const float inv_fx = static_cast<float>(1.0 / intrinsics.fx);
+  const float inv_fy = static_cast<float>(1.0 / intrinsics.fy);
+  const float cx = static_cast<float>(intrinsics.cx);
+  const float cy = static_cast<float>(intrinsics.cy);
+  const float min_range2 = static_cast<float>(params_.min_range_m * params_.min_range_m);
+  const float max_range2 = static_cast<float>(params_.max_range_m * params_.max_range_m);
+  const float max_height = static_cast<float>(params_.max_height_m);
+  const float scale = static_cast<float>(depth.depth_scale_m);
+  int col_begin = depth.width, col_end = 0, row_begin = depth.height, row_end = 0;
+  // A pixel's base point is z * (ray_u + ray_v) + t, with the column and row parts of the rotated ray.
+  for (int v = 0; v < depth.height; ++v)
+  {
+    const std::uint8_t* row_ptr = depth.data + static_cast<std::size_t>(v) * depth.step_bytes;
+    const float yv = (static_cast<float>(v) - cy) * inv_fy;
+    const Eigen::Vector3f ray_v = rotation.col(1) * yv + rotation.col(2);
+    const float q_v = 1.0f + yv * yv;
+    bool any = false;
+    for (int u = 0; u < depth.width; ++u)
+    {
+      const float z = depthAt<DepthT>(row_ptr, u, scale);
+      if (!(z > 0.0f))
+        continue;
+      const float xu = (static_cast<float>(u) - cx) * inv_fx;
+      const float range2 = z * z * (q_v + xu * xu);
+      if (range2 < min_range2 || range2 > max_range2)
+        continue;
+      any = true;
+      col_begin = std::min(col_begin, u);
+      col_end = std::max(col_end, u + 1);
+      const Eigen::Vector3f p = z * (rotation.col(0) * xu + ray_v) + translation;
+      if (p.z() > max_height)
+        continue;
+      const int i = locate.index(p.x(), p.y());
+      if (i < 0)
+        continue;
+      sum_z_[i] += p.z();
+      ++count_[i];
+    }
+    if (any)
+    {
+      row_begin = std::min(row_begin, v);
+      row_end = v + 1;
+    }
+  }
+  view.base_from_camera = base_from_camera;
+  view.intrinsics = intrinsics;
+  view.intrinsics.width = depth.width;
+  view.intrinsics.height = depth.height;
+  view.valid_col_begin = col_begin;
+  view.valid_col_end = col_end;
+  view.valid_row_begin = row_begin;
+  view.valid_row_end = row_end;
+}
+
+const ClassifiedGrid& FloorClassifier::classify(const DepthImageView& depth, const CameraIntrinsics& intrinsics,
+                                                const Eigen::Isometry3d& base_from_camera)
+{
+  if (!depth.validate().empty() ||
+      !(std::isfinite(intrinsics.fx) && intrinsics.fx > 0.0 && std::isfinite(intrinsics.fy) && intrinsics.fy > 0.0 &&
+        std::isfinite(intrinsics.cx) && std::isfinite(intrinsics.cy)) ||
+      !base_from_camera.matrix().allFinite())
+    return unknownGrid();
+  const auto start = Clock::now();
+  beginFrame();
+  if (depth.encoding == DepthEncoding::kUnsigned16)
+    accumulateDepth<std::uint16_t>(depth, intrinsics, base_from_camera, view_);
+  else
+    accumulateDepth<float>(depth, intrinsics, base_from_camera, view_);
+  finishHeightMap();
+  grid_.times.height_map_ms = millisecondsSince(start);
+  runStages(view_.valid_col_end > view_.valid_col_begin ? &view_ : nullptr);
+  grid_.times.total_ms = millisecondsSince(start);
+  return grid_;
+}
+
+const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera)
+{
+  if (cloud.width <= 0 || cloud.height <= 0 ||
+      cloud.points.size() != static_cast<std::size_t>(cloud.width) * static_cast<std::size_t>(cloud.height) ||
+      !base_from_camera.matrix().allFinite())
+    return unknownGrid();
+  const auto start = Clock::now();
+  beginFrame();
+  const CellLocator locate(params_.grid, rows_, cols_);
+  const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
+  const Eigen::Vector3f translation = base_from_camera.translation().cast<float>();
+  const float min_range2 = static_cast<float>(params_.min_range_m * params_.min_range_m);
+  const float max_range2 = static_cast<float>(params_.max_range_m * params_.max_range_m);
+  const float max_height = static_cast<float>(params_.max_height_m);
+  // For the ray-based stages an organized cloud gives its pinhole back: column = fx x/z + cx (least
+  // squares on a sparse sample), and the image area that returned points.
+  double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;
+  int samples = 0;
+  int col_begin = cloud.width, col_end = 0, row_begin = cloud.height, row_end = 0;
+  for (int v = 0; v < cloud.height; ++v)
+  {
+    const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
+    bool any = false;
+    for (int u = 0; u < cloud.width; ++u)
+    {
+      const Eigen::Vector3f& q = row[u];
+      if (!(q.z() > 0.0f) || !std::isfinite(q.x()) || !std::isfinite(q.y()))
+        continue;
+      const float range2 = q.squaredNorm();
+      if (range2 < min_range2 || range2 > max_range2)
+        continue;
+      any = true;
+      col_begin = std::min(col_begin, u);
+      col_end = std::max(col_end, u + 1);
+      if ((u & 7) == 0 && (v & 7) == 0)
+      {
+        const double a = q.x() / q.z();
+        const double b = q.y() / q.z();
+        su += u;
+        sa += a;
+        saa += a * a;
+        sau += a * u;
+        sv += v;
+        sb += b;
+        sbb += b * b;
+        sbv += b * v;
+        ++samples;
+      }
+      const Eigen::Vector3f p = rotation * q + translation;
+      if (p.z() > max_height)
+        continue;
+      const int i = locate.index(p.x(), p.y());
+      if (i < 0)
+        continue;
+      sum_z_[i] += p.z();
+      ++count_[i];
+    }
+    if (any)
+    {
+      row_begin = std::min(row_begin, v);
+      row_end = v + 1;
+    }
+  }
+  finishHeightMap();
+  grid_.times.height_map_ms = millisecondsSince(start);
+
+  const ViewModel* view = nullptr;
+  if (cloud.isOrganized() && samples >= 20)
+  {
+    const double det_u = samples * saa - sa * sa;
+    const double det_v = samples * sbb - sb * sb;
+    if (det_u > 1e-9 && det_v > 1e-9)
+    {
+      view_.base_from_camera = base_from_camera;
+      view_.intrinsics.fx = (samples * sau - sa * su) / det_u;
+      view_.intrinsics.cx = (su - view_.intrinsics.fx * sa) / samples;
+      view_.intrinsics.fy = (samples * sbv - sb * sv) / det_v;
+      view_.intrinsics.cy = (sv - view_.intrinsics.fy * sb) / samples;
+      view_.intrinsics.width = cloud.width;
+      view_.intrinsics.height = cloud.height;
+      view_.valid_col_begin = col_begin;
+      view_.valid_col_end = col_end;
+      view_.valid_row_begin = row_begin;
+      view_.valid_row_end = row_end;
+      if (view_.intrinsics.fx > 1.0 && view_.intrinsics.fy > 1.0 && col_end > col_begin)
+        view = &view_;
+    }
+  }
+  runStages(view);
+  grid_.times.total_ms = millisecondsSince(start);
+  return grid_;
+}
+
+const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& elevation_m, const ViewModel* view)
+{
+  if (elevation_m.rows() != rows_ || elevation_m.cols() != cols_)
+    return unknownGrid();
+  const auto start = Clock::now();
+  grid_.layers[layers::kElevation] = elevation_m;
+  float* point_count = grid_.layers[layers::kPointCount].data();
+  const int n = rows_ * cols_;
+  for (int i = 0; i < n; ++i)
+  {
+    count_[i] = std::isfinite(elevation_m.data()[i]) ? 1 : 0;
+    point_count[i] = static_cast<float>(count_[i]);
+  }
+  grid_.times.height_map_ms = millisecondsSince(start);
+  runStages(view);
+  grid_.times.total_ms = millisecondsSince(start);
+  return grid_;
+}
+
+const ClassifiedGrid& FloorClassifier::unknownGrid()
+{
+  for (auto& layer : grid_.layers)
+    layer.setConstant(kNaN);
+  grid_.layers[layers::kClass].setConstant(static_cast<float>(kUnknown));
+  grid_.layers[layers::kHazard].setConstant(0.0f);
+  grid_.layers[layers::kPointCount].setConstant(0.0f);
+  grid_.classes.setConstant(kUnknown);
+  grid_.class_counts.fill(0);
+  grid_.class_counts[0] = rows_ * cols_;
+  grid_.times = StageTimes();
+  return grid_;
+}
+
+void FloorClassifier::runStages(const ViewModel* view)
+{
+  auto& L = grid_.layers;
+  auto t = Clock::now();
+  classification::fillIsolatedHoles(L[layers::kElevation], params_.fill_max_iterations, L[layers::kElevationFilled],
+                                    scratch_a_);
+  grid_.times.fill_ms = millisecondsSince(t);
+
+  t = Clock::now();
+  classification::shortRangeGradient(L[layers::kElevationFilled], L[layers::kGradient]);
+  classification::localStep(L[layers::kElevationFilled], step_);
+  L[layers::kHazard].setZero();
+  classifyShortRange(view);
+  suppressSmallBumps();
+  grid_.times.gradient_ms = millisecondsSince(t);
+
+  t = Clock::now();
+  classification::floorOnlyMean(L[layers::kElevationFilled], grid_.classes, half_window_cells_,
+                                L[layers::kElevationSmooth], smoothing_);
+  grid_.times.smooth_ms = millisecondsSince(t);
+
+  t = Clock::now();
+  classification::longRangeSlope(L[layers::kElevationSmooth], params_.grid.resolution_m, L[layers::kSlope],
+                                 L[layers::kRampDirection]);
+  const int n = rows_ * cols_;
+  std::uint8_t* cls = grid_.classes.data();
+  const float* slope = L[layers::kSlope].data();
+  const float ramp_min = static_cast<float>(params_.ramp_slope_min_rad);
+  for (int i = 0; i < n; ++i)
+    if (cls[i] == kFloorId)
+      cls[i] = slope[i] > ramp_min ? kRampId : kFloorId;
+  grid_.times.classify_ms = millisecondsSince(t);
+
+  t = Clock::now();
+  markBelowFloorAndSteep();
+  if (view)
+    markDropEdges(*view);
+  judgeRegions(view);
+  float* ramp_slope = L[layers::kRampSlope].data();
+  float* ramp_direction = L[layers::kRampDirection].data();
+  float* class_layer = L[layers::kClass].data();
+  for (int i = 0; i < n; ++i)
+  {
+    const bool ramp = cls[i] == kRampId;
+    ramp_slope[i] = ramp ? slope[i] : kNaN;
+    if (!ramp)
+      ramp_direction[i] = kNaN;
+    class_layer[i] = static_cast<float>(cls[i]);
+  }
+  countClasses();
+  grid_.times.hazards_ms = millisecondsSince(t);
+}
+
+void FloorClassifier::classifyShortRange(const ViewModel* view)
+{
+  const int n = rows_ * cols_;
+  const float* h = grid_.layers[layers::kElevationFilled].data();
+  const float* gradient = grid_.layers[layers::kGradient].data();
+  const float* step = step_.data();
+  float* hazard = grid_.layers[layers::kHazard].data();
+  std::uint8_t* cls = grid_.classes.data();
+  const float bump = static_cast<float>(params_.bump_gradient_m);
+  const float obstacle = static_cast<float>(params_.obstacle_gradient_m);
+
+  // Predicted noise of a cell's mean height: a point at range r seen from height H moves vertically by
+  // sigma_z(r) H / r = k r H; a cell of n points averages that down by sqrt(n).
+  float* threshold = bump_threshold_.data();
+  const bool noise_model = view != nullptr && params_.depth_noise_per_m > 0.0 && params_.bump_noise_sigmas > 0.0;
+  const Eigen::Vector3d camera = view ? Eigen::Vector3d(view->base_from_camera.translation()) : Eigen::Vector3d::Zero();
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      float t = bump;
+      if (noise_model && std::isfinite(h[i]))
+      {
+        const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
+        const double height = std::max(0.05, camera.z() - h[i]);
+        const double range = std::sqrt((centre - camera.head<2>()).squaredNorm() + height * height);
+        const double sigma = params_.depth_noise_per_m * range * height / std::sqrt(std::max(1, count_[i]));
+        t = std::max(t, static_cast<float>(params_.bump_noise_sigmas * sigma));
+      }
+      threshold[i] = t;
+    }
+
+  for (int i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(h[i]))
+    {
+      cls[i] = kUnknown;
+      continue;
+    }
+    const float g = gradient[i];
+    if (g > obstacle && step[i] > obstacle)
+      cls[i] = kObstacleId;
+    else if (g > threshold[i])
+    {
+      cls[i] = kBumpId;
+      // The gradient sums both sides, so a thin object reads twice its height: its step decides.
+      if (g > obstacle)
+        hazard[i] = static_cast<float>(HazardCode::kThinObject);
+    }
+    else
+      cls[i] = kFloorId;
+  }
+}
+
+void FloorClassifier::suppressSmallBumps()
+{
+  const int min_cells = std::max(
+      params_.min_bump_cells,
+      static_cast<int>(
+          std::ceil(params_.min_bump_area_m2 / (params_.grid.resolution_m * params_.grid.resolution_m) - 1e-9)));
+  if (min_cells <= 1)
+    return;
+  const int n = rows_ * cols_;
+  std::uint8_t* cls = grid_.classes.data();
+  int* visited = scratch_b_.data();
+  int* queue = scratch_c_.data();
+  std::fill(visited, visited + n, 0);
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (cls[seed] != kBumpId || visited[seed])
+      continue;
+    int head = 0, tail = 0;
+    queue[tail++] = seed;
+    visited[seed] = 1;
+    bool touches_obstacle = false;
+    while (head < tail)
+    {
+      const int i = queue[head++];
+      const int r = i % rows_;
+      const int c = i / rows_;
+      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                  c + 1 < cols_ ? i + rows_ : -1 };
+      for (int j : neighbours)
+      {
+        if (j < 0)
+          continue;
+        if (cls[j] == kObstacleId)
+          touches_obstacle = true;
+        else if (cls[j] == kBumpId && !visited[j])
+        {
+          visited[j] = 1;
+          queue[tail++] = j;
+        }
+      }
+    }
+    // The thesis's noise: a few cells of bump on open floor. Part of an object's edge is never noise.
+    if (tail < min_cells && !touches_obstacle)
+      for (int k = 0; k < tail; ++k)
+        cls[queue[k]] = kFloorId;
+  }
+}
+
+void FloorClassifier::markBelowFloorAndSteep()
+{
+  const int n = rows_ * cols_;
+  std::uint8_t* cls = grid_.classes.data();
+  const float* h = grid_.layers[layers::kElevationFilled].data();
+  const float* slope = grid_.layers[layers::kSlope].data();
+  float* hazard = grid_.layers[layers::kHazard].data();
+  const float steep = static_cast<float>(params_.ramp_slope_max_rad);
+  const float drop = static_cast<float>(params_.drop_depth_m);
+  for (int i = 0; i < n; ++i)
+  {
+    if (cls[i] == kRampId && slope[i] > steep)
+    {
+      cls[i] = kObstacleId;
+      hazard[i] = static_cast<float>(HazardCode::kSteepRamp);
+    }
+    // A bump cell well below the floor is a hole's rim or bottom, not something to run over. (Level
+    // floor below the robot is judged with its region, so a ramp down stays drivable.)
+    else if (cls[i] == kBumpId && h[i] < -drop)
+    {
+      cls[i] = kObstacleId;
+      hazard[i] = static_cast<float>(HazardCode::kBelowFloor);
+    }
+  }
+}
+
+void FloorClassifier::markDropEdges(const ViewModel& view)
+{
+  const Eigen::Vector3d camera = view.base_from_camera.translation();
+  const double camera_height = camera.z();
+  if (!(camera_height > 0.05))
+    return;
+  const Eigen::Isometry3d camera_from_base = view.base_from_camera.inverse();
+  const CameraIntrinsics& k = view.intrinsics;
+  const double focal = std::min(k.fx, k.fy);
+  const double resolution = params_.grid.resolution_m;
+  const double max_spacing = params_.drop_min_sampling * resolution;
+  const double margin_px = 2.0;
+  // The structured-light projector sits beside the camera: floor it cannot light returns nothing either,
+  // so shadow from its viewpoint is excused too (Kinect v1 baseline 7.5 cm; both sides, sign varies).
+  const double projector_baseline_m = 0.075;
+  const Eigen::Vector3d camera_x_in_base = view.base_from_camera.linear().col(0);
+  const Eigen::Vector3d sources[3] = { camera, camera + projector_baseline_m * camera_x_in_base,
+                                       camera - projector_baseline_m * camera_x_in_base };
+  const float* h = grid_.layers[layers::kElevationFilled].data();
+  float* hazard = grid_.layers[layers::kHazard].data();
+  std::uint8_t* cls = grid_.classes.data();
+  const float bump = static_cast<float>(params_.bump_gradient_m);
+  const CellLocator locate(params_.grid, rows_, cols_);
+
+  // Candidates first (marking changes the classes the frontier test reads).
+  int* frontier = scratch_b_.data();
+  int num_frontier = 0;
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      if (cls[i] != kUnknown)
+        continue;
+      const bool next_to_drivable = (r > 0 && isDrivable(cls[i - 1])) || (r + 1 < rows_ && isDrivable(cls[i + 1])) ||
+                                    (c > 0 && isDrivable(cls[i - rows_])) ||
+                                    (c + 1 < cols_ && isDrivable(cls[i + rows_]));
+      if (next_to_drivable)
+        frontier[num_frontier++] = i;
+    }
+
+  for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
+  {
+    const int i = frontier[k_cell];
+    const int r = i % rows_;
+    const int c = i / rows_;
+    const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
+    const Eigen::Vector3d floor_point(centre.x(), centre.y(), 0.0);
+    const double range = (floor_point - camera).norm();
+    if (range < params_.min_range_m || range > params_.max_range_m - resolution)
+      continue;
+    // Rays sample level floor every range^2 / (f H) along the line of sight: only where that is well
+    // below a cell does an empty cell mean "no floor" rather than "no ray happened to land here".
+    if (range * range / (focal * camera_height) > max_spacing)
+      continue;
+    const Eigen::Vector3d in_camera = camera_from_base * floor_point;
+    if (!(in_camera.z() > 0.0))
+      continue;
+    const double u = k.fx * in_camera.x() / in_camera.z() + k.cx;
+    const double v = k.fy * in_camera.y() / in_camera.z() + k.cy;
+    if (u < view.valid_col_begin + margin_px || u > view.valid_col_end - 1 - margin_px ||
+        v < view.valid_row_begin + margin_px || v > view.valid_row_end - 1 - margin_px)
+      continue;
+    // Shadow of something standing up between the eye (or the projector) and this floor point?
+    bool shadowed = false;
+    for (const Eigen::Vector3d& source : sources)
+    {
+      const Eigen::Vector2d from = source.head<2>();
+      const Eigen::Vector2d along = centre - from;
+      const double distance = along.norm();
+      const double end = distance - 1.5 * resolution;
+      const double ds = 0.5 * resolution;
+      for (double s = ds; s < end && !shadowed; s += ds)
+      {
+        const Eigen::Vector2d q = from + along * (s / distance);
+        const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
+        if (j < 0 || !std::isfinite(h[j]))
+          continue;
+        const double ray_z = source.z() * (1.0 - s / distance);
+        shadowed = h[j] > bump && h[j] > ray_z - params_.occlusion_margin_m;
+      }
+      if (shadowed)
+        break;
+    }
+    if (!shadowed)
+    {
+      cls[i] = kObstacleId;
+      hazard[i] = static_cast<float>(HazardCode::kDropEdge);
+    }
+  }
+}
+
+void FloorClassifier::judgeRegions(const ViewModel* view)
+{
+  const int n = rows_ * cols_;
+  std::uint8_t* cls = grid_.classes.data();
+  const float* h = grid_.layers[layers::kElevationFilled].data();
+  float* hazard = grid_.layers[layers::kHazard].data();
+  const float level_step = static_cast<float>(params_.bump_gradient_m);
+  int* queue = scratch_b_.data();
+  int* label = scratch_c_.data();
+  std::fill(reached_.begin(), reached_.end(), 0);
+
+  // Seeds: level floor in front of the robot, the first floor the camera sees across the robot's width.
+  const Eigen::Vector2d camera =
+      view ? Eigen::Vector2d(view->base_from_camera.translation().head<2>()) : Eigen::Vector2d::Zero();
+  int near_row = -1;
+  for (int c = 0; c < cols_; ++c)
+  {
+    const double y = params_.grid.cellCenter(0, c).y();
+    if (std::fabs(y - camera.y()) > params_.robot_half_width_m)
+      continue;
+    for (int r = rows_ - 1; r > near_row; --r)
+      if (std::isfinite(h[r + c * rows_]) && cls[r + c * rows_] != kUnknown)
+      {
+        near_row = r;
+        break;
+      }
+  }
+  int head = 0, tail = 0;
+  if (near_row >= 0)
+  {
+    const int band = static_cast<int>(std::lround(params_.seed_depth_m / params_.grid.resolution_m));
+    for (int c = 0; c < cols_; ++c)
+    {
+      const double y = params_.grid.cellCenter(0, c).y();
+      if (std::fabs(y - camera.y()) > params_.robot_half_width_m)
+        continue;
+      for (int r = std::max(0, near_row - band); r <= near_row; ++r)
+      {
+        const int i = r + c * rows_;
+        if (isLevelCandidate(cls[i]) && std::fabs(h[i]) <= level_step)
+        {
+          reached_[i] = 1;
+          queue[tail++] = i;
+        }
+      }
+    }
+  }
+  // Reachable floor: through floor and ramp cells whose heights join without a step.
+  while (head < tail)
+  {
+    const int i = queue[head++];
+    const int r = i % rows_;
+    const int c = i / rows_;
+    const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                c + 1 < cols_ ? i + rows_ : -1 };
+    for (int j : neighbours)
+      if (j >= 0 && !reached_[j] && isLevelCandidate(cls[j]) && std::fabs(h[j] - h[i]) <= level_step)
+      {
+        reached_[j] = 1;
+        queue[tail++] = j;
+      }
+  }
+
+  // Reference: mean height of the reachable floor near each cell (integral image over the grid).
+  const int stride = rows_ + 1;
+  double* sum = smoothing_.sum.data();
+  double* count = smoothing_.count.data();
+  std::fill(sum, sum + stride, 0.0);
+  std::fill(count, count + stride, 0.0);
+  for (int c = 1; c <= cols_; ++c)
+  {
+    double run_sum = 0.0, run_count = 0.0;
+    sum[c * stride] = 0.0;
+    count[c * stride] = 0.0;
+    for (int r = 1; r <= rows_; ++r)
+    {
+      const int i = (r - 1) + (c - 1) * rows_;
+      if (reached_[i])
+      {
+        run_sum += h[i];
+        run_count += 1.0;
+      }
+      sum[c * stride + r] = sum[(c - 1) * stride + r] + run_sum;
+      count[c * stride + r] = count[(c - 1) * stride + r] + run_count;
+    }
+  }
+  const int radius =
+      std::max(1, static_cast<int>(std::lround(params_.island_reference_radius_m / params_.grid.resolution_m)));
+
+  // Every other floor-like region: label it and compare it with the reachable floor beside it.
+  std::fill(label, label + n, -1);
+  int num_regions = 0;
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (reached_[seed] || label[seed] >= 0 || !isLevelCandidate(cls[seed]))
+      continue;
+    const int region = num_regions++;
+    region_sum_[region] = 0.0;
+    region_ref_[region] = 0.0;
+    region_n_[region] = 0;
+    region_nref_[region] = 0;
+    head = tail = 0;
+    queue[tail++] = seed;
+    label[seed] = region;
+    while (head < tail)
+    {
+      const int i = queue[head++];
+      const int r = i % rows_;
+      const int c = i / rows_;
+      region_sum_[region] += h[i];
+      ++region_n_[region];
+      const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
+      const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
+      const double m =
+          count[c1 * stride + r1] - count[c0 * stride + r1] - count[c1 * stride + r0] + count[c0 * stride + r0];
+      if (m >= 3.0)
+      {
+        const double s = sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0];
+        region_ref_[region] += h[i] - s / m;
+        ++region_nref_[region];
+      }
+      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                  c + 1 < cols_ ? i + rows_ : -1 };
+      for (int j : neighbours)
+        if (j >= 0 && !reached_[j] && label[j] < 0 && isLevelCandidate(cls[j]) && std::fabs(h[j] - h[i]) <= level_step)
+        {
+          label[j] = region;
+          queue[tail++] = j;
+        }
+    }
+  }
+  // A region level with the floor beside it (floor past a cord, past a shadow) keeps its class; one that is
+  // not is a box top, a tread or a pit: not floor the robot can reach. Without reachable floor nearby the
+  // robot's own floor (z = 0) is the reference.
+  const double tolerance = params_.level_tolerance_m;
+  for (int i = 0; i < n; ++i)
+  {
+    const int region = label[i];
+    if (region < 0)
+      continue;
+    const double dh =
+        region_nref_[region] > 0 ? region_ref_[region] / region_nref_[region] : region_sum_[region] / region_n_[region];
+    if (dh < -params_.drop_depth_m)
+    {
+      cls[i] = kObstacleId;
+      hazard[i] = static_cast<float>(HazardCode::kBelowFloor);
+    }
+    else if (dh > params_.obstacle_gradient_m)
+    {
+      cls[i] = kObstacleId;
+      hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
+    }
+    else if (std::fabs(dh) > tolerance)
+      cls[i] = kBumpId;
+  }
+}
+
+void FloorClassifier::countClasses()
+{
+  grid_.class_counts.fill(0);
+  const std::uint8_t* cls = grid_.classes.data();
+  const int n = rows_ * cols_;
+  for (int i = 0; i < n; ++i)
+    ++grid_.class_counts[std::min<int>(cls[i], kNumFloorClasses - 1)];
+}
+
+}  // namespace floor_features
