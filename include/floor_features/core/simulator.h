@@ -1,0 +1,263 @@
+// A depth-camera scene simulator with ground truth (issue 4): analytic scenes (floor, ramps, stairs, boxes,
+// cables, holes, drop-offs, walls) described in YAML, rendered by ray casting with a Kinect v1 sensor model,
+// and the right class for every pixel and every grid cell in base_footprint. No ROS, no PCL.
+//
+// Frames: the scene is built in a world frame W (z up, the level floor is z = 0). The robot's base_footprint B
+// stands on a surface of the scene (level floor, or a ramp: thesis figs. 61, 62); the camera sits in B as
+// floor_features::baseFromCamera(planeFromPose(height, pitch, roll)) prescribes (DESIGN.md, Frames), so the
+// true calibration of a simulated frame is known exactly.
+//
+// Typical use (a classifier test):
+//   Scene scene;  std::string error;
+//   if (!loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/fig54_box_cord.yaml", scene, &error)) ...
+//   SimulatedFrame frame;
+//   renderFrame(scene, frame);                          // scene.sensor's effects, seed, frame 0
+//   GroundTruthGrid truth = groundTruthGrid(scene, grid, frame);
+//   classifier.classify(frame.cloud, frame.base_from_camera);   // compare with truth.visible_classes
+#pragma once
+
+#include "floor_features/core/grid.h"
+#include "floor_features/core/pose.h"
+#include "floor_features/core/types.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+/// Class matrix of a grid: rows() x cols() of a GridGeometry, column-major, cell (0,0) at the +x,+y corner.
+using ClassMatrix = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// Kinect v1 sensor model. Every effect can be switched off; SensorModel::ideal() switches all of them off,
+/// so the depth is then the exact ray length along the optical axis.
+struct SensorModel
+{
+  // Depth from disparity: z = f·b / disparity. The Kinect's disparity-to-depth conversion uses its own
+  // focal length (~580 px) and baseline (7.5 cm), not the registered intrinsics, so they are separate here.
+  double disparity_focal_px = 580.0;  ///< [px]
+  double baseline_m = 0.075;          ///< IR camera to projector [m]
+
+  bool quantise = true;
+  double disparity_step_px = 0.125;  ///< the Kinect reports disparity in 1/8 px [px]
+
+  bool noise = true;
+  double disparity_sigma_px = 0.07;  ///< gives σ_z = z²·σ_d/(f·b) ≈ 1.61e-3·z² [m]
+
+  bool limit_range = true;
+  double min_range_m = 0.5;  ///< measured depth z below this: no return [m]
+  double max_range_m = 4.5;  ///< and above this [m]
+
+  bool grazing_loss = true;
+  double max_incidence_rad = 1.396;  ///< 80 deg: steeper incidence (ray vs. surface normal) gives no return
+
+  bool dropouts = true;
+  double dropout_probability = 0.005;  ///< independent per pixel and frame
+
+  bool projector_shadow = true;
+  Eigen::Vector3d projector_offset_m { 0.075, 0.0, 0.0 };  ///< emitter in the optical frame [m]
+
+  std::uint64_t seed = 1;  ///< noise and dropouts are a pure function of (seed, frame index, pixel)
+
+  /// All effects off: exact depths, every surface point in view has a return.
+  static SensorModel ideal();
+  /// Model standard deviation of the depth at depth z [m] from the disparity noise alone.
+  double depthSigmaM(double z_m) const { return z_m * z_m * disparity_sigma_px / (disparity_focal_px * baseline_m); }
+  /// Depth step between two adjacent disparity levels at depth z [m].
+  double depthStepM(double z_m) const { return z_m * z_m * disparity_step_px / (disparity_focal_px * baseline_m); }
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// How scene surfaces become classes (the thesis's classes, DESIGN.md thresholds).
+struct TruthParams
+{
+  double floor_max_height_m = 0.008;  ///< objects up to this height are floor (a 5 mm door sill) [m]
+  double bump_max_height_m = 0.025;   ///< up to this, a drivable bump (2 cm box, power cord); above: obstacle [m]
+  double ramp_min_slope_rad = 0.044;  ///< ~2.5 deg: flatter surfaces are level floor
+  double ramp_max_slope_rad = 0.157;  ///< ~9 deg: steeper drivable-looking surfaces are obstacles
+  /// A cell whose surface heights differ by more than bump_max_height_m inside it holds a step (box side,
+  /// stair edge, hole or drop edge, ramp side): obstacle.
+  int samples_per_cell = 4;           ///< surface samples per cell edge (the cell is sampled on a (n+1)² lattice)
+  int min_visible_points = 1;         ///< rendered returns needed in a cell for it to count as visible
+  double max_visible_height_m = 2.0;  ///< returns higher above base_footprint do not make a cell visible [m]
+  /// false: ramp/floor by slope relative to the world's level floor (the truth). true: relative to the
+  /// robot's own support plane, i.e. what a classifier without an IMU can know (thesis figs. 61, 62).
+  bool slope_relative_to_robot = false;
+
+  std::string validate() const;
+};
+
+/// How a face of a primitive is classified.
+enum class ClassRule : std::uint8_t
+{
+  kFixed,     ///< Primitive::*_class as given
+  kByHeight,  ///< by Primitive::height_m: floor / bump / obstacle (TruthParams heights)
+  kBySlope    ///< by the face's slope: floor / ramp / obstacle (TruthParams slopes)
+};
+
+/// A convex solid of the scene in the world frame [m]: a polyhedron (intersection of half-spaces
+/// normal·p <= offset, outward unit normals) or a finite cylinder.
+struct Primitive
+{
+  enum class Shape : std::uint8_t
+  {
+    kPolyhedron,
+    kCylinder
+  };
+  Shape shape = Shape::kPolyhedron;
+  std::vector<Eigen::Vector4d> planes;  ///< kPolyhedron: (nx, ny, nz, offset), inside when n·p <= offset
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();  ///< kCylinder: centre [m]
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();       ///< kCylinder: unit axis
+  double radius_m = 0.0;                                 ///< kCylinder
+  double half_length_m = 0.0;                            ///< kCylinder
+
+  Eigen::Vector3d bound_centre = Eigen::Vector3d::Zero();  ///< bounding sphere, for quick rejection [m]
+  double bound_radius_m = 0.0;
+
+  /// Faces whose (exposed) normal is within 45 deg of world up are "top" faces, the others "side" faces.
+  ClassRule top_rule = ClassRule::kByHeight;
+  FloorClass top_class = FloorClass::kObstacle;
+  ClassRule side_rule = ClassRule::kByHeight;
+  FloorClass side_class = FloorClass::kObstacle;
+  double height_m = 0.0;  ///< height of the object above what it stands on (kByHeight) [m]
+  int object = -1;        ///< index into Scene::object_names
+};
+
+/// Camera of a scene: intrinsics and its pose on the robot (DESIGN.md: pitch below the horizontal, roll about
+/// the optical axis; the optical centre straight above base_footprint's origin).
+struct SimCamera
+{
+  CameraIntrinsics intrinsics;  ///< default Kinect v1 VGA as the real frames: 525 px, (319.5, 239.5), 640x480
+  double height_m = 1.0;
+  double pitch_rad = 0.698;  ///< 40 deg
+  double roll_rad = 0.0;
+  SimCamera();
+};
+
+/// Where the robot stands. By default on the scene's surface below (x, y), tilted with it (a ramp).
+struct RobotPose
+{
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+  bool on_surface = true;  ///< false: z_m, pitch_rad (nose up positive), roll_rad as given
+  double z_m = 0.0;
+  double pitch_rad = 0.0;
+  double roll_rad = 0.0;
+};
+
+/// A scene ready to render. Ground = the half-space z <= 0 minus the cuts (holes, drop-offs, stairwells,
+/// descending ramps); solids (boxes, ramps, stairs, cables, barrels, walls) are added on top.
+struct Scene
+{
+  std::string name;
+  std::string description;
+  SimCamera camera;
+  RobotPose robot;
+  SensorModel sensor;
+  TruthParams truth;
+  std::vector<Primitive> cuts;
+  std::vector<Primitive> solids;
+  std::vector<std::string> object_names;      ///< per YAML object: its name (or type and index)
+  std::vector<FloorClass> expected_classes;   ///< classes the scene's visible truth must contain (YAML `expect`)
+  std::vector<FloorClass> forbidden_classes;  ///< classes it must not contain (YAML `forbid`)
+
+  /// Computed by finalize(): the robot and camera poses.
+  Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
+
+  /// Places the robot (on the surface below it unless told otherwise) and the camera. Call after editing
+  /// camera, robot or primitives; the loaders call it. False and why when the robot finds no surface.
+  bool finalize(std::string* error = nullptr);
+
+  /// The floor plane the robot stands on, in the optical frame (DESIGN.md convention): the exact calibration.
+  Plane floorPlane() const { return planeFromPose(camera.height_m, camera.pitch_rad, camera.roll_rad); }
+  /// The world's level floor (z = 0) in the optical frame; differs from floorPlane() when the robot is on a ramp.
+  Plane worldFloorPlane() const;
+};
+
+/// Loads a scene from a YAML file or string (format: test/scenes/README.md). False and why on a bad scene.
+bool loadSceneFile(const std::string& path, Scene& scene, std::string* error);
+bool loadSceneString(const std::string& yaml, Scene& scene, std::string* error);
+
+/// Why a pixel has no return.
+enum class PixelLoss : std::uint8_t
+{
+  kNone = 0,    ///< a return
+  kNoSurface,   ///< the ray hits nothing
+  kOutOfRange,  ///< outside min..max range
+  kGrazing,     ///< incidence beyond max_incidence_rad
+  kShadow,      ///< the point is not lit by the projector
+  kDropout      ///< random loss
+};
+
+/// One rendered frame: the measurement and its truth. All images row-major, width x height of `intrinsics`.
+struct SimulatedFrame
+{
+  CameraIntrinsics intrinsics;
+  DepthImage16 depth;                     ///< measured depth [mm], 0 = no return (16UC1, REP 118)
+  std::vector<float> depth_m;             ///< measured depth [m], NaN = no return (not rounded to mm)
+  OrganizedCloud cloud;                   ///< measured points in the optical frame [m], NaN = no return
+  std::vector<float> true_depth_m;        ///< exact depth of the surface hit [m], NaN when nothing is hit
+  std::vector<std::uint8_t> pixel_class;  ///< FloorClass of the surface hit (kUnknown when nothing is hit)
+  std::vector<std::uint8_t> loss;         ///< PixelLoss per pixel
+  std::vector<std::int16_t> object;       ///< Scene::object_names index of what was hit, -1 ground/none
+
+  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();  ///< exact (skip calibration)
+  Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
+  Plane floor_plane;  ///< = Scene::floorPlane()
+  std::uint64_t frame_index = 0;
+
+  std::size_t validCount() const;  ///< pixels with a return
+};
+
+/// Renders a frame with scene.sensor (or `sensor` when given). Deterministic in (seed, frame_index); reuses
+/// the frame's storage.
+void renderFrame(const Scene& scene, SimulatedFrame& frame, std::uint64_t frame_index = 0);
+void renderFrame(const Scene& scene, const SensorModel& sensor, SimulatedFrame& frame, std::uint64_t frame_index = 0);
+
+/// Ground truth of a grid in base_footprint.
+/// - classes: what each cell really is, visible or not: the most severe class (obstacle > bump > ramp > floor)
+///   of the surface seen from straight above at (samples_per_cell+1)² points of the cell (its boundary
+///   included), raised to obstacle when those heights differ by more than bump_max_height_m (an edge or a
+///   step in the cell). kUnknown only where there is no surface at all.
+/// - visible: 1 where at least min_visible_points returns of `frame` fall in the cell (placed at their exact
+///   surface points; sensor losses count, so shadows and dropouts make cells invisible).
+/// - visible_classes: classes where visible, kUnknown elsewhere: the answer a perfect classifier gives.
+struct GroundTruthGrid
+{
+  GridGeometry geometry;
+  ClassMatrix classes;
+  ClassMatrix visible;
+  ClassMatrix visible_classes;
+  Eigen::MatrixXf max_height_m;  ///< highest surface point sampled in the cell, base_footprint z [m], NaN none
+  Eigen::MatrixXf min_height_m;  ///< lowest [m]
+  Eigen::MatrixXi point_counts;  ///< returns of the frame in the cell
+};
+GroundTruthGrid groundTruthGrid(const Scene& scene, const GridGeometry& grid, const SimulatedFrame& frame);
+
+/// First surface along a ray o + t·d, t in (t_min, t_max), in the world frame. For tests and tools.
+struct RayHit
+{
+  bool hit = false;
+  double t = 0.0;
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< unit, facing the ray's origin side
+  FloorClass cls = FloorClass::kUnknown;
+  int object = -1;  ///< Scene::object_names index, -1 for the ground
+};
+RayHit castRay(const Scene& scene, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double t_min = 1e-9,
+               double t_max = 1e9);
+
+/// The class of a surface of `primitive` with unit world normal `normal` (for tests and tools).
+FloorClass surfaceClass(const Scene& scene, const Primitive& primitive, const Eigen::Vector3d& normal);
+
+/// Thesis colours of a class-id image (rgb8, row-major), for people.
+std::vector<std::uint8_t> classColours(const std::vector<std::uint8_t>& classes);
+
+}  // namespace floor_features
