@@ -1,7 +1,7 @@
 # catkin side of the package, part 1: messages, dynamic_reconfigure, catkin_package().
 # Included from CMakeLists.txt before any target is defined.
 
-add_message_files(DIRECTORY msg FILES GridMapInfo.msg GridMap.msg)
+add_message_files(DIRECTORY msg FILES GridMapInfo.msg GridMap.msg FloorPlane.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 file(GLOB FLOOR_FEATURES_CFG_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cfg/*.cfg)

@@ -1,0 +1,483 @@
+// floor_features/floor_calibration: finds the floor in depth frames (thesis appendix B, hardened in the core),
+// publishes base_footprint -> camera as a tf2 static transform, ~plane, and diagnostics. Runs whether or not
+// anyone listens: calibration is asked for (~calibrate) or runs at start-up when no saved one exists.
+#include "floor_features/CalibrationConfig.h"
+#include "floor_features/FloorPlane.h"
+#include "floor_features/core/calibration.h"
+#include "floor_features/core/calibration_io.h"
+#include "floor_features/ros/conversions.h"
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <sys/stat.h>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+
+namespace floor_features
+{
+namespace
+{
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+std::string describe(const CalibrationResult& r)
+{
+  std::ostringstream text;
+  text.precision(4);
+  text << "pitch " << r.pitch_rad * kRadToDeg << " deg, roll " << r.roll_rad * kRadToDeg << " deg, height "
+       << r.height_m << " m, rms " << r.rms_m * 1000.0 << " mm, inliers " << r.inlier_fraction * 100.0 << " %, "
+       << r.frames << " frames";
+  return text.str();
+}
+
+bool fileExists(const std::string& path)
+{
+  struct stat info;
+  return !path.empty() && ::stat(path.c_str(), &info) == 0;
+}
+
+std::string defaultCalibrationFile()
+{
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string base = ros_home ? ros_home : (home ? std::string(home) + "/.ros" : std::string("/tmp"));
+  return base + "/floor_features/calibration.yaml";
+}
+}  // namespace
+
+class FloorCalibrationNodelet : public nodelet::Nodelet
+{
+public:
+  ~FloorCalibrationNodelet() override
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      shutting_down_ = true;
+    }
+    done_.notify_all();
+    diagnostics_timer_.stop();
+  }
+
+private:
+  enum class State
+  {
+    kIdle,        // a calibration is in use (or none, and nobody asked)
+    kCollecting,  // accumulating frames for a calibration
+  };
+
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getMTNodeHandle();
+    ros::NodeHandle& pnh = getMTPrivateNodeHandle();
+    pnh.param<std::string>("input", input_, "depth");
+    pnh.param<std::string>("calibration_file", calibration_file_, defaultCalibrationFile());
+    pnh.param("auto_calibrate", auto_calibrate_, true);
+    pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
+    pnh.param<std::string>("camera_frame", camera_frame_, "");
+    pnh.param<std::string>("camera_parent_frame", camera_parent_frame_, "");
+    pnh.param("camera_x", offsets_.camera_x_m, 0.0);
+    pnh.param("camera_y", offsets_.camera_y_m, 0.0);
+    pnh.param("camera_yaw", offsets_.camera_yaw_rad, 0.0);
+    pnh.param("drift_check_period", drift_check_period_s_, 5.0);
+    pnh.param("calibration_timeout", calibration_timeout_s_, 15.0);
+    if (input_ != "depth" && input_ != "cloud")
+    {
+      NODELET_ERROR("~input must be 'depth' or 'cloud', not '%s'; using 'depth'", input_.c_str());
+      input_ = "depth";
+    }
+
+    tf_buffer_.reset(new tf2_ros::Buffer);
+    tf_listener_.reset(new tf2_ros::TransformListener(*tf_buffer_, nh));
+    plane_pub_ = pnh.advertise<FloorPlane>("plane", 1, true);
+
+    diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
+    diagnostics_->setHardwareID("floor calibration");
+    diagnostics_->add("calibration", this, &FloorCalibrationNodelet::diagnose);
+    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+
+    reconfigure_.reset(new dynamic_reconfigure::Server<CalibrationConfig>(reconfigure_mutex_, pnh));
+    reconfigure_->setCallback([this](CalibrationConfig& config, uint32_t level) { reconfigure(config, level); });
+
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (fileExists(calibration_file_))
+      {
+        CalibrationResult loaded;
+        std::string error;
+        if (loadCalibrationYaml(calibration_file_, loaded, &error))
+        {
+          NODELET_INFO("calibration loaded from %s: %s", calibration_file_.c_str(), describe(loaded).c_str());
+          useLocked(loaded, calibration_file_);
+        }
+        else
+        {
+          NODELET_ERROR("cannot use the calibration file %s: %s", calibration_file_.c_str(), error.c_str());
+          last_refusal_ = "calibration file: " + error;
+        }
+      }
+      if (!calibrated_ && auto_calibrate_)
+      {
+        NODELET_INFO("no saved calibration: calibrating from the first frames");
+        startCollectingLocked();
+      }
+    }
+
+    calibrate_service_ = pnh.advertiseService("calibrate", &FloorCalibrationNodelet::onCalibrate, this);
+    if (input_ == "depth")
+    {
+      info_sub_ = nh.subscribe("depth/camera_info", 2, &FloorCalibrationNodelet::onCameraInfo, this);
+      depth_sub_ = nh.subscribe("depth/image_raw", 2, &FloorCalibrationNodelet::onDepth, this);
+    }
+    else
+    {
+      cloud_sub_ = nh.subscribe("points", 2, &FloorCalibrationNodelet::onCloud, this);
+    }
+  }
+
+  void reconfigure(CalibrationConfig& config, uint32_t /*level*/)
+  {
+    CalibrationParams params;
+    params.smooth_constant = config.smooth_constant;
+    params.angle_bins = config.angle_bins;
+    params.height_bin_m = config.height_bin;
+    params.min_floor_points = static_cast<std::size_t>(config.min_floor_points);
+    params.min_inlier_fraction = config.min_inlier_fraction;
+    params.max_rms_m = config.max_rms;
+    params.min_height_m = config.min_height;
+    params.max_height_m = config.max_height;
+    params.min_pitch_rad = config.min_pitch;
+    params.max_pitch_rad = config.max_pitch;
+    params.max_abs_roll_rad = config.max_abs_roll;
+    const std::string why = params.validate();
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!why.empty())
+    {
+      NODELET_ERROR("reconfigure refused, keeping the previous parameters: %s", why.c_str());
+      return;
+    }
+    params_ = params;
+    frames_wanted_ = config.frames;
+    drift_warn_angle_rad_ = config.drift_warn_angle;
+    drift_warn_height_m_ = config.drift_warn_height;
+  }
+
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_info_ = info;
+  }
+
+  void onDepth(const sensor_msgs::Image::ConstPtr& image)
+  {
+    sensor_msgs::CameraInfo::ConstPtr info;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      info = camera_info_;
+    }
+    std::string why;
+    DepthImageView view;
+    CameraIntrinsics intrinsics;
+    if (!info)
+      why = "no camera_info received on " + info_sub_.getTopic();
+    else if (!depthViewFromImage(*image, view, &why) || !intrinsicsFromCameraInfo(*info, intrinsics, &why))
+      why = "bad depth frame: " + why;
+    else if (intrinsics.width != view.width || intrinsics.height != view.height)
+      why = "camera_info is " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height) +
+            ", the depth image " + std::to_string(view.width) + "x" + std::to_string(view.height);
+    if (!why.empty())
+    {
+      rejectFrame(why);
+      return;
+    }
+    depthToCloud(view, intrinsics, cloud_);
+    handleCloud(cloud_, image->header);
+  }
+
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg)
+  {
+    std::string why;
+    if (!cloudFromPointCloud2(*msg, cloud_, &why))
+    {
+      rejectFrame("bad cloud: " + why);
+      return;
+    }
+    handleCloud(cloud_, msg->header);
+  }
+
+  void rejectFrame(const std::string& why)
+  {
+    NODELET_ERROR_THROTTLE(5.0, "%s", why.c_str());
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_input_error_ = why;
+    ++frames_rejected_;
+  }
+
+  void handleCloud(const OrganizedCloud& cloud, const std_msgs::Header& header)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_input_error_.clear();
+    if (camera_frame_.empty())
+      camera_frame_ = header.frame_id;
+    if (calibrated_ && !transform_published_)
+      publishLocked();
+    if (state_ == State::kCollecting)
+    {
+      std::string why;
+      if (!calibrator_->addFrame(cloud, &why))
+      {
+        NODELET_WARN_THROTTLE(5.0, "frame not usable for calibration: %s", why.c_str());
+        ++frames_rejected_;
+      }
+      if (calibrator_->frames() >= frames_wanted_)
+        finishCollectingLocked(header.stamp);
+      return;
+    }
+    if (calibrated_ &&
+        (last_drift_check_.isZero() || (header.stamp - last_drift_check_).toSec() >= drift_check_period_s_))
+    {
+      last_drift_check_ = header.stamp;
+      drift_ = checkDrift(current_.plane, cloud, params_);
+    }
+  }
+
+  void startCollectingLocked()
+  {
+    calibrator_.reset(new FloorCalibrator(params_));
+    state_ = State::kCollecting;
+    ++attempt_;
+  }
+
+  void finishCollectingLocked(const ros::Time& stamp)
+  {
+    CalibrationResult result = calibrator_->solve();
+    result.stamp_s = stamp.toSec();
+    state_ = State::kIdle;
+    if (result.ok)
+    {
+      NODELET_INFO("calibrated: %s", describe(result).c_str());
+      last_refusal_.clear();
+      useLocked(result, "live");
+      std::string error;
+      if (!calibration_file_.empty() && !saveCalibrationYaml(calibration_file_, result, &error))
+        NODELET_ERROR("calibration not saved to %s: %s", calibration_file_.c_str(), error.c_str());
+    }
+    else
+    {
+      last_refusal_ = result.reason;
+      NODELET_ERROR_THROTTLE(5.0, "calibration refused (%s); %s", result.reason.c_str(),
+                             calibrated_ ? "keeping the previous one" : "no calibration yet");
+      // At start-up without any calibration, keep trying: the floor may come into view.
+      if (!calibrated_ && auto_calibrate_ && !service_waiting_)
+        startCollectingLocked();
+    }
+    last_result_ = result;
+    ++completed_;
+    done_.notify_all();
+  }
+
+  bool onCalibrate(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    startCollectingLocked();
+    service_waiting_ = true;
+    const int completed_before = completed_;
+    const int frames = frames_wanted_;
+    const bool finished = done_.wait_for(lock, std::chrono::duration<double>(calibration_timeout_s_),
+                                         [&] { return completed_ != completed_before || shutting_down_; });
+    service_waiting_ = false;
+    if (!finished || completed_ == completed_before)
+    {
+      state_ = State::kIdle;
+      response.success = false;
+      response.message = "no calibration: " + std::to_string(calibrator_->frames()) + " of " + std::to_string(frames) +
+                         " frames arrived within " + std::to_string(calibration_timeout_s_) + " s" +
+                         (last_input_error_.empty() ? std::string() : " (" + last_input_error_ + ")");
+      return true;
+    }
+    response.success = last_result_.ok;
+    response.message = last_result_.ok ? describe(last_result_) : "refused: " + last_result_.reason;
+    return true;
+  }
+
+  void useLocked(const CalibrationResult& result, const std::string& source)
+  {
+    current_ = result;
+    source_ = source;
+    calibrated_ = true;
+    transform_published_ = false;
+    drift_ = DriftReport();
+    if (!camera_frame_.empty())
+      publishLocked();
+  }
+
+  // base_footprint -> camera frame, or -> the camera frame's parent when the tree already has one.
+  void publishLocked()
+  {
+    const Eigen::Isometry3d base_from_camera = current_.baseFromCamera(offsets_);
+    std::string parent = camera_parent_frame_;
+    if (parent.empty())
+    {
+      std::string found;
+      if (tf_buffer_->_getParent(camera_frame_, ros::Time(0), found) && found != base_frame_)
+        parent = found;
+    }
+    geometry_msgs::TransformStamped transform;
+    if (!parent.empty())
+    {
+      try
+      {
+        const Eigen::Isometry3d parent_from_camera =
+            tf2::transformToEigen(tf_buffer_->lookupTransform(parent, camera_frame_, ros::Time(0)));
+        transform = tf2::eigenToTransform(base_from_camera * parent_from_camera.inverse());
+        transform.child_frame_id = parent;
+      }
+      catch (const tf2::TransformException& e)
+      {
+        NODELET_ERROR_THROTTLE(5.0, "camera frame %s has parent %s but no transform to it (%s); not publishing",
+                               camera_frame_.c_str(), parent.c_str(), e.what());
+        return;
+      }
+    }
+    else
+    {
+      transform = tf2::eigenToTransform(base_from_camera);
+      transform.child_frame_id = camera_frame_;
+    }
+    transform.header.stamp = ros::Time::now();
+    transform.header.frame_id = base_frame_;
+    tf_broadcaster_.sendTransform(transform);
+
+    FloorPlanePtr plane(new FloorPlane);
+    plane->header.stamp = transform.header.stamp;
+    plane->header.frame_id = camera_frame_;
+    plane->plane = { current_.plane.normal.x(), current_.plane.normal.y(), current_.plane.normal.z(),
+                     current_.plane.d };
+    plane->pitch = current_.pitch_rad;
+    plane->roll = current_.roll_rad;
+    plane->height = current_.height_m;
+    plane->rms = current_.rms_m;
+    plane->inlier_fraction = current_.inlier_fraction;
+    plane->floor_points = static_cast<std::uint32_t>(current_.floor_points);
+    plane->frames = current_.frames;
+    plane->calibrated = ros::Time(std::max(0.0, current_.stamp_s));
+    plane->source = source_;
+    plane_pub_.publish(plane);
+    transform_published_ = true;
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    using diagnostic_msgs::DiagnosticStatus;
+    if (!calibrated_)
+    {
+      status.summary(
+          DiagnosticStatus::ERROR,
+          state_ == State::kCollecting
+              ? "calibrating" + (last_refusal_.empty() ? std::string() : " (last refused: " + last_refusal_ + ")")
+              : "not calibrated" + (last_refusal_.empty() ? std::string() : ": " + last_refusal_));
+    }
+    else if (!last_input_error_.empty())
+      status.summary(DiagnosticStatus::ERROR, last_input_error_);
+    else if (drift_.ok && (std::abs(drift_.angle_rad) > drift_warn_angle_rad_ ||
+                           std::abs(drift_.height_offset_m) > drift_warn_height_m_))
+      status.summary(DiagnosticStatus::WARN, "the live floor has drifted from the calibration");
+    else if (!last_refusal_.empty())
+      status.summary(DiagnosticStatus::WARN,
+                     "keeping the previous calibration; the last one was refused: " + last_refusal_);
+    else
+      status.summary(DiagnosticStatus::OK, "calibrated");
+    if (calibrated_)
+    {
+      status.add("source", source_);
+      status.add("pitch [deg]", current_.pitch_rad * kRadToDeg);
+      status.add("roll [deg]", current_.roll_rad * kRadToDeg);
+      status.add("height [m]", current_.height_m);
+      status.add("rms [mm]", current_.rms_m * 1000.0);
+      status.add("inlier fraction", current_.inlier_fraction);
+      status.add("age [s]", current_.stamp_s > 0.0 ? ros::Time::now().toSec() - current_.stamp_s : -1.0);
+      status.add("tf published", transform_published_ ? "yes" : "no (waiting for a frame id)");
+    }
+    if (drift_.ok)
+    {
+      status.add("drift angle [deg]", drift_.angle_rad * kRadToDeg);
+      status.add("drift height [mm]", drift_.height_offset_m * 1000.0);
+      status.add("drift rms [mm]", drift_.rms_m * 1000.0);
+    }
+    else if (!drift_.reason.empty())
+      status.add("drift", "not measured: " + drift_.reason);
+    status.add("frames rejected", frames_rejected_);
+  }
+
+  // Parameters.
+  std::string input_;
+  std::string calibration_file_;
+  bool auto_calibrate_ = true;
+  std::string base_frame_;
+  std::string camera_frame_;
+  std::string camera_parent_frame_;
+  MountOffsets offsets_;
+  double drift_check_period_s_ = 5.0;
+  double calibration_timeout_s_ = 15.0;
+
+  // State, all under mutex_.
+  std::mutex mutex_;
+  std::condition_variable done_;
+  CalibrationParams params_;
+  int frames_wanted_ = 10;
+  double drift_warn_angle_rad_ = 0.035;
+  double drift_warn_height_m_ = 0.02;
+  State state_ = State::kIdle;
+  std::unique_ptr<FloorCalibrator> calibrator_;
+  bool calibrated_ = false;
+  bool transform_published_ = false;
+  bool service_waiting_ = false;
+  bool shutting_down_ = false;
+  int attempt_ = 0;
+  int completed_ = 0;
+  CalibrationResult current_;
+  CalibrationResult last_result_;
+  std::string source_;
+  std::string last_refusal_;
+  std::string last_input_error_;
+  unsigned long frames_rejected_ = 0;
+  DriftReport drift_;
+  ros::Time last_drift_check_;
+  sensor_msgs::CameraInfo::ConstPtr camera_info_;
+  OrganizedCloud cloud_;  // reused; the depth callback is not concurrent with itself
+
+  // ROS.
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::StaticTransformBroadcaster tf_broadcaster_;
+  ros::Publisher plane_pub_;
+  ros::ServiceServer calibrate_service_;
+  ros::Subscriber depth_sub_;
+  ros::Subscriber info_sub_;
+  ros::Subscriber cloud_sub_;
+  ros::Timer diagnostics_timer_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<CalibrationConfig>> reconfigure_;
+};
+
+}  // namespace floor_features
+
+PLUGINLIB_EXPORT_CLASS(floor_features::FloorCalibrationNodelet, nodelet::Nodelet)

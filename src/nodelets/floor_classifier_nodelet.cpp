@@ -1,0 +1,356 @@
+// floor_features/floor_classifier: depth frames (or an organized cloud) + the calibration's tf -> a classified
+// grid in base_footprint: ~grid_map (grid_map-compatible), ~costmap, ~class_image, ~cloud. Each output is
+// computed only while someone subscribes; without subscribers the inputs are not even subscribed.
+// No fresh frame for ~stale_timeout: everything unknown.
+#include "floor_features/ClassifierConfig.h"
+#include "floor_features/core/classification.h"
+#include "floor_features/ros/conversions.h"
+#include "floor_features/ros/grid_conversions.h"
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_listener.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+class FloorClassifierNodelet : public nodelet::Nodelet
+{
+public:
+  ~FloorClassifierNodelet() override
+  {
+    stale_timer_.stop();
+    diagnostics_timer_.stop();
+  }
+
+private:
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    pnh.param<std::string>("input", input_, "depth");
+    pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
+    pnh.param("tf_timeout", tf_timeout_s_, 0.1);
+    if (input_ != "depth" && input_ != "cloud")
+    {
+      NODELET_ERROR("~input must be 'depth' or 'cloud', not '%s'; using 'depth'", input_.c_str());
+      input_ = "depth";
+    }
+    tf_buffer_.reset(new tf2_ros::Buffer);
+    tf_listener_.reset(new tf2_ros::TransformListener(*tf_buffer_, nh));
+
+    // The first configuration comes from the parameter server through dynamic_reconfigure.
+    std::atomic_store(&params_, std::make_shared<const ClassifierParams>());
+    reconfigure_.reset(new dynamic_reconfigure::Server<ClassifierConfig>(reconfigure_mutex_, pnh));
+    reconfigure_->setCallback([this](ClassifierConfig& config, uint32_t level) { reconfigure(config, level); });
+    classifier_.reset(new FloorClassifier(*std::atomic_load(&params_)));
+
+    diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
+    diagnostics_->setHardwareID("floor classifier");
+    diagnostics_->add("classifier", this, &FloorClassifierNodelet::diagnose);
+    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+
+    std::lock_guard<std::mutex> lock(connect_mutex_);
+    ros::SubscriberStatusCallback connection = boost::bind(&FloorClassifierNodelet::connectCallback, this);
+    grid_map_pub_ = pnh.advertise<GridMap>("grid_map", 1, connection, connection);
+    costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, connection, connection);
+    class_image_pub_ = pnh.advertise<sensor_msgs::Image>("class_image", 1, connection, connection);
+    cloud_pub_ = pnh.advertise<sensor_msgs::PointCloud2>("cloud", 1, connection, connection);
+    stale_timer_ = nh.createTimer(ros::Duration(0.05), &FloorClassifierNodelet::checkStale, this);
+  }
+
+  bool anySubscriber() const
+  {
+    return grid_map_pub_.getNumSubscribers() > 0 || costmap_pub_.getNumSubscribers() > 0 ||
+           class_image_pub_.getNumSubscribers() > 0 || cloud_pub_.getNumSubscribers() > 0;
+  }
+
+  // Lazy inputs (depth_image_proc's pattern): subscribe with the first output subscriber, drop with the last.
+  void connectCallback()
+  {
+    std::lock_guard<std::mutex> lock(connect_mutex_);
+    ros::NodeHandle& nh = getNodeHandle();
+    if (!anySubscriber())
+    {
+      depth_sub_.shutdown();
+      info_sub_.shutdown();
+      cloud_sub_.shutdown();
+      return;
+    }
+    if (input_ == "depth" && !depth_sub_)
+    {
+      info_sub_ = nh.subscribe("depth/camera_info", 2, &FloorClassifierNodelet::onCameraInfo, this);
+      depth_sub_ = nh.subscribe("depth/image_raw", 2, &FloorClassifierNodelet::onDepth, this);
+    }
+    else if (input_ == "cloud" && !cloud_sub_)
+    {
+      cloud_sub_ = nh.subscribe("points", 2, &FloorClassifierNodelet::onCloud, this);
+    }
+  }
+
+  // Builds a whole new parameter set and swaps it in: a frame sees one configuration, never half of one.
+  void reconfigure(ClassifierConfig& config, uint32_t /*level*/)
+  {
+    ClassifierParams params = *std::atomic_load(&params_);
+    params.grid.resolution_m = config.resolution;
+    params.grid.length_x_m = config.length_x;
+    params.grid.length_y_m = config.length_y;
+    params.grid.center_m = Eigen::Vector2d(config.center_x, config.center_y);
+    params.bump_gradient_m = config.bump_gradient;
+    params.obstacle_gradient_m = config.obstacle_gradient;
+    params.smoothing_window_m = config.smoothing_window;
+    params.ramp_slope_min_rad = config.ramp_slope_min;
+    params.ramp_slope_max_rad = config.ramp_slope_max;
+    params.drop_depth_m = config.drop_depth;
+    params.min_bump_cells = config.min_bump_cells;
+    params.min_range_m = config.min_range;
+    params.max_range_m = config.max_range;
+    params.max_height_m = config.max_height;
+    const std::string why = params.validate();
+    if (!why.empty())
+    {
+      NODELET_ERROR("reconfigure refused, keeping the previous parameters: %s", why.c_str());
+      return;
+    }
+    std::atomic_store(&params_, std::make_shared<const ClassifierParams>(params));
+    stale_timeout_s_ = config.stale_timeout;
+  }
+
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info)
+  {
+    std::lock_guard<std::mutex> lock(frame_mutex_);
+    camera_info_ = info;
+  }
+
+  void onDepth(const sensor_msgs::Image::ConstPtr& image)
+  {
+    std::lock_guard<std::mutex> lock(frame_mutex_);
+    countFrameLocked(image->header);
+    std::string why;
+    DepthImageView view;
+    CameraIntrinsics intrinsics;
+    Eigen::Isometry3d base_from_camera;
+    if (!camera_info_)
+      why = "no camera_info received on " + info_sub_.getTopic();
+    else if (!depthViewFromImage(*image, view, &why) || !intrinsicsFromCameraInfo(*camera_info_, intrinsics, &why))
+      why = "bad depth frame: " + why;
+    else if (intrinsics.width != view.width || intrinsics.height != view.height)
+      why = "camera_info is " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height) +
+            ", the depth image " + std::to_string(view.width) + "x" + std::to_string(view.height);
+    else
+      lookupCamera(image->header, base_from_camera, why);
+    if (!why.empty())
+    {
+      publishUnknownLocked(image->header.stamp, why);
+      return;
+    }
+    applyParamsLocked();
+    publishLocked(classifier_->classify(view, intrinsics, base_from_camera), image->header.stamp);
+  }
+
+  void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(frame_mutex_);
+    countFrameLocked(msg->header);
+    std::string why;
+    Eigen::Isometry3d base_from_camera;
+    if (!cloudFromPointCloud2(*msg, cloud_, &why))
+      why = "bad cloud: " + why;
+    else if (!cloud_.isOrganized())
+      why = "the cloud is not organized (height " + std::to_string(cloud_.height) + ")";
+    else
+      lookupCamera(msg->header, base_from_camera, why);
+    if (!why.empty())
+    {
+      publishUnknownLocked(msg->header.stamp, why);
+      return;
+    }
+    applyParamsLocked();
+    publishLocked(classifier_->classify(cloud_, base_from_camera), msg->header.stamp);
+  }
+
+  bool lookupCamera(const std_msgs::Header& header, Eigen::Isometry3d& base_from_camera, std::string& why)
+  {
+    try
+    {
+      // The calibration is a static transform: the latest is the one.
+      base_from_camera = tf2::transformToEigen(
+          tf_buffer_->lookupTransform(base_frame_, header.frame_id, ros::Time(0), ros::Duration(tf_timeout_s_)));
+      return true;
+    }
+    catch (const tf2::TransformException& e)
+    {
+      why = "no transform " + base_frame_ + " <- " + header.frame_id + " (is the camera calibrated?): " + e.what();
+      return false;
+    }
+  }
+
+  void applyParamsLocked()
+  {
+    std::shared_ptr<const ClassifierParams> params = std::atomic_load(&params_);
+    if (params != applied_params_)
+    {
+      classifier_->setParams(*params);
+      applied_params_ = params;
+    }
+  }
+
+  void countFrameLocked(const std_msgs::Header& header)
+  {
+    if (frames_received_ > 0 && header.seq > last_seq_ + 1)
+      frames_dropped_ += header.seq - last_seq_ - 1;
+    if (frames_received_ > 0 && header.stamp < last_stamp_)
+      NODELET_WARN_THROTTLE(5.0, "time went backwards on the input (%.3f s after %.3f s)", header.stamp.toSec(),
+                            last_stamp_.toSec());
+    last_seq_ = header.seq;
+    last_stamp_ = header.stamp;
+    last_frame_wall_ = ros::WallTime::now();
+    ++frames_received_;
+    stale_ = false;
+  }
+
+  void publishUnknownLocked(const ros::Time& stamp, const std::string& why)
+  {
+    NODELET_ERROR_THROTTLE(5.0, "%s; publishing all cells unknown", why.c_str());
+    last_error_ = why;
+    ++frames_refused_;
+    applyParamsLocked();
+    publishLocked(classifier_->unknownGrid(), stamp, false);
+  }
+
+  void publishLocked(const ClassifiedGrid& grid, const ros::Time& stamp, bool good = true)
+  {
+    if (good)
+    {
+      last_error_.clear();
+      ++frames_classified_;
+      last_times_ = grid.times;
+      last_counts_ = grid.class_counts;
+    }
+    std_msgs::Header header;
+    header.stamp = stamp;
+    header.frame_id = base_frame_;
+    if (grid_map_pub_.getNumSubscribers() > 0)
+      grid_map_pub_.publish(toGridMapMessage(grid, header));
+    if (costmap_pub_.getNumSubscribers() > 0)
+      costmap_pub_.publish(toOccupancyGrid(grid, header));
+    if (class_image_pub_.getNumSubscribers() > 0)
+      class_image_pub_.publish(toClassImage(grid, header));
+    if (cloud_pub_.getNumSubscribers() > 0)
+      cloud_pub_.publish(toClassCloud(grid, header));
+    if (good && !stamp.isZero())
+    {
+      latencies_ms_.push_back((ros::Time::now() - stamp).toSec() * 1000.0);
+      if (latencies_ms_.size() > 300)
+        latencies_ms_.erase(latencies_ms_.begin(), latencies_ms_.begin() + 150);
+    }
+  }
+
+  // A camera that stops must not leave an old map looking fresh.
+  void checkStale(const ros::TimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(frame_mutex_);
+    if (frames_received_ == 0 || stale_ || !anySubscriber())
+      return;
+    const double since_s = (ros::WallTime::now() - last_frame_wall_).toSec();
+    if (since_s < stale_timeout_s_)
+      return;
+    stale_ = true;
+    ++stale_events_;
+    NODELET_WARN("no frame for %.2f s: publishing all cells unknown", since_s);
+    applyParamsLocked();
+    publishLocked(classifier_->unknownGrid(), ros::Time::now(), false);
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+  {
+    std::lock_guard<std::mutex> lock(frame_mutex_);
+    using diagnostic_msgs::DiagnosticStatus;
+    if (!last_error_.empty())
+      status.summary(DiagnosticStatus::ERROR, last_error_);
+    else if (stale_)
+      status.summary(DiagnosticStatus::ERROR, "stale input: all cells unknown");
+    else if (frames_received_ == 0)
+      status.summary(DiagnosticStatus::OK, anySubscriber() ? "waiting for frames" : "idle (no subscribers)");
+    else
+      status.summary(DiagnosticStatus::OK, "classifying");
+    status.add("frames received", frames_received_);
+    status.add("frames classified", frames_classified_);
+    status.add("frames refused", frames_refused_);
+    status.add("frames dropped (sequence gaps)", frames_dropped_);
+    status.add("stale events", stale_events_);
+    status.add("rate [Hz]", static_cast<double>(frames_classified_ - classified_at_last_diagnosis_));
+    classified_at_last_diagnosis_ = frames_classified_;
+    if (!latencies_ms_.empty())
+    {
+      std::vector<double> sorted = latencies_ms_;
+      std::sort(sorted.begin(), sorted.end());
+      status.add("latency median [ms]", sorted[sorted.size() / 2]);
+      status.add("latency p99 [ms]", sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]);
+    }
+    status.add("classify time [ms]", last_times_.total_ms);
+    for (int c = 0; c < kNumFloorClasses; ++c)
+      status.add(std::string("cells ") + floorClassName(static_cast<FloorClass>(c)), last_counts_[c]);
+  }
+
+  std::string input_;
+  std::string base_frame_;
+  double tf_timeout_s_ = 0.1;
+  std::atomic<double> stale_timeout_s_ { 0.5 };
+
+  std::shared_ptr<const ClassifierParams> params_;  // swapped whole by reconfigure (atomic_store/atomic_load)
+  std::shared_ptr<const ClassifierParams> applied_params_;
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<ClassifierConfig>> reconfigure_;
+
+  std::mutex frame_mutex_;  // the classifier and the statistics
+  std::unique_ptr<FloorClassifier> classifier_;
+  sensor_msgs::CameraInfo::ConstPtr camera_info_;
+  OrganizedCloud cloud_;
+  std::string last_error_;
+  unsigned long frames_received_ = 0;
+  unsigned long frames_classified_ = 0;
+  unsigned long classified_at_last_diagnosis_ = 0;
+  unsigned long frames_refused_ = 0;
+  unsigned long frames_dropped_ = 0;
+  unsigned long stale_events_ = 0;
+  std::uint32_t last_seq_ = 0;
+  ros::Time last_stamp_;
+  ros::WallTime last_frame_wall_;
+  bool stale_ = false;
+  StageTimes last_times_;
+  std::array<int, kNumFloorClasses> last_counts_ {};
+  std::vector<double> latencies_ms_;
+
+  std::mutex connect_mutex_;
+  ros::Publisher grid_map_pub_;
+  ros::Publisher costmap_pub_;
+  ros::Publisher class_image_pub_;
+  ros::Publisher cloud_pub_;
+  ros::Subscriber depth_sub_;
+  ros::Subscriber info_sub_;
+  ros::Subscriber cloud_sub_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Timer stale_timer_;
+  ros::Timer diagnostics_timer_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+};
+
+}  // namespace floor_features
+
+PLUGINLIB_EXPORT_CLASS(floor_features::FloorClassifierNodelet, nodelet::Nodelet)

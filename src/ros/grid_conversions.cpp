@@ -1,0 +1,153 @@
+#include "floor_features/ros/grid_conversions.h"
+
+#include <sensor_msgs/image_encodings.h>
+#include <sensor_msgs/point_cloud2_iterator.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace floor_features
+{
+GridMapPtr toGridMapMessage(const ClassifiedGrid& grid, const std_msgs::Header& header)
+{
+  GridMapPtr msg(new GridMap);
+  const GridGeometry& geometry = grid.geometry;
+  const int rows = geometry.rows();
+  const int cols = geometry.cols();
+  msg->info.header = header;
+  msg->info.resolution = geometry.resolution_m;
+  msg->info.length_x = rows * geometry.resolution_m;
+  msg->info.length_y = cols * geometry.resolution_m;
+  msg->info.pose.position.x = geometry.center_m.x();
+  msg->info.pose.position.y = geometry.center_m.y();
+  msg->info.pose.position.z = 0.0;
+  msg->info.pose.orientation.w = 1.0;
+  msg->layers = grid.layer_names;
+  msg->outer_start_index = 0;
+  msg->inner_start_index = 0;
+  msg->data.resize(grid.layers.size());
+  for (std::size_t i = 0; i < grid.layers.size(); ++i)
+  {
+    const Eigen::MatrixXf& layer = grid.layers[i];
+    std_msgs::Float32MultiArray& array = msg->data[i];
+    array.layout.dim.resize(2);
+    array.layout.dim[0].label = "column_index";
+    array.layout.dim[0].size = static_cast<std::uint32_t>(layer.cols());
+    array.layout.dim[0].stride = static_cast<std::uint32_t>(layer.size());
+    array.layout.dim[1].label = "row_index";
+    array.layout.dim[1].size = static_cast<std::uint32_t>(layer.rows());
+    array.layout.dim[1].stride = static_cast<std::uint32_t>(layer.rows());
+    array.layout.data_offset = 0;
+    // Eigen's default storage is column-major, as grid_map's message layout.
+    array.data.assign(layer.data(), layer.data() + layer.size());
+  }
+  return msg;
+}
+
+nav_msgs::OccupancyGridPtr toOccupancyGrid(const ClassifiedGrid& grid, const std_msgs::Header& header,
+                                           const ClassCosts& costs)
+{
+  nav_msgs::OccupancyGridPtr map(new nav_msgs::OccupancyGrid);
+  const GridGeometry& geometry = grid.geometry;
+  const int rows = static_cast<int>(grid.classes.rows());  // along x, row 0 at max x
+  const int cols = static_cast<int>(grid.classes.cols());  // along y, col 0 at max y
+  map->header = header;
+  map->info.map_load_time = header.stamp;
+  map->info.resolution = static_cast<float>(geometry.resolution_m);
+  map->info.width = static_cast<std::uint32_t>(rows);
+  map->info.height = static_cast<std::uint32_t>(cols);
+  map->info.origin.position.x = geometry.center_m.x() - 0.5 * rows * geometry.resolution_m;
+  map->info.origin.position.y = geometry.center_m.y() - 0.5 * cols * geometry.resolution_m;
+  map->info.origin.orientation.w = 1.0;
+  const std::int8_t by_class[kNumFloorClasses] = { costs.unknown, costs.floor, costs.ramp, costs.bump, costs.obstacle };
+  map->data.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
+  for (int col = 0; col < cols; ++col)
+  {
+    const std::size_t map_y = static_cast<std::size_t>(cols - 1 - col);
+    for (int row = 0; row < rows; ++row)
+    {
+      const std::uint8_t id = grid.classes(row, col);
+      map->data[map_y * static_cast<std::size_t>(rows) + static_cast<std::size_t>(rows - 1 - row)] =
+          id < kNumFloorClasses ? by_class[id] : costs.unknown;
+    }
+  }
+  return map;
+}
+
+sensor_msgs::ImagePtr toClassImage(const ClassifiedGrid& grid, const std_msgs::Header& header)
+{
+  sensor_msgs::ImagePtr image(new sensor_msgs::Image);
+  image->header = header;
+  image->height = static_cast<std::uint32_t>(grid.classes.rows());
+  image->width = static_cast<std::uint32_t>(grid.classes.cols());
+  image->encoding = sensor_msgs::image_encodings::RGB8;
+  image->is_bigendian = 0;
+  image->step = image->width * 3u;
+  image->data.resize(static_cast<std::size_t>(image->step) * image->height);
+  for (Eigen::Index row = 0; row < grid.classes.rows(); ++row)
+  {
+    std::uint8_t* out = &image->data[static_cast<std::size_t>(row) * image->step];
+    for (Eigen::Index col = 0; col < grid.classes.cols(); ++col)
+    {
+      const Rgb colour = floorClassColour(static_cast<FloorClass>(grid.classes(row, col)));
+      out[3 * col + 0] = colour.r;
+      out[3 * col + 1] = colour.g;
+      out[3 * col + 2] = colour.b;
+    }
+  }
+  return image;
+}
+
+sensor_msgs::PointCloud2Ptr toClassCloud(const ClassifiedGrid& grid, const std_msgs::Header& header)
+{
+  sensor_msgs::PointCloud2Ptr cloud(new sensor_msgs::PointCloud2);
+  cloud->header = header;
+  const Eigen::MatrixXf* elevation = nullptr;
+  for (const char* name : { "elevation_filled", "elevation" })
+  {
+    for (std::size_t i = 0; i < grid.layer_names.size() && elevation == nullptr; ++i)
+    {
+      if (grid.layer_names[i] == name)
+        elevation = &grid.layers[i];
+    }
+  }
+  std::size_t count = 0;
+  if (elevation != nullptr)
+  {
+    for (Eigen::Index i = 0; i < elevation->size(); ++i)
+      count += std::isfinite((*elevation)(i)) ? 1u : 0u;
+  }
+  sensor_msgs::PointCloud2Modifier modifier(*cloud);
+  modifier.setPointCloud2FieldsByString(2, "xyz", "rgb");
+  modifier.resize(count);
+  cloud->height = 1;
+  cloud->width = static_cast<std::uint32_t>(count);
+  if (count == 0)
+    return cloud;
+  sensor_msgs::PointCloud2Iterator<float> x(*cloud, "x"), y(*cloud, "y"), z(*cloud, "z");
+  sensor_msgs::PointCloud2Iterator<std::uint8_t> rgb(*cloud, "rgb");
+  for (Eigen::Index col = 0; col < elevation->cols(); ++col)
+  {
+    for (Eigen::Index row = 0; row < elevation->rows(); ++row)
+    {
+      const float height = (*elevation)(row, col);
+      if (!std::isfinite(height))
+        continue;
+      const Eigen::Vector2d centre = grid.geometry.cellCenter(static_cast<int>(row), static_cast<int>(col));
+      *x = static_cast<float>(centre.x());
+      *y = static_cast<float>(centre.y());
+      *z = height;
+      const Rgb colour = floorClassColour(static_cast<FloorClass>(grid.classes(row, col)));
+      rgb[0] = colour.b;  // PCL's packed rgb: b, g, r, a in memory
+      rgb[1] = colour.g;
+      rgb[2] = colour.r;
+      ++x;
+      ++y;
+      ++z;
+      ++rgb;
+    }
+  }
+  return cloud;
+}
+
+}  // namespace floor_features
