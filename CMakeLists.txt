@@ -58,6 +58,12 @@ add_executable(floor_tool ${FLOOR_TOOL_SOURCES})
 target_compile_options(floor_tool PRIVATE ${FLOOR_FEATURES_WARNINGS})
 target_link_libraries(floor_tool PRIVATE floor_features_core)
 
+# floor_sim: renders simulator scenes to files (issue 4); the catkin build adds its rosbag command.
+file(GLOB FLOOR_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_sim/*.cpp)
+add_executable(floor_sim ${FLOOR_SIM_SOURCES})
+target_compile_options(floor_sim PRIVATE ${FLOOR_FEATURES_WARNINGS})
+target_link_libraries(floor_sim PRIVATE floor_features_core)
+
 # ---------------------------------------------------------------------------------------------
 # Core unit tests: one gtest binary per test/core/*_test.cpp, no ROS master.
 find_package(GTest REQUIRED)

@@ -1,0 +1,129 @@
+// floor_sim: renders simulator scenes to files (and, in the catkin build, to rosbags) for tests, benchmarks
+// and the demo (issue 4).
+#include "commands.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <stdexcept>
+
+namespace floor_features
+{
+namespace sim_tool
+{
+namespace
+{
+std::vector<Command>& registry()
+{
+  static std::vector<Command> commands;
+  return commands;
+}
+
+void printUsage(std::FILE* out)
+{
+  std::fprintf(out, "usage: floor_sim COMMAND SCENE.yaml [ARGS]\n\ncommands:\n");
+  std::vector<Command> sorted = registry();
+  std::sort(sorted.begin(), sorted.end(),
+            [](const Command& a, const Command& b) { return std::strcmp(a.name, b.name) < 0; });
+  for (const Command& c : sorted)
+    std::fprintf(out, "  %s %s\n      %s\n", c.name, c.usage, c.summary);
+  std::fprintf(out,
+               "\ncommon options: --ideal (every sensor effect off), --seed N (noise seed)\n"
+               "scenes: test/scenes/*.yaml, format in test/scenes/README.md\n");
+}
+}  // namespace
+
+bool registerCommand(const Command& command)
+{
+  registry().push_back(command);
+  return true;
+}
+
+std::string takeOption(std::vector<std::string>& args, const std::string& name)
+{
+  const auto it = std::find(args.begin(), args.end(), name);
+  if (it == args.end())
+    return std::string();
+  if (it + 1 == args.end())
+    throw std::invalid_argument(name + " needs a value");
+  const std::string value = *(it + 1);
+  args.erase(it, it + 2);
+  return value;
+}
+
+SceneOptions takeSceneOptions(std::vector<std::string>& args)
+{
+  SceneOptions options;
+  const auto ideal = std::find(args.begin(), args.end(), "--ideal");
+  if (ideal != args.end())
+  {
+    options.ideal = true;
+    args.erase(ideal);
+  }
+  const std::string seed = takeOption(args, "--seed");
+  if (!seed.empty())
+  {
+    std::size_t used = 0;
+    options.seed = std::stoull(seed, &used);
+    if (used != seed.size())
+      throw std::invalid_argument("--seed must be a whole number");
+    options.has_seed = true;
+  }
+  const auto positional =
+      std::find_if(args.begin(), args.end(), [](const std::string& a) { return a.rfind("--", 0) != 0; });
+  if (positional == args.end())
+    throw std::invalid_argument("missing SCENE.yaml");
+  options.scene_path = *positional;
+  args.erase(positional);
+  return options;
+}
+
+Scene loadScene(const SceneOptions& options)
+{
+  Scene scene;
+  std::string error;
+  if (!loadSceneFile(options.scene_path, scene, &error))
+    throw std::runtime_error(error);
+  if (options.ideal)
+    scene.sensor = SensorModel::ideal();
+  if (options.has_seed)
+    scene.sensor.seed = options.seed;
+  return scene;
+}
+
+}  // namespace sim_tool
+}  // namespace floor_features
+
+int main(int argc, char** argv)
+{
+  using floor_features::sim_tool::registry;
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)
+  {
+    floor_features::sim_tool::printUsage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  for (const auto& command : registry())
+  {
+    if (std::strcmp(command.name, argv[1]) == 0)
+    {
+      try
+      {
+        return command.run(std::vector<std::string>(argv + 2, argv + argc));
+      }
+      catch (const std::exception& e)
+      {
+        std::fprintf(stderr, "floor_sim %s: %s\n", command.name, e.what());
+        return 1;
+      }
+    }
+  }
+  if (std::strcmp(argv[1], "bag") == 0)
+  {
+    std::fprintf(stderr, "floor_sim: 'bag' needs the catkin build of the package (this one is core-only)\n");
+    return 2;
+  }
+  std::fprintf(stderr, "floor_sim: unknown command '%s'\n\n", argv[1]);
+  floor_features::sim_tool::printUsage(stderr);
+  return 2;
+}
