@@ -534,12 +534,15 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
   }
 }
 
+int FloorClassifier::minBumpCells() const
+{
+  const double cell_area = params_.grid.resolution_m * params_.grid.resolution_m;
+  return std::max(params_.min_bump_cells, static_cast<int>(std::ceil(params_.min_bump_area_m2 / cell_area - 1e-9)));
+}
+
 void FloorClassifier::suppressSmallBumps()
 {
-  const int min_cells = std::max(
-      params_.min_bump_cells,
-      static_cast<int>(
-          std::ceil(params_.min_bump_area_m2 / (params_.grid.resolution_m * params_.grid.resolution_m) - 1e-9)));
+  const int min_cells = minBumpCells();
   if (min_cells <= 1)
     return;
   const int n = rows_ * cols_;
@@ -667,8 +670,10 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
       continue;
     const double u = k.fx * in_camera.x() / in_camera.z() + k.cx;
     const double v = k.fy * in_camera.y() / in_camera.z() + k.cy;
-    if (u < view.valid_col_begin + margin_px || u > view.valid_col_end - 1 - margin_px ||
-        v < view.valid_row_begin + margin_px || v > view.valid_row_end - 1 - margin_px)
+    // Columns: those that returned anything (Kinect v1 leaves a band at one side blank). Rows: the whole
+    // image, because the rows above a drop are exactly the ones that return nothing.
+    if (u < view.valid_col_begin + margin_px || u > view.valid_col_end - 1 - margin_px || v < margin_px ||
+        v > k.height - 1 - margin_px)
       continue;
     // Shadow of something standing up between the eye (or the projector) and this floor point?
     bool shadowed = false;
@@ -834,6 +839,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
   // not is a box top, a tread or a pit: not floor the robot can reach. Without reachable floor nearby the
   // robot's own floor (z = 0) is the reference.
   const double tolerance = params_.level_tolerance_m;
+  const int min_region_cells = minBumpCells();
   for (int i = 0; i < n; ++i)
   {
     const int region = label[i];
@@ -851,7 +857,9 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
     }
-    else if (std::fabs(dh) > tolerance)
+    // A region of noise size off the floor by less than an obstacle is the thesis's noise again (the blob
+    // suppression just made it floor); only a real object of bump height becomes a bump.
+    else if (std::fabs(dh) > tolerance && region_n_[region] >= min_region_cells)
       cls[i] = kBumpId;
   }
 }

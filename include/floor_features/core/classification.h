@@ -160,6 +160,7 @@ private:
   void finishHeightMap();
   void runStages(const ViewModel* view);
   void classifyShortRange(const ViewModel* view);
+  int minBumpCells() const;
   void suppressSmallBumps();
   void markBelowFloorAndSteep();
   void markDropEdges(const ViewModel& view);
