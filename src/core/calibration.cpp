@@ -1,0 +1,647 @@
+// Floor calibration: thesis appendix B steps 1-5, then a refinement, accumulation, quality figures and
+// refusals. PCL (plane fit) stays in this file.
+#include "floor_features/core/calibration.h"
+
+#include <pcl/common/centroid.h>
+#include <pcl/common/eigen.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace floor_features
+{
+namespace
+{
+constexpr double kHalfPi = 1.5707963267948966;
+constexpr double kRadToDeg = 57.29577951308232;
+
+std::string degrees(double rad)
+{
+  std::ostringstream out;
+  out.precision(3);
+  out << rad * kRadToDeg << " deg";
+  return out.str();
+}
+
+struct PlaneFit
+{
+  bool ok = false;
+  Plane plane;
+};
+
+double median(std::vector<double> values)
+{
+  if (values.empty())
+    return 0.0;
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  return values[mid];
+}
+
+// Orients a plane through `centroid` with normal `normal` to the convention (n toward the camera at the origin).
+PlaneFit planeThrough(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid)
+{
+  PlaneFit fit;
+  std::string error;
+  fit.plane = Plane::fromCoefficients(normal.x(), normal.y(), normal.z(), -normal.dot(centroid), &error);
+  fit.ok = error.empty() && fit.plane.d > 0.0;
+  return fit;
+}
+
+// Step 5 as the thesis does it: ordinary least squares (smallest eigenvector of the covariance), with PCL.
+PlaneFit fitPlaneLeastSquares(const std::vector<Eigen::Vector3f>& points)
+{
+  if (points.size() < 3)
+    return PlaneFit();
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  cloud.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    cloud[i].getVector3fMap() = points[i];
+  Eigen::Matrix3d covariance;
+  Eigen::Vector4d centroid;
+  if (pcl::computeMeanAndCovarianceMatrix(cloud, covariance, centroid) < 3)
+    return PlaneFit();
+  double eigenvalue = 0.0;
+  Eigen::Vector3d normal;
+  pcl::eigen33(covariance, eigenvalue, normal);
+  return planeThrough(normal, centroid.head<3>());
+}
+
+double noiseSigma(const CalibrationParams& params, float z)
+{
+  const double range = params.range_noise_coeff_per_m * static_cast<double>(z) * static_cast<double>(z);
+  return std::sqrt(params.min_noise_sigma_m * params.min_noise_sigma_m + range * range);
+}
+
+// Weighted least squares (weights 1/sigma(z)^2): a depth camera's far points are much noisier than its near
+// ones, and the plain fit lets them dominate. Eigen decomposition with PCL.
+PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const CalibrationParams& params)
+{
+  if (points.size() < 3)
+    return PlaneFit();
+  // Shifted sums (first point as the origin) keep double precision.
+  const Eigen::Vector3d shift = points.front().cast<double>();
+  double w_sum = 0.0;
+  Eigen::Vector3d s1 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d s2 = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3f& p : points)
+  {
+    const double sigma = noiseSigma(params, p.z());
+    const double w = 1.0 / (sigma * sigma);
+    const Eigen::Vector3d q = p.cast<double>() - shift;
+    w_sum += w;
+    s1 += w * q;
+    s2 += w * q * q.transpose();
+  }
+  if (!(w_sum > 0.0))
+    return PlaneFit();
+  const Eigen::Vector3d mean = s1 / w_sum;
+  const Eigen::Matrix3d covariance = s2 / w_sum - mean * mean.transpose();
+  double eigenvalue = 0.0;
+  Eigen::Vector3d normal;
+  pcl::eigen33(covariance, eigenvalue, normal);
+  return planeThrough(normal, mean + shift);
+}
+
+/// Steps 1-4 of one frame, and the plane found from them.
+struct FrameResult
+{
+  bool ok = false;
+  std::string reason;
+  std::vector<Eigen::Vector3f> roi_points;     ///< valid ROI points
+  std::vector<Eigen::Vector3f> thesis_points;  ///< step 4's selection
+  std::vector<Eigen::Vector3f> floor_points;   ///< after the refinement
+  Plane thesis_plane;
+  Plane plane;
+  double angle_estimate_rad = 0.0;
+  double height_estimate_m = 0.0;
+};
+
+// The ROI points near the plane, then the weighted fit through them, until the selection settles.
+PlaneFit refine(const std::vector<Eigen::Vector3f>& roi, const Plane& start, const CalibrationParams& params,
+                std::vector<Eigen::Vector3f>& inliers, std::vector<std::size_t>* inlier_indices = nullptr)
+{
+  PlaneFit fit;
+  fit.ok = true;
+  fit.plane = start;
+  std::size_t previous = 0;
+  const int iterations = std::max(1, params.refine_iterations);
+  for (int iteration = 0; iteration < iterations; ++iteration)
+  {
+    inliers.clear();
+    if (inlier_indices)
+      inlier_indices->clear();
+    const Eigen::Vector3f n = fit.plane.normal.cast<float>();
+    const float d = static_cast<float>(fit.plane.d);
+    for (std::size_t i = 0; i < roi.size(); ++i)
+    {
+      const Eigen::Vector3f& p = roi[i];
+      const double gate = std::max(params.refine_min_gate_m, params.refine_gate_sigmas * noiseSigma(params, p.z()));
+      if (std::fabs(n.dot(p) + d) <= gate)
+      {
+        inliers.push_back(p);
+        if (inlier_indices)
+          inlier_indices->push_back(i);
+      }
+    }
+    if (params.refine_iterations <= 0)
+      break;
+    const PlaneFit next = fitPlaneWeighted(inliers, params);
+    if (!next.ok)
+      return next;
+    const double change =
+        std::acos(std::min(1.0, next.plane.normal.dot(fit.plane.normal))) + std::fabs(next.plane.d - fit.plane.d);
+    fit = next;
+    if (inliers.size() == previous && change < 1e-7)
+      break;
+    previous = inliers.size();
+  }
+  return fit;
+}
+
+// Height-mode windows (3 bins) in the order they are tried as the floor.
+std::vector<int> floorCandidates(const std::vector<std::size_t>& windows, const CalibrationParams& params)
+{
+  std::vector<int> order;
+  if (windows.empty())
+    return order;
+  const int fullest = static_cast<int>(std::max_element(windows.begin(), windows.end()) - windows.begin());
+  if (params.floor_mode == FloorModeChoice::kLowestWellPopulated)
+  {
+    const double needed = params.min_mode_fraction * static_cast<double>(windows[fullest]);
+    const int n = static_cast<int>(windows.size());
+    // Heights grow downward from the camera: the highest bin index is the lowest surface.
+    for (int i = n - 1; i >= 0; --i)
+    {
+      const std::size_t w = windows[i];
+      const bool peak = (i == 0 || w >= windows[i - 1]) && (i == n - 1 || w > windows[i + 1]);
+      if (i == fullest || (peak && static_cast<double>(w) >= needed))
+        order.push_back(i);
+    }
+  }
+  else
+  {
+    order.push_back(fullest);
+  }
+  return order;
+}
+
+/// The valid ROI points of a frame with their image positions.
+struct RoiData
+{
+  std::vector<Eigen::Vector3f> points;
+  std::vector<int> rows;
+  std::vector<int> cols;
+  std::vector<float> local_slope_rad;  ///< atan2 slope against verify_slope_rows above, NaN when unknown
+};
+
+// Column slope angle between p (lower) and q (above it): the pitch for a level floor. Full circle, so
+// risers (90 deg + pitch) and overhangs stay distinguishable; NaN without q.
+double columnSlope(const Eigen::Vector3f& p, const Eigen::Vector3f& q)
+{
+  if (!q.allFinite())
+    return std::numeric_limits<double>::quiet_NaN();
+  // Going up the image the floor recedes (dz > 0) and rises in the image (dy > 0).
+  return std::atan2(static_cast<double>(p.y()) - q.y(), static_cast<double>(q.z()) - p.z());
+}
+
+// Steps 2-3 at one baseline: angles in 0..90 deg binned; the fullest bin and its neighbours averaged.
+bool estimateAngle(const OrganizedCloud& cloud, const RoiData& roi, int baseline_rows, const CalibrationParams& params,
+                   double& angle)
+{
+  const double bin_rad = kHalfPi / params.angle_bins;
+  std::vector<std::size_t> counts(static_cast<std::size_t>(params.angle_bins), 0);
+  std::vector<double> sums(static_cast<std::size_t>(params.angle_bins), 0.0);
+  for (std::size_t i = 0; i < roi.points.size(); ++i)
+  {
+    const int above = roi.rows[i] - baseline_rows;
+    if (above < 0)
+      continue;
+    const double a = columnSlope(roi.points[i], cloud.at(above, roi.cols[i]));
+    if (!(a >= 0.0 && a < kHalfPi))
+      continue;  // outside 0..90 deg: a wall, an edge or noise
+    const int bin = std::min(params.angle_bins - 1, static_cast<int>(a / bin_rad));
+    ++counts[bin];
+    sums[bin] += a;
+  }
+  const int fullest = static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+  std::size_t members = 0;
+  double sum = 0.0;
+  for (int b = std::max(0, fullest - 1); b <= std::min(params.angle_bins - 1, fullest + 1); ++b)
+  {
+    members += counts[b];
+    sum += sums[b];
+  }
+  if (members == 0)
+    return false;
+  angle = sum / static_cast<double>(members);
+  return true;
+}
+
+// Step 4 and 5 for one angle estimate: the height modes in order, each fitted, refined and checked.
+bool floorAtAngle(const RoiData& roi, double angle, const CalibrationParams& params, FrameResult& result,
+                  double& local_disagreement, std::string& reason)
+{
+  const float cos_a = static_cast<float>(std::cos(angle));
+  const float sin_a = static_cast<float>(std::sin(angle));
+  const double max_h = params.max_height_m + 3.0 * params.height_bin_m;
+  const int height_bins = static_cast<int>(std::ceil(max_h / params.height_bin_m));
+  std::vector<std::size_t> counts(static_cast<std::size_t>(height_bins), 0);
+  std::vector<int> point_bin(roi.points.size(), -1);
+  for (std::size_t i = 0; i < roi.points.size(); ++i)
+  {
+    const float h = cos_a * roi.points[i].y() + sin_a * roi.points[i].z();
+    if (!(h >= 0.0f && h < static_cast<float>(max_h)))
+      continue;
+    point_bin[i] = std::min(height_bins - 1, static_cast<int>(h / params.height_bin_m));
+    ++counts[point_bin[i]];
+  }
+  std::vector<std::size_t> windows(static_cast<std::size_t>(height_bins), 0);
+  for (int b = 0; b < height_bins; ++b)
+    for (int k = std::max(0, b - 1); k <= std::min(height_bins - 1, b + 1); ++k)
+      windows[b] += counts[k];
+
+  for (int mode : floorCandidates(windows, params))
+  {
+    if (windows[mode] < 3)
+      continue;
+    std::vector<Eigen::Vector3f> selected;
+    selected.reserve(windows[mode]);
+    double h_sum = 0.0;
+    for (std::size_t i = 0; i < roi.points.size(); ++i)
+      if (point_bin[i] >= mode - 1 && point_bin[i] <= mode + 1)
+      {
+        selected.push_back(roi.points[i]);
+        h_sum += cos_a * roi.points[i].y() + sin_a * roi.points[i].z();
+      }
+    const PlaneFit thesis = fitPlaneLeastSquares(selected);
+    std::vector<Eigen::Vector3f> inliers;
+    std::vector<std::size_t> indices;
+    PlaneFit refined;
+    if (thesis.ok)
+      refined = refine(roi.points, thesis.plane, params, inliers, &indices);
+    std::ostringstream why;
+    if (!thesis.ok || !refined.ok || inliers.size() < 3)
+    {
+      why << "no plane through the height mode " << (mode + 0.5) * params.height_bin_m << " m below the camera";
+    }
+    else
+    {
+      // The column slope of a rolled floor is atan(tan(pitch) / cos(roll)): compare like with like.
+      const double pitch = pitchFromPlane(refined.plane);
+      const double roll = rollFromPlane(refined.plane);
+      const double column_slope = std::atan(std::tan(pitch) / std::max(1e-6, std::cos(roll)));
+      std::vector<double> local;
+      local.reserve(indices.size());
+      for (std::size_t i : indices)
+        if (std::isfinite(roi.local_slope_rad[i]))
+          local.push_back(roi.local_slope_rad[i]);
+      const double local_median = median(local);
+      local_disagreement = local.empty() ? kHalfPi : std::fabs(local_median - column_slope);
+      if (std::fabs(column_slope - angle) > params.max_angle_disagreement_rad)
+        why << "the plane's tilt " << degrees(column_slope) << " disagrees with the slope estimate " << degrees(angle);
+      else if (local_disagreement > params.max_local_slope_disagreement_rad)
+        why << "the plane at " << degrees(column_slope) << " is not a surface: its points' own slope is "
+            << degrees(local_median) << " (a staircase's incline?)";
+    }
+    if (why.str().empty())
+    {
+      result.ok = true;
+      result.angle_estimate_rad = angle;
+      result.height_estimate_m = h_sum / static_cast<double>(selected.size());
+      result.thesis_points = std::move(selected);
+      result.thesis_plane = thesis.plane;
+      result.floor_points = std::move(inliers);
+      result.plane = refined.plane;
+      return true;
+    }
+    if (reason.empty())
+      reason = why.str();
+  }
+  if (reason.empty())
+    reason = "no height mode with floor points";
+  return false;
+}
+
+FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& params)
+{
+  FrameResult result;
+  if (!cloud.isOrganized())
+  {
+    result.reason = "the cloud is not organized (" + std::to_string(cloud.width) + "x" + std::to_string(cloud.height) +
+                    ", " + std::to_string(cloud.points.size()) + " points): the slope step needs image rows";
+    return result;
+  }
+  // Step 1: region of interest.
+  const int col_begin = std::max(0, static_cast<int>(std::floor(params.roi_col_begin * cloud.width)));
+  const int col_end = std::min(cloud.width, static_cast<int>(std::ceil(params.roi_col_end * cloud.width)));
+  const int row_begin = std::max(0, static_cast<int>(std::floor(params.roi_row_begin * cloud.height)));
+  const int row_end = std::min(cloud.height, static_cast<int>(std::ceil(params.roi_row_end * cloud.height)));
+  RoiData roi;
+  const std::size_t capacity = static_cast<std::size_t>(std::max(0, (col_end - col_begin) * (row_end - row_begin)));
+  roi.points.reserve(capacity);
+  roi.rows.reserve(capacity);
+  roi.cols.reserve(capacity);
+  roi.local_slope_rad.reserve(capacity);
+  for (int row = row_begin; row < row_end; ++row)
+  {
+    const int above = row - params.verify_slope_rows;
+    for (int col = col_begin; col < col_end; ++col)
+    {
+      const Eigen::Vector3f& p = cloud.at(row, col);
+      if (!p.allFinite())
+        continue;
+      roi.points.push_back(p);
+      roi.rows.push_back(row);
+      roi.cols.push_back(col);
+      roi.local_slope_rad.push_back(above >= 0 ? static_cast<float>(columnSlope(p, cloud.at(above, col)))
+                                               : std::numeric_limits<float>::quiet_NaN());
+    }
+  }
+  if (roi.points.empty())
+  {
+    result.reason = "no valid points in the region of interest (all NaN?)";
+    return result;
+  }
+
+  // Steps 2-5 with the thesis's baseline, then with shorter ones: a long baseline can see a staircase's
+  // incline, a short one sees the treads and the floor. Of the planes found (each a surface of its own slope),
+  // the one that explains most of the view wins; on an open floor all baselines find the same plane.
+  std::string first_reason;
+  double previous_angle = -1.0;
+  bool found = false;
+  FrameResult best;
+  for (int baseline = params.smooth_constant; baseline >= std::min(params.min_smooth_constant, params.smooth_constant);
+       baseline /= 2)
+  {
+    double angle = 0.0;
+    std::string reason;
+    if (!estimateAngle(cloud, roi, baseline, params, angle))
+      reason = "no floor-like slope in the region of interest (a wall-only view?)";
+    else if (angle < params.min_pitch_rad || angle > params.max_pitch_rad)
+      reason = "the slope estimate " + degrees(angle) + " is outside the plausible pitch range " +
+               degrees(params.min_pitch_rad) + ".." + degrees(params.max_pitch_rad) + " (a wall-only view?)";
+    else if (std::fabs(angle - previous_angle) < kHalfPi / params.angle_bins)
+      reason = "same estimate";  // already tried
+    else
+    {
+      FrameResult candidate;
+      double disagreement = kHalfPi;
+      if (floorAtAngle(roi, angle, params, candidate, disagreement, reason))
+      {
+        if (!found || candidate.floor_points.size() > best.floor_points.size())
+          best = std::move(candidate);
+        found = true;
+      }
+    }
+    if (first_reason.empty())
+    {
+      first_reason = reason;
+      result.angle_estimate_rad = angle;
+    }
+    if (reason != "same estimate")
+      previous_angle = angle;
+    if (baseline <= 1)
+      break;
+  }
+  if (found)
+  {
+    best.roi_points = std::move(roi.points);
+    return best;
+  }
+  result.reason = first_reason;
+  result.roi_points = std::move(roi.points);
+  return result;
+}
+
+}  // namespace
+
+std::string CalibrationParams::validate() const
+{
+  std::ostringstream why;
+  if (!(roi_col_begin >= 0.0 && roi_col_begin < roi_col_end && roi_col_end <= 1.0))
+    why << "ROI columns must satisfy 0 <= begin < end <= 1 (" << roi_col_begin << ".." << roi_col_end << "); ";
+  if (!(roi_row_begin >= 0.0 && roi_row_begin < roi_row_end && roi_row_end <= 1.0))
+    why << "ROI rows must satisfy 0 <= begin < end <= 1 (" << roi_row_begin << ".." << roi_row_end << "); ";
+  if (smooth_constant < 1)
+    why << "smooth_constant must be at least 1 row (" << smooth_constant << "); ";
+  if (angle_bins < 3 || angle_bins > 100000)
+    why << "angle_bins must be in 3..100000 (" << angle_bins << "); ";
+  if (!(height_bin_m > 0.0005 && height_bin_m < 1.0))
+    why << "height_bin_m must be in (0.0005, 1) m (" << height_bin_m << "); ";
+  if (!(min_mode_fraction > 0.0 && min_mode_fraction <= 1.0))
+    why << "min_mode_fraction must be in (0, 1] (" << min_mode_fraction << "); ";
+  if (refine_iterations < 0 || refine_iterations > 100)
+    why << "refine_iterations must be in 0..100 (" << refine_iterations << "); ";
+  if (!(refine_gate_sigmas > 0.0) || !(refine_min_gate_m > 0.0))
+    why << "the refinement gate must be positive; ";
+  if (!(range_noise_coeff_per_m >= 0.0) || !(min_noise_sigma_m > 0.0))
+    why << "the noise model must be non-negative with a positive floor; ";
+  if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0))
+    why << "min_inlier_fraction must be in 0..1 (" << min_inlier_fraction << "); ";
+  if (!(max_rms_m > 0.0))
+    why << "max_rms_m must be positive (" << max_rms_m << " m); ";
+  if (!(min_height_m >= 0.0 && min_height_m < max_height_m))
+    why << "heights must satisfy 0 <= min < max (" << min_height_m << ".." << max_height_m << " m); ";
+  if (!(min_pitch_rad >= 0.0 && min_pitch_rad < max_pitch_rad && max_pitch_rad <= kHalfPi))
+    why << "pitch range must satisfy 0 <= min < max <= 90 deg; ";
+  if (!(max_abs_roll_rad > 0.0) || !(max_angle_disagreement_rad > 0.0))
+    why << "roll and angle-disagreement limits must be positive; ";
+  if (verify_slope_rows < 1 || min_smooth_constant < 1)
+    why << "verify_slope_rows and min_smooth_constant must be at least 1 row; ";
+  if (!(max_local_slope_disagreement_rad > 0.0))
+    why << "max_local_slope_disagreement_rad must be positive; ";
+  if (min_floor_points < 3)
+    why << "min_floor_points must be at least 3; ";
+  return why.str();
+}
+
+double rmsToPlane(const std::vector<Eigen::Vector3f>& points, const Plane& plane)
+{
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const Eigen::Vector3f& p : points)
+  {
+    if (!p.allFinite())
+      continue;
+    const double e = plane.signedDistance(p.cast<double>());
+    sum += e * e;
+    ++n;
+  }
+  return n == 0 ? std::numeric_limits<double>::quiet_NaN() : std::sqrt(sum / static_cast<double>(n));
+}
+
+bool fitPlane(const std::vector<Eigen::Vector3f>& points, Plane& plane)
+{
+  std::vector<Eigen::Vector3f> finite;
+  finite.reserve(points.size());
+  for (const Eigen::Vector3f& p : points)
+    if (p.allFinite())
+      finite.push_back(p);
+  const PlaneFit fit = fitPlaneLeastSquares(finite);
+  if (fit.ok)
+    plane = fit.plane;
+  return fit.ok;
+}
+
+Table4 thesisTable4(const CalibrationResult& result, const CalibrationDiagnostics& diagnostics)
+{
+  Table4 table;
+  table.planes[0] = result.plane;
+  fitPlane(diagnostics.roi_points, table.planes[1]);
+  table.planes[2] = diagnostics.angle_height_plane;
+  for (int p = 0; p < 3; ++p)
+  {
+    table.rms_m[p][0] = rmsToPlane(diagnostics.floor_points, table.planes[p]);
+    table.rms_m[p][1] = rmsToPlane(diagnostics.roi_points, table.planes[p]);
+  }
+  return table;
+}
+
+FloorCalibrator::FloorCalibrator(const CalibrationParams& params) : params_(params) {}
+
+bool FloorCalibrator::addFrame(const OrganizedCloud& cloud, std::string* why)
+{
+  const std::string invalid = params_.validate();
+  if (!invalid.empty())
+  {
+    last_refusal_ = "invalid parameters: " + invalid;
+    if (why)
+      *why = last_refusal_;
+    return false;
+  }
+  FrameResult frame = analyseFrame(cloud, params_);
+  roi_valid_points_ += frame.roi_points.size();
+  if (!frame.ok)
+  {
+    last_refusal_ = frame.reason;
+    if (why)
+      *why = frame.reason;
+    return false;
+  }
+  roi_points_.insert(roi_points_.end(), frame.roi_points.begin(), frame.roi_points.end());
+  floor_points_.insert(floor_points_.end(), frame.floor_points.begin(), frame.floor_points.end());
+  thesis_points_.insert(thesis_points_.end(), frame.thesis_points.begin(), frame.thesis_points.end());
+  angle_estimates_rad_.push_back(frame.angle_estimate_rad);
+  height_estimates_m_.push_back(frame.height_estimate_m);
+  ++frames_;
+  if (why)
+    why->clear();
+  return true;
+}
+
+int FloorCalibrator::frames() const
+{
+  return frames_;
+}
+
+void FloorCalibrator::reset()
+{
+  floor_points_.clear();
+  roi_points_.clear();
+  thesis_points_.clear();
+  angle_estimates_rad_.clear();
+  height_estimates_m_.clear();
+  roi_valid_points_ = 0;
+  frames_ = 0;
+  last_refusal_.clear();
+}
+
+CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) const
+{
+  CalibrationResult result;
+  result.frames = frames_;
+  auto refuse = [&result](const std::string& reason)
+  {
+    result.ok = false;
+    result.reason = reason;
+    return result;
+  };
+  if (frames_ == 0)
+    return refuse(last_refusal_.empty() ? "no frames added" : last_refusal_);
+
+  result.angle_estimate_rad = median(angle_estimates_rad_);
+  result.height_estimate_m = median(height_estimates_m_);
+  // One plane through the floor of all frames (the thesis: 6.06 -> 5.12 mm with many snapshots), refined again.
+  std::vector<Eigen::Vector3f> floor;
+  const PlaneFit joint = fitPlaneWeighted(floor_points_, params_);
+  if (!joint.ok)
+    return refuse("no plane through the floor points");
+  const PlaneFit fit = refine(roi_points_, joint.plane, params_, floor);
+  if (!fit.ok)
+    return refuse("the refined plane fit failed");
+
+  result.plane = fit.plane;
+  result.pitch_rad = pitchFromPlane(fit.plane);
+  result.roll_rad = rollFromPlane(fit.plane);
+  result.height_m = fit.plane.d;
+  result.floor_points = floor.size();
+  result.roi_points = roi_points_.size();
+  result.inlier_fraction =
+      roi_points_.empty() ? 0.0 : static_cast<double>(floor.size()) / static_cast<double>(roi_points_.size());
+  result.rms_m = rmsToPlane(floor, fit.plane);
+
+  if (diagnostics)
+  {
+    diagnostics->roi_points = roi_points_;
+    diagnostics->floor_points = floor;
+    diagnostics->thesis_floor_points = thesis_points_;
+    diagnostics->thesis_plane = fitPlaneLeastSquares(thesis_points_).plane;
+    diagnostics->angle_height_plane = planeFromPose(result.height_estimate_m, result.angle_estimate_rad, 0.0);
+  }
+
+  // Refusals: a pose that cannot be trusted is never returned as good.
+  std::ostringstream why;
+  if (result.floor_points < params_.min_floor_points)
+    why << "too few floor points (" << result.floor_points << " < " << params_.min_floor_points << ")";
+  else if (result.inlier_fraction < params_.min_inlier_fraction)
+    why << "the floor is only " << result.inlier_fraction * 100.0 << "% of the valid ROI points (< "
+        << params_.min_inlier_fraction * 100.0 << "%)";
+  else if (!(result.rms_m <= params_.max_rms_m))
+    why << "the floor is not flat enough: rms " << result.rms_m * 1000.0 << " mm > " << params_.max_rms_m * 1000.0
+        << " mm";
+  else if (result.height_m < params_.min_height_m || result.height_m > params_.max_height_m)
+    why << "implausible camera height " << result.height_m << " m (allowed " << params_.min_height_m << ".."
+        << params_.max_height_m << " m)";
+  else if (result.pitch_rad < params_.min_pitch_rad || result.pitch_rad > params_.max_pitch_rad)
+    why << "implausible pitch " << degrees(result.pitch_rad) << " (allowed " << degrees(params_.min_pitch_rad) << ".."
+        << degrees(params_.max_pitch_rad) << ")";
+  else if (std::fabs(result.roll_rad) > params_.max_abs_roll_rad)
+    why << "implausible roll " << degrees(result.roll_rad) << " (allowed +-" << degrees(params_.max_abs_roll_rad)
+        << ")";
+  if (!why.str().empty())
+    return refuse(why.str());
+  result.ok = true;
+  return result;
+}
+
+CalibrationResult calibrate(const OrganizedCloud& cloud, const CalibrationParams& params,
+                            CalibrationDiagnostics* diagnostics)
+{
+  FloorCalibrator calibrator(params);
+  calibrator.addFrame(cloud);
+  return calibrator.solve(diagnostics);
+}
+
+DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const CalibrationParams& params)
+{
+  DriftReport report;
+  CalibrationDiagnostics diagnostics;
+  const CalibrationResult now = calibrate(live, params, &diagnostics);
+  if (!now.ok)
+  {
+    report.reason = "no trustworthy floor in the live frame: " + now.reason;
+    return report;
+  }
+  report.ok = true;
+  report.angle_rad = std::acos(std::max(-1.0, std::min(1.0, stored.normal.normalized().dot(now.plane.normal))));
+  report.height_offset_m = now.height_m - stored.d;
+  report.rms_m = rmsToPlane(diagnostics.floor_points, stored);
+  return report;
+}
+
+}  // namespace floor_features

@@ -1,0 +1,222 @@
+// Calibration files: versioned YAML (yaml-cpp) for the nodelet, JSON for floor_tool and people.
+#include "floor_features/core/calibration_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace floor_features
+{
+namespace
+{
+constexpr double kRadToDeg = 57.29577951308232;
+constexpr double kDegToRad = 1.0 / kRadToDeg;
+
+void setError(std::string* error, const std::string& what)
+{
+  if (error)
+    *error = what;
+}
+
+std::string number(double value)
+{
+  if (!std::isfinite(value))
+    return "null";
+  std::ostringstream out;
+  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
+  return out.str();
+}
+
+std::string jsonString(const std::string& text)
+{
+  std::string out = "\"";
+  for (char c : text)
+  {
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
+    else if (static_cast<unsigned char>(c) < 0x20)
+    {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      out += escaped;
+    }
+    else
+      out += c;
+  }
+  return out + "\"";
+}
+
+// Fills `result` from a parsed document (YAML, or JSON, which is YAML too; its mm/deg keys are understood).
+bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* error)
+{
+  try
+  {
+    if (!root.IsMap())
+    {
+      setError(error, "not a calibration file (no mapping at the top)");
+      return false;
+    }
+    if (!root["version"])
+    {
+      setError(error, "calibration file without 'version'");
+      return false;
+    }
+    const int version = root["version"].as<int>();
+    if (version != kCalibrationFileVersion)
+    {
+      setError(error, "calibration file version " + std::to_string(version) + " is not the supported version " +
+                          std::to_string(kCalibrationFileVersion));
+      return false;
+    }
+    const YAML::Node plane = root["plane"];
+    if (!plane || !plane.IsSequence() || plane.size() != 4)
+    {
+      setError(error, "calibration file needs 'plane' as [a, b, c, d]");
+      return false;
+    }
+    const double a = plane[0].as<double>(), b = plane[1].as<double>(), c = plane[2].as<double>(),
+                 d = plane[3].as<double>();
+    const double norm = std::sqrt(a * a + b * b + c * c);
+    if (!std::isfinite(norm) || std::fabs(norm - 1.0) > 1e-3 || !(std::isfinite(d) && d > 0.0))
+    {
+      setError(error, "calibration plane must have a unit normal toward the camera and d = height > 0");
+      return false;
+    }
+    CalibrationResult loaded;
+    loaded.plane.normal = Eigen::Vector3d(a, b, c) / norm;
+    loaded.plane.d = d;
+    loaded.ok = root["ok"] ? root["ok"].as<bool>() : true;
+    loaded.reason = root["reason"] ? root["reason"].as<std::string>() : std::string();
+    // Derived angles are recomputed from the plane, so a hand-edited file cannot disagree with itself.
+    loaded.pitch_rad = pitchFromPlane(loaded.plane);
+    loaded.roll_rad = rollFromPlane(loaded.plane);
+    loaded.height_m = loaded.plane.d;
+    auto optional = [&root](const char* key, double fallback)
+    {
+      const YAML::Node node = root[key];
+      return node && !node.IsNull() ? node.as<double>() : fallback;
+    };
+    loaded.rms_m = root["rms_m"] ? optional("rms_m", 0.0) : optional("rms_mm", 0.0) / 1000.0;
+    loaded.inlier_fraction = optional("inlier_fraction", 0.0);
+    loaded.floor_points = static_cast<std::size_t>(optional("floor_points", 0.0));
+    loaded.roi_points = static_cast<std::size_t>(optional("roi_points", 0.0));
+    loaded.frames = static_cast<int>(optional("frames", 0.0));
+    loaded.angle_estimate_rad = root["angle_estimate_rad"] ? optional("angle_estimate_rad", 0.0)
+                                                           : optional("angle_estimate_deg", 0.0) * kDegToRad;
+    loaded.height_estimate_m = optional("height_estimate_m", 0.0);
+    loaded.stamp_s = optional("stamp_s", 0.0);
+    result = loaded;
+    return true;
+  }
+  catch (const YAML::Exception& e)
+  {
+    setError(error, std::string("bad calibration file: ") + e.what());
+    return false;
+  }
+}
+
+}  // namespace
+
+bool saveCalibrationYaml(const std::string& path, const CalibrationResult& result, std::string* error)
+{
+  YAML::Emitter out;
+  out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);
+  out << YAML::Comment(
+      "floor_features calibration: plane n.p + d = 0 in the camera optical frame, n toward the "
+      "camera, d = camera height [m]; angles [rad]");
+  out << YAML::BeginMap;
+  out << YAML::Key << "version" << YAML::Value << kCalibrationFileVersion;
+  out << YAML::Key << "ok" << YAML::Value << result.ok;
+  if (!result.reason.empty())
+    out << YAML::Key << "reason" << YAML::Value << result.reason;
+  out << YAML::Key << "plane" << YAML::Value << YAML::Flow << YAML::BeginSeq << result.plane.normal.x()
+      << result.plane.normal.y() << result.plane.normal.z() << result.plane.d << YAML::EndSeq;
+  out << YAML::Key << "pitch_rad" << YAML::Value << result.pitch_rad;
+  out << YAML::Key << "roll_rad" << YAML::Value << result.roll_rad;
+  out << YAML::Key << "height_m" << YAML::Value << result.height_m;
+  out << YAML::Key << "rms_m" << YAML::Value << result.rms_m;
+  out << YAML::Key << "inlier_fraction" << YAML::Value << result.inlier_fraction;
+  out << YAML::Key << "floor_points" << YAML::Value << result.floor_points;
+  out << YAML::Key << "roi_points" << YAML::Value << result.roi_points;
+  out << YAML::Key << "frames" << YAML::Value << result.frames;
+  out << YAML::Key << "angle_estimate_rad" << YAML::Value << result.angle_estimate_rad;
+  out << YAML::Key << "height_estimate_m" << YAML::Value << result.height_estimate_m;
+  out << YAML::Key << "stamp_s" << YAML::Value << result.stamp_s;
+  out << YAML::EndMap;
+  if (!out.good())
+  {
+    setError(error, std::string("cannot format the calibration: ") + out.GetLastError());
+    return false;
+  }
+  std::ofstream file(path, std::ios::trunc);
+  file << out.c_str() << "\n";
+  file.close();
+  if (!file)
+  {
+    setError(error, "cannot write '" + path + "'");
+    return false;
+  }
+  if (error)
+    error->clear();
+  return true;
+}
+
+bool loadCalibrationYaml(const std::string& path, CalibrationResult& result, std::string* error)
+{
+  try
+  {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (!fromNode(root, result, error))
+    {
+      if (error)
+        *error = "'" + path + "': " + *error;
+      return false;
+    }
+  }
+  catch (const YAML::Exception& e)
+  {
+    setError(error, "cannot read '" + path + "': " + e.what());
+    return false;
+  }
+  if (error)
+    error->clear();
+  return true;
+}
+
+std::string calibrationToJson(const CalibrationResult& result)
+{
+  std::ostringstream out;
+  out << "{\n";
+  out << "  \"version\": " << kCalibrationFileVersion << ",\n";
+  out << "  \"ok\": " << (result.ok ? "true" : "false") << ",\n";
+  if (!result.reason.empty())
+    out << "  \"reason\": " << jsonString(result.reason) << ",\n";
+  out << "  \"plane\": [" << number(result.plane.normal.x()) << ", " << number(result.plane.normal.y()) << ", "
+      << number(result.plane.normal.z()) << ", " << number(result.plane.d) << "],\n";
+  out << "  \"pitch_deg\": " << number(result.pitch_rad * kRadToDeg) << ",\n";
+  out << "  \"roll_deg\": " << number(result.roll_rad * kRadToDeg) << ",\n";
+  out << "  \"height_m\": " << number(result.height_m) << ",\n";
+  out << "  \"rms_mm\": " << number(result.rms_m * 1000.0) << ",\n";
+  out << "  \"inlier_fraction\": " << number(result.inlier_fraction) << ",\n";
+  out << "  \"floor_points\": " << result.floor_points << ",\n";
+  out << "  \"roi_points\": " << result.roi_points << ",\n";
+  out << "  \"frames\": " << result.frames << ",\n";
+  out << "  \"angle_estimate_deg\": " << number(result.angle_estimate_rad * kRadToDeg) << ",\n";
+  out << "  \"height_estimate_m\": " << number(result.height_estimate_m) << ",\n";
+  out << "  \"stamp_s\": " << number(result.stamp_s) << "\n";
+  out << "}\n";
+  return out.str();
+}
+
+bool loadCalibrationFile(const std::string& path, CalibrationResult& result, std::string* error)
+{
+  // JSON is (flow) YAML: one parser reads both; the JSON keys in degrees and mm are understood above.
+  return loadCalibrationYaml(path, result, error);
+}
+
+}  // namespace floor_features

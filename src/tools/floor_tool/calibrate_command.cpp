@@ -1,0 +1,148 @@
+// floor_tool calibrate: the floor plane, pitch, roll and height of a camera from one or more frames (DESIGN.md).
+#include "commands.h"
+#include "tool_input.h"
+
+#include "floor_features/core/calibration.h"
+#include "floor_features/core/calibration_io.h"
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace tool
+{
+namespace
+{
+constexpr int kExitRefused = 1;
+constexpr int kExitUsage = 2;
+
+std::vector<OptionSpec> calibrateOptions()
+{
+  std::vector<OptionSpec> specs = {
+    { "--json", true, "OUT", "write the result as JSON to OUT (default: stdout)" },
+    { "--yaml", true, "OUT", "also save the versioned YAML calibration file the nodelet loads" },
+    { "--fullest-bin", false, "", "pick the floor as the thesis does (fullest height bin) instead of the lowest mode" },
+    { "--table4", false, "", "print the thesis's Table 4 (rms of data sets 1, 2 against planes 1, 2, 3) to stdout" },
+  };
+  for (const OptionSpec& spec : inputOptionSpecs())
+    specs.push_back(spec);
+  return specs;
+}
+
+void printHelp(std::FILE* out)
+{
+  std::fprintf(
+      out,
+      "usage: floor_tool calibrate INPUT [INPUT...] [--json OUT] [--yaml OUT] [--intrinsics FX,FY,CX,CY] "
+      "[--depth-scale M]\n\n"
+      "Finds the floor (thesis appendix B, refined) in INPUT: an organized .pcd in the optical frame, or a\n"
+      "16-bit depth .png/.tif/.tiff with --intrinsics. Several INPUTs of one camera pose are accumulated.\n"
+      "Writes JSON with plane [a,b,c,d] (n.p + d = 0, n toward the camera, d = height), pitch_deg, roll_deg,\n"
+      "height_m, rms_mm, inlier_fraction. Exit 1 with the reason on stderr when the calibration is refused.\n\n"
+      "options:\n%s",
+      optionsHelp(calibrateOptions()).c_str());
+}
+
+// Thesis Table 4: data set 1 = floor points, 2 = all ROI points; plane 1 = fit to 1, 2 = fit to 2,
+// 3 = angle and height estimates only (roll 0). Also the thesis's own step-5 plane before our refinement.
+void printTable4(const CalibrationResult& result, const CalibrationDiagnostics& diagnostics)
+{
+  const Table4 table = thesisTable4(result, diagnostics);
+  Plane thesis_plane;
+  const bool have_thesis_plane = fitPlane(diagnostics.thesis_floor_points, thesis_plane);
+  std::printf("Table 4 (rms [mm]; data set 1 = %zu floor points, data set 2 = %zu ROI points)\n",
+              diagnostics.floor_points.size(), diagnostics.roi_points.size());
+  std::printf("%-40s %12s %12s\n", "", "data set 1", "data set 2");
+  const char* names[3] = { "plane 1 (fit to data set 1)", "plane 2 (fit to data set 2)",
+                           "plane 3 (angle + height estimate)" };
+  for (int p = 0; p < 3; ++p)
+    std::printf("%-40s %12.2f %12.2f\n", names[p], table.rms_m[p][0] * 1000.0, table.rms_m[p][1] * 1000.0);
+  if (have_thesis_plane)
+    std::printf("%-40s %12.2f %12.2f\n", "thesis step-5 plane (before refinement)",
+                rmsToPlane(diagnostics.floor_points, thesis_plane) * 1000.0,
+                rmsToPlane(diagnostics.roi_points, thesis_plane) * 1000.0);
+  std::printf("%-40s %12s %12s\n", "thesis, plane 1/2/3 (52 deg, clean floor)", "3.38/3.39/4.26", "3.51/3.50/4.49");
+}
+
+int runCalibrate(const std::vector<std::string>& args)
+{
+  const std::vector<OptionSpec> specs = calibrateOptions();
+  ParsedArgs parsed;
+  std::string error;
+  if (!parseArgs(args, specs, parsed, &error))
+  {
+    std::fprintf(stderr, "floor_tool calibrate: %s\n\n", error.c_str());
+    printHelp(stderr);
+    return kExitUsage;
+  }
+  if (parsed.has("--help"))
+  {
+    printHelp(stdout);
+    return 0;
+  }
+  if (parsed.positional.empty())
+  {
+    std::fprintf(stderr, "floor_tool calibrate: no INPUT\n\n");
+    printHelp(stderr);
+    return kExitUsage;
+  }
+
+  CalibrationParams params;
+  if (parsed.has("--fullest-bin"))
+    params.floor_mode = FloorModeChoice::kFullest;
+  FloorCalibrator calibrator(params);
+  for (const std::string& path : parsed.positional)
+  {
+    ToolInput input;
+    if (!loadToolInput(path, parsed, input, &error))
+    {
+      std::fprintf(stderr, "floor_tool calibrate: %s\n", error.c_str());
+      return kExitUsage;
+    }
+    if (!calibrator.addFrame(input.cloud, &error))
+      std::fprintf(stderr, "floor_tool calibrate: %s: frame not used: %s\n", path.c_str(), error.c_str());
+  }
+  CalibrationDiagnostics diagnostics;
+  const CalibrationResult result = calibrator.solve(&diagnostics);
+
+  const std::string json = calibrationToJson(result);
+  if (parsed.has("--json"))
+  {
+    std::ofstream out(parsed.value("--json"), std::ios::trunc);
+    out << json;
+    out.close();
+    if (!out)
+    {
+      std::fprintf(stderr, "floor_tool calibrate: cannot write '%s'\n", parsed.value("--json").c_str());
+      return kExitUsage;
+    }
+  }
+  else if (!parsed.has("--table4"))
+  {
+    std::fputs(json.c_str(), stdout);
+  }
+  if (parsed.has("--table4") && result.floor_points > 0)
+    printTable4(result, diagnostics);
+  if (!result.ok)
+  {
+    std::fprintf(stderr, "floor_tool calibrate: refused: %s\n", result.reason.c_str());
+    return kExitRefused;
+  }
+  if (parsed.has("--yaml") && !saveCalibrationYaml(parsed.value("--yaml"), result, &error))
+  {
+    std::fprintf(stderr, "floor_tool calibrate: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  return 0;
+}
+
+const bool registered =
+    registerCommand({ "calibrate", "INPUT [INPUT...] [--json OUT] [--intrinsics ...] [--depth-scale M]",
+                      "floor plane, pitch, roll and height of the camera (thesis appendix B)", runCalibrate });
+
+}  // namespace
+}  // namespace tool
+}  // namespace floor_features
