@@ -89,6 +89,8 @@ private:
     pnh.param<std::string>("input", input_, "depth");
     pnh.param<std::string>("calibration_file", calibration_file_, defaultCalibrationFile());
     pnh.param("auto_calibrate", auto_calibrate_, true);
+    bool ignore_saved = false;
+    pnh.param("ignore_saved", ignore_saved, false);
     pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
     pnh.param<std::string>("camera_frame", camera_frame_, "");
     pnh.param<std::string>("camera_parent_frame", camera_parent_frame_, "");
@@ -117,7 +119,7 @@ private:
 
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (fileExists(calibration_file_))
+      if (!ignore_saved && fileExists(calibration_file_))
       {
         CalibrationResult loaded;
         std::string error;
@@ -132,7 +134,7 @@ private:
           last_refusal_ = "calibration file: " + error;
         }
       }
-      if (!calibrated_ && auto_calibrate_)
+      if (!calibrated_ && (auto_calibrate_ || ignore_saved))
       {
         NODELET_INFO("no saved calibration: calibrating from the first frames");
         startCollectingLocked();

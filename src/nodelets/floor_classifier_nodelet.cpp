@@ -140,6 +140,7 @@ private:
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
     countFrameLocked(image->header);
+    last_input_address_ = reinterpret_cast<std::uintptr_t>(image.get());
     std::string why;
     DepthImageView view;
     CameraIntrinsics intrinsics;
@@ -166,6 +167,7 @@ private:
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
     countFrameLocked(msg->header);
+    last_input_address_ = reinterpret_cast<std::uintptr_t>(msg.get());
     std::string why;
     Eigen::Isometry3d base_from_camera;
     if (!cloudFromPointCloud2(*msg, cloud_, &why))
@@ -303,6 +305,8 @@ private:
       status.add("latency p99 [ms]", sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]);
     }
     status.add("classify time [ms]", last_times_.total_ms);
+    // In one manager this is the address of the publisher's own message: zero copy (rostest checks it).
+    status.add("last input address", std::to_string(last_input_address_));
     for (int c = 0; c < kNumFloorClasses; ++c)
       status.add(std::string("cells ") + floorClassName(static_cast<FloorClass>(c)), last_counts_[c]);
   }
@@ -329,6 +333,7 @@ private:
   unsigned long frames_dropped_ = 0;
   unsigned long stale_events_ = 0;
   std::uint32_t last_seq_ = 0;
+  std::uintptr_t last_input_address_ = 0;
   ros::Time last_stamp_;
   ros::WallTime last_frame_wall_;
   bool stale_ = false;
