@@ -24,8 +24,8 @@ GroundTruthGrid groundTruthGrid(const Scene& scene, const GridGeometry& grid, co
   out.min_height_m = Eigen::MatrixXf::Constant(rows, cols, nan);
   out.point_counts = Eigen::MatrixXi::Zero(rows, cols);
 
-  // Surface samples on a lattice that includes the cell boundaries, so an edge on a boundary marks both
-  // cells. Rays go straight down base_footprint's z from high above.
+  // Surface samples on a lattice that includes the cell boundaries. Rays go straight down base_footprint's z
+  // from high above.
   const int lr = rows * k + 1;
   const int lc = cols * k + 1;
   const double step_m = grid.resolution_m / k;
@@ -57,9 +57,11 @@ GroundTruthGrid groundTruthGrid(const Scene& scene, const GridGeometry& grid, co
       std::uint8_t worst = static_cast<std::uint8_t>(FloorClass::kUnknown);
       float lo = std::numeric_limits<float>::infinity();
       float hi = -std::numeric_limits<float>::infinity();
-      for (int j = c * k; j <= (c + 1) * k; ++j)
+      // The cell's samples and a ring one sample spacing outside it: an edge on (or within a spacing of) the
+      // boundary marks both cells whatever the rounding, and a thin object touching the cell counts in it.
+      for (int j = std::max(0, c * k - 1); j <= std::min(lc - 1, (c + 1) * k + 1); ++j)
       {
-        for (int i = r * k; i <= (r + 1) * k; ++i)
+        for (int i = std::max(0, r * k - 1); i <= std::min(lr - 1, (r + 1) * k + 1); ++i)
         {
           const std::size_t s = static_cast<std::size_t>(j) * lr + i;
           if (std::isnan(height[s]))

@@ -429,6 +429,48 @@ robot: {x_m: 0, y_m: 0}
   EXPECT_EQ(cellClass(rel, rel.classes, 2.5, 0.0), static_cast<std::uint8_t>(FloorClass::kRamp));
 }
 
+TEST(SimulatorTest, PixelTruthNeverExceedsItsCellTruth)
+{
+  // A cell is the most severe thing in it, so every returned pixel's class is at most its cell's class, and
+  // every cell a return falls in is visible. (Ramps are left out: a ramp's low side faces are obstacle pixels
+  // in ramp cells.)
+  for (const char* name : { "fig54_box_cord", "fig55_four_objects", "fig56_stairs_top", "fig57_stairs_bottom",
+                            "fig58_hallway_stairs_top", "hole", "drop_off", "foot_30mm", "cables_and_bumps" })
+  {
+    Scene scene;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/" + name + ".yaml", scene, &error))
+        << error;
+    SimulatedFrame frame;
+    renderFrame(scene, frame);
+    const GridGeometry grid;
+    const GroundTruthGrid truth = groundTruthGrid(scene, grid, frame);
+    int checked = 0, exceeded = 0;
+    for (int v = 0; v < frame.intrinsics.height; ++v)
+    {
+      for (int u = 0; u < frame.intrinsics.width; ++u)
+      {
+        const std::size_t i = index(frame, u, v);
+        if (frame.loss[i] != static_cast<std::uint8_t>(PixelLoss::kNone))
+          continue;
+        const double z = frame.true_depth_m[i];
+        const Eigen::Vector3d p =
+            frame.base_from_camera * Eigen::Vector3d((u - frame.intrinsics.cx) / frame.intrinsics.fx * z,
+                                                     (v - frame.intrinsics.cy) / frame.intrinsics.fy * z, z);
+        int r, c;
+        if (p.z() > scene.truth.max_visible_height_m || !grid.cellOf(p.x(), p.y(), r, c))
+          continue;
+        ++checked;
+        EXPECT_EQ(truth.visible(r, c), 1);
+        if (frame.pixel_class[i] > truth.classes(r, c))
+          ++exceeded;
+      }
+    }
+    EXPECT_GT(checked, 100000) << name;
+    EXPECT_EQ(exceeded, 0) << name;
+  }
+}
+
 TEST(SimulatorTest, BadScenesAreRefusedWithAReason)
 {
   Scene scene;

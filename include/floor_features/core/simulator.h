@@ -225,8 +225,9 @@ void renderFrame(const Scene& scene, const SensorModel& sensor, SimulatedFrame& 
 /// Ground truth of a grid in base_footprint.
 /// - classes: what each cell really is, visible or not: the most severe class (obstacle > bump > ramp > floor)
 ///   of the surface seen from straight above at (samples_per_cell+1)² points of the cell (its boundary
-///   included), raised to obstacle when those heights differ by more than bump_max_height_m (an edge or a
-///   step in the cell). kUnknown only where there is no surface at all.
+///   included) and a ring of samples one spacing (resolution / samples_per_cell, 5 mm by default) outside it,
+///   raised to obstacle when those heights differ by more than bump_max_height_m (an edge or a step in or at
+///   the cell: both cells beside an edge are obstacles). kUnknown only where there is no surface at all.
 /// - visible: 1 where at least min_visible_points returns of `frame` fall in the cell (placed at their exact
 ///   surface points; sensor losses count, so shadows and dropouts make cells invisible).
 /// - visible_classes: classes where visible, kUnknown elsewhere: the answer a perfect classifier gives.
