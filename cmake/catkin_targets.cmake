@@ -38,11 +38,19 @@ foreach(tool_dir ${FLOOR_FEATURES_ROS_TOOL_DIRS})
   endif()
 endforeach()
 
+# floor_sim's rosbag command needs rosbag and sensor_msgs, so it exists in the catkin build only.
+file(GLOB FLOOR_SIM_BAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_sim_bag/*.cpp)
+if(FLOOR_SIM_BAG_SOURCES)
+  target_sources(floor_sim PRIVATE ${FLOOR_SIM_BAG_SOURCES})
+  target_include_directories(floor_sim SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(floor_sim PRIVATE ${catkin_LIBRARIES})
+endif()
+
 install(TARGETS floor_features_core floor_features_ros floor_features_openni2 floor_features_nodelets
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS floor_tool RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS floor_tool floor_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch rviz cfg test/scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
@@ -51,6 +59,16 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES)
+
+  # ROS-side unit tests (conversions), no master: one gtest binary per test/ros/*_test.cpp.
+  file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp)
+  foreach(test_source ${FLOOR_FEATURES_ROS_TESTS})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
+    target_link_libraries(${test_name} floor_features_ros ${catkin_LIBRARIES} GTest::gtest_main)
+    add_dependencies(${test_name} ${PROJECT_NAME}_generate_messages_cpp)
+  endforeach()
 
   # test/rostest/<name>.test runs with test/rostest/<name>.cpp as its gtest node when that file exists.
   file(GLOB FLOOR_FEATURES_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/*.test)
