@@ -370,11 +370,11 @@ FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& p
 
   // Steps 2-5 with the thesis's baseline, then with shorter ones: a long baseline can see a staircase's
   // incline, a short one sees the treads and the floor. Of the planes found (each a surface of its own slope),
-  // the one that explains most of the view wins; on an open floor all baselines find the same plane.
+  // the tilt that explains most of the view wins, and of that tilt the lowest surface; on an open floor all
+  // baselines find the same plane.
   std::string first_reason;
   double previous_angle = -1.0;
-  bool found = false;
-  FrameResult best;
+  std::vector<FrameResult> found;
   for (int baseline = params.smooth_constant; baseline >= std::min(params.min_smooth_constant, params.smooth_constant);
        baseline /= 2)
   {
@@ -392,11 +392,7 @@ FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& p
       FrameResult candidate;
       double disagreement = kHalfPi;
       if (floorAtAngle(roi, angle, params, candidate, disagreement, reason))
-      {
-        if (!found || candidate.floor_points.size() > best.floor_points.size())
-          best = std::move(candidate);
-        found = true;
-      }
+        found.push_back(std::move(candidate));
     }
     if (first_reason.empty())
     {
@@ -405,13 +401,23 @@ FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& p
     }
     if (reason != "same estimate")
       previous_angle = angle;
-    if (baseline <= 1)
-      break;
+    if (baseline <= 1 || params.floor_mode == FloorModeChoice::kFullest)
+      break;  // the thesis: one baseline
   }
-  if (found)
+  if (!found.empty())
   {
-    best.roi_points = std::move(roi.points);
-    return best;
+    // The tilt that explains most of the view; among planes of that tilt (floor, treads, table tops) the lowest.
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < found.size(); ++i)
+      if (found[i].floor_points.size() > found[best].floor_points.size())
+        best = i;
+    const Eigen::Vector3d tilt = found[best].plane.normal;
+    for (std::size_t i = 0; i < found.size(); ++i)
+      if (std::acos(std::min(1.0, found[i].plane.normal.dot(tilt))) <= params.parallel_tolerance_rad &&
+          found[i].plane.d > found[best].plane.d + params.height_bin_m)
+        best = i;
+    found[best].roi_points = std::move(roi.points);
+    return std::move(found[best]);
   }
   result.reason = first_reason;
   result.roi_points = std::move(roi.points);
@@ -453,7 +459,7 @@ std::string CalibrationParams::validate() const
     why << "roll and angle-disagreement limits must be positive; ";
   if (verify_slope_rows < 1 || min_smooth_constant < 1)
     why << "verify_slope_rows and min_smooth_constant must be at least 1 row; ";
-  if (!(max_local_slope_disagreement_rad > 0.0))
+  if (!(max_local_slope_disagreement_rad > 0.0) || !(parallel_tolerance_rad > 0.0))
     why << "max_local_slope_disagreement_rad must be positive; ";
   if (min_floor_points < 3)
     why << "min_floor_points must be at least 3; ";

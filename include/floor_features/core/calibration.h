@@ -16,7 +16,7 @@ namespace floor_features
 /// How step 4 picks the floor among the height modes.
 enum class FloorModeChoice
 {
-  kFullest,              ///< the thesis: the fullest height bin (can pick a stair tread or a table top)
+  kFullest,              ///< the thesis: one baseline, the fullest height bin (can pick a stair tread or a table top)
   kLowestWellPopulated,  ///< the lowest surface with a well-populated height mode whose plane agrees with step 3
 };
 
@@ -58,6 +58,7 @@ struct CalibrationParams
   int verify_slope_rows = 10;                      ///< baseline of the local slope [rows]
   double max_local_slope_disagreement_rad = 0.14;  ///< 8 deg
   int min_smooth_constant = 12;                    ///< the retries stop below this baseline [rows]
+  double parallel_tolerance_rad = 0.035;           ///< planes this close in tilt are parallel surfaces (2 deg)
 
   // Beyond the thesis: refusal thresholds.
   std::size_t min_floor_points = 2000;  ///< floor points needed for a plane fit
