@@ -5,6 +5,7 @@
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -106,7 +107,8 @@ int runCalibrate(const std::vector<std::string>& args)
       std::fprintf(stderr, "floor_tool calibrate: %s: frame not used: %s\n", path.c_str(), error.c_str());
   }
   CalibrationDiagnostics diagnostics;
-  const CalibrationResult result = calibrator.solve(&diagnostics);
+  CalibrationResult result = calibrator.solve(&diagnostics);
+  result.stamp_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 
   const std::string json = calibrationToJson(result);
   if (parsed.has("--json"))
