@@ -471,6 +471,56 @@ TEST(SimulatorTest, PixelTruthNeverExceedsItsCellTruth)
   }
 }
 
+TEST(SimulatorTest, RobotYawTurnsTheWorldNotTheTruth)
+{
+  // The same box 1.6 m ahead, once straight ahead with yaw 0, once to the world's +y with the robot turned
+  // 90 deg: the frames and the truth in base_footprint are the same.
+  const Scene ahead = loadOrDie(kBoxScene);
+  const Scene turned = loadOrDie(R"(
+name: turned
+robot: {x_m: 0.5, y_m: -0.2, yaw_deg: 90}
+objects:
+  - {type: box, name: big, at_m: [0.5, 1.4], size_m: [0.4, 0.4, 0.3]}
+  - {type: box, name: small, at_m: [-0.1, 1.3], size_m: [0.2, 0.2, 0.02]}
+)");
+  SimulatedFrame a, b;
+  renderFrame(ahead, SensorModel::ideal(), a);
+  renderFrame(turned, SensorModel::ideal(), b);
+  int differ = 0;
+  for (std::size_t i = 0; i < a.true_depth_m.size(); ++i)
+    differ += std::abs(a.true_depth_m[i] - b.true_depth_m[i]) > 1e-4f || a.pixel_class[i] != b.pixel_class[i];
+  EXPECT_EQ(differ, 0);
+  EXPECT_TRUE(a.base_from_camera.isApprox(b.base_from_camera, 1e-12));
+  const GroundTruthGrid ta = groundTruthGrid(ahead, GridGeometry(), a);
+  const GroundTruthGrid tb = groundTruthGrid(turned, GridGeometry(), b);
+  EXPECT_EQ((ta.visible_classes.array() != tb.visible_classes.array()).count(), 0);
+}
+
+TEST(SimulatorTest, StairsTruth)
+{
+  const std::string stairs =
+      "name: s\nobjects:\n  - {type: stairs, direction: up, at_m: [1.4, 0], rise_m: 0.17, tread_m: 0.28, count: 4, "
+      "width_m: 1.6, landing_m: 1.0";
+  const Scene scene = loadOrDie(stairs + "}\n");
+  const Scene thesis = loadOrDie(stairs + ", tread_class: floor}\n");
+  SimulatedFrame frame;
+  renderFrame(scene, SensorModel::ideal(), frame);
+  const GroundTruthGrid truth = groundTruthGrid(scene, GridGeometry(), frame);
+  const GroundTruthGrid thesis_truth = groundTruthGrid(thesis, GridGeometry(), frame);
+  const auto id = [](FloorClass c) { return static_cast<std::uint8_t>(c); };
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.3, 0.0), id(FloorClass::kFloor));
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.4, 0.0), id(FloorClass::kObstacle));   // first riser
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.54, 0.0), id(FloorClass::kObstacle));  // first tread
+  // Scored like the thesis (fig. 57): treads floor, edges obstacle.
+  EXPECT_EQ(cellClass(thesis_truth, thesis_truth.classes, 1.54, 0.0), id(FloorClass::kFloor));
+  EXPECT_EQ(cellClass(thesis_truth, thesis_truth.classes, 1.681, 0.0), id(FloorClass::kObstacle));
+  int r, c;
+  ASSERT_TRUE(truth.geometry.cellOf(1.54, 0.0, r, c));
+  EXPECT_NEAR(truth.max_height_m(r, c), 0.17, 1e-6);
+  ASSERT_TRUE(truth.geometry.cellOf(2.5, 0.0, r, c));
+  EXPECT_NEAR(truth.max_height_m(r, c), 0.68, 1e-6);  // the landing
+}
+
 TEST(SimulatorTest, BadScenesAreRefusedWithAReason)
 {
   Scene scene;

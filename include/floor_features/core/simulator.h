@@ -52,7 +52,8 @@ struct SensorModel
   double max_range_m = 4.5;  ///< and above this [m]
 
   bool grazing_loss = true;
-  double max_incidence_rad = 1.396;  ///< 80 deg: steeper incidence (ray vs. surface normal) gives no return
+  double max_incidence_rad =
+      1.3962634015954636;  ///< 80 deg: steeper incidence (ray vs. surface normal) gives no return
 
   bool dropouts = true;
   double dropout_probability = 0.005;  ///< independent per pixel and frame
@@ -134,7 +135,7 @@ struct SimCamera
 {
   CameraIntrinsics intrinsics;  ///< default Kinect v1 VGA as the real frames: 525 px, (319.5, 239.5), 640x480
   double height_m = 1.0;
-  double pitch_rad = 0.698;  ///< 40 deg
+  double pitch_rad = 0.6981317007977318;  ///< 40 deg
   double roll_rad = 0.0;
   SimCamera();
 };
