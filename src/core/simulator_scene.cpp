@@ -512,6 +512,8 @@ void loadTruth(const YAML::Node& node, TruthParams& t)
   t.samples_per_cell = f.integer("samples_per_cell", t.samples_per_cell);
   t.min_visible_points = f.integer("min_visible_points", t.min_visible_points);
   t.slope_relative_to_robot = f.flag("slope_relative_to_robot", t.slope_relative_to_robot);
+  t.max_visible_height_m = f.number("max_visible_height_m", t.max_visible_height_m);
+  t.fill_single_cell_gaps = f.flag("fill_single_cell_gaps", t.fill_single_cell_gaps);
   f.checkUnused();
   const std::string why = t.validate();
   if (!why.empty())

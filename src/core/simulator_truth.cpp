@@ -102,12 +102,18 @@ GroundTruthGrid groundTruthGrid(const Scene& scene, const GridGeometry& grid, co
         ++out.point_counts(r, c);
     }
   }
+  const auto seen = [&](int r, int c)
+  { return r >= 0 && c >= 0 && r < rows && c < cols && out.point_counts(r, c) >= truth.min_visible_points; };
   out.visible_classes = out.classes;
   for (int c = 0; c < cols; ++c)
   {
     for (int r = 0; r < rows; ++r)
     {
-      out.visible(r, c) = out.point_counts(r, c) >= truth.min_visible_points ? 1 : 0;
+      // Far away a pixel's footprint on the floor is larger than a cell, so single rows or columns of cells get
+      // no return between seen ones; the classifier fills such gaps (thesis step 2), so they count as seen.
+      const bool gap =
+          truth.fill_single_cell_gaps && ((seen(r - 1, c) && seen(r + 1, c)) || (seen(r, c - 1) && seen(r, c + 1)));
+      out.visible(r, c) = (seen(r, c) || gap) ? 1 : 0;
       if (!out.visible(r, c))
         out.visible_classes(r, c) = static_cast<std::uint8_t>(FloorClass::kUnknown);
     }

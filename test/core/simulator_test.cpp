@@ -364,6 +364,20 @@ TEST(SimulatorTest, TruthOfABoxTopSidesAndFloor)
   EXPECT_EQ(cellClass(truth, truth.visible_classes, 1.6, 0.0), id(FloorClass::kObstacle));
   // Cells under the camera are not in view.
   EXPECT_EQ(cellClass(truth, truth.visible, 0.1, 0.0), 0);
+  // Far away (> 3 m) a pixel covers more than a 2 cm cell: single-cell gaps between seen cells count as seen,
+  // unless that is switched off.
+  int filled = 0;
+  for (int c = 0; c < truth.visible.cols(); ++c)
+    for (int r = 0; r < truth.visible.rows(); ++r)
+    {
+      EXPECT_TRUE(truth.point_counts(r, c) == 0 || truth.visible(r, c));
+      filled += truth.visible(r, c) && truth.point_counts(r, c) == 0;
+    }
+  EXPECT_GT(filled, 0);
+  Scene strict = scene;
+  strict.truth.fill_single_cell_gaps = false;
+  const GroundTruthGrid strict_truth = groundTruthGrid(strict, grid, frame);
+  EXPECT_EQ(strict_truth.visible.cast<int>().sum() + filled, truth.visible.cast<int>().sum());
 }
 
 TEST(SimulatorTest, HoleEdgeIsAnObstacleAndTheFloorBeforeItIsSeen)

@@ -86,6 +86,9 @@ struct TruthParams
   int samples_per_cell = 4;           ///< surface samples per cell edge (the cell is sampled on a (n+1)² lattice)
   int min_visible_points = 1;         ///< rendered returns needed in a cell for it to count as visible
   double max_visible_height_m = 2.0;  ///< returns higher above base_footprint do not make a cell visible [m]
+  /// A cell without returns between two seen cells (along x or y) counts as seen: far away a pixel covers more
+  /// than a cell, and the classifier fills such single-cell gaps (thesis step 2).
+  bool fill_single_cell_gaps = true;
   /// false: ramp/floor by slope relative to the world's level floor (the truth). true: relative to the
   /// robot's own support plane, i.e. what a classifier without an IMU can know (thesis figs. 61, 62).
   bool slope_relative_to_robot = false;
@@ -230,7 +233,8 @@ void renderFrame(const Scene& scene, const SensorModel& sensor, SimulatedFrame& 
 ///   raised to obstacle when those heights differ by more than bump_max_height_m (an edge or a step in or at
 ///   the cell: both cells beside an edge are obstacles). kUnknown only where there is no surface at all.
 /// - visible: 1 where at least min_visible_points returns of `frame` fall in the cell (placed at their exact
-///   surface points; sensor losses count, so shadows and dropouts make cells invisible).
+///   surface points; sensor losses count, so shadows and dropouts make cells invisible), and, with
+///   fill_single_cell_gaps, where a cell without returns lies between two such cells along x or y.
 /// - visible_classes: classes where visible, kUnknown elsewhere: the answer a perfect classifier gives.
 struct GroundTruthGrid
 {
