@@ -111,8 +111,10 @@ private:
     };
     // camera_info first: a subscriber that pairs them by arrival has the intrinsics when the image comes.
     info_pub_.publish(info);
-    last_published_address_ = reinterpret_cast<std::uintptr_t>(image.get());
     image_pub_.publish(image);
+    // Hold the last frame so its address cannot be reused while the diagnostics name it.
+    std::lock_guard<std::mutex> lock(frames_mutex_);
+    last_published_ = image;
     ++published_;
   }
 
@@ -128,7 +130,8 @@ private:
     status.add("rate [Hz]", static_cast<double>(published - published_at_last_diagnosis_));
     published_at_last_diagnosis_ = published;
     // In one manager, subscribers get this very object (zero copy); the classifier reports what it got.
-    status.add("last published address", std::to_string(last_published_address_.load()));
+    std::lock_guard<std::mutex> lock(frames_mutex_);
+    status.add("last published address", std::to_string(reinterpret_cast<std::uintptr_t>(last_published_.get())));
   }
 
   Scene scene_;
@@ -144,7 +147,7 @@ private:
   std::size_t next_ = 0;
   std::atomic<unsigned long> published_ { 0 };
   unsigned long published_at_last_diagnosis_ = 0;
-  std::atomic<std::uintptr_t> last_published_address_ { 0 };
+  sensor_msgs::ImageConstPtr last_published_;  // under frames_mutex_
   ros::Publisher image_pub_;
   ros::Publisher info_pub_;
   ros::Timer timer_;
