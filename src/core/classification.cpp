@@ -69,10 +69,15 @@ std::string ClassifierParams::validate() const
   positive(drop_depth_m, "drop_depth_m");
   positive(max_height_m, "max_height_m");
   positive(level_tolerance_m, "level_tolerance_m");
+  positive(bump_max_height_m, "bump_max_height_m");
   positive(island_reference_radius_m, "island_reference_radius_m");
   positive(robot_half_width_m, "robot_half_width_m");
   positive(seed_depth_m, "seed_depth_m");
+  if (!(std::isfinite(ramp_min_width_m) && ramp_min_width_m >= 0.0))
+    why << "ramp_min_width_m must not be negative; ";
   positive(drop_min_sampling, "drop_min_sampling");
+  if (!(std::isfinite(drop_edge_margin_m) && drop_edge_margin_m >= 0.0))
+    why << "drop_edge_margin_m must not be negative; ";
   if (!(bump_gradient_m < obstacle_gradient_m))
     why << "bump_gradient_m (" << bump_gradient_m << ") must be below obstacle_gradient_m (" << obstacle_gradient_m
         << "); ";
@@ -142,17 +147,24 @@ void FloorClassifier::allocate()
   count_.assign(static_cast<std::size_t>(n), 0);
   step_.setConstant(rows_, cols_, kNaN);
   bump_threshold_.setConstant(rows_, cols_, static_cast<float>(params_.bump_gradient_m));
+  cell_sigma_.setConstant(rows_, cols_, 0.0f);
+  mask_.assign(static_cast<std::size_t>(n), 0);
   scratch_a_.assign(static_cast<std::size_t>(4 * n), 0);
   scratch_b_.assign(static_cast<std::size_t>(n), 0);
   scratch_c_.assign(static_cast<std::size_t>(n), 0);
-  smoothing_.label.assign(static_cast<std::size_t>(n), 0);
-  smoothing_.order.assign(static_cast<std::size_t>(n), 0);
-  smoothing_.sum.assign(static_cast<std::size_t>((rows_ + 1) * (cols_ + 1)), 0.0);
-  smoothing_.count.assign(smoothing_.sum.size(), 0.0);
+  for (auto* v : { &smoothing_.row_sum, &smoothing_.row_count, &smoothing_.col_sum, &smoothing_.col_count })
+    v->assign(static_cast<std::size_t>(n), 0.0);
+  smoothing_.second.assign(static_cast<std::size_t>(4 * n), 0.0);
+  smoothing_.prefix_sum.assign(static_cast<std::size_t>(std::max(rows_, cols_) + 1), 0.0);
+  smoothing_.prefix_count.assign(smoothing_.prefix_sum.size(), 0.0);
+  integral_sum_.assign(static_cast<std::size_t>((rows_ + 1) * (cols_ + 1)), 0.0);
+  integral_count_.assign(integral_sum_.size(), 0.0);
   region_sum_.assign(static_cast<std::size_t>(n), 0.0);
   region_ref_.assign(static_cast<std::size_t>(n), 0.0);
   region_n_.assign(static_cast<std::size_t>(n), 0);
   region_nref_.assign(static_cast<std::size_t>(n), 0);
+  region_iref_.assign(static_cast<std::size_t>(n), 0.0);
+  region_niref_.assign(static_cast<std::size_t>(n), 0);
   reached_.assign(static_cast<std::size_t>(n), 0);
 }
 
@@ -445,7 +457,7 @@ void FloorClassifier::runStages(const ViewModel* view)
 
   t = Clock::now();
   classification::floorOnlyMean(L[layers::kElevationFilled], grid_.classes, half_window_cells_,
-                                L[layers::kElevationSmooth], smoothing_);
+                                params_.smoothing_cuts_at_bumps, L[layers::kElevationSmooth], smoothing_);
   grid_.times.smooth_ms = millisecondsSince(t);
 
   t = Clock::now();
@@ -455,16 +467,26 @@ void FloorClassifier::runStages(const ViewModel* view)
   std::uint8_t* cls = grid_.classes.data();
   const float* slope = L[layers::kSlope].data();
   const float ramp_min = static_cast<float>(params_.ramp_slope_min_rad);
+  // Beyond the thesis: a ramp is a surface, not a line. Where an edge lets the mean filter see a little of
+  // another surface along a single row or column, the slope jumps along that line only; an opening of the
+  // ramp mask drops features narrower than ramp_min_width_m.
+  std::uint8_t* mask = mask_.data();
   for (int i = 0; i < n; ++i)
-    if (cls[i] == kFloorId)
-      cls[i] = slope[i] > ramp_min ? kRampId : kFloorId;
+    mask[i] = (cls[i] == kFloorId && slope[i] > ramp_min) ? 1 : 0;
+  openMask(rampOpeningRadius());
+  for (int i = 0; i < n; ++i)
+    if (cls[i] == kFloorId && mask[i])
+      cls[i] = kRampId;
   grid_.times.classify_ms = millisecondsSince(t);
 
   t = Clock::now();
   markBelowFloorAndSteep();
+  suppressSmallBumps();  // the residual test's single cells are the same noise
   if (view)
     markDropEdges(*view);
   judgeRegions(view);
+  joinRimsToRaisedRegions();
+  enclosedBumpsToObstacles();
   float* ramp_slope = L[layers::kRampSlope].data();
   float* ramp_direction = L[layers::kRampDirection].data();
   float* class_layer = L[layers::kClass].data();
@@ -482,7 +504,6 @@ void FloorClassifier::runStages(const ViewModel* view)
 
 void FloorClassifier::classifyShortRange(const ViewModel* view)
 {
-  const int n = rows_ * cols_;
   const float* h = grid_.layers[layers::kElevationFilled].data();
   const float* gradient = grid_.layers[layers::kGradient].data();
   const float* step = step_.data();
@@ -501,37 +522,61 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
     {
       const int i = r + c * rows_;
       float t = bump;
+      float sigma = 0.0f;
       if (noise_model && std::isfinite(h[i]))
       {
         const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
         const double height = std::max(0.05, camera.z() - h[i]);
         const double range = std::sqrt((centre - camera.head<2>()).squaredNorm() + height * height);
-        const double sigma = params_.depth_noise_per_m * range * height / std::sqrt(std::max(1, count_[i]));
-        t = std::max(t, static_cast<float>(params_.bump_noise_sigmas * sigma));
+        sigma = static_cast<float>(params_.depth_noise_per_m * range * height / std::sqrt(std::max(1, count_[i])));
+        t = std::max(t, static_cast<float>(params_.bump_noise_sigmas) * sigma);
       }
       threshold[i] = t;
+      cell_sigma_.data()[i] = sigma;
     }
 
-  for (int i = 0; i < n; ++i)
+  // On a ramp of slope s every cell differs from both neighbours along the slope by res s, which the
+  // gradient adds up (a 12 deg ramp reads 8.5 mm at 2 cm cells): for floor-or-bump, the part of a monotone
+  // pair of differences that a drivable ramp (up to ramp_slope_max_rad) explains is taken off. Peaks
+  // (cords) and obstacles keep the thesis's full gradient.
+  const float ramp_part = static_cast<float>(params_.grid.resolution_m * std::tan(params_.ramp_slope_max_rad));
+  auto axis_term = [ramp_part](float centre, float before, float after)
   {
-    if (!std::isfinite(h[i]))
+    const bool has_before = std::isfinite(before), has_after = std::isfinite(after);
+    const float a = has_before ? centre - before : 0.0f;
+    const float b = has_after ? centre - after : 0.0f;
+    const float sum = std::fabs(a) + std::fabs(b);
+    if (!has_before || !has_after || (a > 0.0f) == (b > 0.0f))
+      return sum;
+    return sum - 2.0f * std::min(std::min(std::fabs(a), std::fabs(b)), ramp_part);
+  };
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
     {
-      cls[i] = kUnknown;
-      continue;
+      const int i = r + c * rows_;
+      if (!std::isfinite(h[i]))
+      {
+        cls[i] = kUnknown;
+        continue;
+      }
+      const float g = gradient[i];
+      if (g > obstacle && step[i] > obstacle)
+      {
+        cls[i] = kObstacleId;
+        continue;
+      }
+      const float tx = axis_term(h[i], r > 0 ? h[i - 1] : kNaN, r + 1 < rows_ ? h[i + 1] : kNaN);
+      const float ty = axis_term(h[i], c > 0 ? h[i - rows_] : kNaN, c + 1 < cols_ ? h[i + rows_] : kNaN);
+      if (std::sqrt(tx * tx + ty * ty) > threshold[i])
+      {
+        cls[i] = kBumpId;
+        // The gradient sums both sides, so a thin object reads twice its height: its step decides.
+        if (g > obstacle)
+          hazard[i] = static_cast<float>(HazardCode::kThinObject);
+      }
+      else
+        cls[i] = kFloorId;
     }
-    const float g = gradient[i];
-    if (g > obstacle && step[i] > obstacle)
-      cls[i] = kObstacleId;
-    else if (g > threshold[i])
-    {
-      cls[i] = kBumpId;
-      // The gradient sums both sides, so a thin object reads twice its height: its step decides.
-      if (g > obstacle)
-        hazard[i] = static_cast<float>(HazardCode::kThinObject);
-    }
-    else
-      cls[i] = kFloorId;
-  }
 }
 
 int FloorClassifier::minBumpCells() const
@@ -590,24 +635,179 @@ void FloorClassifier::markBelowFloorAndSteep()
   const int n = rows_ * cols_;
   std::uint8_t* cls = grid_.classes.data();
   const float* h = grid_.layers[layers::kElevationFilled].data();
+  const float* smooth = grid_.layers[layers::kElevationSmooth].data();
   const float* slope = grid_.layers[layers::kSlope].data();
+  const float* sigma = cell_sigma_.data();
   float* hazard = grid_.layers[layers::kHazard].data();
   const float steep = static_cast<float>(params_.ramp_slope_max_rad);
   const float drop = static_cast<float>(params_.drop_depth_m);
+  const float bump = static_cast<float>(params_.bump_gradient_m);
+  const float bump_max = static_cast<float>(params_.bump_max_height_m);
+  const float residual_sigmas = static_cast<float>(params_.residual_noise_sigmas);
+
+  // A ramp is one surface: where enough of it is too steep, all of it is (the mean filter spreads the
+  // kink at its foot over half a window, which would leave a drivable-looking strip at the start).
+  int* queue = scratch_b_.data();
+  int* seen = scratch_c_.data();
+  std::fill(seen, seen + n, 0);
+  const int min_steep = minBumpCells();
+  std::uint8_t* mask = mask_.data();
+  for (int i = 0; i < n; ++i)
+    mask[i] = (cls[i] == kRampId && slope[i] > steep) ? 1 : 0;
+  openMask(rampOpeningRadius());
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (cls[seed] != kRampId || seen[seed])
+      continue;
+    int head = 0, tail = 0, too_steep = 0;
+    queue[tail++] = seed;
+    seen[seed] = 1;
+    while (head < tail)
+    {
+      const int i = queue[head++];
+      too_steep += mask[i];
+      const int r = i % rows_, c = i / rows_;
+      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                  c + 1 < cols_ ? i + rows_ : -1 };
+      for (int j : neighbours)
+        if (j >= 0 && !seen[j] && cls[j] == kRampId)
+        {
+          seen[j] = 1;
+          queue[tail++] = j;
+        }
+    }
+    if (too_steep >= std::max(min_steep, tail / 10))
+      for (int k = 0; k < tail; ++k)
+      {
+        cls[queue[k]] = kObstacleId;
+        hazard[queue[k]] = static_cast<float>(HazardCode::kSteepRamp);
+      }
+  }
+
   for (int i = 0; i < n; ++i)
   {
-    if (cls[i] == kRampId && slope[i] > steep)
-    {
-      cls[i] = kObstacleId;
-      hazard[i] = static_cast<float>(HazardCode::kSteepRamp);
-    }
     // A bump cell well below the floor is a hole's rim or bottom, not something to run over. (Level
     // floor below the robot is judged with its region, so a ramp down stays drivable.)
-    else if (cls[i] == kBumpId && h[i] < -drop)
+    if (cls[i] == kBumpId && h[i] < -drop)
     {
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kBelowFloor);
     }
+    // Height above the floor-only mean: an object whose edges leak into the floor (a step spread over
+    // partly covered cells) still stands out of the smoothed surface by nearly its height, with only one
+    // cell's noise (the gradient has about 3 times that).
+    else if (cls[i] == kFloorId || cls[i] == kRampId)
+    {
+      const float residual = std::fabs(h[i] - smooth[i]);
+      if (residual > bump_max)
+      {
+        cls[i] = kObstacleId;
+        hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
+      }
+      else if (residual > std::max(bump, residual_sigmas * sigma[i]))
+        cls[i] = kBumpId;
+    }
+  }
+}
+
+int FloorClassifier::rampOpeningRadius() const
+{
+  return std::max(0, static_cast<int>((params_.ramp_min_width_m / params_.grid.resolution_m - 1.0) / 2.0));
+}
+
+void FloorClassifier::openMask(int radius)
+{
+  if (radius <= 0)
+    return;
+  // Binary opening (erosion, then dilation inside the original mask) with a (2 radius + 1)^2 square, by
+  // integral images; cells outside the grid count as set, so the grid's border erodes nothing.
+  std::uint8_t* mask = mask_.data();
+  const int stride = rows_ + 1;
+  double* integral = integral_count_.data();
+  auto build = [&](auto value)
+  {
+    std::fill(integral, integral + stride, 0.0);
+    for (int c = 1; c <= cols_; ++c)
+    {
+      double run = 0.0;
+      integral[c * stride] = 0.0;
+      for (int r = 1; r <= rows_; ++r)
+      {
+        run += value((r - 1) + (c - 1) * rows_);
+        integral[c * stride + r] = integral[(c - 1) * stride + r] + run;
+      }
+    }
+  };
+  auto box = [&](int r, int c, int& area)
+  {
+    const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
+    const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
+    area = (r1 - r0) * (c1 - c0);
+    return integral[c1 * stride + r1] - integral[c0 * stride + r1] - integral[c1 * stride + r0] +
+           integral[c0 * stride + r0];
+  };
+  build([&](int i) { return static_cast<double>(mask[i] & 1); });
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      int area = 0;
+      if ((mask[i] & 1) && box(r, c, area) >= area - 0.5)
+        mask[i] |= 2;  // survives the erosion
+    }
+  build([&](int i) { return static_cast<double>((mask[i] >> 1) & 1); });
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      int area = 0;
+      mask[i] = ((mask[i] & 1) && box(r, c, area) > 0.5) ? 1 : 0;
+    }
+}
+
+void FloorClassifier::enclosedBumpsToObstacles()
+{
+  // A bump that touches no floor or ramp is inside an obstacle (speckle on a too-steep ramp, a box's
+  // rim): nothing leads onto it, so nothing may drive there.
+  const int n = rows_ * cols_;
+  std::uint8_t* cls = grid_.classes.data();
+  float* hazard = grid_.layers[layers::kHazard].data();
+  int* queue = scratch_b_.data();
+  int* seen = scratch_c_.data();
+  std::fill(seen, seen + n, 0);
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (cls[seed] != kBumpId || seen[seed])
+      continue;
+    int head = 0, tail = 0;
+    bool open = false;
+    queue[tail++] = seed;
+    seen[seed] = 1;
+    while (head < tail)
+    {
+      const int i = queue[head++];
+      const int r = i % rows_, c = i / rows_;
+      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                  c + 1 < cols_ ? i + rows_ : -1 };
+      for (int j : neighbours)
+      {
+        if (j < 0)
+          continue;
+        if (isLevelCandidate(cls[j]))
+          open = true;
+        else if (cls[j] == kBumpId && !seen[j])
+        {
+          seen[j] = 1;
+          queue[tail++] = j;
+        }
+      }
+    }
+    if (!open)
+      for (int k = 0; k < tail; ++k)
+      {
+        cls[queue[k]] = kObstacleId;
+        hazard[queue[k]] = static_cast<float>(HazardCode::kRaisedRegion);
+      }
   }
 }
 
@@ -700,6 +900,19 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     {
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kDropEdge);
+      // The edge itself is the danger (thesis: "the edges of stairs, going up and going down"), and depth
+      // noise spills floor points a little past it: the drivable cells just before it join the edge.
+      const Eigen::Vector2d toward_camera = (camera.head<2>() - centre).normalized();
+      for (double back = resolution; back <= params_.drop_edge_margin_m + 1e-9; back += resolution)
+      {
+        const Eigen::Vector2d q = centre + back * toward_camera;
+        const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
+        if (j >= 0 && isDrivable(cls[j]))
+        {
+          cls[j] = kObstacleId;
+          hazard[j] = static_cast<float>(HazardCode::kDropEdge);
+        }
+      }
     }
   }
 }
@@ -751,12 +964,22 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       }
     }
   }
-  // Reachable floor: through floor and ramp cells whose heights join without a step.
+  // Reachable floor: through floor and ramp cells whose heights join without a step. A cell beside a bump
+  // or an obstacle is reached but not gone through: along a slanted edge the partly covered cells rise by
+  // small steps from the floor to the object's top, and a one-cell gap in an object's rim is no way in.
+  auto beside_edge = [&](int i, int r, int c)
+  {
+    auto edge = [&](int j) { return cls[j] == kBumpId || cls[j] == kObstacleId; };
+    return (r > 0 && edge(i - 1)) || (r + 1 < rows_ && edge(i + 1)) || (c > 0 && edge(i - rows_)) ||
+           (c + 1 < cols_ && edge(i + rows_));
+  };
   while (head < tail)
   {
     const int i = queue[head++];
     const int r = i % rows_;
     const int c = i / rows_;
+    if (beside_edge(i, r, c))
+      continue;
     const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
                                 c + 1 < cols_ ? i + rows_ : -1 };
     for (int j : neighbours)
@@ -769,8 +992,8 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
 
   // Reference: mean height of the reachable floor near each cell (integral image over the grid).
   const int stride = rows_ + 1;
-  double* sum = smoothing_.sum.data();
-  double* count = smoothing_.count.data();
+  double* sum = integral_sum_.data();
+  double* count = integral_count_.data();
   std::fill(sum, sum + stride, 0.0);
   std::fill(count, count + stride, 0.0);
   for (int c = 1; c <= cols_; ++c)
@@ -805,6 +1028,8 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
     region_ref_[region] = 0.0;
     region_n_[region] = 0;
     region_nref_[region] = 0;
+    region_iref_[region] = 0.0;
+    region_niref_[region] = 0;
     head = tail = 0;
     queue[tail++] = seed;
     label[seed] = region;
@@ -824,6 +1049,16 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
         const double s = sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0];
         region_ref_[region] += h[i] - s / m;
         ++region_nref_[region];
+        // Cells on the region's rim may be partly covered by what is around it (a box side): the interior
+        // gives the height of a plateau.
+        bool interior = r > 0 && r + 1 < rows_ && c > 0 && c + 1 < cols_;
+        for (int j : { i - 1, i + 1, i - rows_, i + rows_ })
+          interior = interior && !reached_[j] && isLevelCandidate(cls[j]) && std::fabs(h[j] - h[i]) <= level_step;
+        if (interior)
+        {
+          region_iref_[region] += h[i] - s / m;
+          ++region_niref_[region];
+        }
       }
       const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
                                   c + 1 < cols_ ? i + rows_ : -1 };
@@ -845,14 +1080,20 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
     const int region = label[i];
     if (region < 0)
       continue;
-    const double dh =
-        region_nref_[region] > 0 ? region_ref_[region] / region_nref_[region] : region_sum_[region] / region_n_[region];
+    const double dh = region_niref_[region] >= 3 ? region_iref_[region] / region_niref_[region]
+                      : region_nref_[region] > 0 ? region_ref_[region] / region_nref_[region]
+                                                 : region_sum_[region] / region_n_[region];
+    // Level with the robot's own floor (z = 0) is floor too, whatever lies between (floor beside a ramp
+    // cut into the floor, behind a wall).
+    const double mean_height = region_sum_[region] / region_n_[region];
+    if (std::fabs(mean_height) <= tolerance && std::fabs(dh) > tolerance)
+      continue;
     if (dh < -params_.drop_depth_m)
     {
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kBelowFloor);
     }
-    else if (dh > params_.obstacle_gradient_m)
+    else if (dh > params_.bump_max_height_m)
     {
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
@@ -861,6 +1102,90 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
     // suppression just made it floor); only a real object of bump height becomes a bump.
     else if (std::fabs(dh) > tolerance && region_n_[region] >= min_region_cells)
       cls[i] = kBumpId;
+  }
+
+  // Every bump blob, measured the same way: an object whose top stands higher above the reachable floor
+  // beside it than a bump may (a 30 mm foot whose rim reads as bump) is an obstacle. The upper quartile of
+  // its cells' heights reads the top, not the partly covered rim, and not one noisy cell.
+  std::fill(label, label + n, -1);
+  float* heights = reinterpret_cast<float*>(scratch_a_.data());  // 4 n ints: room for n floats
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (cls[seed] != kBumpId || label[seed] >= 0)
+      continue;
+    head = tail = 0;
+    queue[tail++] = seed;
+    label[seed] = 0;
+    int measured = 0;
+    while (head < tail)
+    {
+      const int i = queue[head++];
+      const int r = i % rows_;
+      const int c = i / rows_;
+      const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
+      const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
+      const double m =
+          count[c1 * stride + r1] - count[c0 * stride + r1] - count[c1 * stride + r0] + count[c0 * stride + r0];
+      if (m >= 3.0)
+      {
+        const double s = sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0];
+        heights[measured++] = static_cast<float>(h[i] - s / m);
+      }
+      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                  c + 1 < cols_ ? i + rows_ : -1 };
+      for (int j : neighbours)
+        if (j >= 0 && label[j] < 0 && cls[j] == kBumpId)
+        {
+          label[j] = 0;
+          queue[tail++] = j;
+        }
+    }
+    if (measured == 0)
+      continue;
+    float* upper = heights + (3 * measured) / 4;
+    std::nth_element(heights, upper, heights + measured);
+    float* lower = heights + measured / 4;
+    std::nth_element(heights, lower, upper);
+    HazardCode code = HazardCode::kNone;
+    if (*upper > params_.bump_max_height_m)
+      code = HazardCode::kRaisedRegion;
+    else if (*lower < -params_.drop_depth_m)
+      code = HazardCode::kBelowFloor;
+    if (code != HazardCode::kNone)
+      for (int k = 0; k < tail; ++k)
+      {
+        cls[queue[k]] = kObstacleId;
+        hazard[queue[k]] = static_cast<float>(code);
+      }
+  }
+}
+
+void FloorClassifier::joinRimsToRaisedRegions()
+{
+  // The edge of a too-tall object reads as bump where its step is below the obstacle gradient (a 30 mm
+  // foot): it belongs to the object. A step that falls inside a cell spreads the rim over two cells.
+  float* hazard = grid_.layers[layers::kHazard].data();
+  std::uint8_t* cls = grid_.classes.data();
+  const auto raised = static_cast<float>(HazardCode::kRaisedRegion);
+  int* rim = scratch_b_.data();
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    int num_rim = 0;
+    for (int c = 0; c < cols_; ++c)
+      for (int r = 0; r < rows_; ++r)
+      {
+        const int i = r + c * rows_;
+        if (cls[i] != kBumpId)
+          continue;
+        if ((r > 0 && hazard[i - 1] == raised) || (r + 1 < rows_ && hazard[i + 1] == raised) ||
+            (c > 0 && hazard[i - rows_] == raised) || (c + 1 < cols_ && hazard[i + rows_] == raised))
+          rim[num_rim++] = i;
+      }
+    for (int k = 0; k < num_rim; ++k)
+    {
+      cls[rim[k]] = kObstacleId;
+      hazard[rim[k]] = raised;
+    }
   }
 }
 

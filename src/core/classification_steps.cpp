@@ -176,114 +176,97 @@ void localStep(const Eigen::MatrixXf& height, Eigen::MatrixXf& step)
     }
 }
 
-void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells,
+void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells, bool bumps_cut,
                    Eigen::MatrixXf& smooth, SmoothingScratch& scratch)
 {
   const int rows = static_cast<int>(height.rows());
   const int cols = static_cast<int>(height.cols());
-  const int n = rows * cols;
+  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  const int w = half_window_cells;
   smooth.setConstant(rows, cols, kNaN);
-  scratch.label.resize(static_cast<std::size_t>(n));
-  scratch.order.resize(static_cast<std::size_t>(n));
-  scratch.sum.resize(static_cast<std::size_t>((rows + 1) * (cols + 1)));
-  scratch.count.resize(scratch.sum.size());
-  int* label = scratch.label.data();
-  int* order = scratch.order.data();
+  for (auto* v : { &scratch.row_sum, &scratch.row_count, &scratch.col_sum, &scratch.col_count })
+    v->resize(n);
+  scratch.second.resize(4 * n);
+  scratch.prefix_sum.resize(static_cast<std::size_t>(std::max(rows, cols) + 1));
+  scratch.prefix_count.resize(scratch.prefix_sum.size());
   const float* h = height.data();
   const std::uint8_t* cls = classes.data();
   const auto floor_id = static_cast<std::uint8_t>(FloorClass::kFloor);
   const auto ramp_id = static_cast<std::uint8_t>(FloorClass::kRamp);
   const auto bump_id = static_cast<std::uint8_t>(FloorClass::kBump);
-  auto candidate = [&](int i) { return cls[i] == floor_id || cls[i] == ramp_id; };
-  // Bump cells connect (the thesis cuts only at obstacle edges); obstacles and cells without data cut.
-  auto passable = [&](int i) { return std::isfinite(h[i]) && (candidate(i) || cls[i] == bump_id); };
-  for (int i = 0; i < n; ++i)
-    label[i] = passable(i) ? -1 : -2;
+  auto candidate = [&](std::size_t i) { return (cls[i] == floor_id || cls[i] == ramp_id) && std::isfinite(h[i]); };
+  // Obstacles and cells without data cut a path; bump cells are never averaged and cut it only when asked.
+  const auto through_id = bumps_cut ? floor_id : bump_id;
+  auto passable = [&](std::size_t i)
+  { return std::isfinite(h[i]) && (cls[i] == floor_id || cls[i] == ramp_id || cls[i] == through_id); };
+  double* ps = scratch.prefix_sum.data();
+  double* pc = scratch.prefix_count.data();
 
-  int next_label = 0;
-  for (int seed = 0; seed < n; ++seed)
+  // Windowed sums along one line of cells (`count` cells `stride` apart from `first`) of (value, weight),
+  // confined to the run of passable cells each cell is in; written at out_sum/out_count[cell].
+  auto line_sums =
+      [&](std::size_t first, std::size_t stride, int count, auto value, auto weight, double* out_sum, double* out_count)
   {
-    if (label[seed] != -1)
-      continue;
-    // Breadth-first labelling of one component; `order` holds its cells.
-    const int component = next_label++;
-    int head = 0;
-    int tail = 0;
-    order[tail++] = seed;
-    label[seed] = component;
-    int r_min = rows, r_max = -1, c_min = cols, c_max = -1;
-    bool has_candidate = false;
-    while (head < tail)
+    ps[0] = 0.0;
+    pc[0] = 0.0;
+    for (int k = 0; k < count; ++k)
     {
-      const int i = order[head++];
-      const int r = i % rows;
-      const int c = i / rows;
-      r_min = std::min(r_min, r);
-      r_max = std::max(r_max, r);
-      c_min = std::min(c_min, c);
-      c_max = std::max(c_max, c);
-      has_candidate = has_candidate || candidate(i);
-      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows ? i + 1 : -1, c > 0 ? i - rows : -1,
-                                  c + 1 < cols ? i + rows : -1 };
-      for (int j : neighbours)
-        if (j >= 0 && label[j] == -1)
-        {
-          label[j] = component;
-          order[tail++] = j;
-        }
+      const std::size_t i = first + static_cast<std::size_t>(k) * stride;
+      ps[k + 1] = ps[k] + value(i);
+      pc[k + 1] = pc[k] + weight(i);
     }
-    if (!has_candidate)
-      continue;
-
-    // Integral images of this component's candidate heights and counts over its bounding box: a window
-    // clipped to the box holds every cell of the component the full window would.
-    const int box_rows = r_max - r_min + 1;
-    const int box_cols = c_max - c_min + 1;
-    const int stride = box_rows + 1;
-    double* sum = scratch.sum.data();
-    double* count = scratch.count.data();
-    std::fill(sum, sum + stride, 0.0);
-    std::fill(count, count + stride, 0.0);
-    for (int bc = 1; bc <= box_cols; ++bc)
+    int k = 0;
+    while (k < count)
     {
-      double* sum_col = sum + bc * stride;
-      double* count_col = count + bc * stride;
-      const double* sum_prev = sum_col - stride;
-      const double* count_prev = count_col - stride;
-      sum_col[0] = 0.0;
-      count_col[0] = 0.0;
-      double run_sum = 0.0;
-      double run_count = 0.0;
-      const int base = (c_min + bc - 1) * rows + r_min;
-      for (int br = 1; br <= box_rows; ++br)
+      if (!passable(first + static_cast<std::size_t>(k) * stride))
       {
-        const int i = base + br - 1;
-        if (label[i] == component && candidate(i))
-        {
-          run_sum += static_cast<double>(h[i]);
-          run_count += 1.0;
-        }
-        sum_col[br] = sum_prev[br] + run_sum;
-        count_col[br] = count_prev[br] + run_count;
-      }
-    }
-    for (int k = 0; k < tail; ++k)
-    {
-      const int i = order[k];
-      if (!candidate(i))
+        ++k;
         continue;
-      const int r = i % rows;
-      const int c = i / rows;
-      const int r0 = std::max(r - half_window_cells, r_min) - r_min;
-      const int r1 = std::min(r + half_window_cells, r_max) - r_min + 1;
-      const int c0 = std::max(c - half_window_cells, c_min) - c_min;
-      const int c1 = std::min(c + half_window_cells, c_max) - c_min + 1;
-      const double s = sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0];
-      const double m =
-          count[c1 * stride + r1] - count[c0 * stride + r1] - count[c1 * stride + r0] + count[c0 * stride + r0];
-      smooth.data()[i] = static_cast<float>(s / m);
+      }
+      int end = k;  // the run is [k, end]
+      while (end + 1 < count && passable(first + static_cast<std::size_t>(end + 1) * stride))
+        ++end;
+      for (int m = k; m <= end; ++m)
+      {
+        const int lo = std::max(m - w, k);
+        const int hi = std::min(m + w, end) + 1;
+        const std::size_t i = first + static_cast<std::size_t>(m) * stride;
+        out_sum[i] = ps[hi] - ps[lo];
+        out_count[i] = pc[hi] - pc[lo];
+      }
+      k = end + 1;
     }
-  }
+  };
+  auto height_value = [&](std::size_t i) { return candidate(i) ? static_cast<double>(h[i]) : 0.0; };
+  auto height_weight = [&](std::size_t i) { return candidate(i) ? 1.0 : 0.0; };
+  double* row_sum = scratch.row_sum.data();  // along a row (across columns, y)
+  double* row_count = scratch.row_count.data();
+  double* col_sum = scratch.col_sum.data();  // along a column (across rows, x)
+  double* col_count = scratch.col_count.data();
+  for (int r = 0; r < rows; ++r)
+    line_sums(static_cast<std::size_t>(r), static_cast<std::size_t>(rows), cols, height_value, height_weight, row_sum,
+              row_count);
+  for (int c = 0; c < cols; ++c)
+    line_sums(static_cast<std::size_t>(c) * rows, 1, rows, height_value, height_weight, col_sum, col_count);
+
+  // Second leg: x then y sums the row sums down each column; y then x sums the column sums along each row.
+  // Both legs stay in the run of the centre, so no path crosses an obstacle edge. The results go to
+  // smooth (sum) and a NaN-free count, accumulated over both orders.
+  auto of = [](const double* a) { return [a](std::size_t i) { return a[i]; }; };
+  for (int c = 0; c < cols; ++c)
+    line_sums(static_cast<std::size_t>(c) * rows, 1, rows, of(row_sum), of(row_count), scratch.xy_sum(),
+              scratch.xy_count());
+  for (int r = 0; r < rows; ++r)
+    line_sums(static_cast<std::size_t>(r), static_cast<std::size_t>(rows), cols, of(col_sum), of(col_count),
+              scratch.yx_sum(), scratch.yx_count());
+  const double* xy_sum = scratch.xy_sum();
+  const double* xy_count = scratch.xy_count();
+  const double* yx_sum = scratch.yx_sum();
+  const double* yx_count = scratch.yx_count();
+  float* out = smooth.data();
+  for (std::size_t i = 0; i < n; ++i)
+    if (candidate(i))
+      out[i] = static_cast<float>((xy_sum[i] + yx_sum[i]) / (xy_count[i] + yx_count[i]));
 }
 
 void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::MatrixXf& slope_rad,

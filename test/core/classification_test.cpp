@@ -202,20 +202,22 @@ TEST(FloorOnlyMean, Figure51ObstacleEdgeCutsTheWindow)
     for (int c = 6; c < n; ++c)
       h(r, c) = 0.1f;  // the other side: a box top
   }
-  h(2, 2) = 0.05f;
-  cls(2, 2) = id(FloorClass::kBump);  // a bump: connects, never averaged
-  h(6, 1) = kNaN;
-  cls(6, 1) = id(FloorClass::kUnknown);
+  // A bump (lets paths through, never averaged) and a cell without data, at corners of the window so that
+  // they shadow nothing.
+  h(1, 1) = 0.05f;
+  cls(1, 1) = id(FloorClass::kBump);
+  h(7, 1) = kNaN;
+  cls(7, 1) = id(FloorClass::kUnknown);
   h(3, 3) = 0.004f;  // one floor cell off zero, to see the averaging
   Eigen::MatrixXf smooth;
   classification::SmoothingScratch scratch;
-  classification::floorOnlyMean(h, cls, 3, smooth, scratch);
+  classification::floorOnlyMean(h, cls, 3, false, smooth, scratch);
   // Window of (4,4): rows 1..7, cols 1..7 -> its side is cols 1..4: 7*4 = 28 cells minus bump minus unknown.
   EXPECT_NEAR(smooth(4, 4), 0.004f / 26.0f, 1e-7);
   EXPECT_NEAR(smooth(4, 7), 0.1f, 1e-7);  // the box top averages only itself
   EXPECT_TRUE(std::isnan(smooth(4, 5)));  // obstacle
-  EXPECT_TRUE(std::isnan(smooth(2, 2)));  // bump
-  const Eigen::MatrixXf literal = test::referenceFloorOnlyMean(h, cls, 3, true);
+  EXPECT_TRUE(std::isnan(smooth(1, 1)));  // bump
+  const Eigen::MatrixXf literal = test::referenceFloorOnlyMean(h, cls, 3, test::MaskRule::kWindowFloodFill);
   EXPECT_NEAR(literal(4, 4), smooth(4, 4), 1e-7);
 }
 
@@ -240,9 +242,10 @@ TEST(FloorOnlyMean, AgreesWithTheOracleCellForCell)
                       : k == 4 ? id(FloorClass::kBump)
                                : id(FloorClass::kFloor);
     }
-    classification::floorOnlyMean(h, cls, 4, smooth, scratch);
-    const Eigen::MatrixXf expected = test::referenceFloorOnlyMean(h, cls, 4, false);
-    const Eigen::MatrixXf literal = test::referenceFloorOnlyMean(h, cls, 4, true);
+    const bool bumps_cut = trial % 2 == 1;
+    classification::floorOnlyMean(h, cls, 4, bumps_cut, smooth, scratch);
+    const Eigen::MatrixXf expected = test::referenceFloorOnlyMean(h, cls, 4, test::MaskRule::kTwoLegPaths, bumps_cut);
+    const Eigen::MatrixXf literal = test::referenceFloorOnlyMean(h, cls, 4, test::MaskRule::kWindowFloodFill);
     for (int i = 0; i < h.size(); ++i)
     {
       const float a = smooth.data()[i], b = expected.data()[i];
@@ -251,32 +254,45 @@ TEST(FloorOnlyMean, AgreesWithTheOracleCellForCell)
         ++window_only_differences;
     }
   }
-  // The components ignore that a path may leave the window: on random clutter that differs from the
-  // literal window-confined flood fill (see the U test below), which is why the oracle is the component one.
+  // Two-leg paths drop cells a free flood fill reaches around an obstacle: they differ on random clutter.
   EXPECT_GT(window_only_differences, 0);
 }
 
-TEST(FloorOnlyMean, ComponentsJoinWhatAWindowConfinedFloodFillWouldCut)
+TEST(FloorOnlyMean, TwoLegPathsFollowEdgesLikeTheWindowFloodFill)
 {
-  // A U-shaped obstacle: inside and outside of the U are joined around its end, outside the window.
+  // A U-shaped obstacle, open at the top, and floor 1 cm higher outside its right arm: the centre inside
+  // the U averages only the inside, as the literal window-confined flood fill does (a global connected
+  // component would join the outside around the U's open end).
   const int n = 21;
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(n, n);
   ClassMatrix cls = ClassMatrix::Constant(n, n, id(FloorClass::kFloor));
   for (int r = 2; r <= 18; ++r)
   {
     cls(r, 8) = cls(r, 12) = id(FloorClass::kObstacle);
-    h(r, 13) = 0.01f;  // just outside the right arm
+    h(r, 13) = 0.01f;
   }
   for (int c = 8; c <= 12; ++c)
     cls(18, c) = id(FloorClass::kObstacle);
   Eigen::MatrixXf smooth;
   classification::SmoothingScratch scratch;
-  classification::floorOnlyMean(h, cls, 3, smooth, scratch);
-  const Eigen::MatrixXf literal = test::referenceFloorOnlyMean(h, cls, 3, true);
-  const Eigen::MatrixXf components = test::referenceFloorOnlyMean(h, cls, 3, false);
-  EXPECT_EQ(literal(14, 10), 0.0f);  // inside the U only
-  EXPECT_GT(smooth(14, 10), 0.0f);   // joined with the outside
-  EXPECT_NEAR(smooth(14, 10), components(14, 10), 1e-7);
+  classification::floorOnlyMean(h, cls, 3, false, smooth, scratch);
+  const Eigen::MatrixXf literal = test::referenceFloorOnlyMean(h, cls, 3, test::MaskRule::kWindowFloodFill);
+  EXPECT_EQ(literal(14, 10), 0.0f);
+  EXPECT_EQ(smooth(14, 10), 0.0f);
+  // Outside the right arm: the 1 cm strip and the 0 floor beyond it, never the U's inside.
+  EXPECT_NEAR(smooth(14, 13), literal(14, 13), 1e-7);
+  // Behind a lone obstacle cell the flood goes around; the legs do not (fewer samples, same side).
+  Eigen::MatrixXf flat = Eigen::MatrixXf::Zero(9, 9);
+  ClassMatrix one = ClassMatrix::Constant(9, 9, id(FloorClass::kFloor));
+  one(4, 5) = id(FloorClass::kObstacle);
+  flat(4, 6) = 0.01f;  // right behind it, seen from (4, 4): dropped
+  flat(3, 6) = 0.02f;  // beside that: x first, then y, goes past
+  classification::floorOnlyMean(flat, one, 3, false, smooth, scratch);
+  // 49 cells x 2 orders; x-then-y loses the obstacle's row beyond it (3 cells), y-then-x every column from
+  // the obstacle's on (21 cells): (3,6) counts once.
+  const double weights = 2.0 * 49 - 3 - 21;
+  EXPECT_NEAR(smooth(4, 4), 0.02 / weights, 1e-9);
+  EXPECT_NEAR(smooth(4, 4), test::referenceFloorOnlyMean(flat, one, 3, test::MaskRule::kTwoLegPaths)(4, 4), 1e-9);
 }
 
 // ------------------------------------------------------------------------------------------------

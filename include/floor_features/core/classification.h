@@ -36,6 +36,12 @@ struct ClassifierParams
   int fill_max_iterations = 10;       ///< isolated-hole fill iterations (thesis: until nothing changes)
 
   // Beyond the thesis.
+  /// The floor-only mean cuts at bump edges as well as at obstacle edges (the thesis: obstacles only), so
+  /// the top of a 2 cm mat or box is smoothed by itself and never tilts the floor around it into "ramp".
+  bool smoothing_cuts_at_bumps = true;
+  /// Ramps (and too-steep parts of them) narrower than this are artefacts of the mean filter along one row
+  /// or column at an edge, not surfaces [m]; a wheelchair ramp is 0.9 m or more.
+  double ramp_min_width_m = 0.10;
   /// The same floor-noise suppression as an area, so it means the same at every resolution [m^2]:
   /// bump blobs smaller than max(min_bump_cells cells, this) that touch no obstacle become floor.
   double min_bump_area_m2 = 0.0012;
@@ -43,10 +49,19 @@ struct ClassifierParams
   /// pose it predicts the height noise of every cell, so far, sparse cells need a larger gradient to be
   /// a bump. 0 disables the adaptation. Obstacles never use it: noise must not hide a real edge.
   double depth_noise_per_m = 1.6e-3;
-  double bump_noise_sigmas = 5.0;  ///< bump threshold is at least this many predicted gradient sigmas
+  /// The bump threshold is at least this many predicted cell sigmas: the thesis gradient of pure noise
+  /// exceeds 8.3 sigma in 1 % of cells, 10.5 in 0.1 % (what blob suppression then removes).
+  double bump_noise_sigmas = 8.0;
+  /// A floor cell standing out of the floor-only mean by more than max(bump_gradient_m, this many cell
+  /// sigmas) is a bump; by more than bump_max_height_m an obstacle.
+  double residual_noise_sigmas = 4.0;
   /// Heights within this of the robot's floor nearby count as "the same level" when a region cut off
   /// from the robot by bump or obstacle edges is judged (box tops, stair treads) [m].
   double level_tolerance_m = 0.008;
+  /// A region cut off from the robot's floor and higher than this above the floor beside it is an obstacle,
+  /// lower a bump (its mean over many cells is precise where one edge cell is not) [m]: between a 25 mm
+  /// bump and a 30 mm foot. Its bump-classed rim joins it.
+  double bump_max_height_m = 0.0275;
   double island_reference_radius_m =
       0.10;                          ///< how near reachable floor must be to serve as that region's reference [m]
   double robot_half_width_m = 0.35;  ///< seeds of the reachable floor: |y| below this ... [m]
@@ -55,6 +70,9 @@ struct ClassifierParams
   /// densely: predicted ray spacing on the floor below this fraction of a cell.
   double drop_min_sampling = 0.8;
   double occlusion_margin_m = 0.02;  ///< a cell this close below a ray still blocks it (noise) [m]
+  /// Drivable cells this far before a drop edge join it: depth noise spills floor points past the edge
+  /// (sigma_z ~ 1.6e-3 z^2 is ~7 mm at 2 m) [m].
+  double drop_edge_margin_m = 0.02;
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;
@@ -165,6 +183,10 @@ private:
   void markBelowFloorAndSteep();
   void markDropEdges(const ViewModel& view);
   void judgeRegions(const ViewModel* view);
+  void joinRimsToRaisedRegions();
+  void enclosedBumpsToObstacles();
+  int rampOpeningRadius() const;
+  void openMask(int radius);  // binary opening of mask_ in place
   void countClasses();
 
   ClassifierParams params_;
@@ -176,15 +198,21 @@ private:
   std::vector<int> count_;          // per cell
   Eigen::MatrixXf step_;            // max - min of a cell and its 4 neighbours [m]
   Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
+  Eigen::MatrixXf cell_sigma_;      // predicted noise of a cell's mean height [m] (0: no model)
   std::vector<int> scratch_a_;      // cell lists, queues, labels
   std::vector<int> scratch_b_;
   std::vector<int> scratch_c_;
-  classification::SmoothingScratch smoothing_;  // also the integral images of judgeRegions()
-  std::vector<double> region_sum_;              // per region
+  classification::SmoothingScratch smoothing_;
+  std::vector<double> integral_sum_;  // integral images of the reachable floor [m], [cells]
+  std::vector<double> integral_count_;
+  std::vector<double> region_sum_;  // per region
   std::vector<double> region_ref_;
   std::vector<int> region_n_;
   std::vector<int> region_nref_;
+  std::vector<double> region_iref_;  // the same over the region's interior
+  std::vector<int> region_niref_;
   std::vector<std::uint8_t> reached_;
+  std::vector<std::uint8_t> mask_;
   ViewModel view_;
 };
 

@@ -31,20 +31,26 @@ void shortRangeGradient(const Eigen::MatrixXf& height, Eigen::MatrixXf& gradient
 /// edge alike, so bump-or-obstacle can be decided on the object's height.
 void localStep(const Eigen::MatrixXf& height, Eigen::MatrixXf& step);
 
-/// Step 4: for every floor/ramp candidate (class kFloor or kRamp) the mean height of the candidates in
-/// the (2 half_window + 1)^2 window around it that are not cut off from it by an obstacle edge (thesis
-/// fig. 51). "Cut off" = in another 4-connected component of cells with data that are not obstacles
-/// (bump cells connect but never contribute; unknown cells cut, so a box top does not join the floor
-/// behind it through its shadow). NaN for every other cell. Components + per-component integral images
-/// over each component's bounding box: O(cells), independent of the window.
+/// Step 4: for every floor/ramp candidate (class kFloor or kRamp) the mean height of the candidates in the
+/// (2 half_window + 1)^2 window around it that are not cut off from it by an obstacle edge (thesis fig. 51).
+/// "Not cut off" = reachable from the centre by a path of one straight leg along x and one along y (either
+/// order; a cell reachable both ways counts twice) that stays in the window and crosses no obstacle and no
+/// cell without data (so a box top does not join the floor behind it through its shadow); bump cells are
+/// never averaged and let a path through unless `bumps_cut` (the thesis cuts at obstacle edges only; cutting
+/// at bumps too keeps a 2 cm mat's top from mixing with the floor through gaps in its rim). Exact for straight edges;
+/// behind a small object it drops cells a free-form flood fill would go around to, which costs samples, never blurs an
+/// edge. Separable running sums: O(cells), whatever the window. NaN for every other cell.
 struct SmoothingScratch
 {
-  std::vector<int> label;
-  std::vector<int> order;
-  std::vector<double> sum;
-  std::vector<double> count;
+  std::vector<double> row_sum, row_count, col_sum, col_count;  // first legs
+  std::vector<double> prefix_sum, prefix_count;
+  std::vector<double> second;  // second legs, 4 x cells: x-then-y sum and count, y-then-x sum and count
+  double* xy_sum() { return second.data(); }
+  double* xy_count() { return second.data() + row_sum.size(); }
+  double* yx_sum() { return second.data() + 2 * row_sum.size(); }
+  double* yx_count() { return second.data() + 3 * row_sum.size(); }
 };
-void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells,
+void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells, bool bumps_cut,
                    Eigen::MatrixXf& smooth, SmoothingScratch& scratch);
 
 /// Step 5: long-range gradient sqrt(dx^2 + dy^2) of the smoothed map with dx, dy the differences to the

@@ -69,55 +69,79 @@ Eigen::MatrixXf referenceGradient(const Eigen::MatrixXf& height)
 }
 
 Eigen::MatrixXf referenceFloorOnlyMean(const Eigen::MatrixXf& height, const classification::ClassMatrix& classes,
-                                       int half_window_cells, bool window_only)
+                                       int half_window_cells, MaskRule rule, bool bumps_cut)
 {
   const int rows = static_cast<int>(height.rows());
   const int cols = static_cast<int>(height.cols());
   auto is_candidate = [&](int r, int c)
   {
-    return classes(r, c) == static_cast<std::uint8_t>(FloorClass::kFloor) ||
-           classes(r, c) == static_cast<std::uint8_t>(FloorClass::kRamp);
+    return has(height, r, c) && (classes(r, c) == static_cast<std::uint8_t>(FloorClass::kFloor) ||
+                                 classes(r, c) == static_cast<std::uint8_t>(FloorClass::kRamp));
   };
-  auto passable = [&](int r, int c) {
-    return has(height, r, c) && (is_candidate(r, c) || classes(r, c) == static_cast<std::uint8_t>(FloorClass::kBump));
+  auto passable = [&](int r, int c)
+  {
+    return has(height, r, c) &&
+           (is_candidate(r, c) || (!bumps_cut && classes(r, c) == static_cast<std::uint8_t>(FloorClass::kBump)));
+  };
+  // Straight leg along a row or a column, both ends included.
+  auto free_x = [&](int r0, int r1, int c)
+  {
+    for (int r = std::min(r0, r1); r <= std::max(r0, r1); ++r)
+      if (!passable(r, c))
+        return false;
+    return true;
+  };
+  auto free_y = [&](int r, int c0, int c1)
+  {
+    for (int c = std::min(c0, c1); c <= std::max(c0, c1); ++c)
+      if (!passable(r, c))
+        return false;
+    return true;
   };
   Eigen::MatrixXf smooth = Eigen::MatrixXf::Constant(rows, cols, kNaN);
   std::vector<char> seen(static_cast<std::size_t>(rows * cols));
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c)
     {
-      if (!has(height, r, c) || !is_candidate(r, c))
+      if (!is_candidate(r, c))
         continue;
-      std::fill(seen.begin(), seen.end(), 0);
-      std::deque<std::pair<int, int>> queue { { r, c } };
-      seen[static_cast<std::size_t>(r + c * rows)] = 1;
-      while (!queue.empty())
+      const int r_lo = std::max(0, r - half_window_cells), r_hi = std::min(rows - 1, r + half_window_cells);
+      const int c_lo = std::max(0, c - half_window_cells), c_hi = std::min(cols - 1, c + half_window_cells);
+      if (rule == MaskRule::kWindowFloodFill)
       {
-        const auto [qr, qc] = queue.front();
-        queue.pop_front();
-        const int next[4][2] = { { qr - 1, qc }, { qr + 1, qc }, { qr, qc - 1 }, { qr, qc + 1 } };
-        for (const auto& n : next)
+        std::fill(seen.begin(), seen.end(), 0);
+        std::deque<std::pair<int, int>> queue { { r, c } };
+        seen[static_cast<std::size_t>(r + c * rows)] = 1;
+        while (!queue.empty())
         {
-          if (n[0] < 0 || n[1] < 0 || n[0] >= rows || n[1] >= cols ||
-              seen[static_cast<std::size_t>(n[0] + n[1] * rows)])
-            continue;
-          if (window_only && (std::abs(n[0] - r) > half_window_cells || std::abs(n[1] - c) > half_window_cells))
-            continue;
-          if (!passable(n[0], n[1]))
-            continue;
-          seen[static_cast<std::size_t>(n[0] + n[1] * rows)] = 1;
-          queue.push_back({ n[0], n[1] });
+          const auto [qr, qc] = queue.front();
+          queue.pop_front();
+          const int next[4][2] = { { qr - 1, qc }, { qr + 1, qc }, { qr, qc - 1 }, { qr, qc + 1 } };
+          for (const auto& q : next)
+          {
+            if (q[0] < r_lo || q[1] < c_lo || q[0] > r_hi || q[1] > c_hi ||
+                seen[static_cast<std::size_t>(q[0] + q[1] * rows)] || !passable(q[0], q[1]))
+              continue;
+            seen[static_cast<std::size_t>(q[0] + q[1] * rows)] = 1;
+            queue.push_back({ q[0], q[1] });
+          }
         }
       }
-      double sum = 0.0;
-      int count = 0;
-      for (int wr = std::max(0, r - half_window_cells); wr <= std::min(rows - 1, r + half_window_cells); ++wr)
-        for (int wc = std::max(0, c - half_window_cells); wc <= std::min(cols - 1, c + half_window_cells); ++wc)
-          if (seen[static_cast<std::size_t>(wr + wc * rows)] && is_candidate(wr, wc))
-          {
-            sum += height(wr, wc);
-            ++count;
-          }
+      double sum = 0.0, count = 0.0;
+      for (int wr = r_lo; wr <= r_hi; ++wr)
+        for (int wc = c_lo; wc <= c_hi; ++wc)
+        {
+          if (!is_candidate(wr, wc))
+            continue;
+          double weight = 0.0;
+          if (rule == MaskRule::kWindowFloodFill)
+            weight = seen[static_cast<std::size_t>(wr + wc * rows)] ? 1.0 : 0.0;
+          else
+            weight = ((free_x(r, wr, c) && free_y(wr, c, wc)) ? 1.0 : 0.0) +
+                     ((free_y(r, c, wc) && free_x(r, wr, wc)) ? 1.0 : 0.0);
+          sum += weight * height(wr, wc);
+          count += weight;
+        }
       smooth(r, c) = static_cast<float>(sum / count);
     }
   return smooth;

@@ -14,12 +14,17 @@ namespace test
 Eigen::MatrixXf referenceFill(const Eigen::MatrixXf& elevation, int max_iterations);
 /// Step 3, cell by cell.
 Eigen::MatrixXf referenceGradient(const Eigen::MatrixXf& height);
-/// Step 4: for each candidate, the window summed cell by cell over the candidates that a flood fill
-/// from the centre reaches without crossing an obstacle or a cell without data. `window_only` confines
-/// the flood to the window (the thesis's figure 51 read literally); false floods the whole grid (the
-/// definition FloorClassifier implements).
+/// Step 4, cell by cell over each window. kTwoLegPaths: a cell counts once for each order (x then y, y then
+/// x) whose two straight legs from the centre cross no obstacle or cell without data (the definition
+/// floorOnlyMean implements). kWindowFloodFill: the thesis's figure 51 read as a flood fill from the centre
+/// confined to the window (for comparison).
+enum class MaskRule
+{
+  kTwoLegPaths,
+  kWindowFloodFill
+};
 Eigen::MatrixXf referenceFloorOnlyMean(const Eigen::MatrixXf& height, const classification::ClassMatrix& classes,
-                                       int half_window_cells, bool window_only);
+                                       int half_window_cells, MaskRule rule, bool bumps_cut = false);
 
 }  // namespace test
 }  // namespace floor_features

@@ -1,0 +1,140 @@
+#include "classifier_evaluation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace floor_features
+{
+namespace test
+{
+namespace
+{
+bool drivable(std::uint8_t c)
+{
+  return c == static_cast<std::uint8_t>(FloorClass::kFloor) || c == static_cast<std::uint8_t>(FloorClass::kRamp) ||
+         c == static_cast<std::uint8_t>(FloorClass::kBump);
+}
+}  // namespace
+
+SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
+{
+  SceneScore s;
+  const GridGeometry& g = grid.geometry;
+  const int rows = g.rows(), cols = g.cols();
+  const auto obstacle = static_cast<std::uint8_t>(FloorClass::kObstacle);
+  const auto floor = static_cast<std::uint8_t>(FloorClass::kFloor);
+  const auto bump = static_cast<std::uint8_t>(FloorClass::kBump);
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      if (!truth.visible(r, c))
+        continue;
+      ++s.visible;
+      const std::uint8_t t = truth.classes(r, c);
+      const std::uint8_t p = grid.classes(r, c);
+      ++s.classes[t].truth;
+      ++s.classes[p].predicted;
+      if (t == p)
+        ++s.classes[t].hit;
+      const Eigen::Vector2d centre = g.cellCenter(r, c);
+      if (t == floor && centre.norm() <= 3.0)
+      {
+        ++s.floor_within_3m;
+        s.floor_within_3m_hit += p == floor ? 1 : 0;
+      }
+      s.truth_bump_as_obstacle += (t == bump && p == obstacle) ? 1 : 0;
+      s.truth_obstacle_as_floor += (t == obstacle && p == floor) ? 1 : 0;
+      s.false_obstacle_on_floor += (t == floor && p == obstacle) ? 1 : 0;
+    }
+
+  // Reachable: predicted drivable cells connected to the drivable cells just in front of the robot.
+  std::vector<char> reached(static_cast<std::size_t>(rows * cols), 0);
+  std::vector<int> queue;
+  int near_row = -1;
+  for (int c = 0; c < cols; ++c)
+    if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
+      for (int r = rows - 1; r > near_row; --r)
+        if (drivable(grid.classes(r, c)))
+        {
+          near_row = r;
+          break;
+        }
+  if (near_row >= 0)
+    for (int c = 0; c < cols; ++c)
+      if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
+        for (int r = std::max(0, near_row - 15); r <= near_row; ++r)
+          if (drivable(grid.classes(r, c)))
+          {
+            reached[r + c * rows] = 1;
+            queue.push_back(r + c * rows);
+          }
+  for (std::size_t head = 0; head < queue.size(); ++head)
+  {
+    const int i = queue[head], r = i % rows, c = i / rows;
+    const int next[4][2] = { { r - 1, c }, { r + 1, c }, { r, c - 1 }, { r, c + 1 } };
+    for (const auto& n : next)
+    {
+      if (n[0] < 0 || n[1] < 0 || n[0] >= rows || n[1] >= cols)
+        continue;
+      const int j = n[0] + n[1] * rows;
+      if (!reached[j] && drivable(grid.classes(n[0], n[1])))
+      {
+        reached[j] = 1;
+        queue.push_back(j);
+      }
+    }
+  }
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      if (!reached[r + c * rows] || truth.classes(r, c) != obstacle)
+        continue;
+      ++s.reachable_obstacle_fringe;
+      bool core = true;
+      for (int dc = -1; dc <= 1 && core; ++dc)
+        for (int dr = -1; dr <= 1 && core; ++dr)
+        {
+          const int rr = r + dr, cc = c + dc;
+          if (rr >= 0 && cc >= 0 && rr < rows && cc < cols && truth.classes(rr, cc) != obstacle &&
+              truth.classes(rr, cc) != static_cast<std::uint8_t>(FloorClass::kUnknown))
+            core = false;
+        }
+      s.reachable_obstacle_core += core ? 1 : 0;
+    }
+  s.classify_ms = grid.times.total_ms;
+  return s;
+}
+
+std::string scoreTableHeader()
+{
+  return "| scene | visible | floor P/R | ramp P/R | bump P/R | obstacle P/R | floor R<=3m | bump->obst | obst->floor "
+         "| "
+         "false obst on floor | reachable obstacle core/fringe | ms |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|";
+}
+
+std::string scoreTableRow(const SceneScore& s)
+{
+  auto pr = [](const ClassScore& c)
+  {
+    char buf[48];
+    if (c.truth == 0 && c.predicted == 0)
+      return std::string("-");
+    if (c.truth == 0)
+      std::snprintf(buf, sizeof buf, "(0 true, %d pred)", c.predicted);
+    else
+      std::snprintf(buf, sizeof buf, "%.2f/%.2f", c.precision(), c.recall());
+    return std::string(buf);
+  };
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "| %s | %d | %s | %s | %s | %s | %.3f | %d | %d | %d | %d/%d | %.2f |",
+                s.scene.c_str(), s.visible, pr(s.classes[1]).c_str(), pr(s.classes[2]).c_str(),
+                pr(s.classes[3]).c_str(), pr(s.classes[4]).c_str(), s.floorRecall3m(), s.truth_bump_as_obstacle,
+                s.truth_obstacle_as_floor, s.false_obstacle_on_floor, s.reachable_obstacle_core,
+                s.reachable_obstacle_fringe, s.classify_ms);
+  return buf;
+}
+
+}  // namespace test
+}  // namespace floor_features

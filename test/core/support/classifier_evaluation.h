@@ -1,0 +1,53 @@
+// Scores a classified grid against the simulator's ground truth: per-class precision and recall over visible
+// cells, and the safety property (no obstacle, hole or drop reachable from the robot through drivable cells).
+#pragma once
+
+#include "floor_features/core/classification.h"
+#include "floor_features/core/simulator.h"
+
+#include <array>
+#include <string>
+
+namespace floor_features
+{
+namespace test
+{
+struct ClassScore
+{
+  int truth = 0;      ///< visible cells of this class in the truth
+  int predicted = 0;  ///< visible cells predicted as this class
+  int hit = 0;        ///< both
+  double precision() const { return predicted > 0 ? static_cast<double>(hit) / predicted : 1.0; }
+  double recall() const { return truth > 0 ? static_cast<double>(hit) / truth : 1.0; }
+};
+
+struct SceneScore
+{
+  std::string scene;
+  int visible = 0;
+  std::array<ClassScore, kNumFloorClasses> classes {};
+  int floor_within_3m = 0;  ///< visible truth floor cells within 3 m of the robot
+  int floor_within_3m_hit = 0;
+  int truth_bump_as_obstacle = 0;   ///< visible truth bumps predicted obstacle
+  int truth_obstacle_as_floor = 0;  ///< visible truth obstacles predicted floor
+  int false_obstacle_on_floor = 0;  ///< visible truth floor cells predicted obstacle
+  /// Safety: drivable cells reached from the robot that are truth obstacles, in the obstacle's interior
+  /// (every 8-neighbour an obstacle too: beyond any one-cell edge placement error) / anywhere.
+  int reachable_obstacle_core = 0;
+  int reachable_obstacle_fringe = 0;
+  double classify_ms = 0.0;
+  double floorRecall3m() const
+  {
+    return floor_within_3m > 0 ? static_cast<double>(floor_within_3m_hit) / floor_within_3m : 1.0;
+  }
+};
+
+/// Scores `grid` against `truth` (same geometry). `truth` classes are GroundTruthGrid::classes.
+SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth);
+
+/// One markdown table row / the header for SceneScore.
+std::string scoreTableHeader();
+std::string scoreTableRow(const SceneScore& score);
+
+}  // namespace test
+}  // namespace floor_features
