@@ -856,7 +856,21 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     const int i = frontier[k_cell];
     const int r = i % rows_;
     const int c = i / rows_;
-    const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
+    const Eigen::Vector2d cell_centre = params_.grid.cellCenter(r, c);
+    // The floor would have gone on across the edge this cell shares with the drivable ones: test there, so
+    // that a cell whose centre is just outside the view still counts when its edge is inside.
+    Eigen::Vector2d toward_known = Eigen::Vector2d::Zero();
+    if (r > 0 && isDrivable(cls[i - 1]))
+      toward_known.x() += 1.0;  // the previous row is at +x
+    if (r + 1 < rows_ && isDrivable(cls[i + 1]))
+      toward_known.x() -= 1.0;
+    if (c > 0 && isDrivable(cls[i - rows_]))
+      toward_known.y() += 1.0;
+    if (c + 1 < cols_ && isDrivable(cls[i + rows_]))
+      toward_known.y() -= 1.0;
+    const Eigen::Vector2d centre =
+        cell_centre +
+        (toward_known.norm() > 0.0 ? 0.49 * resolution * toward_known.normalized() : Eigen::Vector2d::Zero().eval());
     const Eigen::Vector3d floor_point(centre.x(), centre.y(), 0.0);
     const double range = (floor_point - camera).norm();
     if (range < params_.min_range_m || range > params_.max_range_m - resolution)
@@ -901,14 +915,23 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kDropEdge);
       // The edge itself is the danger (thesis: "the edges of stairs, going up and going down"), and depth
-      // noise spills floor points a little past it: the drivable cells just before it join the edge.
-      const Eigen::Vector2d toward_camera = (camera.head<2>() - centre).normalized();
-      for (double back = resolution; back <= params_.drop_edge_margin_m + 1e-9; back += resolution)
+      // noise spills floor points a little past it: the drivable cells across the edge join it, for
+      // drop_edge_margin_m and then for as long as they hold fewer points than level floor there would.
+      const double expected_points = resolution * resolution * k.fx * k.fy * camera_height / (range * range * range);
+      const int margin_cells = std::max(1, static_cast<int>(std::lround(params_.drop_edge_margin_m / resolution)));
+      const int steps[4][3] = { { -1, 0, -1 }, { 1, 0, 1 }, { 0, -1, -rows_ }, { 0, 1, rows_ } };
+      for (const auto& step : steps)
       {
-        const Eigen::Vector2d q = centre + back * toward_camera;
-        const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
-        if (j >= 0 && isDrivable(cls[j]))
+        int rr = r, cc = c;
+        for (int k_back = 1; k_back <= margin_cells + 2; ++k_back)
         {
+          rr += step[0];
+          cc += step[1];
+          if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_)
+            break;
+          const int j = rr + cc * rows_;
+          if (!isDrivable(cls[j]) || (k_back > margin_cells && count_[j] >= 0.5 * expected_points))
+            break;
           cls[j] = kObstacleId;
           hazard[j] = static_cast<float>(HazardCode::kDropEdge);
         }
@@ -1163,11 +1186,17 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
 void FloorClassifier::joinRimsToRaisedRegions()
 {
   // The edge of a too-tall object reads as bump where its step is below the obstacle gradient (a 30 mm
-  // foot): it belongs to the object. A step that falls inside a cell spreads the rim over two cells.
+  // foot): it belongs to the object. So does a bump cell below the floor at the rim of a hole or a drop
+  // (partly over the edge). A step that falls inside a cell spreads the rim over two cells.
   float* hazard = grid_.layers[layers::kHazard].data();
   std::uint8_t* cls = grid_.classes.data();
+  const float* h = grid_.layers[layers::kElevationFilled].data();
   const auto raised = static_cast<float>(HazardCode::kRaisedRegion);
+  const auto below = static_cast<float>(HazardCode::kBelowFloor);
+  const auto drop_edge = static_cast<float>(HazardCode::kDropEdge);
+  const float tolerance = static_cast<float>(params_.level_tolerance_m);
   int* rim = scratch_b_.data();
+  float* rim_code = reinterpret_cast<float*>(scratch_c_.data());
   for (int pass = 0; pass < 2; ++pass)
   {
     int num_rim = 0;
@@ -1177,14 +1206,26 @@ void FloorClassifier::joinRimsToRaisedRegions()
         const int i = r + c * rows_;
         if (cls[i] != kBumpId)
           continue;
-        if ((r > 0 && hazard[i - 1] == raised) || (r + 1 < rows_ && hazard[i + 1] == raised) ||
-            (c > 0 && hazard[i - rows_] == raised) || (c + 1 < cols_ && hazard[i + rows_] == raised))
-          rim[num_rim++] = i;
+        const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                    c + 1 < cols_ ? i + rows_ : -1 };
+        for (int j : neighbours)
+        {
+          if (j < 0 || cls[j] != kObstacleId)
+            continue;
+          const bool joins_raised = hazard[j] == raised;
+          const bool joins_pit = (hazard[j] == below || hazard[j] == drop_edge) && h[i] < -tolerance;
+          if (joins_raised || joins_pit)
+          {
+            rim_code[num_rim] = hazard[j];
+            rim[num_rim++] = i;
+            break;
+          }
+        }
       }
     for (int k = 0; k < num_rim; ++k)
     {
       cls[rim[k]] = kObstacleId;
-      hazard[rim[k]] = raised;
+      hazard[rim[k]] = rim_code[k];
     }
   }
 }
