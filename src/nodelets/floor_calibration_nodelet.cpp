@@ -1,11 +1,11 @@
 // floor_features/floor_calibration: finds the floor in depth frames (thesis appendix B, hardened in the core),
 // publishes base_footprint -> camera as a tf2 static transform, ~plane, and diagnostics. Runs whether or not
 // anyone listens: calibration is asked for (~calibrate) or runs at start-up when no saved one exists.
-#include "floor_features/CalibrationConfig.h"
 #include "floor_features/FloorPlane.h"
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -155,18 +155,7 @@ private:
 
   void reconfigure(CalibrationConfig& config, uint32_t /*level*/)
   {
-    CalibrationParams params;
-    params.smooth_constant = config.smooth_constant;
-    params.angle_bins = config.angle_bins;
-    params.height_bin_m = config.height_bin;
-    params.min_floor_points = static_cast<std::size_t>(config.min_floor_points);
-    params.min_inlier_fraction = config.min_inlier_fraction;
-    params.max_rms_m = config.max_rms;
-    params.min_height_m = config.min_height;
-    params.max_height_m = config.max_height;
-    params.min_pitch_rad = config.min_pitch;
-    params.max_pitch_rad = config.max_pitch;
-    params.max_abs_roll_rad = config.max_abs_roll;
+    const CalibrationParams params = calibrationParamsFromConfig(config);
     const std::string why = params.validate();
     std::lock_guard<std::mutex> lock(mutex_);
     if (!why.empty())

@@ -2,10 +2,10 @@
 // grid in base_footprint: ~grid_map (grid_map-compatible), ~costmap, ~class_image, ~cloud. Each output is
 // computed only while someone subscribes; without subscribers the inputs are not even subscribed.
 // No fresh frame for ~stale_timeout: everything unknown.
-#include "floor_features/ClassifierConfig.h"
 #include "floor_features/core/classification.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
+#include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -105,21 +105,7 @@ private:
   // Builds a whole new parameter set and swaps it in: a frame sees one configuration, never half of one.
   void reconfigure(ClassifierConfig& config, uint32_t /*level*/)
   {
-    ClassifierParams params = *std::atomic_load(&params_);
-    params.grid.resolution_m = config.resolution;
-    params.grid.length_x_m = config.length_x;
-    params.grid.length_y_m = config.length_y;
-    params.grid.center_m = Eigen::Vector2d(config.center_x, config.center_y);
-    params.bump_gradient_m = config.bump_gradient;
-    params.obstacle_gradient_m = config.obstacle_gradient;
-    params.smoothing_window_m = config.smoothing_window;
-    params.ramp_slope_min_rad = config.ramp_slope_min;
-    params.ramp_slope_max_rad = config.ramp_slope_max;
-    params.drop_depth_m = config.drop_depth;
-    params.min_bump_cells = config.min_bump_cells;
-    params.min_range_m = config.min_range;
-    params.max_range_m = config.max_range;
-    params.max_height_m = config.max_height;
+    const ClassifierParams params = classifierParamsFromConfig(config, *std::atomic_load(&params_));
     const std::string why = params.validate();
     if (!why.empty())
     {

@@ -1,0 +1,40 @@
+#include "floor_features/ros/reconfigure.h"
+
+namespace floor_features
+{
+ClassifierParams classifierParamsFromConfig(const ClassifierConfig& config, ClassifierParams params)
+{
+  params.grid.resolution_m = config.resolution;
+  params.grid.length_x_m = config.length_x;
+  params.grid.length_y_m = config.length_y;
+  params.grid.center_m = Eigen::Vector2d(config.center_x, config.center_y);
+  params.bump_gradient_m = config.bump_gradient;
+  params.obstacle_gradient_m = config.obstacle_gradient;
+  params.smoothing_window_m = config.smoothing_window;
+  params.ramp_slope_min_rad = config.ramp_slope_min;
+  params.ramp_slope_max_rad = config.ramp_slope_max;
+  params.drop_depth_m = config.drop_depth;
+  params.min_bump_cells = config.min_bump_cells;
+  params.min_range_m = config.min_range;
+  params.max_range_m = config.max_range;
+  params.max_height_m = config.max_height;
+  return params;
+}
+
+CalibrationParams calibrationParamsFromConfig(const CalibrationConfig& config, CalibrationParams params)
+{
+  params.smooth_constant = config.smooth_constant;
+  params.angle_bins = config.angle_bins;
+  params.height_bin_m = config.height_bin;
+  params.min_floor_points = static_cast<std::size_t>(config.min_floor_points);
+  params.min_inlier_fraction = config.min_inlier_fraction;
+  params.max_rms_m = config.max_rms;
+  params.min_height_m = config.min_height;
+  params.max_height_m = config.max_height;
+  params.min_pitch_rad = config.min_pitch;
+  params.max_pitch_rad = config.max_pitch;
+  params.max_abs_roll_rad = config.max_abs_roll;
+  return params;
+}
+
+}  // namespace floor_features

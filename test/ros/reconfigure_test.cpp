@@ -1,0 +1,60 @@
+// The dynamic_reconfigure defaults (cfg/*.cfg) are the core's defaults: a nodelet started without
+// parameters behaves exactly as floor_tool and the core tests do.
+#include "floor_features/ros/reconfigure.h"
+
+#include <gtest/gtest.h>
+
+namespace floor_features
+{
+TEST(Reconfigure, ClassifierDefaultsAreTheCoreDefaults)
+{
+  const ClassifierParams core;
+  const ClassifierParams from_config =
+      classifierParamsFromConfig(ClassifierConfig::__getDefault__(), ClassifierParams());
+  EXPECT_DOUBLE_EQ(from_config.grid.resolution_m, core.grid.resolution_m);
+  EXPECT_DOUBLE_EQ(from_config.grid.length_x_m, core.grid.length_x_m);
+  EXPECT_DOUBLE_EQ(from_config.grid.length_y_m, core.grid.length_y_m);
+  EXPECT_DOUBLE_EQ(from_config.grid.center_m.x(), core.grid.center_m.x());
+  EXPECT_DOUBLE_EQ(from_config.grid.center_m.y(), core.grid.center_m.y());
+  EXPECT_DOUBLE_EQ(from_config.bump_gradient_m, core.bump_gradient_m);
+  EXPECT_DOUBLE_EQ(from_config.obstacle_gradient_m, core.obstacle_gradient_m);
+  EXPECT_DOUBLE_EQ(from_config.smoothing_window_m, core.smoothing_window_m);
+  EXPECT_DOUBLE_EQ(from_config.ramp_slope_min_rad, core.ramp_slope_min_rad);
+  EXPECT_DOUBLE_EQ(from_config.ramp_slope_max_rad, core.ramp_slope_max_rad);
+  EXPECT_DOUBLE_EQ(from_config.drop_depth_m, core.drop_depth_m);
+  EXPECT_EQ(from_config.min_bump_cells, core.min_bump_cells);
+  EXPECT_DOUBLE_EQ(from_config.min_range_m, core.min_range_m);
+  EXPECT_DOUBLE_EQ(from_config.max_range_m, core.max_range_m);
+  EXPECT_DOUBLE_EQ(from_config.max_height_m, core.max_height_m);
+  EXPECT_EQ(from_config.validate(), "");
+}
+
+TEST(Reconfigure, CalibrationDefaultsAreTheCoreDefaults)
+{
+  const CalibrationParams core;
+  const CalibrationParams from_config = calibrationParamsFromConfig(CalibrationConfig::__getDefault__());
+  EXPECT_EQ(from_config.smooth_constant, core.smooth_constant);
+  EXPECT_EQ(from_config.angle_bins, core.angle_bins);
+  EXPECT_DOUBLE_EQ(from_config.height_bin_m, core.height_bin_m);
+  EXPECT_EQ(from_config.min_floor_points, core.min_floor_points);
+  EXPECT_DOUBLE_EQ(from_config.min_inlier_fraction, core.min_inlier_fraction);
+  EXPECT_DOUBLE_EQ(from_config.max_rms_m, core.max_rms_m);
+  EXPECT_DOUBLE_EQ(from_config.min_height_m, core.min_height_m);
+  EXPECT_DOUBLE_EQ(from_config.max_height_m, core.max_height_m);
+  EXPECT_DOUBLE_EQ(from_config.min_pitch_rad, core.min_pitch_rad);
+  EXPECT_DOUBLE_EQ(from_config.max_pitch_rad, core.max_pitch_rad);
+  EXPECT_DOUBLE_EQ(from_config.max_abs_roll_rad, core.max_abs_roll_rad);
+  EXPECT_EQ(from_config.validate(), "");
+}
+
+TEST(Reconfigure, ConfigValuesReachTheParameters)
+{
+  ClassifierConfig config = ClassifierConfig::__getDefault__();
+  config.resolution = 0.04;
+  config.obstacle_gradient = 0.05;
+  const ClassifierParams params = classifierParamsFromConfig(config);
+  EXPECT_DOUBLE_EQ(params.grid.resolution_m, 0.04);
+  EXPECT_DOUBLE_EQ(params.obstacle_gradient_m, 0.05);
+}
+
+}  // namespace floor_features
