@@ -145,7 +145,6 @@ void FloorClassifier::allocate()
   grid_.times = StageTimes();
   sum_z_.assign(static_cast<std::size_t>(n), 0.0);
   count_.assign(static_cast<std::size_t>(n), 0);
-  step_.setConstant(rows_, cols_, kNaN);
   bump_threshold_.setConstant(rows_, cols_, static_cast<float>(params_.bump_gradient_m));
   cell_sigma_.setConstant(rows_, cols_, 0.0f);
   mask_.assign(static_cast<std::size_t>(n), 0);
@@ -155,6 +154,9 @@ void FloorClassifier::allocate()
   for (auto* v : { &smoothing_.row_sum, &smoothing_.row_count, &smoothing_.col_sum, &smoothing_.col_count })
     v->assign(static_cast<std::size_t>(n), 0.0);
   smoothing_.second.assign(static_cast<std::size_t>(4 * n), 0.0);
+  smoothing_.passable.assign(static_cast<std::size_t>(n), 0);
+  smoothing_.value.assign(static_cast<std::size_t>(n), 0.0);
+  smoothing_.weight.assign(static_cast<std::size_t>(n), 0.0);
   smoothing_.prefix_sum.assign(static_cast<std::size_t>(std::max(rows_, cols_) + 1), 0.0);
   smoothing_.prefix_count.assign(smoothing_.prefix_sum.size(), 0.0);
   integral_sum_.assign(static_cast<std::size_t>((rows_ + 1) * (cols_ + 1)), 0.0);
@@ -449,7 +451,6 @@ void FloorClassifier::runStages(const ViewModel* view)
 
   t = Clock::now();
   classification::shortRangeGradient(L[layers::kElevationFilled], L[layers::kGradient]);
-  classification::localStep(L[layers::kElevationFilled], step_);
   L[layers::kHazard].setZero();
   classifyShortRange(view);
   suppressSmallBumps();
@@ -502,11 +503,34 @@ void FloorClassifier::runStages(const ViewModel* view)
   grid_.times.hazards_ms = millisecondsSince(t);
 }
 
+float FloorClassifier::localStepAt(const float* h, int r, int c) const
+{
+  // classification::localStep() for one cell: only cells past the obstacle gradient need it.
+  const int i = r + c * rows_;
+  float lo = h[i], hi = h[i];
+  auto take = [&](float other)
+  {
+    if (std::isfinite(other))
+    {
+      lo = std::min(lo, other);
+      hi = std::max(hi, other);
+    }
+  };
+  if (r > 0)
+    take(h[i - 1]);
+  if (r + 1 < rows_)
+    take(h[i + 1]);
+  if (c > 0)
+    take(h[i - rows_]);
+  if (c + 1 < cols_)
+    take(h[i + rows_]);
+  return hi - lo;
+}
+
 void FloorClassifier::classifyShortRange(const ViewModel* view)
 {
   const float* h = grid_.layers[layers::kElevationFilled].data();
   const float* gradient = grid_.layers[layers::kGradient].data();
-  const float* step = step_.data();
   float* hazard = grid_.layers[layers::kHazard].data();
   std::uint8_t* cls = grid_.classes.data();
   const float bump = static_cast<float>(params_.bump_gradient_m);
@@ -560,7 +584,7 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
         continue;
       }
       const float g = gradient[i];
-      if (g > obstacle && step[i] > obstacle)
+      if (g > obstacle && localStepAt(h, r, c) > obstacle)
       {
         cls[i] = kObstacleId;
         continue;

@@ -49,6 +49,26 @@ inline float holeValue(const Eigen::MatrixXf& map, int r, int c)
     return (left + right) * 0.5f;
   return kNaN;
 }
+// atan for x >= 0 to ~1e-5 rad (minimax polynomial on [0, 1], reflected above): the slope of every cell
+// every frame, where std::atan costs a third of step 5.
+inline float fastAtan(float x)
+{
+  const bool invert = x > 1.0f;
+  const float t = invert ? 1.0f / x : x;
+  const float t2 = t * t;
+  const float p = t * (0.99986600f + t2 * (-0.33029950f + t2 * (0.18014100f + t2 * (-0.08513300f + t2 * 0.02083510f))));
+  return invert ? 1.57079633f - p : p;
+}
+inline float fastAtan2(float y, float x)
+{
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  if (ax == 0.0f && ay == 0.0f)
+    return 0.0f;
+  float a = ay <= ax ? fastAtan(ay / ax) : 1.57079633f - fastAtan(ax / ay);
+  if (x < 0.0f)
+    a = 3.14159265f - a;
+  return y < 0.0f ? -a : a;
+}
 }  // namespace
 
 int fillIsolatedHoles(const Eigen::MatrixXf& elevation, int max_iterations, Eigen::MatrixXf& filled,
@@ -187,6 +207,9 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   for (auto* v : { &scratch.row_sum, &scratch.row_count, &scratch.col_sum, &scratch.col_count })
     v->resize(n);
   scratch.second.resize(4 * n);
+  scratch.passable.resize(n);
+  scratch.value.resize(n);
+  scratch.weight.resize(n);
   scratch.prefix_sum.resize(static_cast<std::size_t>(std::max(rows, cols) + 1));
   scratch.prefix_count.resize(scratch.prefix_sum.size());
   const float* h = height.data();
@@ -194,11 +217,21 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   const auto floor_id = static_cast<std::uint8_t>(FloorClass::kFloor);
   const auto ramp_id = static_cast<std::uint8_t>(FloorClass::kRamp);
   const auto bump_id = static_cast<std::uint8_t>(FloorClass::kBump);
-  auto candidate = [&](std::size_t i) { return (cls[i] == floor_id || cls[i] == ramp_id) && std::isfinite(h[i]); };
-  // Obstacles and cells without data cut a path; bump cells are never averaged and cut it only when asked.
-  const auto through_id = bumps_cut ? floor_id : bump_id;
-  auto passable = [&](std::size_t i)
-  { return std::isfinite(h[i]) && (cls[i] == floor_id || cls[i] == ramp_id || cls[i] == through_id); };
+  // Per cell once: may a path pass (obstacles and cells without data cut it; bumps only when asked), and
+  // what does it add to the mean (floor and ramp candidates only).
+  std::uint8_t* pass = scratch.passable.data();
+  double* value = scratch.value.data();
+  double* weight = scratch.weight.data();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const bool has_data = std::isfinite(h[i]);
+    const bool is_candidate = has_data && (cls[i] == floor_id || cls[i] == ramp_id);
+    pass[i] = (is_candidate || (has_data && !bumps_cut && cls[i] == bump_id)) ? 1 : 0;
+    value[i] = is_candidate ? static_cast<double>(h[i]) : 0.0;
+    weight[i] = is_candidate ? 1.0 : 0.0;
+  }
+  auto candidate = [&](std::size_t i) { return weight[i] > 0.0; };
+  auto passable = [pass](std::size_t i) { return pass[i] != 0; };
   double* ps = scratch.prefix_sum.data();
   double* pc = scratch.prefix_count.data();
 
@@ -237,8 +270,9 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
       k = end + 1;
     }
   };
-  auto height_value = [&](std::size_t i) { return candidate(i) ? static_cast<double>(h[i]) : 0.0; };
-  auto height_weight = [&](std::size_t i) { return candidate(i) ? 1.0 : 0.0; };
+  auto of = [](const double* a) { return [a](std::size_t i) { return a[i]; }; };
+  const auto height_value = of(value);
+  const auto height_weight = of(weight);
   double* row_sum = scratch.row_sum.data();  // along a row (across columns, y)
   double* row_count = scratch.row_count.data();
   double* col_sum = scratch.col_sum.data();  // along a column (across rows, x)
@@ -252,7 +286,6 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   // Second leg: x then y sums the row sums down each column; y then x sums the column sums along each row.
   // Both legs stay in the run of the centre, so no path crosses an obstacle edge. The results go to
   // smooth (sum) and a NaN-free count, accumulated over both orders.
-  auto of = [](const double* a) { return [a](std::size_t i) { return a[i]; }; };
   for (int c = 0; c < cols; ++c)
     line_sums(static_cast<std::size_t>(c) * rows, 1, rows, of(row_sum), of(row_count), scratch.xy_sum(),
               scratch.xy_count());
@@ -298,8 +331,8 @@ void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::M
         rise_y = smooth(r, c - 1) - s;
       else if (c + 1 < cols && std::isfinite(smooth(r, c + 1)))
         rise_y = s - smooth(r, c + 1);
-      slope_rad(r, c) = std::atan(std::sqrt(rise_x * rise_x + rise_y * rise_y) * inv_resolution);
-      uphill_rad(r, c) = (rise_x == 0.0f && rise_y == 0.0f) ? 0.0f : std::atan2(rise_y, rise_x);
+      slope_rad(r, c) = fastAtan(std::sqrt(rise_x * rise_x + rise_y * rise_y) * inv_resolution);
+      uphill_rad(r, c) = fastAtan2(rise_y, rise_x);
     }
 }
 

@@ -178,6 +178,7 @@ private:
   void finishHeightMap();
   void runStages(const ViewModel* view);
   void classifyShortRange(const ViewModel* view);
+  float localStepAt(const float* h, int r, int c) const;
   int minBumpCells() const;
   void suppressSmallBumps();
   void markBelowFloorAndSteep();
@@ -196,7 +197,6 @@ private:
   int half_window_cells_ = 0;
   std::vector<double> sum_z_;       // per cell [m]
   std::vector<int> count_;          // per cell
-  Eigen::MatrixXf step_;            // max - min of a cell and its 4 neighbours [m]
   Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
   Eigen::MatrixXf cell_sigma_;      // predicted noise of a cell's mean height [m] (0: no model)
   std::vector<int> scratch_a_;      // cell lists, queues, labels
