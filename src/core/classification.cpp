@@ -262,13 +262,13 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
       const float z = depthAt<DepthT>(row_ptr, u, scale);
       if (!(z > 0.0f))
         continue;
+      any = true;  // the sensor covers this pixel, whatever the range
+      col_begin = std::min(col_begin, u);
+      col_end = std::max(col_end, u + 1);
       const float xu = (static_cast<float>(u) - cx) * inv_fx;
       const float range2 = z * z * (q_v + xu * xu);
       if (range2 < min_range2 || range2 > max_range2)
         continue;
-      any = true;
-      col_begin = std::min(col_begin, u);
-      col_end = std::max(col_end, u + 1);
       const Eigen::Vector3f p = z * (rotation.col(0) * xu + ray_v) + translation;
       if (p.z() > max_height)
         continue;
@@ -343,12 +343,12 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
       const Eigen::Vector3f& q = row[u];
       if (!(q.z() > 0.0f) || !std::isfinite(q.x()) || !std::isfinite(q.y()))
         continue;
-      const float range2 = q.squaredNorm();
-      if (range2 < min_range2 || range2 > max_range2)
-        continue;
       any = true;
       col_begin = std::min(col_begin, u);
       col_end = std::max(col_end, u + 1);
+      const float range2 = q.squaredNorm();
+      if (range2 < min_range2 || range2 > max_range2)
+        continue;
       if ((u & 7) == 0 && (v & 7) == 0)
       {
         const double a = q.x() / q.z();
@@ -846,7 +846,6 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   const double focal = std::min(k.fx, k.fy);
   const double resolution = params_.grid.resolution_m;
   const double max_spacing = params_.drop_min_sampling * resolution;
-  const double margin_px = 2.0;
   // The structured-light projector sits beside the camera: floor it cannot light returns nothing either,
   // so shadow from its viewpoint is excused too (Kinect v1 baseline 7.5 cm; both sides, sign varies).
   const double projector_baseline_m = 0.075;
@@ -858,6 +857,14 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   std::uint8_t* cls = grid_.classes.data();
   const float bump = static_cast<float>(params_.bump_gradient_m);
   const CellLocator locate(params_.grid, rows_, cols_);
+
+  // The image area the sensor covers: a registered Kinect leaves blank bands at the borders (a few percent
+  // of the image); a blank block wider than that is the scene (the rows above a drop return nothing).
+  const int band = params_.sensor_band_max_px;
+  const int col_begin = view.valid_col_begin <= band ? view.valid_col_begin : 0;
+  const int col_end = k.width - view.valid_col_end <= band ? view.valid_col_end : k.width;
+  const int row_begin = view.valid_row_begin <= band ? view.valid_row_begin : 0;
+  const int row_end = k.height - view.valid_row_end <= band ? view.valid_row_end : k.height;
 
   // Candidates first (marking changes the classes the frontier test reads).
   int* frontier = scratch_b_.data();
@@ -881,8 +888,8 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     const int r = i % rows_;
     const int c = i / rows_;
     const Eigen::Vector2d cell_centre = params_.grid.cellCenter(r, c);
-    // The floor would have gone on across the edge this cell shares with the drivable ones: test there, so
-    // that a cell whose centre is just outside the view still counts when its edge is inside.
+    // The floor would have gone on across the edge this cell shares with the drivable ones: the rays are
+    // followed to there.
     Eigen::Vector2d toward_known = Eigen::Vector2d::Zero();
     if (r > 0 && isDrivable(cls[i - 1]))
       toward_known.x() += 1.0;  // the previous row is at +x
@@ -897,21 +904,23 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
         (toward_known.norm() > 0.0 ? 0.49 * resolution * toward_known.normalized() : Eigen::Vector2d::Zero().eval());
     const Eigen::Vector3d floor_point(centre.x(), centre.y(), 0.0);
     const double range = (floor_point - camera).norm();
-    if (range < params_.min_range_m || range > params_.max_range_m - resolution)
+    if (range < std::max(params_.min_range_m, params_.sensor_min_range_m) || range > params_.max_range_m - resolution)
       continue;
     // Rays sample level floor every range^2 / (f H) along the line of sight: only where that is well
     // below a cell does an empty cell mean "no floor" rather than "no ray happened to land here".
     if (range * range / (focal * camera_height) > max_spacing)
       continue;
-    const Eigen::Vector3d in_camera = camera_from_base * floor_point;
+    // The view test at the cell's own centre: the edge it shares with the floor may be inside the image
+    // while the cell is outside (the side of the field of view).
+    const Eigen::Vector3d in_camera = camera_from_base * Eigen::Vector3d(cell_centre.x(), cell_centre.y(), 0.0);
     if (!(in_camera.z() > 0.0))
       continue;
     const double u = k.fx * in_camera.x() / in_camera.z() + k.cx;
     const double v = k.fy * in_camera.y() / in_camera.z() + k.cy;
-    // Columns: those that returned anything (Kinect v1 leaves a band at one side blank). Rows: the whole
-    // image, because the rows above a drop are exactly the ones that return nothing.
-    if (u < view.valid_col_begin + margin_px || u > view.valid_col_end - 1 - margin_px || v < margin_px ||
-        v > k.height - 1 - margin_px)
+    // A cell's points may come from anywhere in its footprint, and the sensor's blank border is ragged.
+    const double margin_px = params_.image_margin_px + 0.5 * focal * resolution / in_camera.z();
+    if (u < col_begin + margin_px || u > col_end - 1 - margin_px || v < row_begin + margin_px ||
+        v > row_end - 1 - margin_px)
       continue;
     // Shadow of something standing up between the eye (or the projector) and this floor point?
     bool shadowed = false;

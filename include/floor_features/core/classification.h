@@ -73,6 +73,13 @@ struct ClassifierParams
   /// Drivable cells this far before a drop edge join it: depth noise spills floor points past the edge
   /// (sigma_z ~ 1.6e-3 z^2 is ~7 mm at 2 m) [m].
   double drop_edge_margin_m = 0.02;
+  /// Blank borders of the image up to this wide are the sensor's (depth registration), not the scene: no
+  /// drop is inferred beyond them [px].
+  int sensor_band_max_px = 48;
+  double sensor_min_range_m =
+      0.7;  ///< nearer than this the sensor may return nothing (Kinect v1: 0.5-0.8 m): no drop inferred
+  double image_margin_px =
+      8.0;  ///< and a drop is inferred this far inside the covered area only (Kinect v1: 8 px ragged border)
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;

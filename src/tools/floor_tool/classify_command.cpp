@@ -1,0 +1,298 @@
+// floor_tool classify / benchmark: a frame to the classified grid (DESIGN.md, The file tool).
+//   classify INPUT --calibration CALIB.json --map OUT.yaml  -> map_server map (class-id PNG + YAML), a colour
+//                                                           PNG for people, a JSON summary on stdout
+//   benchmark INPUT --calibration CALIB.json [--repeat N]   -> median and p95 time per frame and per stage
+#include "commands.h"
+#include "tool_input.h"
+
+#include "floor_features/core/calibration_io.h"
+#include "floor_features/core/classification.h"
+#include "floor_features/core/costmap.h"
+#include "floor_features/core/io.h"
+#include "floor_features/core/pose.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace tool
+{
+namespace
+{
+constexpr int kExitFailed = 1;
+constexpr int kExitUsage = 2;
+
+std::vector<OptionSpec> commonOptions()
+{
+  std::vector<OptionSpec> specs = {
+    { "--calibration", true, "CALIB", "calibration JSON (floor_tool calibrate) or YAML (the nodelet's file)" },
+    { "--plane", true, "A,B,C,D", "the floor plane instead of a calibration file (n.p + d = 0, optical frame)" },
+    { "--resolution", true, "M", "cell edge [m] (default 0.02)" },
+  };
+  for (const OptionSpec& spec : inputOptionSpecs())
+    specs.push_back(spec);
+  return specs;
+}
+
+bool parsePlane(const std::string& text, Plane& plane, std::string* error)
+{
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0')
+    {
+      *error = "--plane wants four numbers a,b,c,d, not '" + text + "'";
+      return false;
+    }
+    v.push_back(x);
+  }
+  if (v.size() != 4)
+  {
+    *error = "--plane wants four numbers a,b,c,d, not '" + text + "'";
+    return false;
+  }
+  plane = Plane::fromCoefficients(v[0], v[1], v[2], v[3], error);
+  return error->empty();
+}
+
+/// Everything both commands need: the frame, the floor plane, the classifier.
+struct Job
+{
+  ToolInput input;
+  Plane plane;
+  ClassifierParams params;
+};
+
+bool prepare(const char* command, const std::vector<std::string>& args, std::vector<OptionSpec> specs,
+             ParsedArgs& parsed, Job& job, int& exit_code)
+{
+  std::string error;
+  if (!parseArgs(args, specs, parsed, &error))
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n%s", command, error.c_str(), optionsHelp(specs).c_str());
+    exit_code = kExitUsage;
+    return false;
+  }
+  if (parsed.has("--help"))
+  {
+    std::printf("usage: floor_tool %s INPUT --calibration CALIB [options]\n\noptions:\n%s", command,
+                optionsHelp(specs).c_str());
+    exit_code = 0;
+    return false;
+  }
+  exit_code = kExitUsage;
+  if (parsed.positional.size() != 1)
+  {
+    std::fprintf(stderr, "floor_tool %s: exactly one INPUT expected\n", command);
+    return false;
+  }
+  if (parsed.has("--calibration") == parsed.has("--plane"))
+  {
+    std::fprintf(stderr, "floor_tool %s: give --calibration CALIB or --plane A,B,C,D (one of them)\n", command);
+    return false;
+  }
+  if (parsed.has("--plane"))
+  {
+    if (!parsePlane(parsed.value("--plane"), job.plane, &error))
+    {
+      std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+      return false;
+    }
+  }
+  else
+  {
+    CalibrationResult calibration;
+    if (!loadCalibrationFile(parsed.value("--calibration"), calibration, &error))
+    {
+      std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+      exit_code = kExitFailed;
+      return false;
+    }
+    job.plane = calibration.plane;
+  }
+  if (!parsed.number("--resolution", job.params.grid.resolution_m, &error))
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+    return false;
+  }
+  const std::string why = job.params.validate();
+  if (!why.empty())
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n", command, why.c_str());
+    return false;
+  }
+  if (!loadToolInput(parsed.positional[0], parsed, job.input, &error))
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+    exit_code = kExitFailed;
+    return false;
+  }
+  exit_code = 0;
+  return true;
+}
+
+const ClassifiedGrid& classifyOnce(FloorClassifier& classifier, const Job& job,
+                                   const Eigen::Isometry3d& base_from_camera)
+{
+  if (job.input.from_depth_image)
+    return classifier.classify(job.input.depth.view(), job.input.intrinsics, base_from_camera);
+  return classifier.classify(job.input.cloud, base_from_camera);
+}
+
+std::string withoutExtension(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t dot = path.find_last_of('.');
+  return (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(0, dot) : path;
+}
+std::string baseName(const std::string& path)
+{
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+int runClassify(const std::vector<std::string>& args)
+{
+  std::vector<OptionSpec> specs = commonOptions();
+  specs.push_back(
+      { "--map", true, "OUT.yaml", "write the map_server map OUT.yaml + OUT.png (class ids) + OUT_colour.png" });
+  ParsedArgs parsed;
+  Job job;
+  int exit_code = 0;
+  if (!prepare("classify", args, specs, parsed, job, exit_code))
+    return exit_code;
+  if (!parsed.has("--map"))
+  {
+    std::fprintf(stderr, "floor_tool classify: --map OUT.yaml is required\n");
+    return kExitUsage;
+  }
+  FloorClassifier classifier(job.params);
+  const ClassifiedGrid& grid = classifyOnce(classifier, job, baseFromCamera(job.plane));
+
+  const std::string yaml_path = parsed.value("--map");
+  const std::string stem = withoutExtension(yaml_path);
+  const std::string ids_path = stem + ".png";
+  const std::string colour_path = stem + "_colour.png";
+  std::vector<std::uint8_t> pixels;
+  int width = 0, height = 0;
+  std::string error;
+  classIdImage(grid, pixels, width, height);
+  if (!writePngGray8(ids_path, width, height, pixels.data(), &error))
+  {
+    std::fprintf(stderr, "floor_tool classify: %s\n", error.c_str());
+    return kExitFailed;
+  }
+  classColourImage(grid, pixels, width, height);
+  if (!writePngRgb8(colour_path, width, height, pixels.data(), &error))
+  {
+    std::fprintf(stderr, "floor_tool classify: %s\n", error.c_str());
+    return kExitFailed;
+  }
+  const OccupancyLayout layout = occupancyLayout(grid.geometry);
+  {
+    std::ofstream out(yaml_path, std::ios::trunc);
+    // map_server: pixel (row 0 = the +y edge, columns along +x), origin = the lower-left pixel's corner in
+    // base_footprint. The pixels are class ids, so "mode: raw" hands them through unchanged; with the
+    // default trinary mode every id would read as occupied (p = (255 - id) / 255 with negate 0).
+    out << "image: " << baseName(ids_path) << "\n"
+        << "resolution: " << layout.resolution_m << "\n"
+        << "origin: [" << layout.origin_x_m << ", " << layout.origin_y_m << ", 0.0]\n"
+        << "negate: 0\n"
+        << "occupied_thresh: 0.65\n"
+        << "free_thresh: 0.196\n"
+        << "mode: raw\n"
+        << "frame: base_footprint\n"
+        << "classes: {0: unknown, 1: floor, 2: ramp, 3: bump, 4: obstacle}\n"
+        << "colour_image: " << baseName(colour_path) << "\n";
+    if (!out)
+    {
+      std::fprintf(stderr, "floor_tool classify: cannot write '%s'\n", yaml_path.c_str());
+      return kExitFailed;
+    }
+  }
+  const StageTimes& t = grid.times;
+  std::printf(
+      "{\n  \"input\": \"%s\",\n  \"map\": \"%s\",\n  \"grid\": {\"rows\": %d, \"cols\": %d, \"resolution_m\": %g},\n",
+      job.input.path.c_str(), yaml_path.c_str(), grid.geometry.rows(), grid.geometry.cols(),
+      grid.geometry.resolution_m);
+  std::printf("  \"cells\": {");
+  for (int k = 0; k < kNumFloorClasses; ++k)
+    std::printf("%s\"%s\": %d", k ? ", " : "", floorClassName(static_cast<FloorClass>(k)), grid.class_counts[k]);
+  std::printf(
+      "},\n  \"times_ms\": {\"height_map\": %.3f, \"fill\": %.3f, \"gradient\": %.3f, \"smooth\": %.3f, "
+      "\"classify\": %.3f, \"hazards\": %.3f, \"total\": %.3f}\n}\n",
+      t.height_map_ms, t.fill_ms, t.gradient_ms, t.smooth_ms, t.classify_ms, t.hazards_ms, t.total_ms);
+  return 0;
+}
+
+double percentile(std::vector<double> values, double q)
+{
+  if (values.empty())
+    return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t index = std::min(values.size() - 1, static_cast<std::size_t>(std::ceil(q * values.size())) - 1);
+  return values[q <= 0.0 ? 0 : index];
+}
+
+int runBenchmark(const std::vector<std::string>& args)
+{
+  std::vector<OptionSpec> specs = commonOptions();
+  specs.push_back({ "--repeat", true, "N", "frames to time after 3 warm-up frames (default 100)" });
+  ParsedArgs parsed;
+  Job job;
+  int exit_code = 0;
+  if (!prepare("benchmark", args, specs, parsed, job, exit_code))
+    return exit_code;
+  int repeat = 100;
+  std::string error;
+  if (!parsed.integer("--repeat", repeat, &error) || repeat < 1)
+  {
+    std::fprintf(stderr, "floor_tool benchmark: %s\n", error.empty() ? "--repeat must be at least 1" : error.c_str());
+    return kExitUsage;
+  }
+  FloorClassifier classifier(job.params);
+  const Eigen::Isometry3d base_from_camera = baseFromCamera(job.plane);
+  for (int i = 0; i < 3; ++i)
+    classifyOnce(classifier, job, base_from_camera);
+  std::vector<double> stages[7];
+  for (int i = 0; i < repeat; ++i)
+  {
+    const StageTimes& t = classifyOnce(classifier, job, base_from_camera).times;
+    const double values[7] = { t.height_map_ms, t.fill_ms,    t.gradient_ms, t.smooth_ms,
+                               t.classify_ms,   t.hazards_ms, t.total_ms };
+    for (int s = 0; s < 7; ++s)
+      stages[s].push_back(values[s]);
+  }
+  const char* names[7] = {
+    "1 height map", "2 hole fill", "3 gradient", "4 smooth", "5 classify", "6 hazards", "frame"
+  };
+  std::printf("%s: %s, %d x %d cells of %g m, %d frames (after 3 warm-up)\n", job.input.path.c_str(),
+              job.input.from_depth_image ? "depth image" : "cloud", classifier.params().grid.rows(),
+              classifier.params().grid.cols(), classifier.params().grid.resolution_m, repeat);
+  std::printf("%-14s %10s %10s\n", "stage", "median ms", "p95 ms");
+  for (int s = 0; s < 7; ++s)
+    std::printf("%-14s %10.3f %10.3f\n", names[s], percentile(stages[s], 0.5), percentile(stages[s], 0.95));
+  return 0;
+}
+
+const bool registered_classify = registerCommand(
+    { "classify", "INPUT --calibration CALIB.json --map OUT.yaml [--plane A,B,C,D] [--resolution M] [--intrinsics ...]",
+      "classify a frame's grid (floor, ramp, bump, obstacle, unknown): map_server map, colour PNG, JSON summary",
+      runClassify });
+const bool registered_benchmark =
+    registerCommand({ "benchmark", "INPUT --calibration CALIB.json [--repeat N] [--resolution M] [--intrinsics ...]",
+                      "time the classifier on a frame: median and p95 per frame and per stage", runBenchmark });
+
+}  // namespace
+}  // namespace tool
+}  // namespace floor_features
