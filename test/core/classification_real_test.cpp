@@ -1,0 +1,184 @@
+// The classifier on the real frames of test/data/real (MANIFEST.md): the reference planes there as the
+// calibration for the two PCL frames, the package's own calibration for the staircase (Kinect v2 depth).
+#include "floor_features/core/calibration.h"
+#include "floor_features/core/classification.h"
+#include "floor_features/core/io.h"
+#include "floor_features/core/pose.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace
+{
+const std::string kData = FLOOR_FEATURES_TEST_DATA_DIR "/real/";
+
+std::uint8_t id(FloorClass c)
+{
+  return static_cast<std::uint8_t>(c);
+}
+
+struct RealScore
+{
+  int raised = 0;           ///< cells more than 5 cm above the floor
+  int raised_obstacle = 0;  ///< ... classified obstacle
+  int flat = 0;             ///< cells whose 7 x 7 neighbourhood has data everywhere and spans < 1 cm
+  int flat_floor = 0;
+  int flat_obstacle = 0;
+  int reachable_raised = 0;  ///< drivable cells more than 5 cm above the floor reachable from the robot
+};
+
+RealScore score(const ClassifiedGrid& g)
+{
+  RealScore s;
+  const Eigen::MatrixXf& h = g.layer("elevation_filled");
+  const int rows = g.geometry.rows(), cols = g.geometry.cols();
+  for (int c = 3; c < cols - 3; ++c)
+    for (int r = 3; r < rows - 3; ++r)
+    {
+      if (!std::isfinite(h(r, c)))
+        continue;
+      if (h(r, c) > 0.05f)
+      {
+        ++s.raised;
+        s.raised_obstacle += g.classes(r, c) == id(FloorClass::kObstacle) ? 1 : 0;
+      }
+      const Eigen::MatrixXf block = h.block(r - 3, c - 3, 7, 7);
+      if (!block.allFinite() || block.maxCoeff() - block.minCoeff() >= 0.01f)
+        continue;
+      ++s.flat;
+      s.flat_floor += g.classes(r, c) == id(FloorClass::kFloor) ? 1 : 0;
+      s.flat_obstacle += g.classes(r, c) == id(FloorClass::kObstacle) ? 1 : 0;
+    }
+  // Reachable: drivable cells connected to the drivable cells nearest the robot within its width.
+  auto drivable = [&](int r, int c)
+  {
+    const auto k = g.classes(r, c);
+    return k == id(FloorClass::kFloor) || k == id(FloorClass::kRamp) || k == id(FloorClass::kBump);
+  };
+  std::vector<char> reached(static_cast<std::size_t>(rows * cols), 0);
+  std::vector<int> queue;
+  int near_row = -1;
+  for (int c = 0; c < cols; ++c)
+    if (std::fabs(g.geometry.cellCenter(0, c).y()) < 0.3)
+      for (int r = rows - 1; r > near_row; --r)
+        if (drivable(r, c))
+        {
+          near_row = r;
+          break;
+        }
+  for (int c = 0; c < cols && near_row >= 0; ++c)
+    if (std::fabs(g.geometry.cellCenter(0, c).y()) < 0.3 && drivable(near_row, c))
+    {
+      reached[near_row + c * rows] = 1;
+      queue.push_back(near_row + c * rows);
+    }
+  for (std::size_t k = 0; k < queue.size(); ++k)
+  {
+    const int i = queue[k], r = i % rows, c = i / rows;
+    if (h(r, c) > 0.05f)
+      ++s.reachable_raised;
+    const int next[4][2] = { { r - 1, c }, { r + 1, c }, { r, c - 1 }, { r, c + 1 } };
+    for (const auto& n : next)
+      if (n[0] >= 0 && n[1] >= 0 && n[0] < rows && n[1] < cols && !reached[n[0] + n[1] * rows] && drivable(n[0], n[1]))
+      {
+        reached[n[0] + n[1] * rows] = 1;
+        queue.push_back(n[0] + n[1] * rows);
+      }
+  }
+  return s;
+}
+
+void expectObjectsAndFloor(const ClassifiedGrid& g, const char* what)
+{
+  const RealScore s = score(g);
+  std::printf("%s: raised %d (obstacle %d), flat %d (floor %d, obstacle %d), reachable raised %d; %.2f ms\n", what,
+              s.raised, s.raised_obstacle, s.flat, s.flat_floor, s.flat_obstacle, s.reachable_raised, g.times.total_ms);
+  ASSERT_GT(s.raised, 50) << what;
+  EXPECT_GE(s.raised_obstacle, 0.99 * s.raised) << what;  // the objects are obstacles
+  ASSERT_GT(s.flat, 500) << what;
+  EXPECT_GE(s.flat_floor, 0.97 * s.flat) << what;  // level floor is floor (the 4-5 mm carpet edge included)
+  EXPECT_LE(s.flat_obstacle, 0.005 * s.flat) << what;
+  EXPECT_EQ(s.reachable_raised, 0) << what;
+}
+
+Plane plane(double a, double b, double c, double d)
+{
+  return Plane::fromCoefficients(a, b, c, d);
+}
+
+TEST(RealFrames, MilkCartonBottlesOnCarpet)
+{
+  OrganizedCloud cloud;
+  std::string error;
+  ASSERT_TRUE(readPcdCloud(kData + "pcl_milk_cartoon_all_small_clorox.pcd", cloud, &error)) << error;
+  FloorClassifier classifier;
+  expectObjectsAndFloor(classifier.classify(cloud, baseFromCamera(plane(0.0044, -0.8207, -0.5714, 0.465))), "milk");
+}
+
+TEST(RealFrames, GrabberFrameCloudAndDepthAgree)
+{
+  const Plane reference = plane(0.0719, -0.6921, -0.7183, 0.715);
+  OrganizedCloud cloud;
+  std::string error;
+  ASSERT_TRUE(readPcdCloud(kData + "pcl_grabber_frame_20121214T142255.814212.pcd", cloud, &error)) << error;
+  FloorClassifier by_cloud;
+  const ClassifiedGrid& a = by_cloud.classify(cloud, baseFromCamera(reference));
+  expectObjectsAndFloor(a, "grabber cloud");
+
+  DepthImage16 depth;
+  ASSERT_TRUE(readDepthImage(kData + "pcl_grabber_frame_20121214T142255.814212_depth.tiff", depth, &error)) << error;
+  CameraIntrinsics k;
+  k.fx = k.fy = 525.0;
+  k.cx = 320.0;
+  k.cy = 240.0;
+  k.width = depth.width;
+  k.height = depth.height;
+  FloorClassifier by_depth;
+  const ClassifiedGrid& b = by_depth.classify(depth.view(), k, baseFromCamera(reference));
+  expectObjectsAndFloor(b, "grabber depth");
+  int differences = 0, known = 0;
+  for (int i = 0; i < a.classes.size(); ++i)
+  {
+    known += a.classes.data()[i] != id(FloorClass::kUnknown) ? 1 : 0;
+    differences += a.classes.data()[i] != b.classes.data()[i] ? 1 : 0;
+  }
+  EXPECT_LT(differences, 0.05 * known);  // same frame, (almost) the same points
+}
+
+TEST(RealFrames, StaircaseRisersAreObstaclesAndTreadsUnreachable)
+{
+  DepthImage16 depth;
+  std::string error;
+  ASSERT_TRUE(readDepthImage(kData + "stairperc_0001_depth.png", depth, &error)) << error;
+  CameraIntrinsics k;  // Kinect v2 (MANIFEST.md: intrinsics not shipped, typical values)
+  k.fx = k.fy = 365.0;
+  k.cx = 256.0;
+  k.cy = 212.0;
+  k.width = depth.width;
+  k.height = depth.height;
+  OrganizedCloud cloud;
+  depthToCloud(depth.view(), k, cloud);
+  const CalibrationResult calibration = calibrate(cloud);
+  ASSERT_TRUE(calibration.ok) << calibration.reason;
+  EXPECT_NEAR(calibration.height_m, 0.58, 0.03);  // MANIFEST: floor ~0.58 m below the camera
+  FloorClassifier classifier;
+  const ClassifiedGrid& g = classifier.classify(depth.view(), k, baseFromCamera(calibration.plane));
+  const RealScore s = score(g);
+  std::printf("stairs: raised %d (obstacle %d), reachable raised %d; %.2f ms\n", s.raised, s.raised_obstacle,
+              s.reachable_raised, g.times.total_ms);
+  ASSERT_GT(s.raised, 500);
+  EXPECT_GE(s.raised_obstacle, 0.99 * s.raised);  // risers and treads
+  EXPECT_EQ(s.reachable_raised, 0);
+  // The floor in front of the first riser (0.4-0.5 m ahead) is floor.
+  int r = 0, c = 0;
+  ASSERT_TRUE(g.geometry.cellOf(0.42, 0.0, r, c));
+  EXPECT_EQ(g.classes(r, c), id(FloorClass::kFloor));
+}
+
+}  // namespace
+}  // namespace floor_features
