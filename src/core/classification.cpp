@@ -70,6 +70,9 @@ std::string ClassifierParams::validate() const
   positive(max_height_m, "max_height_m");
   positive(level_tolerance_m, "level_tolerance_m");
   positive(bump_max_height_m, "bump_max_height_m");
+  positive(bump_min_height_m, "bump_min_height_m");
+  if (!(std::isfinite(bump_margin_m) && bump_margin_m >= 0.0))
+    why << "bump_margin_m must not be negative; ";
   positive(island_reference_radius_m, "island_reference_radius_m");
   positive(robot_half_width_m, "robot_half_width_m");
   positive(seed_depth_m, "seed_depth_m");
@@ -488,6 +491,7 @@ void FloorClassifier::runStages(const ViewModel* view)
   judgeRegions(view);
   joinRimsToRaisedRegions();
   enclosedBumpsToObstacles();
+  dilateBumps();
   float* ramp_slope = L[layers::kRampSlope].data();
   float* ramp_direction = L[layers::kRampDirection].data();
   float* class_layer = L[layers::kClass].data();
@@ -665,9 +669,15 @@ void FloorClassifier::markBelowFloorAndSteep()
   float* hazard = grid_.layers[layers::kHazard].data();
   const float steep = static_cast<float>(params_.ramp_slope_max_rad);
   const float drop = static_cast<float>(params_.drop_depth_m);
-  const float bump = static_cast<float>(params_.bump_gradient_m);
   const float bump_max = static_cast<float>(params_.bump_max_height_m);
   const float residual_sigmas = static_cast<float>(params_.residual_noise_sigmas);
+  const float bump_min = static_cast<float>(params_.bump_min_height_m);
+  // The mean filter rounds the kink at a ramp's foot and top by up to tan(slope) window / 8 (half the window
+  // of a box filter over a corner); on sloped ground that much residual is the filter, not an object.
+  const float sloped = static_cast<float>(0.5 * params_.ramp_slope_min_rad);
+  const float kink =
+      std::max(bump_min, static_cast<float>(std::tan(params_.ramp_slope_max_rad) * (2 * half_window_cells_ + 1) *
+                                            params_.grid.resolution_m / 8.0));
 
   // A ramp is one surface: where enough of it is too steep, all of it is (the mean filter spreads the
   // kink at its foot over half a window, which would leave a drivable-looking strip at the start).
@@ -728,7 +738,7 @@ void FloorClassifier::markBelowFloorAndSteep()
         cls[i] = kObstacleId;
         hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
       }
-      else if (residual > std::max(bump, residual_sigmas * sigma[i]))
+      else if (residual > std::max(slope[i] > sloped ? kink : bump_min, residual_sigmas * sigma[i]))
         cls[i] = kBumpId;
     }
   }
@@ -787,6 +797,30 @@ void FloorClassifier::openMask(int radius)
       int area = 0;
       mask[i] = ((mask[i] & 1) && box(r, c, area) > 0.5) ? 1 : 0;
     }
+}
+
+void FloorClassifier::dilateBumps()
+{
+  // An object covering part of a cell moves its mean by that part only: the cells beside a bump may hold
+  // some of it. They become bump too (still drivable, but the planner sees the object's full extent).
+  const int passes = std::max(0, static_cast<int>(std::lround(params_.bump_margin_m / params_.grid.resolution_m)));
+  std::uint8_t* cls = grid_.classes.data();
+  int* grow = scratch_b_.data();
+  for (int pass = 0; pass < passes; ++pass)
+  {
+    int num_grow = 0;
+    for (int c = 0; c < cols_; ++c)
+      for (int r = 0; r < rows_; ++r)
+      {
+        const int i = r + c * rows_;
+        if (isLevelCandidate(cls[i]) &&
+            ((r > 0 && cls[i - 1] == kBumpId) || (r + 1 < rows_ && cls[i + 1] == kBumpId) ||
+             (c > 0 && cls[i - rows_] == kBumpId) || (c + 1 < cols_ && cls[i + rows_] == kBumpId)))
+          grow[num_grow++] = i;
+      }
+    for (int k = 0; k < num_grow; ++k)
+      cls[grow[k]] = kBumpId;
+  }
 }
 
 void FloorClassifier::enclosedBumpsToObstacles()

@@ -52,9 +52,14 @@ struct ClassifierParams
   /// The bump threshold is at least this many predicted cell sigmas: the thesis gradient of pure noise
   /// exceeds 8.3 sigma in 1 % of cells, 10.5 in 0.1 % (what blob suppression then removes).
   double bump_noise_sigmas = 8.0;
-  /// A floor cell standing out of the floor-only mean by more than max(bump_gradient_m, this many cell
+  /// A floor cell standing out of the floor-only mean by more than max(bump_min_height_m, this many cell
   /// sigmas) is a bump; by more than bump_max_height_m an obstacle.
   double residual_noise_sigmas = 4.0;
+  /// ... and by at least this [m]: above a 5 mm sill, below the 7.8 mm that a 20 mm cable straddling two
+  /// 2 cm cells leaves in each.
+  double bump_min_height_m = 0.006;
+  /// Floor cells this close to a bump become bump: the object may cover part of them [m] (rounded to cells).
+  double bump_margin_m = 0.01;
   /// Heights within this of the robot's floor nearby count as "the same level" when a region cut off
   /// from the robot by bump or obstacle edges is judged (box tops, stair treads) [m].
   double level_tolerance_m = 0.008;
@@ -193,6 +198,7 @@ private:
   void judgeRegions(const ViewModel* view);
   void joinRimsToRaisedRegions();
   void enclosedBumpsToObstacles();
+  void dilateBumps();
   int rampOpeningRadius() const;
   void openMask(int radius);  // binary opening of mask_ in place
   void countClasses();
