@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -103,9 +104,18 @@ bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* er
     };
     loaded.rms_m = root["rms_m"] ? optional("rms_m", 0.0) : optional("rms_mm", 0.0) / 1000.0;
     loaded.inlier_fraction = optional("inlier_fraction", 0.0);
-    loaded.floor_points = static_cast<std::size_t>(optional("floor_points", 0.0));
-    loaded.roi_points = static_cast<std::size_t>(optional("roi_points", 0.0));
-    loaded.frames = static_cast<int>(optional("frames", 0.0));
+    // Counts: a negative, huge or NaN value cannot be converted to an integer (undefined behaviour, found by
+    // fuzz/calibration_reader_fuzzer.cpp), so it makes the file bad instead.
+    auto count = [&optional](const char* key)
+    {
+      const double value = optional(key, 0.0);
+      if (!(value >= 0.0 && value <= 1e9))
+        throw YAML::Exception(YAML::Mark::null_mark(), std::string("'") + key + "' is not a count");
+      return value;
+    };
+    loaded.floor_points = static_cast<std::size_t>(count("floor_points"));
+    loaded.roi_points = static_cast<std::size_t>(count("roi_points"));
+    loaded.frames = static_cast<int>(count("frames"));
     loaded.angle_estimate_rad = root["angle_estimate_rad"] ? optional("angle_estimate_rad", 0.0)
                                                            : optional("angle_estimate_deg", 0.0) * kDegToRad;
     loaded.height_estimate_m = optional("height_estimate_m", 0.0);
@@ -151,6 +161,16 @@ bool saveCalibrationYaml(const std::string& path, const CalibrationResult& resul
   if (!out.good())
   {
     setError(error, std::string("cannot format the calibration: ") + out.GetLastError());
+    return false;
+  }
+  // The default place (~/.ros/floor_features/) may not exist yet on a new robot.
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code mkdir_error;
+  if (!parent.empty())
+    std::filesystem::create_directories(parent, mkdir_error);
+  if (mkdir_error)
+  {
+    setError(error, "cannot create '" + parent.string() + "': " + mkdir_error.message());
     return false;
   }
   std::ofstream file(path, std::ios::trunc);

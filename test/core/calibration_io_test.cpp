@@ -65,6 +65,26 @@ TEST(CalibrationIoTest, YamlRoundTrip)
   std::remove(path.c_str());
 }
 
+TEST(CalibrationIoTest, SaveCreatesMissingDirectories)
+{
+  // The nodelet's default file lives in ~/.ros/floor_features/, which a new robot does not have.
+  const std::string dir = tempPath("new_dir");
+  const std::string path = dir + "/nested/calibration.yaml";
+  std::string error;
+  ASSERT_TRUE(saveCalibrationYaml(path, sample(), &error)) << error;
+  CalibrationResult back;
+  EXPECT_TRUE(loadCalibrationYaml(path, back, &error)) << error;
+  std::remove(path.c_str());
+  std::remove((dir + "/nested").c_str());
+  std::remove(dir.c_str());
+  // A parent that is a file cannot become a directory: a reason, not a crash.
+  const std::string file = tempPath("plain_file");
+  writeText(file, "x");
+  EXPECT_FALSE(saveCalibrationYaml(file + "/calibration.yaml", sample(), &error));
+  EXPECT_FALSE(error.empty());
+  std::remove(file.c_str());
+}
+
 TEST(CalibrationIoTest, RefusesOtherVersionsAndBadFiles)
 {
   const std::string path = tempPath("bad.yaml");

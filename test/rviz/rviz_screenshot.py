@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""Runs Debian's rviz headless (Xvfb) with one of the package's configs on the running demo pipeline, takes a
+screenshot and checks that the thesis's class colours are on screen (the class image display shows them flat,
+unlit). The screenshot is kept in $ROS_HOME/floor_features_rviz_<config>.png for people to look at."""
+import os
+import shutil
+import subprocess
+import sys
+import time
+import unittest
+
+import rospy
+import rostest
+from PIL import Image
+
+# Thesis colours, as floorClassColour() in src/core/types.cpp.
+FLOOR = (120, 190, 255)
+OBSTACLE = (140, 0, 0)
+UNKNOWN = (0, 0, 110)
+
+
+def count_near(image, colour, tolerance=6):
+    pixels = image.convert('RGB').getdata()
+    return sum(1 for p in pixels if all(abs(p[i] - colour[i]) <= tolerance for i in range(3)))
+
+
+class RvizScreenshot(unittest.TestCase):
+    def setUp(self):
+        self.config = rospy.get_param('~config')
+        self.expect = rospy.get_param('~expect', 'classes')
+        self.display = ':%d' % (90 + os.getpid() % 9)
+        self.processes = []
+
+    def tearDown(self):
+        for process in reversed(self.processes):
+            process.terminate()
+            try:
+                process.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                process.kill()
+
+    def start(self, command, env=None):
+        process = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.processes.append(process)
+        return process
+
+    def test_class_colours_on_screen(self):
+        self.assertIsNotNone(shutil.which('Xvfb'), 'Xvfb is not installed')
+        self.start(['Xvfb', self.display, '-screen', '0', '1280x900x24', '-nolisten', 'tcp'])
+        time.sleep(2.0)
+        env = dict(os.environ, DISPLAY=self.display, LIBGL_ALWAYS_SOFTWARE='1')
+        rviz = self.start(['rosrun', 'rviz', 'rviz', '-d', self.config], env=env)
+        # Let rviz start, subscribe and draw a few frames (the pipeline calibrates meanwhile).
+        deadline = time.time() + 60.0
+        shot = os.path.join(os.environ.get('ROS_HOME', '/tmp'), 'floor_features_rviz_%s.png' %
+                            os.path.splitext(os.path.basename(self.config))[0])
+        best = None
+        while time.time() < deadline:
+            time.sleep(5.0)
+            self.assertIsNone(rviz.poll(), 'rviz exited with %s' % rviz.returncode)
+            subprocess.run(['/usr/bin/import', '-display', self.display, '-window', 'root', shot], check=True,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=30)
+            image = Image.open(shot)
+            counts = {name: count_near(image, colour) for name, colour in
+                      (('floor', FLOOR), ('obstacle', OBSTACLE), ('unknown', UNKNOWN))}
+            best = counts
+            if self.expect == 'classes' and counts['floor'] > 2000 and counts['obstacle'] > 50:
+                break
+            if self.expect == 'window' and image.getbbox() is not None:
+                break
+        rospy.loginfo('rviz screenshot %s: %s', shot, best)
+        if self.expect == 'classes':
+            self.assertGreater(best['floor'], 2000, 'no floor colour on screen: %s' % best)
+            self.assertGreater(best['obstacle'], 50, 'no obstacle colour on screen: %s' % best)
+        else:
+            colours = len(set(Image.open(shot).convert('RGB').getdata()))
+            self.assertGreater(colours, 50, 'the rviz window looks empty (%d colours)' % colours)
+
+
+if __name__ == '__main__':
+    rospy.init_node('rviz_screenshot')
+    rostest.rosrun('floor_features', 'rviz_screenshot', RvizScreenshot, sys.argv)
