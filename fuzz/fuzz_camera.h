@@ -1,0 +1,50 @@
+// Shared by the message conversion targets: the camera pose the classifier gets (a calibrated camera 1 m
+// above the floor, pitched 40 deg down, as in the scene library), and the safety property every frame
+// must keep: with no valid point in the input, no cell may be anything but unknown.
+#pragma once
+
+#include "floor_features/core/classification.h"
+#include "floor_features/core/pose.h"
+
+#include <cmath>
+
+namespace floor_features
+{
+namespace fuzz
+{
+inline Eigen::Isometry3d fuzzBaseFromCamera()
+{
+  const double pitch_rad = 40.0 * M_PI / 180.0;
+  Plane floor;
+  floor.normal = Eigen::Vector3d(0.0, -std::cos(pitch_rad), -std::sin(pitch_rad));  // toward the camera
+  floor.d = 1.0;                                                                    // camera height [m]
+  return baseFromCamera(floor);
+}
+
+// 5 cm cells instead of 2: the same stages on a sixth of the cells, so the fuzzer runs six times as many inputs.
+inline ClassifierParams fuzzParams()
+{
+  ClassifierParams params;
+  params.grid.resolution_m = 0.05;
+  return params;
+}
+
+inline void checkGrid(const ClassifiedGrid& grid, bool any_valid_point)
+{
+  int counted = 0;
+  for (int c = 0; c < kNumFloorClasses; ++c)
+    counted += grid.class_counts[c];
+  if (counted != grid.classes.size())
+    __builtin_trap();
+  for (Eigen::Index i = 0; i < grid.classes.size(); ++i)
+  {
+    if (grid.classes(i) >= kNumFloorClasses)
+      __builtin_trap();
+    // Nothing drivable (or any class at all) without evidence.
+    if (!any_valid_point && grid.classes(i) != static_cast<std::uint8_t>(FloorClass::kUnknown))
+      __builtin_trap();
+  }
+}
+
+}  // namespace fuzz
+}  // namespace floor_features

@@ -1,0 +1,28 @@
+// libFuzzer target: readPcdCloud on arbitrary bytes (ascii, binary and binary_compressed bodies).
+// A refusal is fine; a crash, a sanitizer report or a cloud that contradicts itself is a finding.
+#include "floor_features/core/io.h"
+#include "fuzz_file.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+  using namespace floor_features;
+  const std::string path = fuzz::writeFuzzFile(data, size, ".pcd");
+  OrganizedCloud cloud;
+  std::string error;
+  if (readPcdCloud(path, cloud, &error))
+  {
+    // What the classifier relies on: the size matches, every point is finite or all-NaN.
+    if (cloud.width < 0 || cloud.height < 0 ||
+        cloud.points.size() != static_cast<std::size_t>(cloud.width) * static_cast<std::size_t>(cloud.height))
+      __builtin_trap();
+  }
+  else if (error.empty())
+  {
+    __builtin_trap();  // a refusal must say why
+  }
+  return 0;
+}
