@@ -476,7 +476,7 @@ void FloorClassifier::runStages(const ViewModel* view)
   // ramp mask drops features narrower than ramp_min_width_m.
   std::uint8_t* mask = mask_.data();
   for (int i = 0; i < n; ++i)
-    mask[i] = (cls[i] == kFloorId && slope[i] > ramp_min) ? 1 : 0;
+    mask[i] = ((cls[i] == kFloorId && slope[i] > ramp_min) || cls[i] == kBumpId) ? 1 : 0;  // bumps: as set
   openMask(rampOpeningRadius());
   for (int i = 0; i < n; ++i)
     if (cls[i] == kFloorId && mask[i])
@@ -686,36 +686,53 @@ void FloorClassifier::markBelowFloorAndSteep()
   std::fill(seen, seen + n, 0);
   const int min_steep = minBumpCells();
   std::uint8_t* mask = mask_.data();
+  // Bump cells (noise, the kink) count as set for the opening, so that they do not erode the surface away.
   for (int i = 0; i < n; ++i)
-    mask[i] = (cls[i] == kRampId && slope[i] > steep) ? 1 : 0;
+    mask[i] = ((cls[i] == kRampId && slope[i] > steep) || cls[i] == kBumpId) ? 1 : 0;
   openMask(rampOpeningRadius());
-  for (int seed = 0; seed < n; ++seed)
+  for (int i = 0; i < n; ++i)
+    mask[i] = (mask[i] && cls[i] == kRampId) ? 1 : 0;
+  // Two passes: the second takes in ramp surfaces that only touch a too-steep one (its gentle foot).
+  for (int pass = 0; pass < 2; ++pass)
   {
-    if (cls[seed] != kRampId || seen[seed])
-      continue;
-    int head = 0, tail = 0, too_steep = 0;
-    queue[tail++] = seed;
-    seen[seed] = 1;
-    while (head < tail)
+    if (pass == 1)
+      std::fill(seen, seen + n, 0);
+    for (int seed = 0; seed < n; ++seed)
     {
-      const int i = queue[head++];
-      too_steep += mask[i];
-      const int r = i % rows_, c = i / rows_;
-      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                  c + 1 < cols_ ? i + rows_ : -1 };
-      for (int j : neighbours)
-        if (j >= 0 && !seen[j] && cls[j] == kRampId)
+      if (cls[seed] != kRampId || seen[seed])
+        continue;
+      // Through bump cells too: noise or the kink at the foot can part the gentle start from the steep rest.
+      int head = 0, tail = 0, too_steep = 0;
+      queue[tail++] = seed;
+      seen[seed] = 1;
+      while (head < tail)
+      {
+        const int i = queue[head++];
+        too_steep += mask[i];
+        const int r = i % rows_, c = i / rows_;
+        const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
+                                    c + 1 < cols_ ? i + rows_ : -1 };
+        if (pass == 1)
+          for (int j : neighbours)
+            if (j >= 0 && cls[j] == kObstacleId && hazard[j] == static_cast<float>(HazardCode::kSteepRamp))
+              too_steep = n;
+        for (int j : neighbours)
+          if (j >= 0 && !seen[j] && (cls[j] == kRampId || cls[j] == kBumpId))
+          {
+            seen[j] = 1;
+            queue[tail++] = j;
+          }
+      }
+      int ramp_cells = 0;
+      for (int k = 0; k < tail; ++k)
+        ramp_cells += cls[queue[k]] == kRampId ? 1 : 0;
+      if (too_steep >= std::max(min_steep, ramp_cells / 10))
+        for (int k = 0; k < tail; ++k)
         {
-          seen[j] = 1;
-          queue[tail++] = j;
+          cls[queue[k]] = kObstacleId;
+          hazard[queue[k]] = static_cast<float>(HazardCode::kSteepRamp);
         }
     }
-    if (too_steep >= std::max(min_steep, tail / 10))
-      for (int k = 0; k < tail; ++k)
-      {
-        cls[queue[k]] = kObstacleId;
-        hazard[queue[k]] = static_cast<float>(HazardCode::kSteepRamp);
-      }
   }
 
   for (int i = 0; i < n; ++i)
@@ -916,6 +933,38 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
         frontier[num_frontier++] = i;
     }
 
+  int* deferred = scratch_a_.data();
+  float* deferred_range = reinterpret_cast<float*>(scratch_a_.data() + rows_ * cols_);
+  int num_deferred = 0;
+  auto markEdge = [&](int i, double range)
+  {
+    const int r = i % rows_, c = i / rows_;
+    cls[i] = kObstacleId;
+    hazard[i] = static_cast<float>(HazardCode::kDropEdge);
+    // The edge itself is the danger (thesis: "the edges of stairs, going up and going down"), and depth
+    // noise spills floor points a little past it: the drivable cells across the edge join it, for
+    // drop_edge_margin_m and then for as long as they hold fewer points than level floor there would.
+    const double expected_points = resolution * resolution * k.fx * k.fy * camera_height / (range * range * range);
+    const int margin_cells = std::max(1, static_cast<int>(std::lround(params_.drop_edge_margin_m / resolution)));
+    const int steps[4][3] = { { -1, 0, -1 }, { 1, 0, 1 }, { 0, -1, -rows_ }, { 0, 1, rows_ } };
+    for (const auto& step : steps)
+    {
+      int rr = r, cc = c;
+      for (int k_back = 1; k_back <= margin_cells + 2; ++k_back)
+      {
+        rr += step[0];
+        cc += step[1];
+        if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_)
+          break;
+        const int j = rr + cc * rows_;
+        if (!isDrivable(cls[j]) || (k_back > margin_cells && count_[j] >= 0.5 * expected_points))
+          break;
+        cls[j] = kObstacleId;
+        hazard[j] = static_cast<float>(HazardCode::kDropEdge);
+      }
+    }
+  };
+
   for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
   {
     const int i = frontier[k_cell];
@@ -953,9 +1002,11 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     const double v = k.fy * in_camera.y() / in_camera.z() + k.cy;
     // A cell's points may come from anywhere in its footprint, and the sensor's blank border is ragged.
     const double margin_px = params_.image_margin_px + 0.5 * focal * resolution / in_camera.z();
-    if (u < col_begin + margin_px || u > col_end - 1 - margin_px || v < row_begin + margin_px ||
-        v > row_end - 1 - margin_px)
+    if (u < col_begin || u > col_end - 1 || v < row_begin || v > row_end - 1)
       continue;
+    // Within the ragged border the evidence is weak on its own; it counts where an edge found inside leads.
+    const bool inside_margin = !(u < col_begin + margin_px || u > col_end - 1 - margin_px ||
+                                 v < row_begin + margin_px || v > row_end - 1 - margin_px);
     // Shadow of something standing up between the eye (or the projector) and this floor point?
     bool shadowed = false;
     for (const Eigen::Vector3d& source : sources)
@@ -977,34 +1028,29 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
       if (shadowed)
         break;
     }
-    if (!shadowed)
+    if (shadowed)
+      continue;
+    if (inside_margin)
+      markEdge(i, range);
+    else
     {
-      cls[i] = kObstacleId;
-      hazard[i] = static_cast<float>(HazardCode::kDropEdge);
-      // The edge itself is the danger (thesis: "the edges of stairs, going up and going down"), and depth
-      // noise spills floor points a little past it: the drivable cells across the edge join it, for
-      // drop_edge_margin_m and then for as long as they hold fewer points than level floor there would.
-      const double expected_points = resolution * resolution * k.fx * k.fy * camera_height / (range * range * range);
-      const int margin_cells = std::max(1, static_cast<int>(std::lround(params_.drop_edge_margin_m / resolution)));
-      const int steps[4][3] = { { -1, 0, -1 }, { 1, 0, 1 }, { 0, -1, -rows_ }, { 0, 1, rows_ } };
-      for (const auto& step : steps)
-      {
-        int rr = r, cc = c;
-        for (int k_back = 1; k_back <= margin_cells + 2; ++k_back)
-        {
-          rr += step[0];
-          cc += step[1];
-          if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_)
-            break;
-          const int j = rr + cc * rows_;
-          if (!isDrivable(cls[j]) || (k_back > margin_cells && count_[j] >= 0.5 * expected_points))
-            break;
-          cls[j] = kObstacleId;
-          hazard[j] = static_cast<float>(HazardCode::kDropEdge);
-        }
-      }
+      deferred[num_deferred] = i;
+      deferred_range[num_deferred++] = static_cast<float>(range);
     }
   }
+  // The edge goes on into the border where it was found inside it.
+  for (int pass = 0; pass < 4; ++pass)
+    for (int d = 0; d < num_deferred; ++d)
+    {
+      const int i = deferred[d];
+      if (cls[i] != kUnknown)
+        continue;
+      const int r = i % rows_, c = i / rows_;
+      const auto edge = static_cast<float>(HazardCode::kDropEdge);
+      if ((r > 0 && hazard[i - 1] == edge) || (r + 1 < rows_ && hazard[i + 1] == edge) ||
+          (c > 0 && hazard[i - rows_] == edge) || (c + 1 < cols_ && hazard[i + rows_] == edge))
+        markEdge(i, deferred_range[d]);
+    }
 }
 
 void FloorClassifier::judgeRegions(const ViewModel* view)

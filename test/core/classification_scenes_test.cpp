@@ -102,9 +102,62 @@ TEST_P(SceneLibrary, MeetsTheTargets)
                 kFramesPerScene);
   printTable(title, scores);
   ASSERT_GE(scores.size(), 17u);
+  if (resolution != 0.02)
+    return;  // the targets hold for the default cells; 1 cm is printed for comparison (see the README note)
+  for (const auto& entry : scores)
+  {
+    const test::SceneScore& s = entry.second;
+    const std::string& name = entry.first;
+    const bool has_ramp = s.classes[2].truth > 1000;
+    const bool sloped = has_ramp || name.find("ramp") != std::string::npos;  // also the too-steep one
+    // Safety: no obstacle, hole or drop reachable through drivable cells, up to single cells where the
+    // truth's edge and ours fall in neighbouring cells at the border of the view.
+    EXPECT_LE(s.reachable_obstacle_core, 0.0005 * s.visible) << name;
+    // Bumps are never obstacles.
+    EXPECT_EQ(s.truth_bump_as_obstacle, 0) << name;
+    // Floor recall within 3 m (on ramp scenes the mean filter blurs the floor-ramp border by half a window).
+    EXPECT_GE(s.floorRecall3m(), sloped ? 0.85 : 0.95) << name;
+    if (has_ramp)
+    {
+      EXPECT_GE(s.classes[2].recall(), 0.8) << name;  // 1:12 or steeper (fig59-62: 6 deg)
+    }
+  }
+  const test::SceneScore& level = scores.at("level_floor");
+  EXPECT_LE(level.classes[4].predicted, 0.005 * level.visible);  // false obstacles on plain floor
+  const test::SceneScore& sill = scores.at("door_sill_5mm");
+  EXPECT_LE(sill.classes[4].predicted, 0.005 * sill.visible);
+  const test::SceneScore& foot = scores.at("foot_30mm");
+  EXPECT_GE(foot.classes[4].recall(), 0.95);                              // found ...
+  EXPECT_LE(foot.truth_obstacle_as_floor, 0.01 * foot.classes[4].truth);  // ... and (but for a rim cell) never floor
+  EXPECT_GE(scores.at("ramp_too_steep").classes[4].recall(), 0.95);       // a 12 deg ramp is an obstacle
 }
 
 INSTANTIATE_TEST_SUITE_P(Resolutions, SceneLibrary, ::testing::Values(0.02, 0.01));
+
+// The sill itself, cell by cell: 5 mm is floor.
+TEST(SceneLibraryCells, DoorSillStaysFloor)
+{
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/door_sill_5mm.yaml", scene, &error)) << error;
+  FloorClassifier classifier;
+  SimulatedFrame frame;
+  for (int f = 0; f < kFramesPerScene; ++f)
+  {
+    renderFrame(scene, frame, static_cast<std::uint64_t>(f));
+    const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+    int cells = 0, floor = 0;
+    for (double x = 1.54; x <= 1.66; x += 0.02)
+      for (double y = -0.58; y <= 0.58; y += 0.02)
+      {
+        int r = 0, c = 0;
+        ASSERT_TRUE(grid.geometry.cellOf(x, y, r, c));
+        ++cells;
+        floor += grid.classes(r, c) == static_cast<std::uint8_t>(FloorClass::kFloor) ? 1 : 0;
+      }
+    EXPECT_GE(floor, 0.98 * cells) << "frame " << f;
+  }
+}
 
 }  // namespace
 }  // namespace floor_features
