@@ -3,6 +3,7 @@
 set -euo pipefail
 source "$(dirname "$0")/env.sh"
 jobs="${JOBS:-2}"
+mkdir -p "$FLOOR_FEATURES_ROOT/build"
 cmake -S "$FLOOR_FEATURES_ROOT" -B "$FLOOR_FEATURES_BUILD" \
   -DPYTHON_EXECUTABLE=/usr/bin/python3 \
   -DCATKIN_DEVEL_PREFIX="$FLOOR_FEATURES_BUILD/devel" \

@@ -26,6 +26,8 @@ PACKAGES=(
   libpng-dev libtiff-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # rviz headless for the screenshot tests
+  rviz xvfb xauth libgl1-mesa-dri imagemagick python3-pil
 )
 
 if [ ! -r /etc/os-release ]; then
