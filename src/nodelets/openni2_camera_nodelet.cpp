@@ -144,6 +144,10 @@ private:
     }
     else
     {
+      if (!frame.fov_reported && !fov_warned_.exchange(true))
+        NODELET_WARN(
+            "OpenNI2: the device reports no field of view; camera_info uses the nominal 58 x 45 deg "
+            "(set ~camera_info_url for a calibration)");
       info = cameraInfoFromFieldOfView(frame.width, frame.height, frame.horizontal_fov_rad, frame.vertical_fov_rad,
                                        stamp, frame_id_);
     }
@@ -188,6 +192,7 @@ private:
   ros::Timer diagnostics_timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   std::atomic<unsigned long> frames_published_ { 0 };
+  std::atomic<bool> fov_warned_ { false };
   unsigned long frames_at_last_diagnosis_ = 0;
 };
 

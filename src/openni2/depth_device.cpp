@@ -2,12 +2,15 @@
 
 #include <OpenNI.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
 #include <sstream>
+#include <thread>
 
 namespace floor_features
 {
@@ -37,6 +40,15 @@ void releaseSdk()
   std::lock_guard<std::mutex> lock(g_sdk_mutex);
   if (g_sdk_users > 0 && --g_sdk_users == 0)
     openni::OpenNI::shutdown();
+}
+
+// PrimeSense / Kinect v1 depth camera, for drivers that report no field of view (DummyDevice, some recordings).
+constexpr double kNominalHorizontalFovRad = 58.0 * M_PI / 180.0;
+constexpr double kNominalVerticalFovRad = 45.0 * M_PI / 180.0;
+
+bool usableFov(double fov_rad)
+{
+  return std::isfinite(fov_rad) && fov_rad > 0.0 && fov_rad < M_PI;
 }
 
 bool endsWith(const std::string& text, const std::string& suffix)
@@ -97,6 +109,9 @@ struct DepthDevice::Impl : public openni::VideoStream::NewFrameListener,
   FrameCallback on_frame;
   double hfov_rad = 0.0;
   double vfov_rad = 0.0;
+  bool fov_reported = false;
+  int fps = 30;
+  std::chrono::steady_clock::time_point stopped_at;
 
   void onNewFrame(openni::VideoStream& source) override
   {
@@ -111,6 +126,7 @@ struct DepthDevice::Impl : public openni::VideoStream::NewFrameListener,
     out.device_timestamp_us = frame.getTimestamp();
     out.horizontal_fov_rad = hfov_rad;
     out.vertical_fov_rad = vfov_rad;
+    out.fov_reported = fov_reported;
     std::lock_guard<std::mutex> lock(callback_mutex);
     if (on_frame && out.data != nullptr)
       on_frame(out);
@@ -159,7 +175,7 @@ bool DepthDevice::open(const std::string& device_id, std::string* error)
   {
     openni::Array<openni::DeviceInfo> infos;
     openni::OpenNI::enumerateDevices(&infos);
-    if (infos.getSize() == 0)
+    if (infos.getSize() == 0 && (device_id.empty() || device_id[0] == '#'))
     {
       if (error)
         *error =
@@ -205,15 +221,21 @@ bool DepthDevice::open(const std::string& device_id, std::string* error)
       }
       if (uri.empty())
       {
-        if (error)
-          *error = "no connected OpenNI2 device has URI or serial '" + device_id + "'";
-        close();
-        return false;
+        // Drivers also open URIs they never enumerate (DummyDevice's "Dummy"): ask them all.
+        if (impl_->device.open(device_id.c_str()) != openni::STATUS_OK)
+        {
+          if (error)
+            *error = "no OpenNI2 device has URI or serial '" + device_id + "' (" + std::to_string(infos.getSize()) +
+                     " connected)";
+          close();
+          return false;
+        }
+        uri = device_id;
       }
     }
   }
 
-  if (impl_->device.open(uri.c_str()) != openni::STATUS_OK)
+  if (!impl_->device.isValid() && impl_->device.open(uri.c_str()) != openni::STATUS_OK)
   {
     if (error)
       *error = "cannot open '" + uri + "': " + openni::OpenNI::getExtendedError();
@@ -275,7 +297,13 @@ bool DepthDevice::start(const DepthMode& mode, FrameCallback on_frame, std::stri
     if (best < 0 || std::abs(modes[i].getFps() - mode.fps) < std::abs(modes[best].getFps() - mode.fps))
       best = i;
   }
-  if (best >= 0)
+  const openni::VideoMode current = impl_->stream.getVideoMode();
+  const bool already = best >= 0 && current.getResolutionX() == modes[best].getResolutionX() &&
+                       current.getResolutionY() == modes[best].getResolutionY() &&
+                       current.getFps() == modes[best].getFps() &&
+                       current.getPixelFormat() == modes[best].getPixelFormat();
+  // Only change what differs: some drivers (DummyDevice) implement no mode change at all.
+  if (best >= 0 && !already)
   {
     if (impl_->stream.setVideoMode(modes[best]) != openni::STATUS_OK)
     {
@@ -284,7 +312,7 @@ bool DepthDevice::start(const DepthMode& mode, FrameCallback on_frame, std::stri
       return false;
     }
   }
-  else if (impl_->device.getPlaybackControl() == nullptr)
+  else if (best < 0 && impl_->device.getPlaybackControl() == nullptr)
   {
     if (error)
       *error = "the device has no millimetre depth mode " + mode.toString();
@@ -292,6 +320,13 @@ bool DepthDevice::start(const DepthMode& mode, FrameCallback on_frame, std::stri
   }
   impl_->hfov_rad = impl_->stream.getHorizontalFieldOfView();
   impl_->vfov_rad = impl_->stream.getVerticalFieldOfView();
+  impl_->fov_reported = usableFov(impl_->hfov_rad) && usableFov(impl_->vfov_rad);
+  if (!impl_->fov_reported)
+  {
+    impl_->hfov_rad = kNominalHorizontalFovRad;
+    impl_->vfov_rad = kNominalVerticalFovRad;
+  }
+  impl_->fps = best >= 0 ? modes[best].getFps() : mode.fps;
   {
     std::lock_guard<std::mutex> lock(impl_->callback_mutex);
     impl_->on_frame = std::move(on_frame);
@@ -319,6 +354,7 @@ void DepthDevice::stop()
   {
     impl_->stream.removeNewFrameListener(impl_.get());
     impl_->stream.stop();
+    impl_->stopped_at = std::chrono::steady_clock::now();
   }
   std::lock_guard<std::mutex> lock(impl_->callback_mutex);
   impl_->on_frame = nullptr;
@@ -329,6 +365,13 @@ void DepthDevice::close()
   stop();
   if (impl_->stream_created)
   {
+    // Some drivers' stop() returns before their frame thread has seen it (DummyDevice sleeps a frame period,
+    // then reads a flag in the stream object): destroying the stream, or unloading the driver with the
+    // last SDK user, under that thread crashes the process. Two frame periods after stop() it has left.
+    const auto quiet = impl_->stopped_at + std::chrono::microseconds(2000000 / std::max(1, impl_->fps));
+    if (impl_->stopped_at.time_since_epoch().count() != 0)
+      std::this_thread::sleep_until(quiet);
+    impl_->stopped_at = {};
     impl_->stream.destroy();
     impl_->stream_created = false;
   }

@@ -35,8 +35,9 @@ struct DepthFrame
   int height = 0;
   std::size_t stride_bytes = 0;
   std::uint64_t device_timestamp_us = 0;
-  double horizontal_fov_rad = 0.0;
-  double vertical_fov_rad = 0.0;
+  double horizontal_fov_rad = 0.0;  ///< [rad] the device's, or the nominal PrimeSense one when it reports none
+  double vertical_fov_rad = 0.0;    ///< [rad]
+  bool fov_reported = false;        ///< false: the fields of view above are the nominal 58 x 45 deg
 };
 
 struct DeviceSummary
@@ -59,8 +60,9 @@ public:
   /// The devices OpenNI2 sees now (empty, and why, when it cannot say).
   static std::vector<DeviceSummary> list(std::string* error);
 
-  /// `device_id`: "" = the first device, "#N" = the N-th (1-based), a URI, a serial number, or a path to
-  /// an .oni recording (replayed in a loop). Never blocks waiting for a device.
+  /// `device_id`: "" = the first device, "#N" = the N-th (1-based), a URI (also one no driver enumerates,
+  /// e.g. DummyDevice's "Dummy"), a serial number, or a path to an .oni recording (replayed in a loop).
+  /// Never blocks waiting for a device.
   bool open(const std::string& device_id, std::string* error);
   bool isOpen() const;
   /// True once the SDK reported the open device as unplugged.
