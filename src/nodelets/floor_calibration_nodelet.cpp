@@ -36,6 +36,10 @@ namespace floor_features
 namespace
 {
 constexpr double kRadToDeg = 180.0 / M_PI;
+// A driver's camera_link -> optical frame transform may reach the tf listener after our first frame; publishing
+// base_footprint -> optical frame before it arrives would give the optical frame two parents, and a static
+// transform cannot be taken back. So without a known parent, wait this long after start-up before assuming none.
+constexpr double kParentFrameWaitS = 1.5;
 
 std::string describe(const CalibrationResult& r)
 {
@@ -105,6 +109,7 @@ private:
       input_ = "depth";
     }
 
+    parent_wait_until_ = ros::WallTime::now() + ros::WallDuration(kParentFrameWaitS);
     tf_buffer_.reset(new tf2_ros::Buffer);
     tf_listener_.reset(new tf2_ros::TransformListener(*tf_buffer_, nh));
     plane_pub_ = pnh.advertise<FloorPlane>("plane", 1, true);
@@ -326,8 +331,11 @@ private:
     if (parent.empty())
     {
       std::string found;
-      if (tf_buffer_->_getParent(camera_frame_, ros::Time(0), found) && found != base_frame_)
+      const bool known = tf_buffer_->_getParent(camera_frame_, ros::Time(0), found);
+      if (known && found != base_frame_)
         parent = found;
+      if (!known && ros::WallTime::now() < parent_wait_until_)
+        return;  // the next frame tries again (transform_published_ stays false)
     }
     geometry_msgs::TransformStamped transform;
     if (!parent.empty())
@@ -404,7 +412,7 @@ private:
       status.add("rms [mm]", current_.rms_m * 1000.0);
       status.add("inlier fraction", current_.inlier_fraction);
       status.add("age [s]", current_.stamp_s > 0.0 ? ros::Time::now().toSec() - current_.stamp_s : -1.0);
-      status.add("tf published", transform_published_ ? "yes" : "no (waiting for a frame id)");
+      status.add("tf published", transform_published_ ? "yes" : "no (waiting for a frame and the camera's parent)");
     }
     if (drift_.ok)
     {
@@ -451,6 +459,7 @@ private:
   unsigned long frames_rejected_ = 0;
   DriftReport drift_;
   ros::Time last_drift_check_;
+  ros::WallTime parent_wait_until_;
   sensor_msgs::CameraInfo::ConstPtr camera_info_;
   OrganizedCloud cloud_;  // reused; the depth callback is not concurrent with itself
 
