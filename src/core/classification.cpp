@@ -79,6 +79,7 @@ std::string ClassifierParams::validate() const
   if (!(std::isfinite(ramp_min_width_m) && ramp_min_width_m >= 0.0))
     why << "ramp_min_width_m must not be negative; ";
   positive(drop_min_sampling, "drop_min_sampling");
+  positive(drop_probe_m, "drop_probe_m");
   if (!(std::isfinite(drop_edge_margin_m) && drop_edge_margin_m >= 0.0))
     why << "drop_edge_margin_m must not be negative; ";
   if (!(bump_gradient_m < obstacle_gradient_m))
@@ -95,6 +96,7 @@ std::string ClassifierParams::validate() const
   if (fill_max_iterations < 0)
     why << "fill_max_iterations must not be negative; ";
   if (!(std::isfinite(depth_noise_per_m) && depth_noise_per_m >= 0.0) ||
+      !(std::isfinite(depth_step_per_m) && depth_step_per_m >= 0.0) ||
       !(std::isfinite(bump_noise_sigmas) && bump_noise_sigmas >= 0.0))
     why << "depth_noise_per_m and bump_noise_sigmas must not be negative; ";
   if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
@@ -556,7 +558,11 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
         const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
         const double height = std::max(0.05, camera.z() - h[i]);
         const double range = std::sqrt((centre - camera.head<2>()).squaredNorm() + height * height);
-        sigma = static_cast<float>(params_.depth_noise_per_m * range * height / std::sqrt(std::max(1, count_[i])));
+        // Noise averages down over the cell's points; the depth quantisation (steps of q z^2, the same for
+        // neighbouring pixels) does not: step / sqrt(12) of it stays, seen vertically as H / r of it.
+        const double noise = params_.depth_noise_per_m * range * height / std::sqrt(std::max(1, count_[i]));
+        const double quantum = params_.depth_step_per_m * range * height / std::sqrt(12.0);
+        sigma = static_cast<float>(std::sqrt(noise * noise + quantum * quantum));
         t = std::max(t, static_cast<float>(params_.bump_noise_sigmas) * sigma);
       }
       threshold[i] = t;
@@ -896,7 +902,11 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   const CameraIntrinsics& k = view.intrinsics;
   const double focal = std::min(k.fx, k.fy);
   const double resolution = params_.grid.resolution_m;
-  const double max_spacing = params_.drop_min_sampling * resolution;
+  // The gap that counts as evidence is at least drop_probe_m long (fine cells are sparsely hit far away even
+  // on level floor; a drop leaves a long gap).
+  const double probe = std::max(resolution, params_.drop_probe_m);
+  const int probe_cells = std::max(1, static_cast<int>(std::lround(probe / resolution)));
+  const double max_spacing = params_.drop_min_sampling * probe;
   // The structured-light projector sits beside the camera: floor it cannot light returns nothing either,
   // so shadow from its viewpoint is excused too (Kinect v1 baseline 7.5 cm; both sides, sign varies).
   const double projector_baseline_m = 0.075;
@@ -993,6 +1003,20 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     // below a cell does an empty cell mean "no floor" rather than "no ray happened to land here".
     if (range * range / (focal * camera_height) > max_spacing)
       continue;
+    if (probe_cells > 1)
+    {
+      // The gap must go on for the probe's length away from the floor.
+      const int dr = toward_known.x() > 0.0 ? 1 : (toward_known.x() < 0.0 ? -1 : 0);  // away: +row is -x
+      const int dc = toward_known.y() > 0.0 ? 1 : (toward_known.y() < 0.0 ? -1 : 0);
+      bool long_gap = true;
+      for (int k_out = 1; k_out < probe_cells && long_gap; ++k_out)
+      {
+        const int rr = r + dr * k_out, cc = c + dc * k_out;
+        long_gap = rr >= 0 && cc >= 0 && rr < rows_ && cc < cols_ && !std::isfinite(h[rr + cc * rows_]);
+      }
+      if (!long_gap)
+        continue;
+    }
     // The view test at the cell's own centre: the edge it shares with the floor may be inside the image
     // while the cell is outside (the side of the field of view).
     const Eigen::Vector3d in_camera = camera_from_base * Eigen::Vector3d(cell_centre.x(), cell_centre.y(), 0.0);

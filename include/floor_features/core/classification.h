@@ -49,6 +49,9 @@ struct ClassifierParams
   /// pose it predicts the height noise of every cell, so far, sparse cells need a larger gradient to be
   /// a bump. 0 disables the adaptation. Obstacles never use it: noise must not hide a real edge.
   double depth_noise_per_m = 1.6e-3;
+  /// Depth quantisation of the sensor, steps of k * z^2 (Kinect v1: 1/8 px of disparity at f b = 580 px x
+  /// 7.5 cm: 2.9e-3 /m); neighbouring pixels share a step, so a cell's mean keeps step / sqrt(12) of it.
+  double depth_step_per_m = 2.9e-3;
   /// The bump threshold is at least this many predicted cell sigmas: the thesis gradient of pure noise
   /// exceeds 8.3 sigma in 1 % of cells, 10.5 in 0.1 % (what blob suppression then removes).
   double bump_noise_sigmas = 8.0;
@@ -74,6 +77,7 @@ struct ClassifierParams
   /// A missing floor cell is evidence of a drop only where the pixel rays would sample the floor
   /// densely: predicted ray spacing on the floor below this fraction of a cell.
   double drop_min_sampling = 0.8;
+  double drop_probe_m = 0.02;        ///< ... of a gap at least this long (the cell, or more for cells under 2 cm) [m]
   double occlusion_margin_m = 0.02;  ///< a cell this close below a ray still blocks it (noise) [m]
   /// Drivable cells this far before a drop edge join it: depth noise spills floor points past the edge
   /// (sigma_z ~ 1.6e-3 z^2 is ~7 mm at 2 m) [m].
