@@ -1,5 +1,6 @@
 #include "floor_features/core/class_map.h"
 
+#include "floor_features/core/costmap.h"
 #include "floor_features/core/io.h"
 #include "floor_features/core/types.h"
 
@@ -63,8 +64,9 @@ bool writeClassMap(const std::string& yaml_path, const ClassIdMatrix& classes, c
 
   std::ofstream yaml(yaml_path);
   const std::string image_name = ids_path.substr(slash == std::string::npos ? 0 : slash + 1);
-  const double origin_x = geometry.center_m.x() - 0.5 * geometry.rows() * geometry.resolution_m;
-  const double origin_y = geometry.center_m.y() - 0.5 * geometry.cols() * geometry.resolution_m;
+  const OccupancyLayout layout = occupancyLayout(geometry);  // the lower-left corner, as the costmap's
+  const double origin_x = layout.origin_x_m;
+  const double origin_y = layout.origin_y_m;
   yaml << std::setprecision(9);
   yaml << "# floor_features class map (map_server format). Pixel values are class ids, not occupancy.\n"
        << "image: " << image_name << "\n"

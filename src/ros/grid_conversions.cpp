@@ -45,32 +45,19 @@ GridMapPtr toGridMapMessage(const ClassifiedGrid& grid, const std_msgs::Header& 
 }
 
 nav_msgs::OccupancyGridPtr toOccupancyGrid(const ClassifiedGrid& grid, const std_msgs::Header& header,
-                                           const ClassCosts& costs)
+                                           const CostmapValues& costs)
 {
   nav_msgs::OccupancyGridPtr map(new nav_msgs::OccupancyGrid);
-  const GridGeometry& geometry = grid.geometry;
-  const int rows = static_cast<int>(grid.classes.rows());  // along x, row 0 at max x
-  const int cols = static_cast<int>(grid.classes.cols());  // along y, col 0 at max y
+  const OccupancyLayout layout = occupancyLayout(grid.geometry);
   map->header = header;
   map->info.map_load_time = header.stamp;
-  map->info.resolution = static_cast<float>(geometry.resolution_m);
-  map->info.width = static_cast<std::uint32_t>(rows);
-  map->info.height = static_cast<std::uint32_t>(cols);
-  map->info.origin.position.x = geometry.center_m.x() - 0.5 * rows * geometry.resolution_m;
-  map->info.origin.position.y = geometry.center_m.y() - 0.5 * cols * geometry.resolution_m;
+  map->info.resolution = static_cast<float>(layout.resolution_m);
+  map->info.width = static_cast<std::uint32_t>(layout.width);
+  map->info.height = static_cast<std::uint32_t>(layout.height);
+  map->info.origin.position.x = layout.origin_x_m;
+  map->info.origin.position.y = layout.origin_y_m;
   map->info.origin.orientation.w = 1.0;
-  const std::int8_t by_class[kNumFloorClasses] = { costs.unknown, costs.floor, costs.ramp, costs.bump, costs.obstacle };
-  map->data.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
-  for (int col = 0; col < cols; ++col)
-  {
-    const std::size_t map_y = static_cast<std::size_t>(cols - 1 - col);
-    for (int row = 0; row < rows; ++row)
-    {
-      const std::uint8_t id = grid.classes(row, col);
-      map->data[map_y * static_cast<std::size_t>(rows) + static_cast<std::size_t>(rows - 1 - row)] =
-          id < kNumFloorClasses ? by_class[id] : costs.unknown;
-    }
-  }
+  floor_features::toOccupancyGrid(grid, costs, map->data);
   return map;
 }
 

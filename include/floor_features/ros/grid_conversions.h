@@ -3,6 +3,7 @@
 
 #include "floor_features/GridMap.h"
 #include "floor_features/core/classification.h"
+#include "floor_features/core/costmap.h"
 
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/Image.h>
@@ -15,20 +16,9 @@ namespace floor_features
 /// dim[1] "row_index"; the map's centre is `grid.geometry.center_m` in header.frame_id.
 GridMapPtr toGridMapMessage(const ClassifiedGrid& grid, const std_msgs::Header& header);
 
-/// Occupancy values of the classes in ~costmap (nav_msgs/OccupancyGrid: 0 free .. 100 lethal, -1 unknown).
-/// Ramps and bumps are drivable but cost more than level floor, so a planner prefers the floor.
-struct ClassCosts
-{
-  std::int8_t floor = 0;
-  std::int8_t ramp = 30;
-  std::int8_t bump = 60;
-  std::int8_t obstacle = 100;
-  std::int8_t unknown = -1;
-};
-
 /// OccupancyGrid with the map's x along base x and y along base y, origin at the (min x, min y) corner.
 nav_msgs::OccupancyGridPtr toOccupancyGrid(const ClassifiedGrid& grid, const std_msgs::Header& header,
-                                           const ClassCosts& costs = ClassCosts());
+                                           const CostmapValues& costs = CostmapValues());
 
 /// rgb8 image of the classes seen from above, in the thesis's colours: row 0 = far edge (+x),
 /// column 0 = left edge (+y), so the robot is at the bottom.
