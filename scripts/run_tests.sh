@@ -14,8 +14,11 @@ bash scripts/build.sh || exit 1
 results="$FLOOR_FEATURES_BUILD/test_results"
 rm -rf "$results" build/sanitize/test_results
 cmake --build "$FLOOR_FEATURES_BUILD" -j"${JOBS:-2}" --target tests || exit 1
+# catkin's setup scripts read unset variables.
+set +u
 # shellcheck disable=SC1091
 source "$FLOOR_FEATURES_BUILD/devel/setup.bash"
+set -u
 # rostests start their own master; one at a time (they share ports and the two cores).
 cmake --build "$FLOOR_FEATURES_BUILD" -j1 --target run_tests 2>&1 | tee build/run_tests.log | grep -E "^\[ROSTEST\]|^\[ RUN|FAILED|\[  PASSED|SUMMARY|Error" || true
 
