@@ -160,6 +160,10 @@ void FloorClassifier::allocate()
     v->assign(static_cast<std::size_t>(n), 0.0);
   smoothing_.second.assign(static_cast<std::size_t>(4 * n), 0.0);
   smoothing_.passable.assign(static_cast<std::size_t>(n), 0);
+  smoothing_.run_begin.assign(static_cast<std::size_t>(n), 0);
+  smoothing_.run_end.assign(static_cast<std::size_t>(n), 0);
+  smoothing_.row_prefix_a.assign(static_cast<std::size_t>(n + rows_), 0.0);
+  smoothing_.row_prefix_b.assign(static_cast<std::size_t>(n + rows_), 0.0);
   smoothing_.value.assign(static_cast<std::size_t>(n), 0.0);
   smoothing_.weight.assign(static_cast<std::size_t>(n), 0.0);
   smoothing_.prefix_sum.assign(static_cast<std::size_t>(std::max(rows_, cols_) + 1), 0.0);
@@ -927,6 +931,11 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   const int row_begin = view.valid_row_begin <= band ? view.valid_row_begin : 0;
   const int row_end = k.height - view.valid_row_end <= band ? view.valid_row_end : k.height;
 
+  double highest_m = -1.0;
+  for (int i = 0; i < rows_ * cols_; ++i)
+    if (std::isfinite(h[i]))
+      highest_m = std::max(highest_m, static_cast<double>(h[i]));
+
   // Candidates first (marking changes the classes the frontier test reads).
   int* frontier = scratch_b_.data();
   int num_frontier = 0;
@@ -1039,8 +1048,10 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
       const Eigen::Vector2d along = centre - from;
       const double distance = along.norm();
       const double end = distance - 1.5 * resolution;
-      const double ds = 0.5 * resolution;
-      for (double s = ds; s < end && !shadowed; s += ds)
+      // Nothing in the grid stands higher than highest_m: the ray can only be blocked where it is lower.
+      const double ds = std::max(0.5 * resolution, 0.01);
+      const double low_enough = distance * (1.0 - (highest_m + params_.occlusion_margin_m) / source.z());
+      for (double s = std::max(ds, low_enough); s < end && !shadowed; s += ds)
       {
         const Eigen::Vector2d q = from + along * (s / distance);
         const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));

@@ -207,6 +207,10 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   for (auto* v : { &scratch.row_sum, &scratch.row_count, &scratch.col_sum, &scratch.col_count })
     v->resize(n);
   scratch.second.resize(4 * n);
+  scratch.run_begin.resize(n);
+  scratch.run_end.resize(n);
+  scratch.row_prefix_a.resize(n + static_cast<std::size_t>(rows));
+  scratch.row_prefix_b.resize(n + static_cast<std::size_t>(rows));
   scratch.passable.resize(n);
   scratch.value.resize(n);
   scratch.weight.resize(n);
@@ -273,13 +277,58 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   auto of = [](const double* a) { return [a](std::size_t i) { return a[i]; }; };
   const auto height_value = of(value);
   const auto height_weight = of(weight);
+  // The same along rows (across columns), computed column by column for all rows at once so that memory is
+  // walked contiguously: run starts forward, run ends backward, prefix sums per row.
+  int* run_begin = scratch.run_begin.data();
+  int* run_end = scratch.run_end.data();
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      const std::size_t i = static_cast<std::size_t>(c) * rows + r;
+      run_begin[i] = !pass[i] ? -1 : (c > 0 && pass[i - rows]) ? run_begin[i - rows] : c;
+    }
+  for (int c = cols - 1; c >= 0; --c)
+    for (int r = 0; r < rows; ++r)
+    {
+      const std::size_t i = static_cast<std::size_t>(c) * rows + r;
+      run_end[i] = !pass[i] ? -1 : (c + 1 < cols && pass[i + rows]) ? run_end[i + rows] : c;
+    }
+  double* prefix_a = scratch.row_prefix_a.data();  // (cols + 1) x rows
+  double* prefix_b = scratch.row_prefix_b.data();
+  auto across_rows = [&](const double* a, const double* b, double* out_a, double* out_b)
+  {
+    std::fill(prefix_a, prefix_a + rows, 0.0);
+    std::fill(prefix_b, prefix_b + rows, 0.0);
+    for (int c = 0; c < cols; ++c)
+    {
+      const std::size_t base = static_cast<std::size_t>(c) * rows;
+      for (int r = 0; r < rows; ++r)
+      {
+        prefix_a[base + rows + r] = prefix_a[base + r] + a[base + r];
+        prefix_b[base + rows + r] = prefix_b[base + r] + b[base + r];
+      }
+    }
+    for (int c = 0; c < cols; ++c)
+    {
+      const std::size_t base = static_cast<std::size_t>(c) * rows;
+      for (int r = 0; r < rows; ++r)
+      {
+        const std::size_t i = base + r;
+        if (run_begin[i] < 0)
+          continue;
+        const std::size_t lo = static_cast<std::size_t>(std::max(c - w, run_begin[i])) * rows + r;
+        const std::size_t hi = static_cast<std::size_t>(std::min(c + w, run_end[i]) + 1) * rows + r;
+        out_a[i] = prefix_a[hi] - prefix_a[lo];
+        out_b[i] = prefix_b[hi] - prefix_b[lo];
+      }
+    }
+  };
+
   double* row_sum = scratch.row_sum.data();  // along a row (across columns, y)
   double* row_count = scratch.row_count.data();
   double* col_sum = scratch.col_sum.data();  // along a column (across rows, x)
   double* col_count = scratch.col_count.data();
-  for (int r = 0; r < rows; ++r)
-    line_sums(static_cast<std::size_t>(r), static_cast<std::size_t>(rows), cols, height_value, height_weight, row_sum,
-              row_count);
+  across_rows(value, weight, row_sum, row_count);
   for (int c = 0; c < cols; ++c)
     line_sums(static_cast<std::size_t>(c) * rows, 1, rows, height_value, height_weight, col_sum, col_count);
 
@@ -289,9 +338,7 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   for (int c = 0; c < cols; ++c)
     line_sums(static_cast<std::size_t>(c) * rows, 1, rows, of(row_sum), of(row_count), scratch.xy_sum(),
               scratch.xy_count());
-  for (int r = 0; r < rows; ++r)
-    line_sums(static_cast<std::size_t>(r), static_cast<std::size_t>(rows), cols, of(col_sum), of(col_count),
-              scratch.yx_sum(), scratch.yx_count());
+  across_rows(col_sum, col_count, scratch.yx_sum(), scratch.yx_count());
   const double* xy_sum = scratch.xy_sum();
   const double* xy_count = scratch.xy_count();
   const double* yx_sum = scratch.yx_sum();

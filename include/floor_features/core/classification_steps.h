@@ -45,6 +45,8 @@ struct SmoothingScratch
   std::vector<double> row_sum, row_count, col_sum, col_count;  // first legs
   std::vector<double> prefix_sum, prefix_count;
   std::vector<std::uint8_t> passable;
+  std::vector<int> run_begin, run_end;             // along rows
+  std::vector<double> row_prefix_a, row_prefix_b;  // prefix sums along rows, (cols + 1) x rows
   std::vector<double> value, weight;
   std::vector<double> second;  // second legs, 4 x cells: x-then-y sum and count, y-then-x sum and count
   double* xy_sum() { return second.data(); }
