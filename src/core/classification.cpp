@@ -760,7 +760,7 @@ void FloorClassifier::markBelowFloorAndSteep()
     else if (cls[i] == kFloorId || cls[i] == kRampId)
     {
       const float residual = std::fabs(h[i] - smooth[i]);
-      if (residual > bump_max)
+      if (residual > bump_max + residual_sigmas * sigma[i])  // a single noisy cell of few points is no object
       {
         cls[i] = kObstacleId;
         hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
