@@ -481,9 +481,15 @@ void FloorClassifier::runStages(const ViewModel* view)
   // another surface along a single row or column, the slope jumps along that line only; an opening of the
   // ramp mask drops features narrower than ramp_min_width_m.
   std::uint8_t* mask = mask_.data();
+  bool any_ramp = false;
   for (int i = 0; i < n; ++i)
-    mask[i] = ((cls[i] == kFloorId && slope[i] > ramp_min) || cls[i] == kBumpId) ? 1 : 0;  // bumps: as set
-  openMask(rampOpeningRadius());
+  {
+    const bool ramp = cls[i] == kFloorId && slope[i] > ramp_min;
+    any_ramp = any_ramp || ramp;
+    mask[i] = (ramp || cls[i] == kBumpId) ? 1 : 0;  // bumps: as set
+  }
+  if (any_ramp)
+    openMask(rampOpeningRadius());
   for (int i = 0; i < n; ++i)
     if (cls[i] == kFloorId && mask[i])
       cls[i] = kRampId;
@@ -551,7 +557,17 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
   float* threshold = bump_threshold_.data();
   const bool noise_model = view != nullptr && params_.depth_noise_per_m > 0.0 && params_.bump_noise_sigmas > 0.0;
   const Eigen::Vector3d camera = view ? Eigen::Vector3d(view->base_from_camera.translation()) : Eigen::Vector3d::Zero();
+  const float k_noise = static_cast<float>(params_.depth_noise_per_m);
+  const float k_step = static_cast<float>(params_.depth_step_per_m / std::sqrt(12.0));
+  const float sigmas = static_cast<float>(params_.bump_noise_sigmas);
+  const float top_x = static_cast<float>(params_.grid.center_m.x() + 0.5 * params_.grid.length_x_m);
+  const float left_y = static_cast<float>(params_.grid.center_m.y() + 0.5 * params_.grid.length_y_m);
+  const float res = static_cast<float>(params_.grid.resolution_m);
+  const float cam_x = static_cast<float>(camera.x()), cam_y = static_cast<float>(camera.y());
+  const float cam_z = static_cast<float>(camera.z());
   for (int c = 0; c < cols_; ++c)
+  {
+    const float dy = left_y - (c + 0.5f) * res - cam_y;
     for (int r = 0; r < rows_; ++r)
     {
       const int i = r + c * rows_;
@@ -559,19 +575,20 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
       float sigma = 0.0f;
       if (noise_model && std::isfinite(h[i]))
       {
-        const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
-        const double height = std::max(0.05, camera.z() - h[i]);
-        const double range = std::sqrt((centre - camera.head<2>()).squaredNorm() + height * height);
+        const float dx = top_x - (r + 0.5f) * res - cam_x;
+        const float height = std::max(0.05f, cam_z - h[i]);
+        const float range = std::sqrt(dx * dx + dy * dy + height * height);
         // Noise averages down over the cell's points; the depth quantisation (steps of q z^2, the same for
         // neighbouring pixels) does not: step / sqrt(12) of it stays, seen vertically as H / r of it.
-        const double noise = params_.depth_noise_per_m * range * height / std::sqrt(std::max(1, count_[i]));
-        const double quantum = params_.depth_step_per_m * range * height / std::sqrt(12.0);
-        sigma = static_cast<float>(std::sqrt(noise * noise + quantum * quantum));
-        t = std::max(t, static_cast<float>(params_.bump_noise_sigmas) * sigma);
+        const float noise = k_noise * range * height / std::sqrt(static_cast<float>(std::max(1, count_[i])));
+        const float quantum = k_step * range * height;
+        sigma = std::sqrt(noise * noise + quantum * quantum);
+        t = std::max(t, sigmas * sigma);
       }
       threshold[i] = t;
       cell_sigma_.data()[i] = sigma;
     }
+  }
 
   // On a ramp of slope s every cell differs from both neighbours along the slope by res s, which the
   // gradient adds up (a 12 deg ramp reads 8.5 mm at 2 cm cells): for floor-or-bump, the part of a monotone
@@ -605,7 +622,7 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
       }
       const float tx = axis_term(h[i], r > 0 ? h[i - 1] : kNaN, r + 1 < rows_ ? h[i + 1] : kNaN);
       const float ty = axis_term(h[i], c > 0 ? h[i - rows_] : kNaN, c + 1 < cols_ ? h[i + rows_] : kNaN);
-      if (std::sqrt(tx * tx + ty * ty) > threshold[i])
+      if (tx * tx + ty * ty > threshold[i] * threshold[i])
       {
         cls[i] = kBumpId;
         // The gradient sums both sides, so a thin object reads twice its height: its step decides.
@@ -697,9 +714,15 @@ void FloorClassifier::markBelowFloorAndSteep()
   const int min_steep = minBumpCells();
   std::uint8_t* mask = mask_.data();
   // Bump cells (noise, the kink) count as set for the opening, so that they do not erode the surface away.
+  bool any_steep = false;
   for (int i = 0; i < n; ++i)
-    mask[i] = ((cls[i] == kRampId && slope[i] > steep) || cls[i] == kBumpId) ? 1 : 0;
-  openMask(rampOpeningRadius());
+  {
+    const bool too_steep = cls[i] == kRampId && slope[i] > steep;
+    any_steep = any_steep || too_steep;
+    mask[i] = (too_steep || cls[i] == kBumpId) ? 1 : 0;
+  }
+  if (any_steep)
+    openMask(rampOpeningRadius());
   for (int i = 0; i < n; ++i)
     mask[i] = (mask[i] && cls[i] == kRampId) ? 1 : 0;
   // Two passes: the second takes in ramp surfaces that only touch a too-steep one (its gentle foot).
