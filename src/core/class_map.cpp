@@ -4,6 +4,7 @@
 #include "floor_features/core/io.h"
 #include "floor_features/core/types.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 
@@ -44,6 +45,16 @@ bool writeClassMap(const std::string& yaml_path, const ClassIdMatrix& classes, c
     if (error)
       *error = "class grid is " + std::to_string(classes.rows()) + "x" + std::to_string(classes.cols()) +
                ", its geometry " + std::to_string(geometry.rows()) + "x" + std::to_string(geometry.cols());
+    return false;
+  }
+  const std::filesystem::path parent = std::filesystem::path(yaml_path).parent_path();
+  std::error_code mkdir_error;
+  if (!parent.empty())
+    std::filesystem::create_directories(parent, mkdir_error);
+  if (mkdir_error)
+  {
+    if (error)
+      *error = "cannot create '" + parent.string() + "': " + mkdir_error.message();
     return false;
   }
   std::string stem = yaml_path;

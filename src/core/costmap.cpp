@@ -50,36 +50,4 @@ void toOccupancyGrid(const ClassifiedGrid& grid, const CostmapValues& values, st
   }
 }
 
-void classIdImage(const ClassifiedGrid& grid, std::vector<std::uint8_t>& pixels, int& width, int& height)
-{
-  const int rows = static_cast<int>(grid.classes.rows());
-  const int cols = static_cast<int>(grid.classes.cols());
-  width = rows;
-  height = cols;
-  pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
-  // Image row 0 is the +y edge = grid column 0; image column 0 is min x = grid row rows-1.
-  for (int c = 0; c < cols; ++c)
-    for (int r = 0; r < rows; ++r)
-      pixels[static_cast<std::size_t>(c) * width + (rows - 1 - r)] = grid.classes(r, c);
-}
-
-void classColourImage(const ClassifiedGrid& grid, std::vector<std::uint8_t>& rgb, int& width, int& height)
-{
-  const int rows = static_cast<int>(grid.classes.rows());
-  const int cols = static_cast<int>(grid.classes.cols());
-  width = rows;
-  height = cols;
-  rgb.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3u);
-  for (int c = 0; c < cols; ++c)
-    for (int r = 0; r < rows; ++r)
-    {
-      const std::uint8_t id = grid.classes(r, c);
-      const Rgb colour = floorClassColour(id < kNumFloorClasses ? static_cast<FloorClass>(id) : FloorClass::kUnknown);
-      std::uint8_t* px = rgb.data() + (static_cast<std::size_t>(c) * width + (rows - 1 - r)) * 3u;
-      px[0] = colour.r;
-      px[1] = colour.g;
-      px[2] = colour.b;
-    }
-}
-
 }  // namespace floor_features

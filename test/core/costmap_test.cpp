@@ -1,5 +1,6 @@
 // Costmap and image helpers: nav_msgs/OccupancyGrid order and origin, map_server image orientation.
 #include "floor_features/core/costmap.h"
+#include "floor_features/core/class_map.h"
 
 #include <gtest/gtest.h>
 
@@ -69,14 +70,14 @@ TEST(Costmap, MapServerImageRowZeroIsTheFarPlusYEdge)
   g.classes(3, 2) = static_cast<std::uint8_t>(FloorClass::kUnknown);   // -x,-y
   std::vector<std::uint8_t> ids;
   int width = 0, height = 0;
-  classIdImage(g, ids, width, height);
+  classMapImage(g.classes, false, width, height, ids);
   ASSERT_EQ(width, 4);
   ASSERT_EQ(height, 3);
   EXPECT_EQ(ids[0 * width + 3], 4);  // top row (+y), right column (+x)
   EXPECT_EQ(ids[2 * width + 0], 0);  // bottom row (-y), left column (min x): the lower-left pixel
   EXPECT_EQ(ids[1 * width + 1], 1);
   std::vector<std::uint8_t> rgb;
-  classColourImage(g, rgb, width, height);
+  classMapImage(g.classes, true, width, height, rgb);
   const Rgb obstacle = floorClassColour(FloorClass::kObstacle);
   EXPECT_EQ(rgb[(0 * width + 3) * 3 + 0], obstacle.r);
   EXPECT_EQ(rgb[(0 * width + 3) * 3 + 1], obstacle.g);

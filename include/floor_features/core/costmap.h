@@ -1,4 +1,4 @@
-// The classified grid as a nav_msgs/OccupancyGrid payload and as images, ROS-free.
+// The classified grid as a nav_msgs/OccupancyGrid payload, ROS-free (images and map files: class_map.h).
 #pragma once
 
 #include "floor_features/core/classification.h"
@@ -36,10 +36,5 @@ OccupancyLayout occupancyLayout(const GridGeometry& geometry);
 /// Class ids -> occupancy values in OccupancyGrid order: data[iy * width + ix], ix along +x from min x,
 /// iy along +y from min y. Reuses `data`'s storage.
 void toOccupancyGrid(const ClassifiedGrid& grid, const CostmapValues& values, std::vector<std::int8_t>& data);
-
-/// Image layout as map_server reads a map: width = cells along x, height = cells along y, row 0 = the far
-/// +y edge, columns along +x. Class ids (8-bit grey) or the thesis colours (rgb8), row-major.
-void classIdImage(const ClassifiedGrid& grid, std::vector<std::uint8_t>& pixels, int& width, int& height);
-void classColourImage(const ClassifiedGrid& grid, std::vector<std::uint8_t>& rgb, int& width, int& height);
 
 }  // namespace floor_features

@@ -3,6 +3,7 @@
 
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
+#include "floor_features/core/class_map.h"
 #include "floor_features/core/io.h"
 
 #include <sys/stat.h>
@@ -45,27 +46,10 @@ void check(bool ok, const std::string& error)
 /// A grid matrix as map_server reads an image: row 0 = the +y edge, column 0 = the -x edge.
 std::vector<std::uint8_t> mapImage(const ClassMatrix& m)
 {
-  const int rows = static_cast<int>(m.rows());
-  const int cols = static_cast<int>(m.cols());
-  std::vector<std::uint8_t> image(static_cast<std::size_t>(rows) * cols);
-  for (int i = 0; i < cols; ++i)
-    for (int j = 0; j < rows; ++j)
-      image[static_cast<std::size_t>(i) * rows + j] = m(rows - 1 - j, i);
+  std::vector<std::uint8_t> image;
+  int width = 0, height = 0;
+  classMapImage(m, false, width, height, image);
   return image;
-}
-
-void writeMapYaml(const std::string& path, const std::string& image, const GridGeometry& grid)
-{
-  std::ofstream out(path);
-  out << "# Ground truth of floor_sim in base_footprint, map_server layout (class ids, not occupancy).\n"
-      << "image: " << image << "\n"
-      << "resolution: " << grid.resolution_m << "\n"
-      << "origin: [" << grid.center_m.x() - 0.5 * grid.length_x_m << ", " << grid.center_m.y() - 0.5 * grid.length_y_m
-      << ", 0.0]\n"
-      << "frame: base_footprint\n"
-      << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: raw\n"
-      << "classes: {0: unknown, 1: floor, 2: ramp, 3: bump, 4: obstacle}\n";
-  check(static_cast<bool>(out), "cannot write " + path);
 }
 
 void writePose(const std::string& path, const Scene& scene, const SimulatedFrame& frame)
@@ -157,15 +141,13 @@ int runRender(const std::vector<std::string>& args_in)
   // The map image is rows() wide (x) and cols() high (y).
   const int mw = grid.rows();
   const int mh = grid.cols();
-  const std::vector<std::uint8_t> visible_classes = mapImage(truth.visible_classes);
-  check(writePngGray8(base + "_truth.png", mw, mh, visible_classes.data(), &error), error);
-  check(writePngRgb8(base + "_truth_colour.png", mw, mh, classColours(visible_classes).data(), &error), error);
+  // _truth.yaml + _truth.png + _truth_colour.png: what a perfect classifier would answer.
+  check(writeClassMap(base + "_truth.yaml", truth.visible_classes, grid, "base_footprint", &error), error);
   check(writePngGray8(base + "_truth_all.png", mw, mh, mapImage(truth.classes).data(), &error), error);
   std::vector<std::uint8_t> visible = mapImage(truth.visible);
   for (std::uint8_t& v : visible)
     v = v ? 255 : 0;
   check(writePngGray8(base + "_visible.png", mw, mh, visible.data(), &error), error);
-  writeMapYaml(base + "_truth.yaml", scene.name + "_truth.png", grid);
   writePose(base + "_camera.yaml", scene, frame);
 
   CalibrationResult calibration;

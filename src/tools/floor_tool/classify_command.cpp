@@ -6,6 +6,7 @@
 #include "tool_input.h"
 
 #include "floor_features/core/calibration_io.h"
+#include "floor_features/core/class_map.h"
 #include "floor_features/core/classification.h"
 #include "floor_features/core/costmap.h"
 #include "floor_features/core/io.h"
@@ -149,18 +150,6 @@ const ClassifiedGrid& classifyOnce(FloorClassifier& classifier, const Job& job,
   return classifier.classify(job.input.cloud, base_from_camera);
 }
 
-std::string withoutExtension(const std::string& path)
-{
-  const std::size_t slash = path.find_last_of('/');
-  const std::size_t dot = path.find_last_of('.');
-  return (dot != std::string::npos && (slash == std::string::npos || dot > slash)) ? path.substr(0, dot) : path;
-}
-std::string baseName(const std::string& path)
-{
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
 int runClassify(const std::vector<std::string>& args)
 {
   std::vector<OptionSpec> specs = commonOptions();
@@ -180,45 +169,12 @@ int runClassify(const std::vector<std::string>& args)
   const ClassifiedGrid& grid = classifyOnce(classifier, job, baseFromCamera(job.plane));
 
   const std::string yaml_path = parsed.value("--map");
-  const std::string stem = withoutExtension(yaml_path);
-  const std::string ids_path = stem + ".png";
-  const std::string colour_path = stem + "_colour.png";
-  std::vector<std::uint8_t> pixels;
-  int width = 0, height = 0;
   std::string error;
-  classIdImage(grid, pixels, width, height);
-  if (!writePngGray8(ids_path, width, height, pixels.data(), &error))
+  // map_server layout, "mode: raw" so the pixels stay class ids (class_map.h).
+  if (!writeClassMap(yaml_path, grid.classes, grid.geometry, "base_footprint", &error))
   {
     std::fprintf(stderr, "floor_tool classify: %s\n", error.c_str());
     return kExitFailed;
-  }
-  classColourImage(grid, pixels, width, height);
-  if (!writePngRgb8(colour_path, width, height, pixels.data(), &error))
-  {
-    std::fprintf(stderr, "floor_tool classify: %s\n", error.c_str());
-    return kExitFailed;
-  }
-  const OccupancyLayout layout = occupancyLayout(grid.geometry);
-  {
-    std::ofstream out(yaml_path, std::ios::trunc);
-    // map_server: pixel (row 0 = the +y edge, columns along +x), origin = the lower-left pixel's corner in
-    // base_footprint. The pixels are class ids, so "mode: raw" hands them through unchanged; with the
-    // default trinary mode every id would read as occupied (p = (255 - id) / 255 with negate 0).
-    out << "image: " << baseName(ids_path) << "\n"
-        << "resolution: " << layout.resolution_m << "\n"
-        << "origin: [" << layout.origin_x_m << ", " << layout.origin_y_m << ", 0.0]\n"
-        << "negate: 0\n"
-        << "occupied_thresh: 0.65\n"
-        << "free_thresh: 0.196\n"
-        << "mode: raw\n"
-        << "frame: base_footprint\n"
-        << "classes: {0: unknown, 1: floor, 2: ramp, 3: bump, 4: obstacle}\n"
-        << "colour_image: " << baseName(colour_path) << "\n";
-    if (!out)
-    {
-      std::fprintf(stderr, "floor_tool classify: cannot write '%s'\n", yaml_path.c_str());
-      return kExitFailed;
-    }
   }
   const StageTimes& t = grid.times;
   std::printf(
