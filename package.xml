@@ -49,7 +49,6 @@
   <test_depend>rosunit</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>google-mock</test_depend>
-  <test_depend>benchmark</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostopic</test_depend>
 
