@@ -11,6 +11,7 @@
 #include <dynamic_reconfigure/server.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nodelet/nodelet.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -77,6 +78,9 @@ public:
     }
     done_.notify_all();
     diagnostics_timer_.stop();
+    calibrate_service_.shutdown();
+    if (service_spinner_)
+      service_spinner_->stop();  // joins the service thread, released above
   }
 
 private:
@@ -146,7 +150,13 @@ private:
       }
     }
 
-    calibrate_service_ = pnh.advertiseService("calibrate", &FloorCalibrationNodelet::onCalibrate, this);
+    // ~calibrate blocks until the frames are in. On the manager's threads that would starve the very depth
+    // callbacks it waits for (the manager queues work to busy threads too), so it has a thread of its own.
+    ros::NodeHandle service_nh(pnh);
+    service_nh.setCallbackQueue(&service_queue_);
+    calibrate_service_ = service_nh.advertiseService("calibrate", &FloorCalibrationNodelet::onCalibrate, this);
+    service_spinner_.reset(new ros::AsyncSpinner(1, &service_queue_));
+    service_spinner_->start();
     if (input_ == "depth")
     {
       info_sub_ = nh.subscribe("depth/camera_info", 2, &FloorCalibrationNodelet::onCameraInfo, this);
@@ -468,6 +478,8 @@ private:
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::StaticTransformBroadcaster tf_broadcaster_;
   ros::Publisher plane_pub_;
+  ros::CallbackQueue service_queue_;
+  std::unique_ptr<ros::AsyncSpinner> service_spinner_;
   ros::ServiceServer calibrate_service_;
   ros::Subscriber depth_sub_;
   ros::Subscriber info_sub_;
