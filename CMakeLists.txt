@@ -83,6 +83,10 @@ if(FLOOR_FEATURES_CORE_ONLY)
 endif()
 foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
+  # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns.
+  if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES "_alloc_test$")
+    continue()
+  endif()
   if(FLOOR_FEATURES_CORE_ONLY)
     add_executable(${test_name} ${test_source})
     add_test(NAME ${test_name} COMMAND ${test_name} --gtest_output=xml:${CMAKE_BINARY_DIR}/test_results/${test_name}.xml

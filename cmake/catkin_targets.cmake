@@ -58,7 +58,15 @@ install(DIRECTORY launch rviz cfg test/scenes DESTINATION ${CATKIN_PACKAGE_SHARE
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
-  roslaunch_add_file_check(launch USE_TEST_DEPENDENCIES)
+  # Each top-level launch file, with the arguments it requires (the includes are checked through them).
+  file(GLOB FLOOR_FEATURES_LAUNCH_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/launch/*.launch)
+  foreach(launch_file ${FLOOR_FEATURES_LAUNCH_FILES})
+    if(launch_file MATCHES "replay.launch$")
+      roslaunch_add_file_check(${launch_file} USE_TEST_DEPENDENCIES bag:=frames.bag)
+    else()
+      roslaunch_add_file_check(${launch_file} USE_TEST_DEPENDENCIES)
+    endif()
+  endforeach()
 
   # ROS-side unit tests (conversions), no master: one gtest binary per test/ros/*_test.cpp.
   file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp)

@@ -10,7 +10,8 @@
   <arg name="rviz" default="false" doc="start rviz with the classification view"/>
 
   <param name="use_sim_time" value="true"/>
-  <node pkg="rosbag" type="play" name="player" args="--clock $(eval '--loop' if loop else '') --rate $(arg rate) $(arg bag)" output="screen"/>
+  <node if="$(arg loop)" pkg="rosbag" type="play" name="player" args="--clock --loop --rate $(arg rate) $(arg bag)" output="screen"/>
+  <node unless="$(arg loop)" pkg="rosbag" type="play" name="player" args="--clock --rate $(arg rate) $(arg bag)" output="screen"/>
   <group ns="$(arg camera)">
     <include file="$(find floor_features)/launch/includes/manager.launch.xml">
       <arg name="manager" value="floor_features_manager"/>
