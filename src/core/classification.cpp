@@ -99,6 +99,8 @@ std::string ClassifierParams::validate() const
       !(std::isfinite(depth_step_per_m) && depth_step_per_m >= 0.0) ||
       !(std::isfinite(bump_noise_sigmas) && bump_noise_sigmas >= 0.0))
     why << "depth_noise_per_m and bump_noise_sigmas must not be negative; ";
+  if (!(std::isfinite(spread_noise_sigmas) && spread_noise_sigmas >= 0.0) || spread_min_points < 2)
+    why << "spread_noise_sigmas must not be negative, spread_min_points at least 2; ";
   if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
     why << "occlusion_margin_m must not be negative; ";
   return why.str();
@@ -149,6 +151,7 @@ void FloorClassifier::allocate()
   grid_.class_counts[0] = n;
   grid_.times = StageTimes();
   sum_z_.assign(static_cast<std::size_t>(n), 0.0);
+  sum_z2_.assign(static_cast<std::size_t>(n), 0.0);
   count_.assign(static_cast<std::size_t>(n), 0);
   bump_threshold_.setConstant(rows_, cols_, static_cast<float>(params_.bump_gradient_m));
   cell_sigma_.setConstant(rows_, cols_, 0.0f);
@@ -176,12 +179,14 @@ void FloorClassifier::allocate()
   region_nref_.assign(static_cast<std::size_t>(n), 0);
   region_iref_.assign(static_cast<std::size_t>(n), 0.0);
   region_niref_.assign(static_cast<std::size_t>(n), 0);
+  region_var_.assign(static_cast<std::size_t>(n), 0.0);
   reached_.assign(static_cast<std::size_t>(n), 0);
 }
 
 void FloorClassifier::beginFrame()
 {
   std::fill(sum_z_.begin(), sum_z_.end(), 0.0);
+  std::fill(sum_z2_.begin(), sum_z2_.end(), 0.0);
   std::fill(count_.begin(), count_.end(), 0);
 }
 
@@ -285,6 +290,7 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
       if (i < 0)
         continue;
       sum_z_[i] += p.z();
+      sum_z2_[i] += static_cast<double>(p.z()) * p.z();
       ++count_[i];
     }
     if (any)
@@ -379,6 +385,7 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
       if (i < 0)
         continue;
       sum_z_[i] += p.z();
+      sum_z2_[i] += static_cast<double>(p.z()) * p.z();
       ++count_[i];
     }
     if (any)
@@ -427,7 +434,7 @@ const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& 
   const int n = rows_ * cols_;
   for (int i = 0; i < n; ++i)
   {
-    count_[i] = std::isfinite(elevation_m.data()[i]) ? 1 : 0;
+    count_[i] = std::isfinite(elevation_m.data()[i]) ? 1 : 0;  // one sample: no spread to judge
     point_count[i] = static_cast<float>(count_[i]);
   }
   grid_.times.height_map_ms = millisecondsSince(start);
@@ -497,6 +504,7 @@ void FloorClassifier::runStages(const ViewModel* view)
 
   t = Clock::now();
   markBelowFloorAndSteep();
+  markBlockSteps();
   suppressSmallBumps();  // the residual test's single cells are the same noise
   if (view)
     markDropEdges(*view);
@@ -560,6 +568,15 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
   const float k_noise = static_cast<float>(params_.depth_noise_per_m);
   const float k_step = static_cast<float>(params_.depth_step_per_m / std::sqrt(12.0));
   const float sigmas = static_cast<float>(params_.bump_noise_sigmas);
+  // Spread of the points inside a cell (second moment): a cord covering part of a cell hides in the cell's
+  // mean (a 12 mm cord leaves at most 5.6 mm in a 2 cm cell) but spreads its points by ~5 mm around it. A
+  // step of height h spreads them by at most h / 2, so an excess spread above bump_min_height_m / 2 is an
+  // object no sill can be; it must also stand out of what the sensor's noise spreads a floor cell by.
+  const bool spread_test = noise_model && params_.spread_noise_sigmas > 0.0;
+  const double min_excess_var = 0.25 * params_.bump_min_height_m * params_.bump_min_height_m;
+  const double pixel_var_per_m4 = params_.depth_noise_per_m * params_.depth_noise_per_m +
+                                  params_.depth_step_per_m * params_.depth_step_per_m / 12.0;
+  std::uint8_t* spread = mask_.data();
   const float top_x = static_cast<float>(params_.grid.center_m.x() + 0.5 * params_.grid.length_x_m);
   const float left_y = static_cast<float>(params_.grid.center_m.y() + 0.5 * params_.grid.length_y_m);
   const float res = static_cast<float>(params_.grid.resolution_m);
@@ -584,7 +601,25 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
         const float quantum = k_step * range * height;
         sigma = std::sqrt(noise * noise + quantum * quantum);
         t = std::max(t, sigmas * sigma);
+        const int points = count_[i];
+        spread[i] = 0;
+        if (spread_test && points >= params_.spread_min_points)
+        {
+          // Per point: noise and quantisation (uniform within a step) both seen vertically as H / r of depth.
+          const double rh = static_cast<double>(range) * height;
+          const double floor_var = pixel_var_per_m4 * rh * rh;
+          const double mean = sum_z_[i] / points;
+          const double var = std::max(0.0, (sum_z2_[i] - sum_z_[i] * mean) / (points - 1));
+          // The sample variance of n normal points scatters by var sqrt(2 / (n - 1)).
+          const double excess = var - floor_var;
+          spread[i] = (excess > min_excess_var &&
+                       excess > params_.spread_noise_sigmas * floor_var * std::sqrt(2.0 / (points - 1)))
+                          ? 1
+                          : 0;
+        }
       }
+      else
+        spread[i] = 0;
       threshold[i] = t;
       cell_sigma_.data()[i] = sigma;
     }
@@ -622,7 +657,7 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
       }
       const float tx = axis_term(h[i], r > 0 ? h[i - 1] : kNaN, r + 1 < rows_ ? h[i + 1] : kNaN);
       const float ty = axis_term(h[i], c > 0 ? h[i - rows_] : kNaN, c + 1 < cols_ ? h[i + rows_] : kNaN);
-      if (tx * tx + ty * ty > threshold[i] * threshold[i])
+      if (tx * tx + ty * ty > threshold[i] * threshold[i] || spread[i])
       {
         cls[i] = kBumpId;
         // The gradient sums both sides, so a thin object reads twice its height: its step decides.
@@ -792,6 +827,94 @@ void FloorClassifier::markBelowFloorAndSteep()
         cls[i] = kBumpId;
     }
   }
+}
+
+void FloorClassifier::markBlockSteps()
+{
+  // Beyond the thesis: far away a cell holds a few points and the bump threshold rises with its noise above
+  // a 2 cm step (a mat at 2.6 m: 8 sigma of a cell is ~24 mm). Means over blocks of cells on either side of
+  // a cell average that noise down by the block's size, so the step is seen where one cell cannot show it.
+  // Its rim found, the plateau inside is judged as a region (judgeRegions). Only level floor is tested (a
+  // ramp's blocks differ by its slope) and only floor becomes bump: the test can never make an obstacle.
+  const int max_half = params_.block_step_max_half_cells;
+  if (max_half <= 0 || !(params_.bump_noise_sigmas > 0.0))
+    return;
+  const int n = rows_ * cols_;
+  std::uint8_t* cls = grid_.classes.data();
+  const float* h = grid_.layers[layers::kElevationFilled].data();
+  const float* sigma = cell_sigma_.data();
+  const int stride = rows_ + 1;
+  double* sum = integral_sum_.data();
+  double* count = integral_count_.data();
+  std::fill(sum, sum + stride, 0.0);
+  std::fill(count, count + stride, 0.0);
+  for (int c = 1; c <= cols_; ++c)
+  {
+    double run_sum = 0.0, run_count = 0.0;
+    sum[c * stride] = 0.0;
+    count[c * stride] = 0.0;
+    for (int r = 1; r <= rows_; ++r)
+    {
+      const int i = (r - 1) + (c - 1) * rows_;
+      // Floor and ramp only: an obstacle's height must not leak into a block (that edge is found anyway).
+      if (std::isfinite(h[i]) && cls[i] != kObstacleId && cls[i] != kUnknown)
+      {
+        run_sum += h[i];
+        run_count += 1.0;
+      }
+      sum[c * stride + r] = sum[(c - 1) * stride + r] + run_sum;
+      count[c * stride + r] = count[(c - 1) * stride + r] + run_count;
+    }
+  }
+  auto block = [&](int half, int rc, int cc, double& mean_m, double& cells)
+  {
+    const int side = 2 * half + 1;
+    const double min_cells = 0.5 * side * side;
+    const int r0 = std::max(0, rc - half), r1 = std::min(rows_, rc + half + 1);
+    const int c0 = std::max(0, cc - half), c1 = std::min(cols_, cc + half + 1);
+    if (r0 >= r1 || c0 >= c1)
+      return false;
+    cells = count[c1 * stride + r1] - count[c0 * stride + r1] - count[c1 * stride + r0] + count[c0 * stride + r0];
+    if (cells < min_cells)
+      return false;
+    mean_m = (sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0]) / cells;
+    return true;
+  };
+  const double sigmas = params_.bump_noise_sigmas;
+  std::uint8_t* mark = mask_.data();
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      mark[i] = 0;
+      if (cls[i] != kFloorId || !(sigma[i] > 0.0f))
+        continue;
+      double best = 0.0;
+      // Larger blocks see a step farther away; smaller ones keep the rim on the object's edge.
+      for (int half = 1; half <= max_half; ++half)
+        for (int axis = 0; axis < 2; ++axis)
+        {
+          // Blocks just clear of the cell on either side: their centres 2 (half + 1) cells apart, over which
+          // level floor may still rise by ramp_slope_min_rad.
+          const int offset = half + 1;
+          const double allowance = 2.0 * offset * params_.grid.resolution_m * std::tan(params_.ramp_slope_min_rad);
+          const int dr = axis == 0 ? offset : 0, dc = axis == 0 ? 0 : offset;
+          double a = 0.0, b = 0.0, na = 0.0, nb = 0.0;
+          if (!block(half, r - dr, c - dc, a, na) || !block(half, r + dr, c + dc, b, nb))
+            continue;
+          // The cells' noise averages down over each block (neighbouring cells see nearly the same noise level).
+          const double s = sigma[i] * std::sqrt(1.0 / na + 1.0 / nb);
+          const double step = std::fabs(a - b) - allowance;
+          // On the high side of the step only: the rim stays on the object, the floor before it stays floor.
+          if (step > std::max(params_.bump_gradient_m, sigmas * s) && h[i] - std::min(a, b) > 0.5 * std::fabs(a - b))
+            best = std::max(best, step);
+        }
+      // Up to a bump's height: a taller step is an obstacle's, and its edge is the gradient's to find.
+      mark[i] = best > 0.0 && best <= params_.bump_max_height_m ? 1 : 0;
+    }
+  for (int i = 0; i < n; ++i)
+    if (mark[i])
+      cls[i] = kBumpId;
 }
 
 int FloorClassifier::rampOpeningRadius() const
@@ -1224,6 +1347,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
     region_nref_[region] = 0;
     region_iref_[region] = 0.0;
     region_niref_[region] = 0;
+    region_var_[region] = 0.0;
     head = tail = 0;
     queue[tail++] = seed;
     label[seed] = region;
@@ -1233,6 +1357,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       const int r = i % rows_;
       const int c = i / rows_;
       region_sum_[region] += h[i];
+      region_var_[region] += static_cast<double>(cell_sigma_.data()[i]) * cell_sigma_.data()[i];
       ++region_n_[region];
       const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
       const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
@@ -1287,7 +1412,10 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kBelowFloor);
     }
-    else if (dh > params_.bump_max_height_m)
+    // A region's mean is as uncertain as its few cells are noisy (a one-cell gap in a far mat's rim): it is
+    // an obstacle only beyond that noise, a bump short of it (drivable, still an object).
+    else if (dh > params_.bump_max_height_m +
+                      params_.residual_noise_sigmas * std::sqrt(region_var_[region]) / region_n_[region])
     {
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);

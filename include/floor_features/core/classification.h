@@ -61,6 +61,15 @@ struct ClassifierParams
   /// ... and by at least this [m]: above a 5 mm sill, below the 7.8 mm that a 20 mm cable straddling two
   /// 2 cm cells leaves in each.
   double bump_min_height_m = 0.006;
+  /// A cell whose points spread (standard deviation) by more than bump_min_height_m / 2 beyond the sensor's
+  /// predicted spread, by more than this many sigmas of the variance estimate, is a bump: a cord only part of
+  /// the cell covers (its mean hides it). 0 disables the test.
+  double spread_noise_sigmas = 6.0;
+  /// Steps between the mean heights of (2 half + 1)^2-cell blocks on either side of a level floor cell, above
+  /// bump_noise_sigmas of the blocks' noise, make it a bump: far away, where one cell's noise hides a 2 cm step.
+  /// Blocks of half = 1 .. this; 0 disables the test.
+  int block_step_max_half_cells = 2;
+  int spread_min_points = 8;  ///< ... with at least this many points (a variance of fewer is too uncertain)
   /// Floor cells this close to a bump become bump: the object may cover part of them [m] (rounded to cells).
   double bump_margin_m = 0.01;
   /// Heights within this of the robot's floor nearby count as "the same level" when a region cut off
@@ -198,6 +207,7 @@ private:
   int minBumpCells() const;
   void suppressSmallBumps();
   void markBelowFloorAndSteep();
+  void markBlockSteps();
   void markDropEdges(const ViewModel& view);
   void judgeRegions(const ViewModel* view);
   void joinRimsToRaisedRegions();
@@ -213,6 +223,7 @@ private:
   int cols_ = 0;
   int half_window_cells_ = 0;
   std::vector<double> sum_z_;       // per cell [m]
+  std::vector<double> sum_z2_;      // per cell [m^2]
   std::vector<int> count_;          // per cell
   Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
   Eigen::MatrixXf cell_sigma_;      // predicted noise of a cell's mean height [m] (0: no model)
@@ -228,6 +239,7 @@ private:
   std::vector<int> region_nref_;
   std::vector<double> region_iref_;  // the same over the region's interior
   std::vector<int> region_niref_;
+  std::vector<double> region_var_;  // sum of the cells' predicted height variances [m^2]
   std::vector<std::uint8_t> reached_;
   std::vector<std::uint8_t> mask_;
   ViewModel view_;
