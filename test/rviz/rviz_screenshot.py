@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs Debian's rviz headless (Xvfb) with one of the package's configs on the running demo pipeline, takes a
-screenshot and checks that the thesis's class colours are on screen (the class image display shows them flat,
-unlit). The screenshot is kept in $ROS_HOME/floor_features_rviz_<config>.png for people to look at."""
+screenshot and checks it: the thesis's class colours on screen (classification view), or the depth cloud's floor
+at height 0 in base_footprint (calibration view). The screenshot is kept in $ROS_HOME/floor_features_rviz_<config>.png for people to look at."""
 import os
 import shutil
 import subprocess
@@ -66,15 +66,21 @@ class RvizScreenshot(unittest.TestCase):
             best = counts
             if self.expect == 'classes' and counts['floor'] > 2000 and counts['obstacle'] > 50:
                 break
-            if self.expect == 'window' and image.getbbox() is not None:
+            if self.expect == 'floor_at_zero' and self.floor_at_zero(image) > 20000:
                 break
         rospy.loginfo('rviz screenshot %s: %s', shot, best)
         if self.expect == 'classes':
             self.assertGreater(best['floor'], 2000, 'no floor colour on screen: %s' % best)
             self.assertGreater(best['obstacle'], 50, 'no obstacle colour on screen: %s' % best)
         else:
-            colours = len(set(Image.open(shot).convert('RGB').getdata()))
-            self.assertGreater(colours, 50, 'the rviz window looks empty (%d colours)' % colours)
+            # The depth cloud is coloured by height in base_footprint (rainbow over -0.3..0.3 m): the floor
+            # shows in the middle colour only when the calibration's transform puts it at z = 0.
+            floor = self.floor_at_zero(Image.open(shot))
+            self.assertGreater(floor, 20000, 'the floor is not at z = 0 in base_footprint (%d pixels)' % floor)
+
+    @staticmethod
+    def floor_at_zero(image):
+        return sum(1 for p in image.convert('RGB').getdata() if p[0] < 40 and p[1] > 215 and 90 < p[2] < 175)
 
 
 if __name__ == '__main__':
