@@ -21,8 +21,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <iomanip>
 #include <memory>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -33,8 +35,24 @@ class FloorClassifierNodelet : public nodelet::Nodelet
 public:
   ~FloorClassifierNodelet() override
   {
+    // Members die in reverse order of declaration, but callbacks can still run until their sources are shut
+    // down: an onDepth in flight would use the tf buffer destroyed before its subscriber. So first stop
+    // everything that calls back (shutdown() waits for a callback in progress), then let the members go.
+    {
+      std::lock_guard<std::mutex> lock(connect_mutex_);
+      shutting_down_ = true;  // a connect callback in flight must not subscribe again
+    }
     stale_timer_.stop();
     diagnostics_timer_.stop();
+    grid_map_pub_.shutdown();
+    costmap_pub_.shutdown();
+    class_image_pub_.shutdown();
+    cloud_pub_.shutdown();
+    depth_sub_.shutdown();
+    info_sub_.shutdown();
+    cloud_sub_.shutdown();
+    reconfigure_.reset();
+    tf_listener_.reset();
   }
 
 private:
@@ -70,7 +88,8 @@ private:
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, connection, connection);
     class_image_pub_ = pnh.advertise<sensor_msgs::Image>("class_image", 1, connection, connection);
     cloud_pub_ = pnh.advertise<sensor_msgs::PointCloud2>("cloud", 1, connection, connection);
-    stale_timer_ = nh.createTimer(ros::Duration(0.05), &FloorClassifierNodelet::checkStale, this);
+    // Wall time: with /use_sim_time a paused or stopped clock must not stop the check that the camera stopped.
+    stale_timer_ = nh.createWallTimer(ros::WallDuration(0.05), &FloorClassifierNodelet::checkStale, this);
   }
 
   bool anySubscriber() const
@@ -84,6 +103,8 @@ private:
   {
     std::lock_guard<std::mutex> lock(connect_mutex_);
     ros::NodeHandle& nh = getNodeHandle();
+    if (shutting_down_)
+      return;
     if (!anySubscriber())
     {
       depth_sub_.shutdown();
@@ -125,13 +146,16 @@ private:
   void onDepth(const sensor_msgs::Image::ConstPtr& image)
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
-    countFrameLocked(image->header);
+    std::string why = countFrameLocked(image->header);
     last_input_address_ = reinterpret_cast<std::uintptr_t>(image.get());
-    std::string why;
     DepthImageView view;
     CameraIntrinsics intrinsics;
     Eigen::Isometry3d base_from_camera;
-    if (!camera_info_)
+    if (!why.empty())
+    {
+      // the time stamp alone disqualifies the frame
+    }
+    else if (!camera_info_)
       why = "no camera_info received on " + info_sub_.getTopic();
     else if (!depthViewFromImage(*image, view, &why) || !intrinsicsFromCameraInfo(*camera_info_, intrinsics, &why))
       why = "bad depth frame: " + why;
@@ -145,18 +169,22 @@ private:
       publishUnknownLocked(image->header.stamp, why);
       return;
     }
-    applyParamsLocked();
-    publishLocked(classifier_->classify(view, intrinsics, base_from_camera), image->header.stamp);
+    classifyAndPublishLocked([&]() -> const ClassifiedGrid&
+                             { return classifier_->classify(view, intrinsics, base_from_camera); },
+                             image->header.stamp);
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
-    countFrameLocked(msg->header);
+    std::string why = countFrameLocked(msg->header);
     last_input_address_ = reinterpret_cast<std::uintptr_t>(msg.get());
-    std::string why;
     Eigen::Isometry3d base_from_camera;
-    if (!cloudFromPointCloud2(*msg, cloud_, &why))
+    if (!why.empty())
+    {
+      // the time stamp alone disqualifies the frame
+    }
+    else if (!cloudFromPointCloud2(*msg, cloud_, &why))
       why = "bad cloud: " + why;
     else if (!cloud_.isOrganized())
       why = "the cloud is not organized (height " + std::to_string(cloud_.height) + ")";
@@ -167,8 +195,34 @@ private:
       publishUnknownLocked(msg->header.stamp, why);
       return;
     }
-    applyParamsLocked();
-    publishLocked(classifier_->classify(cloud_, base_from_camera), msg->header.stamp);
+    classifyAndPublishLocked([&]() -> const ClassifiedGrid& { return classifier_->classify(cloud_, base_from_camera); },
+                             msg->header.stamp);
+  }
+
+  // A classifier that throws (e.g. no memory for a reconfigured grid) must not take the manager down with it:
+  // an exception out of a callback terminates the process, and with it every nodelet in it.
+  template <typename Classify>
+  void classifyAndPublishLocked(const Classify& classify, const ros::Time& stamp)
+  {
+    const ClassifiedGrid* grid = nullptr;
+    try
+    {
+      applyParamsLocked();
+      grid = &classify();
+    }
+    catch (const std::exception& e)
+    {
+      publishUnknownLocked(stamp, std::string("classification failed: ") + e.what());
+      return;
+    }
+    // A frame whose every pixel is no return, out of range or outside the grid is no error of the input's
+    // format, but the user must hear that the map is blind.
+    no_known_cell_ = grid->class_counts[static_cast<int>(FloorClass::kUnknown)] == grid->classes.size();
+    if (no_known_cell_)
+      NODELET_WARN_THROTTLE(5.0,
+                            "no cell of the frame has data (no return, out of range or off the grid): all cells "
+                            "unknown");
+    publishLocked(*grid, stamp);
   }
 
   bool lookupCamera(const std_msgs::Header& header, Eigen::Isometry3d& base_from_camera, std::string& why)
@@ -197,18 +251,36 @@ private:
     }
   }
 
-  void countFrameLocked(const std_msgs::Header& header)
+  // Counts the frame and checks its time stamp; empty when the stamp is usable, else why the frame is refused.
+  // A frame is evidence of the floor *now* only if its stamp says so: an old frame (a stuck driver, a slow
+  // link), one from the future (clock skew) or one older than its predecessor (a reordered or replayed
+  // stream, a clock reset) is refused. After a backward jump the next frame counts again, so a looping bag or
+  // a reset clock costs one frame, not the stream.
+  std::string countFrameLocked(const std_msgs::Header& header)
   {
     if (frames_received_ > 0 && header.seq > last_seq_ + 1)
       frames_dropped_ += header.seq - last_seq_ - 1;
-    if (frames_received_ > 0 && header.stamp < last_stamp_)
-      NODELET_WARN_THROTTLE(5.0, "time went backwards on the input (%.3f s after %.3f s)", header.stamp.toSec(),
-                            last_stamp_.toSec());
+    const bool backwards = frames_received_ > 0 && header.stamp < last_stamp_;
+    const ros::Time previous = last_stamp_;
     last_seq_ = header.seq;
     last_stamp_ = header.stamp;
     last_frame_wall_ = ros::WallTime::now();
     ++frames_received_;
     stale_ = false;
+    const double max_age_s = stale_timeout_s_;
+    const double age_s = (ros::Time::now() - header.stamp).toSec();
+    std::ostringstream why;
+    why << std::fixed << std::setprecision(3);
+    if (header.stamp.isZero())
+      why << "the frame has no time stamp";
+    else if (backwards)
+      why << "time went backwards on the input (stamp " << header.stamp.toSec() << " s after " << previous.toSec()
+          << " s)";
+    else if (age_s > max_age_s)
+      why << "the frame is " << age_s << " s old, more than ~stale_timeout " << max_age_s << " s";
+    else if (age_s < -max_age_s)
+      why << "the frame is stamped " << -age_s << " s in the future (clock skew?)";
+    return why.str();
   }
 
   void publishUnknownLocked(const ros::Time& stamp, const std::string& why)
@@ -216,8 +288,21 @@ private:
     NODELET_ERROR_THROTTLE(5.0, "%s; publishing all cells unknown", why.c_str());
     last_error_ = why;
     ++frames_refused_;
-    applyParamsLocked();
-    publishLocked(classifier_->unknownGrid(), stamp, false);
+    publishUnknownGridLocked(stamp);
+  }
+
+  void publishUnknownGridLocked(const ros::Time& stamp)
+  {
+    try
+    {
+      applyParamsLocked();
+      publishLocked(classifier_->unknownGrid(), stamp, false);
+    }
+    catch (const std::exception& e)
+    {
+      // Not even an unknown grid: consumers keep their last map, so say so loudly and often.
+      NODELET_ERROR_THROTTLE(1.0, "cannot publish the all-unknown grid: %s", e.what());
+    }
   }
 
   void publishLocked(const ClassifiedGrid& grid, const ros::Time& stamp, bool good = true)
@@ -249,7 +334,7 @@ private:
   }
 
   // A camera that stops must not leave an old map looking fresh.
-  void checkStale(const ros::TimerEvent&)
+  void checkStale(const ros::WallTimerEvent&)
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
     if (frames_received_ == 0 || stale_ || !anySubscriber())
@@ -260,8 +345,7 @@ private:
     stale_ = true;
     ++stale_events_;
     NODELET_WARN("no frame for %.2f s: publishing all cells unknown", since_s);
-    applyParamsLocked();
-    publishLocked(classifier_->unknownGrid(), ros::Time::now(), false);
+    publishUnknownGridLocked(ros::Time::now());
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
@@ -272,6 +356,8 @@ private:
       status.summary(DiagnosticStatus::ERROR, last_error_);
     else if (stale_)
       status.summary(DiagnosticStatus::ERROR, "stale input: all cells unknown");
+    else if (no_known_cell_)
+      status.summary(DiagnosticStatus::WARN, "no cell of the last frame has data: all cells unknown");
     else if (frames_received_ == 0)
       status.summary(DiagnosticStatus::OK, anySubscriber() ? "waiting for frames" : "idle (no subscribers)");
     else
@@ -323,11 +409,13 @@ private:
   ros::Time last_stamp_;
   ros::WallTime last_frame_wall_;
   bool stale_ = false;
+  bool no_known_cell_ = false;  // the last classified frame gave all cells unknown
   StageTimes last_times_;
   std::array<int, kNumFloorClasses> last_counts_ {};
   std::vector<double> latencies_ms_;
 
   std::mutex connect_mutex_;
+  bool shutting_down_ = false;  // under connect_mutex_
   ros::Publisher grid_map_pub_;
   ros::Publisher costmap_pub_;
   ros::Publisher class_image_pub_;
@@ -337,7 +425,7 @@ private:
   ros::Subscriber cloud_sub_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Timer stale_timer_;
+  ros::WallTimer stale_timer_;
   ros::Timer diagnostics_timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 };

@@ -2,12 +2,23 @@
 
 #include <sensor_msgs/image_encodings.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
 
 namespace floor_features
 {
+namespace
+{
+// No depth camera is wider or taller than this; a header that says otherwise is corrupt, and the sizes must
+// fit the core's int indices and a sane allocation (the classifier's cloud is 12 B a pixel) [px].
+constexpr std::uint32_t kMaxImageSide = 16384;
+// Clouds may be unorganized (one row of any length), so they are bounded by their point count: it keeps the
+// sizes within the core's int indices [points].
+constexpr std::uint64_t kMaxCloudPoints = std::uint64_t(1) << 28;
+}  // namespace
+
 bool depthViewFromImage(const sensor_msgs::Image& msg, DepthImageView& view, std::string* why)
 {
   namespace enc = sensor_msgs::image_encodings;
@@ -26,6 +37,9 @@ bool depthViewFromImage(const sensor_msgs::Image& msg, DepthImageView& view, std
   {
     if (msg.width == 0 || msg.height == 0)
       error << "empty depth image (" << msg.width << "x" << msg.height << ")";
+    else if (msg.width > kMaxImageSide || msg.height > kMaxImageSide)
+      error << "depth image of " << msg.width << "x" << msg.height << " px is larger than any depth camera's ("
+            << kMaxImageSide << " px a side)";
     else if (msg.step < static_cast<std::size_t>(msg.width) * bytes_per_pixel)
       error << "row step " << msg.step << " B is shorter than " << msg.width << " pixels of " << bytes_per_pixel
             << " B";
@@ -54,13 +68,32 @@ bool intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info, CameraIntrins
   out.fy = info.K[4];
   out.cx = info.K[2];
   out.cy = info.K[5];
-  out.width = static_cast<int>(info.width);
-  out.height = static_cast<int>(info.height);
-  const std::string error = out.validate();
-  if (!error.empty())
+  out.width = static_cast<int>(std::min(info.width, kMaxImageSide + 1));
+  out.height = static_cast<int>(std::min(info.height, kMaxImageSide + 1));
+  std::ostringstream error;
+  error << out.validate();
+  if (error.tellp() == 0)
+  {
+    // K = [fx 0 cx; 0 fy cy; 0 0 1]. A finite but implausible K (a principal point off the image, a field of
+    // view no depth camera has) would put real points in the wrong cells, which is worse than no points.
+    const double fov_x_rad = 2.0 * std::atan(0.5 * out.width / out.fx);
+    const double fov_y_rad = 2.0 * std::atan(0.5 * out.height / out.fy);
+    const double min_fov_rad = 3.0 * M_PI / 180.0, max_fov_rad = 170.0 * M_PI / 180.0;
+    if (info.width > kMaxImageSide || info.height > kMaxImageSide)
+      error << "image size " << info.width << "x" << info.height << " is larger than any depth camera's";
+    else if (info.K[6] != 0.0 || info.K[7] != 0.0 || info.K[8] != 1.0)
+      error << "K's last row is [" << info.K[6] << " " << info.K[7] << " " << info.K[8] << "], not [0 0 1]";
+    else if (out.cx < 0.0 || out.cx > out.width || out.cy < 0.0 || out.cy > out.height)
+      error << "principal point (" << out.cx << ", " << out.cy << ") px is outside the " << out.width << "x"
+            << out.height << " image";
+    else if (fov_x_rad < min_fov_rad || fov_x_rad > max_fov_rad || fov_y_rad < min_fov_rad || fov_y_rad > max_fov_rad)
+      error << "focal lengths fx=" << out.fx << ", fy=" << out.fy << " px give a field of view of "
+            << fov_x_rad * 180.0 / M_PI << " x " << fov_y_rad * 180.0 / M_PI << " deg, outside 3..170 deg";
+  }
+  if (error.tellp() != 0)
   {
     if (why)
-      *why = "camera_info: " + error;
+      *why = "camera_info: " + error.str();
     return false;
   }
   intrinsics = out;
@@ -69,14 +102,16 @@ bool intrinsicsFromCameraInfo(const sensor_msgs::CameraInfo& info, CameraIntrins
 
 bool cloudFromPointCloud2(const sensor_msgs::PointCloud2& msg, OrganizedCloud& cloud, std::string* why)
 {
-  int offsets[3] = { -1, -1, -1 };
+  // Offsets as the message has them (uint32): an offset that does not fit a point is refused below, never
+  // wrapped into a negative int.
+  std::int64_t offsets[3] = { -1, -1, -1 };
   const char* names[3] = { "x", "y", "z" };
   for (const auto& field : msg.fields)
   {
     for (int axis = 0; axis < 3; ++axis)
     {
       if (field.name == names[axis] && field.datatype == sensor_msgs::PointField::FLOAT32 && field.count >= 1)
-        offsets[axis] = static_cast<int>(field.offset);
+        offsets[axis] = static_cast<std::int64_t>(field.offset);
     }
   }
   std::ostringstream error;
@@ -86,9 +121,11 @@ bool cloudFromPointCloud2(const sensor_msgs::PointCloud2& msg, OrganizedCloud& c
     error << "big-endian clouds are not supported";
   else if (msg.width == 0 || msg.height == 0)
     error << "empty cloud (" << msg.width << "x" << msg.height << ")";
+  else if (static_cast<std::uint64_t>(msg.width) * msg.height > kMaxCloudPoints)
+    error << "cloud of " << msg.width << "x" << msg.height << " points is larger than any depth camera's ("
+          << kMaxCloudPoints << " points)";
   else if (static_cast<std::size_t>(msg.row_step) < static_cast<std::size_t>(msg.width) * msg.point_step ||
-           msg.point_step < 12u ||
-           static_cast<std::size_t>(std::max(offsets[0], std::max(offsets[1], offsets[2]))) + 4u > msg.point_step)
+           msg.point_step < 12u || std::max(offsets[0], std::max(offsets[1], offsets[2])) + 4 > msg.point_step)
     error << "point step " << msg.point_step << " B / row step " << msg.row_step << " B do not fit " << msg.width
           << " points with x, y, z";
   else if (msg.data.size() < static_cast<std::size_t>(msg.row_step) * msg.height)
