@@ -12,7 +12,7 @@ bash scripts/install_dependencies.sh || exit 1
 bash scripts/build.sh || exit 1
 
 results="$FLOOR_FEATURES_BUILD/test_results"
-rm -rf "$results" build/sanitize/test_results
+rm -rf "$results" build/sanitize/test_results build/fuzz/test_results
 cmake --build "$FLOOR_FEATURES_BUILD" -j"${JOBS:-2}" --target tests || exit 1
 # catkin's setup scripts read unset variables.
 set +u
@@ -35,9 +35,13 @@ if [ $sanitize_ok = 1 ]; then
     ctest --output-on-failure --output-junit test_results/ctest-junit.xml -j1) 2>&1 | tee build/sanitize-tests.log | tail -n 15
 fi
 
+# The libFuzzer targets (fuzz/), FUZZ_SECONDS each; a crash or sanitizer report fails the suite.
+bash scripts/fuzz.sh run "${FUZZ_SECONDS:-15}" 2>&1 | tee build/fuzz-tests.log | grep -E "^fuzz |ERROR|SUMMARY" || true
+
 /usr/bin/python3 scripts/test_summary.py \
   --catkin "$results" \
-  --sanitize build/sanitize/test_results --sanitize-built $sanitize_ok
+  --sanitize build/sanitize/test_results --sanitize-built $sanitize_ok \
+  --fuzz build/fuzz/test_results
 status=$?
 echo "test time: $(( $(date +%s) - start )) s"
 exit $status

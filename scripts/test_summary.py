@@ -35,6 +35,7 @@ def main():
     parser.add_argument('--catkin', required=True)
     parser.add_argument('--sanitize', required=True)
     parser.add_argument('--sanitize-built', type=int, default=1)
+    parser.add_argument('--fuzz', help='JUnit results of scripts/fuzz.sh (one case per fuzz target)')
     args = parser.parse_args()
 
     passed = failed = skipped = 0
@@ -72,6 +73,16 @@ def main():
                 if bad and binary not in binaries_with_failures:
                     failures.append('[asan+ubsan] %s exited with an error (sanitizer report or crash)' % binary)
                     failed += 1
+
+    if args.fuzz:
+        fuzz_files = sorted(glob.glob(os.path.join(args.fuzz, '*.xml')))
+        if not fuzz_files:
+            failures.append('[fuzz] no results in %s' % args.fuzz)
+            failed += 1
+        for path in fuzz_files:
+            p, f, s, names = count_cases(path)
+            passed, failed, skipped = passed + p, failed + f, skipped + s
+            failures += ['[fuzz] ' + n for n in names]
 
     for name in failures:
         print('FAILED: %s' % name)
