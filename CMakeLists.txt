@@ -99,6 +99,11 @@ foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
                              FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${test_name} floor_features_core ${FLOOR_FEATURES_TEST_SUPPORT_LIB} GTest::gtest GTest::gtest_main)
 endforeach()
+# floor_tool_test runs the built tool on files.
+if(TARGET floor_tool_test)
+  target_compile_definitions(floor_tool_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>")
+  add_dependencies(floor_tool_test floor_tool)
+endif()
 
 # Benchmarks (Google Benchmark): built, not run by the tests; see README.
 find_package(benchmark QUIET)

@@ -48,6 +48,30 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
       s.false_obstacle_on_floor += (t == floor && p == obstacle) ? 1 : 0;
     }
 
+  // Bumps with one cell of tolerance (8-neighbourhood).
+  auto near = [&](const ClassMatrix& m, int r, int c, bool visible_only)
+  {
+    for (int dc = -1; dc <= 1; ++dc)
+      for (int dr = -1; dr <= 1; ++dr)
+      {
+        const int rr = r + dr, cc = c + dc;
+        if (rr >= 0 && cc >= 0 && rr < rows && cc < cols && m(rr, cc) == bump &&
+            (!visible_only || truth.visible(rr, cc)))
+          return true;
+      }
+    return false;
+  };
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      if (!truth.visible(r, c))
+        continue;
+      if (truth.classes(r, c) == bump && near(grid.classes, r, c, false))
+        ++s.bump_truth_near_hit;
+      if (grid.classes(r, c) == bump && near(truth.classes, r, c, true))
+        ++s.bump_predicted_near_hit;
+    }
+
   // Reachable: predicted drivable cells connected to the drivable cells just in front of the robot.
   std::vector<char> reached(static_cast<std::size_t>(rows * cols), 0);
   std::vector<int> queue;
@@ -108,10 +132,9 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
 
 std::string scoreTableHeader()
 {
-  return "| scene | visible | floor P/R | ramp P/R | bump P/R | obstacle P/R | floor R<=3m | bump->obst | obst->floor "
-         "| "
-         "false obst on floor | reachable obstacle core/fringe | ms |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|";
+  return "| scene | visible | floor P/R | ramp P/R | bump P/R | bump P/R +-1 cell | obstacle P/R | floor R<=3m | "
+         "bump->obst | obst->floor | false obst on floor | reachable obstacle core/fringe | ms |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|";
 }
 
 std::string scoreTableRow(const SceneScore& s)
@@ -127,12 +150,15 @@ std::string scoreTableRow(const SceneScore& s)
       std::snprintf(buf, sizeof buf, "%.2f/%.2f", c.precision(), c.recall());
     return std::string(buf);
   };
+  char tolerant[48] = "-";
+  if (s.classes[3].truth > 0)
+    std::snprintf(tolerant, sizeof tolerant, "%.2f/%.2f", s.bumpPrecisionTolerant(), s.bumpRecallTolerant());
   char buf[512];
-  std::snprintf(buf, sizeof buf, "| %s | %d | %s | %s | %s | %s | %.3f | %d | %d | %d | %d/%d | %.2f |",
+  std::snprintf(buf, sizeof buf, "| %s | %d | %s | %s | %s | %s | %s | %.3f | %d | %d | %d | %d/%d | %.2f |",
                 s.scene.c_str(), s.visible, pr(s.classes[1]).c_str(), pr(s.classes[2]).c_str(),
-                pr(s.classes[3]).c_str(), pr(s.classes[4]).c_str(), s.floorRecall3m(), s.truth_bump_as_obstacle,
-                s.truth_obstacle_as_floor, s.false_obstacle_on_floor, s.reachable_obstacle_core,
-                s.reachable_obstacle_fringe, s.classify_ms);
+                pr(s.classes[3]).c_str(), tolerant, pr(s.classes[4]).c_str(), s.floorRecall3m(),
+                s.truth_bump_as_obstacle, s.truth_obstacle_as_floor, s.false_obstacle_on_floor,
+                s.reachable_obstacle_core, s.reachable_obstacle_fringe, s.classify_ms);
   return buf;
 }
 

@@ -28,7 +28,12 @@ struct SceneScore
   std::array<ClassScore, kNumFloorClasses> classes {};
   int floor_within_3m = 0;  ///< visible truth floor cells within 3 m of the robot
   int floor_within_3m_hit = 0;
-  int truth_bump_as_obstacle = 0;   ///< visible truth bumps predicted obstacle
+  int truth_bump_as_obstacle = 0;  ///< visible truth bumps predicted obstacle
+  /// The truth marks every cell an object's edge touches, plus a 5 mm ring: a cell beside the object is bump
+  /// too (simulator README, Ground truth). For the bump class, also with one cell of tolerance: truth bumps
+  /// with a predicted bump among their 8 neighbours or in the cell / predicted bumps with a truth bump there.
+  int bump_truth_near_hit = 0;
+  int bump_predicted_near_hit = 0;
   int truth_obstacle_as_floor = 0;  ///< visible truth obstacles predicted floor
   int false_obstacle_on_floor = 0;  ///< visible truth floor cells predicted obstacle
   /// Safety: drivable cells reached from the robot that are truth obstacles, in the obstacle's interior
@@ -36,6 +41,14 @@ struct SceneScore
   int reachable_obstacle_core = 0;
   int reachable_obstacle_fringe = 0;
   double classify_ms = 0.0;
+  double bumpRecallTolerant() const
+  {
+    return classes[3].truth > 0 ? static_cast<double>(bump_truth_near_hit) / classes[3].truth : 1.0;
+  }
+  double bumpPrecisionTolerant() const
+  {
+    return classes[3].predicted > 0 ? static_cast<double>(bump_predicted_near_hit) / classes[3].predicted : 1.0;
+  }
   double floorRecall3m() const
   {
     return floor_within_3m > 0 ? static_cast<double>(floor_within_3m_hit) / floor_within_3m : 1.0;

@@ -1,0 +1,285 @@
+// floor_tool on files, end to end (issue 5, DESIGN.md "The file tool"): the built binary is run on a real
+// Kinect v1 depth frame, as a user would, and its outputs are read back: calibrate's JSON and its refusal,
+// classify's map_server YAML, class-id and colour PNGs and JSON summary, benchmark's timing table.
+#include "floor_features/core/io.h"
+#include "floor_features/core/types.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+const std::string kTool = FLOOR_TOOL_PATH;
+const std::string kFrame = FLOOR_FEATURES_TEST_DATA_DIR "/real/pcl_grabber_frame_20121214T142255.814212_depth.tiff";
+const std::string kIntrinsics = "--intrinsics 525,525,320,240";
+
+struct ToolRun
+{
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string readText(const fs::path& path)
+{
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Scratch directory of this test process, removed at the end.
+class FloorToolTest : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir_ = fs::temp_directory_path() / ("floor_tool_test_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs `floor_tool ARGS` with stdout and stderr captured in files (the shell quotes nothing: the paths
+  /// here have no spaces).
+  ToolRun run(const std::string& args) const
+  {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = kTool + " " + args + " > " + out.string() + " 2> " + err.string();
+    const int status = std::system(command.c_str());
+    ToolRun result;
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    result.out = readText(out);
+    result.err = readText(err);
+    return result;
+  }
+
+  fs::path dir_;
+};
+
+/// The number after "key": in a JSON text, NaN when there is none.
+double jsonNumber(const std::string& json, const std::string& key)
+{
+  const std::size_t at = json.find("\"" + key + "\"");
+  if (at == std::string::npos)
+    return std::nan("");
+  const std::size_t colon = json.find(':', at);
+  return colon == std::string::npos ? std::nan("") : std::strtod(json.c_str() + colon + 1, nullptr);
+}
+
+/// The numbers of the array after "key": [a, b, ...].
+std::vector<double> jsonArray(const std::string& json, const std::string& key)
+{
+  std::vector<double> values;
+  const std::size_t at = json.find("\"" + key + "\"");
+  if (at == std::string::npos)
+    return values;
+  std::size_t pos = json.find('[', at);
+  const std::size_t end = json.find(']', pos);
+  if (pos == std::string::npos || end == std::string::npos)
+    return values;
+  const char* p = json.c_str() + pos + 1;
+  while (p < json.c_str() + end)
+  {
+    char* next = nullptr;
+    const double v = std::strtod(p, &next);
+    if (next == p)
+    {
+      ++p;
+      continue;
+    }
+    values.push_back(v);
+    p = next;
+  }
+  return values;
+}
+
+/// A depth PNG of the real frame's size, every pixel `depth_mm` (0 = no return).
+std::string writeConstantDepth(const fs::path& path, std::uint16_t depth_mm)
+{
+  DepthImage16 depth;
+  depth.width = 640;
+  depth.height = 480;
+  depth.depth_scale_m = 0.001;
+  depth.data.assign(static_cast<std::size_t>(depth.width) * depth.height, depth_mm);
+  std::string error;
+  EXPECT_TRUE(writeDepthPng16(path.string(), depth, &error)) << error;
+  return path.string();
+}
+
+TEST_F(FloorToolTest, CalibrateFindsTheReferencePlane)
+{
+  const fs::path json_path = dir_ / "calib.json";
+  const ToolRun r = run("calibrate " + kFrame + " " + kIntrinsics + " --json " + json_path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string json = readText(json_path);
+  for (const char* key : { "plane", "pitch_deg", "roll_deg", "height_m", "rms_mm", "inlier_fraction" })
+    EXPECT_NE(json.find(std::string("\"") + key + "\""), std::string::npos) << key << " missing in\n" << json;
+  // test/data/real/MANIFEST.md: n = (0.0719, -0.6921, -0.7183), h = 0.715 m, pitch 46.1 deg, roll 5.9 deg
+  // (a hand fit: a reference, so the tolerances are what two careful fits of one frame may differ by).
+  const std::vector<double> plane = jsonArray(json, "plane");
+  ASSERT_EQ(plane.size(), 4u) << json;
+  const double norm = std::sqrt(plane[0] * plane[0] + plane[1] * plane[1] + plane[2] * plane[2]);
+  EXPECT_NEAR(norm, 1.0, 1e-3);
+  const double cos_angle = (0.0719 * plane[0] - 0.6921 * plane[1] - 0.7183 * plane[2]) / norm;
+  EXPECT_GT(cos_angle, std::cos(1.0 * M_PI / 180.0)) << "normal more than 1 deg off the reference";
+  EXPECT_NEAR(plane[3], 0.715, 0.01);
+  EXPECT_NEAR(jsonNumber(json, "height_m"), 0.715, 0.01);
+  EXPECT_NEAR(jsonNumber(json, "pitch_deg"), 46.1, 1.0);
+  EXPECT_NEAR(std::fabs(jsonNumber(json, "roll_deg")), 5.9, 1.0);
+  const double rms_mm = jsonNumber(json, "rms_mm");
+  EXPECT_GT(rms_mm, 0.0);
+  EXPECT_LT(rms_mm, 10.0);  // Kinect v1 at ~1 m: a few mm
+  const double inliers = jsonNumber(json, "inlier_fraction");
+  EXPECT_GT(inliers, 0.2);
+  EXPECT_LE(inliers, 1.0);
+
+  // Without --json the same JSON goes to stdout.
+  const ToolRun to_stdout = run("calibrate " + kFrame + " " + kIntrinsics);
+  ASSERT_EQ(to_stdout.exit_code, 0) << to_stdout.err;
+  EXPECT_NEAR(jsonNumber(to_stdout.out, "height_m"), jsonNumber(json, "height_m"), 1e-6);
+}
+
+TEST_F(FloorToolTest, CalibrateRefusesWithAReason)
+{
+  // No returns at all, and a wall filling the view (every pixel 1.5 m away: a plane facing the camera).
+  for (const std::uint16_t depth_mm : { std::uint16_t(0), std::uint16_t(1500) })
+  {
+    const std::string input = writeConstantDepth(dir_ / ("depth_" + std::to_string(depth_mm) + ".png"), depth_mm);
+    const ToolRun r = run("calibrate " + input + " " + kIntrinsics);
+    EXPECT_NE(r.exit_code, 0) << depth_mm << " mm: accepted\n" << r.out;
+    EXPECT_NE(r.err.find("calibrate"), std::string::npos) << r.err;
+    // The reason is said, not just the failure: something beyond the program's name.
+    EXPECT_GT(r.err.size(), std::string("floor_tool calibrate: refused: \n").size()) << r.err;
+  }
+  // Usage errors are refused too.
+  EXPECT_NE(run("calibrate").exit_code, 0);
+  EXPECT_NE(run("calibrate " + kFrame + " --intrinsics 525,525").exit_code, 0);
+}
+
+TEST_F(FloorToolTest, ClassifyWritesTheMapAndASummary)
+{
+  const fs::path calib = dir_ / "calib.json";
+  ASSERT_EQ(run("calibrate " + kFrame + " " + kIntrinsics + " --json " + calib.string()).exit_code, 0);
+  const fs::path map = dir_ / "map.yaml";
+  const ToolRun r =
+      run("classify " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --map " + map.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+
+  // map_server YAML.
+  const std::string yaml = readText(map);
+  for (const char* key : { "image:", "resolution:", "origin:", "frame" })
+    EXPECT_NE(yaml.find(key), std::string::npos) << key << " missing in\n" << yaml;
+  const std::size_t res_at = yaml.find("resolution:");
+  ASSERT_NE(res_at, std::string::npos);
+  EXPECT_NEAR(std::strtod(yaml.c_str() + res_at + 11, nullptr), 0.02, 1e-9);
+  std::string image = yaml.substr(yaml.find("image:") + 6);
+  image = image.substr(0, image.find('\n'));
+  image.erase(0, image.find_first_not_of(" \"'"));
+  image.erase(image.find_last_not_of(" \"'\r") + 1);
+  const fs::path png = fs::path(image).is_absolute() ? fs::path(image) : map.parent_path() / image;
+
+  // Class ids 0..4, one byte per cell.
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::uint8_t> ids;
+  std::string error;
+  ASSERT_TRUE(readPng8(png.string(), width, height, channels, ids, &error)) << png << ": " << error;
+  EXPECT_EQ(channels, 1);
+  EXPECT_GT(width, 10);
+  EXPECT_GT(height, 10);
+  ASSERT_EQ(ids.size(), static_cast<std::size_t>(width) * height * channels);
+  std::array<int, kNumFloorClasses> seen {};
+  for (std::uint8_t id : ids)
+  {
+    ASSERT_LT(id, kNumFloorClasses);
+    ++seen[id];
+  }
+  EXPECT_GT(seen[static_cast<int>(FloorClass::kFloor)], 0);
+  EXPECT_GT(seen[static_cast<int>(FloorClass::kObstacle)], 0);  // the laptop and the boxes
+
+  // The colour picture beside it.
+  bool colour_found = false;
+  for (const auto& entry : fs::directory_iterator(dir_))
+    if (entry.path().filename().string().find("colour") != std::string::npos)
+    {
+      int cw = 0, ch = 0, cc = 0;
+      std::vector<std::uint8_t> rgb;
+      colour_found = readPng8(entry.path().string(), cw, ch, cc, rgb, &error) && cw == width && ch == height && cc == 3;
+    }
+  EXPECT_TRUE(colour_found) << "no colour PNG of the map's size in " << dir_;
+
+  // JSON summary on stdout: cells per class that add up to the map, and times.
+  EXPECT_NE(r.out.find('{'), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"cells\""), std::string::npos) << r.out;
+  double total = 0.0;
+  for (int k = 0; k < kNumFloorClasses; ++k)
+  {
+    const double cells = jsonNumber(r.out, floorClassName(static_cast<FloorClass>(k)));
+    ASSERT_TRUE(std::isfinite(cells)) << floorClassName(static_cast<FloorClass>(k)) << " missing in\n" << r.out;
+    EXPECT_EQ(static_cast<int>(cells), seen[k]) << floorClassName(static_cast<FloorClass>(k));
+    total += cells;
+  }
+  EXPECT_EQ(static_cast<int>(total), width * height);
+  EXPECT_NE(r.out.find("ms"), std::string::npos) << r.out;
+
+  // Refusals: no --map, no calibration.
+  EXPECT_NE(run("classify " + kFrame + " " + kIntrinsics + " --calibration " + calib.string()).exit_code, 0);
+  EXPECT_NE(run("classify " + kFrame + " " + kIntrinsics + " --map " + map.string()).exit_code, 0);
+}
+
+TEST_F(FloorToolTest, BenchmarkPrintsMedianAndP95)
+{
+  const fs::path calib = dir_ / "calib.json";
+  ASSERT_EQ(run("calibrate " + kFrame + " " + kIntrinsics + " --json " + calib.string()).exit_code, 0);
+  const ToolRun r = run("benchmark " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --repeat 5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("median"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("p95"), std::string::npos) << r.out;
+  // A row per stage and one for the frame: "NAME (may have spaces) MEDIAN P95", median <= p95.
+  int rows = 0;
+  bool frame_row = false;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);)
+  {
+    std::istringstream words(line);
+    std::vector<std::string> tokens;
+    for (std::string w; words >> w;)
+      tokens.push_back(w);
+    if (tokens.size() < 3)
+      continue;
+    char* end_median = nullptr;
+    char* end_p95 = nullptr;
+    const std::string& m = tokens[tokens.size() - 2];
+    const std::string& p = tokens.back();
+    const double median = std::strtod(m.c_str(), &end_median);
+    const double p95 = std::strtod(p.c_str(), &end_p95);
+    if (*end_median != '\0' || *end_p95 != '\0' || end_median == m.c_str() || end_p95 == p.c_str())
+      continue;
+    ++rows;
+    frame_row = frame_row || tokens[0] == "frame";
+    EXPECT_GE(median, 0.0) << line;
+    EXPECT_LE(median, p95 + 1e-9) << line;
+  }
+  EXPECT_GE(rows, 6) << r.out;  // the thesis's five steps and the hazards
+  EXPECT_TRUE(frame_row) << r.out;
+  EXPECT_NE(
+      run("benchmark " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --repeat 0").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace floor_features
