@@ -12,13 +12,15 @@ import sys
 import xml.etree.ElementTree as ET
 
 
-def count_cases(path):
+def count_cases(path, skip_case=lambda case: False):
     passed, failed, skipped, failures = 0, 0, 0, []
     try:
         root = ET.parse(path).getroot()
     except ET.ParseError as error:
         return 0, 1, 0, ['%s: unreadable result (%s)' % (path, error)]
     for case in root.iter('testcase'):
+        if skip_case(case):
+            continue
         name = '%s.%s' % (case.get('classname', ''), case.get('name', ''))
         if case.find('failure') is not None or case.find('error') is not None:
             failed += 1
@@ -44,8 +46,18 @@ def main():
     if not catkin_files:
         failures.append('no catkin test results in %s' % args.catkin)
         failed += 1
+    # rostest writes rostest-*.xml with one case per <test> node ("test<name>"), and the node's own cases in
+    # rosunit-<name>.xml. Count a node's own cases; its rostest case only when it left none (it never ran).
+    rosunit_names = {os.path.basename(p)[len('rosunit-'):-len('.xml')] for p in catkin_files
+                     if os.path.basename(p).startswith('rosunit-')}
+
+    def reported_by_rosunit(case):
+        name = case.get('name', '')
+        return name.startswith('test') and name[len('test'):] in rosunit_names
+
     for path in catkin_files:
-        p, f, s, names = count_cases(path)
+        rostest_summary = os.path.basename(path).startswith('rostest-')
+        p, f, s, names = count_cases(path, reported_by_rosunit if rostest_summary else (lambda case: False))
         passed, failed, skipped = passed + p, failed + f, skipped + s
         failures += names
 
