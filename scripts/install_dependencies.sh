@@ -10,6 +10,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   build-essential cmake pkg-config clang-format
+  # libFuzzer (clang with compiler-rt) for the fuzz targets
+  clang-14 libclang-rt-14-dev
   # ROS 1 core, message generation, build tool (catkin) and its Python side
   catkin python3-catkin-pkg python3-rospkg python3-empy ros-core-dev ros-environment
   python3-roslaunch python3-rostest python3-rostopic python3-rosnode python3-rosservice
