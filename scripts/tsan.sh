@@ -6,6 +6,9 @@
 # ThreadSanitizer reports that name this package's code. Needs the test binaries of a normal catkin build:
 #   FLOOR_FEATURES_BUILD=build/catkin-rel JOBS=1 bash scripts/build.sh tests && bash scripts/tsan.sh
 # Exits non-zero when a report names floor_features code or the manager does not exit cleanly.
+# Known: the final release of a shared message (boost::shared_ptr) whose count was changed by the
+# uninstrumented nodelet binary or roscpp shows as a race on `operator delete` (TSan cannot see their atomics);
+# symbolize such a report's frames with `addr2line -Cfpi -e build/tsan/devel/lib/libfloor_features_nodelets.so`.
 set -uo pipefail
 source "$(dirname "$0")/env.sh"
 cd "$FLOOR_FEATURES_ROOT"
@@ -13,7 +16,7 @@ tsan=build/tsan
 tests_devel="$FLOOR_FEATURES_BUILD/devel"
 mkdir -p "$tsan"
 cmake -S . -B "$tsan" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX="$FLOOR_FEATURES_ROOT/$tsan/devel" \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=OFF \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=ON \
   -DCMAKE_CXX_FLAGS="-fsanitize=thread -fno-omit-frame-pointer" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
   >"$tsan/configure.log" 2>&1 || { tail -n 30 "$tsan/configure.log"; exit 1; }
@@ -32,7 +35,7 @@ cat >"$tsan/storm.launch" <<LAUNCH
 <launch>
   <group ns="camera">
     <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"
-          launch-prefix="env LD_PRELOAD=$libtsan TSAN_OPTIONS=second_deadlock_stack=1:report_signal_unsafe=0:history_size=4"/>
+          launch-prefix="env LD_PRELOAD=$libtsan TSAN_OPTIONS=second_deadlock_stack=1:report_signal_unsafe=0:history_size=4:external_symbolizer_path=$(command -v llvm-symbolizer)"/>
     <node pkg="nodelet" type="nodelet" name="scene_player" args="load floor_features/scene_player manager --no-bond">
       <param name="scene" value="$FLOOR_FEATURES_ROOT/test/scenes/level_floor.yaml"/>
       <param name="rate" value="30"/>
@@ -57,7 +60,14 @@ faults=${PIPESTATUS[0]}
 kill -INT "$launch_pid"
 wait "$launch_pid"
 reports=$(grep -c "WARNING: ThreadSanitizer" "$log")
-ours=$(awk '/WARNING: ThreadSanitizer/{r=""; inr=1} inr{r=r"\n"$0} /^SUMMARY: ThreadSanitizer/{if (r ~ /floor_features/) n++; inr=0} END{print n+0}' "$log")
+# roscpp, nodelet and boost are not instrumented, so TSan misses their synchronization (shared_ptr counts,
+# queue locks) and reports races deep inside them; a report is ours when one of the two accesses has this
+# package's code in its top two frames.
+ours=$(awk '/WARNING: ThreadSanitizer/{hit=0; top=0}
+  /^  (Write|Read|Previous|Atomic)/{top=2; next}
+  top > 0 && /^ +#[0-9]/{if ($0 ~ /floor_features/) hit=1; top--}
+  /^SUMMARY: ThreadSanitizer/{n += hit}
+  END{print n+0}' "$log")
 echo "tsan: faults test exit $faults; $reports ThreadSanitizer reports, $ours naming floor_features code (log: $log)"
 grep -E "terminate called|lock_error" "$log" && exit 1
 [ "$faults" -eq 0 ] && [ "$ours" -eq 0 ]
