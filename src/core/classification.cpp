@@ -843,6 +843,9 @@ void FloorClassifier::markBlockSteps()
   std::uint8_t* cls = grid_.classes.data();
   const float* h = grid_.layers[layers::kElevationFilled].data();
   const float* sigma = cell_sigma_.data();
+  const float* threshold = bump_threshold_.data();
+  const float* smooth = grid_.layers[layers::kElevationSmooth].data();
+  const float bump_gradient = static_cast<float>(params_.bump_gradient_m);
   const int stride = rows_ + 1;
   double* sum = integral_sum_.data();
   double* count = integral_count_.data();
@@ -887,7 +890,11 @@ void FloorClassifier::markBlockSteps()
     {
       const int i = r + c * rows_;
       mark[i] = 0;
-      if (cls[i] != kFloorId || !(sigma[i] > 0.0f))
+      // Only where the noise raised the cell's own threshold: elsewhere the gradient sees a bump's step.
+      // And on the high side of a step only, which stands above the floor-only mean by half the step or more
+      // (a mat wider than the window) less the cell's noise: most of the floor is skipped at once.
+      if (cls[i] != kFloorId || !(sigma[i] > 0.0f) || !(threshold[i] > bump_gradient) ||
+          !(h[i] - smooth[i] > 0.5f * bump_gradient - 2.0f * sigma[i]))
         continue;
       double best = 0.0;
       // Larger blocks see a step farther away; smaller ones keep the rim on the object's edge.
