@@ -18,6 +18,18 @@ ClassifierParams classifierParamsFromConfig(const ClassifierConfig& config, Clas
   params.min_range_m = config.min_range;
   params.max_range_m = config.max_range;
   params.max_height_m = config.max_height;
+  params.bump_max_height_m = config.bump_max_height;
+  params.bump_min_height_m = config.bump_min_height;
+  params.depth_noise_per_m = config.depth_noise_per_m;
+  params.bump_noise_sigmas = config.bump_noise_sigmas;
+  params.residual_noise_sigmas = config.residual_noise_sigmas;
+  params.spread_noise_sigmas = config.spread_noise_sigmas;
+  params.min_bump_area_m2 = config.min_bump_area;
+  params.ramp_min_width_m = config.ramp_min_width;
+  params.level_tolerance_m = config.level_tolerance;
+  params.robot_half_width_m = config.robot_half_width;
+  params.drop_edge_margin_m = config.drop_edge_margin;
+  params.smoothing_cuts_at_bumps = config.smoothing_cuts_at_bumps;
   return params;
 }
 

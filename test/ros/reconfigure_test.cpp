@@ -26,6 +26,18 @@ TEST(Reconfigure, ClassifierDefaultsAreTheCoreDefaults)
   EXPECT_DOUBLE_EQ(from_config.min_range_m, core.min_range_m);
   EXPECT_DOUBLE_EQ(from_config.max_range_m, core.max_range_m);
   EXPECT_DOUBLE_EQ(from_config.max_height_m, core.max_height_m);
+  EXPECT_DOUBLE_EQ(from_config.bump_max_height_m, core.bump_max_height_m);
+  EXPECT_DOUBLE_EQ(from_config.bump_min_height_m, core.bump_min_height_m);
+  EXPECT_DOUBLE_EQ(from_config.depth_noise_per_m, core.depth_noise_per_m);
+  EXPECT_DOUBLE_EQ(from_config.bump_noise_sigmas, core.bump_noise_sigmas);
+  EXPECT_DOUBLE_EQ(from_config.residual_noise_sigmas, core.residual_noise_sigmas);
+  EXPECT_DOUBLE_EQ(from_config.spread_noise_sigmas, core.spread_noise_sigmas);
+  EXPECT_DOUBLE_EQ(from_config.min_bump_area_m2, core.min_bump_area_m2);
+  EXPECT_DOUBLE_EQ(from_config.ramp_min_width_m, core.ramp_min_width_m);
+  EXPECT_DOUBLE_EQ(from_config.level_tolerance_m, core.level_tolerance_m);
+  EXPECT_DOUBLE_EQ(from_config.robot_half_width_m, core.robot_half_width_m);
+  EXPECT_DOUBLE_EQ(from_config.drop_edge_margin_m, core.drop_edge_margin_m);
+  EXPECT_EQ(from_config.smoothing_cuts_at_bumps, core.smoothing_cuts_at_bumps);
   EXPECT_EQ(from_config.validate(), "");
 }
 
