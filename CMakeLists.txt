@@ -80,6 +80,8 @@ endif()
 
 if(FLOOR_FEATURES_CORE_ONLY)
   enable_testing()
+elseif(NOT CATKIN_ENABLE_TESTING)
+  set(FLOOR_FEATURES_CORE_TESTS "")  # catkin_add_gtest needs catkin's testing
 endif()
 foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)

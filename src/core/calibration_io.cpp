@@ -15,6 +15,11 @@ namespace floor_features
 {
 namespace
 {
+constexpr double kMaxPlausibleCameraHeightM = 10.0;
+}  // namespace
+
+namespace
+{
 constexpr double kRadToDeg = 57.29577951308232;
 constexpr double kDegToRad = 1.0 / kRadToDeg;
 
@@ -86,6 +91,14 @@ bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* er
     if (!std::isfinite(norm) || std::fabs(norm - 1.0) > 1e-3 || !(std::isfinite(d) && d > 0.0))
     {
       setError(error, "calibration plane must have a unit normal toward the camera and d = height > 0");
+      return false;
+    }
+    // A file is trusted as much as a fresh calibration: no camera is mounted 10 m up (the calibration's
+    // own plausibility limits are parameters; this only refuses what no parameters could make sense of).
+    if (d > kMaxPlausibleCameraHeightM)
+    {
+      setError(error, "calibration plane puts the camera " + std::to_string(d) + " m above the floor (more than " +
+                          std::to_string(kMaxPlausibleCameraHeightM) + " m)");
       return false;
     }
     CalibrationResult loaded;

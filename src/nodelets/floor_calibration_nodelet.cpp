@@ -145,7 +145,8 @@ private:
       }
       if (!calibrated_ && (auto_calibrate_ || ignore_saved))
       {
-        NODELET_INFO("no saved calibration: calibrating from the first frames");
+        NODELET_INFO("no saved calibration%s: calibrating from the first frames",
+                     calibration_file_.empty() ? "" : (" at " + calibration_file_).c_str());
         startCollectingLocked();
       }
     }

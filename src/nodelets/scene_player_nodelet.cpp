@@ -98,6 +98,7 @@ private:
     sensor_msgs::ImagePtr image =
         depthImageFromBuffer(depth.data(), intrinsics_.width, intrinsics_.height,
                              static_cast<std::size_t>(intrinsics_.width) * 2u, stamp, frame_id_);
+    image->header.seq = static_cast<std::uint32_t>(next_);  // a driver numbers its frames: gaps are drops
     sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
     info->header = image->header;
     info->width = static_cast<std::uint32_t>(intrinsics_.width);

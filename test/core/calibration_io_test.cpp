@@ -65,6 +65,17 @@ TEST(CalibrationIoTest, YamlRoundTrip)
   std::remove(path.c_str());
 }
 
+TEST(CalibrationIoTest, RefusesAnImplausibleHeight)
+{
+  const std::string path = tempPath("far.yaml");
+  writeText(path, "version: 1\nplane: [0, -0.766, -0.643, 1.0e300]\n");
+  CalibrationResult back;
+  std::string error;
+  EXPECT_FALSE(loadCalibrationYaml(path, back, &error));
+  EXPECT_NE(error.find("above the floor"), std::string::npos) << error;
+  std::remove(path.c_str());
+}
+
 TEST(CalibrationIoTest, SaveCreatesMissingDirectories)
 {
   // The nodelet's default file lives in ~/.ros/floor_features/, which a new robot does not have.
