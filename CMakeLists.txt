@@ -53,13 +53,15 @@ target_link_libraries(floor_features_core PRIVATE ${PCL_COMMON_LIBRARIES} ${FLOO
 set_target_properties(floor_features_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # floor_tool: calibrate / classify / benchmark on files (DESIGN.md, The file tool).
-file(GLOB FLOOR_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_tool/*.cpp)
+file(GLOB FLOOR_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_tool/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/common/*.cpp)
 add_executable(floor_tool ${FLOOR_TOOL_SOURCES})
 target_compile_options(floor_tool PRIVATE ${FLOOR_FEATURES_WARNINGS})
 target_link_libraries(floor_tool PRIVATE floor_features_core)
 
 # floor_sim: renders simulator scenes to files (issue 4); the catkin build adds its rosbag command.
-file(GLOB FLOOR_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_sim/*.cpp)
+file(GLOB FLOOR_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_sim/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/common/*.cpp)
 add_executable(floor_sim ${FLOOR_SIM_SOURCES})
 target_compile_options(floor_sim PRIVATE ${FLOOR_FEATURES_WARNINGS})
 target_link_libraries(floor_sim PRIVATE floor_features_core)

@@ -7,6 +7,8 @@
 #include "floor_features/core/types.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include "support/wait_for.h"
+
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
@@ -41,17 +43,7 @@ constexpr int kHeight = 240;
 constexpr double kPitchRad = 40.0 * M_PI / 180.0;
 constexpr double kFrameRateHz = 15.0;
 
-bool waitFor(const std::function<bool()>& condition, double timeout_s)
-{
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline)
-  {
-    if (condition())
-      return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return condition();
-}
+using floor_features::test::waitFor;
 
 sensor_msgs::CameraInfo goodInfo()
 {

@@ -2,6 +2,8 @@
 // manager, and a manager shut down with SIGINT while frames flow (exit 0, no 'terminate called', no
 // boost::lock_error, no sanitizer or segfault report in its output).
 #include <dynamic_reconfigure/Reconfigure.h>
+#include "support/wait_for.h"
+
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/NodeletLoad.h>
@@ -14,8 +16,8 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <mutex>
@@ -26,17 +28,7 @@
 
 namespace
 {
-bool waitFor(const std::function<bool()>& condition, double timeout_s)
-{
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline)
-  {
-    if (condition())
-      return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return condition();
-}
+using floor_features::test::waitFor;
 
 // The latest costmap of a classifier, with how many drivable cells it had.
 class CostmapWatch

@@ -6,6 +6,8 @@
 #include "floor_features/core/simulator.h"
 
 #include <dynamic_reconfigure/Reconfigure.h>
+#include "support/wait_for.h"
+
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -21,17 +23,7 @@ namespace floor_features
 {
 namespace
 {
-bool waitFor(const std::function<bool()>& condition, double timeout_s)
-{
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline)
-  {
-    if (condition())
-      return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return condition();
-}
+using floor_features::test::waitFor;
 
 const std_msgs::Float32MultiArray* layerOf(const GridMap& map, const std::string& name)
 {

@@ -3,6 +3,8 @@
 // diagnostics: frames the player published vs. frames the classifier received, refused frames, stale
 // events, latency median/p99. Prints one summary line for reports.
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include "support/wait_for.h"
+
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/master.h>
@@ -21,17 +23,7 @@
 
 namespace
 {
-bool waitFor(const std::function<bool()>& condition, double timeout_s)
-{
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline)
-  {
-    if (condition())
-      return true;
-    ros::WallDuration(0.05).sleep();
-  }
-  return condition();
-}
+using floor_features::test::waitFor;
 
 int pidOfNode(const std::string& node)
 {

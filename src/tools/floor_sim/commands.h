@@ -2,6 +2,7 @@
 // src/tools/floor_sim_bag/ and is linked in only when the package is built with catkin.
 #pragma once
 
+#include "../common/command_line.h"
 #include "floor_features/core/simulator.h"
 
 #include <string>
@@ -11,16 +12,8 @@ namespace floor_features
 {
 namespace sim_tool
 {
-struct Command
-{
-  const char* name;
-  const char* usage;  ///< one line: the arguments after the command name
-  const char* summary;
-  int (*run)(const std::vector<std::string>& args);  ///< returns the process exit code
-};
-
-/// Called from a static initializer in each command's file.
-bool registerCommand(const Command& command);
+using tool_common::Command;
+using tool_common::registerCommand;
 
 /// Options every command shares: the scene and how to change its sensor model.
 struct SceneOptions

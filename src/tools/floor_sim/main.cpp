@@ -12,34 +12,6 @@ namespace floor_features
 {
 namespace sim_tool
 {
-namespace
-{
-std::vector<Command>& registry()
-{
-  static std::vector<Command> commands;
-  return commands;
-}
-
-void printUsage(std::FILE* out)
-{
-  std::fprintf(out, "usage: floor_sim COMMAND SCENE.yaml [ARGS]\n\ncommands:\n");
-  std::vector<Command> sorted = registry();
-  std::sort(sorted.begin(), sorted.end(),
-            [](const Command& a, const Command& b) { return std::strcmp(a.name, b.name) < 0; });
-  for (const Command& c : sorted)
-    std::fprintf(out, "  %s %s\n      %s\n", c.name, c.usage, c.summary);
-  std::fprintf(out,
-               "\ncommon options: --ideal (every sensor effect off), --seed N (noise seed)\n"
-               "scenes: test/scenes/*.yaml, format in test/scenes/README.md\n");
-}
-}  // namespace
-
-bool registerCommand(const Command& command)
-{
-  registry().push_back(command);
-  return true;
-}
-
 std::string takeOption(std::vector<std::string>& args, const std::string& name)
 {
   const auto it = std::find(args.begin(), args.end(), name);
@@ -97,33 +69,9 @@ Scene loadScene(const SceneOptions& options)
 
 int main(int argc, char** argv)
 {
-  using floor_features::sim_tool::registry;
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)
-  {
-    floor_features::sim_tool::printUsage(argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
-  }
-  for (const auto& command : registry())
-  {
-    if (std::strcmp(command.name, argv[1]) == 0)
-    {
-      try
-      {
-        return command.run(std::vector<std::string>(argv + 2, argv + argc));
-      }
-      catch (const std::exception& e)
-      {
-        std::fprintf(stderr, "floor_sim %s: %s\n", command.name, e.what());
-        return 1;
-      }
-    }
-  }
-  if (std::strcmp(argv[1], "bag") == 0)
-  {
-    std::fprintf(stderr, "floor_sim: 'bag' needs the catkin build of the package (this one is core-only)\n");
-    return 2;
-  }
-  std::fprintf(stderr, "floor_sim: unknown command '%s'\n\n", argv[1]);
-  floor_features::sim_tool::printUsage(stderr);
-  return 2;
+  return floor_features::tool_common::runCommandLine(
+      "floor_sim", "usage: floor_sim COMMAND SCENE.yaml [ARGS]",
+      "common options: --ideal (every sensor effect off), --seed N (noise seed)\n"
+      "scenes: test/scenes/*.yaml, format in test/scenes/README.md",
+      argc, argv, "bag", "'bag' needs the catkin build of the package (this one is core-only)");
 }

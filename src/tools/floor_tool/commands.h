@@ -1,6 +1,8 @@
 // floor_tool's sub-commands register themselves here; main.cpp dispatches by name.
 #pragma once
 
+#include "../common/command_line.h"
+
 #include <string>
 #include <vector>
 
@@ -8,16 +10,8 @@ namespace floor_features
 {
 namespace tool
 {
-struct Command
-{
-  const char* name;
-  const char* usage;  ///< one line: the arguments after the command name
-  const char* summary;
-  int (*run)(const std::vector<std::string>& args);  ///< returns the process exit code
-};
-
-/// Called from a static initializer in each command's file.
-bool registerCommand(const Command& command);
+using tool_common::Command;
+using tool_common::registerCommand;
 
 }  // namespace tool
 }  // namespace floor_features
