@@ -43,7 +43,7 @@ file(GLOB FLOOR_SIM_BAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 if(FLOOR_SIM_BAG_SOURCES)
   target_sources(floor_sim PRIVATE ${FLOOR_SIM_BAG_SOURCES})
   target_include_directories(floor_sim SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(floor_sim PRIVATE ${catkin_LIBRARIES})
+  target_link_libraries(floor_sim PRIVATE floor_features_ros ${catkin_LIBRARIES})
 endif()
 
 install(TARGETS floor_features_core floor_features_ros floor_features_openni2 floor_features_nodelets

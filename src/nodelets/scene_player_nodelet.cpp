@@ -99,17 +99,8 @@ private:
         depthImageFromBuffer(depth.data(), intrinsics_.width, intrinsics_.height,
                              static_cast<std::size_t>(intrinsics_.width) * 2u, stamp, frame_id_);
     image->header.seq = static_cast<std::uint32_t>(next_);  // a driver numbers its frames: gaps are drops
-    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
-    info->header = image->header;
-    info->width = static_cast<std::uint32_t>(intrinsics_.width);
-    info->height = static_cast<std::uint32_t>(intrinsics_.height);
-    info->distortion_model = "plumb_bob";
-    info->D.assign(5, 0.0);
-    info->K = { intrinsics_.fx, 0.0, intrinsics_.cx, 0.0, intrinsics_.fy, intrinsics_.cy, 0.0, 0.0, 1.0 };
-    info->R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
-    info->P = {
-      intrinsics_.fx, 0.0, intrinsics_.cx, 0.0, 0.0, intrinsics_.fy, intrinsics_.cy, 0.0, 0.0, 0.0, 1.0, 0.0
-    };
+    sensor_msgs::CameraInfoPtr info = cameraInfoFromIntrinsics(intrinsics_, stamp, frame_id_);
+    info->header.seq = image->header.seq;
     // camera_info first: a subscriber that pairs them by arrival has the intrinsics when the image comes.
     info_pub_.publish(info);
     image_pub_.publish(image);

@@ -177,26 +177,36 @@ sensor_msgs::ImagePtr depthImageFromBuffer(const std::uint16_t* data, int width,
   return image;
 }
 
-sensor_msgs::CameraInfoPtr cameraInfoFromFieldOfView(int width, int height, double horizontal_fov_rad,
-                                                     double vertical_fov_rad, const ros::Time& stamp,
-                                                     const std::string& frame_id)
+sensor_msgs::CameraInfoPtr cameraInfoFromIntrinsics(const CameraIntrinsics& intrinsics, const ros::Time& stamp,
+                                                    const std::string& frame_id)
 {
   sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
   info->header.stamp = stamp;
   info->header.frame_id = frame_id;
-  info->width = static_cast<std::uint32_t>(width);
-  info->height = static_cast<std::uint32_t>(height);
-  // A pinhole with these fields of view: f = (size / 2) / tan(fov / 2).
-  const double fx = 0.5 * width / std::tan(0.5 * horizontal_fov_rad);
-  const double fy = 0.5 * height / std::tan(0.5 * vertical_fov_rad);
-  const double cx = 0.5 * (width - 1);
-  const double cy = 0.5 * (height - 1);
+  info->width = static_cast<std::uint32_t>(intrinsics.width);
+  info->height = static_cast<std::uint32_t>(intrinsics.height);
+  const double fx = intrinsics.fx, fy = intrinsics.fy, cx = intrinsics.cx, cy = intrinsics.cy;
   info->distortion_model = "plumb_bob";
   info->D.assign(5, 0.0);
   info->K = { fx, 0.0, cx, 0.0, fy, cy, 0.0, 0.0, 1.0 };
   info->R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
   info->P = { fx, 0.0, cx, 0.0, 0.0, fy, cy, 0.0, 0.0, 0.0, 1.0, 0.0 };
   return info;
+}
+
+sensor_msgs::CameraInfoPtr cameraInfoFromFieldOfView(int width, int height, double horizontal_fov_rad,
+                                                     double vertical_fov_rad, const ros::Time& stamp,
+                                                     const std::string& frame_id)
+{
+  // A pinhole with these fields of view: f = (size / 2) / tan(fov / 2), principal point at the centre.
+  CameraIntrinsics intrinsics;
+  intrinsics.width = width;
+  intrinsics.height = height;
+  intrinsics.fx = 0.5 * width / std::tan(0.5 * horizontal_fov_rad);
+  intrinsics.fy = 0.5 * height / std::tan(0.5 * vertical_fov_rad);
+  intrinsics.cx = 0.5 * (width - 1);
+  intrinsics.cy = 0.5 * (height - 1);
+  return cameraInfoFromIntrinsics(intrinsics, stamp, frame_id);
 }
 
 }  // namespace floor_features

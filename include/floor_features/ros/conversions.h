@@ -28,6 +28,10 @@ bool cloudFromPointCloud2(const sensor_msgs::PointCloud2& msg, OrganizedCloud& c
 sensor_msgs::ImagePtr depthImageFromBuffer(const std::uint16_t* data, int width, int height, std::size_t stride_bytes,
                                            const ros::Time& stamp, const std::string& frame_id);
 
+/// camera_info of an ideal pinhole (no distortion) with these intrinsics.
+sensor_msgs::CameraInfoPtr cameraInfoFromIntrinsics(const CameraIntrinsics& intrinsics, const ros::Time& stamp,
+                                                    const std::string& frame_id);
+
 /// Pinhole camera_info from the sensor's fields of view [rad], principal point at the image centre, no distortion.
 sensor_msgs::CameraInfoPtr cameraInfoFromFieldOfView(int width, int height, double horizontal_fov_rad,
                                                      double vertical_fov_rad, const ros::Time& stamp,

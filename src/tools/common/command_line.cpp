@@ -1,8 +1,10 @@
 #include "command_line.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 
 namespace floor_features
 {
@@ -64,6 +66,23 @@ int runCommandLine(const char* tool, const char* usage_line, const char* usage_f
   std::fprintf(stderr, "%s: unknown command '%s'\n\n", tool, argv[1]);
   printUsage(stderr, usage_line, usage_footer);
   return 2;
+}
+
+double parseNumber(const std::string& text, const char* what)
+{
+  std::size_t used = 0;
+  double value = 0.0;
+  try
+  {
+    value = std::stod(text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(value))
+    throw std::invalid_argument(std::string(what) + " must be a number, not '" + text + "'");
+  return value;
 }
 
 }  // namespace tool_common

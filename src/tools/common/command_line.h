@@ -27,5 +27,8 @@ bool registerCommand(const Command& command);
 int runCommandLine(const char* tool, const char* usage_line, const char* usage_footer, int argc, char** argv,
                    const std::string& missing_command = "", const std::string& missing_hint = "");
 
+/// A finite number from the whole of `text`; throws std::invalid_argument naming `what` otherwise.
+double parseNumber(const std::string& text, const char* what);
+
 }  // namespace tool_common
 }  // namespace floor_features

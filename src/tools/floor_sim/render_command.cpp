@@ -20,23 +20,6 @@ namespace sim_tool
 {
 namespace
 {
-double number(const std::string& text, const char* what)
-{
-  std::size_t used = 0;
-  double v = 0.0;
-  try
-  {
-    v = std::stod(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v))
-    throw std::invalid_argument(std::string(what) + " must be a number, not '" + text + "'");
-  return v;
-}
-
 void check(bool ok, const std::string& error)
 {
   if (!ok)
@@ -100,7 +83,8 @@ int runRender(const std::vector<std::string>& args_in)
   if (out_dir.empty())
     throw std::invalid_argument("missing --out DIR");
   const std::string frame_text = takeOption(args, "--frame");
-  const std::uint64_t frame_index = frame_text.empty() ? 0 : static_cast<std::uint64_t>(number(frame_text, "--frame"));
+  const std::uint64_t frame_index =
+      frame_text.empty() ? 0 : static_cast<std::uint64_t>(tool_common::parseNumber(frame_text, "--frame"));
   GridGeometry grid;
   for (const auto& [flag, target] :
        { std::make_pair("--resolution", &grid.resolution_m), std::make_pair("--length-x", &grid.length_x_m),
@@ -109,7 +93,7 @@ int runRender(const std::vector<std::string>& args_in)
   {
     const std::string v = takeOption(args, flag);
     if (!v.empty())
-      *target = number(v, flag);
+      *target = tool_common::parseNumber(v, flag);
   }
   if (!args.empty())
     throw std::invalid_argument("unexpected argument '" + args[0] + "'");

@@ -2,6 +2,7 @@
 // re-seeded per frame, for replay and the demo. Linked into floor_sim only in the catkin build (librosbag and
 // sensor_msgs come from catkin); the core-only floor_sim answers 'bag' with that explanation.
 #include "../floor_sim/commands.h"
+#include "floor_features/ros/conversions.h"
 
 #include <ros/time.h>
 #include <rosbag/bag.h>
@@ -23,33 +24,10 @@ namespace
 {
 double positiveNumber(const std::string& text, const char* what)
 {
-  std::size_t used = 0;
-  double v = 0.0;
-  try
-  {
-    v = std::stod(text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used != text.size() || !(v > 0.0) || !std::isfinite(v))
+  const double v = tool_common::parseNumber(text, what);
+  if (!(v > 0.0))
     throw std::invalid_argument(std::string(what) + " must be a positive number, not '" + text + "'");
   return v;
-}
-
-sensor_msgs::CameraInfo cameraInfo(const CameraIntrinsics& k, const std::string& frame_id)
-{
-  sensor_msgs::CameraInfo info;
-  info.header.frame_id = frame_id;
-  info.width = static_cast<std::uint32_t>(k.width);
-  info.height = static_cast<std::uint32_t>(k.height);
-  info.distortion_model = "plumb_bob";
-  info.D.assign(5, 0.0);  // the simulator's camera is an ideal pinhole
-  info.K = { k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0 };
-  info.R = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
-  info.P = { k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0 };
-  return info;
 }
 
 int runBag(const std::vector<std::string>& args_in)
@@ -102,7 +80,8 @@ int runBag(const std::vector<std::string>& args_in)
 
   const std::string image_topic = prefix + "depth/image_raw";
   const std::string info_topic = prefix + "depth/camera_info";
-  sensor_msgs::CameraInfo info = cameraInfo(scene.camera.intrinsics, frame_id);
+  // the simulator's camera is an ideal pinhole
+  sensor_msgs::CameraInfo info = *cameraInfoFromIntrinsics(scene.camera.intrinsics, ros::Time(), frame_id);
   sensor_msgs::Image image;
   image.header.frame_id = frame_id;
   image.encoding = sensor_msgs::image_encodings::TYPE_16UC1;
