@@ -87,8 +87,10 @@ elseif(NOT CATKIN_ENABLE_TESTING)
 endif()
 foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
-  # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns.
-  if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES "_alloc_test$")
+  # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
+  # scene-library evaluation (17 scenes x 3 frames x 2 resolutions) takes ~4 min under ASan: it runs
+  # unsanitized in the catkin build; the classifier runs sanitized in its unit, real-frame and fuzz tests.
+  if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES "(_alloc_test|classification_scenes_test)$")
     continue()
   endif()
   if(FLOOR_FEATURES_CORE_ONLY)
