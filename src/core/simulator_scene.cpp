@@ -636,13 +636,7 @@ std::string TruthParams::validate() const
 
 SimCamera::SimCamera()
 {
-  // Kinect v1 depth at VGA with the intrinsics of the real frames in test/data/real.
-  intrinsics.fx = 525.0;
-  intrinsics.fy = 525.0;
-  intrinsics.cx = 319.5;
-  intrinsics.cy = 239.5;
-  intrinsics.width = 640;
-  intrinsics.height = 480;
+  intrinsics = CameraIntrinsics::kinectV1Vga();
 }
 
 bool Scene::finalize(std::string* error)

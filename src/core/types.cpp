@@ -16,6 +16,18 @@ std::string CameraIntrinsics::validate() const
   return why.str();
 }
 
+CameraIntrinsics CameraIntrinsics::kinectV1Vga()
+{
+  CameraIntrinsics k;
+  k.fx = 525.0;
+  k.fy = 525.0;
+  k.cx = 319.5;
+  k.cy = 239.5;
+  k.width = 640;
+  k.height = 480;
+  return k;
+}
+
 std::string DepthImageView::validate() const
 {
   std::ostringstream why;

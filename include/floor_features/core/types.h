@@ -24,6 +24,9 @@ struct CameraIntrinsics
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;
+
+  /// Kinect v1 depth at VGA, with the intrinsics of the real frames in test/data/real (525 px, image centre).
+  static CameraIntrinsics kinectV1Vga();
 };
 
 /// An organized point cloud in the camera optical frame [m] (x right, y down, z forward).

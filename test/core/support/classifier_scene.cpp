@@ -12,12 +12,7 @@ namespace test
 {
 ClassifierCamera::ClassifierCamera()
 {
-  intrinsics.fx = 525.0;
-  intrinsics.fy = 525.0;
-  intrinsics.cx = 319.5;
-  intrinsics.cy = 239.5;
-  intrinsics.width = 640;
-  intrinsics.height = 480;
+  intrinsics = CameraIntrinsics::kinectV1Vga();
 }
 
 Eigen::Isometry3d ClassifierCamera::baseFromCamera() const

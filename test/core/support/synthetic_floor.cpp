@@ -10,12 +10,7 @@ namespace test
 {
 SyntheticCamera::SyntheticCamera()
 {
-  intrinsics.fx = 525.0;
-  intrinsics.fy = 525.0;
-  intrinsics.cx = 319.5;
-  intrinsics.cy = 239.5;
-  intrinsics.width = 640;
-  intrinsics.height = 480;
+  intrinsics = CameraIntrinsics::kinectV1Vga();
 }
 
 namespace
