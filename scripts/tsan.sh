@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
 # ThreadSanitizer run of the nodelets (issue 8; a manual step, too slow for the test command): builds the
-# nodelet library with -fsanitize=thread into build/tsan, starts the scene-player pipeline in a manager
-# with libtsan preloaded (the nodelet binary itself is not instrumented), drives the reconfigure storm and
-# the unload/reload rounds of test/rostest/faults.cpp at it, stops the manager with SIGINT and prints the
-# ThreadSanitizer reports that name this package's code. Needs the test binaries of a normal catkin build:
-#   FLOOR_FEATURES_BUILD=build/catkin-rel JOBS=1 bash scripts/build.sh tests && bash scripts/tsan.sh
+# nodelet library with -fsanitize=thread into build/tsan, and a manager of our own with it (test/tsan/manager.cpp:
+# Debian's nodelet binary exports uninstrumented shared_ptr counting, which hid every message's release from
+# TSan), starts the scene-player pipeline in it, drives the reconfigure storm and the unload/reload rounds
+# of test/rostest/faults.cpp at it, stops the manager with SIGINT and prints the ThreadSanitizer reports
+# that name this package's code. Needs the test binaries of a normal catkin build:
+#   bash scripts/build.sh all tests && bash scripts/tsan.sh   (FLOOR_FEATURES_BUILD picks another build)
 # Exits non-zero when a report names floor_features code or the manager does not exit cleanly.
-# Known: the final release of a shared message (boost::shared_ptr) whose count was changed by the
-# uninstrumented nodelet binary or roscpp shows as a race on `operator delete` (TSan cannot see their atomics);
-# symbolize such a report's frames with `addr2line -Cfpi -e build/tsan/devel/lib/libfloor_features_nodelets.so`.
+# Symbolize a report's frames with `addr2line -Cfpi -e build/tsan/devel/lib/libfloor_features_nodelets.so ADDR`.
 set -uo pipefail
 source "$(dirname "$0")/env.sh"
 cd "$FLOOR_FEATURES_ROOT"
@@ -22,9 +21,12 @@ cmake -S . -B "$tsan" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX
   >"$tsan/configure.log" 2>&1 || { tail -n 30 "$tsan/configure.log"; exit 1; }
 cmake --build "$tsan" -j"${JOBS:-1}" --target floor_features_nodelets >"$tsan/build.log" 2>&1 ||
   { tail -n 30 "$tsan/build.log"; exit 1; }
+mkdir -p "$tsan/devel/lib/floor_features"
+g++ -std=c++17 -O1 -g -fsanitize=thread -fno-omit-frame-pointer -Wl,--export-dynamic test/tsan/manager.cpp \
+  -o "$tsan/devel/lib/floor_features/tsan_manager" -lnodeletlib -lroscpp -lrosconsole -lroscpp_serialization \
+  -lrostime -lboost_system -lboost_thread || exit 1
 [ -x "$tests_devel/lib/floor_features/rostest_faults" ] || { echo "build the tests first (see above)"; exit 1; }
 
-libtsan=$(gcc -print-file-name=libtsan.so)
 # shellcheck disable=SC1091
 set +u
 source "$tsan/devel/setup.bash"
@@ -34,8 +36,8 @@ log="$tsan/manager.log"
 cat >"$tsan/storm.launch" <<LAUNCH
 <launch>
   <group ns="camera">
-    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen"
-          launch-prefix="env LD_PRELOAD=$libtsan TSAN_OPTIONS=second_deadlock_stack=1:report_signal_unsafe=0:history_size=4:external_symbolizer_path=$(command -v llvm-symbolizer)"/>
+    <node pkg="floor_features" type="tsan_manager" name="manager" output="screen"
+          launch-prefix="env TSAN_OPTIONS=second_deadlock_stack=1:report_signal_unsafe=0:history_size=4:external_symbolizer_path=$(command -v llvm-symbolizer)"/>
     <node pkg="nodelet" type="nodelet" name="scene_player" args="load floor_features/scene_player manager --no-bond">
       <param name="scene" value="$FLOOR_FEATURES_ROOT/test/scenes/level_floor.yaml"/>
       <param name="rate" value="30"/>

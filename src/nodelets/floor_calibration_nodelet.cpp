@@ -5,6 +5,7 @@
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -161,6 +162,7 @@ private:
     if (input_ == "depth")
     {
       info_sub_ = nh.subscribe("depth/camera_info", 2, &FloorCalibrationNodelet::onCameraInfo, this);
+      intrinsics_.setTopic(info_sub_.getTopic());
       depth_sub_ = nh.subscribe("depth/image_raw", 2, &FloorCalibrationNodelet::onDepth, this);
     }
     else
@@ -185,25 +187,18 @@ private:
     drift_warn_height_m_ = config.drift_warn_height;
   }
 
-  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info)
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    camera_info_ = info;
-  }
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) { intrinsics_.update(*info); }
 
   void onDepth(const sensor_msgs::Image::ConstPtr& image)
   {
-    sensor_msgs::CameraInfo::ConstPtr info;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      info = camera_info_;
-    }
     std::string why;
     DepthImageView view;
     CameraIntrinsics intrinsics;
-    if (!info)
-      why = "no camera_info received on " + info_sub_.getTopic();
-    else if (!depthViewFromImage(*image, view, &why) || !intrinsicsFromCameraInfo(*info, intrinsics, &why))
+    if (!intrinsics_.get(intrinsics, &why))
+    {
+      // why says which: none received, or the latest refused
+    }
+    else if (!depthViewFromImage(*image, view, &why))
       why = "bad depth frame: " + why;
     else if (intrinsics.width != view.width || intrinsics.height != view.height)
       why = "camera_info is " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height) +
@@ -471,8 +466,8 @@ private:
   DriftReport drift_;
   ros::Time last_drift_check_;
   ros::WallTime parent_wait_until_;
-  sensor_msgs::CameraInfo::ConstPtr camera_info_;
-  OrganizedCloud cloud_;  // reused; the depth callback is not concurrent with itself
+  LatestIntrinsics intrinsics_;  // its own lock
+  OrganizedCloud cloud_;         // reused; the depth callback is not concurrent with itself
 
   // ROS.
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

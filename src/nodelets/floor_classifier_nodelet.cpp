@@ -5,6 +5,7 @@
 #include "floor_features/core/classification.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
+#include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -115,6 +116,7 @@ private:
     if (input_ == "depth" && !depth_sub_)
     {
       info_sub_ = nh.subscribe("depth/camera_info", 2, &FloorClassifierNodelet::onCameraInfo, this);
+      intrinsics_.setTopic(info_sub_.getTopic());
       depth_sub_ = nh.subscribe("depth/image_raw", 2, &FloorClassifierNodelet::onDepth, this);
     }
     else if (input_ == "cloud" && !cloud_sub_)
@@ -137,11 +139,7 @@ private:
     stale_timeout_s_ = config.stale_timeout;
   }
 
-  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info)
-  {
-    std::lock_guard<std::mutex> lock(frame_mutex_);
-    camera_info_ = info;
-  }
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) { intrinsics_.update(*info); }
 
   void onDepth(const sensor_msgs::Image::ConstPtr& image)
   {
@@ -155,9 +153,11 @@ private:
     {
       // the time stamp alone disqualifies the frame
     }
-    else if (!camera_info_)
-      why = "no camera_info received on " + info_sub_.getTopic();
-    else if (!depthViewFromImage(*image, view, &why) || !intrinsicsFromCameraInfo(*camera_info_, intrinsics, &why))
+    else if (!intrinsics_.get(intrinsics, &why))
+    {
+      // why says which: none received, or the latest refused
+    }
+    else if (!depthViewFromImage(*image, view, &why))
       why = "bad depth frame: " + why;
     else if (intrinsics.width != view.width || intrinsics.height != view.height)
       why = "camera_info is " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height) +
@@ -395,7 +395,7 @@ private:
 
   std::mutex frame_mutex_;  // the classifier and the statistics
   std::unique_ptr<FloorClassifier> classifier_;
-  sensor_msgs::CameraInfo::ConstPtr camera_info_;
+  LatestIntrinsics intrinsics_;  // its own lock
   OrganizedCloud cloud_;
   std::string last_error_;
   unsigned long frames_received_ = 0;

@@ -2,6 +2,7 @@
 // OccupancyGrid, class image) their consumers rely on. No master needed.
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
+#include "floor_features/ros/latest_intrinsics.h"
 
 #include <gtest/gtest.h>
 #include <sensor_msgs/image_encodings.h>
@@ -109,6 +110,34 @@ TEST(IntrinsicsFromCameraInfo, RefusesZerosAndNaN)
   info.K[4] = std::nan("");
   EXPECT_FALSE(intrinsicsFromCameraInfo(info, k, &why));
   EXPECT_NE(why.find("focal"), std::string::npos);
+}
+
+TEST(LatestIntrinsics, KeepsTheLatestAndSaysWhyNot)
+{
+  LatestIntrinsics latest("/camera/depth/camera_info");
+  CameraIntrinsics k;
+  std::string why;
+  EXPECT_FALSE(latest.get(k, &why));
+  EXPECT_EQ(why, "no camera_info received on /camera/depth/camera_info");
+  sensor_msgs::CameraInfo info;
+  info.width = 640;
+  info.height = 480;
+  info.K = { 525.0, 0.0, 319.5, 0.0, 525.0, 239.5, 0.0, 0.0, 1.0 };
+  latest.update(info);
+  ASSERT_TRUE(latest.get(k, &why)) << why;
+  EXPECT_DOUBLE_EQ(k.fx, 525.0);
+  EXPECT_EQ(k.width, 640);
+  // A refused camera_info replaces the good one: its frames are no longer described by the old K.
+  sensor_msgs::CameraInfo zeros;
+  zeros.width = 640;
+  zeros.height = 480;
+  latest.update(zeros);
+  EXPECT_FALSE(latest.get(k, &why));
+  EXPECT_EQ(why.rfind("camera_info: ", 0), 0u) << why;
+  info.K[0] = info.K[4] = 570.0;
+  latest.update(info);
+  ASSERT_TRUE(latest.get(k, &why)) << why;
+  EXPECT_DOUBLE_EQ(k.fx, 570.0);
 }
 
 TEST(CloudFromPointCloud2, ReadsXyzAndRefusesTruncatedData)
