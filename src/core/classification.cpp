@@ -103,6 +103,8 @@ std::string ClassifierParams::validate() const
     why << "spread_noise_sigmas must not be negative, spread_min_points at least 2; ";
   if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
     why << "occlusion_margin_m must not be negative; ";
+  if (block_step_max_half_cells < 0 || block_step_max_half_cells > 8)
+    why << "block_step_max_half_cells must be 0 .. 8; ";
   return why.str();
 }
 
@@ -150,9 +152,7 @@ void FloorClassifier::allocate()
   grid_.class_counts.fill(0);
   grid_.class_counts[0] = n;
   grid_.times = StageTimes();
-  sum_z_.assign(static_cast<std::size_t>(n), 0.0);
-  sum_z2_.assign(static_cast<std::size_t>(n), 0.0);
-  count_.assign(static_cast<std::size_t>(n), 0);
+  sums_.assign(static_cast<std::size_t>(n), CellSums());
   bump_threshold_.setConstant(rows_, cols_, static_cast<float>(params_.bump_gradient_m));
   cell_sigma_.setConstant(rows_, cols_, 0.0f);
   mask_.assign(static_cast<std::size_t>(n), 0);
@@ -171,8 +171,7 @@ void FloorClassifier::allocate()
   smoothing_.weight.assign(static_cast<std::size_t>(n), 0.0);
   smoothing_.prefix_sum.assign(static_cast<std::size_t>(std::max(rows_, cols_) + 1), 0.0);
   smoothing_.prefix_count.assign(smoothing_.prefix_sum.size(), 0.0);
-  integral_sum_.assign(static_cast<std::size_t>((rows_ + 1) * (cols_ + 1)), 0.0);
-  integral_count_.assign(integral_sum_.size(), 0.0);
+  box_sums_.allocate(rows_, cols_);
   region_sum_.assign(static_cast<std::size_t>(n), 0.0);
   region_ref_.assign(static_cast<std::size_t>(n), 0.0);
   region_n_.assign(static_cast<std::size_t>(n), 0);
@@ -185,9 +184,7 @@ void FloorClassifier::allocate()
 
 void FloorClassifier::beginFrame()
 {
-  std::fill(sum_z_.begin(), sum_z_.end(), 0.0);
-  std::fill(sum_z2_.begin(), sum_z2_.end(), 0.0);
-  std::fill(count_.begin(), count_.end(), 0);
+  std::fill(sums_.begin(), sums_.end(), CellSums());
 }
 
 void FloorClassifier::finishHeightMap()
@@ -197,8 +194,9 @@ void FloorClassifier::finishHeightMap()
   const int n = rows_ * cols_;
   for (int i = 0; i < n; ++i)
   {
-    elevation[i] = count_[i] > 0 ? static_cast<float>(sum_z_[i] / count_[i]) : kNaN;
-    point_count[i] = static_cast<float>(count_[i]);
+    const CellSums& sums = sums_[i];
+    elevation[i] = sums.count > 0 ? static_cast<float>(sums.z / sums.count) : kNaN;
+    point_count[i] = static_cast<float>(sums.count);
   }
 }
 
@@ -289,9 +287,7 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
       const int i = locate.index(p.x(), p.y());
       if (i < 0)
         continue;
-      sum_z_[i] += p.z();
-      sum_z2_[i] += static_cast<double>(p.z()) * p.z();
-      ++count_[i];
+      addPoint(i, p.z());
     }
     if (any)
     {
@@ -384,9 +380,7 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
       const int i = locate.index(p.x(), p.y());
       if (i < 0)
         continue;
-      sum_z_[i] += p.z();
-      sum_z2_[i] += static_cast<double>(p.z()) * p.z();
-      ++count_[i];
+      addPoint(i, p.z());
     }
     if (any)
     {
@@ -434,8 +428,15 @@ const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& 
   const int n = rows_ * cols_;
   for (int i = 0; i < n; ++i)
   {
-    count_[i] = std::isfinite(elevation_m.data()[i]) ? 1 : 0;  // one sample: no spread to judge
-    point_count[i] = static_cast<float>(count_[i]);
+    const bool finite = std::isfinite(elevation_m.data()[i]);
+    sums_[i] = CellSums();
+    sums_[i].count = finite ? 1 : 0;  // one sample: no spread to judge
+    if (finite)
+    {
+      sums_[i].z = elevation_m.data()[i];
+      sums_[i].z2 = sums_[i].z * sums_[i].z;
+    }
+    point_count[i] = static_cast<float>(sums_[i].count);
   }
   grid_.times.height_map_ms = millisecondsSince(start);
   runStages(view);
@@ -597,19 +598,19 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
         const float range = std::sqrt(dx * dx + dy * dy + height * height);
         // Noise averages down over the cell's points; the depth quantisation (steps of q z^2, the same for
         // neighbouring pixels) does not: step / sqrt(12) of it stays, seen vertically as H / r of it.
-        const float noise = k_noise * range * height / std::sqrt(static_cast<float>(std::max(1, count_[i])));
+        const float noise = k_noise * range * height / std::sqrt(static_cast<float>(std::max(1, sums_[i].count)));
         const float quantum = k_step * range * height;
         sigma = std::sqrt(noise * noise + quantum * quantum);
         t = std::max(t, sigmas * sigma);
-        const int points = count_[i];
+        const int points = sums_[i].count;
         spread[i] = 0;
         if (spread_test && points >= params_.spread_min_points)
         {
           // Per point: noise and quantisation (uniform within a step) both seen vertically as H / r of depth.
           const double rh = static_cast<double>(range) * height;
           const double floor_var = pixel_var_per_m4 * rh * rh;
-          const double mean = sum_z_[i] / points;
-          const double var = std::max(0.0, (sum_z2_[i] - sum_z_[i] * mean) / (points - 1));
+          const double mean = sums_[i].z / points;
+          const double var = std::max(0.0, (sums_[i].z2 - sums_[i].z * mean) / (points - 1));
           // The sample variance of n normal points scatters by var sqrt(2 / (n - 1)).
           const double excess = var - floor_var;
           spread[i] = (excess > min_excess_var &&
@@ -846,44 +847,28 @@ void FloorClassifier::markBlockSteps()
   const float* threshold = bump_threshold_.data();
   const float* smooth = grid_.layers[layers::kElevationSmooth].data();
   const float bump_gradient = static_cast<float>(params_.bump_gradient_m);
-  const int stride = rows_ + 1;
-  double* sum = integral_sum_.data();
-  double* count = integral_count_.data();
-  std::fill(sum, sum + stride, 0.0);
-  std::fill(count, count + stride, 0.0);
-  for (int c = 1; c <= cols_; ++c)
-  {
-    double run_sum = 0.0, run_count = 0.0;
-    sum[c * stride] = 0.0;
-    count[c * stride] = 0.0;
-    for (int r = 1; r <= rows_; ++r)
-    {
-      const int i = (r - 1) + (c - 1) * rows_;
-      // Floor and ramp only: an obstacle's height must not leak into a block (that edge is found anyway).
-      if (std::isfinite(h[i]) && cls[i] != kObstacleId && cls[i] != kUnknown)
+  // Floor and ramp only: an obstacle's height must not leak into a block (that edge is found anyway).
+  box_sums_.build(
+      [&](int i, double& value, double& weight)
       {
-        run_sum += h[i];
-        run_count += 1.0;
-      }
-      sum[c * stride + r] = sum[(c - 1) * stride + r] + run_sum;
-      count[c * stride + r] = count[(c - 1) * stride + r] + run_count;
-    }
-  }
+        if (std::isfinite(h[i]) && cls[i] != kObstacleId && cls[i] != kUnknown)
+        {
+          value = h[i];
+          weight = 1.0;
+        }
+      });
   auto block = [&](int half, int rc, int cc, double& mean_m, double& cells)
   {
     const int side = 2 * half + 1;
-    const double min_cells = 0.5 * side * side;
-    const int r0 = std::max(0, rc - half), r1 = std::min(rows_, rc + half + 1);
-    const int c0 = std::max(0, cc - half), c1 = std::min(cols_, cc + half + 1);
-    if (r0 >= r1 || c0 >= c1)
+    double sum = 0.0;
+    if (!box_sums_.box(rc, cc, half, sum, cells) || cells < 0.5 * side * side)
       return false;
-    cells = count[c1 * stride + r1] - count[c0 * stride + r1] - count[c1 * stride + r0] + count[c0 * stride + r0];
-    if (cells < min_cells)
-      return false;
-    mean_m = (sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0]) / cells;
+    mean_m = sum / cells;
     return true;
   };
   const double sigmas = params_.bump_noise_sigmas;
+  // Level floor may rise by ramp_slope_min_rad between two blocks' centres.
+  const double rise_per_cell = params_.grid.resolution_m * std::tan(params_.ramp_slope_min_rad);
   std::uint8_t* mark = mask_.data();
   for (int c = 0; c < cols_; ++c)
     for (int r = 0; r < rows_; ++r)
@@ -904,17 +889,20 @@ void FloorClassifier::markBlockSteps()
           // Blocks just clear of the cell on either side: their centres 2 (half + 1) cells apart, over which
           // level floor may still rise by ramp_slope_min_rad.
           const int offset = half + 1;
-          const double allowance = 2.0 * offset * params_.grid.resolution_m * std::tan(params_.ramp_slope_min_rad);
+          const double allowance = 2.0 * offset * rise_per_cell;
           const int dr = axis == 0 ? offset : 0, dc = axis == 0 ? 0 : offset;
           double a = 0.0, b = 0.0, na = 0.0, nb = 0.0;
           if (!block(half, r - dr, c - dc, a, na) || !block(half, r + dr, c + dc, b, nb))
             continue;
-          // The cells' noise averages down over each block (neighbouring cells see nearly the same noise level).
-          const double s = sigma[i] * std::sqrt(1.0 / na + 1.0 / nb);
           const double step = std::fabs(a - b) - allowance;
           // On the high side of the step only: the rim stays on the object, the floor before it stays floor.
-          if (step > std::max(params_.bump_gradient_m, sigmas * s) && h[i] - std::min(a, b) > 0.5 * std::fabs(a - b))
-            best = std::max(best, step);
+          if (!(step > params_.bump_gradient_m && step > best && h[i] - std::min(a, b) > 0.5 * std::fabs(a - b)))
+            continue;
+          // The cells' noise averages down over each block (neighbouring cells see nearly the same noise
+          // level): step > sigmas sigma sqrt(1/na + 1/nb), squared (the hot loop's sqrt stalled it).
+          const double noise = sigmas * sigma[i];
+          if (step * step * na * nb > noise * noise * (na + nb))
+            best = step;
         }
       // Up to a bump's height: a taller step is an obstacle's, and its edge is the gradient's to find.
       mark[i] = best > 0.0 && best <= params_.bump_max_height_m ? 1 : 0;
@@ -936,31 +924,18 @@ void FloorClassifier::openMask(int radius)
   // Binary opening (erosion, then dilation inside the original mask) with a (2 radius + 1)^2 square, by
   // integral images; cells outside the grid count as set, so the grid's border erodes nothing.
   std::uint8_t* mask = mask_.data();
-  const int stride = rows_ + 1;
-  double* integral = integral_count_.data();
-  auto build = [&](auto value)
-  {
-    std::fill(integral, integral + stride, 0.0);
-    for (int c = 1; c <= cols_; ++c)
-    {
-      double run = 0.0;
-      integral[c * stride] = 0.0;
-      for (int r = 1; r <= rows_; ++r)
-      {
-        run += value((r - 1) + (c - 1) * rows_);
-        integral[c * stride + r] = integral[(c - 1) * stride + r] + run;
-      }
-    }
-  };
+  auto build = [&](int bit)
+  { box_sums_.build([&](int i, double&, double& weight) { weight = (mask[i] >> bit) & 1; }); };
   auto box = [&](int r, int c, int& area)
   {
     const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
     const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
     area = (r1 - r0) * (c1 - c0);
-    return integral[c1 * stride + r1] - integral[c0 * stride + r1] - integral[c1 * stride + r0] +
-           integral[c0 * stride + r0];
+    double unused = 0.0, set = 0.0;
+    box_sums_.box(r, c, radius, unused, set);
+    return set;
   };
-  build([&](int i) { return static_cast<double>(mask[i] & 1); });
+  build(0);
   for (int c = 0; c < cols_; ++c)
     for (int r = 0; r < rows_; ++r)
     {
@@ -969,7 +944,7 @@ void FloorClassifier::openMask(int radius)
       if ((mask[i] & 1) && box(r, c, area) >= area - 0.5)
         mask[i] |= 2;  // survives the erosion
     }
-  build([&](int i) { return static_cast<double>((mask[i] >> 1) & 1); });
+  build(1);
   for (int c = 0; c < cols_; ++c)
     for (int r = 0; r < rows_; ++r)
     {
@@ -1129,7 +1104,7 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
         if (rr < 0 || cc < 0 || rr >= rows_ || cc >= cols_)
           break;
         const int j = rr + cc * rows_;
-        if (!isDrivable(cls[j]) || (k_back > margin_cells && count_[j] >= 0.5 * expected_points))
+        if (!isDrivable(cls[j]) || (k_back > margin_cells && sums_[j].count >= 0.5 * expected_points))
           break;
         cls[j] = kObstacleId;
         hazard[j] = static_cast<float>(HazardCode::kDropEdge);
@@ -1314,29 +1289,16 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       }
   }
 
-  // Reference: mean height of the reachable floor near each cell (integral image over the grid).
-  const int stride = rows_ + 1;
-  double* sum = integral_sum_.data();
-  double* count = integral_count_.data();
-  std::fill(sum, sum + stride, 0.0);
-  std::fill(count, count + stride, 0.0);
-  for (int c = 1; c <= cols_; ++c)
-  {
-    double run_sum = 0.0, run_count = 0.0;
-    sum[c * stride] = 0.0;
-    count[c * stride] = 0.0;
-    for (int r = 1; r <= rows_; ++r)
-    {
-      const int i = (r - 1) + (c - 1) * rows_;
-      if (reached_[i])
+  // Reference: mean height of the reachable floor near each cell (box sums over the grid).
+  box_sums_.build(
+      [&](int i, double& value, double& weight)
       {
-        run_sum += h[i];
-        run_count += 1.0;
-      }
-      sum[c * stride + r] = sum[(c - 1) * stride + r] + run_sum;
-      count[c * stride + r] = count[(c - 1) * stride + r] + run_count;
-    }
-  }
+        if (reached_[i])
+        {
+          value = h[i];
+          weight = 1.0;
+        }
+      });
   const int radius =
       std::max(1, static_cast<int>(std::lround(params_.island_reference_radius_m / params_.grid.resolution_m)));
 
@@ -1366,13 +1328,10 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       region_sum_[region] += h[i];
       region_var_[region] += static_cast<double>(cell_sigma_.data()[i]) * cell_sigma_.data()[i];
       ++region_n_[region];
-      const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
-      const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
-      const double m =
-          count[c1 * stride + r1] - count[c0 * stride + r1] - count[c1 * stride + r0] + count[c0 * stride + r0];
+      double s = 0.0, m = 0.0;
+      box_sums_.box(r, c, radius, s, m);
       if (m >= 3.0)
       {
-        const double s = sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0];
         region_ref_[region] += h[i] - s / m;
         ++region_nref_[region];
         // Cells on the region's rim may be partly covered by what is around it (a box side): the interior
@@ -1451,13 +1410,10 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       const int i = queue[head++];
       const int r = i % rows_;
       const int c = i / rows_;
-      const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
-      const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
-      const double m =
-          count[c1 * stride + r1] - count[c0 * stride + r1] - count[c1 * stride + r0] + count[c0 * stride + r0];
+      double s = 0.0, m = 0.0;
+      box_sums_.box(r, c, radius, s, m);
       if (m >= 3.0)
       {
-        const double s = sum[c1 * stride + r1] - sum[c0 * stride + r1] - sum[c1 * stride + r0] + sum[c0 * stride + r0];
         heights[measured++] = static_cast<float>(h[i] - s / m);
       }
       const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,

@@ -222,18 +222,29 @@ private:
   int rows_ = 0;
   int cols_ = 0;
   int half_window_cells_ = 0;
-  std::vector<double> sum_z_;       // per cell [m]
-  std::vector<double> sum_z2_;      // per cell [m^2]
-  std::vector<int> count_;          // per cell
+  /// A cell's point sums, together so a point touches one cache line (the accumulation's cost is its misses).
+  struct CellSums
+  {
+    double z = 0.0;   // [m]
+    double z2 = 0.0;  // [m^2]
+    int count = 0;
+  };
+  void addPoint(int cell, float z_m)
+  {
+    CellSums& s = sums_[static_cast<std::size_t>(cell)];
+    s.z += z_m;
+    s.z2 += static_cast<double>(z_m) * z_m;
+    ++s.count;
+  }
+  std::vector<CellSums> sums_;      // per cell
   Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
   Eigen::MatrixXf cell_sigma_;      // predicted noise of a cell's mean height [m] (0: no model)
   std::vector<int> scratch_a_;      // cell lists, queues, labels
   std::vector<int> scratch_b_;
   std::vector<int> scratch_c_;
   classification::SmoothingScratch smoothing_;
-  std::vector<double> integral_sum_;  // integral images of the reachable floor [m], [cells]
-  std::vector<double> integral_count_;
-  std::vector<double> region_sum_;  // per region
+  classification::BoxSums box_sums_;  // heights [m] and cell counts of the floor that counts, per stage
+  std::vector<double> region_sum_;    // per region
   std::vector<double> region_ref_;
   std::vector<int> region_n_;
   std::vector<int> region_nref_;

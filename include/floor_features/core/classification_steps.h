@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -63,6 +64,70 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
 /// (atan2 of the y and x height rates). NaN where `smooth` is NaN.
 void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::MatrixXf& slope_rad,
                     Eigen::MatrixXf& uphill_rad);
+
+/// Box sums of a per-cell value and weight over a rows x cols grid (column-major, like the maps) in O(1) per
+/// box, from an integral image whose value and weight sit side by side: a box reads 4 cache lines, not 8.
+class BoxSums
+{
+public:
+  void allocate(int rows, int cols)
+  {
+    rows_ = rows;
+    cols_ = cols;
+    table_.assign(static_cast<std::size_t>((rows + 1) * (cols + 1)), Entry());
+  }
+
+  /// `cell(i, value, weight)` gives cell i's value and weight (both 0 to leave it out).
+  template <typename CellFn>
+  void build(CellFn cell)
+  {
+    const int stride = rows_ + 1;
+    std::fill(table_.begin(), table_.begin() + stride, Entry());
+    for (int c = 1; c <= cols_; ++c)
+    {
+      Entry run;
+      Entry* column = table_.data() + c * stride;
+      const Entry* previous = column - stride;
+      column[0] = Entry();
+      for (int r = 1; r <= rows_; ++r)
+      {
+        double value = 0.0, weight = 0.0;
+        cell((r - 1) + (c - 1) * rows_, value, weight);
+        run.value += value;
+        run.weight += weight;
+        column[r].value = previous[r].value + run.value;
+        column[r].weight = previous[r].weight + run.weight;
+      }
+    }
+  }
+
+  /// Sums over the (2 half + 1)^2 box centred on (r, c), clipped to the grid; false when nothing is left.
+  bool box(int r, int c, int half, double& value, double& weight) const
+  {
+    const int r0 = std::max(0, r - half), r1 = std::min(rows_, r + half + 1);
+    const int c0 = std::max(0, c - half), c1 = std::min(cols_, c + half + 1);
+    if (r0 >= r1 || c0 >= c1)
+      return false;
+    const int stride = rows_ + 1;
+    const Entry& a = table_[c1 * stride + r1];
+    const Entry& b = table_[c0 * stride + r1];
+    const Entry& d = table_[c1 * stride + r0];
+    const Entry& e = table_[c0 * stride + r0];
+    value = a.value - b.value - d.value + e.value;
+    weight = a.weight - b.weight - d.weight + e.weight;
+    return true;
+  }
+
+private:
+  struct Entry
+  {
+    double value = 0.0;
+    double weight = 0.0;
+  };
+  int rows_ = 0;
+  int cols_ = 0;
+  std::vector<Entry> table_;
+};
 
 }  // namespace classification
 }  // namespace floor_features
