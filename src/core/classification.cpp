@@ -180,6 +180,7 @@ void FloorClassifier::allocate()
   region_niref_.assign(static_cast<std::size_t>(n), 0);
   region_var_.assign(static_cast<std::size_t>(n), 0.0);
   reached_.assign(static_cast<std::size_t>(n), 0);
+  shadow_.assign(static_cast<std::size_t>(n), 0);
 }
 
 void FloorClassifier::beginFrame()
@@ -509,6 +510,10 @@ void FloorClassifier::runStages(const ViewModel* view)
   suppressSmallBumps();  // the residual test's single cells are the same noise
   if (view)
     markDropEdges(*view);
+  if (view)
+    markOcclusionShadows(*view);
+  else
+    std::fill(shadow_.begin(), shadow_.end(), 0);
   judgeRegions(view);
   joinRimsToRaisedRegions();
   enclosedBumpsToObstacles();
@@ -1216,6 +1221,188 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     }
 }
 
+void FloorClassifier::markOcclusionShadows(const ViewModel& view)
+{
+  // Beyond the thesis: the far edge of a low object (a 2 cm mat) faces away from the camera and casts a
+  // shadow on the floor behind it: a band of cells with few points or none (depth noise scatters a few of
+  // the top's points into it), which the hole fill and those points bridge in steps smaller than a bump's.
+  // Without this the reachable floor flows over the band into the object's top, and the top reads as floor.
+  // Along each camera ray: well-sampled cells, a sparse band no longer than the shadow their step casts,
+  // then well-sampled cells lower by more than the noise. The reachable floor does not go through such a
+  // band (judgeRegions), so the top is judged as a region. Bit 0 of shadow_: in a shadow; bit 1: sparse.
+  std::fill(shadow_.begin(), shadow_.end(), 0);
+  const Eigen::Vector3d camera = view.base_from_camera.translation();
+  const double camera_height = camera.z();
+  if (!(camera_height > 0.1))
+    return;
+  const float* h = grid_.layers[layers::kElevationFilled].data();
+  const float* sigma = cell_sigma_.data();
+  const double resolution = params_.grid.resolution_m;
+  const CameraIntrinsics& k = view.intrinsics;
+  const double focal = std::min(k.fx, k.fy);
+  // Level floor at range d puts points_per_cell_m3 / d^3 points in a cell; a cell with under half of them
+  // is sparse. Only where that half is a point or more does a sparse cell say anything.
+  const double points_per_cell_m3 = resolution * resolution * k.fx * k.fy * camera_height;
+  const double max_dense_range = std::cbrt(0.5 * points_per_cell_m3);
+  const double min_step = params_.level_tolerance_m;
+  const double max_step = params_.bump_max_height_m;  // a taller edge is an obstacle's, which cuts anyway
+  constexpr std::uint8_t kShadow = 1, kSparse = 2;
+  bool any_sparse = false;
+  {
+    // count < expected / 2 as count^2 range^6 < ppc^2 / 4, without a root or a division per cell; cells
+    // beyond max_dense_range are never sparse.
+    const float top_x = static_cast<float>(params_.grid.center_m.x() + 0.5 * params_.grid.length_x_m - camera.x());
+    const float left_y = static_cast<float>(params_.grid.center_m.y() + 0.5 * params_.grid.length_y_m - camera.y());
+    const float res = static_cast<float>(resolution);
+    const float height2 = static_cast<float>(camera_height * camera_height);
+    const float max_range2 = static_cast<float>(max_dense_range * max_dense_range);
+    const float quarter_ppc2 = static_cast<float>(0.25 * points_per_cell_m3 * points_per_cell_m3);
+    for (int c = 0; c < cols_; ++c)
+    {
+      const float dy = left_y - (c + 0.5f) * res;
+      const float base2 = dy * dy + height2;
+      for (int r = 0; r < rows_; ++r)
+      {
+        const float dx = top_x - (r + 0.5f) * res;
+        const float range2 = base2 + dx * dx;
+        const int i = r + c * rows_;
+        const float count = static_cast<float>(sums_[i].count);
+        if (range2 <= max_range2 && count * count * range2 * range2 * range2 < quarter_ppc2)
+        {
+          shadow_[i] = kSparse;
+          any_sparse = true;
+        }
+      }
+    }
+  }
+  if (!any_sparse)
+    return;
+  const double ds = 0.5 * resolution;
+  const CellLocator locate(params_.grid, rows_, cols_);
+  int* band = scratch_b_.data();
+  auto dense = [&](int j) { return j >= 0 && std::isfinite(h[j]) && !(shadow_[j] & kSparse); };
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      // A band starts next to a well-sampled cell.
+      if (!dense(i) ||
+          !((r > 0 && (shadow_[i - 1] & kSparse)) || (r + 1 < rows_ && (shadow_[i + 1] & kSparse)) ||
+            (c > 0 && (shadow_[i - rows_] & kSparse)) || (c + 1 < cols_ && (shadow_[i + rows_] & kSparse))))
+        continue;
+      const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
+      const Eigen::Vector2d along = centre - camera.head<2>();
+      const double distance = along.norm();
+      if (!(distance > resolution) || std::hypot(distance, camera_height) > max_dense_range)
+        continue;
+      const Eigen::Vector2d unit = along / distance;
+      // Mean height of up to three well-sampled cells from `t` on along the ray (direction `sign`), by points.
+      auto side = [&](double t, double sign, double& mean_m, double& sigma_m)
+      {
+        double sum = 0.0, points = 0.0, var = 0.0;
+        int cells = 0, last = -1;
+        for (double u = 0.0; cells < 3 && u <= 3.0 * resolution; u += ds)
+        {
+          const Eigen::Vector2d q = centre + (t + sign * u) * unit;
+          const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
+          if (j == last)
+            continue;
+          last = j;
+          if (!dense(j))
+            break;
+          sum += static_cast<double>(h[j]) * sums_[j].count;
+          points += sums_[j].count;
+          var += static_cast<double>(sigma[j]) * sigma[j];
+          ++cells;
+        }
+        if (cells == 0)
+          return false;
+        mean_m = sum / points;
+        sigma_m = std::sqrt(var) / cells;  // the cells' means averaged
+        return true;
+      };
+      const double slack = 2.0 * resolution + distance * distance / (focal * camera_height);
+      const double max_band = distance * max_step / std::max(0.05, camera_height - max_step) + slack;
+      int band_cells = 0, last = i;
+      double far_t = -1.0;
+      for (double t = ds; t <= max_band + resolution; t += ds)
+      {
+        const Eigen::Vector2d q = centre + t * unit;
+        const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
+        if (j < 0)
+          break;
+        if (j == last)
+          continue;
+        last = j;
+        if (dense(j))
+        {
+          far_t = t;
+          break;
+        }
+        band[band_cells++] = j;
+      }
+      if (far_t < 0.0 || band_cells == 0)
+        continue;
+      double near_m = 0.0, near_sigma = 0.0, far_m = 0.0, far_sigma = 0.0;
+      if (!side(0.0, -1.0, near_m, near_sigma) || !side(far_t, 1.0, far_m, far_sigma))
+        continue;
+      const double step = near_m - far_m;
+      if (!(step > std::max(min_step, 2.0 * std::hypot(near_sigma, far_sigma))) || step > max_step)
+        continue;
+      // A ray grazing the edge (at height near_m) meets the lower floor this much farther on.
+      const double shadow = distance * step / std::max(0.05, camera_height - near_m);
+      if (far_t - resolution > shadow + slack)
+        continue;
+      for (int b = 0; b < band_cells; ++b)
+        shadow_[band[b]] |= kShadow;
+    }
+  // Where a ray crosses an edge at a grazing angle its shadow is narrower than a cell: a line of single
+  // sparse cells, each between well-sampled cells on the camera's side and lower ones beyond.
+  for (int c = 1; c + 1 < cols_; ++c)
+    for (int r = 1; r + 1 < rows_; ++r)
+    {
+      const int j = r + c * rows_;
+      if (shadow_[j] != kSparse || !std::isfinite(h[j]))
+        continue;
+      const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
+      const Eigen::Vector2d to_camera = camera.head<2>() - centre;
+      const double distance = to_camera.norm();
+      if (!(distance > resolution) || std::hypot(distance, camera_height) > max_dense_range)
+        continue;
+      // Grid steps: +row is -x, +column is -y.
+      const double ux = to_camera.x() / distance, uy = to_camera.y() / distance;
+      double near_sum = 0.0, near_var = 0.0, far_sum = 0.0, far_var = 0.0;
+      int near_cells = 0, far_cells = 0;
+      for (int dc = -1; dc <= 1; ++dc)
+        for (int dr = -1; dr <= 1; ++dr)
+        {
+          const int q = j + dr + dc * rows_;
+          const double toward = -dr * ux - dc * uy;  // > 0: nearer the camera
+          if ((dr == 0 && dc == 0) || !dense(q) || std::fabs(toward) < 0.3)
+            continue;
+          const double var = static_cast<double>(sigma[q]) * sigma[q];
+          if (toward > 0.0)
+          {
+            near_sum += h[q];
+            near_var += var;
+            ++near_cells;
+          }
+          else
+          {
+            far_sum += h[q];
+            far_var += var;
+            ++far_cells;
+          }
+        }
+      if (near_cells == 0 || far_cells == 0)
+        continue;
+      const double step = near_sum / near_cells - far_sum / far_cells;
+      const double noise = 2.0 * std::sqrt(near_var / (near_cells * near_cells) + far_var / (far_cells * far_cells));
+      if (step > std::max(min_step, noise) && step <= max_step)
+        shadow_[j] |= kShadow;
+    }
+}
+
 void FloorClassifier::judgeRegions(const ViewModel* view)
 {
   const int n = rows_ * cols_;
@@ -1268,7 +1455,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
   // small steps from the floor to the object's top, and a one-cell gap in an object's rim is no way in.
   auto beside_edge = [&](int i, int r, int c)
   {
-    auto edge = [&](int j) { return cls[j] == kBumpId || cls[j] == kObstacleId; };
+    auto edge = [&](int j) { return cls[j] == kBumpId || cls[j] == kObstacleId || (shadow_[j] & 1); };
     return (r > 0 && edge(i - 1)) || (r + 1 < rows_ && edge(i + 1)) || (c > 0 && edge(i - rows_)) ||
            (c + 1 < cols_ && edge(i + rows_));
   };
@@ -1282,7 +1469,8 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
     const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
                                 c + 1 < cols_ ? i + rows_ : -1 };
     for (int j : neighbours)
-      if (j >= 0 && !reached_[j] && isLevelCandidate(cls[j]) && std::fabs(h[j] - h[i]) <= level_step)
+      if (j >= 0 && !reached_[j] && !(shadow_[j] & 1) && isLevelCandidate(cls[j]) &&
+          std::fabs(h[j] - h[i]) <= level_step)
       {
         reached_[j] = 1;
         queue[tail++] = j;
@@ -1307,7 +1495,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
   int num_regions = 0;
   for (int seed = 0; seed < n; ++seed)
   {
-    if (reached_[seed] || label[seed] >= 0 || !isLevelCandidate(cls[seed]))
+    if (reached_[seed] || label[seed] >= 0 || (shadow_[seed] & 1) || !isLevelCandidate(cls[seed]))
       continue;
     const int region = num_regions++;
     region_sum_[region] = 0.0;
@@ -1345,10 +1533,16 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
           ++region_niref_[region];
         }
       }
+      // A cell beside a shadow joins the region but leads nowhere: the line of single shadow cells along a
+      // grazing edge has gaps, and the top must not leak through one into the floor behind it.
+      if ((r > 0 && (shadow_[i - 1] & 1)) || (r + 1 < rows_ && (shadow_[i + 1] & 1)) ||
+          (c > 0 && (shadow_[i - rows_] & 1)) || (c + 1 < cols_ && (shadow_[i + rows_] & 1)))
+        continue;
       const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
                                   c + 1 < cols_ ? i + rows_ : -1 };
       for (int j : neighbours)
-        if (j >= 0 && !reached_[j] && label[j] < 0 && isLevelCandidate(cls[j]) && std::fabs(h[j] - h[i]) <= level_step)
+        if (j >= 0 && !reached_[j] && label[j] < 0 && !(shadow_[j] & 1) && isLevelCandidate(cls[j]) &&
+            std::fabs(h[j] - h[i]) <= level_step)
         {
           label[j] = region;
           queue[tail++] = j;
@@ -1390,6 +1584,32 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
     // suppression just made it floor); only a real object of bump height becomes a bump.
     else if (std::fabs(dh) > tolerance && region_n_[region] >= min_region_cells)
       cls[i] = kBumpId;
+  }
+
+  // The cells of a shadow band were left out of the regions; they are unseen floor between a judged top
+  // and what lies behind it, and take the most severe class beside them (a tread's band is no floor).
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    bool changed = false;
+    for (int c = 0; c < cols_; ++c)
+      for (int r = 0; r < rows_; ++r)
+      {
+        const int i = r + c * rows_;
+        if (!(shadow_[i] & 1) || reached_[i] || !isLevelCandidate(cls[i]))
+          continue;
+        int worst = -1;
+        for (int j :
+             { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1, c + 1 < cols_ ? i + rows_ : -1 })
+          if (j >= 0 && (cls[j] == kObstacleId || cls[j] == kBumpId) && (worst < 0 || cls[j] > cls[worst]))
+            worst = j;
+        if (worst < 0)
+          continue;
+        cls[i] = cls[worst];
+        hazard[i] = hazard[worst];
+        changed = true;
+      }
+    if (!changed)
+      break;
   }
 
   // Every bump blob, measured the same way: an object whose top stands higher above the reachable floor

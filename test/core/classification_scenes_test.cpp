@@ -103,7 +103,7 @@ TEST_P(SceneLibrary, MeetsTheTargets)
   std::snprintf(title, sizeof title, "Scene library, %.0f cm cells, %d frames each (cells summed):", resolution * 100,
                 kFramesPerScene);
   printTable(title, scores);
-  ASSERT_GE(scores.size(), 17u);
+  ASSERT_GE(scores.size(), 18u);
   if (resolution != 0.02)
     return;  // the targets hold for the default cells; 1 cm is printed for comparison (see the README note)
   for (const auto& entry : scores)
@@ -125,15 +125,15 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     }
   }
   // Objects 1-2.5 cm tall are bumps, cell by cell against the truth (which also marks the cells beside their
-  // edges, see test/scenes/README.md; the table also prints the recall with one cell of tolerance). The
-  // thesis's scenes (a 2 cm box and a 12 mm power cord within 2 m): recall 0.87-0.99 measured.
-  // cables_and_bumps: 0.45 measured; the interior of its 2 cm mat at 2.3-2.9 m is still missed (its far edge
-  // lies in its own shadow, so the top joins the floor behind it) - the 80 % is not met there yet.
-  for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps" })
+  // edges, see test/scenes/README.md; the table also prints the recall with one cell of tolerance). Measured:
+  // the thesis's scenes (a 2 cm box and a 12 mm power cord within 2 m) 0.87-0.99; cables_and_bumps (two
+  // cables and a 2 cm mat at 2.3-2.9 m) 1.00 and mats (15 and 22 mm mats turned against the rays, from a
+  // lower camera) 1.00, since a mat's far edge, in its own shadow, no longer lets its top join the floor.
+  for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps", "mats" })
   {
     const test::SceneScore& s = scores.at(name);
-    EXPECT_GE(s.classes[3].recall(), std::string(name) == "cables_and_bumps" ? 0.40 : 0.80) << name;
-    EXPECT_GE(s.classes[3].precision(), 0.5) << name;  // measured 0.58-0.66 (the margin around each bump)
+    EXPECT_GE(s.classes[3].recall(), 0.80) << name;
+    EXPECT_GE(s.classes[3].precision(), 0.5) << name;  // measured 0.62-0.91 (the margin around each bump)
   }
   // And no bumps where there is nothing: under 1 % of the cells of plain floor and of the 5 mm sill's scene.
   for (const char* name : { "level_floor", "door_sill_5mm" })

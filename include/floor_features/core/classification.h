@@ -209,6 +209,7 @@ private:
   void markBelowFloorAndSteep();
   void markBlockSteps();
   void markDropEdges(const ViewModel& view);
+  void markOcclusionShadows(const ViewModel& view);
   void judgeRegions(const ViewModel* view);
   void joinRimsToRaisedRegions();
   void enclosedBumpsToObstacles();
@@ -252,6 +253,7 @@ private:
   std::vector<int> region_niref_;
   std::vector<double> region_var_;  // sum of the cells' predicted height variances [m^2]
   std::vector<std::uint8_t> reached_;
+  std::vector<std::uint8_t> shadow_;  // empty cells in the shadow of a step down along the rays
   std::vector<std::uint8_t> mask_;
   ViewModel view_;
 };
