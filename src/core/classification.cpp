@@ -228,6 +228,50 @@ struct CellLocator
   }
 };
 
+// Where a floor cell's centre falls in the image the sensor covers: outside it, within the ragged border
+// (a registered Kinect leaves blank bands up to sensor_band_max_px wide, and a cell's points may come from
+// anywhere in its footprint), or well inside.
+enum class ViewPlace
+{
+  kOutside,
+  kBorder,
+  kInside
+};
+struct ViewBounds
+{
+  Eigen::Isometry3d camera_from_base;
+  CameraIntrinsics k;
+  double focal, col_begin, col_end, row_begin, row_end, margin_px, resolution;
+  ViewBounds(const ViewModel& view, const ClassifierParams& params)
+    : camera_from_base(view.base_from_camera.inverse()),
+      k(view.intrinsics),
+      focal(std::min(view.intrinsics.fx, view.intrinsics.fy)),
+      margin_px(params.image_margin_px),
+      resolution(params.grid.resolution_m)
+  {
+    // A blank block wider than the sensor's band is the scene (the rows above a drop return nothing).
+    const int band = params.sensor_band_max_px;
+    col_begin = view.valid_col_begin <= band ? view.valid_col_begin : 0;
+    col_end = k.width - view.valid_col_end <= band ? view.valid_col_end : k.width;
+    row_begin = view.valid_row_begin <= band ? view.valid_row_begin : 0;
+    row_end = k.height - view.valid_row_end <= band ? view.valid_row_end : k.height;
+  }
+  ViewPlace place(const Eigen::Vector2d& floor_point) const
+  {
+    const Eigen::Vector3d in_camera = camera_from_base * Eigen::Vector3d(floor_point.x(), floor_point.y(), 0.0);
+    if (!(in_camera.z() > 0.0))
+      return ViewPlace::kOutside;
+    const double u = k.fx * in_camera.x() / in_camera.z() + k.cx;
+    const double v = k.fy * in_camera.y() / in_camera.z() + k.cy;
+    if (u < col_begin || u > col_end - 1 || v < row_begin || v > row_end - 1)
+      return ViewPlace::kOutside;
+    const double margin = margin_px + 0.5 * focal * resolution / in_camera.z();
+    const bool inside =
+        !(u < col_begin + margin || u > col_end - 1 - margin || v < row_begin + margin || v > row_end - 1 - margin);
+    return inside ? ViewPlace::kInside : ViewPlace::kBorder;
+  }
+};
+
 template <typename DepthT>
 inline float depthAt(const std::uint8_t* row_ptr, int col, float scale);
 template <>
@@ -518,6 +562,8 @@ void FloorClassifier::runStages(const ViewModel* view)
   joinRimsToRaisedRegions();
   enclosedBumpsToObstacles();
   dilateBumps();
+  if (view)
+    guardEdges(*view);
   float* ramp_slope = L[layers::kRampSlope].data();
   float* ramp_direction = L[layers::kRampDirection].data();
   float* class_layer = L[layers::kClass].data();
@@ -983,6 +1029,46 @@ void FloorClassifier::dilateBumps()
   }
 }
 
+void FloorClassifier::guardEdges(const ViewModel& view)
+{
+  // Beyond the thesis, for the person on the chair: an obstacle that reaches the ragged border of the image
+  // goes on beyond it. The drivable cells beside it within the border, partly seen, may hold its unseen part
+  // (a wall's foot where the side of the view cuts it): floor and ramp cells there join it, for two cells
+  // along the border.
+  std::uint8_t* cls = grid_.classes.data();
+  float* hazard = grid_.layers[layers::kHazard].data();
+  int* grow = scratch_b_.data();
+  float* grow_hazard = reinterpret_cast<float*>(scratch_a_.data());
+  const ViewBounds bounds(view, params_);
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    int num_grow = 0;
+    for (int c = 0; c < cols_; ++c)
+      for (int r = 0; r < rows_; ++r)
+      {
+        const int i = r + c * rows_;
+        if (!isLevelCandidate(cls[i]))  // floor and ramp: a bump stays a bump
+          continue;
+        int obstacle = -1;
+        for (int j :
+             { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1, c + 1 < cols_ ? i + rows_ : -1 })
+          if (j >= 0 && cls[j] == kObstacleId)
+            obstacle = j;
+        if (obstacle < 0 || bounds.place(params_.grid.cellCenter(r, c)) != ViewPlace::kBorder)
+          continue;
+        grow_hazard[num_grow] = hazard[obstacle];
+        grow[num_grow++] = i;
+      }
+    for (int k = 0; k < num_grow; ++k)
+    {
+      cls[grow[k]] = kObstacleId;
+      hazard[grow[k]] = grow_hazard[k];
+    }
+    if (num_grow == 0)
+      break;
+  }
+}
+
 void FloorClassifier::enclosedBumpsToObstacles()
 {
   // A bump that touches no floor or ramp is inside an obstacle (speckle on a too-steep ramp, a box's
@@ -1035,7 +1121,6 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   const double camera_height = camera.z();
   if (!(camera_height > 0.05))
     return;
-  const Eigen::Isometry3d camera_from_base = view.base_from_camera.inverse();
   const CameraIntrinsics& k = view.intrinsics;
   const double focal = std::min(k.fx, k.fy);
   const double resolution = params_.grid.resolution_m;
@@ -1056,13 +1141,7 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   const float bump = static_cast<float>(params_.bump_gradient_m);
   const CellLocator locate(params_.grid, rows_, cols_);
 
-  // The image area the sensor covers: a registered Kinect leaves blank bands at the borders (a few percent
-  // of the image); a blank block wider than that is the scene (the rows above a drop return nothing).
-  const int band = params_.sensor_band_max_px;
-  const int col_begin = view.valid_col_begin <= band ? view.valid_col_begin : 0;
-  const int col_end = k.width - view.valid_col_end <= band ? view.valid_col_end : k.width;
-  const int row_begin = view.valid_row_begin <= band ? view.valid_row_begin : 0;
-  const int row_end = k.height - view.valid_row_end <= band ? view.valid_row_end : k.height;
+  const ViewBounds bounds(view, params_);
 
   double highest_m = -1.0;
   for (int i = 0; i < rows_ * cols_; ++i)
@@ -1098,11 +1177,14 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     // drop_edge_margin_m and then for as long as they hold fewer points than level floor there would.
     const double expected_points = resolution * resolution * k.fx * k.fy * camera_height / (range * range * range);
     const int margin_cells = std::max(1, static_cast<int>(std::lround(params_.drop_edge_margin_m / resolution)));
-    const int steps[4][3] = { { -1, 0, -1 }, { 1, 0, 1 }, { 0, -1, -rows_ }, { 0, 1, rows_ } };
+    // The diagonals too, for the margin only: where the edge turns a corner its margin goes round it.
+    const int steps[8][3] = { { -1, 0, -1 }, { 1, 0, 1 },  { 0, -1, -rows_ }, { 0, 1, rows_ },
+                              { -1, -1, 0 }, { -1, 1, 0 }, { 1, -1, 0 },      { 1, 1, 0 } };
     for (const auto& step : steps)
     {
+      const bool diagonal = step[0] != 0 && step[1] != 0;
       int rr = r, cc = c;
-      for (int k_back = 1; k_back <= margin_cells + 2; ++k_back)
+      for (int k_back = 1; k_back <= (diagonal ? margin_cells : margin_cells + 2); ++k_back)
       {
         rr += step[0];
         cc += step[1];
@@ -1160,19 +1242,12 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
         continue;
     }
     // The view test at the cell's own centre: the edge it shares with the floor may be inside the image
-    // while the cell is outside (the side of the field of view).
-    const Eigen::Vector3d in_camera = camera_from_base * Eigen::Vector3d(cell_centre.x(), cell_centre.y(), 0.0);
-    if (!(in_camera.z() > 0.0))
+    // while the cell is outside (the side of the field of view). Within the ragged border the evidence is
+    // weak on its own; it counts where an edge found inside leads.
+    const ViewPlace place = bounds.place(cell_centre);
+    if (place == ViewPlace::kOutside)
       continue;
-    const double u = k.fx * in_camera.x() / in_camera.z() + k.cx;
-    const double v = k.fy * in_camera.y() / in_camera.z() + k.cy;
-    // A cell's points may come from anywhere in its footprint, and the sensor's blank border is ragged.
-    const double margin_px = params_.image_margin_px + 0.5 * focal * resolution / in_camera.z();
-    if (u < col_begin || u > col_end - 1 || v < row_begin || v > row_end - 1)
-      continue;
-    // Within the ragged border the evidence is weak on its own; it counts where an edge found inside leads.
-    const bool inside_margin = !(u < col_begin + margin_px || u > col_end - 1 - margin_px ||
-                                 v < row_begin + margin_px || v > row_end - 1 - margin_px);
+    const bool inside_margin = place == ViewPlace::kInside;
     // Shadow of something standing up between the eye (or the projector) and this floor point?
     bool shadowed = false;
     for (const Eigen::Vector3d& source : sources)

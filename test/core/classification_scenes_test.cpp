@@ -112,9 +112,10 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     const std::string& name = entry.first;
     const bool has_ramp = s.classes[2].truth > 1000;
     const bool sloped = has_ramp || name.find("ramp") != std::string::npos;  // also the too-steep one
-    // Safety: no obstacle, hole or drop reachable through drivable cells, up to single cells where the
-    // truth's edge and ours fall in neighbouring cells at the border of the view.
-    EXPECT_LE(s.reachable_obstacle_core, 0.0005 * s.visible) << name;
+    // Safety: no obstacle, hole or drop reachable through drivable cells. Measured: none in any scene but
+    // one cell in three frames on the 12 deg ramp (its foot, where the truth's edge and ours fall in
+    // neighbouring cells); the "fringe" counts reachable cells beside a truth edge (one-cell placement).
+    EXPECT_LE(s.reachable_obstacle_core, 1) << name;
     // Bumps are never obstacles.
     EXPECT_EQ(s.truth_bump_as_obstacle, 0) << name;
     // Floor recall within 3 m (on ramp scenes the mean filter blurs the floor-ramp border by half a window).

@@ -214,6 +214,7 @@ private:
   void joinRimsToRaisedRegions();
   void enclosedBumpsToObstacles();
   void dilateBumps();
+  void guardEdges(const ViewModel& view);
   int rampOpeningRadius() const;
   void openMask(int radius);  // binary opening of mask_ in place
   void countClasses();
