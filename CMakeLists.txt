@@ -51,6 +51,11 @@ target_compile_definitions(floor_features_core PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(floor_features_core PRIVATE ${PCL_COMMON_LIBRARIES} ${FLOOR_FEATURES_PCL_IO_LIBRARY} yaml-cpp
                       ${PNG_LIBRARIES} ${TIFF_LIBRARIES} Threads::Threads)
 set_target_properties(floor_features_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The per-frame classifier runs at the camera's rate: -O3 vectorizes its per-cell loops (~8 % at 1 cm cells,
+# floor_benchmarks), and nothing reads errno after sqrt. Only these files, so PCL's headers build as before.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification.cpp
+                            ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification_steps.cpp
+                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3;-fno-math-errno>")
 
 # floor_tool: calibrate / classify / benchmark on files (DESIGN.md, The file tool).
 file(GLOB FLOOR_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_tool/*.cpp

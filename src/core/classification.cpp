@@ -1311,6 +1311,7 @@ void FloorClassifier::markOcclusionShadows(const ViewModel& view)
   if (!(camera_height > 0.1))
     return;
   const float* h = grid_.layers[layers::kElevationFilled].data();
+  const float* point_count = grid_.layers[layers::kPointCount].data();  // dense floats: fewer cache misses
   const float* sigma = cell_sigma_.data();
   const double resolution = params_.grid.resolution_m;
   const CameraIntrinsics& k = view.intrinsics;
@@ -1341,7 +1342,7 @@ void FloorClassifier::markOcclusionShadows(const ViewModel& view)
         const float dx = top_x - (r + 0.5f) * res;
         const float range2 = base2 + dx * dx;
         const int i = r + c * rows_;
-        const float count = static_cast<float>(sums_[i].count);
+        const float count = point_count[i];
         if (range2 <= max_range2 && count * count * range2 * range2 * range2 < quarter_ppc2)
         {
           shadow_[i] = kSparse;
@@ -1360,16 +1361,23 @@ void FloorClassifier::markOcclusionShadows(const ViewModel& view)
     for (int r = 0; r < rows_; ++r)
     {
       const int i = r + c * rows_;
-      // A band starts next to a well-sampled cell.
-      if (!dense(i) ||
-          !((r > 0 && (shadow_[i - 1] & kSparse)) || (r + 1 < rows_ && (shadow_[i + 1] & kSparse)) ||
-            (c > 0 && (shadow_[i - rows_] & kSparse)) || (c + 1 < cols_ && (shadow_[i + rows_] & kSparse))))
+      // A band starts beyond a well-sampled cell: a sparse neighbour on the far side along the ray (rows run
+      // toward -x, columns toward -y).
+      if (!dense(i))
         continue;
       const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
       const Eigen::Vector2d along = centre - camera.head<2>();
-      const double distance = along.norm();
-      if (!(distance > resolution) || std::hypot(distance, camera_height) > max_dense_range)
+      const bool far_row =
+          along.x() > 0.0 ? (r > 0 && (shadow_[i - 1] & kSparse)) : (r + 1 < rows_ && (shadow_[i + 1] & kSparse));
+      const bool far_col = along.y() > 0.0 ? (c > 0 && (shadow_[i - rows_] & kSparse))
+                                           : (c + 1 < cols_ && (shadow_[i + rows_] & kSparse));
+      if (!far_row && !far_col)
         continue;
+      const double distance2 = along.squaredNorm();
+      if (!(distance2 > resolution * resolution) ||
+          distance2 + camera_height * camera_height > max_dense_range * max_dense_range)
+        continue;
+      const double distance = std::sqrt(distance2);
       const Eigen::Vector2d unit = along / distance;
       // Mean height of up to three well-sampled cells from `t` on along the ray (direction `sign`), by points.
       auto side = [&](double t, double sign, double& mean_m, double& sigma_m)
@@ -1385,8 +1393,8 @@ void FloorClassifier::markOcclusionShadows(const ViewModel& view)
           last = j;
           if (!dense(j))
             break;
-          sum += static_cast<double>(h[j]) * sums_[j].count;
-          points += sums_[j].count;
+          sum += static_cast<double>(h[j]) * point_count[j];
+          points += point_count[j];
           var += static_cast<double>(sigma[j]) * sigma[j];
           ++cells;
         }
@@ -1439,11 +1447,12 @@ void FloorClassifier::markOcclusionShadows(const ViewModel& view)
       const int j = r + c * rows_;
       if (shadow_[j] != kSparse || !std::isfinite(h[j]))
         continue;
-      const Eigen::Vector2d centre = params_.grid.cellCenter(r, c);
-      const Eigen::Vector2d to_camera = camera.head<2>() - centre;
-      const double distance = to_camera.norm();
-      if (!(distance > resolution) || std::hypot(distance, camera_height) > max_dense_range)
+      const Eigen::Vector2d to_camera = camera.head<2>() - params_.grid.cellCenter(r, c);
+      const double distance2 = to_camera.squaredNorm();
+      if (!(distance2 > resolution * resolution) ||
+          distance2 + camera_height * camera_height > max_dense_range * max_dense_range)
         continue;
+      const double distance = std::sqrt(distance2);
       // Grid steps: +row is -x, +column is -y.
       const double ux = to_camera.x() / distance, uy = to_camera.y() / distance;
       double near_sum = 0.0, near_var = 0.0, far_sum = 0.0, far_var = 0.0;
