@@ -6,6 +6,7 @@
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/latest_intrinsics.h"
+#include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -225,7 +226,8 @@ private:
 
   void rejectFrame(const std::string& why)
   {
-    NODELET_ERROR_THROTTLE(5.0, "%s", why.c_str());
+    if (log_throttle_.pass("input", 5.0))
+      NODELET_ERROR("%s", why.c_str());
     std::lock_guard<std::mutex> lock(mutex_);
     last_input_error_ = why;
     ++frames_rejected_;
@@ -244,7 +246,8 @@ private:
       std::string why;
       if (!calibrator_->addFrame(cloud, &why))
       {
-        NODELET_WARN_THROTTLE(5.0, "frame not usable for calibration: %s", why.c_str());
+        if (log_throttle_.pass("frame", 5.0))
+          NODELET_WARN("frame not usable for calibration: %s", why.c_str());
         ++frames_rejected_;
       }
       if (calibrator_->frames() >= frames_wanted_)
@@ -283,8 +286,9 @@ private:
     else
     {
       last_refusal_ = result.reason;
-      NODELET_ERROR_THROTTLE(5.0, "calibration refused (%s); %s", result.reason.c_str(),
-                             calibrated_ ? "keeping the previous one" : "no calibration yet");
+      if (log_throttle_.pass("refused", 5.0))
+        NODELET_ERROR("calibration refused (%s); %s", result.reason.c_str(),
+                      calibrated_ ? "keeping the previous one" : "no calibration yet");
       // At start-up without any calibration, keep trying: the floor may come into view.
       if (!calibrated_ && auto_calibrate_ && !service_waiting_)
         startCollectingLocked();
@@ -355,8 +359,9 @@ private:
       }
       catch (const tf2::TransformException& e)
       {
-        NODELET_ERROR_THROTTLE(5.0, "camera frame %s has parent %s but no transform to it (%s); not publishing",
-                               camera_frame_.c_str(), parent.c_str(), e.what());
+        if (log_throttle_.pass("parent", 5.0))
+          NODELET_ERROR("camera frame %s has parent %s but no transform to it (%s); not publishing",
+                        camera_frame_.c_str(), parent.c_str(), e.what());
         return;
       }
     }
@@ -467,6 +472,7 @@ private:
   ros::Time last_drift_check_;
   ros::WallTime parent_wait_until_;
   LatestIntrinsics intrinsics_;  // its own lock
+  LogThrottle log_throttle_;     // its own lock
   OrganizedCloud cloud_;         // reused; the depth callback is not concurrent with itself
 
   // ROS.

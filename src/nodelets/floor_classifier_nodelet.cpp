@@ -6,6 +6,7 @@
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/latest_intrinsics.h"
+#include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -219,9 +220,8 @@ private:
     // format, but the user must hear that the map is blind.
     no_known_cell_ = grid->class_counts[static_cast<int>(FloorClass::kUnknown)] == grid->classes.size();
     if (no_known_cell_)
-      NODELET_WARN_THROTTLE(5.0,
-                            "no cell of the frame has data (no return, out of range or off the grid): all cells "
-                            "unknown");
+      if (log_throttle_.pass("empty", 5.0))
+        NODELET_WARN("no cell of the frame has data (no return, out of range or off the grid): all cells unknown");
     publishLocked(*grid, stamp);
   }
 
@@ -285,7 +285,8 @@ private:
 
   void publishUnknownLocked(const ros::Time& stamp, const std::string& why)
   {
-    NODELET_ERROR_THROTTLE(5.0, "%s; publishing all cells unknown", why.c_str());
+    if (log_throttle_.pass("refused", 5.0))
+      NODELET_ERROR("%s; publishing all cells unknown", why.c_str());
     last_error_ = why;
     ++frames_refused_;
     publishUnknownGridLocked(stamp);
@@ -301,7 +302,8 @@ private:
     catch (const std::exception& e)
     {
       // Not even an unknown grid: consumers keep their last map, so say so loudly and often.
-      NODELET_ERROR_THROTTLE(1.0, "cannot publish the all-unknown grid: %s", e.what());
+      if (log_throttle_.pass("publish", 1.0))
+        NODELET_ERROR("cannot publish the all-unknown grid: %s", e.what());
     }
   }
 
@@ -396,6 +398,7 @@ private:
   std::mutex frame_mutex_;  // the classifier and the statistics
   std::unique_ptr<FloorClassifier> classifier_;
   LatestIntrinsics intrinsics_;  // its own lock
+  LogThrottle log_throttle_;     // its own lock
   OrganizedCloud cloud_;
   std::string last_error_;
   unsigned long frames_received_ = 0;

@@ -3,6 +3,7 @@
 // throttled error and retries on a timer; the stream runs only while someone subscribes.
 #include "floor_features/openni2/depth_device.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/log_throttle.h"
 
 #include <camera_info_manager/camera_info_manager.h>
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -93,7 +94,8 @@ private:
       if (!device_.open(device_id_, &error))
       {
         last_error_ = error;
-        NODELET_ERROR_THROTTLE(10.0, "OpenNI2: %s; retrying every %.1f s", error.c_str(), retry_period_s_);
+        if (log_throttle_.pass("open", 10.0))
+          NODELET_ERROR("OpenNI2: %s; retrying every %.1f s", error.c_str(), retry_period_s_);
         return;
       }
       NODELET_INFO("OpenNI2: opened %s", device_.description().c_str());
@@ -124,7 +126,8 @@ private:
             mode_, [this](const openni2::DepthFrame& frame) { publish(frame); }, &error))
     {
       last_error_ = error;
-      NODELET_ERROR_THROTTLE(10.0, "OpenNI2: %s", error.c_str());
+      if (log_throttle_.pass("stream", 10.0))
+        NODELET_ERROR("OpenNI2: %s", error.c_str());
       return;
     }
     NODELET_INFO("OpenNI2: depth stream %s started", mode_.toString().c_str());
@@ -185,6 +188,7 @@ private:
   std::mutex device_mutex_;  // device_ open/close/start/stop, from timers and connection callbacks
   openni2::DepthDevice device_;
   std::string last_error_;
+  LogThrottle log_throttle_;
   std::shared_ptr<camera_info_manager::CameraInfoManager> info_manager_;
   ros::Publisher image_pub_;
   ros::Publisher info_pub_;

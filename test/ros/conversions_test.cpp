@@ -3,6 +3,7 @@
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/latest_intrinsics.h"
+#include "floor_features/ros/log_throttle.h"
 
 #include <gtest/gtest.h>
 #include <sensor_msgs/image_encodings.h>
@@ -138,6 +139,16 @@ TEST(LatestIntrinsics, KeepsTheLatestAndSaysWhyNot)
   latest.update(info);
   ASSERT_TRUE(latest.get(k, &why)) << why;
   EXPECT_DOUBLE_EQ(k.fx, 570.0);
+}
+
+TEST(LogThrottle, OneTimerPerKindAndInstance)
+{
+  LogThrottle front, rear;
+  EXPECT_TRUE(front.pass("refused", 60.0));
+  EXPECT_FALSE(front.pass("refused", 60.0));  // within the period
+  EXPECT_TRUE(front.pass("stale", 60.0));     // another kind
+  EXPECT_TRUE(rear.pass("refused", 60.0));    // another instance: not silenced by the first
+  EXPECT_TRUE(front.pass("refused", 0.0));    // the period is over
 }
 
 TEST(CloudFromPointCloud2, ReadsXyzAndRefusesTruncatedData)
