@@ -1356,7 +1356,8 @@ void FloorClassifier::markOcclusionShadows(const ViewModel& view)
   const double ds = 0.5 * resolution;
   const CellLocator locate(params_.grid, rows_, cols_);
   int* band = scratch_b_.data();
-  auto dense = [&](int j) { return j >= 0 && std::isfinite(h[j]) && !(shadow_[j] & kSparse); };
+  // Well sampled: points, and not sparse (beyond max_dense_range any cell with points counts).
+  auto dense = [&](int j) { return j >= 0 && point_count[j] > 0.0f && !(shadow_[j] & kSparse); };
   for (int c = 0; c < cols_; ++c)
     for (int r = 0; r < rows_; ++r)
     {
