@@ -86,11 +86,21 @@ int fillIsolatedHoles(const Eigen::MatrixXf& elevation, int max_iterations, Eige
   int* mark = pending_value + n;
   std::fill(mark, mark + n, -1);
 
+  // A hole can only be filled from two neighbours with data or more: the empty land around the view (most
+  // empty cells) is never a candidate. Later iterations take the empty neighbours of what was filled.
   int num_candidates = 0;
   float* h = filled.data();
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(h[i]))
-      candidates[num_candidates++] = i;
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      const int i = r + c * rows;
+      if (std::isfinite(h[i]))
+        continue;
+      const int with_data = (r > 0 && std::isfinite(h[i - 1])) + (r + 1 < rows && std::isfinite(h[i + 1])) +
+                            (c > 0 && std::isfinite(h[i - rows])) + (c + 1 < cols && std::isfinite(h[i + rows]));
+      if (with_data >= 2)
+        candidates[num_candidates++] = i;
+    }
 
   int total = 0;
   for (int iteration = 0; iteration < max_iterations && num_candidates > 0; ++iteration)

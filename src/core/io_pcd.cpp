@@ -7,6 +7,7 @@
 #include <pcl/exceptions.h>
 #include <pcl/io/pcd_io.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -46,6 +47,77 @@ bool parseUnsigned(const std::string& token, std::uint64_t& value)
   return true;
 }
 
+// PCL's header reader (1.13) matches a line's first word by prefix ("SIZEX" is SIZE), and goes on reading
+// header lines after DATA for as long as they match, each later line overriding the earlier ones; it
+// stops at the first line that matches none. Our look follows those rules, so it sees the header PCL sees.
+enum class PcdKey
+{
+  kComment,
+  kVersion,
+  kFields,
+  kSize,
+  kType,
+  kCount,
+  kWidth,
+  kHeight,
+  kViewpoint,
+  kPoints,
+  kData,
+  kOther
+};
+
+PcdKey pcdKey(const std::string& word)
+{
+  auto starts = [&word](const char* prefix) { return word.rfind(prefix, 0) == 0; };
+  if (starts("#"))
+    return PcdKey::kComment;
+  if (starts("VERSION"))
+    return PcdKey::kVersion;
+  if (starts("FIELDS") || starts("COLUMNS"))
+    return PcdKey::kFields;
+  if (starts("SIZE"))
+    return PcdKey::kSize;
+  if (starts("TYPE"))
+    return PcdKey::kType;
+  if (starts("COUNT"))
+    return PcdKey::kCount;
+  if (starts("WIDTH"))
+    return PcdKey::kWidth;
+  if (starts("HEIGHT"))
+    return PcdKey::kHeight;
+  if (starts("VIEWPOINT"))
+    return PcdKey::kViewpoint;
+  if (starts("POINTS"))
+    return PcdKey::kPoints;
+  if (starts("DATA"))
+    return PcdKey::kData;
+  return PcdKey::kOther;
+}
+
+// PCL reads the line after DATA as more header when its first word starts like a header key (skipping empty
+// lines first); no sane file has one, and a lying one could override the sizes checked here.
+bool noHeaderAfterData(std::ifstream& file, std::string& why)
+{
+  int c = file.get();
+  while (c == '\n')
+    c = file.get();
+  while (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f')
+    c = file.get();
+  std::string word;
+  while (c != EOF && word.size() < 16 && !std::isspace(c))
+  {
+    word.push_back(static_cast<char>(c));
+    c = file.get();
+  }
+  file.clear();
+  if (!word.empty() && pcdKey(word) != PcdKey::kOther)
+  {
+    why = "PCD header line '" + word + "' after DATA";
+    return false;
+  }
+  return true;
+}
+
 // Our own small look at the header, only to bound what PCL will allocate and read.
 bool sketchPcdHeader(std::ifstream& file, PcdHeaderSketch& sketch, std::string& why)
 {
@@ -63,56 +135,82 @@ bool sketchPcdHeader(std::ifstream& file, PcdHeaderSketch& sketch, std::string& 
       why = "PCD header longer than 64 KiB";
       return false;
     }
-    if (line.empty() || line[0] == '#')
-      continue;
     std::istringstream tokens(line);
     std::string key;
-    tokens >> key;
+    if (!(tokens >> key))
+      continue;
+    const PcdKey kind = pcdKey(key);
     std::string value;
-    if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS")
+    switch (kind)
     {
-      tokens >> value;
-      std::uint64_t n = 0;
-      if (!parseUnsigned(value, n))
+      case PcdKey::kComment:
+      case PcdKey::kVersion:
+      case PcdKey::kViewpoint:
+        break;
+      case PcdKey::kWidth:
+      case PcdKey::kHeight:
+      case PcdKey::kPoints:
       {
-        why = "PCD header: bad " + key + " '" + value + "'";
-        return false;
-      }
-      (key == "WIDTH" ? sketch.width : key == "HEIGHT" ? sketch.height : sketch.points) = n;
-    }
-    else if (key == "FIELDS" || key == "TYPE")
-    {
-      std::size_t& n = key == "FIELDS" ? fields : types;
-      while (tokens >> value)
-      {
-        if (key == "TYPE" && value != "F" && value != "U" && value != "I")
-        {
-          why = "PCD header: bad TYPE '" + value + "'";
-          return false;
-        }
-        ++n;
-      }
-    }
-    else if (key == "SIZE" || key == "COUNT")
-    {
-      std::vector<std::uint64_t>& list = key == "SIZE" ? sizes : counts;
-      while (tokens >> value)
-      {
+        tokens >> value;
         std::uint64_t n = 0;
-        if (!parseUnsigned(value, n) || n > 1024)
+        if (!parseUnsigned(value, n))
         {
           why = "PCD header: bad " + key + " '" + value + "'";
           return false;
         }
-        list.push_back(n);
+        (kind == PcdKey::kWidth ? sketch.width : kind == PcdKey::kHeight ? sketch.height : sketch.points) = n;
+        break;
       }
+      case PcdKey::kFields:
+      case PcdKey::kType:
+      {
+        std::size_t& n = kind == PcdKey::kFields ? fields : types;
+        n = 0;  // a repeated line replaces the earlier one, as in PCL
+        while (tokens >> value)
+        {
+          if (kind == PcdKey::kType && value != "F" && value != "U" && value != "I")
+          {
+            why = "PCD header: bad TYPE '" + value + "'";
+            return false;
+          }
+          ++n;
+        }
+        break;
+      }
+      case PcdKey::kSize:
+      case PcdKey::kCount:
+      {
+        std::vector<std::uint64_t>& list = kind == PcdKey::kSize ? sizes : counts;
+        list.clear();
+        while (tokens >> value)
+        {
+          std::uint64_t n = 0;
+          if (!parseUnsigned(value, n) || n > 1024)
+          {
+            why = "PCD header: bad " + key + " '" + value + "'";
+            return false;
+          }
+          list.push_back(n);
+        }
+        break;
+      }
+      case PcdKey::kData:
+        tokens >> sketch.data_type;
+        if (sketch.data_type.empty())
+        {
+          why = "PCD header: DATA without a type";
+          return false;
+        }
+        sketch.data_offset = consumed;
+        if (!noHeaderAfterData(file, why))
+          return false;
+        break;
+      case PcdKey::kOther:
+        why = "PCD header: unknown line '" + key.substr(0, 32) + "' before DATA";
+        return false;
     }
-    else if (key == "DATA")
-    {
-      tokens >> sketch.data_type;
-      sketch.data_offset = consumed;
+    if (kind == PcdKey::kData)
       break;
-    }
   }
   if (sketch.data_type.empty())
   {

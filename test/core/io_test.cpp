@@ -310,6 +310,34 @@ TEST(IoTest, LyingPcdHeadersAreRefusedBeforeAllocation)
   std::remove(path.c_str());
 }
 
+// PCL reads header lines after DATA too, each overriding the last, and matches keys by prefix: a file that
+// repeats its header after DATA with other sizes (a fuzzer found one that made PCL allocate 48 GB) is
+// refused, and a prefixed key is read as PCL reads it.
+TEST(IoTest, HeaderLinesAfterDataAreRefused)
+{
+  const std::string path = tempPath("after_data.pcd");
+  std::string error;
+  OrganizedCloud cloud;
+  const std::string head =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n";
+  writeBytes(path, head + "SIZE 4 4 4000\n1 2 3\n4 5 6\n");
+  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
+  EXPECT_NE(error.find("after DATA"), std::string::npos) << error;
+  writeBytes(path, head + "\n\n  WIDTHS 9\n1 2 3\n4 5 6\n");
+  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
+  EXPECT_NE(error.find("after DATA"), std::string::npos) << error;
+  // SIZEX is SIZE to PCL: a bad value there is refused, not ignored.
+  writeBytes(path,
+             "VERSION 0.7\nFIELDS x y z\nSIZEX -4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n"
+             "DATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
+  EXPECT_NE(error.find("bad SIZEX"), std::string::npos) << error;
+  // And the good file reads.
+  writeBytes(path, head + "1 2 3\n4 5 6\n");
+  EXPECT_TRUE(readPcdCloud(path, cloud, &error)) << error;
+  std::remove(path.c_str());
+}
+
 TEST(IoTest, AsciiPcdUnorganizedIsRead)
 {
   const std::string path = tempPath("ascii.pcd");
