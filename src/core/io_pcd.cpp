@@ -47,9 +47,10 @@ bool parseUnsigned(const std::string& token, std::uint64_t& value)
   return true;
 }
 
-// PCL's header reader (1.13) matches a line's first word by prefix ("SIZEX" is SIZE), and goes on reading
-// header lines after DATA for as long as they match, each later line overriding the earlier ones; it
-// stops at the first line that matches none. Our look follows those rules, so it sees the header PCL sees.
+// PCL's header reader (1.13) matches a line's first word by prefix ("SIZEX" is SIZE), lets later lines
+// override earlier ones, goes on reading header lines after DATA for as long as they match, and stops at the
+// first line that matches none. Our look reads keys as PCL does and refuses what would make PCL's header
+// differ from it: repeated or reordered layout lines, header lines after DATA.
 enum class PcdKey
 {
   kComment,
@@ -127,6 +128,7 @@ bool sketchPcdHeader(std::ifstream& file, PcdHeaderSketch& sketch, std::string& 
   std::size_t fields = 0;
   std::size_t types = 0;
   std::size_t consumed = 0;
+  int last_rank = 0;
   while (std::getline(file, line))
   {
     consumed += line.size() + 1;
@@ -140,6 +142,23 @@ bool sketchPcdHeader(std::ifstream& file, PcdHeaderSketch& sketch, std::string& 
     if (!(tokens >> key))
       continue;
     const PcdKey kind = pcdKey(key);
+    // PCL allocates the body at POINTS with the point size of the lines read so far, and a later SIZE or
+    // COUNT changes what it writes per point: the layout lines come once each, in order, before POINTS.
+    const int rank = kind == PcdKey::kFields   ? 1
+                     : kind == PcdKey::kSize   ? 2
+                     : kind == PcdKey::kType   ? 3
+                     : kind == PcdKey::kCount  ? 4
+                     : kind == PcdKey::kPoints ? 5
+                                               : 0;
+    if (rank > 0)
+    {
+      if (rank <= last_rank)
+      {
+        why = "PCD header: " + key.substr(0, 16) + " repeated or out of order (FIELDS, SIZE, TYPE, COUNT, POINTS)";
+        return false;
+      }
+      last_rank = rank;
+    }
     std::string value;
     switch (kind)
     {
@@ -165,7 +184,6 @@ bool sketchPcdHeader(std::ifstream& file, PcdHeaderSketch& sketch, std::string& 
       case PcdKey::kType:
       {
         std::size_t& n = kind == PcdKey::kFields ? fields : types;
-        n = 0;  // a repeated line replaces the earlier one, as in PCL
         while (tokens >> value)
         {
           if (kind == PcdKey::kType && value != "F" && value != "U" && value != "I")
@@ -181,7 +199,6 @@ bool sketchPcdHeader(std::ifstream& file, PcdHeaderSketch& sketch, std::string& 
       case PcdKey::kCount:
       {
         std::vector<std::uint64_t>& list = kind == PcdKey::kSize ? sizes : counts;
-        list.clear();
         while (tokens >> value)
         {
           std::uint64_t n = 0;

@@ -332,6 +332,18 @@ TEST(IoTest, HeaderLinesAfterDataAreRefused)
              "DATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_FALSE(readPcdCloud(path, cloud, &error));
   EXPECT_NE(error.find("bad SIZEX"), std::string::npos) << error;
+  // PCL sizes the body at POINTS with the lines read so far: a SIZE or COUNT after it, or a second one,
+  // would make it write past what it allocated.
+  writeBytes(path,
+             "VERSION 0.7\nFIELDS x y z\nPOINTS 2\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+             "DATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
+  EXPECT_NE(error.find("out of order"), std::string::npos) << error;
+  writeBytes(path,
+             "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 5 5 5\nSIZE 4 4 4\nWIDTH 2\n"
+             "HEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
+  EXPECT_NE(error.find("repeated"), std::string::npos) << error;
   // And the good file reads.
   writeBytes(path, head + "1 2 3\n4 5 6\n");
   EXPECT_TRUE(readPcdCloud(path, cloud, &error)) << error;
