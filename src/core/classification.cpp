@@ -473,14 +473,9 @@ const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& 
   const int n = rows_ * cols_;
   for (int i = 0; i < n; ++i)
   {
-    const bool finite = std::isfinite(elevation_m.data()[i]);
     sums_[i] = CellSums();
-    sums_[i].count = finite ? 1 : 0;  // one sample: no spread to judge
-    if (finite)
-    {
-      sums_[i].z = elevation_m.data()[i];
-      sums_[i].z2 = sums_[i].z * sums_[i].z;
-    }
+    if (std::isfinite(elevation_m.data()[i]))
+      addPoint(i, elevation_m.data()[i]);  // one sample: no spread to judge
     point_count[i] = static_cast<float>(sums_[i].count);
   }
   grid_.times.height_map_ms = millisecondsSince(start);
@@ -750,8 +745,7 @@ void FloorClassifier::suppressSmallBumps()
       const int i = queue[head++];
       const int r = i % rows_;
       const int c = i / rows_;
-      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                  c + 1 < cols_ ? i + rows_ : -1 };
+      const auto neighbours = neighbours4(i, r, c);
       for (int j : neighbours)
       {
         if (j < 0)
@@ -830,8 +824,7 @@ void FloorClassifier::markBelowFloorAndSteep()
         const int i = queue[head++];
         too_steep += mask[i];
         const int r = i % rows_, c = i / rows_;
-        const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                    c + 1 < cols_ ? i + rows_ : -1 };
+        const auto neighbours = neighbours4(i, r, c);
         if (pass == 1)
           for (int j : neighbours)
             if (j >= 0 && cls[j] == kObstacleId && hazard[j] == static_cast<float>(HazardCode::kSteepRamp))
@@ -1019,9 +1012,7 @@ void FloorClassifier::dilateBumps()
       for (int r = 0; r < rows_; ++r)
       {
         const int i = r + c * rows_;
-        if (isLevelCandidate(cls[i]) &&
-            ((r > 0 && cls[i - 1] == kBumpId) || (r + 1 < rows_ && cls[i + 1] == kBumpId) ||
-             (c > 0 && cls[i - rows_] == kBumpId) || (c + 1 < cols_ && cls[i + rows_] == kBumpId)))
+        if (isLevelCandidate(cls[i]) && anyNeighbour4(i, r, c, [&](int j) { return cls[j] == kBumpId; }))
           grow[num_grow++] = i;
       }
     for (int k = 0; k < num_grow; ++k)
@@ -1050,8 +1041,7 @@ void FloorClassifier::guardEdges(const ViewModel& view)
         if (!isLevelCandidate(cls[i]))  // floor and ramp: a bump stays a bump
           continue;
         int obstacle = -1;
-        for (int j :
-             { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1, c + 1 < cols_ ? i + rows_ : -1 })
+        for (int j : neighbours4(i, r, c))
           if (j >= 0 && cls[j] == kObstacleId)
             obstacle = j;
         if (obstacle < 0 || bounds.place(params_.grid.cellCenter(r, c)) != ViewPlace::kBorder)
@@ -1091,8 +1081,7 @@ void FloorClassifier::enclosedBumpsToObstacles()
     {
       const int i = queue[head++];
       const int r = i % rows_, c = i / rows_;
-      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                  c + 1 < cols_ ? i + rows_ : -1 };
+      const auto neighbours = neighbours4(i, r, c);
       for (int j : neighbours)
       {
         if (j < 0)
@@ -1178,8 +1167,7 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     const double expected_points = resolution * resolution * k.fx * k.fy * camera_height / (range * range * range);
     const int margin_cells = std::max(1, static_cast<int>(std::lround(params_.drop_edge_margin_m / resolution)));
     // The diagonals too, for the margin only: where the edge turns a corner its margin goes round it.
-    const int steps[8][3] = { { -1, 0, -1 }, { 1, 0, 1 },  { 0, -1, -rows_ }, { 0, 1, rows_ },
-                              { -1, -1, 0 }, { -1, 1, 0 }, { 1, -1, 0 },      { 1, 1, 0 } };
+    const int steps[8][2] = { { -1, 0 }, { 1, 0 }, { 0, -1 }, { 0, 1 }, { -1, -1 }, { -1, 1 }, { 1, -1 }, { 1, 1 } };
     for (const auto& step : steps)
     {
       const bool diagonal = step[0] != 0 && step[1] != 0;
@@ -1540,9 +1528,8 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
   // small steps from the floor to the object's top, and a one-cell gap in an object's rim is no way in.
   auto beside_edge = [&](int i, int r, int c)
   {
-    auto edge = [&](int j) { return cls[j] == kBumpId || cls[j] == kObstacleId || (shadow_[j] & 1); };
-    return (r > 0 && edge(i - 1)) || (r + 1 < rows_ && edge(i + 1)) || (c > 0 && edge(i - rows_)) ||
-           (c + 1 < cols_ && edge(i + rows_));
+    return anyNeighbour4(i, r, c,
+                         [&](int j) { return cls[j] == kBumpId || cls[j] == kObstacleId || (shadow_[j] & 1); });
   };
   while (head < tail)
   {
@@ -1551,8 +1538,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
     const int c = i / rows_;
     if (beside_edge(i, r, c))
       continue;
-    const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                c + 1 < cols_ ? i + rows_ : -1 };
+    const auto neighbours = neighbours4(i, r, c);
     for (int j : neighbours)
       if (j >= 0 && !reached_[j] && !(shadow_[j] & 1) && isLevelCandidate(cls[j]) &&
           std::fabs(h[j] - h[i]) <= level_step)
@@ -1620,11 +1606,9 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       }
       // A cell beside a shadow joins the region but leads nowhere: the line of single shadow cells along a
       // grazing edge has gaps, and the top must not leak through one into the floor behind it.
-      if ((r > 0 && (shadow_[i - 1] & 1)) || (r + 1 < rows_ && (shadow_[i + 1] & 1)) ||
-          (c > 0 && (shadow_[i - rows_] & 1)) || (c + 1 < cols_ && (shadow_[i + rows_] & 1)))
+      if (anyNeighbour4(i, r, c, [&](int j) { return (shadow_[j] & 1) != 0; }))
         continue;
-      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                  c + 1 < cols_ ? i + rows_ : -1 };
+      const auto neighbours = neighbours4(i, r, c);
       for (int j : neighbours)
         if (j >= 0 && !reached_[j] && label[j] < 0 && !(shadow_[j] & 1) && isLevelCandidate(cls[j]) &&
             std::fabs(h[j] - h[i]) <= level_step)
@@ -1683,8 +1667,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
         if (!(shadow_[i] & 1) || reached_[i] || !isLevelCandidate(cls[i]))
           continue;
         int worst = -1;
-        for (int j :
-             { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1, c + 1 < cols_ ? i + rows_ : -1 })
+        for (int j : neighbours4(i, r, c))
           if (j >= 0 && (cls[j] == kObstacleId || cls[j] == kBumpId) && (worst < 0 || cls[j] > cls[worst]))
             worst = j;
         if (worst < 0)
@@ -1721,8 +1704,7 @@ void FloorClassifier::judgeRegions(const ViewModel* view)
       {
         heights[measured++] = static_cast<float>(h[i] - s / m);
       }
-      const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                  c + 1 < cols_ ? i + rows_ : -1 };
+      const auto neighbours = neighbours4(i, r, c);
       for (int j : neighbours)
         if (j >= 0 && label[j] < 0 && cls[j] == kBumpId)
         {
@@ -1773,8 +1755,7 @@ void FloorClassifier::joinRimsToRaisedRegions()
         const int i = r + c * rows_;
         if (cls[i] != kBumpId)
           continue;
-        const int neighbours[4] = { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1,
-                                    c + 1 < cols_ ? i + rows_ : -1 };
+        const auto neighbours = neighbours4(i, r, c);
         for (int j : neighbours)
         {
           if (j < 0 || cls[j] != kObstacleId)

@@ -231,6 +231,20 @@ private:
     double z2 = 0.0;  // [m^2]
     int count = 0;
   };
+  /// The 4-neighbours of cell i at row r, column c; -1 where the grid ends.
+  std::array<int, 4> neighbours4(int i, int r, int c) const
+  {
+    return { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1, c + 1 < cols_ ? i + rows_ : -1 };
+  }
+  /// Whether any 4-neighbour of cell i (at r, c) satisfies pred(j).
+  template <typename Pred>
+  bool anyNeighbour4(int i, int r, int c, Pred pred) const
+  {
+    for (int j : neighbours4(i, r, c))
+      if (j >= 0 && pred(j))
+        return true;
+    return false;
+  }
   void addPoint(int cell, float z_m)
   {
     CellSums& s = sums_[static_cast<std::size_t>(cell)];
