@@ -45,6 +45,19 @@ void writeBytes(const std::string& path, const std::string& bytes)
   file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
+// Why readPcdCloud refuses these bytes as a file, or kRead when it reads them.
+const std::string kRead = "(read, not refused)";
+std::string pcdRefusal(const std::string& bytes)
+{
+  const std::string path = tempPath("refusal.pcd");
+  writeBytes(path, bytes);
+  OrganizedCloud cloud;
+  std::string error;
+  const bool read = readPcdCloud(path, cloud, &error);
+  std::remove(path.c_str());
+  return read ? kRead : error;
+}
+
 std::size_t countFinite(const OrganizedCloud& cloud)
 {
   std::size_t n = 0;
@@ -287,27 +300,19 @@ TEST(IoTest, MissingAndEmptyFilesAreRefused)
 
 TEST(IoTest, LyingPcdHeadersAreRefusedBeforeAllocation)
 {
-  const std::string path = tempPath("lying.pcd");
-  std::string error;
-  OrganizedCloud cloud;
   const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
-  writeBytes(path, head + "WIDTH 100000\nHEIGHT 100000\nPOINTS 10000000000\nDATA binary\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("implausible"), std::string::npos) << error;
-  writeBytes(path, head + "WIDTH 640\nHEIGHT 480\nPOINTS 307200\nDATA binary\n" + std::string(1000, '\0'));
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
-  writeBytes(path, head + "WIDTH 640\nHEIGHT 480\nPOINTS 307200\nDATA binary_compressed\n" +
-                       std::string("\x10\x00\x00\x00\xff\xff\xff\x7f", 8) + std::string(16, 'a'));
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  writeBytes(path, head + "WIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA ascii\n1 2 3\nfoo bar baz\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  writeBytes(path,
-             "VERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n"
-             "DATA ascii\n1 2 3\n4 5 6\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("x, y and z"), std::string::npos) << error;
-  std::remove(path.c_str());
+  std::string why = pcdRefusal(head + "WIDTH 100000\nHEIGHT 100000\nPOINTS 10000000000\nDATA binary\n");
+  EXPECT_NE(why.find("implausible"), std::string::npos) << why;
+  why = pcdRefusal(head + "WIDTH 640\nHEIGHT 480\nPOINTS 307200\nDATA binary\n" + std::string(1000, '\0'));
+  EXPECT_NE(why.find("truncated"), std::string::npos) << why;
+  EXPECT_NE(pcdRefusal(head + "WIDTH 640\nHEIGHT 480\nPOINTS 307200\nDATA binary_compressed\n" +
+                       std::string("\x10\x00\x00\x00\xff\xff\xff\x7f", 8) + std::string(16, 'a')),
+            kRead);
+  EXPECT_NE(pcdRefusal(head + "WIDTH 2\nHEIGHT 2\nPOINTS 4\nDATA ascii\n1 2 3\nfoo bar baz\n"), kRead);
+  why = pcdRefusal(
+      "VERSION 0.7\nFIELDS a b c\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n"
+      "DATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_NE(why.find("x, y and z"), std::string::npos) << why;
 }
 
 // PCL reads header lines after DATA too, each overriding the last, and matches keys by prefix: a file that
@@ -315,39 +320,29 @@ TEST(IoTest, LyingPcdHeadersAreRefusedBeforeAllocation)
 // refused, and a prefixed key is read as PCL reads it.
 TEST(IoTest, HeaderLinesAfterDataAreRefused)
 {
-  const std::string path = tempPath("after_data.pcd");
-  std::string error;
-  OrganizedCloud cloud;
   const std::string head =
       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n";
-  writeBytes(path, head + "SIZE 4 4 4000\n1 2 3\n4 5 6\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("after DATA"), std::string::npos) << error;
-  writeBytes(path, head + "\n\n  WIDTHS 9\n1 2 3\n4 5 6\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("after DATA"), std::string::npos) << error;
+  std::string why = pcdRefusal(head + "SIZE 4 4 4000\n1 2 3\n4 5 6\n");
+  EXPECT_NE(why.find("after DATA"), std::string::npos) << why;
+  why = pcdRefusal(head + "\n\n  WIDTHS 9\n1 2 3\n4 5 6\n");
+  EXPECT_NE(why.find("after DATA"), std::string::npos) << why;
   // SIZEX is SIZE to PCL: a bad value there is refused, not ignored.
-  writeBytes(path,
-             "VERSION 0.7\nFIELDS x y z\nSIZEX -4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n"
-             "DATA ascii\n1 2 3\n4 5 6\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("bad SIZEX"), std::string::npos) << error;
+  why = pcdRefusal(
+      "VERSION 0.7\nFIELDS x y z\nSIZEX -4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\n"
+      "DATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_NE(why.find("bad SIZEX"), std::string::npos) << why;
   // PCL sizes the body at POINTS with the lines read so far: a SIZE or COUNT after it, or a second one,
   // would make it write past what it allocated.
-  writeBytes(path,
-             "VERSION 0.7\nFIELDS x y z\nPOINTS 2\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
-             "DATA ascii\n1 2 3\n4 5 6\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("out of order"), std::string::npos) << error;
-  writeBytes(path,
-             "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 5 5 5\nSIZE 4 4 4\nWIDTH 2\n"
-             "HEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
-  EXPECT_FALSE(readPcdCloud(path, cloud, &error));
-  EXPECT_NE(error.find("repeated"), std::string::npos) << error;
+  why = pcdRefusal(
+      "VERSION 0.7\nFIELDS x y z\nPOINTS 2\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\n"
+      "DATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_NE(why.find("out of order"), std::string::npos) << why;
+  why = pcdRefusal(
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 5 5 5\nSIZE 4 4 4\nWIDTH 2\n"
+      "HEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_NE(why.find("repeated"), std::string::npos) << why;
   // And the good file reads.
-  writeBytes(path, head + "1 2 3\n4 5 6\n");
-  EXPECT_TRUE(readPcdCloud(path, cloud, &error)) << error;
-  std::remove(path.c_str());
+  EXPECT_EQ(pcdRefusal(head + "1 2 3\n4 5 6\n"), kRead);
 }
 
 TEST(IoTest, AsciiPcdUnorganizedIsRead)
