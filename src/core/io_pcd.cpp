@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 namespace floor_features
 {
@@ -69,29 +70,16 @@ enum class PcdKey
 
 PcdKey pcdKey(const std::string& word)
 {
-  auto starts = [&word](const char* prefix) { return word.rfind(prefix, 0) == 0; };
-  if (starts("#"))
-    return PcdKey::kComment;
-  if (starts("VERSION"))
-    return PcdKey::kVersion;
-  if (starts("FIELDS") || starts("COLUMNS"))
-    return PcdKey::kFields;
-  if (starts("SIZE"))
-    return PcdKey::kSize;
-  if (starts("TYPE"))
-    return PcdKey::kType;
-  if (starts("COUNT"))
-    return PcdKey::kCount;
-  if (starts("WIDTH"))
-    return PcdKey::kWidth;
-  if (starts("HEIGHT"))
-    return PcdKey::kHeight;
-  if (starts("VIEWPOINT"))
-    return PcdKey::kViewpoint;
-  if (starts("POINTS"))
-    return PcdKey::kPoints;
-  if (starts("DATA"))
-    return PcdKey::kData;
+  // In PCL's order of tests.
+  static const std::pair<const char*, PcdKey> kPrefixes[] = {
+    { "#", PcdKey::kComment },           { "VERSION", PcdKey::kVersion }, { "FIELDS", PcdKey::kFields },
+    { "COLUMNS", PcdKey::kFields },      { "SIZE", PcdKey::kSize },       { "TYPE", PcdKey::kType },
+    { "COUNT", PcdKey::kCount },         { "WIDTH", PcdKey::kWidth },     { "HEIGHT", PcdKey::kHeight },
+    { "VIEWPOINT", PcdKey::kViewpoint }, { "POINTS", PcdKey::kPoints },   { "DATA", PcdKey::kData },
+  };
+  for (const auto& prefix : kPrefixes)
+    if (word.rfind(prefix.first, 0) == 0)
+      return prefix.second;
   return PcdKey::kOther;
 }
 
