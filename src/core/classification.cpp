@@ -159,18 +159,7 @@ void FloorClassifier::allocate()
   scratch_a_.assign(static_cast<std::size_t>(4 * n), 0);
   scratch_b_.assign(static_cast<std::size_t>(n), 0);
   scratch_c_.assign(static_cast<std::size_t>(n), 0);
-  for (auto* v : { &smoothing_.row_sum, &smoothing_.row_count, &smoothing_.col_sum, &smoothing_.col_count })
-    v->assign(static_cast<std::size_t>(n), 0.0);
-  smoothing_.second.assign(static_cast<std::size_t>(4 * n), 0.0);
-  smoothing_.passable.assign(static_cast<std::size_t>(n), 0);
-  smoothing_.run_begin.assign(static_cast<std::size_t>(n), 0);
-  smoothing_.run_end.assign(static_cast<std::size_t>(n), 0);
-  smoothing_.row_prefix_a.assign(static_cast<std::size_t>(n + rows_), 0.0);
-  smoothing_.row_prefix_b.assign(static_cast<std::size_t>(n + rows_), 0.0);
-  smoothing_.value.assign(static_cast<std::size_t>(n), 0.0);
-  smoothing_.weight.assign(static_cast<std::size_t>(n), 0.0);
-  smoothing_.prefix_sum.assign(static_cast<std::size_t>(std::max(rows_, cols_) + 1), 0.0);
-  smoothing_.prefix_count.assign(smoothing_.prefix_sum.size(), 0.0);
+  smoothing_.resize(rows_, cols_);
   box_sums_.allocate(rows_, cols_);
   region_sum_.assign(static_cast<std::size_t>(n), 0.0);
   region_ref_.assign(static_cast<std::size_t>(n), 0.0);
@@ -519,8 +508,7 @@ void FloorClassifier::runStages(const ViewModel* view)
   grid_.times.smooth_ms = millisecondsSince(t);
 
   t = Clock::now();
-  classification::longRangeSlope(L[layers::kElevationSmooth], params_.grid.resolution_m, L[layers::kSlope],
-                                 L[layers::kRampDirection]);
+  classification::longRangeSlope(L[layers::kElevationSmooth], params_.grid.resolution_m, L[layers::kSlope], nullptr);
   const int n = rows_ * cols_;
   std::uint8_t* cls = grid_.classes.data();
   const float* slope = L[layers::kSlope].data();
@@ -562,14 +550,16 @@ void FloorClassifier::runStages(const ViewModel* view)
   float* ramp_slope = L[layers::kRampSlope].data();
   float* ramp_direction = L[layers::kRampDirection].data();
   float* class_layer = L[layers::kClass].data();
-  for (int i = 0; i < n; ++i)
-  {
-    const bool ramp = cls[i] == kRampId;
-    ramp_slope[i] = ramp ? slope[i] : kNaN;
-    if (!ramp)
-      ramp_direction[i] = kNaN;
-    class_layer[i] = static_cast<float>(cls[i]);
-  }
+  const Eigen::MatrixXf& smooth = L[layers::kElevationSmooth];
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      const bool ramp = cls[i] == kRampId;
+      ramp_slope[i] = ramp ? slope[i] : kNaN;
+      ramp_direction[i] = ramp ? classification::uphillAt(smooth, r, c) : kNaN;
+      class_layer[i] = static_cast<float>(cls[i]);
+    }
   countClasses();
   grid_.times.hazards_ms = millisecondsSince(t);
 }
@@ -612,8 +602,8 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
   float* threshold = bump_threshold_.data();
   const bool noise_model = view != nullptr && params_.depth_noise_per_m > 0.0 && params_.bump_noise_sigmas > 0.0;
   const Eigen::Vector3d camera = view ? Eigen::Vector3d(view->base_from_camera.translation()) : Eigen::Vector3d::Zero();
-  const float k_noise = static_cast<float>(params_.depth_noise_per_m);
-  const float k_step = static_cast<float>(params_.depth_step_per_m / std::sqrt(12.0));
+  const float k_noise2 = static_cast<float>(params_.depth_noise_per_m * params_.depth_noise_per_m);
+  const float k_step2 = static_cast<float>(params_.depth_step_per_m * params_.depth_step_per_m / 12.0);
   const float sigmas = static_cast<float>(params_.bump_noise_sigmas);
   // Spread of the points inside a cell (second moment): a cord covering part of a cell hides in the cell's
   // mean (a 12 mm cord leaves at most 5.6 mm in a 2 cm cell) but spreads its points by ~5 mm around it. A
@@ -641,20 +631,18 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
       {
         const float dx = top_x - (r + 0.5f) * res - cam_x;
         const float height = std::max(0.05f, cam_z - h[i]);
-        const float range = std::sqrt(dx * dx + dy * dy + height * height);
+        // (range x height)^2: both noise terms scale with it, so one sqrt gives sigma.
+        const float rh2 = (dx * dx + dy * dy + height * height) * (height * height);
         // Noise averages down over the cell's points; the depth quantisation (steps of q z^2, the same for
         // neighbouring pixels) does not: step / sqrt(12) of it stays, seen vertically as H / r of it.
-        const float noise = k_noise * range * height / std::sqrt(static_cast<float>(std::max(1, sums_[i].count)));
-        const float quantum = k_step * range * height;
-        sigma = std::sqrt(noise * noise + quantum * quantum);
-        t = std::max(t, sigmas * sigma);
         const int points = sums_[i].count;
+        sigma = std::sqrt(rh2 * (k_noise2 / static_cast<float>(std::max(1, points)) + k_step2));
+        t = std::max(t, sigmas * sigma);
         spread[i] = 0;
         if (spread_test && points >= params_.spread_min_points)
         {
           // Per point: noise and quantisation (uniform within a step) both seen vertically as H / r of depth.
-          const double rh = static_cast<double>(range) * height;
-          const double floor_var = pixel_var_per_m4 * rh * rh;
+          const double floor_var = pixel_var_per_m4 * rh2;
           const double mean = sums_[i].z / points;
           const double var = std::max(0.0, (sums_[i].z2 - sums_[i].z * mean) / (points - 1));
           // The sample variance of n normal points scatters by var sqrt(2 / (n - 1)).

@@ -206,6 +206,21 @@ void localStep(const Eigen::MatrixXf& height, Eigen::MatrixXf& step)
     }
 }
 
+void SmoothingScratch::resize(int rows, int cols)
+{
+  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  for (auto* v : { &row_sum, &row_count, &col_sum, &col_count, &value, &weight })
+    v->resize(n);
+  second.resize(4 * n);
+  run_begin.resize(n);
+  run_end.resize(n);
+  row_prefix_a.resize(n + static_cast<std::size_t>(rows));
+  row_prefix_b.resize(n + static_cast<std::size_t>(rows));
+  passable.resize(n);
+  prefix_sum.resize(static_cast<std::size_t>(std::max(rows, cols) + 1));
+  prefix_count.resize(prefix_sum.size());
+}
+
 void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells, bool bumps_cut,
                    Eigen::MatrixXf& smooth, SmoothingScratch& scratch)
 {
@@ -214,18 +229,8 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
   const int w = half_window_cells;
   smooth.setConstant(rows, cols, kNaN);
-  for (auto* v : { &scratch.row_sum, &scratch.row_count, &scratch.col_sum, &scratch.col_count })
-    v->resize(n);
-  scratch.second.resize(4 * n);
-  scratch.run_begin.resize(n);
-  scratch.run_end.resize(n);
-  scratch.row_prefix_a.resize(n + static_cast<std::size_t>(rows));
-  scratch.row_prefix_b.resize(n + static_cast<std::size_t>(rows));
-  scratch.passable.resize(n);
-  scratch.value.resize(n);
-  scratch.weight.resize(n);
-  scratch.prefix_sum.resize(static_cast<std::size_t>(std::max(rows, cols) + 1));
-  scratch.prefix_count.resize(scratch.prefix_sum.size());
+  scratch.resize(rows, cols);
+  using Sum = SmoothingScratch::Sum;
   const float* h = height.data();
   const std::uint8_t* cls = classes.data();
   const auto floor_id = static_cast<std::uint8_t>(FloorClass::kFloor);
@@ -234,33 +239,37 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   // Per cell once: may a path pass (obstacles and cells without data cut it; bumps only when asked), and
   // what does it add to the mean (floor and ramp candidates only).
   std::uint8_t* pass = scratch.passable.data();
-  double* value = scratch.value.data();
-  double* weight = scratch.weight.data();
+  Sum* value = scratch.value.data();
+  Sum* weight = scratch.weight.data();
   for (std::size_t i = 0; i < n; ++i)
   {
     const bool has_data = std::isfinite(h[i]);
     const bool is_candidate = has_data && (cls[i] == floor_id || cls[i] == ramp_id);
     pass[i] = (is_candidate || (has_data && !bumps_cut && cls[i] == bump_id)) ? 1 : 0;
-    value[i] = is_candidate ? static_cast<double>(h[i]) : 0.0;
-    weight[i] = is_candidate ? 1.0 : 0.0;
+    value[i] = is_candidate ? h[i] : Sum(0);
+    weight[i] = is_candidate ? Sum(1) : Sum(0);
   }
-  auto candidate = [&](std::size_t i) { return weight[i] > 0.0; };
+  auto candidate = [&](std::size_t i) { return weight[i] > Sum(0); };
   auto passable = [pass](std::size_t i) { return pass[i] != 0; };
-  double* ps = scratch.prefix_sum.data();
-  double* pc = scratch.prefix_count.data();
+  Sum* ps = scratch.prefix_sum.data();
+  Sum* pc = scratch.prefix_count.data();
 
   // Windowed sums along one line of cells (`count` cells `stride` apart from `first`) of (value, weight),
   // confined to the run of passable cells each cell is in; written at out_sum/out_count[cell].
   auto line_sums =
-      [&](std::size_t first, std::size_t stride, int count, auto value, auto weight, double* out_sum, double* out_count)
+      [&](std::size_t first, std::size_t stride, int count, auto value, auto weight, Sum* out_sum, Sum* out_count)
   {
-    ps[0] = 0.0;
-    pc[0] = 0.0;
+    // The running sums live in registers: reading ps[k] back through memory would chain every add to a store.
+    Sum run_sum = Sum(0), run_count = Sum(0);
+    ps[0] = run_sum;
+    pc[0] = run_count;
     for (int k = 0; k < count; ++k)
     {
       const std::size_t i = first + static_cast<std::size_t>(k) * stride;
-      ps[k + 1] = ps[k] + value(i);
-      pc[k + 1] = pc[k] + weight(i);
+      run_sum += value(i);
+      run_count += weight(i);
+      ps[k + 1] = run_sum;
+      pc[k + 1] = run_count;
     }
     int k = 0;
     while (k < count)
@@ -284,7 +293,7 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
       k = end + 1;
     }
   };
-  auto of = [](const double* a) { return [a](std::size_t i) { return a[i]; }; };
+  auto of = [](const Sum* a) { return [a](std::size_t i) { return a[i]; }; };
   const auto height_value = of(value);
   const auto height_weight = of(weight);
   // The same along rows (across columns), computed column by column for all rows at once so that memory is
@@ -303,12 +312,12 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
       const std::size_t i = static_cast<std::size_t>(c) * rows + r;
       run_end[i] = !pass[i] ? -1 : (c + 1 < cols && pass[i + rows]) ? run_end[i + rows] : c;
     }
-  double* prefix_a = scratch.row_prefix_a.data();  // (cols + 1) x rows
-  double* prefix_b = scratch.row_prefix_b.data();
-  auto across_rows = [&](const double* a, const double* b, double* out_a, double* out_b)
+  Sum* prefix_a = scratch.row_prefix_a.data();  // (cols + 1) x rows
+  Sum* prefix_b = scratch.row_prefix_b.data();
+  auto across_rows = [&](const Sum* a, const Sum* b, Sum* out_a, Sum* out_b)
   {
-    std::fill(prefix_a, prefix_a + rows, 0.0);
-    std::fill(prefix_b, prefix_b + rows, 0.0);
+    std::fill(prefix_a, prefix_a + rows, Sum(0));
+    std::fill(prefix_b, prefix_b + rows, Sum(0));
     for (int c = 0; c < cols; ++c)
     {
       const std::size_t base = static_cast<std::size_t>(c) * rows;
@@ -334,10 +343,10 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
     }
   };
 
-  double* row_sum = scratch.row_sum.data();  // along a row (across columns, y)
-  double* row_count = scratch.row_count.data();
-  double* col_sum = scratch.col_sum.data();  // along a column (across rows, x)
-  double* col_count = scratch.col_count.data();
+  Sum* row_sum = scratch.row_sum.data();  // along a row (across columns, y)
+  Sum* row_count = scratch.row_count.data();
+  Sum* col_sum = scratch.col_sum.data();  // along a column (across rows, x)
+  Sum* col_count = scratch.col_count.data();
   across_rows(value, weight, row_sum, row_count);
   for (int c = 0; c < cols; ++c)
     line_sums(static_cast<std::size_t>(c) * rows, 1, rows, height_value, height_weight, col_sum, col_count);
@@ -349,23 +358,45 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
     line_sums(static_cast<std::size_t>(c) * rows, 1, rows, of(row_sum), of(row_count), scratch.xy_sum(),
               scratch.xy_count());
   across_rows(col_sum, col_count, scratch.yx_sum(), scratch.yx_count());
-  const double* xy_sum = scratch.xy_sum();
-  const double* xy_count = scratch.xy_count();
-  const double* yx_sum = scratch.yx_sum();
-  const double* yx_count = scratch.yx_count();
+  const Sum* xy_sum = scratch.xy_sum();
+  const Sum* xy_count = scratch.xy_count();
+  const Sum* yx_sum = scratch.yx_sum();
+  const Sum* yx_count = scratch.yx_count();
   float* out = smooth.data();
   for (std::size_t i = 0; i < n; ++i)
     if (candidate(i))
-      out[i] = static_cast<float>((xy_sum[i] + yx_sum[i]) / (xy_count[i] + yx_count[i]));
+      out[i] = (xy_sum[i] + yx_sum[i]) / (xy_count[i] + yx_count[i]);
 }
 
+namespace
+{
+// Height gained per cell toward +x (previous row) and toward +y (previous column), from the next cell
+// where the previous has no value; 0 where neither has. `s` = smooth(r, c), finite.
+inline void riseAt(const Eigen::MatrixXf& smooth, int r, int c, float s, float& rise_x, float& rise_y)
+{
+  const int rows = static_cast<int>(smooth.rows());
+  const int cols = static_cast<int>(smooth.cols());
+  rise_x = 0.0f;
+  if (r > 0 && std::isfinite(smooth(r - 1, c)))
+    rise_x = smooth(r - 1, c) - s;
+  else if (r + 1 < rows && std::isfinite(smooth(r + 1, c)))
+    rise_x = s - smooth(r + 1, c);
+  rise_y = 0.0f;
+  if (c > 0 && std::isfinite(smooth(r, c - 1)))
+    rise_y = smooth(r, c - 1) - s;
+  else if (c + 1 < cols && std::isfinite(smooth(r, c + 1)))
+    rise_y = s - smooth(r, c + 1);
+}
+}  // namespace
+
 void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::MatrixXf& slope_rad,
-                    Eigen::MatrixXf& uphill_rad)
+                    Eigen::MatrixXf* uphill_rad)
 {
   const int rows = static_cast<int>(smooth.rows());
   const int cols = static_cast<int>(smooth.cols());
   slope_rad.resize(rows, cols);
-  uphill_rad.resize(rows, cols);
+  if (uphill_rad)
+    uphill_rad->resize(rows, cols);
   const float inv_resolution = static_cast<float>(1.0 / resolution_m);
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
@@ -374,23 +405,26 @@ void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::M
       if (!std::isfinite(s))
       {
         slope_rad(r, c) = kNaN;
-        uphill_rad(r, c) = kNaN;
+        if (uphill_rad)
+          (*uphill_rad)(r, c) = kNaN;
         continue;
       }
-      // Height gained per cell toward +x (previous row) and toward +y (previous column).
-      float rise_x = 0.0f;
-      if (r > 0 && std::isfinite(smooth(r - 1, c)))
-        rise_x = smooth(r - 1, c) - s;
-      else if (r + 1 < rows && std::isfinite(smooth(r + 1, c)))
-        rise_x = s - smooth(r + 1, c);
-      float rise_y = 0.0f;
-      if (c > 0 && std::isfinite(smooth(r, c - 1)))
-        rise_y = smooth(r, c - 1) - s;
-      else if (c + 1 < cols && std::isfinite(smooth(r, c + 1)))
-        rise_y = s - smooth(r, c + 1);
+      float rise_x, rise_y;
+      riseAt(smooth, r, c, s, rise_x, rise_y);
       slope_rad(r, c) = fastAtan(std::sqrt(rise_x * rise_x + rise_y * rise_y) * inv_resolution);
-      uphill_rad(r, c) = fastAtan2(rise_y, rise_x);
+      if (uphill_rad)
+        (*uphill_rad)(r, c) = fastAtan2(rise_y, rise_x);
     }
+}
+
+float uphillAt(const Eigen::MatrixXf& smooth, int r, int c)
+{
+  const float s = smooth(r, c);
+  if (!std::isfinite(s))
+    return kNaN;
+  float rise_x, rise_y;
+  riseAt(smooth, r, c, s, rise_x, rise_y);
+  return fastAtan2(rise_y, rise_x);
 }
 
 }  // namespace classification

@@ -312,7 +312,7 @@ TEST(LongRangeSlope, PlaneSlopeAndDirection)
     for (int c = 0; c < 5; ++c)
       s(r, c) = 0.01f * (4 - r);  // rises toward +x (row 0) by 1 cm a 2 cm cell
   Eigen::MatrixXf slope, uphill;
-  classification::longRangeSlope(s, 0.02, slope, uphill);
+  classification::longRangeSlope(s, 0.02, slope, &uphill);
   EXPECT_NEAR(slope(2, 2), std::atan(0.5), 1e-5);
   EXPECT_NEAR(uphill(2, 2), 0.0, 1e-6);
   EXPECT_NEAR(slope(0, 2), std::atan(0.5), 1e-5);  // first row falls back to the next one

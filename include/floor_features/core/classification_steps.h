@@ -43,17 +43,22 @@ void localStep(const Eigen::MatrixXf& height, Eigen::MatrixXf& step);
 /// edge. Separable running sums: O(cells), whatever the window. NaN for every other cell.
 struct SmoothingScratch
 {
-  std::vector<double> row_sum, row_count, col_sum, col_count;  // first legs
-  std::vector<double> prefix_sum, prefix_count;
+  // Sums in float: counts are integers below 2^24 (exact), and heights of floor and ramp cells, a few dm at
+  // most, keep a window's mean to ~1e-7 m. Half the memory traffic of double, which is this step's cost.
+  using Sum = float;
+  std::vector<Sum> row_sum, row_count, col_sum, col_count;  // first legs
+  std::vector<Sum> prefix_sum, prefix_count;
   std::vector<std::uint8_t> passable;
-  std::vector<int> run_begin, run_end;             // along rows
-  std::vector<double> row_prefix_a, row_prefix_b;  // prefix sums along rows, (cols + 1) x rows
-  std::vector<double> value, weight;
-  std::vector<double> second;  // second legs, 4 x cells: x-then-y sum and count, y-then-x sum and count
-  double* xy_sum() { return second.data(); }
-  double* xy_count() { return second.data() + row_sum.size(); }
-  double* yx_sum() { return second.data() + 2 * row_sum.size(); }
-  double* yx_count() { return second.data() + 3 * row_sum.size(); }
+  std::vector<int> run_begin, run_end;       // along rows
+  std::vector<Sum> row_prefix_a, row_prefix_b;  // prefix sums along rows, (cols + 1) x rows
+  std::vector<Sum> value, weight;
+  std::vector<Sum> second;  // second legs, 4 x cells: x-then-y sum and count, y-then-x sum and count
+  Sum* xy_sum() { return second.data(); }
+  Sum* xy_count() { return second.data() + row_sum.size(); }
+  Sum* yx_sum() { return second.data() + 2 * row_sum.size(); }
+  Sum* yx_count() { return second.data() + 3 * row_sum.size(); }
+  /// Sizes every buffer for a rows x cols map (no allocation when already that size).
+  void resize(int rows, int cols);
 };
 void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells, bool bumps_cut,
                    Eigen::MatrixXf& smooth, SmoothingScratch& scratch);
@@ -61,9 +66,11 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
 /// Step 5: long-range gradient sqrt(dx^2 + dy^2) of the smoothed map with dx, dy the differences to the
 /// previous row and column (the next one where the previous has no value; 0 when neither has), as a slope
 /// angle atan(gradient / resolution) [rad]. `uphill_rad` is the direction of ascent in base_footprint
-/// (atan2 of the y and x height rates). NaN where `smooth` is NaN.
+/// (atan2 of the y and x height rates), skipped when null. NaN where `smooth` is NaN.
 void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::MatrixXf& slope_rad,
-                    Eigen::MatrixXf& uphill_rad);
+                    Eigen::MatrixXf* uphill_rad);
+/// longRangeSlope()'s direction of ascent for one cell [rad]: the classifier needs it on ramp cells only.
+float uphillAt(const Eigen::MatrixXf& smooth, int r, int c);
 
 /// Box sums of a per-cell value and weight over a rows x cols grid (column-major, like the maps) in O(1) per
 /// box, from an integral image whose value and weight sit side by side: a box reads 4 cache lines, not 8.
