@@ -671,9 +671,10 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
     const float a = has_before ? centre - before : 0.0f;
     const float b = has_after ? centre - after : 0.0f;
     const float sum = std::fabs(a) + std::fabs(b);
-    if (!has_before || !has_after || (a > 0.0f) == (b > 0.0f))
-      return sum;
-    return sum - 2.0f * std::min(std::min(std::fabs(a), std::fabs(b)), ramp_part);
+    // Without a branch: on noisy floor the two signs are a coin toss, which a branch mispredicts half the time.
+    const bool monotone = has_before && has_after && (a > 0.0f) != (b > 0.0f);
+    const float ramp_explained = std::min(std::min(std::fabs(a), std::fabs(b)), ramp_part);
+    return sum - 2.0f * ramp_explained * static_cast<float>(monotone);  // a factor, so no branch
   };
   for (int c = 0; c < cols_; ++c)
     for (int r = 0; r < rows_; ++r)
