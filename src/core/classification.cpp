@@ -296,38 +296,67 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
   const float scale = static_cast<float>(depth.depth_scale_m);
   int col_begin = depth.width, col_end = 0, row_begin = depth.height, row_end = 0;
   // A pixel's base point is z * (ray_u + ray_v) + t, with the column and row parts of the rotated ray.
-  for (int v = 0; v < depth.height; ++v)
+  struct Row
   {
-    const std::uint8_t* row_ptr = depth.data + static_cast<std::size_t>(v) * depth.step_bytes;
+    const std::uint8_t* data;
+    Eigen::Vector3f ray_v;
+    float q_v;
+    bool any;  // the sensor covers a pixel of this row, whatever the range
+  };
+  auto row_at = [&](int v)
+  {
     const float yv = (static_cast<float>(v) - cy) * inv_fy;
-    const Eigen::Vector3f ray_v = rotation.col(1) * yv + rotation.col(2);
-    const float q_v = 1.0f + yv * yv;
-    bool any = false;
-    for (int u = 0; u < depth.width; ++u)
-    {
-      const float z = depthAt<DepthT>(row_ptr, u, scale);
-      if (!(z > 0.0f))
-        continue;
-      any = true;  // the sensor covers this pixel, whatever the range
-      col_begin = std::min(col_begin, u);
-      col_end = std::max(col_end, u + 1);
-      const float xu = (static_cast<float>(u) - cx) * inv_fx;
-      const float range2 = z * z * (q_v + xu * xu);
-      if (range2 < min_range2 || range2 > max_range2)
-        continue;
-      const Eigen::Vector3f p = z * (rotation.col(0) * xu + ray_v) + translation;
-      if (p.z() > max_height)
-        continue;
-      const int i = locate.index(p.x(), p.y());
-      if (i < 0)
-        continue;
+    return Row { depth.data + static_cast<std::size_t>(v) * depth.step_bytes, rotation.col(1) * yv + rotation.col(2),
+                 1.0f + yv * yv, false };
+  };
+  auto pixel = [&](Row& row, int u)
+  {
+    const float z = depthAt<DepthT>(row.data, u, scale);
+    if (!(z > 0.0f))
+      return;
+    row.any = true;
+    col_begin = std::min(col_begin, u);
+    col_end = std::max(col_end, u + 1);
+    const float xu = (static_cast<float>(u) - cx) * inv_fx;
+    const float range2 = z * z * (row.q_v + xu * xu);
+    if (range2 < min_range2 || range2 > max_range2)
+      return;
+    const Eigen::Vector3f p = z * (rotation.col(0) * xu + row.ray_v) + translation;
+    if (p.z() > max_height)
+      return;
+    const int i = locate.index(p.x(), p.y());
+    if (i >= 0)
       addPoint(i, p.z());
-    }
-    if (any)
+  };
+  auto finish_row = [&](const Row& row, int v)
+  {
+    if (row.any)
     {
       row_begin = std::min(row_begin, v);
-      row_end = v + 1;
+      row_end = std::max(row_end, v + 1);
     }
+  };
+  // Two rows half an image apart in step: neighbouring pixels of one row mostly fall in the same cell, and
+  // each sum would wait for the previous pixel's store; the other row's pixel, in another cell, fills that wait.
+  const int half = (depth.height + 1) / 2;
+  for (int v = 0; v < half; ++v)
+  {
+    Row upper = row_at(v);
+    const int v_lower = v + half;
+    if (v_lower < depth.height)
+    {
+      Row lower = row_at(v_lower);
+      for (int u = 0; u < depth.width; ++u)
+      {
+        pixel(upper, u);
+        pixel(lower, u);
+      }
+      finish_row(lower, v_lower);
+    }
+    else
+      for (int u = 0; u < depth.width; ++u)
+        pixel(upper, u);
+    finish_row(upper, v);
   }
   view.base_from_camera = base_from_camera;
   view.intrinsics = intrinsics;

@@ -225,10 +225,12 @@ private:
   int cols_ = 0;
   int half_window_cells_ = 0;
   /// A cell's point sums, together so a point touches one cache line (the accumulation's cost is its misses).
+  /// Float is enough: points are at most max_height_m high, so a cell's mean keeps ~1e-6 m and its variance,
+  /// used only against bump-sized spreads (1e-5 m^2), ~1e-7 m^2.
   struct CellSums
   {
-    double z = 0.0;   // [m]
-    double z2 = 0.0;  // [m^2]
+    float z = 0.0f;   // [m]
+    float z2 = 0.0f;  // [m^2]
     int count = 0;
   };
   /// The 4-neighbours of cell i at row r, column c; -1 where the grid ends.
@@ -249,7 +251,7 @@ private:
   {
     CellSums& s = sums_[static_cast<std::size_t>(cell)];
     s.z += z_m;
-    s.z2 += static_cast<double>(z_m) * z_m;
+    s.z2 += z_m * z_m;
     ++s.count;
   }
   std::vector<CellSums> sums_;      // per cell
