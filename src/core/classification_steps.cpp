@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace floor_features
 {
@@ -211,7 +212,8 @@ void SmoothingScratch::resize(int rows, int cols)
   const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
   for (auto* v : { &row_sum, &row_count, &col_sum, &col_count, &value, &weight })
     v->resize(n);
-  second.resize(4 * n);
+  total_sum.resize(n);
+  total_count.resize(n);
   run_begin.resize(n);
   run_end.resize(n);
   row_prefix_a.resize(n + static_cast<std::size_t>(rows));
@@ -314,7 +316,8 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
     }
   Sum* prefix_a = scratch.row_prefix_a.data();  // (cols + 1) x rows
   Sum* prefix_b = scratch.row_prefix_b.data();
-  auto across_rows = [&](const Sum* a, const Sum* b, Sum* out_a, Sum* out_b)
+  // `Add` adds to out_a/out_b instead of writing them (the second legs' two orders share one sum and count).
+  auto across_rows = [&](auto add, const Sum* a, const Sum* b, Sum* out_a, Sum* out_b)
   {
     std::fill(prefix_a, prefix_a + rows, Sum(0));
     std::fill(prefix_b, prefix_b + rows, Sum(0));
@@ -337,8 +340,16 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
           continue;
         const std::size_t lo = static_cast<std::size_t>(std::max(c - w, run_begin[i])) * rows + r;
         const std::size_t hi = static_cast<std::size_t>(std::min(c + w, run_end[i]) + 1) * rows + r;
-        out_a[i] = prefix_a[hi] - prefix_a[lo];
-        out_b[i] = prefix_b[hi] - prefix_b[lo];
+        if constexpr (decltype(add)::value)
+        {
+          out_a[i] += prefix_a[hi] - prefix_a[lo];
+          out_b[i] += prefix_b[hi] - prefix_b[lo];
+        }
+        else
+        {
+          out_a[i] = prefix_a[hi] - prefix_a[lo];
+          out_b[i] = prefix_b[hi] - prefix_b[lo];
+        }
       }
     }
   };
@@ -347,25 +358,21 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
   Sum* row_count = scratch.row_count.data();
   Sum* col_sum = scratch.col_sum.data();  // along a column (across rows, x)
   Sum* col_count = scratch.col_count.data();
-  across_rows(value, weight, row_sum, row_count);
+  across_rows(std::false_type(), value, weight, row_sum, row_count);
   for (int c = 0; c < cols; ++c)
     line_sums(static_cast<std::size_t>(c) * rows, 1, rows, height_value, height_weight, col_sum, col_count);
 
-  // Second leg: x then y sums the row sums down each column; y then x sums the column sums along each row.
-  // Both legs stay in the run of the centre, so no path crosses an obstacle edge. The results go to
-  // smooth (sum) and a NaN-free count, accumulated over both orders.
+  // Second leg: x then y sums the row sums down each column; y then x sums the column sums along each row
+  // and adds them. Both legs stay in the run of the centre, so no path crosses an obstacle edge.
+  Sum* total_sum = scratch.total_sum.data();
+  Sum* total_count = scratch.total_count.data();
   for (int c = 0; c < cols; ++c)
-    line_sums(static_cast<std::size_t>(c) * rows, 1, rows, of(row_sum), of(row_count), scratch.xy_sum(),
-              scratch.xy_count());
-  across_rows(col_sum, col_count, scratch.yx_sum(), scratch.yx_count());
-  const Sum* xy_sum = scratch.xy_sum();
-  const Sum* xy_count = scratch.xy_count();
-  const Sum* yx_sum = scratch.yx_sum();
-  const Sum* yx_count = scratch.yx_count();
+    line_sums(static_cast<std::size_t>(c) * rows, 1, rows, of(row_sum), of(row_count), total_sum, total_count);
+  across_rows(std::true_type(), col_sum, col_count, total_sum, total_count);
   float* out = smooth.data();
   for (std::size_t i = 0; i < n; ++i)
     if (candidate(i))
-      out[i] = (xy_sum[i] + yx_sum[i]) / (xy_count[i] + yx_count[i]);
+      out[i] = total_sum[i] / total_count[i];
 }
 
 namespace

@@ -52,11 +52,7 @@ struct SmoothingScratch
   std::vector<int> run_begin, run_end;       // along rows
   std::vector<Sum> row_prefix_a, row_prefix_b;  // prefix sums along rows, (cols + 1) x rows
   std::vector<Sum> value, weight;
-  std::vector<Sum> second;  // second legs, 4 x cells: x-then-y sum and count, y-then-x sum and count
-  Sum* xy_sum() { return second.data(); }
-  Sum* xy_count() { return second.data() + row_sum.size(); }
-  Sum* yx_sum() { return second.data() + 2 * row_sum.size(); }
-  Sum* yx_count() { return second.data() + 3 * row_sum.size(); }
+  std::vector<Sum> total_sum, total_count;  // second legs, both orders added
   /// Sizes every buffer for a rows x cols map (no allocation when already that size).
   void resize(int rows, int cols);
 };
