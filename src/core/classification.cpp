@@ -161,6 +161,7 @@ void FloorClassifier::allocate()
   scratch_c_.assign(static_cast<std::size_t>(n), 0);
   smoothing_.resize(rows_, cols_);
   box_sums_.allocate(rows_, cols_);
+  mask_counts_.allocate(rows_, cols_);
   region_sum_.assign(static_cast<std::size_t>(n), 0.0);
   region_ref_.assign(static_cast<std::size_t>(n), 0.0);
   region_n_.assign(static_cast<std::size_t>(n), 0);
@@ -987,14 +988,14 @@ void FloorClassifier::openMask(int radius)
   // integral images; cells outside the grid count as set, so the grid's border erodes nothing.
   std::uint8_t* mask = mask_.data();
   auto build = [&](int bit)
-  { box_sums_.build([&](int i, double&, double& weight) { weight = (mask[i] >> bit) & 1; }); };
+  { mask_counts_.build([&](int i, int&, int& weight) { weight = (mask[i] >> bit) & 1; }); };
   auto box = [&](int r, int c, int& area)
   {
     const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
     const int c0 = std::max(0, c - radius), c1 = std::min(cols_, c + radius + 1);
     area = (r1 - r0) * (c1 - c0);
-    double unused = 0.0, set = 0.0;
-    box_sums_.box(r, c, radius, unused, set);
+    int unused = 0, set = 0;
+    mask_counts_.box(r, c, radius, unused, set);
     return set;
   };
   build(0);
@@ -1003,7 +1004,7 @@ void FloorClassifier::openMask(int radius)
     {
       const int i = r + c * rows_;
       int area = 0;
-      if ((mask[i] & 1) && box(r, c, area) >= area - 0.5)
+      if ((mask[i] & 1) && box(r, c, area) == area)
         mask[i] |= 2;  // survives the erosion
     }
   build(1);
@@ -1012,7 +1013,7 @@ void FloorClassifier::openMask(int radius)
     {
       const int i = r + c * rows_;
       int area = 0;
-      mask[i] = ((mask[i] & 1) && box(r, c, area) > 0.5) ? 1 : 0;
+      mask[i] = ((mask[i] & 1) && box(r, c, area) > 0) ? 1 : 0;
     }
 }
 

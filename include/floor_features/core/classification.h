@@ -262,6 +262,7 @@ private:
   std::vector<int> scratch_c_;
   classification::SmoothingScratch smoothing_;
   classification::BoxSums box_sums_;  // heights [m] and cell counts of the floor that counts, per stage
+  classification::BoxSumsOf<int> mask_counts_;  // set cells of the ramp mask's opening
   std::vector<double> region_sum_;    // per region
   std::vector<double> region_ref_;
   std::vector<int> region_n_;

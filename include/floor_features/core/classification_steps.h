@@ -70,7 +70,9 @@ float uphillAt(const Eigen::MatrixXf& smooth, int r, int c);
 
 /// Box sums of a per-cell value and weight over a rows x cols grid (column-major, like the maps) in O(1) per
 /// box, from an integral image whose value and weight sit side by side: a box reads 4 cache lines, not 8.
-class BoxSums
+/// T = double for heights; an integer type counts cells exactly in half the memory.
+template <typename T>
+class BoxSumsOf
 {
 public:
   void allocate(int rows, int cols)
@@ -94,7 +96,7 @@ public:
       column[0] = Entry();
       for (int r = 1; r <= rows_; ++r)
       {
-        double value = 0.0, weight = 0.0;
+        T value = T(0), weight = T(0);
         cell((r - 1) + (c - 1) * rows_, value, weight);
         run.value += value;
         run.weight += weight;
@@ -105,7 +107,7 @@ public:
   }
 
   /// Sums over the (2 half + 1)^2 box centred on (r, c), clipped to the grid; false when nothing is left.
-  bool box(int r, int c, int half, double& value, double& weight) const
+  bool box(int r, int c, int half, T& value, T& weight) const
   {
     const int r0 = std::max(0, r - half), r1 = std::min(rows_, r + half + 1);
     const int c0 = std::max(0, c - half), c1 = std::min(cols_, c + half + 1);
@@ -124,13 +126,14 @@ public:
 private:
   struct Entry
   {
-    double value = 0.0;
-    double weight = 0.0;
+    T value = T(0);
+    T weight = T(0);
   };
   int rows_ = 0;
   int cols_ = 0;
   std::vector<Entry> table_;
 };
+using BoxSums = BoxSumsOf<double>;
 
 }  // namespace classification
 }  // namespace floor_features
