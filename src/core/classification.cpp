@@ -1206,6 +1206,116 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     }
   };
 
+  // A gap behind something standing up is its shadow, not a drop: the floor point cannot be seen. A drivable
+  // object (a cable, a mat) casts a shadow a few cm long, and it may lie right at a real drop's edge: its
+  // shadow excuses the gap only where the rays find the floor again beyond the gap, level with the floor
+  // before the object, no farther than the shadow the tallest bump could cast from there. A drop shows
+  // lower floor there, or nothing.
+  const double tan_ramp = std::tan(params_.ramp_slope_max_rad);
+  const double ray_step = std::max(0.5 * resolution, 0.01);
+  struct Ray
+  {
+    Eigen::Vector2d from, unit;
+    double distance;  // ground distance from the source to the edge point [m]
+  };
+  auto cell_on = [&](const Ray& ray, double s_m)
+  {
+    const Eigen::Vector2d q = ray.from + s_m * ray.unit;
+    return locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
+  };
+  // Mean height of the floor and ramp cells on the ray between s0 and s1 lower than below_m [m], or 0 (the
+  // robot's floor).
+  auto floor_on = [&](const Ray& ray, double s0, double s1, double below_m)
+  {
+    double sum = 0.0;
+    int cells = 0;
+    for (double s_m = std::max(0.0, s0); s_m < s1; s_m += 0.5 * resolution)
+    {
+      const int j = cell_on(ray, s_m);
+      if (j >= 0 && (cls[j] == kFloorId || cls[j] == kRampId) && std::isfinite(h[j]) && h[j] < below_m)
+      {
+        sum += h[j];
+        ++cells;
+      }
+    }
+    return cells > 0 ? sum / cells : 0.0;
+  };
+  auto low_blocker_explains = [&](const Ray& ray, double source_z, double blocker_s, double floor_m)
+  {
+    const double eye_height = source_z - floor_m;
+    const double tallest = params_.bump_max_height_m;
+    const double shadow_end = blocker_s * eye_height / std::max(0.05, eye_height - tallest) + 2.0 * resolution;
+    // A point scattered into the shadow (noise off the object's top, spill past an edge) is no floor: the
+    // first cells with data beyond the gap are pooled until they hold half the points one cell of level floor
+    // would there, and 2 at least (far away a fine cell holds one point or none).
+    double pooled_sum = 0.0, pooled_points = 0.0;
+    int last = -1;
+    for (double s_m = ray.distance + 0.5 * resolution; s_m <= shadow_end; s_m += 0.5 * resolution)
+    {
+      const int j = cell_on(ray, s_m);
+      if (j < 0)
+        return false;
+      if (j == last || !std::isfinite(h[j]) || sums_[j].count == 0)
+        continue;
+      last = j;
+      pooled_sum += static_cast<double>(h[j]) * sums_[j].count;
+      pooled_points += sums_[j].count;
+      const double range = std::hypot(s_m, eye_height);
+      const double expected = resolution * resolution * k.fx * k.fy * eye_height / (range * range * range);
+      // Level, or lower by a bump's height at most (a mat's far side steps down to the floor it lies on).
+      if (pooled_points >= std::max(2.0, 0.5 * expected))
+      {
+        const double rise = pooled_sum / pooled_points - floor_m;
+        const double allowance = params_.level_tolerance_m + (s_m - blocker_s) * tan_ramp;
+        return rise <= allowance && rise >= -params_.bump_max_height_m - allowance;
+      }
+    }
+    return false;
+  };
+  auto in_shadow = [&](const Eigen::Vector2d& edge, const Eigen::Vector3d& source)
+  {
+    Ray ray;
+    ray.from = source.head<2>();
+    const Eigen::Vector2d along = edge - ray.from;
+    ray.distance = along.norm();
+    if (!(ray.distance > 4.0 * resolution))
+      return false;
+    ray.unit = along / ray.distance;
+    const double end = ray.distance - 1.5 * resolution;
+    // Nothing in the grid stands higher than highest_m: the ray can only be blocked where it is lower.
+    const double low_enough = ray.distance * (1.0 - (highest_m + params_.occlusion_margin_m) / source.z());
+    for (double s_m = std::max(ray_step, low_enough); s_m < end; s_m += ray_step)
+    {
+      const int j = cell_on(ray, s_m);
+      if (j < 0 || !std::isfinite(h[j]))
+        continue;
+      const double ray_z = source.z() * (1.0 - s_m / ray.distance);
+      if (!(h[j] > bump && h[j] > ray_z - params_.occlusion_margin_m))
+        continue;
+      // The floor the object stands on: before it on the ray, leaving out its own top (a box's top is floor
+      // to the classifier until its region is judged).
+      const double floor_m =
+          floor_on(ray, s_m - 1.0, s_m - 0.5 * resolution, h[j] - params_.bump_min_height_m);
+      if (h[j] - floor_m > params_.bump_max_height_m || low_blocker_explains(ray, source.z(), s_m, floor_m))
+        return true;
+    }
+    // The cells right before the edge are left out above: level floor's noise there must not excuse a real
+    // drop. A cable there is a bump, or its cells (which mix it with floor) stand out of the floor before it
+    // by bump_min_height_m; it still casts a shadow a few fine cells long.
+    const double zone = 2.0 * resolution;
+    const double floor_m = floor_on(ray, ray.distance - zone - 3.0 * resolution, ray.distance - zone,
+                                    std::numeric_limits<double>::infinity());
+    for (double s_m = ray.distance - zone; s_m < ray.distance; s_m += 0.5 * resolution)
+    {
+      const int j = cell_on(ray, s_m);
+      if (j < 0 || !std::isfinite(h[j]) || h[j] - floor_m > params_.bump_max_height_m)
+        continue;
+      if (cls[j] == kBumpId || h[j] - floor_m > params_.bump_min_height_m)
+        return low_blocker_explains(ray, source.z(), s_m, floor_m);
+    }
+    return false;
+  };
+
   for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
   {
     const int i = frontier[k_cell];
@@ -1258,26 +1368,7 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     // Shadow of something standing up between the eye (or the projector) and this floor point?
     bool shadowed = false;
     for (const Eigen::Vector3d& source : sources)
-    {
-      const Eigen::Vector2d from = source.head<2>();
-      const Eigen::Vector2d along = centre - from;
-      const double distance = along.norm();
-      const double end = distance - 1.5 * resolution;
-      // Nothing in the grid stands higher than highest_m: the ray can only be blocked where it is lower.
-      const double ds = std::max(0.5 * resolution, 0.01);
-      const double low_enough = distance * (1.0 - (highest_m + params_.occlusion_margin_m) / source.z());
-      for (double s = std::max(ds, low_enough); s < end && !shadowed; s += ds)
-      {
-        const Eigen::Vector2d q = from + along * (s / distance);
-        const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
-        if (j < 0 || !std::isfinite(h[j]))
-          continue;
-        const double ray_z = source.z() * (1.0 - s / distance);
-        shadowed = h[j] > bump && h[j] > ray_z - params_.occlusion_margin_m;
-      }
-      if (shadowed)
-        break;
-    }
+      shadowed = shadowed || in_shadow(centre, source);
     if (shadowed)
       continue;
     if (inside_margin)
