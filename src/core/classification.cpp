@@ -296,6 +296,14 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
   const float max_height = static_cast<float>(params_.max_height_m);
   const float scale = static_cast<float>(depth.depth_scale_m);
   int col_begin = depth.width, col_end = 0, row_begin = depth.height, row_end = 0;
+  column_rays_.resize(static_cast<std::size_t>(depth.width));  // allocates only when the width changes
+  for (int u = 0; u < depth.width; ++u)
+  {
+    const float xu = (static_cast<float>(u) - cx) * inv_fx;
+    const Eigen::Vector3f ray_u = rotation.col(0) * xu;
+    column_rays_[static_cast<std::size_t>(u)] = { xu * xu, ray_u.x(), ray_u.y(), ray_u.z() };
+  }
+  const ColumnRay* columns = column_rays_.data();
   // A pixel's base point is z * (ray_u + ray_v) + t, with the column and row parts of the rotated ray.
   struct Row
   {
@@ -318,11 +326,11 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
     row.any = true;
     col_begin = std::min(col_begin, u);
     col_end = std::max(col_end, u + 1);
-    const float xu = (static_cast<float>(u) - cx) * inv_fx;
-    const float range2 = z * z * (row.q_v + xu * xu);
+    const ColumnRay& column = columns[u];
+    const float range2 = z * z * (row.q_v + column.xu2);
     if (range2 < min_range2 || range2 > max_range2)
       return;
-    const Eigen::Vector3f p = z * (rotation.col(0) * xu + row.ray_v) + translation;
+    const Eigen::Vector3f p = z * (Eigen::Vector3f(column.x, column.y, column.z) + row.ray_v) + translation;
     if (p.z() > max_height)
       return;
     const int i = locate.index(p.x(), p.y());

@@ -255,6 +255,12 @@ private:
     ++s.count;
   }
   std::vector<CellSums> sums_;      // per cell
+  /// Per image column u: xu^2 and the rotated column part of the ray, xu R.col(0), with xu = (u - cx) / fx.
+  struct ColumnRay
+  {
+    float xu2, x, y, z;
+  };
+  std::vector<ColumnRay> column_rays_;  // sized on the first frame of a width
   Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
   Eigen::MatrixXf cell_sigma_;      // predicted noise of a cell's mean height [m] (0: no model)
   std::vector<int> scratch_a_;      // cell lists, queues, labels
