@@ -183,12 +183,15 @@ void FloorClassifier::finishHeightMap()
   float* elevation = grid_.layers[layers::kElevation].data();
   float* point_count = grid_.layers[layers::kPointCount].data();
   const int n = rows_ * cols_;
+  float highest = -1.0f;
   for (int i = 0; i < n; ++i)
   {
     const CellSums& sums = sums_[i];
-    elevation[i] = sums.count > 0 ? static_cast<float>(sums.z / sums.count) : kNaN;
+    elevation[i] = sums.count > 0 ? sums.z / static_cast<float>(sums.count) : kNaN;
     point_count[i] = static_cast<float>(sums.count);
+    highest = std::max(highest, sums.count > 0 ? elevation[i] : -1.0f);
   }
+  highest_m_ = highest;
 }
 
 namespace
@@ -498,11 +501,15 @@ const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& 
   grid_.layers[layers::kElevation] = elevation_m;
   float* point_count = grid_.layers[layers::kPointCount].data();
   const int n = rows_ * cols_;
+  highest_m_ = -1.0;
   for (int i = 0; i < n; ++i)
   {
     sums_[i] = CellSums();
     if (std::isfinite(elevation_m.data()[i]))
+    {
       addPoint(i, elevation_m.data()[i]);  // one sample: no spread to judge
+      highest_m_ = std::max(highest_m_, static_cast<double>(elevation_m.data()[i]));
+    }
     point_count[i] = static_cast<float>(sums_[i].count);
   }
   grid_.times.height_map_ms = millisecondsSince(start);
@@ -1159,10 +1166,7 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
 
   const ViewBounds bounds(view, params_);
 
-  double highest_m = -1.0;
-  for (int i = 0; i < rows_ * cols_; ++i)
-    if (std::isfinite(h[i]))
-      highest_m = std::max(highest_m, static_cast<double>(h[i]));
+  const double highest_m = highest_m_;  // the hole fill's means never exceed it
 
   // Candidates first (marking changes the classes the frontier test reads).
   int* frontier = scratch_b_.data();
@@ -1307,9 +1311,20 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
       if (h[j] - floor_m > params_.bump_max_height_m || low_blocker_explains(ray, source.z(), s_m, floor_m))
         return true;
     }
-    // The cells right before the edge are left out above: level floor's noise there must not excuse a real
-    // drop. A cable there is a bump, or its cells (which mix it with floor) stand out of the floor before it
-    // by bump_min_height_m; it still casts a shadow a few fine cells long.
+    return false;
+  };
+  // The cells right before the edge are left out above: level floor's noise there must not excuse a real
+  // drop. A cable there is a bump, or its cells (which mix it with floor) stand out of the floor before it by
+  // bump_min_height_m; it still casts a shadow a few fine cells long.
+  auto bump_at_edge = [&](const Eigen::Vector2d& edge, const Eigen::Vector3d& source)
+  {
+    Ray ray;
+    ray.from = source.head<2>();
+    const Eigen::Vector2d along = edge - ray.from;
+    ray.distance = along.norm();
+    if (!(ray.distance > 4.0 * resolution))
+      return false;
+    ray.unit = along / ray.distance;
     const double zone = 2.0 * resolution;
     const double floor_m = floor_on(ray, ray.distance - zone - 3.0 * resolution, ray.distance - zone,
                                     std::numeric_limits<double>::infinity());
@@ -1376,7 +1391,7 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     // Shadow of something standing up between the eye (or the projector) and this floor point?
     bool shadowed = false;
     for (const Eigen::Vector3d& source : sources)
-      shadowed = shadowed || in_shadow(centre, source);
+      shadowed = shadowed || in_shadow(centre, source) || bump_at_edge(centre, source);
     if (shadowed)
       continue;
     if (inside_margin)

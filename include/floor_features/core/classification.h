@@ -255,6 +255,7 @@ private:
     ++s.count;
   }
   std::vector<CellSums> sums_;      // per cell
+  double highest_m_ = -1.0;         // the height map's highest cell [m] (-1: none)
   /// Per image column u: xu^2 and the rotated column part of the ray, xu R.col(0), with xu = (u - cx) / fx.
   struct ColumnRay
   {
