@@ -1284,15 +1284,19 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     }
     return false;
   };
-  auto in_shadow = [&](const Eigen::Vector2d& edge, const Eigen::Vector3d& source)
+  // The ray from a source (camera or projector) to the edge point; false when the point is too near it.
+  auto ray_to = [&](const Eigen::Vector2d& edge, const Eigen::Vector3d& source, Ray& ray)
   {
-    Ray ray;
     ray.from = source.head<2>();
     const Eigen::Vector2d along = edge - ray.from;
     ray.distance = along.norm();
     if (!(ray.distance > 4.0 * resolution))
       return false;
     ray.unit = along / ray.distance;
+    return true;
+  };
+  auto in_shadow = [&](const Ray& ray, const Eigen::Vector3d& source)
+  {
     const double end = ray.distance - 1.5 * resolution;
     // Nothing in the grid stands higher than highest_m: the ray can only be blocked where it is lower.
     const double low_enough = ray.distance * (1.0 - (highest_m + params_.occlusion_margin_m) / source.z());
@@ -1316,15 +1320,8 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   // The cells right before the edge are left out above: level floor's noise there must not excuse a real
   // drop. A cable there is a bump, or its cells (which mix it with floor) stand out of the floor before it by
   // bump_min_height_m; it still casts a shadow a few fine cells long.
-  auto bump_at_edge = [&](const Eigen::Vector2d& edge, const Eigen::Vector3d& source)
+  auto bump_at_edge = [&](const Ray& ray, const Eigen::Vector3d& source)
   {
-    Ray ray;
-    ray.from = source.head<2>();
-    const Eigen::Vector2d along = edge - ray.from;
-    ray.distance = along.norm();
-    if (!(ray.distance > 4.0 * resolution))
-      return false;
-    ray.unit = along / ray.distance;
     const double zone = 2.0 * resolution;
     const double floor_m = floor_on(ray, ray.distance - zone - 3.0 * resolution, ray.distance - zone,
                                     std::numeric_limits<double>::infinity());
@@ -1391,7 +1388,10 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     // Shadow of something standing up between the eye (or the projector) and this floor point?
     bool shadowed = false;
     for (const Eigen::Vector3d& source : sources)
-      shadowed = shadowed || in_shadow(centre, source) || bump_at_edge(centre, source);
+    {
+      Ray ray;
+      shadowed = shadowed || (ray_to(centre, source, ray) && (in_shadow(ray, source) || bump_at_edge(ray, source)));
+    }
     if (shadowed)
       continue;
     if (inside_margin)
