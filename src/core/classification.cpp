@@ -162,6 +162,7 @@ void FloorClassifier::allocate()
   smoothing_.resize(rows_, cols_);
   box_sums_.allocate(rows_, cols_);
   mask_counts_.allocate(rows_, cols_);
+  ramp_slopes_.assign(static_cast<std::size_t>(2 * n), 0.0f);
   region_sum_.assign(static_cast<std::size_t>(n), 0.0);
   region_ref_.assign(static_cast<std::size_t>(n), 0.0);
   region_n_.assign(static_cast<std::size_t>(n), 0);
@@ -570,7 +571,10 @@ void FloorClassifier::runStages(const ViewModel* view)
     mask[i] = (ramp || cls[i] == kBumpId) ? 1 : 0;  // bumps: as set
   }
   if (any_ramp)
+  {
     openMask(rampOpeningRadius());
+    peelRampBorders();
+  }
   for (int i = 0; i < n; ++i)
     if (cls[i] == kFloorId && mask[i])
       cls[i] = kRampId;
@@ -988,6 +992,74 @@ void FloorClassifier::markBlockSteps()
   for (int i = 0; i < n; ++i)
     if (mark[i])
       cls[i] = kBumpId;
+}
+
+void FloorClassifier::peelRampBorders()
+{
+  // The floor-only mean blurs a ramp's foot and top by half a window: floor there sees part of the ramp, and
+  // its slope rises linearly from 0 half a window out to half the ramp's slope at the foot (and on to the
+  // full slope half a window up the ramp). So from the floor inward, a ramp candidate flatter than half its
+  // region's median slope is floor: the border moves to the foot. Only cells joined to level floor through
+  // such cells are peeled, so a ramp's inside never turns to floor.
+  const int n = rows_ * cols_;
+  const std::uint8_t* cls = grid_.classes.data();
+  const float* slope = grid_.layers[layers::kSlope].data();
+  std::uint8_t* mask = mask_.data();
+  int* label = scratch_c_.data();
+  int* queue = scratch_b_.data();
+  float* values = ramp_slopes_.data();
+  float* half_median = values + n;
+  auto candidate = [&](int i) { return cls[i] == kFloorId && mask[i] != 0; };
+  const float steep = static_cast<float>(params_.ramp_slope_max_rad);
+  std::fill(label, label + n, -1);
+  int regions = 0;
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (!candidate(seed) || label[seed] >= 0)
+      continue;
+    const int region = regions++;
+    int head = 0, tail = 0;
+    queue[tail++] = seed;
+    label[seed] = region;
+    while (head < tail)
+    {
+      const int i = queue[head++];
+      values[head - 1] = slope[i];
+      for (int j : neighbours4(i, i % rows_, i / rows_))
+        if (j >= 0 && label[j] < 0 && candidate(j))
+        {
+          label[j] = region;
+          queue[tail++] = j;
+        }
+    }
+    std::nth_element(values, values + tail / 2, values + tail);
+    // A ramp too steep to take keeps its blurred band: obstacle a little early is the safe side, and its
+    // steep cells must stay joined to the rest of it.
+    const float median = values[tail / 2];
+    half_median[region] = median > steep ? 0.0f : 0.5f * median;
+  }
+  // Peel from the level floor inward (floor cells that are no candidates).
+  int head = 0, tail = 0;
+  auto peel = [&](int i)
+  {
+    mask[i] = 0;
+    queue[tail++] = i;
+  };
+  for (int c = 0; c < cols_; ++c)
+    for (int r = 0; r < rows_; ++r)
+    {
+      const int i = r + c * rows_;
+      if (candidate(i) && slope[i] < half_median[label[i]] &&
+          anyNeighbour4(i, r, c, [&](int j) { return cls[j] == kFloorId && mask[j] == 0; }))
+        peel(i);
+    }
+  while (head < tail)
+  {
+    const int i = queue[head++];
+    for (int j : neighbours4(i, i % rows_, i / rows_))
+      if (j >= 0 && candidate(j) && slope[j] < half_median[label[j]])
+        peel(j);
+  }
 }
 
 int FloorClassifier::rampOpeningRadius() const

@@ -121,7 +121,6 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     const test::SceneScore& s = entry.second;
     const std::string& name = entry.first;
     const bool has_ramp = s.classes[2].truth > 1000;
-    const bool sloped = has_ramp || name.find("ramp") != std::string::npos;  // also the too-steep one
     // Safety: no obstacle, hole or drop reachable through drivable cells. Measured: none in any scene but
     // one cell in three frames on the 12 deg ramp (its foot, where the truth's edge and ours fall in
     // neighbouring cells); the "fringe" counts reachable cells beside a truth edge (one-cell placement).
@@ -132,8 +131,10 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     {
       EXPECT_EQ(s.truth_bump_as_obstacle, 0) << name;
     }
-    // Floor recall within 3 m (on ramp scenes the mean filter blurs the floor-ramp border by half a window).
-    EXPECT_GE(s.floorRecall3m(), sloped ? 0.85 : 0.95) << name;
+    // Floor recall within 3 m. Measured 0.96-1.00 (ramp scenes 0.964-0.987 since peelRampBorders moves the
+    // blurred floor-ramp border back to the foot; 0.89-0.94 before). Before a ramp too steep to take the
+    // blurred band stays obstacle, on the safe side: 0.885 there.
+    EXPECT_GE(s.floorRecall3m(), name == "ramp_too_steep" ? 0.85 : 0.95) << name;
     if (has_ramp)
     {
       EXPECT_GE(s.classes[2].recall(), 0.8) << name;  // 1:12 or steeper (fig59-62: 6 deg)

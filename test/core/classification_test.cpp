@@ -352,6 +352,28 @@ TEST(Classifier, LayoutCellZeroIsThePlusXPlusYCorner)
     EXPECT_NO_THROW(out.layer(name)) << name;
 }
 
+TEST(Classifier, RampBorderSitsAtTheFoot)
+{
+  // The 0.6 m mean sees a 7 deg ramp from 9 cm before its foot on (its slope there passes ramp_slope_min):
+  // the border goes back to the foot. Floor up to a cell before it is floor, the ramp from a cell after it ramp.
+  FloorClassifier classifier(defaultParams());
+  const double slope = 7.0 * M_PI / 180.0;
+  const Eigen::MatrixXf map = test::sampleHeightMap(
+      classifier.params().grid, [&](double x, double) { return x > 1.5 ? (x - 1.5) * std::tan(slope) : 0.0; });
+  const ClassifiedGrid& out = classifier.classifyElevation(map);
+  EXPECT_GT(fractionOf(out, FloorClass::kFloor, [](double x, double y) { return x < 1.48 && std::fabs(y) < 1.4; }),
+            0.99);
+  EXPECT_GT(fractionOf(out, FloorClass::kRamp,
+                       [](double x, double y) { return x > 1.52 && x < 1.8 && std::fabs(y) < 1.4; }),
+            0.99);
+  // A ramp too steep to take keeps the band: obstacle a little early is the safe side.
+  const double steep = 12.0 * M_PI / 180.0;
+  const Eigen::MatrixXf steep_map = test::sampleHeightMap(
+      classifier.params().grid, [&](double x, double) { return x > 1.5 ? (x - 1.5) * std::tan(steep) : 0.0; });
+  const ClassifiedGrid& steep_out = classifier.classifyElevation(steep_map);
+  EXPECT_EQ(classAt(steep_out, 1.45, 0.0), FloorClass::kObstacle);
+}
+
 TEST(Classifier, AdaRampIsRampWithSlopeAndDirection)
 {
   FloorClassifier classifier(defaultParams());

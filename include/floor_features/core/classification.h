@@ -217,6 +217,7 @@ private:
   void guardEdges(const ViewModel& view);
   int rampOpeningRadius() const;
   void openMask(int radius);  // binary opening of mask_ in place
+  void peelRampBorders();     // ramp candidates in mask_ blurred from the floor beside them back to floor
   void countClasses();
 
   ClassifierParams params_;
@@ -270,6 +271,7 @@ private:
   classification::SmoothingScratch smoothing_;
   classification::BoxSums box_sums_;  // heights [m] and cell counts of the floor that counts, per stage
   classification::BoxSumsOf<int> mask_counts_;  // set cells of the ramp mask's opening
+  std::vector<float> ramp_slopes_;  // 2 x cells: the ramp regions' slopes, then half their medians
   std::vector<double> region_sum_;    // per region
   std::vector<double> region_ref_;
   std::vector<int> region_n_;
