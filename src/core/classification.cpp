@@ -304,8 +304,7 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
   for (int u = 0; u < depth.width; ++u)
   {
     const float xu = (static_cast<float>(u) - cx) * inv_fx;
-    const Eigen::Vector3f ray_u = rotation.col(0) * xu;
-    column_rays_[static_cast<std::size_t>(u)] = { xu * xu, ray_u.x(), ray_u.y(), ray_u.z() };
+    column_rays_[static_cast<std::size_t>(u)] = { rotation.col(0) * xu, xu * xu };
   }
   const ColumnRay* columns = column_rays_.data();
   // A pixel's base point is z * (ray_u + ray_v) + t, with the column and row parts of the rotated ray.
@@ -334,7 +333,7 @@ void FloorClassifier::accumulateDepth(const DepthImageView& depth, const CameraI
     const float range2 = z * z * (row.q_v + column.xu2);
     if (range2 < min_range2 || range2 > max_range2)
       return;
-    const Eigen::Vector3f p = z * (Eigen::Vector3f(column.x, column.y, column.z) + row.ray_v) + translation;
+    const Eigen::Vector3f p = z * (column.ray_u + row.ray_v) + translation;
     if (p.z() > max_height)
       return;
     const int i = locate.index(p.x(), p.y());

@@ -316,7 +316,8 @@ void floorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, in
     }
   Sum* prefix_a = scratch.row_prefix_a.data();  // (cols + 1) x rows
   Sum* prefix_b = scratch.row_prefix_b.data();
-  // `Add` adds to out_a/out_b instead of writing them (the second legs' two orders share one sum and count).
+  // With `add` std::true_type it adds to out_a/out_b instead of writing them (the second legs' two orders
+  // share one sum and count).
   auto across_rows = [&](auto add, const Sum* a, const Sum* b, Sum* out_a, Sum* out_b)
   {
     std::fill(prefix_a, prefix_a + rows, Sum(0));

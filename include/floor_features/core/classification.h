@@ -257,10 +257,11 @@ private:
   }
   std::vector<CellSums> sums_;      // per cell
   double highest_m_ = -1.0;         // the height map's highest cell [m] (-1: none)
-  /// Per image column u: xu^2 and the rotated column part of the ray, xu R.col(0), with xu = (u - cx) / fx.
+  /// Per image column u: the rotated column part of the ray, xu R.col(0), and xu^2, with xu = (u - cx) / fx.
   struct ColumnRay
   {
-    float xu2, x, y, z;
+    Eigen::Vector3f ray_u;
+    float xu2;
   };
   std::vector<ColumnRay> column_rays_;  // sized on the first frame of a width
   Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
