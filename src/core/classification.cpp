@@ -1073,8 +1073,7 @@ void FloorClassifier::openMask(int radius)
   // Binary opening (erosion, then dilation inside the original mask) with a (2 radius + 1)^2 square, by
   // integral images; cells outside the grid count as set, so the grid's border erodes nothing.
   std::uint8_t* mask = mask_.data();
-  auto build = [&](int bit)
-  { mask_counts_.build([&](int i, int&, int& weight) { weight = (mask[i] >> bit) & 1; }); };
+  auto build = [&](int bit) { mask_counts_.build([&](int i, int&, int& weight) { weight = (mask[i] >> bit) & 1; }); };
   auto box = [&](int r, int c, int& area)
   {
     const int r0 = std::max(0, r - radius), r1 = std::min(rows_, r + radius + 1);
@@ -1381,8 +1380,7 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
         continue;
       // The floor the object stands on: before it on the ray, leaving out its own top (a box's top is floor
       // to the classifier until its region is judged).
-      const double floor_m =
-          floor_on(ray, s_m - 1.0, s_m - 0.5 * resolution, h[j] - params_.bump_min_height_m);
+      const double floor_m = floor_on(ray, s_m - 1.0, s_m - 0.5 * resolution, h[j] - params_.bump_min_height_m);
       if (h[j] - floor_m > params_.bump_max_height_m || low_blocker_explains(ray, source.z(), s_m, floor_m))
         return true;
     }

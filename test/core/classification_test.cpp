@@ -363,9 +363,9 @@ TEST(Classifier, RampBorderSitsAtTheFoot)
   const ClassifiedGrid& out = classifier.classifyElevation(map);
   EXPECT_GT(fractionOf(out, FloorClass::kFloor, [](double x, double y) { return x < 1.48 && std::fabs(y) < 1.4; }),
             0.99);
-  EXPECT_GT(fractionOf(out, FloorClass::kRamp,
-                       [](double x, double y) { return x > 1.52 && x < 1.8 && std::fabs(y) < 1.4; }),
-            0.99);
+  EXPECT_GT(
+      fractionOf(out, FloorClass::kRamp, [](double x, double y) { return x > 1.52 && x < 1.8 && std::fabs(y) < 1.4; }),
+      0.99);
   // A ramp too steep to take keeps the band: obstacle a little early is the safe side.
   const double steep = 12.0 * M_PI / 180.0;
   const Eigen::MatrixXf steep_map = test::sampleHeightMap(

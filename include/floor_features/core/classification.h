@@ -255,8 +255,8 @@ private:
     s.z2 += z_m * z_m;
     ++s.count;
   }
-  std::vector<CellSums> sums_;      // per cell
-  double highest_m_ = -1.0;         // the height map's highest cell [m] (-1: none)
+  std::vector<CellSums> sums_;  // per cell
+  double highest_m_ = -1.0;     // the height map's highest cell [m] (-1: none)
   /// Per image column u: the rotated column part of the ray, xu R.col(0), and xu^2, with xu = (u - cx) / fx.
   struct ColumnRay
   {
@@ -264,16 +264,16 @@ private:
     float xu2;
   };
   std::vector<ColumnRay> column_rays_;  // sized on the first frame of a width
-  Eigen::MatrixXf bump_threshold_;  // per-cell bump gradient threshold [m]
-  Eigen::MatrixXf cell_sigma_;      // predicted noise of a cell's mean height [m] (0: no model)
-  std::vector<int> scratch_a_;      // cell lists, queues, labels
+  Eigen::MatrixXf bump_threshold_;      // per-cell bump gradient threshold [m]
+  Eigen::MatrixXf cell_sigma_;          // predicted noise of a cell's mean height [m] (0: no model)
+  std::vector<int> scratch_a_;          // cell lists, queues, labels
   std::vector<int> scratch_b_;
   std::vector<int> scratch_c_;
   classification::SmoothingScratch smoothing_;
-  classification::BoxSums box_sums_;  // heights [m] and cell counts of the floor that counts, per stage
+  classification::BoxSums box_sums_;            // heights [m] and cell counts of the floor that counts, per stage
   classification::BoxSumsOf<int> mask_counts_;  // set cells of the ramp mask's opening
-  std::vector<float> ramp_slopes_;  // 2 x cells: the ramp regions' slopes, then half their medians
-  std::vector<double> region_sum_;    // per region
+  std::vector<float> ramp_slopes_;              // 2 x cells: the ramp regions' slopes, then half their medians
+  std::vector<double> region_sum_;              // per region
   std::vector<double> region_ref_;
   std::vector<int> region_n_;
   std::vector<int> region_nref_;

@@ -49,7 +49,7 @@ struct SmoothingScratch
   std::vector<Sum> row_sum, row_count, col_sum, col_count;  // first legs
   std::vector<Sum> prefix_sum, prefix_count;
   std::vector<std::uint8_t> passable;
-  std::vector<int> run_begin, run_end;       // along rows
+  std::vector<int> run_begin, run_end;          // along rows
   std::vector<Sum> row_prefix_a, row_prefix_b;  // prefix sums along rows, (cols + 1) x rows
   std::vector<Sum> value, weight;
   std::vector<Sum> total_sum, total_count;  // second legs, both orders added
