@@ -2,6 +2,8 @@
 // refusals. PCL (plane fit) stays in this file.
 #include "floor_features/core/calibration.h"
 
+#include "calibration_internal.h"
+
 #include <pcl/common/centroid.h>
 #include <pcl/common/eigen.h>
 #include <pcl/point_cloud.h>
@@ -9,30 +11,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numeric>
 #include <sstream>
 
 namespace floor_features
 {
-namespace
+namespace calibration_detail
 {
-constexpr double kHalfPi = 1.5707963267948966;
-constexpr double kRadToDeg = 57.29577951308232;
-
-std::string degrees(double rad)
-{
-  std::ostringstream out;
-  out.precision(3);
-  out << rad * kRadToDeg << " deg";
-  return out.str();
-}
-
-struct PlaneFit
-{
-  bool ok = false;
-  Plane plane;
-};
-
 double median(std::vector<double> values)
 {
   if (values.empty())
@@ -71,15 +57,8 @@ PlaneFit fitPlaneLeastSquares(const std::vector<Eigen::Vector3f>& points)
   return planeThrough(normal, centroid.head<3>());
 }
 
-double noiseSigma(const CalibrationParams& params, float z)
-{
-  const double range = params.range_noise_coeff_per_m * static_cast<double>(z) * static_cast<double>(z);
-  return std::sqrt(params.min_noise_sigma_m * params.min_noise_sigma_m + range * range);
-}
-
-// Weighted least squares (weights 1/sigma(z)^2): a depth camera's far points are much noisier than its near
-// ones, and the plain fit lets them dominate. Eigen decomposition with PCL.
-PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const CalibrationParams& params)
+// Weighted least squares, Eigen decomposition with PCL.
+PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const std::vector<double>& weights)
 {
   if (points.size() < 3)
     return PlaneFit();
@@ -88,11 +67,10 @@ PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const Cali
   double w_sum = 0.0;
   Eigen::Vector3d s1 = Eigen::Vector3d::Zero();
   Eigen::Matrix3d s2 = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3f& p : points)
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
-    const double sigma = noiseSigma(params, p.z());
-    const double w = 1.0 / (sigma * sigma);
-    const Eigen::Vector3d q = p.cast<double>() - shift;
+    const double w = weights.empty() ? 1.0 : weights[i];
+    const Eigen::Vector3d q = points[i].cast<double>() - shift;
     w_sum += w;
     s1 += w * q;
     s2 += w * q * q.transpose();
@@ -107,19 +85,118 @@ PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const Cali
   return planeThrough(normal, mean + shift);
 }
 
-/// Steps 1-4 of one frame, and the plane found from them.
-struct FrameResult
+bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, DepthNoiseModel& model)
 {
-  bool ok = false;
-  std::string reason;
-  std::vector<Eigen::Vector3f> roi_points;     ///< valid ROI points
-  std::vector<Eigen::Vector3f> thesis_points;  ///< step 4's selection
-  std::vector<Eigen::Vector3f> floor_points;   ///< after the refinement
-  Plane thesis_plane;
-  Plane plane;
-  double angle_estimate_rad = 0.0;
-  double height_estimate_m = 0.0;
-};
+  // A point's depth error is its distance to the plane along its ray: e_z = r · z / |n·p|.
+  struct Error
+  {
+    float z;
+    float e;
+  };
+  std::vector<Error> errors;
+  errors.reserve(points.size());
+  for (const Eigen::Vector3f& p : points)
+  {
+    const double np = std::fabs(plane.normal.dot(p.cast<double>()));
+    if (!(np > 1e-3) || !(p.z() > 0.0f))
+      continue;
+    const double r = plane.signedDistance(p.cast<double>());
+    errors.push_back({ p.z(), static_cast<float>(std::fabs(r) * p.z() / np) });
+  }
+  constexpr std::size_t kMinBand = 200;  // points for one band's robust spread
+  if (errors.size() < kMinBand)
+    return false;
+  std::sort(errors.begin(), errors.end(), [](const Error& l, const Error& r) { return l.z < r.z; });
+  // Bands of equal count (at most 12), each its median depth and 1.4826·MAD (the errors' median is ~0).
+  const std::size_t bands = std::min<std::size_t>(12, errors.size() / kMinBand);
+  std::vector<double> z2, sigma, count;
+  for (std::size_t b = 0; b < bands; ++b)
+  {
+    const std::size_t begin = errors.size() * b / bands, end = errors.size() * (b + 1) / bands;
+    std::vector<double> e;
+    e.reserve(end - begin);
+    for (std::size_t i = begin; i < end; ++i)
+      e.push_back(errors[i].e);
+    const double z = errors[(begin + end) / 2].z;
+    z2.push_back(z * z);
+    sigma.push_back(1.4826 * median(std::move(e)));
+    count.push_back(static_cast<double>(end - begin));
+  }
+  // sigma = a + b z², weighted by the band counts, a and b >= 0.
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < z2.size(); ++i)
+  {
+    sw += count[i];
+    sx += count[i] * z2[i];
+    sy += count[i] * sigma[i];
+    sxx += count[i] * z2[i] * z2[i];
+    sxy += count[i] * z2[i] * sigma[i];
+  }
+  const double det = sw * sxx - sx * sx;
+  const double spread_z2 = z2.back() - z2.front();
+  double a = 0.0, b = sxy / std::max(sxx, 1e-12);  // through the origin: b only
+  bool both = false;
+  if (bands >= 3 && spread_z2 > 0.25 * z2.back() && det > 1e-12)
+  {
+    const double b2 = (sw * sxy - sx * sy) / det;
+    const double a2 = (sy - b2 * sx) / sw;
+    if (a2 >= 0.0 && b2 >= 0.0)
+    {
+      a = a2;
+      b = b2;
+      both = true;
+    }
+    else if (b2 < 0.0)  // flat in range (time of flight): a only
+    {
+      a = sy / sw;
+      b = 0.0;
+      both = true;
+    }
+  }
+  model.a_m = a;
+  model.b_per_m = b;
+  model.measured = true;
+  model.min_range_m = errors.front().z;
+  model.max_range_m = errors.back().z;
+  model.samples = errors.size();
+  return both;
+}
+
+}  // namespace calibration_detail
+
+namespace
+{
+using namespace calibration_detail;
+constexpr double kHalfPi = 1.5707963267948966;
+constexpr double kRadToDeg = 57.29577951308232;
+
+std::string degrees(double rad)
+{
+  std::ostringstream out;
+  out.precision(3);
+  out << rad * kRadToDeg << " deg";
+  return out.str();
+}
+
+double noiseSigma(const CalibrationParams& params, float z)
+{
+  const double range = params.range_noise_coeff_per_m * static_cast<double>(z) * static_cast<double>(z);
+  return std::sqrt(params.min_noise_sigma_m * params.min_noise_sigma_m + range * range);
+}
+
+// Weighted least squares (weights 1/sigma(z)^2): a depth camera's far points are much noisier than its near
+// ones, and the plain fit lets them dominate.
+PlaneFit fitPlaneWeightedByRange(const std::vector<Eigen::Vector3f>& points, const CalibrationParams& params)
+{
+  std::vector<double> weights;
+  weights.reserve(points.size());
+  for (const Eigen::Vector3f& p : points)
+  {
+    const double sigma = noiseSigma(params, p.z());
+    weights.push_back(1.0 / (sigma * sigma));
+  }
+  return fitPlaneWeighted(points, weights);
+}
 
 // The ROI points near the plane, then the weighted fit through them, until the selection settles.
 PlaneFit refine(const std::vector<Eigen::Vector3f>& roi, const Plane& start, const CalibrationParams& params,
@@ -150,7 +227,7 @@ PlaneFit refine(const std::vector<Eigen::Vector3f>& roi, const Plane& start, con
     }
     if (params.refine_iterations <= 0)
       break;
-    const PlaneFit next = fitPlaneWeighted(inliers, params);
+    const PlaneFit next = fitPlaneWeightedByRange(inliers, params);
     if (!next.ok)
       return next;
     const double change =
@@ -336,6 +413,8 @@ FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& p
                     ", " + std::to_string(cloud.points.size()) + " points): the slope step needs image rows";
     return result;
   }
+  if (params.floor_mode == FloorModeChoice::kNearestSurface)
+    return searchFloor(cloud, params);
   // Step 1: region of interest.
   const int col_begin = std::max(0, static_cast<int>(std::floor(params.roi_col_begin * cloud.width)));
   const int col_end = std::min(cloud.width, static_cast<int>(std::ceil(params.roi_col_end * cloud.width)));
@@ -453,8 +532,18 @@ std::string CalibrationParams::validate() const
     why << "max_rms_m must be positive (" << max_rms_m << " m); ";
   if (!(min_height_m >= 0.0 && min_height_m < max_height_m))
     why << "heights must satisfy 0 <= min < max (" << min_height_m << ".." << max_height_m << " m); ";
-  if (!(min_pitch_rad >= 0.0 && min_pitch_rad < max_pitch_rad && max_pitch_rad <= kHalfPi))
-    why << "pitch range must satisfy 0 <= min < max <= 90 deg; ";
+  if (!(min_pitch_rad >= -0.5 * kHalfPi && min_pitch_rad < max_pitch_rad && max_pitch_rad <= kHalfPi))
+    why << "pitch range must satisfy -45 deg <= min < max <= 90 deg; ";
+  if (normal_sample_columns < 16 || dense_sample_columns < 16 || !(normal_bin_rad > 0.0 && normal_bin_rad < 0.5) ||
+      max_surfaces < 1 || !(surface_normal_tolerance_rad > 0.0) || !(block_gate_sigmas > 0.0))
+    why << "the surface search needs >= 16 sample columns, a normal bin in (0, 0.5) rad, >= 1 surface and positive "
+           "tolerances; ";
+  if (!(platform_margin_m >= 0.0) || !(max_normal_disagreement_rad > 0.0) ||
+      !(max_below_fraction >= 0.0 && max_below_fraction <= 1.0) || !(below_margin_m > 0.0))
+    why << "platform_margin_m >= 0, max_normal_disagreement_rad > 0, max_below_fraction in 0..1, below_margin_m > 0; ";
+  if (!(max_noise_a_m > 0.0) || !(max_noise_b_per_m > 0.0) || !(expected_height_m >= 0.0) ||
+      !(max_height_change_m > 0.0))
+    why << "noise limits and max_height_change_m must be positive, expected_height_m >= 0; ";
   if (!(max_abs_roll_rad > 0.0) || !(max_angle_disagreement_rad > 0.0))
     why << "roll and angle-disagreement limits must be positive; ";
   if (verify_slope_rows < 1 || min_smooth_constant < 1)
@@ -534,6 +623,8 @@ bool FloorCalibrator::addFrame(const OrganizedCloud& cloud, std::string* why)
   thesis_points_.insert(thesis_points_.end(), frame.thesis_points.begin(), frame.thesis_points.end());
   angle_estimates_rad_.push_back(frame.angle_estimate_rad);
   height_estimates_m_.push_back(frame.height_estimate_m);
+  below_fractions_.push_back(frame.below_fraction);
+  nearest_floors_m_.push_back(frame.nearest_floor_m);
   ++frames_;
   if (why)
     why->clear();
@@ -552,6 +643,8 @@ void FloorCalibrator::reset()
   thesis_points_.clear();
   angle_estimates_rad_.clear();
   height_estimates_m_.clear();
+  below_fractions_.clear();
+  nearest_floors_m_.clear();
   roi_valid_points_ = 0;
   frames_ = 0;
   last_refusal_.clear();
@@ -574,22 +667,33 @@ CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) co
   result.height_estimate_m = median(height_estimates_m_);
   // One plane through the floor of all frames (the thesis: 6.06 -> 5.12 mm with many snapshots), refined again.
   std::vector<Eigen::Vector3f> floor;
-  const PlaneFit joint = fitPlaneWeighted(floor_points_, params_);
-  if (!joint.ok)
-    return refuse("no plane through the floor points");
-  const PlaneFit fit = refine(roi_points_, joint.plane, params_, floor);
-  if (!fit.ok)
-    return refuse("the refined plane fit failed");
+  if (params_.floor_mode == FloorModeChoice::kNearestSurface)
+  {
+    // Each frame chose and cut its own floor; the ROI's other points are not gated in again (a ramp's start).
+    if (!fitFloorPoints(floor_points_, params_, result.plane, result.noise, floor))
+      return refuse("no plane through the floor points");
+    result.below_fraction = median(below_fractions_);
+    result.nearest_floor_m = median(nearest_floors_m_);
+  }
+  else
+  {
+    const PlaneFit joint = fitPlaneWeightedByRange(floor_points_, params_);
+    if (!joint.ok)
+      return refuse("no plane through the floor points");
+    const PlaneFit fit = refine(roi_points_, joint.plane, params_, floor);
+    if (!fit.ok)
+      return refuse("the refined plane fit failed");
+    result.plane = fit.plane;
+  }
 
-  result.plane = fit.plane;
-  result.pitch_rad = pitchFromPlane(fit.plane);
-  result.roll_rad = rollFromPlane(fit.plane);
-  result.height_m = fit.plane.d;
+  result.pitch_rad = pitchFromPlane(result.plane);
+  result.roll_rad = rollFromPlane(result.plane);
+  result.height_m = result.plane.d;
   result.floor_points = floor.size();
   result.roi_points = roi_points_.size();
   result.inlier_fraction =
       roi_points_.empty() ? 0.0 : static_cast<double>(floor.size()) / static_cast<double>(roi_points_.size());
-  result.rms_m = rmsToPlane(floor, fit.plane);
+  result.rms_m = rmsToPlane(floor, result.plane);
 
   if (diagnostics)
   {
@@ -619,6 +723,16 @@ CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) co
   else if (std::fabs(result.roll_rad) > params_.max_abs_roll_rad)
     why << "implausible roll " << degrees(result.roll_rad) << " (allowed +-" << degrees(params_.max_abs_roll_rad)
         << ")";
+  else if (params_.floor_mode == FloorModeChoice::kNearestSurface &&
+           (result.noise.a_m > params_.max_noise_a_m || result.noise.b_per_m > params_.max_noise_b_per_m))
+    why << "the floor is too rough for any depth camera's noise: measured sigma_z = " << result.noise.a_m * 1000.0
+        << " mm + " << result.noise.b_per_m * 1000.0 << " mm/m2 * z^2 (allowed " << params_.max_noise_a_m * 1000.0
+        << " mm + " << params_.max_noise_b_per_m * 1000.0 << " mm/m2 * z^2): not one plane";
+  else if (params_.expected_height_m > 0.0 &&
+           std::fabs(result.height_m - params_.expected_height_m) > params_.max_height_change_m)
+    why << "the floor found is " << result.height_m << " m below the camera, the saved calibration says "
+        << params_.expected_height_m << " m (more than " << params_.max_height_change_m
+        << " m apart): the camera moved, or this is not the floor";
   if (!why.str().empty())
     return refuse(why.str());
   result.ok = true;

@@ -133,6 +133,28 @@ bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* er
                                                            : optional("angle_estimate_deg", 0.0) * kDegToRad;
     loaded.height_estimate_m = optional("height_estimate_m", 0.0);
     loaded.stamp_s = optional("stamp_s", 0.0);
+    // The noise measured on the floor; files without it keep the Kinect v1 default (DepthNoiseModel).
+    const YAML::Node noise = root["noise"];
+    if (noise && noise.IsMap())
+    {
+      DepthNoiseModel& model = loaded.noise;
+      auto value = [&noise](const char* key, double fallback)
+      {
+        const YAML::Node node = noise[key];
+        return node && !node.IsNull() ? node.as<double>() : fallback;
+      };
+      model.a_m = value("a_m", model.a_m);
+      model.b_per_m = value("b_per_m", model.b_per_m);
+      model.quantisation_per_m = value("quantisation_per_m", 0.0);
+      model.min_range_m = value("min_range_m", 0.0);
+      model.max_range_m = value("max_range_m", 0.0);
+      const double samples = value("samples", 0.0);
+      if (!(model.a_m >= 0.0 && model.a_m < 1.0) || !(model.b_per_m >= 0.0 && model.b_per_m < 1.0) ||
+          !(model.quantisation_per_m >= 0.0 && model.quantisation_per_m < 1.0) || !(samples >= 0.0 && samples <= 1e12))
+        throw YAML::Exception(YAML::Mark::null_mark(), "'noise' needs a_m, b_per_m, quantisation_per_m in [0, 1)");
+      model.samples = static_cast<std::size_t>(samples);
+      model.measured = true;
+    }
     result = loaded;
     return true;
   }
@@ -170,6 +192,19 @@ bool saveCalibrationYaml(const std::string& path, const CalibrationResult& resul
   out << YAML::Key << "angle_estimate_rad" << YAML::Value << result.angle_estimate_rad;
   out << YAML::Key << "height_estimate_m" << YAML::Value << result.height_estimate_m;
   out << YAML::Key << "stamp_s" << YAML::Value << result.stamp_s;
+  if (result.noise.measured)
+  {
+    const DepthNoiseModel& noise = result.noise;
+    out << YAML::Key << "noise" << YAML::Comment("sigma_z(z) = a_m + b_per_m * z^2 [m], measured on the floor");
+    out << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "a_m" << YAML::Value << noise.a_m;
+    out << YAML::Key << "b_per_m" << YAML::Value << noise.b_per_m;
+    out << YAML::Key << "quantisation_per_m" << YAML::Value << noise.quantisation_per_m;
+    out << YAML::Key << "min_range_m" << YAML::Value << noise.min_range_m;
+    out << YAML::Key << "max_range_m" << YAML::Value << noise.max_range_m;
+    out << YAML::Key << "samples" << YAML::Value << noise.samples;
+    out << YAML::EndMap;
+  }
   out << YAML::EndMap;
   if (!out.good())
   {
@@ -241,6 +276,15 @@ std::string calibrationToJson(const CalibrationResult& result)
   out << "  \"frames\": " << result.frames << ",\n";
   out << "  \"angle_estimate_deg\": " << number(result.angle_estimate_rad * kRadToDeg) << ",\n";
   out << "  \"height_estimate_m\": " << number(result.height_estimate_m) << ",\n";
+  if (result.noise.measured)  // sigma_z(z) = a_m + b_per_m * z^2 [m], measured on the floor
+    out << "  \"noise\": {\"a_m\": " << number(result.noise.a_m) << ", \"b_per_m\": " << number(result.noise.b_per_m)
+        << ", \"quantisation_per_m\": " << number(result.noise.quantisation_per_m)
+        << ", \"min_range_m\": " << number(result.noise.min_range_m)
+        << ", \"max_range_m\": " << number(result.noise.max_range_m) << ", \"samples\": " << result.noise.samples
+        << "},\n";
+  if (result.nearest_floor_m > 0.0)
+    out << "  \"nearest_floor_m\": " << number(result.nearest_floor_m)
+        << ",\n  \"below_fraction\": " << number(result.below_fraction) << ",\n";
   out << "  \"stamp_s\": " << number(result.stamp_s) << "\n";
   out << "}\n";
   return out.str();

@@ -346,14 +346,17 @@ TEST(RefusalTest, WallOnlyView)
   EXPECT_FALSE(result.reason.empty());
 }
 
-TEST(RefusalTest, FloorNearerThanTheSensorSees)
+TEST(RefusalTest, FloorNearerThanTheSensorSeesIsRightOrRefused)
 {
   SyntheticNoise kinect_v1;
   kinect_v1.min_range_m = 0.5;
   const SyntheticFrame frame = test::renderScene(makeCamera(70.0, 0.0, 0.4), SyntheticScene(), kinect_v1);
   const CalibrationResult result = calibrate(frame.cloud);
-  EXPECT_FALSE(result.ok);
-  EXPECT_FALSE(result.reason.empty());
+  // Only the top rows see floor within range: right (from those rows), or refused with a reason.
+  if (result.ok)
+    expectPlaneNear(result, makeCamera(70.0, 0.0, 0.4).floorPlane(), 0.5 * kDeg, 0.005, "floor at the top rows");
+  else
+    EXPECT_FALSE(result.reason.empty());
 }
 
 TEST(RefusalTest, AllNaNFrame)
@@ -474,7 +477,9 @@ TEST(CalibrationTest, DiagnosticsAndTable4)
   const SyntheticCamera camera = makeCamera(52.0, 0.0, 1.0);
   const SyntheticFrame frame = test::renderScene(camera, SyntheticScene(), SyntheticNoise());
   CalibrationDiagnostics diagnostics;
-  const CalibrationResult result = calibrate(frame.cloud, CalibrationParams(), &diagnostics);
+  CalibrationParams thesis_roi;  // the thesis's table is about its own region of interest and steps 3-4
+  thesis_roi.floor_mode = FloorModeChoice::kLowestWellPopulated;
+  const CalibrationResult result = calibrate(frame.cloud, thesis_roi, &diagnostics);
   ASSERT_TRUE(result.ok) << result.reason;
   EXPECT_EQ(diagnostics.floor_points.size(), result.floor_points);
   EXPECT_EQ(diagnostics.roi_points.size(), result.roi_points);

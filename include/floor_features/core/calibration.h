@@ -18,12 +18,31 @@ enum class FloorModeChoice
 {
   kFullest,              ///< the thesis: one baseline, the fullest height bin (can pick a stair tread or a table top)
   kLowestWellPopulated,  ///< the lowest surface with a well-populated height mode whose plane agrees with step 3
+  /// Any camera and mount (the default): planar surfaces from local normals over the whole image, the floor the
+  /// one nearest the robot (the bottom of the view), judged against the noise measured on it.
+  kNearestSurface,
+};
+
+/// A depth camera's noise along the optical axis, measured from the floor's residuals during calibration:
+/// sigma_z(z) = a + b·z² [m] (structured light and active stereo: b dominates; time of flight: a dominates).
+struct DepthNoiseModel
+{
+  double a_m = 0.0;                 ///< range-independent part [m]
+  double b_per_m = 1.6e-3;          ///< range-squared part [1/m] (Kinect v1: 1.6e-3, the default for files without it)
+  double quantisation_per_m = 0.0;  ///< depth step = q·z² where the disparity steps are visible, else 0 [1/m]
+  bool measured = false;            ///< false: the Kinect v1 default above
+  double min_range_m = 0.0;         ///< ranges of the floor points it was fitted on [m]
+  double max_range_m = 0.0;
+  std::size_t samples = 0;  ///< floor points it was fitted on
+
+  double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
 };
 
 /// Every constant of the method, with the thesis's value as default. SI units (angles in radians).
 struct CalibrationParams
 {
-  // Step 1: region of interest, as fractions of the image (thesis: columns 1/4..3/4, rows 1/4..1).
+  // Step 1: region of interest, as fractions of the image (thesis: columns 1/4..3/4, rows 1/4..1). The thesis's
+  // modes only; kNearestSurface looks at every pixel below the horizon of the plane it tests.
   double roi_col_begin = 0.25;
   double roi_col_end = 0.75;
   double roi_row_begin = 0.25;
@@ -38,7 +57,7 @@ struct CalibrationParams
   // Beyond the thesis, step 4: which height mode is the floor. Everything horizontal the camera sees above
   // the floor (treads, box and table tops) stands on it, so the floor is the lowest horizontal surface
   // with a real population; the thesis's fullest bin is kept as kFullest.
-  FloorModeChoice floor_mode = FloorModeChoice::kLowestWellPopulated;
+  FloorModeChoice floor_mode = FloorModeChoice::kNearestSurface;
   double min_mode_fraction = 0.2;  ///< a height mode (3 bins) counts at this fraction of the fullest one
 
   // Beyond the thesis, after step 5: re-select the floor as the ROI points near the fitted plane and refit,
@@ -60,13 +79,35 @@ struct CalibrationParams
   int min_smooth_constant = 12;                    ///< the retries stop below this baseline [rows]
   double parallel_tolerance_rad = 0.035;           ///< planes this close in tilt are parallel surfaces (2 deg)
 
+  // kNearestSurface: surfaces from local normals, the floor nearest the robot, the noise measured on it.
+  int normal_sample_columns = 160;             ///< local normals on a grid this many samples wide (any resolution)
+  int dense_sample_columns = 320;              ///< the plane fits use the points on a grid this wide
+  double normal_bin_rad = 0.035;               ///< bins of the pitch/roll histogram of the local normals (2 deg)
+  int max_surfaces = 8;                        ///< planar surfaces tested per frame
+  double surface_normal_tolerance_rad = 0.17;  ///< a sample belongs to a surface's height histogram within 10 deg
+  double block_gate_sigmas = 3.0;  ///< an image block whose mean residual exceeds this many of its sigmas is
+                                   ///< not the floor (a ramp's start, a mat): it neither tilts nor lifts it
+  double platform_margin_m = 0.3;  ///< a lower parallel surface seen this much nearer than the chosen one, or
+                                   ///< less farther, is the floor around a box or table top [m]
+  double max_normal_disagreement_rad = 0.087;  ///< mean local normal of the floor vs its plane (5 deg)
+  double max_below_fraction = 0.4;             ///< points of the view below the floor (holes, a lower level), at most
+  double below_margin_m = 0.05;                ///< a point this far below the floor (or 4 noise sigmas) is below it [m]
+  /// A floor whose measured noise is beyond these is not one plane (real cameras, lens distortion included, stay
+  /// well inside: Kinect v1 1.6e-3, D4xx 2-5e-3, an uncorrected Kinect v2 ~13e-3 1/m) [m], [1/m].
+  double max_noise_a_m = 0.03;
+  double max_noise_b_per_m = 0.025;
+  double expected_height_m = 0.0;     ///< a saved calibration's height; > 0: a new floor must be near it [m]
+  double max_height_change_m = 0.15;  ///< how near [m]
+
   // Beyond the thesis: refusal thresholds.
   std::size_t min_floor_points = 2000;  ///< floor points needed for a plane fit
   double min_inlier_fraction = 0.25;    ///< floor points / valid ROI points
-  double max_rms_m = 0.015;             ///< rms of floor points to the plane [m]
-  double min_height_m = 0.15;           ///< plausible camera heights [m]
+  /// rms of the floor points to the plane [m]: a last bound. The floor is judged against the noise measured on
+  /// it (max_noise_*): far floor seen at a grazing angle is noisy, and that is fine.
+  double max_rms_m = 0.05;
+  double min_height_m = 0.15;  ///< plausible camera heights [m]
   double max_height_m = 2.5;
-  double min_pitch_rad = 0.087;     ///< 5 deg: plausible pitch range
+  double min_pitch_rad = -0.087;    ///< -5 deg (a horizontal mount a little off): plausible pitch range
   double max_pitch_rad = 1.484;     ///< 85 deg
   double max_abs_roll_rad = 0.524;  ///< 30 deg
   double max_angle_disagreement_rad =
@@ -97,6 +138,10 @@ struct CalibrationResult
   double height_estimate_m = 0.0;
 
   double stamp_s = 0.0;  ///< when it was made (seconds since the epoch; 0 = unknown)
+
+  DepthNoiseModel noise;         ///< measured from the floor (kNearestSurface), else the default
+  double below_fraction = 0.0;   ///< points of the view below the floor plane
+  double nearest_floor_m = 0.0;  ///< nearest floor point seen, horizontally from below the camera [m]
 
   /// optical frame -> base_footprint (yaw 0; no mount offsets).
   Eigen::Isometry3d baseFromCamera(const MountOffsets& offsets = MountOffsets()) const
@@ -136,6 +181,8 @@ private:
   std::vector<Eigen::Vector3f> thesis_points_;  ///< step-4 selections, for the diagnostics
   std::vector<double> angle_estimates_rad_;
   std::vector<double> height_estimates_m_;
+  std::vector<double> below_fractions_;
+  std::vector<double> nearest_floors_m_;
   std::size_t roi_valid_points_ = 0;
   int frames_ = 0;
   std::string last_refusal_;

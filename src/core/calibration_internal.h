@@ -1,0 +1,68 @@
+// Shared by calibration.cpp (the thesis's steps, accumulation, refusals) and calibration_search.cpp (the floor
+// search for any camera and mount). Not installed: the core's own plumbing.
+#pragma once
+
+#include "floor_features/core/calibration.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace calibration_detail
+{
+struct PlaneFit
+{
+  bool ok = false;
+  Plane plane;
+};
+
+/// Steps 1-4 of one frame, and the plane found from them.
+struct FrameResult
+{
+  bool ok = false;
+  std::string reason;
+  std::vector<Eigen::Vector3f> roi_points;     ///< valid points the floor could be among
+  std::vector<Eigen::Vector3f> thesis_points;  ///< step 4's selection
+  std::vector<Eigen::Vector3f> floor_points;   ///< after the refinement
+  Plane thesis_plane;
+  Plane plane;
+  double angle_estimate_rad = 0.0;
+  double height_estimate_m = 0.0;
+  double below_fraction = 0.0;   ///< kNearestSurface: view points below the floor
+  double nearest_floor_m = 0.0;  ///< kNearestSurface: nearest floor point, horizontally [m]
+};
+
+double median(std::vector<double> values);
+/// Orients a plane through `centroid` with normal `normal` to the convention (n toward the camera at the origin).
+PlaneFit planeThrough(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid);
+/// Ordinary least squares (PCL): the thesis's step 5.
+PlaneFit fitPlaneLeastSquares(const std::vector<Eigen::Vector3f>& points);
+/// Least squares with a weight per point (1/sigma²); `weights` empty = all 1.
+PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const std::vector<double>& weights);
+
+/// sigma of a point's distance to a plane at height d [m] from the depth noise along its ray: depth noise moves
+/// a point along its ray, so far floor seen at a grazing angle moves little off its plane (sigma_z · d / z).
+inline double perpendicularSigma(const DepthNoiseModel& noise, double z_m, double d_m, double min_sigma_m)
+{
+  const double s = noise.sigmaM(z_m) * d_m / std::max(z_m, 1e-3);
+  return std::max(s, min_sigma_m);
+}
+
+/// Measures sigma_z(z) = a + b·z² from points near `plane` (robust spread of their depth errors per range band).
+/// False when the points span too little range to tell a from b; `model` then has b only (a = 0) when at least
+/// one band is usable, else stays as it was.
+bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, DepthNoiseModel& model);
+
+/// kNearestSurface on the floor points of all frames: the noise-weighted plane, the noise measured on it, the
+/// points within its gate.
+bool fitFloorPoints(const std::vector<Eigen::Vector3f>& points, const CalibrationParams& params, Plane& plane,
+                    DepthNoiseModel& noise, std::vector<Eigen::Vector3f>& inliers);
+
+/// kNearestSurface on one frame (calibration_search.cpp).
+FrameResult searchFloor(const OrganizedCloud& cloud, const CalibrationParams& params);
+
+}  // namespace calibration_detail
+}  // namespace floor_features
