@@ -281,5 +281,100 @@ TEST_F(FloorToolTest, BenchmarkPrintsMedianAndP95)
       run("benchmark " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --repeat 0").exit_code, 0);
 }
 
+// --params FILE.yaml and --set NAME=VALUE (issue 13): the nodelets' parameter names change what the tool does.
+TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
+{
+  const fs::path calib = dir_ / "calib.json";
+  ASSERT_EQ(run("calibrate " + kFrame + " " + kIntrinsics + " --json " + calib.string()).exit_code, 0);
+  const std::string classify = "classify " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() +
+                               " --map " + (dir_ / "m.yaml").string();
+  const ToolRun defaults = run(classify);
+  ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
+  EXPECT_NE(defaults.out.find("\"params\": {}"), std::string::npos) << defaults.out;
+  const double obstacles = jsonNumber(defaults.out, "obstacle");
+  ASSERT_GT(obstacles, 50.0) << defaults.out;
+
+  // An obstacle threshold just above the bump threshold: most bump edges become obstacle edges (today
+  // 516 -> 650 obstacle cells, 318 -> 119 bump cells).
+  const ToolRun raised = run(classify + " --set obstacle_gradient=0.012");
+  ASSERT_EQ(raised.exit_code, 0) << raised.err;
+  EXPECT_GT(jsonNumber(raised.out, "obstacle"), 1.1 * obstacles) << raised.out;
+  EXPECT_LT(jsonNumber(raised.out, "bump"), 0.7 * jsonNumber(defaults.out, "bump")) << raised.out;
+  EXPECT_NE(raised.out.find("\"obstacle_gradient\": 0.012"), std::string::npos) << raised.out;
+  EXPECT_NE(raised.err.find("obstacle_gradient=0.012 (default 0.035)"), std::string::npos) << raised.err;
+
+  // The same from a file as `rosparam dump` writes the whole camera namespace; --set comes after it.
+  const fs::path params = dir_ / "tuned.yaml";
+  std::ofstream(params) << "camera:\n  floor_classifier:\n    obstacle_gradient: 0.012\n    input: depth\n"
+                           "  floor_calibration:\n    obstacle_gradient_is_not_here: 1\n    max_rms: 0.001\n";
+  const ToolRun from_file = run(classify + " --params " + params.string());
+  ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
+  EXPECT_EQ(jsonNumber(from_file.out, "obstacle"), jsonNumber(raised.out, "obstacle"));
+  const ToolRun overridden = run(classify + " --params " + params.string() + " --set obstacle_gradient=0.035");
+  ASSERT_EQ(overridden.exit_code, 0) << overridden.err;
+  EXPECT_EQ(jsonNumber(overridden.out, "obstacle"), obstacles);
+  // benchmark takes them too.
+  const ToolRun bench = run("benchmark " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() +
+                            " --repeat 1 --params " + params.string());
+  EXPECT_EQ(bench.exit_code, 0) << bench.err;
+  EXPECT_NE(bench.err.find("obstacle_gradient=0.012"), std::string::npos) << bench.err;
+}
+
+TEST_F(FloorToolTest, ParamsAndSetChangeTheCalibration)
+{
+  const std::string calibrate = "calibrate " + kFrame + " " + kIntrinsics;
+  // This frame's floor has an rms of a few mm: a 1 mm limit refuses it, saying so.
+  const ToolRun tiny = run(calibrate + " --set max_rms=0.001");
+  EXPECT_EQ(tiny.exit_code, 1) << tiny.out;
+  EXPECT_NE(tiny.err.find("refused"), std::string::npos) << tiny.err;
+  EXPECT_NE(tiny.err.find("rms"), std::string::npos) << tiny.err;
+
+  // A flat file (as `rosparam dump` of the node) with that limit, and --set after it restoring the default.
+  const fs::path params = dir_ / "calibration.yaml";
+  std::ofstream(params) << "max_rms: 0.001\ncalibration_file: /tmp/none.yaml\nauto_calibrate: true\ncamera_x: 0.2\n";
+  EXPECT_EQ(run(calibrate + " --params " + params.string()).exit_code, 1);
+  const ToolRun restored = run(calibrate + " --params " + params.string() + " --set max_rms=0.012");
+  ASSERT_EQ(restored.exit_code, 0) << restored.err;
+  EXPECT_NE(restored.out.find("\"params\": {\"max_rms\": 0.012}"), std::string::npos) << restored.out;
+  // The JSON with its params is still a calibration file.
+  const fs::path calib = dir_ / "calib.json";
+  std::ofstream(calib) << restored.out;
+  EXPECT_EQ(run("classify " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --map " +
+                (dir_ / "m.yaml").string())
+                .exit_code,
+            0);
+}
+
+TEST_F(FloorToolTest, ParamsRefusedWithAMessage)
+{
+  const std::string classify =
+      "classify " + kFrame + " " + kIntrinsics + " --plane 0,-0.69,-0.72,0.715 --map " + (dir_ / "m.yaml").string();
+  struct Case
+  {
+    std::string args, message;
+  };
+  const fs::path typo = dir_ / "typo.yaml";
+  std::ofstream(typo) << "obstacle_gradiant: 0.02\n";
+  for (const Case& c : std::vector<Case> {
+           { classify + " --set obstacle_gradiant=0.02", "did you mean obstacle_gradient?" },
+           { classify + " --set obstacle_gradient=high", "must be a number" },
+           { classify + " --set obstacle_gradient=5", "outside its range" },
+           { classify + " --set max_rms=0.01", "floor_calibration parameter" },
+           { classify + " --set obstacle_gradient", "NAME=VALUE" },
+           { classify + " --params " + typo.string(), "did you mean obstacle_gradient?" },
+           { classify + " --params " + (dir_ / "missing.yaml").string(), "cannot read" },
+           // Each value in range, together invalid: validate()'s message.
+           { classify + " --set bump_gradient=0.05", "must be below obstacle_gradient" },
+           { "calibrate " + kFrame + " " + kIntrinsics + " --set min_pitch=1.2 --set max_pitch=1.0", "pitch range" },
+           { "calibrate " + kFrame + " " + kIntrinsics + " --set obstacle_gradient=0.02",
+             "floor_classifier parameter" },
+       })
+  {
+    const ToolRun r = run(c.args);
+    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace floor_features

@@ -1,6 +1,7 @@
 // floor_tool calibrate: the floor plane, pitch, roll and height of a camera from one or more frames (DESIGN.md).
 #include "commands.h"
 #include "tool_input.h"
+#include "tool_params.h"
 
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
@@ -30,6 +31,8 @@ std::vector<OptionSpec> calibrateOptions()
   };
   for (const OptionSpec& spec : inputOptionSpecs())
     specs.push_back(spec);
+  for (const OptionSpec& spec : paramOptionSpecs())
+    specs.push_back(spec);
   return specs;
 }
 
@@ -38,11 +41,14 @@ void printHelp(std::FILE* out)
   std::fprintf(
       out,
       "usage: floor_tool calibrate INPUT [INPUT...] [--json OUT] [--yaml OUT] [--intrinsics FX,FY,CX,CY] "
-      "[--depth-scale M]\n\n"
+      "[--depth-scale M]\n"
+      "       [--params FILE.yaml] [--set NAME=VALUE ...]\n\n"
       "Finds the floor (thesis appendix B, refined) in INPUT: an organized .pcd in the optical frame, or a\n"
       "16-bit depth .png/.tif/.tiff with --intrinsics. Several INPUTs of one camera pose are accumulated.\n"
       "Writes JSON with plane [a,b,c,d] (n.p + d = 0, n toward the camera, d = height), pitch_deg, roll_deg,\n"
-      "height_m, rms_mm, inlier_fraction. Exit 1 with the reason on stderr when the calibration is refused.\n\n"
+      "height_m, rms_mm, inlier_fraction (and params: those changed from the defaults). Exit 1 with the reason\n"
+      "on stderr when the calibration is refused. --params and --set take floor_calibration's parameters by their\n"
+      "ROS names and units (cfg/Calibration.cfg), e.g. --set max_rms=0.01.\n\n"
       "options:\n%s",
       optionsHelp(calibrateOptions()).c_str());
 }
@@ -94,6 +100,19 @@ int runCalibrate(const std::vector<std::string>& args)
   CalibrationParams params;
   if (parsed.has("--fullest-bin"))
     params.floor_mode = FloorModeChoice::kFullest;
+  if (!applyToolParams("calibrate", parsed, params, &error))
+  {
+    std::fprintf(stderr, "floor_tool calibrate: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  const std::string invalid = params.validate();
+  if (!invalid.empty())
+  {
+    std::fprintf(stderr, "floor_tool calibrate: invalid parameters: %s\n", invalid.c_str());
+    return kExitUsage;
+  }
+  const std::vector<ParamChange> changes = changedParams(params);
+  reportChangedParams("calibrate", changes);
   FloorCalibrator calibrator(params);
   for (const std::string& path : parsed.positional)
   {
@@ -110,7 +129,10 @@ int runCalibrate(const std::vector<std::string>& args)
   CalibrationResult result = calibrator.solve(&diagnostics);
   result.stamp_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 
-  const std::string json = calibrationToJson(result);
+  std::string json = calibrationToJson(result);
+  const std::size_t last_brace = json.rfind("\n}");
+  if (!changes.empty() && last_brace != std::string::npos)  // what it was made with, for a reproduction
+    json.insert(last_brace, ",\n  \"params\": " + changedParamsJson(changes));
   if (parsed.has("--json"))
   {
     std::ofstream out(parsed.value("--json"), std::ios::trunc);
@@ -141,9 +163,9 @@ int runCalibrate(const std::vector<std::string>& args)
   return 0;
 }
 
-const bool registered =
-    registerCommand({ "calibrate", "INPUT [INPUT...] [--json OUT] [--intrinsics ...] [--depth-scale M]",
-                      "floor plane, pitch, roll and height of the camera (thesis appendix B)", runCalibrate });
+const bool registered = registerCommand(
+    { "calibrate", "INPUT [INPUT...] [--json OUT] [--intrinsics ...] [--depth-scale M] [--params F] [--set N=V]",
+      "floor plane, pitch, roll and height of the camera (thesis appendix B)", runCalibrate });
 
 }  // namespace
 }  // namespace tool

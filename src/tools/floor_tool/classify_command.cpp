@@ -4,6 +4,7 @@
 //   benchmark INPUT --calibration CALIB.json [--repeat N]   -> median and p95 time per frame and per stage
 #include "commands.h"
 #include "tool_input.h"
+#include "tool_params.h"
 
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/core/class_map.h"
@@ -37,6 +38,8 @@ std::vector<OptionSpec> commonOptions()
     { "--resolution", true, "M", "cell edge [m] (default 0.02)" },
   };
   for (const OptionSpec& spec : inputOptionSpecs())
+    specs.push_back(spec);
+  for (const OptionSpec& spec : paramOptionSpecs())
     specs.push_back(spec);
   return specs;
 }
@@ -86,8 +89,11 @@ bool prepare(const char* command, const std::vector<std::string>& args, std::vec
   }
   if (parsed.has("--help"))
   {
-    std::printf("usage: floor_tool %s INPUT --calibration CALIB [options]\n\noptions:\n%s", command,
-                optionsHelp(specs).c_str());
+    std::printf(
+        "usage: floor_tool %s INPUT --calibration CALIB [options]\n\n--params and --set take "
+        "floor_classifier's parameters by their ROS names and units (cfg/Classifier.cfg), e.g.\n"
+        "--set obstacle_gradient=0.03.\n\noptions:\n%s",
+        command, optionsHelp(specs).c_str());
     exit_code = 0;
     return false;
   }
@@ -121,7 +127,9 @@ bool prepare(const char* command, const std::vector<std::string>& args, std::vec
     }
     job.plane = calibration.plane;
   }
-  if (!parsed.number("--resolution", job.params.grid.resolution_m, &error))
+  // --params, then --set, then --resolution (the same as --set resolution=M).
+  if (!applyToolParams(command, parsed, job.params, &error) ||
+      !parsed.number("--resolution", job.params.grid.resolution_m, &error))
   {
     std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
     return false;
@@ -129,9 +137,10 @@ bool prepare(const char* command, const std::vector<std::string>& args, std::vec
   const std::string why = job.params.validate();
   if (!why.empty())
   {
-    std::fprintf(stderr, "floor_tool %s: %s\n", command, why.c_str());
+    std::fprintf(stderr, "floor_tool %s: invalid parameters: %s\n", command, why.c_str());
     return false;
   }
+  reportChangedParams(command, changedParams(job.params));
   if (!loadToolInput(parsed.positional[0], parsed, job.input, &error))
   {
     std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
@@ -184,8 +193,9 @@ int runClassify(const std::vector<std::string>& args)
   std::printf("  \"cells\": {");
   for (int k = 0; k < kNumFloorClasses; ++k)
     std::printf("%s\"%s\": %d", k ? ", " : "", floorClassName(static_cast<FloorClass>(k)), grid.class_counts[k]);
+  std::printf("},\n  \"params\": %s", changedParamsJson(changedParams(job.params)).c_str());
   std::printf(
-      "},\n  \"times_ms\": {\"height_map\": %.3f, \"fill\": %.3f, \"gradient\": %.3f, \"smooth\": %.3f, "
+      ",\n  \"times_ms\": {\"height_map\": %.3f, \"fill\": %.3f, \"gradient\": %.3f, \"smooth\": %.3f, "
       "\"classify\": %.3f, \"hazards\": %.3f, \"total\": %.3f}\n}\n",
       t.height_map_ms, t.fill_ms, t.gradient_ms, t.smooth_ms, t.classify_ms, t.hazards_ms, t.total_ms);
   return 0;
@@ -242,12 +252,15 @@ int runBenchmark(const std::vector<std::string>& args)
 }
 
 const bool registered_classify = registerCommand(
-    { "classify", "INPUT --calibration CALIB.json --map OUT.yaml [--plane A,B,C,D] [--resolution M] [--intrinsics ...]",
+    { "classify",
+      "INPUT --calibration CALIB.json --map OUT.yaml [--plane A,B,C,D] [--resolution M] [--intrinsics ...] [--params "
+      "F] [--set N=V]",
       "classify a frame's grid (floor, ramp, bump, obstacle, unknown): map_server map, colour PNG, JSON summary",
       runClassify });
-const bool registered_benchmark =
-    registerCommand({ "benchmark", "INPUT --calibration CALIB.json [--repeat N] [--resolution M] [--intrinsics ...]",
-                      "time the classifier on a frame: median and p95 per frame and per stage", runBenchmark });
+const bool registered_benchmark = registerCommand(
+    { "benchmark",
+      "INPUT --calibration CALIB.json [--repeat N] [--resolution M] [--intrinsics ...] [--params F] [--set N=V]",
+      "time the classifier on a frame: median and p95 per frame and per stage", runBenchmark });
 
 }  // namespace
 }  // namespace tool

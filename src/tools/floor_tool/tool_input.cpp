@@ -149,6 +149,7 @@ bool parseArgs(const std::vector<std::string>& args, const std::vector<OptionSpe
       setError(error, name + " needs a value (" + spec->value_name + ")");
       return false;
     }
+    parsed.all_values[name].push_back(parsed.values[name]);
   }
   if (error)
     error->clear();

@@ -25,8 +25,9 @@ struct OptionSpec
 struct ParsedArgs
 {
   std::vector<std::string> positional;
-  std::map<std::string, std::string> values;  ///< options given with a value
-  std::vector<std::string> flags;             ///< flags given
+  std::map<std::string, std::string> values;                   ///< options given with a value (the last one given)
+  std::map<std::string, std::vector<std::string>> all_values;  ///< every value given, in order (--set A=1 --set B=2)
+  std::vector<std::string> flags;                              ///< flags given
 
   bool has(const std::string& name) const;  ///< option or flag given
   std::string value(const std::string& name, const std::string& fallback = std::string()) const;

@@ -1,0 +1,33 @@
+// floor_tool's --params FILE.yaml and --set NAME=VALUE: the nodelets' tunables by their ROS names
+// (core/param_table.h), so a robot tuned live is reproduced on files.
+#pragma once
+
+#include "tool_input.h"
+
+#include "floor_features/core/calibration.h"
+#include "floor_features/core/classification.h"
+#include "floor_features/core/param_table.h"
+
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace tool
+{
+/// --params FILE.yaml and --set NAME=VALUE (repeatable): append these to a command's specs.
+std::vector<OptionSpec> paramOptionSpecs();
+
+/// Applies --params, then every --set in order, to `params` (which holds the defaults or what the command
+/// set before). Notes (e.g. "the file holds only the other node's parameters") go to stderr as
+/// "floor_tool COMMAND: ..."; false and why on an unreadable file, an unknown name in --set, a bad value.
+bool applyToolParams(const char* command, const ParsedArgs& args, CalibrationParams& params, std::string* error);
+bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierParams& params, std::string* error);
+
+/// The parameters that differ from the defaults, as a JSON object: {"max_rms": 0.002, ...} ("{}" when none).
+std::string changedParamsJson(const std::vector<ParamChange>& changes);
+/// Prints "floor_tool COMMAND: parameters changed from the defaults: ..." to stderr when any are.
+void reportChangedParams(const char* command, const std::vector<ParamChange>& changes);
+
+}  // namespace tool
+}  // namespace floor_features
