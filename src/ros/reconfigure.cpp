@@ -1,52 +1,56 @@
 #include "floor_features/ros/reconfigure.h"
 
+#include "floor_features/core/param_table.h"
+
+#include <boost/any.hpp>
+
+#include <stdexcept>
+#include <string>
+
 namespace floor_features
 {
+namespace
+{
+/// A generated config's value as the table takes it (bools 0/1).
+double configValue(const boost::any& value, const std::string& name)
+{
+  if (const double* d = boost::any_cast<double>(&value))
+    return *d;
+  if (const int* i = boost::any_cast<int>(&value))
+    return *i;
+  if (const bool* b = boost::any_cast<bool>(&value))
+    return *b ? 1.0 : 0.0;
+  throw std::logic_error("cfg parameter '" + name + "' is not a number or a bool");
+}
+
+/// Every parameter of the config through the one table (core/param_table.cpp) by its name; the nodelet-only
+/// ones (frames, drift_warn_*, stale_timeout) are the nodelets' to read. dynamic_reconfigure has clamped the
+/// values to the cfg's ranges, which param_table_test keeps equal to the table's: nothing here can be refused.
+template <class Config, class Params>
+Params paramsFromConfig(const Config& config, Params params, ParamNode node)
+{
+  for (const auto& description : Config::__getParamDescriptions__())
+  {
+    if (isNodeletOnlyParam(node, description->name))
+      continue;
+    boost::any value;
+    description->getValue(config, value);
+    std::string error;
+    if (!setParam(params, description->name, configValue(value, description->name), &error))
+      throw std::logic_error("cfg/*.cfg and core/param_table.cpp disagree: " + error);
+  }
+  return params;
+}
+}  // namespace
+
 ClassifierParams classifierParamsFromConfig(const ClassifierConfig& config, ClassifierParams params)
 {
-  params.grid.resolution_m = config.resolution;
-  params.grid.length_x_m = config.length_x;
-  params.grid.length_y_m = config.length_y;
-  params.grid.center_m = Eigen::Vector2d(config.center_x, config.center_y);
-  params.bump_gradient_m = config.bump_gradient;
-  params.obstacle_gradient_m = config.obstacle_gradient;
-  params.smoothing_window_m = config.smoothing_window;
-  params.ramp_slope_min_rad = config.ramp_slope_min;
-  params.ramp_slope_max_rad = config.ramp_slope_max;
-  params.drop_depth_m = config.drop_depth;
-  params.min_bump_cells = config.min_bump_cells;
-  params.min_range_m = config.min_range;
-  params.max_range_m = config.max_range;
-  params.max_height_m = config.max_height;
-  params.bump_max_height_m = config.bump_max_height;
-  params.bump_min_height_m = config.bump_min_height;
-  params.depth_noise_per_m = config.depth_noise_per_m;
-  params.bump_noise_sigmas = config.bump_noise_sigmas;
-  params.residual_noise_sigmas = config.residual_noise_sigmas;
-  params.spread_noise_sigmas = config.spread_noise_sigmas;
-  params.min_bump_area_m2 = config.min_bump_area;
-  params.ramp_min_width_m = config.ramp_min_width;
-  params.level_tolerance_m = config.level_tolerance;
-  params.robot_half_width_m = config.robot_half_width;
-  params.drop_edge_margin_m = config.drop_edge_margin;
-  params.smoothing_cuts_at_bumps = config.smoothing_cuts_at_bumps;
-  return params;
+  return paramsFromConfig(config, params, ParamNode::kClassifier);
 }
 
 CalibrationParams calibrationParamsFromConfig(const CalibrationConfig& config, CalibrationParams params)
 {
-  params.smooth_constant = config.smooth_constant;
-  params.angle_bins = config.angle_bins;
-  params.height_bin_m = config.height_bin;
-  params.min_floor_points = static_cast<std::size_t>(config.min_floor_points);
-  params.min_inlier_fraction = config.min_inlier_fraction;
-  params.max_rms_m = config.max_rms;
-  params.min_height_m = config.min_height;
-  params.max_height_m = config.max_height;
-  params.min_pitch_rad = config.min_pitch;
-  params.max_pitch_rad = config.max_pitch;
-  params.max_abs_roll_rad = config.max_abs_roll;
-  return params;
+  return paramsFromConfig(config, params, ParamNode::kCalibration);
 }
 
 }  // namespace floor_features
