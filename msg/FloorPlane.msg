@@ -11,4 +11,10 @@ float64 inlier_fraction   # floor points / valid points in the region of interes
 uint32 floor_points
 int32 frames              # frames accumulated
 time calibrated           # when the calibration was made
+# The camera's depth noise measured on the floor: sigma_z(z) = noise_a + noise_b * z^2 [m] along the optical
+# axis (noise_measured false: the Kinect v1 default of a file that lacks it). The classifier's noise tests use it.
+bool noise_measured
+float64 noise_a           # [m]
+float64 noise_b           # [1/m]
+float64 noise_quantisation  # depth step = q * z^2 where visible, else 0 [1/m]
 string source             # "live" or the file it was loaded from

@@ -50,12 +50,18 @@ const Row<Cal> kCalibrationRows[] = {
   { "height_bin", 0.001, 0.1, field<&Cal::height_bin_m> },
   { "min_floor_points", 100, 1000000, field<&Cal::min_floor_points> },
   { "min_inlier_fraction", 0.01, 1.0, field<&Cal::min_inlier_fraction> },
-  { "max_rms", 0.001, 0.1, field<&Cal::max_rms_m> },
+  { "max_rms", 0.001, 0.2, field<&Cal::max_rms_m> },
   { "min_height", 0.0, 5.0, field<&Cal::min_height_m> },
   { "max_height", 0.0, 5.0, field<&Cal::max_height_m> },
-  { "min_pitch", 0.0, 1.57, field<&Cal::min_pitch_rad> },
+  { "min_pitch", -0.785, 1.57, field<&Cal::min_pitch_rad> },
   { "max_pitch", 0.0, 1.57, field<&Cal::max_pitch_rad> },
   { "max_abs_roll", 0.0, 1.57, field<&Cal::max_abs_roll_rad> },
+  { "max_below_fraction", 0.0, 1.0, field<&Cal::max_below_fraction> },
+  { "max_noise_a", 0.001, 0.2, field<&Cal::max_noise_a_m> },
+  { "max_noise_b", 0.0005, 0.2, field<&Cal::max_noise_b_per_m> },
+  { "platform_margin", 0.0, 5.0, field<&Cal::platform_margin_m> },
+  { "max_normal_disagreement", 0.005, 0.5, field<&Cal::max_normal_disagreement_rad> },
+  { "max_height_change", 0.01, 2.0, field<&Cal::max_height_change_m> },
 };
 // ... and those the nodelet uses itself (no core field).
 const char* const kCalibrationNodeletOnly[] = { "frames", "drift_warn_angle", "drift_warn_height" };

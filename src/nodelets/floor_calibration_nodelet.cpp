@@ -264,7 +264,12 @@ private:
 
   void startCollectingLocked()
   {
-    calibrator_.reset(new FloorCalibrator(params_));
+    // A floor far from the calibration in use (saved or live) is refused, saying so: the camera was moved (start
+    // with ignore_saved, or raise max_height_change), or what it sees is not the floor.
+    CalibrationParams params = params_;
+    if (calibrated_)
+      params.expected_height_m = current_.height_m;
+    calibrator_.reset(new FloorCalibrator(params));
     state_ = State::kCollecting;
     ++attempt_;
   }
@@ -388,6 +393,10 @@ private:
     plane->frames = current_.frames;
     plane->calibrated = ros::Time(std::max(0.0, current_.stamp_s));
     plane->source = source_;
+    plane->noise_measured = current_.noise.measured;
+    plane->noise_a = current_.noise.a_m;
+    plane->noise_b = current_.noise.b_per_m;
+    plane->noise_quantisation = current_.noise.quantisation_per_m;
     plane_pub_.publish(plane);
     transform_published_ = true;
   }
@@ -422,6 +431,9 @@ private:
       status.add("height [m]", current_.height_m);
       status.add("rms [mm]", current_.rms_m * 1000.0);
       status.add("inlier fraction", current_.inlier_fraction);
+      if (current_.noise.measured)
+        status.add("depth noise sigma_z [mm]", std::to_string(current_.noise.a_m * 1000.0) + " + " +
+                                                   std::to_string(current_.noise.b_per_m * 1000.0) + " * z^2 [m]");
       status.add("age [s]", current_.stamp_s > 0.0 ? ros::Time::now().toSec() - current_.stamp_s : -1.0);
       status.add("tf published", transform_published_ ? "yes" : "no (waiting for a frame and the camera's parent)");
     }

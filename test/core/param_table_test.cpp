@@ -86,7 +86,7 @@ void expectTableMatchesCfg(ParamNode node, const std::string& file, int expected
 
 TEST(ParamTable, EveryCfgParameterIsInTheTableWithItsTypeRangeAndDefault)
 {
-  expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 14);
+  expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 20);
   expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 28);
 }
 
