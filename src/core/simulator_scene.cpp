@@ -445,15 +445,20 @@ void loadCamera(const YAML::Node& node, SimCamera& camera)
   camera.height_m = f.positive("height_m", camera.height_m);
   camera.pitch_rad = f.number("pitch_deg", camera.pitch_rad / kDegToRad) * kDegToRad;
   camera.roll_rad = f.number("roll_deg", camera.roll_rad / kDegToRad) * kDegToRad;
+  CameraIntrinsics model = CameraIntrinsics::kinectV1Vga();
+  const std::string model_name = f.text("model", "");
+  if (!model_name.empty() && !cameraPreset(model_name, model))
+    throw SceneError("camera: unknown model '" + model_name + "' (" + cameraPresetNames() + ")");
   CameraIntrinsics& k = camera.intrinsics;
-  k.width = f.integer("image_width", k.width);
-  k.height = f.integer("image_height", k.height);
-  // Scaled defaults for other resolutions: the Kinect's field of view stays.
-  const double scale = k.width / 640.0;
-  k.fx = f.positive("fx", 525.0 * scale);
-  k.fy = f.positive("fy", 525.0 * scale);
-  k.cx = f.number("cx", 0.5 * k.width - 0.5);
-  k.cy = f.number("cy", 0.5 * k.height - 0.5);
+  k.width = f.integer("image_width", model.width);
+  k.height = f.integer("image_height", model.height);
+  // Other resolutions than the model's: its field of view stays, the principal point is the image centre.
+  const double scale = static_cast<double>(k.width) / model.width;
+  const bool same_size = k.width == model.width && k.height == model.height;
+  k.fx = f.positive("fx", model.fx * scale);
+  k.fy = f.positive("fy", model.fy * scale);
+  k.cx = f.number("cx", same_size ? model.cx : 0.5 * k.width - 0.5);
+  k.cy = f.number("cy", same_size ? model.cy : 0.5 * k.height - 0.5);
   f.checkUnused();
   const std::string why = k.validate();
   if (!why.empty())
@@ -479,14 +484,53 @@ void loadRobot(const YAML::Node& node, RobotPose& robot)
   f.checkUnused();
 }
 
-void loadSensor(const YAML::Node& node, SensorModel& s)
+/// Every effect of a sensor model off, its constants kept.
+void switchEffectsOff(SensorModel& s)
+{
+  s.quantise = false;
+  s.noise = false;
+  s.limit_range = false;
+  s.grazing_loss = false;
+  s.dropouts = false;
+  s.projector_shadow = false;
+  s.floor_holes = false;
+  s.invalid_left_band = false;
+  s.flying_pixels = false;
+}
+
+/// `camera` is the scene's: an active-stereo camera's disparity focal length is its fx.
+void loadSensor(const YAML::Node& node, const SimCamera& camera, SensorModel& s)
 {
   Fields f(node, "sensor");
+  const std::string type = f.text("type", "structured_light");
+  if (type == "structured_light")
+    s = SensorModel::kinectV1();
+  else if (type == "active_stereo")
+    s = SensorModel::realsenseD4xx(camera.intrinsics.fx);
+  else if (type == "time_of_flight")
+    s = SensorModel::timeOfFlight();
+  else
+    throw SceneError("sensor: unknown type '" + type + "' (structured_light, active_stereo, time_of_flight)");
   if (f.flag("ideal", false))
-    s = SensorModel::ideal();
+    switchEffectsOff(s);
+  // The noise keys of the other kind of sensor would be ignored: refused instead.
+  const bool tof = s.type == SensorModel::Type::kTimeOfFlight;
+  for (const char* key : { "disparity_focal_px", "baseline_m", "quantise", "disparity_step_px", "disparity_sigma_px",
+                           "tof_sigma_a_m", "tof_sigma_b" })
+    if (f.has(key) && (key[0] == 't') != tof)  // tof_* keys: time of flight only
+      throw SceneError(std::string("sensor: '") + key + "' does not apply to type " + type);
+  s.disparity_focal_px = f.number("disparity_focal_px", s.disparity_focal_px);
+  if (f.has("baseline_m"))
+  {
+    s.baseline_m = f.number("baseline_m", s.baseline_m);
+    s.projector_offset_m = Eigen::Vector3d(s.baseline_m, 0.0, 0.0);  // the projector / right imager moves along
+  }
   s.quantise = f.flag("quantise", s.quantise);
+  s.disparity_step_px = f.number("disparity_step_px", s.disparity_step_px);
   s.noise = f.flag("noise", s.noise);
   s.disparity_sigma_px = f.number("disparity_sigma_px", s.disparity_sigma_px);
+  s.tof_sigma_a_m = f.number("tof_sigma_a_m", s.tof_sigma_a_m);
+  s.tof_sigma_b = f.number("tof_sigma_b", s.tof_sigma_b);
   s.limit_range = f.flag("limit_range", s.limit_range);
   s.min_range_m = f.number("min_range_m", s.min_range_m);
   s.max_range_m = f.number("max_range_m", s.max_range_m);
@@ -495,6 +539,13 @@ void loadSensor(const YAML::Node& node, SensorModel& s)
   s.dropouts = f.flag("dropouts", s.dropouts);
   s.dropout_probability = f.number("dropout_probability", s.dropout_probability);
   s.projector_shadow = f.flag("projector_shadow", s.projector_shadow);
+  s.floor_holes = f.flag("floor_holes", s.floor_holes);
+  s.hole_fraction = f.number("hole_fraction", s.hole_fraction);
+  s.hole_scale_px = f.number("hole_scale_px", s.hole_scale_px);
+  s.invalid_left_band = f.flag("invalid_left_band", s.invalid_left_band);
+  s.flying_pixels = f.flag("flying_pixels", s.flying_pixels);
+  s.flying_pixel_min_jump_m = f.number("flying_pixel_min_jump_m", s.flying_pixel_min_jump_m);
+  s.flying_pixel_probability = f.number("flying_pixel_probability", s.flying_pixel_probability);
   s.seed = static_cast<std::uint64_t>(f.integer("seed", static_cast<int>(s.seed)));
   f.checkUnused();
   const std::string why = s.validate();
@@ -533,7 +584,7 @@ void loadScene(const YAML::Node& root, Scene& scene)
   if (f.has("robot"))
     loadRobot(root["robot"], scene.robot);
   if (f.has("sensor"))
-    loadSensor(root["sensor"], scene.sensor);
+    loadSensor(root["sensor"], scene.camera, scene.sensor);
   if (f.has("truth"))
     loadTruth(root["truth"], scene.truth);
   for (const char* key : { "expect", "forbid" })
@@ -588,16 +639,61 @@ void loadScene(const YAML::Node& root, Scene& scene)
 
 }  // namespace
 
+SensorModel SensorModel::kinectV1()
+{
+  return SensorModel();
+}
+
+SensorModel SensorModel::realsenseD4xx(double disparity_focal_px)
+{
+  SensorModel s;
+  s.type = Type::kActiveStereo;
+  s.disparity_focal_px = disparity_focal_px;
+  s.baseline_m = 0.055;
+  s.projector_offset_m = Eigen::Vector3d(s.baseline_m, 0.0, 0.0);  // the right imager
+  s.disparity_step_px = 1.0 / 32.0;
+  s.disparity_sigma_px = 0.08;
+  s.min_range_m = 0.3;
+  s.max_range_m = 6.0;
+  s.floor_holes = true;
+  s.invalid_left_band = true;
+  return s;
+}
+
+SensorModel SensorModel::timeOfFlight()
+{
+  SensorModel s;
+  s.type = Type::kTimeOfFlight;
+  s.quantise = false;
+  s.min_range_m = 0.5;
+  s.max_range_m = 5.0;
+  s.max_incidence_rad = 85.0 * kDegToRad;
+  s.projector_shadow = false;
+  s.flying_pixels = true;
+  return s;
+}
+
 SensorModel SensorModel::ideal()
 {
   SensorModel s;
-  s.quantise = false;
-  s.noise = false;
-  s.limit_range = false;
-  s.grazing_loss = false;
-  s.dropouts = false;
-  s.projector_shadow = false;
+  switchEffectsOff(s);
   return s;
+}
+
+double SensorModel::depthSigmaM(double z_m) const
+{
+  if (!noise)
+    return 0.0;
+  if (type == Type::kTimeOfFlight)
+    return tof_sigma_a_m + tof_sigma_b * z_m;
+  return z_m * z_m * disparity_sigma_px / (disparity_focal_px * baseline_m);
+}
+
+double SensorModel::depthStepM(double z_m) const
+{
+  if (!quantise || type == Type::kTimeOfFlight)
+    return 0.0;
+  return z_m * z_m * disparity_step_px / (disparity_focal_px * baseline_m);
 }
 
 std::string SensorModel::validate() const
@@ -617,6 +713,12 @@ std::string SensorModel::validate() const
     why << "dropout probability must be within 0..1; ";
   if (!projector_offset_m.allFinite())
     why << "projector offset must be finite; ";
+  if (!(tof_sigma_a_m >= 0.0 && tof_sigma_b >= 0.0))
+    why << "time-of-flight sigma terms must not be negative; ";
+  if (!(hole_fraction >= 0.0 && hole_fraction < 1.0) || !(hole_scale_px > 0.0))
+    why << "hole fraction must be within 0..1 and the hole scale positive; ";
+  if (!(flying_pixel_probability >= 0.0 && flying_pixel_probability <= 1.0) || !(flying_pixel_min_jump_m > 0.0))
+    why << "flying-pixel probability must be within 0..1 and its jump positive; ";
   return why.str();
 }
 
@@ -637,6 +739,43 @@ std::string TruthParams::validate() const
 SimCamera::SimCamera()
 {
   intrinsics = CameraIntrinsics::kinectV1Vga();
+}
+
+namespace
+{
+struct CameraPresetEntry
+{
+  const char* name;
+  CameraIntrinsics intrinsics;  // fx, fy, cx, cy, width, height
+};
+
+const CameraPresetEntry kCameraPresets[] = {
+  { "kinect_v1_640x480", { 525.0, 525.0, 319.5, 239.5, 640, 480 } },
+  { "qvga_320x240", { 262.5, 262.5, 159.5, 119.5, 320, 240 } },
+  { "d415_1280x720", { 920.0, 920.0, 640.0, 360.0, 1280, 720 } },
+  { "d435_848x480", { 420.0, 420.0, 423.5, 239.5, 848, 480 } },
+  { "d4xx_424x240", { 307.8534, 307.8641, 204.4733, 121.6578, 424, 240 } },
+  { "kinect_v2_512x424", { 365.0, 365.0, 256.0, 212.0, 512, 424 } },
+};
+}  // namespace
+
+bool cameraPreset(const std::string& name, CameraIntrinsics& intrinsics)
+{
+  for (const CameraPresetEntry& preset : kCameraPresets)
+    if (name == preset.name)
+    {
+      intrinsics = preset.intrinsics;
+      return true;
+    }
+  return false;
+}
+
+std::string cameraPresetNames()
+{
+  std::string names;
+  for (const CameraPresetEntry& preset : kCameraPresets)
+    names += (names.empty() ? "" : ", ") + std::string(preset.name);
+  return names;
 }
 
 bool Scene::finalize(std::string* error)

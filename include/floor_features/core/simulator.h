@@ -1,5 +1,6 @@
 // A depth-camera scene simulator with ground truth (issue 4): analytic scenes (floor, ramps, stairs, boxes,
-// cables, holes, drop-offs, walls) described in YAML, rendered by ray casting with a Kinect v1 sensor model,
+// cables, holes, drop-offs, walls) described in YAML, rendered by ray casting with a depth-sensor model
+// (Kinect v1 structured light by default, RealSense D4xx active stereo, time of flight),
 // and the right class for every pixel and every grid cell in base_footprint. No ROS, no PCL.
 //
 // Frames: the scene is built in a world frame W (z up, the level floor is z = 0). The robot's base_footprint B
@@ -32,20 +33,38 @@ namespace floor_features
 /// Class matrix of a grid: rows() x cols() of a GridGeometry, column-major, cell (0,0) at the +x,+y corner.
 using ClassMatrix = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
 
-/// Kinect v1 sensor model. Every effect can be switched off; SensorModel::ideal() switches all of them off,
-/// so the depth is then the exact ray length along the optical axis.
+/// Depth sensor model: a structured-light camera (Kinect v1, the default), an active-stereo camera (RealSense
+/// D4xx) or a time-of-flight camera (Kinect v2, Azure Kinect). Every effect can be switched off;
+/// SensorModel::ideal() switches all of them off, so the depth is then the exact ray length along the optical
+/// axis. The presets set every field; a scene's `sensor:` block picks one with `type` and overrides fields.
 struct SensorModel
 {
-  // Depth from disparity: z = f·b / disparity. The Kinect's disparity-to-depth conversion uses its own
-  // focal length (~580 px) and baseline (7.5 cm), not the registered intrinsics, so they are separate here.
+  enum class Type : std::uint8_t
+  {
+    kStructuredLight,  ///< depth from the disparity of a projected pattern (Kinect v1, PrimeSense, Xtion, Astra)
+    kActiveStereo,     ///< depth from the disparity between two IR imagers, a projector adds texture (D4xx)
+    kTimeOfFlight      ///< depth from the phase of modulated light (Kinect v2, Azure Kinect)
+  };
+  Type type = Type::kStructuredLight;
+
+  // ---- Disparity sensors (structured light, active stereo): z = f·b / disparity.
+  // The Kinect's disparity-to-depth conversion uses its own focal length (~580 px) and baseline (7.5 cm), not
+  // the registered intrinsics, so they are separate here. A D4xx computes disparity on its rectified depth
+  // stream, so there f is the fx of the rendered image: realsenseD4xx() takes it, and a scene's
+  // `type: active_stereo` sets it from the scene's camera unless `disparity_focal_px` is given.
   double disparity_focal_px = 580.0;  ///< [px]
-  double baseline_m = 0.075;          ///< IR camera to projector [m]
+  double baseline_m = 0.075;          ///< IR camera to projector (structured light), left to right imager [m]
 
   bool quantise = true;
   double disparity_step_px = 0.125;  ///< the Kinect reports disparity in 1/8 px [px]
 
   bool noise = true;
   double disparity_sigma_px = 0.07;  ///< gives σ_z = z²·σ_d/(f·b) ≈ 1.61e-3·z² [m]
+
+  // ---- Time of flight: Gaussian depth noise σ_z = a + b·z (no disparity, no quantisation). The phase noise
+  // grows as the returned light falls off with range; a is the electronics' floor.
+  double tof_sigma_a_m = 0.0015;  ///< [m]
+  double tof_sigma_b = 0.0015;    ///< per metre of depth [m/m]
 
   bool limit_range = true;
   double min_range_m = 0.5;  ///< measured depth z below this: no return [m]
@@ -58,21 +77,69 @@ struct SensorModel
   bool dropouts = true;
   double dropout_probability = 0.005;  ///< independent per pixel and frame
 
+  /// A point hidden from the second viewpoint has no return: the projector (structured light) or the right
+  /// imager (active stereo) at projector_offset_m.
   bool projector_shadow = true;
   Eigen::Vector3d projector_offset_m { 0.075, 0.0, 0.0 };  ///< emitter in the optical frame [m]
 
+  // ---- Active stereo: holes where the floor has too little texture for the matcher (shiny or uniform floor
+  // defeats even the projector's pattern): a smooth hash-noise field over the image, new each frame (seed,
+  // frame), thresholded at its hole_fraction quantile: floor pixels where it is below lose their return, in
+  // blobs a few px to a few times hole_scale_px across. Pixels of other classes keep theirs (box fronts, walls).
+  bool floor_holes = false;
+  double hole_fraction = 0.03;  ///< expected fraction of the floor pixels (pixel class floor) that drop
+  double hole_scale_px = 24.0;  ///< lattice spacing of the field's coarse octave [px]
+  /// The left band of a stereo depth image: columns whose match in the right imager falls outside it
+  /// (u - f·b/z < 0), a band f·b/z wide (~50 px at 1 m on a D415 at 1280x720).
+  bool invalid_left_band = false;
+
+  // ---- Time of flight: a pixel whose 3x3 neighbourhood spans a depth discontinuity integrates light from both
+  // surfaces and reports a depth between them ("flying pixels"), with flying_pixel_probability. A neighbour
+  // is across a discontinuity when its true depth differs by more than flying_pixel_min_jump_m from the
+  // pixel's and from what the opposite neighbour predicts (1/z is affine in the image on a plane), so the far
+  // floor, whose depth grows fast from row to row, does not fly.
+  bool flying_pixels = false;
+  double flying_pixel_min_jump_m = 0.05;  ///< [m]
+  double flying_pixel_probability = 0.5;  ///< per edge pixel and frame; its depth is uniform between the two
+
   std::uint64_t seed = 1;  ///< noise and dropouts are a pure function of (seed, frame index, pixel)
 
+  /// Kinect v1 (structured light, 580 px x 7.5 cm, 1/8 px disparity, 0.5-4.5 m): the default.
+  static SensorModel kinectV1();
+  /// RealSense D415-like active stereo. disparity_focal_px = the depth image's fx (920 px at 1280x720).
+  /// - baseline 55 mm (D415; D435: 50 mm); the right imager's occlusion shadow and the invalid left band;
+  /// - subpixel disparity noise σ_d = 0.08 px (Intel's RMS-error figure for a well-textured scene), reported
+  ///   in 1/32 px steps (the D4xx's subpixel resolution), so σ_z = z²·0.08/(f·b) ≈ 1.58e-3·z² at 920 px;
+  /// - range 0.3-6 m (0.3 m: the D4xx's minimum depth at its lower resolutions; its 126-disparity search
+  ///   window ends at f·b/126, ~0.4 m at 1280x720, so raise min_range_m there for realism; beyond 6 m σ_z
+  ///   exceeds 5 cm), grazing loss beyond 80 deg (the projected texture vanishes);
+  /// - floor holes, 3 % of the floor in blobs (see floor_holes), and 0.5 % random dropouts.
+  static SensorModel realsenseD4xx(double disparity_focal_px = 920.0);
+  /// Kinect v2 / Azure Kinect-like time of flight: σ_z = 1.5 mm + 1.5e-3·z (~0.15 % of range: its amplitude
+  /// noise), no quantisation, range 0.5-5 m, flying pixels at depth edges, grazing loss beyond 85 deg (a phase
+  /// still reads off a faint return), no shadow (the emitters sit around the lens) and 0.5 % dropouts.
+  static SensorModel timeOfFlight();
   /// All effects off: exact depths, every surface point in view has a return.
   static SensorModel ideal();
-  /// Model standard deviation of the depth at depth z [m] from the disparity noise alone.
-  double depthSigmaM(double z_m) const { return z_m * z_m * disparity_sigma_px / (disparity_focal_px * baseline_m); }
-  /// Depth step between two adjacent disparity levels at depth z [m].
-  double depthStepM(double z_m) const { return z_m * z_m * disparity_step_px / (disparity_focal_px * baseline_m); }
+
+  /// Model standard deviation of the depth at depth z [m] from the noise alone (0 with noise off): z²·σ_d/(f·b)
+  /// for the disparity sensors, a + b·z for time of flight.
+  double depthSigmaM(double z_m) const;
+  /// Depth step between two adjacent disparity levels at depth z [m]; 0 without quantisation (time of flight,
+  /// or quantise off).
+  double depthStepM(double z_m) const;
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;
 };
+
+/// Camera intrinsics presets for simulated scenes (a scene's `camera: {model: NAME}`): kinect_v1_640x480
+/// (525 px: today's default), qvga_320x240 (262.5 px), d415_1280x720 (920 px, centre 640, 360), d435_848x480
+/// (420 px), d4xx_424x240 (307.85 px, the polylidar basement frames' intrinsics), kinect_v2_512x424 (365 px,
+/// centre 256, 212). False for an unknown name.
+bool cameraPreset(const std::string& name, CameraIntrinsics& intrinsics);
+/// The preset names, for messages.
+std::string cameraPresetNames();
 
 /// How scene surfaces become classes (the thesis's classes, DESIGN.md thresholds).
 struct TruthParams
@@ -198,7 +265,9 @@ enum class PixelLoss : std::uint8_t
   kOutOfRange,  ///< outside min..max range
   kGrazing,     ///< incidence beyond max_incidence_rad
   kShadow,      ///< the point is not lit by the projector
-  kDropout      ///< random loss
+  kDropout,     ///< random loss
+  kNoTexture,   ///< active stereo: a floor hole (no texture to match)
+  kOutOfView    ///< active stereo: the invalid left band (not seen by the right imager)
 };
 
 /// One rendered frame: the measurement and its truth. All images row-major, width x height of `intrinsics`.
