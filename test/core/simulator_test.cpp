@@ -554,20 +554,25 @@ TEST(SimulatorTest, BadScenesAreRefusedWithAReason)
 
 TEST(SimulatorTest, EveryLibrarySceneLoadsRendersAndShowsItsClasses)
 {
-  const std::string dir = std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes";
+  // test/scenes (Kinect v1, also scored by classification_scenes_test) and test/scenes/sensors (other sensors
+  // and mounts, which the classifier is not tuned for yet).
   std::vector<std::string> files;
-  if (DIR* d = opendir(dir.c_str()))
+  for (const std::string folder : { "/test/scenes", "/test/scenes/sensors" })
   {
-    while (dirent* e = readdir(d))
+    const std::string dir = std::string(FLOOR_FEATURES_SOURCE_DIR) + folder;
+    if (DIR* d = opendir(dir.c_str()))
     {
-      const std::string name = e->d_name;
-      if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml")
-        files.push_back(dir + "/" + name);
+      while (dirent* e = readdir(d))
+      {
+        const std::string name = e->d_name;
+        if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml")
+          files.push_back(dir + "/" + name);
+      }
+      closedir(d);
     }
-    closedir(d);
   }
   std::sort(files.begin(), files.end());
-  EXPECT_GE(files.size(), 12u);
+  EXPECT_GE(files.size(), 16u);
   std::set<std::string> names;
   for (const std::string& path : files)
   {
