@@ -369,6 +369,14 @@ PlaneFit fitWithNoise(const std::vector<Eigen::Vector3f>& points, const Plane& p
   return fitPlaneWeighted(points, weights);
 }
 
+/// Horizontal distance of a point from the camera's foot on `plane` [m].
+double horizontalDistance(const Plane& plane, const Eigen::Vector3f& p)
+{
+  const Eigen::Vector3d q = p.cast<double>();
+  const Eigen::Vector3d on_plane = q - plane.signedDistance(q) * plane.normal;
+  return (on_plane + plane.d * plane.normal).norm();
+}
+
 /// Gate, fit, measure the noise, cut raised blocks, until the selection settles. False when it falls apart.
 bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationParams& params, Surface& surface)
 {
@@ -408,15 +416,32 @@ bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationP
   gate(grid, surface.plane, surface.noise, params, surface.inlier);
   cutRaisedBlocks(grid, surface.plane, surface.noise, params, surface.inlier);
   surface.points = selected(grid, surface.inlier);
+  if (surface.points.size() < 6)
+    return false;
+  // The floor is continuous with its nearest part: the plane through the nearer half (by horizontal distance)
+  // decides, and farther blocks that leave it (a ramp rising, a mat) are cut against that plane, so they cannot
+  // tilt it toward themselves.
+  std::vector<double> distances;
+  distances.reserve(surface.points.size());
+  for (const Eigen::Vector3f& p : surface.points)
+    distances.push_back(horizontalDistance(surface.plane, p));
+  const double half = median(distances);
+  std::vector<Eigen::Vector3f> nearer;
+  nearer.reserve(surface.points.size() / 2 + 1);
+  for (std::size_t i = 0; i < surface.points.size(); ++i)
+    if (distances[i] <= half)
+      nearer.push_back(surface.points[i]);
+  const PlaneFit near_fit = fitWithNoise(nearer, surface.plane, surface.noise, params);
+  if (!near_fit.ok)
+    return false;
+  gate(grid, near_fit.plane, surface.noise, params, surface.inlier);
+  cutRaisedBlocks(grid, near_fit.plane, surface.noise, params, surface.inlier);
+  surface.points = selected(grid, surface.inlier);
+  const PlaneFit fit = fitWithNoise(surface.points, near_fit.plane, surface.noise, params);
+  if (!fit.ok)
+    return false;
+  surface.plane = fit.plane;
   return surface.points.size() >= 3;
-}
-
-/// Horizontal distance of a point from the camera's foot on `plane` [m].
-double horizontalDistance(const Plane& plane, const Eigen::Vector3f& p)
-{
-  const Eigen::Vector3d q = p.cast<double>();
-  const Eigen::Vector3d on_plane = q - plane.signedDistance(q) * plane.normal;
-  return (on_plane + plane.d * plane.normal).norm();
 }
 
 double nearestDistance(const Surface& surface)

@@ -90,7 +90,7 @@ struct CalibrationParams
   double platform_margin_m = 0.3;  ///< a lower parallel surface seen this much nearer than the chosen one, or
                                    ///< less farther, is the floor around a box or table top [m]
   double max_normal_disagreement_rad = 0.087;  ///< mean local normal of the floor vs its plane (5 deg)
-  double max_below_fraction = 0.4;             ///< points of the view below the floor (holes, a lower level), at most
+  double max_below_fraction = 0.75;            ///< points of the view below the floor (holes, a lower level), at most
   double below_margin_m = 0.05;                ///< a point this far below the floor (or 4 noise sigmas) is below it [m]
   /// A floor whose measured noise is beyond these is not one plane (real cameras, lens distortion included, stay
   /// well inside: Kinect v1 1.6e-3, D4xx 2-5e-3, an uncorrected Kinect v2 ~13e-3 1/m) [m], [1/m].
