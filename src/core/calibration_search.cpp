@@ -243,7 +243,8 @@ struct Surface
 {
   Plane plane;
   Plane first_plane;                          ///< from the histograms, before the refinement
-  DepthNoiseModel noise;                      ///< measured on its own points
+  DepthNoiseModel noise;                      ///< measured on its own points: the gate
+  DepthNoiseModel near_noise;                 ///< measured on its nearer half: the block cut
   std::vector<std::uint8_t> inlier;           ///< per dense point
   std::vector<Eigen::Vector3f> points;        ///< its points
   std::vector<Eigen::Vector3f> first_points;  ///< the first gated selection (the thesis's step 4 counterpart)
@@ -377,23 +378,43 @@ double horizontalDistance(const Plane& plane, const Eigen::Vector3f& p)
   return (on_plane + plane.d * plane.normal).norm();
 }
 
+/// The points nearer than their median depth. The noise is measured there and extrapolated: the far bands of a
+/// surface are where something else (a ramp's rise, a lower level's edge) can hold most of its points, and a noise
+/// measured on them would widen the gate to take still more.
+std::vector<Eigen::Vector3f> nearerHalf(const std::vector<Eigen::Vector3f>& points)
+{
+  std::vector<double> z;
+  z.reserve(points.size());
+  for (const Eigen::Vector3f& p : points)
+    z.push_back(p.z());
+  const double half = median(z);
+  std::vector<Eigen::Vector3f> nearer;
+  nearer.reserve(points.size() / 2 + 1);
+  for (const Eigen::Vector3f& p : points)
+    if (p.z() <= half)
+      nearer.push_back(p);
+  return nearer;
+}
+
 /// Gate, fit, measure the noise, cut raised blocks, until the selection settles. False when it falls apart.
 bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationParams& params, Surface& surface)
 {
   surface.first_plane = start;
   surface.plane = start;
   surface.noise = priorNoise(params);
+  surface.near_noise = surface.noise;
   const int iterations = std::max(2, params.refine_iterations);
   std::size_t previous = 0;
   for (int it = 0; it < iterations; ++it)
   {
     gate(grid, surface.plane, surface.noise, params, surface.inlier);
     if (it > 0)
-      cutRaisedBlocks(grid, surface.plane, surface.noise, params, surface.inlier);
+      cutRaisedBlocks(grid, surface.plane, surface.near_noise, params, surface.inlier);
     surface.points = selected(grid, surface.inlier);
     if (it == 0)
       surface.first_points = surface.points;
-    if (surface.points.size() < 3)
+    // A seed that gathers less than a quarter of the points a floor needs is no floor: not refined further.
+    if (surface.points.size() * 4 < params.min_floor_points || surface.points.size() < 3)
       return false;
     const PlaneFit fit = fitWithNoise(surface.points, surface.plane, surface.noise, params);
     if (!fit.ok)
@@ -405,6 +426,10 @@ bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationP
     measureNoise(surface.points, surface.plane, measured);
     if (measured.measured)
       surface.noise = measured;
+    DepthNoiseModel near = surface.noise;
+    measureNoise(nearerHalf(surface.points), surface.plane, near);
+    // The nearer half's noise, extrapolated, never above the whole surface's.
+    surface.near_noise = near.measured && near.sigmaM(2.0) < surface.noise.sigmaM(2.0) ? near : surface.noise;
     // A loose fit through several surfaces measures a wide spread, whose wider gate takes still more: the gate
     // never widens past the noisiest camera's (the acceptance limits).
     surface.noise.a_m = std::min(surface.noise.a_m, params.max_noise_a_m);
@@ -414,7 +439,7 @@ bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationP
     previous = surface.points.size();
   }
   gate(grid, surface.plane, surface.noise, params, surface.inlier);
-  cutRaisedBlocks(grid, surface.plane, surface.noise, params, surface.inlier);
+  cutRaisedBlocks(grid, surface.plane, surface.near_noise, params, surface.inlier);
   surface.points = selected(grid, surface.inlier);
   if (surface.points.size() < 6)
     return false;
@@ -435,7 +460,7 @@ bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationP
   if (!near_fit.ok)
     return false;
   gate(grid, near_fit.plane, surface.noise, params, surface.inlier);
-  cutRaisedBlocks(grid, near_fit.plane, surface.noise, params, surface.inlier);
+  cutRaisedBlocks(grid, near_fit.plane, surface.near_noise, params, surface.inlier);
   surface.points = selected(grid, surface.inlier);
   const PlaneFit fit = fitWithNoise(surface.points, near_fit.plane, surface.noise, params);
   if (!fit.ok)

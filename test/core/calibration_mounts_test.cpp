@@ -191,8 +191,7 @@ TEST(CalibrationMounts, RampInTheFarHalfDoesNotTiltTheFloor)
          << ", 0], slope_deg: 4.76, length_m: 4, "
          << "width_m: 6, landing_m: 2}\n";
     const std::string what = label("1:12 ramp up in the far half", height, pitch, 0.0);
-    // Issue 13 asks 0.2 deg / 3 mm; measured 0.08-0.27 deg, 1.3-3.1 mm (the thesis: 0.6 deg, 4.5-10.5 mm).
-    expectRight(run(yaml.str(), what), 0.3, 4.0, what);
+    expectRight(run(yaml.str(), what), 0.2, 3.0, what);
   }
 }
 

@@ -101,7 +101,7 @@ struct CalibrationParams
 
   // Beyond the thesis: refusal thresholds.
   std::size_t min_floor_points = 2000;  ///< floor points needed for a plane fit
-  double min_inlier_fraction = 0.25;    ///< floor points / valid ROI points
+  double min_inlier_fraction = 0.15;    ///< floor points / valid ROI points (points below its horizon)
   /// rms of the floor points to the plane [m]: a last bound. The floor is judged against the noise measured on
   /// it (max_noise_*): far floor seen at a grazing angle is noisy, and that is fine.
   double max_rms_m = 0.05;

@@ -76,7 +76,10 @@ struct DepthImageView
     {
       std::uint16_t raw;
       __builtin_memcpy(&raw, row_ptr + static_cast<std::size_t>(col) * 2u, 2u);
-      return raw == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(raw * depth_scale_m);
+      // 0 is REP 118's "no return"; 65535, the largest value, is the no-return marker RealSense depth files use
+      // (65.5 m at mm scale: no depth camera measures that).
+      return (raw == 0 || raw == 0xFFFFu) ? std::numeric_limits<float>::quiet_NaN()
+                                          : static_cast<float>(raw * depth_scale_m);
     }
     float metres;
     __builtin_memcpy(&metres, row_ptr + static_cast<std::size_t>(col) * 4u, 4u);
