@@ -68,6 +68,12 @@ if(CATKIN_ENABLE_TESTING)
     endif()
   endforeach()
 
+  # The test summary (scripts/test_summary.py) on recorded result files: a Python unittest with JUnit output
+  # (rosunit), run by run_tests like the gtests and counted by the summary it tests.
+  set(FLOOR_FEATURES_SUMMARY_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-summary_test.xml)
+  catkin_run_tests_target("pyunit" summary_test pyunit-summary_test.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/summary/summary_test.py --gtest_output=xml:${FLOOR_FEATURES_SUMMARY_RESULT}")
+
   # ROS-side unit tests (conversions), no master: one gtest binary per test/ros/*_test.cpp.
   file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp)
   foreach(test_source ${FLOOR_FEATURES_ROS_TESTS})

@@ -13,7 +13,9 @@ mode="${1:-run}"
 seconds="${2:-20}"
 build=build/fuzz
 results="$build/test_results"
-targets="${FUZZ_TARGETS:-pcd_reader depth_image_reader calibration_reader depth_message cloud_message}"
+# Every fuzz/<target>_fuzzer.cpp (the test summary expects a result for each).
+all_targets=$(for f in fuzz/*_fuzzer.cpp; do basename "$f" _fuzzer.cpp; done | tr '\n' ' ')
+targets="${FUZZ_TARGETS:-$all_targets}"
 mkdir -p "$build" "$results"
 
 junit_case() {  # name, seconds, failure message (empty = pass), output file
