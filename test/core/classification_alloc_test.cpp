@@ -1,45 +1,123 @@
-// No heap allocation per frame after warm-up (issue 5): a counting global operator new, in its own binary.
+// No heap allocation per frame after warm-up (issue 5), in its own binary. Every heap allocation is counted:
+// the binary defines glibc's allocator entry points (malloc, calloc, realloc, posix_memalign, aligned_alloc,
+// memalign, valloc, pvalloc) and forwards them to glibc's own (__libc_malloc ...). glibc is built to be
+// interposed this way: the shared libraries (libstdc++'s every operator new, Eigen's aligned_malloc, PCL,
+// yaml-cpp) and glibc's own functions (strdup, fopen ...) call these. Not under the sanitizers, whose
+// allocator owns these symbols (CMakeLists.txt).
 #include "floor_features/core/classification.h"
 #include "floor_features/core/simulator.h"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
+#include <Eigen/Core>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <memory>
 #include <new>
+#include <vector>
+
+extern "C"
+{
+  void* __libc_malloc(std::size_t size);
+  void* __libc_calloc(std::size_t count, std::size_t size);
+  void* __libc_realloc(void* p, std::size_t size);
+  void __libc_free(void* p);
+  void* __libc_memalign(std::size_t alignment, std::size_t size);
+  void* __libc_valloc(std::size_t size);
+  void* __libc_pvalloc(std::size_t size);
+}
 
 namespace
 {
 std::atomic<long> g_allocations { 0 };
+
+void count()
+{
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+extern "C"
+{
+  void* malloc(std::size_t size) noexcept
+  {
+    count();
+    return __libc_malloc(size);
+  }
+  void* calloc(std::size_t n, std::size_t size) noexcept
+  {
+    count();
+    return __libc_calloc(n, size);
+  }
+  void* realloc(void* p, std::size_t size) noexcept
+  {
+    if (size != 0 || p == nullptr)  // realloc(p, 0) frees
+      count();
+    return __libc_realloc(p, size);
+  }
+  void free(void* p) noexcept
+  {
+    __libc_free(p);
+  }
+  void* memalign(std::size_t alignment, std::size_t size) noexcept
+  {
+    count();
+    return __libc_memalign(alignment, size);
+  }
+  void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept
+  {
+    count();
+    return __libc_memalign(alignment, size);
+  }
+  int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept
+  {
+    count();
+    if (alignment % sizeof(void*) != 0 || (alignment & (alignment - 1)) != 0)
+      return EINVAL;
+    void* p = __libc_memalign(alignment, size);
+    if (p == nullptr)
+      return ENOMEM;
+    *out = p;
+    return 0;
+  }
+  void* valloc(std::size_t size) noexcept
+  {
+    count();
+    return __libc_valloc(size);
+  }
+  void* pvalloc(std::size_t size) noexcept
+  {
+    count();
+    return __libc_pvalloc(size);
+  }
 }
 
-void* operator new(std::size_t size)
+namespace
 {
-  ++g_allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size))
-    return p;
-  throw std::bad_alloc();
+// Keeps the compiler from eliding an allocation whose result is unused.
+void escape(void* p)
+{
+  asm volatile("" : : "g"(p) : "memory");
 }
-void* operator new[](std::size_t size)
+
+void freeEscaped(void* p)
 {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept
-{
+  escape(p);
   std::free(p);
 }
-void operator delete[](void* p) noexcept
+
+// How many allocations f makes.
+template <typename F>
+long allocationsOf(F&& f)
 {
-  std::free(p);
+  const long before = g_allocations.load();
+  f();
+  return g_allocations.load() - before;
 }
-void operator delete(void* p, std::size_t) noexcept
-{
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept
-{
-  std::free(p);
-}
+}  // namespace
 
 namespace floor_features
 {
@@ -77,9 +155,91 @@ TEST(ClassifierAllocation, NoneAfterWarmUp)
     EXPECT_EQ(g_allocations.load() - before, 0) << resolution << " m cells";
   }
   // The counter counts: building a classifier allocates.
-  const long before = g_allocations.load();
-  FloorClassifier another;
-  EXPECT_GT(g_allocations.load() - before, 0);
+  EXPECT_GT(allocationsOf([] { FloorClassifier another; }), 0);
+}
+
+// Each way to the heap is counted (through the interposed entry points, not a count of operator new alone).
+TEST(ClassifierAllocation, EveryAllocationIsCounted)
+{
+  struct alignas(64) Aligned
+  {
+    float v[16];
+  };
+  EXPECT_EQ(allocationsOf([] { freeEscaped(std::malloc(24)); }), 1);
+  EXPECT_EQ(allocationsOf([] { freeEscaped(std::calloc(3, 8)); }), 1);
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  void* p = std::malloc(8);
+                  escape(p);
+                  p = std::realloc(p, 4096);
+                  escape(p);
+                  std::free(p);
+                }),
+            2);
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  void* p = nullptr;
+                  ASSERT_EQ(posix_memalign(&p, 64, 100), 0);
+                  escape(p);
+                  std::free(p);
+                }),
+            1);
+  EXPECT_EQ(allocationsOf([] { freeEscaped(aligned_alloc(64, 128)); }), 1);
+  EXPECT_EQ(allocationsOf([] { freeEscaped(memalign(64, 100)); }), 1);
+  EXPECT_EQ(allocationsOf([] { freeEscaped(valloc(100)); }), 1);
+  EXPECT_EQ(allocationsOf([] { freeEscaped(pvalloc(100)); }), 1);
+  EXPECT_EQ(allocationsOf([] { freeEscaped(strdup("floor")); }), 1);  // inside glibc
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  int* p = new int(1);
+                  escape(p);
+                  delete p;
+                }),
+            1);
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  int* p = new int[100];
+                  escape(p);
+                  delete[] p;
+                }),
+            1);
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  int* p = new (std::nothrow) int(1);
+                  escape(p);
+                  delete p;
+                }),
+            1);
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  Aligned* p = new Aligned();
+                  escape(p);
+                  delete p;
+                }),
+            1);
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  Aligned* p = new Aligned[4];
+                  escape(p);
+                  delete[] p;
+                }),
+            1);
+  EXPECT_EQ(allocationsOf([] { std::make_shared<std::vector<double>>(1000); }), 2);
+  // Eigen's heap matrices: aligned_malloc, i.e. malloc, no operator new.
+  EXPECT_EQ(allocationsOf(
+                []
+                {
+                  Eigen::MatrixXf m = Eigen::MatrixXf::Zero(100, 100);
+                  escape(m.data());
+                }),
+            1);
 }
 
 }  // namespace
