@@ -13,6 +13,7 @@
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -54,10 +55,11 @@ long rssKiB(int pid)
   return -1;
 }
 
+// NaN for no samples: every comparison with it fails.
 double median(std::vector<double> v)
 {
   if (v.empty())
-    return 0.0;
+    return std::nan("");
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
@@ -106,14 +108,14 @@ private:
         try
         {
           values_[std::string(who) + "|" + kv.key] = std::stod(kv.value);
+          if (std::string(who) == "floor_classifier" && kv.key == "latency median [ms]")
+            medians_.push_back(std::stod(kv.value));
+          if (std::string(who) == "floor_classifier" && kv.key == "latency p99 [ms]")
+            p99_.push_back(std::stod(kv.value));
         }
         catch (const std::exception&)
         {
         }
-        if (std::string(who) == "floor_classifier" && kv.key == "latency median [ms]")
-          medians_.push_back(std::stod(kv.value));
-        if (std::string(who) == "floor_classifier" && kv.key == "latency p99 [ms]")
-          p99_.push_back(std::stod(kv.value));
       }
     }
   }
@@ -162,6 +164,7 @@ TEST(Soak, SteadyAt30Hz)
   std::map<std::string, double> start, end;
   snapshot(start);
   const std::size_t latency_start = diagnostics.latencies(false).size();
+  const std::size_t p99_start = diagnostics.latencies(true).size();
   std::vector<long> rss;
   const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(duration_s);
   while (ros::ok() && ros::WallTime::now() < until)
@@ -183,11 +186,13 @@ TEST(Soak, SteadyAt30Hz)
   const double classified = end["classified"] - start["classified"];
   const std::vector<double> medians = diagnostics.latencies(false);
   const std::vector<double> p99s = diagnostics.latencies(true);
-  const std::size_t half = latency_start + (medians.size() - latency_start) / 2;
+  // The classifier's diagnostics come at 1 Hz: a latency sample a second during the run (NaN when none).
+  const std::size_t latency_samples = medians.size() - latency_start;
+  const std::size_t p99_samples = p99s.size() - p99_start;
+  const std::size_t half = latency_start + latency_samples / 2;
   const double median_first = median(std::vector<double>(medians.begin() + latency_start, medians.begin() + half));
   const double median_second = median(std::vector<double>(medians.begin() + half, medians.end()));
-  const double p99_max =
-      p99s.empty() ? 0.0 : *std::max_element(p99s.begin() + std::min(latency_start, p99s.size()), p99s.end());
+  const double p99_max = p99_samples == 0 ? std::nan("") : *std::max_element(p99s.begin() + p99_start, p99s.end());
   std::printf(
       "soak %.0f s: rss %ld -> %ld KiB, published %.0f, received %.0f, classified %.0f, refused %.0f, "
       "stale %.0f, maps %.0f, latency median %.1f -> %.1f ms, p99 max %.1f ms\n",
@@ -209,7 +214,10 @@ TEST(Soak, SteadyAt30Hz)
   EXPECT_EQ(end["stale"] - start["stale"], 0.0);
   EXPECT_GT(end["maps"] - start["maps"], 0.85 * published) << "costmaps did not reach a subscriber";
   // Steady latency: the second half no worse than twice the first (plus 10 ms for a busy machine), and no
-  // p99 beyond half a second (the stale timeout: a slower map would be as good as none).
+  // p99 beyond half a second (the stale timeout: a slower map would be as good as none). Without samples
+  // (no latency in the diagnostics) there is nothing to judge: that fails, not passes.
+  EXPECT_GE(latency_samples, static_cast<std::size_t>(0.5 * duration_s)) << "latency medians in the diagnostics";
+  EXPECT_GE(p99_samples, static_cast<std::size_t>(0.5 * duration_s)) << "latency p99s in the diagnostics";
   EXPECT_LE(median_second, 2.0 * median_first + 10.0);
   EXPECT_LT(p99_max, 500.0);
 }
