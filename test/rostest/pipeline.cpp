@@ -18,6 +18,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace floor_features
 {
@@ -45,9 +46,14 @@ protected:
     map_sub_ = nh_.subscribe<GridMap>("/camera/floor_classifier/grid_map", 2,
                                       [this](const GridMap::ConstPtr& m)
                                       {
+                                        const bool classified = anyCellKnown(*m);
                                         std::lock_guard<std::mutex> lock(mutex_);
                                         map_ = m;
                                         ++maps_;
+                                        if (classified)
+                                          classified_times_.push_back(ros::WallTime::now());
+                                        else if (!classified_times_.empty())
+                                          ++unknown_after_classified_;
                                       });
   }
 
@@ -62,6 +68,14 @@ protected:
     return map_;
   }
 
+  // A map with a known cell: the classifier had a calibration (before it, every map is all unknown).
+  static bool anyCellKnown(const GridMap& map)
+  {
+    const std_msgs::Float32MultiArray* classes = layerOf(map, "class");
+    return classes != nullptr && std::any_of(classes->data.begin(), classes->data.end(),
+                                             [](float c) { return c != static_cast<float>(FloorClass::kUnknown); });
+  }
+
   ros::NodeHandle nh_;
   ros::Subscriber plane_sub_;
   ros::Subscriber map_sub_;
@@ -69,7 +83,40 @@ protected:
   FloorPlane::ConstPtr plane_;
   GridMap::ConstPtr map_;
   int maps_ = 0;
+  std::vector<ros::WallTime> classified_times_;  // arrival of each map with a known cell
+  int unknown_after_classified_ = 0;
 };
+
+// The classified maps come at the camera's 30 Hz (25-35 Hz over 10 s, as hztest would judge it); the
+// all-unknown maps of before the calibration do not count, and none comes once the classifier classifies.
+TEST_F(PipelineTest, ClassifiedMapsAt30Hz)
+{
+  ASSERT_TRUE(waitFor(
+      [&]
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return !classified_times_.empty();
+      },
+      60.0))
+      << "no classified map (" << maps_ << " maps, all unknown)";
+  ros::WallTime first;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    first = classified_times_.front();
+  }
+  const double window_s = 10.0;
+  ros::WallDuration(1.0 + window_s).sleep();
+  std::lock_guard<std::mutex> lock(mutex_);
+  // From 1 s after the first classified map (the pipeline settled), over the window.
+  const ros::WallTime from = first + ros::WallDuration(1.0);
+  const ros::WallTime to = from + ros::WallDuration(window_s);
+  const long in_window = std::count_if(classified_times_.begin(), classified_times_.end(),
+                                       [&](const ros::WallTime& t) { return t >= from && t < to; });
+  const double hz = static_cast<double>(in_window) / window_s;
+  EXPECT_GE(hz, 25.0) << in_window << " classified maps in " << window_s << " s";
+  EXPECT_LE(hz, 35.0) << in_window << " classified maps in " << window_s << " s";
+  EXPECT_EQ(unknown_after_classified_, 0) << "all-unknown maps after the first classified one";
+}
 
 TEST_F(PipelineTest, CalibratesPublishesTheTfAndClassifiesAsTheCore)
 {
