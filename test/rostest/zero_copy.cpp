@@ -1,4 +1,8 @@
-// The classifier's input is the publisher's own object (pointer identity), read from both diagnostics.
+// The classifier's input is the publisher's own object (pointer identity), read from both diagnostics, for
+// three frames. The player publishes a frame every 2 s and both nodelets report at 1 Hz, so one frame's
+// addresses are seen several times: a match counts only when the address differs from the last match's.
+// Two frames in a row never share an address (the player holds a frame until the next one is made); a frame
+// whose address an earlier one had is counted too few times, never too many.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -22,8 +26,8 @@ std::string valueOf(const diagnostic_msgs::DiagnosticStatus& status, const std::
 TEST(ZeroCopy, ClassifierGetsThePublishedObject)
 {
   ros::NodeHandle nh;
-  std::string published, received;
-  int matches = 0, comparisons = 0;
+  std::string published, received, last_match;
+  int matches = 0, comparisons = 0, equal = 0;
   ros::Subscriber diagnostics = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
       "/diagnostics", 20,
       [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& array)
@@ -38,7 +42,12 @@ TEST(ZeroCopy, ClassifierGetsThePublishedObject)
         if (!published.empty() && published != "0" && !received.empty() && received != "0")
         {
           ++comparisons;
-          matches += published == received ? 1 : 0;
+          equal += published == received ? 1 : 0;
+          if (published == received && published != last_match)
+          {
+            ++matches;
+            last_match = published;
+          }
         }
       });
   // Someone must want the classifier's output, or it does not subscribe (lazy).
@@ -52,8 +61,8 @@ TEST(ZeroCopy, ClassifierGetsThePublishedObject)
     ros::WallDuration(0.02).sleep();
   }
   EXPECT_GT(maps, 0) << "the classifier published nothing";
-  EXPECT_GE(matches, 3) << comparisons << " comparisons; last published " << published << ", last received "
-                        << received;
+  EXPECT_GE(matches, 3) << "frames matched; " << comparisons << " comparisons, " << equal << " equal; last published "
+                        << published << ", last received " << received;
 }
 
 int main(int argc, char** argv)
