@@ -85,6 +85,48 @@ PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const std:
   return planeThrough(normal, mean + shift);
 }
 
+namespace
+{
+// Structured light reports depth in disparity steps: within a range band the depths take few distinct values,
+// step q·z² apart. The median gap between a band's distinct depths is that step where the band holds several
+// points per level and the step is beyond the 1 mm of a depth image; q = sum(z² g) / sum(z⁴). 0: not seen.
+double quantisationStep(const std::vector<Eigen::Vector3f>& points, std::size_t bands)
+{
+  const std::size_t step = std::max<std::size_t>(1, points.size() / 6000);
+  std::vector<float> z;
+  z.reserve(points.size() / step + 1);
+  for (std::size_t i = 0; i < points.size(); i += step)
+    if (points[i].z() > 0.0f)
+      z.push_back(points[i].z());
+  std::sort(z.begin(), z.end());
+  constexpr double kDepthResolutionM = 0.0025;  // beyond a mm depth image's steps and a fine stereo subpixel
+  double num = 0.0, den = 0.0;
+  int seen = 0;
+  for (std::size_t b = 0; b < bands && !z.empty(); ++b)
+  {
+    const std::size_t begin = z.size() * b / bands, end = z.size() * (b + 1) / bands;
+    std::vector<double> gaps;
+    std::size_t levels = 1;
+    for (std::size_t i = begin + 1; i < end; ++i)
+      if (z[i] - z[i - 1] > 1e-4f)
+      {
+        gaps.push_back(z[i] - z[i - 1]);
+        ++levels;
+      }
+    if (gaps.size() < 3 || levels * 3 > end - begin)
+      continue;  // nearly every point its own depth: not quantised (or too few points)
+    const double g = median(gaps);
+    if (g <= kDepthResolutionM)
+      continue;
+    const double zm = z[(begin + end) / 2];
+    num += zm * zm * g;
+    den += zm * zm * zm * zm;
+    ++seen;
+  }
+  return seen >= 2 && den > 0.0 ? num / den : 0.0;
+}
+}  // namespace
+
 bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, DepthNoiseModel& model)
 {
   // A point's depth error is its distance to the plane along its ray: e_z = r · z / |n·p|.
@@ -159,6 +201,7 @@ bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane
   }
   model.a_m = a;
   model.b_per_m = b;
+  model.quantisation_per_m = quantisationStep(points, bands);
   model.measured = true;
   model.min_range_m = errors.front().z;
   model.max_range_m = errors.back().z;

@@ -232,11 +232,14 @@ private:
       // The calibration is a static transform: the latest is the one.
       base_from_camera = tf2::transformToEigen(
           tf_buffer_->lookupTransform(base_frame_, header.frame_id, ros::Time(0), ros::Duration(tf_timeout_s_)));
+      had_transform_ = true;
       return true;
     }
     catch (const tf2::TransformException& e)
     {
       why = "no transform " + base_frame_ + " <- " + header.frame_id + " (is the camera calibrated?): " + e.what();
+      if (!had_transform_)
+        waiting_for_calibration_ = true;  // expected at start-up: said apart, not as an error (publishUnknownLocked)
       return false;
     }
   }
@@ -285,8 +288,26 @@ private:
 
   void publishUnknownLocked(const ros::Time& stamp, const std::string& why)
   {
-    if (log_throttle_.pass("refused", 5.0))
+    if (waiting_for_calibration_ && !had_transform_)
+    {
+      // Start-up: the calibration's first result is not in yet. That is the normal start, not a fault: said once,
+      // and as a warning only when it lasts unusually long (the calibration itself reports why it refuses).
+      const ros::WallTime now = ros::WallTime::now();
+      if (waiting_since_.isZero())
+      {
+        waiting_since_ = now;
+        NODELET_INFO(
+            "waiting for the camera's calibration (no transform %s <- camera yet): all cells unknown until "
+            "it comes",
+            base_frame_.c_str());
+      }
+      else if ((now - waiting_since_).toSec() > kCalibrationWaitWarnS && log_throttle_.pass("waiting", 10.0))
+        NODELET_WARN("still no calibration after %.0f s (%s); publishing all cells unknown",
+                     (now - waiting_since_).toSec(), why.c_str());
+    }
+    else if (log_throttle_.pass("refused", 5.0))
       NODELET_ERROR("%s; publishing all cells unknown", why.c_str());
+    waiting_for_calibration_ = false;
     last_error_ = why;
     ++frames_refused_;
     publishUnknownGridLocked(stamp);
@@ -399,6 +420,12 @@ private:
   std::unique_ptr<FloorClassifier> classifier_;
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
+  // Start-up without a calibration yet (frame_mutex_): INFO once, WARN after kCalibrationWaitWarnS; once a
+  // transform was seen, losing it is a fault (ERROR).
+  static constexpr double kCalibrationWaitWarnS = 30.0;
+  bool had_transform_ = false;
+  bool waiting_for_calibration_ = false;
+  ros::WallTime waiting_since_;
   OrganizedCloud cloud_;
   std::string last_error_;
   unsigned long frames_received_ = 0;

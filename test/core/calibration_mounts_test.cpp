@@ -176,6 +176,50 @@ TEST(CalibrationMounts, EverySensorModel)
 }
 
 // ------------------------------------------------------------------------------------------------
+// The noise model measured on the floor matches each sensor's: sigma_z at 1.5 and 2.5 m within 30 % of the
+// simulator's, and the disparity step (quantisation) of structured light found, of time of flight not.
+
+TEST(CalibrationMounts, NoiseModelMeasuredPerSensor)
+{
+  struct Sensor
+  {
+    const char* camera_model;
+    const char* type;
+    bool quantised;
+  };
+  for (const Sensor& sensor :
+       { Sensor { "kinect_v1_640x480", "structured_light", true }, Sensor { "d415_1280x720", "active_stereo", false },
+         Sensor { "kinect_v2_512x424", "time_of_flight", false } })
+  {
+    std::ostringstream yaml;
+    yaml << "name: noise\ndescription: level floor\ncamera: {model: " << sensor.camera_model
+         << ", height_m: 1.0, pitch_deg: 30}\nsensor: {type: " << sensor.type << "}\n";
+    Scene scene;
+    std::string error;
+    ASSERT_TRUE(loadSceneString(yaml.str(), scene, &error)) << error;
+    SimulatedFrame frame;
+    renderFrame(scene, frame);
+    const CalibrationResult result = calibrate(frame.cloud);
+    ASSERT_TRUE(result.ok) << sensor.type << ": " << result.reason;
+    ASSERT_TRUE(result.noise.measured);
+    for (double z : { 1.5, 2.5 })
+    {
+      // The simulator's sigma plus, for structured light, the disparity step's own spread (step / sqrt(12)).
+      const double step = scene.sensor.depthStepM(z);
+      const double truth = std::sqrt(std::pow(scene.sensor.depthSigmaM(z), 2) + step * step / 12.0);
+      std::printf("[ noise    ] %s at %.1f m: measured %.2f mm, simulated %.2f mm; quantisation %.3g (sim %.3g) /m\n",
+                  sensor.type, z, result.noise.sigmaM(z) * 1000.0, truth * 1000.0, result.noise.quantisation_per_m,
+                  scene.sensor.depthStepM(1.0));
+      EXPECT_NEAR(result.noise.sigmaM(z), truth, 0.3 * truth) << sensor.type << " at " << z << " m";
+    }
+    if (sensor.quantised)
+      EXPECT_NEAR(result.noise.quantisation_per_m, scene.sensor.depthStepM(1.0), 0.3 * scene.sensor.depthStepM(1.0));
+    else
+      EXPECT_EQ(result.noise.quantisation_per_m, 0.0) << sensor.type;
+  }
+}
+
+// ------------------------------------------------------------------------------------------------
 // What lies farther away neither tilts nor replaces the floor: a 1:12 ramp or a lower level in the far half.
 
 TEST(CalibrationMounts, RampInTheFarHalfDoesNotTiltTheFloor)

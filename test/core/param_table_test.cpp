@@ -6,6 +6,10 @@
 
 #include <fstream>
 #include <map>
+// GCC 12 with -fsanitize=address,undefined warns (-Werror) of a maybe-uninitialized std::function inside
+// <regex>'s own state machine: a false positive in the library's header, not in this test.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
 #include <sstream>
 #include <string>
@@ -287,3 +291,4 @@ TEST(ParamFile, RefusesBadValuesAndTyposButNotNonTunables)
 
 }  // namespace
 }  // namespace floor_features
+#pragma GCC diagnostic pop

@@ -31,6 +31,16 @@ double percentile(std::vector<double> values, double fraction)
   return values[index];
 }
 
+// A number for JSON: null where there is none (no map in that phase).
+std::string jsonNumber(double value)
+{
+  if (!std::isfinite(value))
+    return "null";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
 bool makeDirectories(const std::string& path)
 {
   std::string partial;
@@ -69,7 +79,9 @@ int main(int argc, char** argv)
   std::mutex mutex;
   floor_features::GridMap::ConstPtr last_map;
   floor_features::FloorPlane::ConstPtr plane;
-  std::vector<double> latencies_ms;
+  // Steady state: the maps from the first one after the calibration's plane arrived on; start-up: those before
+  // (the calibration runs in the same manager then, and the classifier publishes all-unknown maps).
+  std::vector<double> latencies_ms, startup_latencies_ms;
   ros::WallTime first_map, last_map_time;
   unsigned long maps = 0;
   ros::Subscriber map_sub = nh.subscribe<floor_features::GridMap>(
@@ -83,7 +95,8 @@ int main(int argc, char** argv)
         last_map_time = now;
         ++maps;
         last_map = msg;
-        latencies_ms.push_back((ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0);
+        const double latency_ms = (ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0;
+        (plane ? latencies_ms : startup_latencies_ms).push_back(latency_ms);
       });
   ros::Subscriber plane_sub =
       nh.subscribe<floor_features::FloorPlane>("floor_calibration/plane", 1,
@@ -169,9 +182,14 @@ int main(int argc, char** argv)
     std::ofstream json(summary_path);
     json.precision(6);
     json << "{\n  \"maps\": " << maps << ",\n  \"map_rate_hz\": " << rate_hz
-         << ",\n  \"latency_ms\": {\"median\": " << percentile(latencies_ms, 0.5)
-         << ", \"p95\": " << percentile(latencies_ms, 0.95) << ", \"p99\": " << percentile(latencies_ms, 0.99)
-         << "},\n  \"cells\": {";
+         << ",\n  \"latency_ms\": {\"median\": " << jsonNumber(percentile(latencies_ms, 0.5))
+         << ", \"p95\": " << jsonNumber(percentile(latencies_ms, 0.95))
+         << ", \"p99\": " << jsonNumber(percentile(latencies_ms, 0.99))
+         << ", \"max\": " << jsonNumber(percentile(latencies_ms, 1.0)) << ", \"maps\": " << latencies_ms.size()
+         << "},\n  \"startup_latency_ms\": {\"median\": " << jsonNumber(percentile(startup_latencies_ms, 0.5))
+         << ", \"p99\": " << jsonNumber(percentile(startup_latencies_ms, 0.99))
+         << ", \"max\": " << jsonNumber(percentile(startup_latencies_ms, 1.0))
+         << ", \"maps\": " << startup_latencies_ms.size() << "},\n  \"cells\": {";
     for (int c = 0; c < floor_features::kNumFloorClasses; ++c)
       json << (c ? ", " : "") << "\"" << floor_features::floorClassName(static_cast<FloorClass>(c))
            << "\": " << counts[c];
@@ -179,8 +197,11 @@ int main(int argc, char** argv)
          << map_path << "\"\n}\n";
   }
 
-  std::printf("\nfloor_features demo: %lu maps at %.1f Hz, latency median %.1f ms, p95 %.1f ms\n", maps, rate_hz,
-              percentile(latencies_ms, 0.5), percentile(latencies_ms, 0.95));
+  std::printf(
+      "\nfloor_features demo: %lu maps at %.1f Hz, latency (after calibration) median %.1f ms, p95 %.1f ms, "
+      "p99 %.1f ms; %zu start-up maps before it (p99 %.1f ms)\n",
+      maps, rate_hz, percentile(latencies_ms, 0.5), percentile(latencies_ms, 0.95), percentile(latencies_ms, 0.99),
+      startup_latencies_ms.size(), percentile(startup_latencies_ms, 0.99));
   if (plane)
     std::printf("  calibration: pitch %.2f deg, roll %.2f deg, height %.3f m, rms %.2f mm -> %s\n",
                 plane->pitch * 180.0 / M_PI, plane->roll * 180.0 / M_PI, plane->height, plane->rms * 1000.0,
