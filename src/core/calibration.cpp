@@ -127,7 +127,8 @@ double quantisationStep(const std::vector<Eigen::Vector3f>& points, std::size_t 
 }
 }  // namespace
 
-bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, DepthNoiseModel& model)
+bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, DepthNoiseModel& model,
+                  bool with_quantisation)
 {
   // A point's depth error is its distance to the plane along its ray: e_z = r · z / |n·p|.
   struct Error
@@ -201,7 +202,7 @@ bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane
   }
   model.a_m = a;
   model.b_per_m = b;
-  model.quantisation_per_m = quantisationStep(points, bands);
+  model.quantisation_per_m = with_quantisation ? quantisationStep(points, bands) : 0.0;
   model.measured = true;
   model.min_range_m = errors.front().z;
   model.max_range_m = errors.back().z;
@@ -766,10 +767,11 @@ CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) co
         << params_.max_height_m << " m)";
   else if (result.pitch_rad < params_.min_pitch_rad || result.pitch_rad > params_.max_pitch_rad)
     why << "implausible pitch " << degrees(result.pitch_rad) << " (allowed " << degrees(params_.min_pitch_rad) << ".."
-        << degrees(params_.max_pitch_rad) << ")";
+        << degrees(params_.max_pitch_rad) << ")"
+        << (result.pitch_rad > params_.max_pitch_rad ? ": a surface facing the camera (a wall, a box front)" : "");
   else if (std::fabs(result.roll_rad) > params_.max_abs_roll_rad)
-    why << "implausible roll " << degrees(result.roll_rad) << " (allowed +-" << degrees(params_.max_abs_roll_rad)
-        << ")";
+    why << "implausible roll " << degrees(result.roll_rad) << " (allowed +-" << degrees(params_.max_abs_roll_rad) << ")"
+        << (std::fabs(result.roll_rad) > kHalfPi ? ": a surface facing the camera (a wall, a box front)" : "");
   else if (params_.floor_mode == FloorModeChoice::kNearestSurface &&
            (result.noise.a_m > params_.max_noise_a_m || result.noise.b_per_m > params_.max_noise_b_per_m))
     why << "the floor is too rough for any depth camera's noise: measured sigma_z = " << result.noise.a_m * 1000.0

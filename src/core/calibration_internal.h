@@ -54,7 +54,9 @@ inline double perpendicularSigma(const DepthNoiseModel& noise, double z_m, doubl
 /// Measures sigma_z(z) = a + b·z² from points near `plane` (robust spread of their depth errors per range band).
 /// False when the points span too little range to tell a from b; `model` then has b only (a = 0) when at least
 /// one band is usable, else stays as it was.
-bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, DepthNoiseModel& model);
+/// `with_quantisation`: also the disparity step (the stored model); the refinement needs the spread only.
+bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, DepthNoiseModel& model,
+                  bool with_quantisation = false);
 
 /// kNearestSurface on the floor points of all frames: the noise-weighted plane, the noise measured on it, the
 /// points within its gate.

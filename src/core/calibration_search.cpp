@@ -403,7 +403,9 @@ bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationP
   surface.plane = start;
   surface.noise = priorNoise(params);
   surface.near_noise = surface.noise;
-  const int iterations = std::max(2, params.refine_iterations);
+  // Four rounds settle the selection (the cuts keep it from converging exactly); the nearer-half pass below
+  // then fixes the plane.
+  const int iterations = std::max(2, std::min(4, params.refine_iterations));
   std::size_t previous = 0;
   for (int it = 0; it < iterations; ++it)
   {
@@ -524,7 +526,7 @@ bool fitFloorPoints(const std::vector<Eigen::Vector3f>& points, const Calibratio
   }
   plane = fit.plane;
   DepthNoiseModel measured = noise;
-  measureNoise(inliers, plane, measured);
+  measureNoise(inliers, plane, measured, true);
   if (measured.measured)
     noise = measured;
   return true;

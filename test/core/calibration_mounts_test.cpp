@@ -137,7 +137,7 @@ TEST(CalibrationMounts, LevelFloorEveryMount)
 
 // ------------------------------------------------------------------------------------------------
 // Every sensor model of the simulator (structured light, active stereo at 1280x720, time of flight at 512x424),
-// pitch 0-50 deg, height 0.3-1.3 m, roll 0 and 8 deg: horizontal and low mounts within 0.3 deg / 10 mm, the
+// pitch 0-70 deg, height 0.3-1.5 m, roll -10..10 deg: horizontal and low mounts within 0.3 deg / 10 mm, the
 // thesis's within 0.2 deg / 3 mm.
 
 TEST(CalibrationMounts, EverySensorModel)
@@ -151,10 +151,12 @@ TEST(CalibrationMounts, EverySensorModel)
   for (const Sensor& sensor : { Sensor { "kinect v1", "kinect_v1_640x480", "structured_light" },
                                 Sensor { "d415 active stereo", "d415_1280x720", "active_stereo" },
                                 Sensor { "kinect v2 time of flight", "kinect_v2_512x424", "time_of_flight" } })
-    for (double pitch : { 0.0, 6.0, 15.0, 30.0, 50.0 })
-      for (double height : { 0.3, 0.8, 1.3 })
-        for (double roll : { 0.0, 8.0 })
+    for (double pitch : { 0.0, 6.0, 15.0, 30.0, 50.0, 70.0 })
+      for (double height : { 0.3, 0.8, 1.5 })
+        for (double roll : { -10.0, 0.0, 10.0 })
         {
+          if (pitch >= 70.0 && height < 0.5)
+            continue;  // the floor is nearer than these cameras see (0.3-0.5 m)
           std::ostringstream yaml;
           yaml << "name: sensor\ndescription: level floor\ncamera: {model: " << sensor.camera_model
                << ", height_m: " << height << ", pitch_deg: " << pitch << ", roll_deg: " << roll
@@ -177,7 +179,7 @@ TEST(CalibrationMounts, EverySensorModel)
 
 // ------------------------------------------------------------------------------------------------
 // The noise model measured on the floor matches each sensor's: sigma_z at 1.5 and 2.5 m within 30 % of the
-// simulator's, and the disparity step (quantisation) of structured light found, of time of flight not.
+// simulator's, and the disparity step (quantisation) within 30 % where the sensor has one, 0 where not.
 
 TEST(CalibrationMounts, NoiseModelMeasuredPerSensor)
 {
@@ -212,8 +214,10 @@ TEST(CalibrationMounts, NoiseModelMeasuredPerSensor)
                   scene.sensor.depthStepM(1.0));
       EXPECT_NEAR(result.noise.sigmaM(z), truth, 0.3 * truth) << sensor.type << " at " << z << " m";
     }
-    if (sensor.quantised)
-      EXPECT_NEAR(result.noise.quantisation_per_m, scene.sensor.depthStepM(1.0), 0.3 * scene.sensor.depthStepM(1.0));
+    // Kinect v1: 1/8 px disparity steps; the D4xx model: 1/32 px (visible beyond ~2 m); time of flight: none.
+    const double step = scene.sensor.depthStepM(1.0);
+    if (step > 0.0)
+      EXPECT_NEAR(result.noise.quantisation_per_m, step, 0.3 * step) << sensor.type;
     else
       EXPECT_EQ(result.noise.quantisation_per_m, 0.0) << sensor.type;
   }
@@ -289,6 +293,37 @@ TEST(CalibrationMounts, BoxFrontsFacingTheCameraAreNeverTheFloor)
           label(("box fronts at " + std::to_string(distance).substr(0, 3) + " m").c_str(), height, pitch, 0.0);
       expectRightOrRefused(run(yaml.str(), what), 0.3, 10.0, what);
     }
+}
+
+// ------------------------------------------------------------------------------------------------
+// The sensor scenes (test/scenes/sensors): a D415 0.5 m up at 6 deg and a time-of-flight camera 0.3 m up and level
+// are right; box fronts, a panel and a wall over half of a D435's view: the floor or a refusal; box fronts over the
+// whole lower view, no floor in sight: refused.
+
+TEST(CalibrationMounts, SensorScenes)
+{
+  const std::string dir = std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/sensors/";
+  auto load = [&dir](const std::string& name)
+  {
+    Case c;
+    std::string error;
+    EXPECT_TRUE(loadSceneFile(dir + name + ".yaml", c.scene, &error)) << error;
+    renderFrame(c.scene, c.frame);
+    c.now = judge(calibrate(c.frame.cloud), c.scene.floorPlane());
+    CalibrationParams literal;
+    literal.floor_mode = FloorModeChoice::kFullest;
+    c.thesis = judge(calibrate(c.frame.cloud, literal), c.scene.floorPlane());
+    std::printf("[ table    ] %-44s | %-24s | thesis %s\n", name.c_str(), figures(c.now).c_str(),
+                figures(c.thesis).c_str());
+    if (!c.now.ok)
+      std::printf("[ refused  ] %s: %s\n", name.c_str(), c.now.reason.c_str());
+    return c;
+  };
+  expectRight(load("low_mount_level_floor"), 0.3, 10.0, "low mount");
+  expectRight(load("horizontal_mount_tof"), 0.3, 10.0, "horizontal time of flight");
+  expectRightOrRefused(load("cluttered_boxes_front"), 0.3, 10.0, "box fronts over half of the view");
+  const Case none = load("cluttered_no_floor");
+  EXPECT_FALSE(none.now.ok) << "no floor in view, yet accepted at " << figures(none.now);
 }
 
 // ------------------------------------------------------------------------------------------------
