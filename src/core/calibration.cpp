@@ -799,6 +799,26 @@ CalibrationResult calibrate(const OrganizedCloud& cloud, const CalibrationParams
 DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const CalibrationParams& params)
 {
   DriftReport report;
+  // Where the floor is still near the stored plane, refining that plane on the live frame is the answer and costs
+  // a tenth of a search (it runs beside the pipeline every few seconds); a floor that moved far (more than
+  // 10 deg), or no floor near it, takes the full search.
+  if (params.floor_mode == FloorModeChoice::kNearestSurface && params.validate().empty())
+  {
+    Plane live_plane;
+    std::vector<Eigen::Vector3f> floor;
+    if (refineFromPlane(live, stored, params, live_plane, floor))
+    {
+      const double angle = std::acos(std::max(-1.0, std::min(1.0, stored.normal.normalized().dot(live_plane.normal))));
+      if (angle < 0.175)
+      {
+        report.ok = true;
+        report.angle_rad = angle;
+        report.height_offset_m = live_plane.d - stored.d;
+        report.rms_m = rmsToPlane(floor, stored);
+        return report;
+      }
+    }
+  }
   CalibrationDiagnostics diagnostics;
   const CalibrationResult now = calibrate(live, params, &diagnostics);
   if (!now.ok)

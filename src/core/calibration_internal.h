@@ -63,6 +63,11 @@ bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane
 bool fitFloorPoints(const std::vector<Eigen::Vector3f>& points, const CalibrationParams& params, Plane& plane,
                     DepthNoiseModel& noise, std::vector<Eigen::Vector3f>& inliers);
 
+/// The floor near a known plane (the drift check): the surface refined from `start` on the frame's dense points.
+/// False when it falls apart or holds fewer than min_floor_points.
+bool refineFromPlane(const OrganizedCloud& cloud, const Plane& start, const CalibrationParams& params, Plane& plane,
+                     std::vector<Eigen::Vector3f>& floor_points);
+
 /// kNearestSurface on one frame (calibration_search.cpp).
 FrameResult searchFloor(const OrganizedCloud& cloud, const CalibrationParams& params);
 

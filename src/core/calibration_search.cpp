@@ -492,6 +492,21 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 
 }  // namespace
 
+bool refineFromPlane(const OrganizedCloud& cloud, const Plane& start, const CalibrationParams& params, Plane& plane,
+                     std::vector<Eigen::Vector3f>& floor_points)
+{
+  if (!cloud.isOrganized())
+    return false;
+  const DenseGrid grid = densePoints(cloud, params);
+  Surface surface;
+  if (grid.points.empty() || !refineSurface(grid, start, params, surface) ||
+      surface.points.size() < params.min_floor_points)
+    return false;
+  plane = surface.plane;
+  floor_points = std::move(surface.points);
+  return true;
+}
+
 bool fitFloorPoints(const std::vector<Eigen::Vector3f>& points, const CalibrationParams& params, Plane& plane,
                     DepthNoiseModel& noise, std::vector<Eigen::Vector3f>& inliers)
 {

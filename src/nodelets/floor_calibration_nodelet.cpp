@@ -7,6 +7,7 @@
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
+#include "floor_features/ros/startup_wait.h"
 #include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -206,7 +207,7 @@ private:
             ", the depth image " + std::to_string(view.width) + "x" + std::to_string(view.height);
     if (!why.empty())
     {
-      rejectFrame(why);
+      rejectFrame(why, !intrinsics_.received());
       return;
     }
     depthToCloud(view, intrinsics, cloud_);
@@ -224,9 +225,18 @@ private:
     handleCloud(cloud_, msg->header);
   }
 
-  void rejectFrame(const std::string& why)
+  /// `startup`: the first camera_info is not in yet, the normal start (INFO once, WARN if it lasts), not a fault.
+  void rejectFrame(const std::string& why, bool startup = false)
   {
-    if (log_throttle_.pass("input", 5.0))
+    if (startup)
+    {
+      const StartupWait::Say say = camera_info_wait_.tick();
+      if (say == StartupWait::Say::kInfo)
+        NODELET_INFO("waiting for the first camera_info (%s)", why.c_str());
+      else if (say == StartupWait::Say::kWarn)
+        NODELET_WARN("still %s after %.0f s", why.c_str(), camera_info_wait_.waitedS());
+    }
+    else if (log_throttle_.pass("input", 5.0))
       NODELET_ERROR("%s", why.c_str());
     std::lock_guard<std::mutex> lock(mutex_);
     last_input_error_ = why;
@@ -485,6 +495,7 @@ private:
   ros::WallTime parent_wait_until_;
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
+  StartupWait camera_info_wait_;
   OrganizedCloud cloud_;         // reused; the depth callback is not concurrent with itself
 
   // ROS.

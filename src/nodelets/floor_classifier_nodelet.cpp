@@ -7,6 +7,7 @@
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
+#include "floor_features/ros/startup_wait.h"
 #include "floor_features/ros/reconfigure.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -156,7 +157,8 @@ private:
     }
     else if (!intrinsics_.get(intrinsics, &why))
     {
-      // why says which: none received, or the latest refused
+      // why says which: none received (the normal start-up), or the latest refused (a fault)
+      waiting_for_camera_info_ = !intrinsics_.received();
     }
     else if (!depthViewFromImage(*image, view, &why))
       why = "bad depth frame: " + why;
@@ -288,25 +290,24 @@ private:
 
   void publishUnknownLocked(const ros::Time& stamp, const std::string& why)
   {
-    if (waiting_for_calibration_ && !had_transform_)
+    StartupWait* wait = waiting_for_camera_info_                          ? &camera_info_wait_
+                        : (waiting_for_calibration_ && !had_transform_) ? &calibration_wait_
+                                                                          : nullptr;
+    if (wait)
     {
-      // Start-up: the calibration's first result is not in yet. That is the normal start, not a fault: said once,
-      // and as a warning only when it lasts unusually long (the calibration itself reports why it refuses).
-      const ros::WallTime now = ros::WallTime::now();
-      if (waiting_since_.isZero())
-      {
-        waiting_since_ = now;
-        NODELET_INFO(
-            "waiting for the camera's calibration (no transform %s <- camera yet): all cells unknown until "
-            "it comes",
-            base_frame_.c_str());
-      }
-      else if ((now - waiting_since_).toSec() > kCalibrationWaitWarnS && log_throttle_.pass("waiting", 10.0))
-        NODELET_WARN("still no calibration after %.0f s (%s); publishing all cells unknown",
-                     (now - waiting_since_).toSec(), why.c_str());
+      // The normal start: the first camera_info or the calibration's first result is not in yet. Said once, and
+      // as a warning only when it lasts unusually long (the calibration itself reports why it refuses).
+      const StartupWait::Say say = wait->tick();
+      if (say == StartupWait::Say::kInfo)
+        NODELET_INFO("%s: all cells unknown until it comes",
+                     wait == &camera_info_wait_ ? "waiting for the first camera_info"
+                                                : "waiting for the camera's calibration (no transform yet)");
+      else if (say == StartupWait::Say::kWarn)
+        NODELET_WARN("still waiting after %.0f s (%s); publishing all cells unknown", wait->waitedS(), why.c_str());
     }
     else if (log_throttle_.pass("refused", 5.0))
       NODELET_ERROR("%s; publishing all cells unknown", why.c_str());
+    waiting_for_camera_info_ = false;
     waiting_for_calibration_ = false;
     last_error_ = why;
     ++frames_refused_;
@@ -420,12 +421,12 @@ private:
   std::unique_ptr<FloorClassifier> classifier_;
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
-  // Start-up without a calibration yet (frame_mutex_): INFO once, WARN after kCalibrationWaitWarnS; once a
-  // transform was seen, losing it is a fault (ERROR).
-  static constexpr double kCalibrationWaitWarnS = 30.0;
+  // Start-up (frame_mutex_): no camera_info yet, no calibration yet (once a transform was seen, losing it is a
+  // fault: ERROR).
+  StartupWait camera_info_wait_, calibration_wait_;
   bool had_transform_ = false;
   bool waiting_for_calibration_ = false;
-  ros::WallTime waiting_since_;
+  bool waiting_for_camera_info_ = false;
   OrganizedCloud cloud_;
   std::string last_error_;
   unsigned long frames_received_ = 0;

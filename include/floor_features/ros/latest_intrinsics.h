@@ -28,6 +28,13 @@ public:
   /// The latest good intrinsics; false and why when none arrived or the latest was refused.
   bool get(CameraIntrinsics& intrinsics, std::string* why) const;
 
+  /// Whether any camera_info arrived yet (none yet is the normal start-up; one refused is a fault).
+  bool received() const
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return received_;
+  }
+
 private:
   mutable std::mutex mutex_;
   std::string topic_;
