@@ -27,5 +27,7 @@
         args="load floor_features/floor_classifier $(arg manager) --no-bond" output="screen">
     <param name="input" value="$(arg input)"/>
     <param name="base_frame" value="$(arg base_frame)"/>
+    <!-- the calibration's latched plane with its measured noise model (sensor_profile measured) -->
+    <remap from="plane" to="floor_calibration/plane"/>
   </node>
 </launch>

@@ -44,12 +44,84 @@ namespace layers
 const char* name(int index)
 {
   static const char* const kNames[kCount] = {
-    "elevation", "elevation_filled", "gradient",       "elevation_smooth", "slope",
-    "class",     "ramp_slope",       "ramp_direction", "hazard",           "point_count"
+    "elevation",  "elevation_filled", "gradient", "elevation_smooth", "slope",        "class",
+    "ramp_slope", "ramp_direction",   "hazard",   "point_count",      "height_sigma", "unknown_reason"
   };
   return index >= 0 && index < kCount ? kNames[index] : "";
 }
 }  // namespace layers
+
+namespace
+{
+const char* const kSensorProfileNames[kSensorProfileCount] = { "kinect_v1", "realsense_d4xx", "tof", "measured",
+                                                               "custom" };
+// The presets (README, Parameters: sensor profiles).
+// D4xx: sigma_z = z^2 sigma_d / (f B) with Intel's subpixel RMS sigma_d = 0.08 px and the shorter common
+// baseline B = 50 mm (D435; the D415's 55 mm is a little better): 3.8e-3 /m at 848x480 (fx 420 px),
+// 1.7e-3 /m at 1280x720 (fx 920 px). a = 1 mm: depth in 1 mm units (1 mm / sqrt(12) = 0.3 mm) and the
+// projector's speckle on near floor. Disparity steps of 1/32 px lie below the noise (q 0). The census matching
+// window correlates the noise of neighbouring pixels: patches of ~3 px.
+constexpr double kD4xxSubpixelPx = 0.08;
+constexpr double kD4xxBaselineM = 0.050;
+constexpr double kD4xxA = 0.001;
+constexpr double kD4xxPatchPx = 3.0;
+// Time of flight: the a + b z^2 envelope of 1.5 mm + 0.15 % of z (Kinect v2 / Azure Kinect amplitude noise, the
+// simulator's timeOfFlight()) over 0.5-4.5 m: never below it by more than 1 % there.
+constexpr double kTofA = 0.0032;
+constexpr double kTofB = 0.33e-3;
+}  // namespace
+
+const char* sensorProfileName(int profile)
+{
+  return profile >= 0 && profile < kSensorProfileCount ? kSensorProfileNames[profile] : "";
+}
+
+bool parseSensorProfile(const std::string& name, int& profile)
+{
+  for (int i = 0; i < kSensorProfileCount; ++i)
+    if (name == kSensorProfileNames[i] || name == std::to_string(i))
+    {
+      profile = i;
+      return true;
+    }
+  return false;
+}
+
+PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
+{
+  PixelNoise custom;
+  custom.a_m = params.depth_noise_a_m;
+  custom.b_per_m = params.depth_noise_per_m;
+  custom.step_per_m = params.depth_step_per_m;
+  custom.patch_px = params.depth_noise_patch_px;
+  PixelNoise noise;
+  switch (params.sensor_profile)
+  {
+    case kSensorKinectV1:
+      noise.b_per_m = 1.6e-3;
+      noise.step_per_m = 2.9e-3;
+      return noise;
+    case kSensorRealSenseD4xx:
+      noise.a_m = kD4xxA;
+      noise.b_per_m = kD4xxSubpixelPx / (std::max(1.0, std::isfinite(fx_px) ? fx_px : 1.0) * kD4xxBaselineM);
+      noise.patch_px = kD4xxPatchPx;
+      return noise;
+    case kSensorTimeOfFlight:
+      noise.a_m = kTofA;
+      noise.b_per_m = kTofB;
+      return noise;
+    case kSensorMeasured:
+      if (!params.measured_noise.measured)
+        return custom;
+      noise.a_m = params.measured_noise.a_m;
+      noise.b_per_m = params.measured_noise.b_per_m;
+      noise.step_per_m = params.measured_noise.quantisation_per_m;
+      noise.patch_px = params.depth_noise_patch_px;
+      return noise;
+    default:
+      return custom;
+  }
+}
 
 std::string ClassifierParams::validate() const
 {
@@ -96,9 +168,21 @@ std::string ClassifierParams::validate() const
   if (fill_max_iterations < 0)
     why << "fill_max_iterations must not be negative; ";
   if (!(std::isfinite(depth_noise_per_m) && depth_noise_per_m >= 0.0) ||
+      !(std::isfinite(depth_noise_a_m) && depth_noise_a_m >= 0.0) ||
       !(std::isfinite(depth_step_per_m) && depth_step_per_m >= 0.0) ||
-      !(std::isfinite(bump_noise_sigmas) && bump_noise_sigmas >= 0.0))
-    why << "depth_noise_per_m and bump_noise_sigmas must not be negative; ";
+      !(std::isfinite(bump_noise_sigmas) && bump_noise_sigmas >= 0.0) ||
+      !(std::isfinite(unjudgeable_sigmas) && unjudgeable_sigmas >= 0.0))
+    why << "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative; ";
+  if (!(std::isfinite(depth_noise_patch_px) && depth_noise_patch_px >= 1.0))
+    why << "depth_noise_patch_px must be at least 1; ";
+  if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
+    why << "sensor_profile must be 0 .. " << kSensorProfileCount - 1 << " (kinect_v1, realsense_d4xx, tof, measured, "
+        << "custom); ";
+  if (sensor_profile == kSensorMeasured && measured_noise.measured &&
+      !(std::isfinite(measured_noise.a_m) && measured_noise.a_m >= 0.0 && std::isfinite(measured_noise.b_per_m) &&
+        measured_noise.b_per_m >= 0.0 && std::isfinite(measured_noise.quantisation_per_m) &&
+        measured_noise.quantisation_per_m >= 0.0 && measured_noise.a_m + measured_noise.b_per_m > 0.0))
+    why << "the measured noise model must have finite a, b, q >= 0 and a + b > 0; ";
   if (!(std::isfinite(spread_noise_sigmas) && spread_noise_sigmas >= 0.0) || spread_min_points < 2)
     why << "spread_noise_sigmas must not be negative, spread_min_points at least 2; ";
   if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
@@ -525,6 +609,7 @@ const ClassifiedGrid& FloorClassifier::unknownGrid()
   grid_.layers[layers::kClass].setConstant(static_cast<float>(kUnknown));
   grid_.layers[layers::kHazard].setConstant(0.0f);
   grid_.layers[layers::kPointCount].setConstant(0.0f);
+  grid_.layers[layers::kUnknownReason].setConstant(static_cast<float>(UnknownReason::kNoData));
   grid_.classes.setConstant(kUnknown);
   grid_.class_counts.fill(0);
   grid_.class_counts[0] = rows_ * cols_;
@@ -595,6 +680,7 @@ void FloorClassifier::runStages(const ViewModel* view)
   dilateBumps();
   if (view)
     guardEdges(*view);
+  markUnjudgeable();
   float* ramp_slope = L[layers::kRampSlope].data();
   float* ramp_direction = L[layers::kRampDirection].data();
   float* class_layer = L[layers::kClass].data();
@@ -610,6 +696,47 @@ void FloorClassifier::runStages(const ViewModel* view)
     }
   countClasses();
   grid_.times.hazards_ms = millisecondsSince(t);
+}
+
+void FloorClassifier::markUnjudgeable()
+{
+  // Confidence, last: every stage before judged with the cells' classes as found, so no noisy cell turned
+  // unknown here can fake a drop edge or cut the floor's reachability. Pure noise passes both obstacle tests
+  // (gradient and local step) at 6 cell sigmas in 1.6e-4 of cells: where unjudgeable_sigmas of them reach
+  // obstacle_gradient_m, noise alone can make an obstacle and hide one no taller, so neither floor nor an
+  // obstacle of that gradient can be told. A step this many sigmas above the noise is still an edge: gradient
+  // obstacles whose gradient and local step both exceed it stay, and so does every hazard of its own test
+  // (drops, holes, steep ramps, raised regions: each of them judged against the noise already).
+  const int n = rows_ * cols_;
+  std::uint8_t* cls = grid_.classes.data();
+  const float* h = grid_.layers[layers::kElevationFilled].data();
+  const float* gradient = grid_.layers[layers::kGradient].data();
+  float* hazard = grid_.layers[layers::kHazard].data();
+  float* reason = grid_.layers[layers::kUnknownReason].data();
+  float* height_sigma = grid_.layers[layers::kHeightSigma].data();
+  const float* sigma = cell_sigma_.data();
+  const float k = static_cast<float>(params_.unjudgeable_sigmas);
+  const float obstacle = static_cast<float>(params_.obstacle_gradient_m);
+  for (int i = 0; i < n; ++i)
+  {
+    const bool data = std::isfinite(h[i]);
+    height_sigma[i] = data ? sigma[i] : kNaN;
+    const float noise = k * sigma[i];
+    if (data && k > 0.0f && noise > obstacle && cls[i] != kUnknown)
+    {
+      const bool own_hazard = cls[i] == kObstacleId && hazard[i] != static_cast<float>(HazardCode::kNone) &&
+                              hazard[i] != static_cast<float>(HazardCode::kThinObject);
+      const bool edge = cls[i] == kObstacleId && gradient[i] > noise && localStepAt(h, i % rows_, i / rows_) > noise;
+      if (!own_hazard && !edge)
+      {
+        cls[i] = kUnknown;
+        hazard[i] = static_cast<float>(HazardCode::kNone);
+        reason[i] = static_cast<float>(UnknownReason::kUnjudgeable);
+        continue;
+      }
+    }
+    reason[i] = static_cast<float>(cls[i] == kUnknown ? UnknownReason::kNoData : UnknownReason::kJudged);
+  }
 }
 
 float FloorClassifier::localStepAt(const float* h, int r, int c) const
@@ -646,12 +773,19 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
   const float obstacle = static_cast<float>(params_.obstacle_gradient_m);
 
   // Predicted noise of a cell's mean height: a point at range r seen from height H moves vertically by
-  // sigma_z(r) H / r = k r H; a cell of n points averages that down by sqrt(n).
+  // sigma_z(r) H / r = (a / r^2 + b) r H; a cell of n points averages that down by sqrt(n / c^2) (c: the
+  // sensor's noise correlation patch).
   float* threshold = bump_threshold_.data();
-  const bool noise_model = view != nullptr && params_.depth_noise_per_m > 0.0 && params_.bump_noise_sigmas > 0.0;
+  const PixelNoise pixel_noise = resolvePixelNoise(params_, view ? view->intrinsics.fx : 0.0);
+  const bool noise_model = view != nullptr && pixel_noise.active() && params_.bump_noise_sigmas > 0.0;
   const Eigen::Vector3d camera = view ? Eigen::Vector3d(view->base_from_camera.translation()) : Eigen::Vector3d::Zero();
-  const float k_noise2 = static_cast<float>(params_.depth_noise_per_m * params_.depth_noise_per_m);
-  const float k_step2 = static_cast<float>(params_.depth_step_per_m * params_.depth_step_per_m / 12.0);
+  const float k_noise = static_cast<float>(pixel_noise.b_per_m);
+  const float k_noise2 = static_cast<float>(pixel_noise.b_per_m * pixel_noise.b_per_m);
+  const float a_noise = static_cast<float>(pixel_noise.a_m);
+  const bool has_a = pixel_noise.a_m > 0.0;
+  const float k_step2 = static_cast<float>(pixel_noise.step_per_m * pixel_noise.step_per_m / 12.0);
+  const float inv_patch_area = static_cast<float>(1.0 / (pixel_noise.patch_px * pixel_noise.patch_px));
+  const bool correlated = pixel_noise.patch_px > 1.0;
   const float sigmas = static_cast<float>(params_.bump_noise_sigmas);
   // Spread of the points inside a cell (second moment): a cord covering part of a cell hides in the cell's
   // mean (a 12 mm cord leaves at most 5.6 mm in a 2 cm cell) but spreads its points by ~5 mm around it. A
@@ -659,8 +793,8 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
   // object no sill can be; it must also stand out of what the sensor's noise spreads a floor cell by.
   const bool spread_test = noise_model && params_.spread_noise_sigmas > 0.0;
   const double min_excess_var = 0.25 * params_.bump_min_height_m * params_.bump_min_height_m;
-  const double pixel_var_per_m4 = params_.depth_noise_per_m * params_.depth_noise_per_m +
-                                  params_.depth_step_per_m * params_.depth_step_per_m / 12.0;
+  const double step_var_per_m4 = pixel_noise.step_per_m * pixel_noise.step_per_m / 12.0;
+  const double b_var_per_m4 = pixel_noise.b_per_m * pixel_noise.b_per_m;
   std::uint8_t* spread = mask_.data();
   const float top_x = static_cast<float>(params_.grid.center_m.x() + 0.5 * params_.grid.length_x_m);
   const float left_y = static_cast<float>(params_.grid.center_m.y() + 0.5 * params_.grid.length_y_m);
@@ -679,18 +813,29 @@ void FloorClassifier::classifyShortRange(const ViewModel* view)
       {
         const float dx = top_x - (r + 0.5f) * res - cam_x;
         const float height = std::max(0.05f, cam_z - h[i]);
-        // (range x height)^2: both noise terms scale with it, so one sqrt gives sigma.
-        const float rh2 = (dx * dx + dy * dy + height * height) * (height * height);
-        // Noise averages down over the cell's points; the depth quantisation (steps of q z^2, the same for
-        // neighbouring pixels) does not: step / sqrt(12) of it stays, seen vertically as H / r of it.
+        // (range x height)^2: every noise term scales with it, so one sqrt gives sigma.
+        const float range2 = dx * dx + dy * dy + height * height;
+        const float rh2 = range2 * (height * height);
+        // Per pixel, vertically: (a / r^2 + b)^2 r^2 H^2 (a = 0, the Kinect: b^2 r^2 H^2).
+        float pixel2 = k_noise2;
+        if (has_a)
+        {
+          const float per_m = k_noise + a_noise / range2;
+          pixel2 = per_m * per_m;
+        }
+        // Noise averages down over the cell's independent samples; the depth quantisation (steps of q z^2,
+        // the same for neighbouring pixels) does not: step / sqrt(12) of it stays, seen vertically as H / r.
         const int points = sums_[i].count;
-        sigma = std::sqrt(rh2 * (k_noise2 / static_cast<float>(std::max(1, points)) + k_step2));
+        const float samples = correlated ? std::max(1.0f, static_cast<float>(points) * inv_patch_area)
+                                         : static_cast<float>(std::max(1, points));
+        sigma = std::sqrt(rh2 * (pixel2 / samples + k_step2));
         t = std::max(t, sigmas * sigma);
         spread[i] = 0;
         if (spread_test && points >= params_.spread_min_points)
         {
           // Per point: noise and quantisation (uniform within a step) both seen vertically as H / r of depth.
-          const double floor_var = pixel_var_per_m4 * rh2;
+          const double per_m4 = has_a ? static_cast<double>(pixel2) : b_var_per_m4;
+          const double floor_var = (per_m4 + step_var_per_m4) * rh2;
           const double mean = sums_[i].z / points;
           const double var = std::max(0.0, (sums_[i].z2 - sums_[i].z * mean) / (points - 1));
           // The sample variance of n normal points scatters by var sqrt(2 / (n - 1)).

@@ -24,6 +24,8 @@ struct Row
   const char* name;  // as in cfg/*.cfg
   double min, max;   // as in cfg/*.cfg
   FieldRef (*field)(P&);
+  /// An int row's value names (cfg enum constants) in value order, null-terminated; text may name them.
+  const char* const* names = nullptr;
 };
 
 template <class T>
@@ -67,6 +69,7 @@ const Row<Cal> kCalibrationRows[] = {
 const char* const kCalibrationNodeletOnly[] = { "frames", "drift_warn_angle", "drift_warn_height" };
 
 // cfg/Classifier.cfg
+const char* const kSensorProfiles[] = { "kinect_v1", "realsense_d4xx", "tof", "measured", "custom", nullptr };
 const Row<Cls> kClassifierRows[] = {
   { "resolution", 0.005, 0.2, [](Cls& p) -> FieldRef { return &p.grid.resolution_m; } },
   { "length_x", 0.5, 10.0, [](Cls& p) -> FieldRef { return &p.grid.length_x_m; } },
@@ -85,7 +88,12 @@ const Row<Cls> kClassifierRows[] = {
   { "max_height", 0.1, 5.0, field<&Cls::max_height_m> },
   { "bump_max_height", 0.005, 0.3, field<&Cls::bump_max_height_m> },
   { "bump_min_height", 0.001, 0.05, field<&Cls::bump_min_height_m> },
+  { "sensor_profile", 0, 4, field<&Cls::sensor_profile>, kSensorProfiles },
+  { "depth_noise_a_m", 0.0, 0.05, field<&Cls::depth_noise_a_m> },
   { "depth_noise_per_m", 0.0, 0.02, field<&Cls::depth_noise_per_m> },
+  { "depth_step_per_m", 0.0, 0.02, field<&Cls::depth_step_per_m> },
+  { "depth_noise_patch_px", 1.0, 16.0, field<&Cls::depth_noise_patch_px> },
+  { "unjudgeable_sigmas", 0.0, 30.0, field<&Cls::unjudgeable_sigmas> },
   { "bump_noise_sigmas", 1.0, 30.0, field<&Cls::bump_noise_sigmas> },
   { "residual_noise_sigmas", 1.0, 30.0, field<&Cls::residual_noise_sigmas> },
   { "spread_noise_sigmas", 1.0, 30.0, field<&Cls::spread_noise_sigmas> },
@@ -274,11 +282,22 @@ bool setText(P& params, const std::string& name, const std::string& raw, std::st
     setError(error, name + " must be true or false, not '" + raw + "'");
     return false;
   }
+  if (row->names)
+  {
+    const std::string word = lower(text);
+    for (int k = 0; row->names[k]; ++k)
+      if (word == row->names[k])
+        return setValue(params, name, k, error);
+  }
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
   if (text.empty() || end != text.c_str() + text.size())
   {
-    setError(error, name + " must be a number, not '" + raw + "'");
+    std::string names;
+    for (int k = 0; row->names && row->names[k]; ++k)
+      names += (k ? ", " : "") + std::string(row->names[k]);
+    setError(error, name + " must be a number" + (names.empty() ? std::string() : " or one of " + names) + ", not '" +
+                        raw + "'");
     return false;
   }
   return setValue(params, name, value, error);

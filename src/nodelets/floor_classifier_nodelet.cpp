@@ -2,6 +2,7 @@
 // grid in base_footprint: ~grid_map (grid_map-compatible), ~costmap, ~class_image, ~cloud. Each output is
 // computed only while someone subscribes; without subscribers the inputs are not even subscribed.
 // No fresh frame for ~stale_timeout: everything unknown.
+#include "floor_features/FloorPlane.h"
 #include "floor_features/core/classification.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
@@ -78,6 +79,10 @@ private:
     reconfigure_.reset(new dynamic_reconfigure::Server<ClassifierConfig>(reconfigure_mutex_, pnh));
     reconfigure_->setCallback([this](ClassifierConfig& config, uint32_t level) { reconfigure(config, level); });
     classifier_.reset(new FloorClassifier(*std::atomic_load(&params_)));
+    // The calibration's latched ~plane carries the noise model it measured on the floor (sensor_profile
+    // measured uses it). Not lazy: one small latched message. The launch files remap plane to
+    // floor_calibration/plane.
+    plane_sub_ = nh.subscribe("plane", 1, &FloorClassifierNodelet::onPlane, this);
 
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor classifier");
@@ -142,6 +147,29 @@ private:
 
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) { intrinsics_.update(*info); }
 
+  // The measured noise model into the parameters, swapped in whole as reconfigure does (under its lock, so
+  // neither overwrites the other's change).
+  void onPlane(const FloorPlane::ConstPtr& plane)
+  {
+    boost::recursive_mutex::scoped_lock lock(reconfigure_mutex_);
+    ClassifierParams params = *std::atomic_load(&params_);
+    params.measured_noise = DepthNoiseModel();
+    params.measured_noise.measured = plane->noise_measured;
+    params.measured_noise.a_m = plane->noise_a;
+    params.measured_noise.b_per_m = plane->noise_b;
+    params.measured_noise.quantisation_per_m = plane->noise_quantisation;
+    const std::string why = params.validate();
+    if (!why.empty())
+    {
+      NODELET_ERROR("the calibration's noise model is unusable, keeping the previous one: %s", why.c_str());
+      return;
+    }
+    if (params.sensor_profile == kSensorMeasured)
+      NODELET_INFO("noise model from the calibration: %s",
+                   plane->noise_measured ? "measured" : "not measured (default)");
+    std::atomic_store(&params_, std::make_shared<const ClassifierParams>(params));
+  }
+
   void onDepth(const sensor_msgs::Image::ConstPtr& image)
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
@@ -170,6 +198,7 @@ private:
       publishUnknownLocked(image->header.stamp, why);
       return;
     }
+    last_fx_px_ = intrinsics.fx;
     classifyAndPublishLocked([&]() -> const ClassifiedGrid&
                              { return classifier_->classify(view, intrinsics, base_from_camera); },
                              image->header.stamp);
@@ -364,6 +393,17 @@ private:
       status.summary(DiagnosticStatus::OK, anySubscriber() ? "waiting for frames" : "idle (no subscribers)");
     else
       status.summary(DiagnosticStatus::OK, "classifying");
+    {
+      const std::shared_ptr<const ClassifierParams> params = std::atomic_load(&params_);
+      const PixelNoise noise = resolvePixelNoise(*params, last_fx_px_);
+      std::ostringstream model;
+      model << sensorProfileName(params->sensor_profile) << ": sigma_z = " << noise.a_m * 1000.0 << " mm + "
+            << noise.b_per_m << " z^2, patch " << noise.patch_px << " px"
+            << (params->sensor_profile == kSensorMeasured && !params->measured_noise.measured
+                    ? " (no measured model yet: the custom fields)"
+                    : "");
+      status.add("noise model", model.str());
+    }
     status.add("frames received", frames_received_);
     status.add("frames classified", frames_classified_);
     status.add("frames refused", frames_refused_);
@@ -414,6 +454,7 @@ private:
   bool stale_ = false;
   bool no_known_cell_ = false;  // the last classified frame gave all cells unknown
   StageTimes last_times_;
+  double last_fx_px_ = 0.0;  // of the last depth frame (the D4xx profile's b depends on it)
   std::array<int, kNumFloorClasses> last_counts_ {};
   std::vector<double> latencies_ms_;
 
@@ -426,6 +467,7 @@ private:
   ros::Subscriber depth_sub_;
   ros::Subscriber info_sub_;
   ros::Subscriber cloud_sub_;
+  ros::Subscriber plane_sub_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::WallTimer stale_timer_;

@@ -645,5 +645,148 @@ TEST(ClassifierFrames, NoisyFloorHasFewFalseObstaclesAndHighRecall)
   EXPECT_GT(recall, 0.95) << cells;
 }
 
+// Issue 14: the sensor profiles and the confidence test.
+TEST(ClassifierNoise, ProfilesResolveToTheirDocumentedModels)
+{
+  ClassifierParams p;
+  const PixelNoise kinect = resolvePixelNoise(p, 525.0);
+  EXPECT_DOUBLE_EQ(kinect.a_m, 0.0);
+  EXPECT_DOUBLE_EQ(kinect.b_per_m, 1.6e-3);
+  EXPECT_DOUBLE_EQ(kinect.step_per_m, 2.9e-3);
+  p.sensor_profile = kSensorRealSenseD4xx;
+  EXPECT_NEAR(resolvePixelNoise(p, 420.0).b_per_m, 3.8e-3, 0.1e-3);    // D435 at 848x480
+  EXPECT_NEAR(resolvePixelNoise(p, 920.0).b_per_m, 1.74e-3, 0.01e-3);  // D415 at 1280x720
+  EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).a_m, 1e-3);
+  p.sensor_profile = kSensorTimeOfFlight;
+  const PixelNoise tof = resolvePixelNoise(p, 365.0);
+  for (double z = 0.5; z <= 4.5; z += 0.1)  // the envelope of 1.5 mm + 0.15 % of z
+    EXPECT_GE(tof.sigmaM(z), 0.99 * (0.0015 + 0.0015 * z)) << z;
+  // measured: the calibration's model when it measured one, else the custom fields (Kinect v1 by default).
+  p.sensor_profile = kSensorMeasured;
+  EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).b_per_m, 1.6e-3);
+  p.measured_noise.measured = true;
+  p.measured_noise.a_m = 0.002;
+  p.measured_noise.b_per_m = 4e-3;
+  EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).a_m, 0.002);
+  EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).b_per_m, 4e-3);
+  EXPECT_TRUE(p.validate().empty()) << p.validate();
+  p.measured_noise.b_per_m = -1.0;
+  EXPECT_FALSE(p.validate().empty());
+  int profile = -1;
+  EXPECT_TRUE(parseSensorProfile("tof", profile));
+  EXPECT_EQ(profile, kSensorTimeOfFlight);
+  EXPECT_FALSE(parseSensorProfile("kinect", profile));
+}
+
+TEST(ClassifierNoise, TooNoisyCellsAreUnknownButAFarTallStepStaysObstacle)
+{
+  // A 10 cm step 3.0-3.5 m ahead seen by a QVGA camera (few points a cell) through depth noise of 3.5e-3 z^2
+  // (twice the Kinect's) and classified with that model: far floor cells cannot tell level floor from a 3.5 cm
+  // step, the step is far above that.
+  test::ClassifierCamera camera;
+  camera.intrinsics.fx = camera.intrinsics.fy = 262.5;
+  camera.intrinsics.cx = 159.5;
+  camera.intrinsics.cy = 119.5;
+  camera.intrinsics.width = 320;
+  camera.intrinsics.height = 240;
+  const test::HeightField scene = [](double x, double y)
+  { return x > 3.0 && x < 3.5 && std::fabs(y) < 0.4 ? 0.10 : 0.0; };
+  ClassifierParams params = defaultParams();
+  params.sensor_profile = kSensorCustom;
+  params.depth_noise_per_m = 3.5e-3;
+  params.depth_step_per_m = 0.0;
+  const DepthImage16 depth = test::renderDepth(camera, scene, 0.11, 3.5e-3, 5);
+  FloorClassifier classifier(params);
+  const ClassifiedGrid& out = classifier.classify(depth.view(), camera.intrinsics, camera.baseFromCamera());
+  params.unjudgeable_sigmas = 0.0;
+  FloorClassifier plain(params);
+  const ClassifiedGrid& without = plain.classify(depth.view(), camera.intrinsics, camera.baseFromCamera());
+  const Eigen::MatrixXf& sigma = out.layer("height_sigma");
+  const Eigen::MatrixXf& reason = out.layer("unknown_reason");
+  const Eigen::MatrixXf& gradient = out.layer("gradient");
+  const double k = ClassifierParams().unjudgeable_sigmas;
+  // The test means something: at the step the confidence limit lies between obstacle_gradient and the step.
+  // (mean over the floor just before it, 2.9-3.0 m)
+  int r = 0, c = 0;
+  double sum = 0.0;
+  int n = 0;
+  for (double y = -0.35; y <= 0.35; y += 0.02)
+    for (double x = 2.91; x < 3.0; x += 0.02)
+      if (out.geometry.cellOf(x, y, r, c) && sigma(r, c) > 0.0f)
+      {
+        sum += k * sigma(r, c);
+        ++n;
+      }
+  ASSERT_GT(n, 50);
+  EXPECT_GT(sum / n, ClassifierParams().obstacle_gradient_m);
+  EXPECT_LT(sum / n, 0.08);
+  // Across the step's front: an obstacle in (nearly) every column, and every obstacle the classifier finds
+  // without the confidence test whose gradient and local step (range of the cell and its 4 neighbours) stand k
+  // sigmas out is still one.
+  const Eigen::MatrixXf& h = out.layer("elevation_filled");
+  auto local_step = [&](int row, int col)
+  {
+    float lo = h(row, col), hi = h(row, col);
+    for (const auto& d : { std::make_pair(-1, 0), std::make_pair(1, 0), std::make_pair(0, -1), std::make_pair(0, 1) })
+      if (std::isfinite(h(row + d.first, col + d.second)))
+      {
+        lo = std::min(lo, h(row + d.first, col + d.second));
+        hi = std::max(hi, h(row + d.first, col + d.second));
+      }
+    return hi - lo;
+  };
+  int columns = 0, found = 0, edges = 0, kept = 0;
+  for (double y = -0.35; y <= 0.35; y += 0.02)
+  {
+    ++columns;
+    bool any = false;
+    for (double x = 2.94; x < 3.12; x += 0.02)
+    {
+      ASSERT_TRUE(out.geometry.cellOf(x, y, r, c));
+      any = any || out.classes(r, c) == id(FloorClass::kObstacle);
+      if (without.classes(r, c) == id(FloorClass::kObstacle) && gradient(r, c) > k * sigma(r, c) &&
+          local_step(r, c) > k * sigma(r, c))
+      {
+        ++edges;
+        kept += out.classes(r, c) == id(FloorClass::kObstacle) ? 1 : 0;
+      }
+    }
+    found += any ? 1 : 0;
+  }
+  EXPECT_GE(found, 0.9 * columns) << found << " of " << columns;
+  EXPECT_GT(edges, columns);
+  EXPECT_EQ(kept, edges);
+  // The far floor beside it is unknown for its noise rather than wrong; the near floor is judged.
+  int far = 0, far_unjudgeable = 0, far_obstacle = 0, far_obstacle_without = 0;
+  for (int col = 0; col < out.geometry.cols(); ++col)
+    for (int row = 0; row < out.geometry.rows(); ++row)
+    {
+      const Eigen::Vector2d p = out.geometry.cellCenter(row, col);
+      if (p.x() < 2.9 || p.x() > 3.4 || std::fabs(p.y()) < 0.6 || std::fabs(p.y()) > 1.2 ||
+          out.layer("point_count")(row, col) <= 0.0f)
+        continue;
+      ++far;
+      far_unjudgeable += reason(row, col) == static_cast<float>(UnknownReason::kUnjudgeable) ? 1 : 0;
+      far_obstacle += out.classes(row, col) == id(FloorClass::kObstacle) ? 1 : 0;
+      far_obstacle_without += without.classes(row, col) == id(FloorClass::kObstacle) ? 1 : 0;
+    }
+  std::printf("[ figures  ] far floor: %d cells, %d unjudgeable, %d obstacle (%d without the test)\n", far,
+              far_unjudgeable, far_obstacle, far_obstacle_without);
+  ASSERT_GT(far, 100);
+  EXPECT_GT(far_unjudgeable, 0.5 * far);
+  EXPECT_EQ(far_obstacle, 0);
+  EXPECT_GT(
+      fractionOf(out, FloorClass::kFloor, [](double x, double y) { return x > 0.9 && x < 1.6 && std::fabs(y) < 0.4; }),
+      0.95);
+  // unknown_reason is 0 on every judged cell.
+  for (int i = 0; i < out.classes.size(); ++i)
+  {
+    if (out.classes.data()[i] != id(FloorClass::kUnknown))
+    {
+      EXPECT_EQ(reason.data()[i], 0.0f);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace floor_features

@@ -30,7 +30,7 @@ std::map<std::string, CfgParam> readCfg(const std::string& file)
   text << in.rdbuf();
   const std::string cfg = text.str();
   const std::regex add(
-      R"re(\.add\("(\w+)",\s*(\w+)_t,\s*\w+,\s*"(?:[^"\\]|\\.)*",\s*([^,)]+)(?:,\s*([^,)]+),\s*([^,)]+))?\))re");
+      R"re(\.add\("(\w+)",\s*(\w+)_t,\s*\w+,\s*"(?:[^"\\]|\\.)*",\s*([^,)]+)(?:,\s*([^,)]+),\s*([^,)]+))?(?:,\s*edit_method=\w+)?\))re");
   std::map<std::string, CfgParam> params;
   for (auto it = std::sregex_iterator(cfg.begin(), cfg.end(), add); it != std::sregex_iterator(); ++it)
   {
@@ -87,7 +87,7 @@ void expectTableMatchesCfg(ParamNode node, const std::string& file, int expected
 TEST(ParamTable, EveryCfgParameterIsInTheTableWithItsTypeRangeAndDefault)
 {
   expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 20);
-  expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 28);
+  expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 33);
 }
 
 TEST(ParamTable, SetsFieldsInTheCfgUnits)

@@ -2,6 +2,7 @@
 // level floor, ramp, bump, obstacle or unknown.
 #pragma once
 
+#include "floor_features/core/calibration.h"
 #include "floor_features/core/classification_steps.h"
 #include "floor_features/core/grid.h"
 #include "floor_features/core/types.h"
@@ -16,6 +17,33 @@
 
 namespace floor_features
 {
+/// Which depth noise model predicts the height noise of a cell (README, Parameters: the table of profiles). The
+/// model is sigma_z(z) = a + b z^2 per pixel along the optical axis, depth steps of q z^2, and noise correlated
+/// over patches of c x c pixels (a cell's mean averages over its points / c^2 independent samples).
+enum SensorProfile : int
+{
+  kSensorKinectV1 = 0,       ///< structured light: a 0, b 1.6e-3 /m, q 2.9e-3 /m, c 1 (the thesis's sensor)
+  kSensorRealSenseD4xx = 1,  ///< active stereo: a 1 mm, b = 0.08 px / (fx 50 mm), q 0, c 3 (matching window)
+  kSensorTimeOfFlight = 2,   ///< Kinect v2 / Azure Kinect: a 3.2 mm, b 0.33e-3 /m, q 0, c 1
+  kSensorMeasured = 3,       ///< the calibration's measured model (measured_noise); without one, the custom fields
+  kSensorCustom = 4,         ///< depth_noise_a_m, depth_noise_per_m, depth_step_per_m, depth_noise_patch_px
+  kSensorProfileCount
+};
+const char* sensorProfileName(int profile);  ///< "kinect_v1", "realsense_d4xx", "tof", "measured", "custom"
+/// The profile of that name (or its number as text); false when there is none.
+bool parseSensorProfile(const std::string& name, int& profile);
+
+/// The per-pixel depth noise the classifier predicts with, resolved from the profile for one frame.
+struct PixelNoise
+{
+  double a_m = 0.0;         ///< [m]
+  double b_per_m = 0.0;     ///< [1/m]
+  double step_per_m = 0.0;  ///< quantisation q [1/m]
+  double patch_px = 1.0;    ///< noise correlation patch edge c [px]
+  bool active() const { return a_m > 0.0 || b_per_m > 0.0; }
+  double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
+};
+
 /// Every threshold is a physical quantity (DESIGN.md, Classification). Defaults are justified in the README.
 struct ClassifierParams
 {
@@ -45,13 +73,33 @@ struct ClassifierParams
   /// The same floor-noise suppression as an area, so it means the same at every resolution [m^2]:
   /// bump blobs smaller than max(min_bump_cells cells, this) that touch no obstacle become floor.
   double min_bump_area_m2 = 0.0012;
-  /// Depth noise of the sensor, sigma_z = k * z^2 per pixel (Kinect v1: 1.6e-3 /m); with the camera
-  /// pose it predicts the height noise of every cell, so far, sparse cells need a larger gradient to be
-  /// a bump. 0 disables the adaptation. Obstacles never use it: noise must not hide a real edge.
-  double depth_noise_per_m = 1.6e-3;
+  /// Which noise model predicts the cells' height noise (SensorProfile): kinect_v1 by default, the sensor the
+  /// scene library's thresholds were tuned on. With the camera pose it predicts the height noise of every
+  /// cell, so far, sparse cells need a larger gradient to be a bump, and cells whose noise cannot tell level
+  /// floor from obstacle_gradient_m are unknown (unjudgeable_sigmas).
+  int sensor_profile = kSensorKinectV1;
+  /// The custom model (sensor_profile custom, and measured before a measured model arrives). Depth noise of
+  /// the sensor sigma_z = a + b z^2 per pixel (Kinect v1: a 0, b 1.6e-3 /m). b 0 and a 0 disable the adaptation.
+  double depth_noise_a_m = 0.0;
+  double depth_noise_per_m = 1.6e-3;  ///< b [1/m]
   /// Depth quantisation of the sensor, steps of k * z^2 (Kinect v1: 1/8 px of disparity at f b = 580 px x
   /// 7.5 cm: 2.9e-3 /m); neighbouring pixels share a step, so a cell's mean keeps step / sqrt(12) of it.
   double depth_step_per_m = 2.9e-3;
+  /// Edge of the image patch over which the pixels' noise is correlated (stereo matching windows) [px]: a cell
+  /// of n points averages n / patch^2 independent samples (at least 1).
+  double depth_noise_patch_px = 1.0;
+  /// sensor_profile measured: the calibration's model (CalibrationResult::noise, ~plane's noise fields), set by
+  /// the nodelet and floor_tool; used when its `measured` is true. Not a ROS parameter.
+  DepthNoiseModel measured_noise;
+  /// Confidence: a cell where this many predicted cell sigmas (layer height_sigma) exceed obstacle_gradient_m
+  /// cannot tell level floor from an obstacle: pure noise passes both obstacle tests, the thesis gradient and the
+  /// local step (range of the cell and its 4 neighbours), at 5 sigmas in 3e-3 of cells, at 6 in 1.6e-4, at 6.5
+  /// in 3e-5 (cells below the limit have less noise, so fewer). 6 keeps the Kinect v1 scene library's targets
+  /// (6.5 takes fig62's far ramp to 0.79 recall). It is unknown (layer unknown_reason =
+  /// UnknownReason::kUnjudgeable), unless it is an obstacle whose gradient and local step both exceed this many sigmas
+  /// (a real edge, far above the noise) or one of a hazard test of its own (drop, hole, steep ramp, raised region). 0
+  /// disables the test.
+  double unjudgeable_sigmas = 6.0;
   /// The bump threshold is at least this many predicted cell sigmas: the thesis gradient of pure noise
   /// exceeds 8.3 sigma in 1 % of cells, 10.5 in 0.1 % (what blob suppression then removes).
   double bump_noise_sigmas = 8.0;
@@ -103,6 +151,10 @@ struct ClassifierParams
   std::string validate() const;
 };
 
+/// The pixel noise model of params.sensor_profile for a depth image of focal length fx_px (the D4xx's b depends
+/// on it: b = sigma_d / (f B)).
+PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px);
+
 /// Layer names (grid_map style) and their indices in ClassifiedGrid::layers.
 namespace layers
 {
@@ -118,6 +170,8 @@ enum Index : int
   kRampDirection,    ///< uphill direction of ramp cells in base_footprint, atan2(y, x) [rad], NaN elsewhere
   kHazard,           ///< why a cell is an obstacle beyond the thesis: see HazardCode
   kPointCount,       ///< points that fell in the cell
+  kHeightSigma,      ///< predicted noise (standard deviation) of the cell's mean height [m]; 0: no noise model
+  kUnknownReason,    ///< why a cell is unknown: see UnknownReason (0 for every judged cell)
   kCount
 };
 const char* name(int index);
@@ -132,6 +186,14 @@ enum class HazardCode : int
   kSteepRamp = 3,     ///< ramp steeper than ramp_slope_max_rad
   kRaisedRegion = 4,  ///< floor-like region cut off from the robot and above/below its floor (box top, tread)
   kThinObject = 5     ///< (informative) obstacle-size gradient demoted to bump: a thin object below obstacle height
+};
+
+/// Values of the "unknown_reason" layer.
+enum class UnknownReason : int
+{
+  kJudged = 0,       ///< the cell has a class other than unknown
+  kNoData = 1,       ///< no points fell in it (nor did the hole fill reach it), or the frame was unusable
+  kUnjudgeable = 2,  ///< its predicted gradient noise cannot tell level floor from obstacle_gradient_m
 };
 
 /// What the classifier knows about the camera, for the stages that reason about rays (drop edges,
@@ -215,6 +277,7 @@ private:
   void enclosedBumpsToObstacles();
   void dilateBumps();
   void guardEdges(const ViewModel& view);
+  void markUnjudgeable();
   int rampOpeningRadius() const;
   void openMask(int radius);  // binary opening of mask_ in place
   void peelRampBorders();     // ramp candidates in mask_ blurred from the floor beside them back to floor

@@ -126,6 +126,9 @@ bool prepare(const char* command, const std::vector<std::string>& args, std::vec
       return false;
     }
     job.plane = calibration.plane;
+    // The file's noise model (measured by the calibration, or the Kinect v1 default of a file without one):
+    // what sensor_profile measured predicts the cells' noise from.
+    job.params.measured_noise = calibration.noise;
   }
   // --params, then --set, then --resolution (the same as --set resolution=M).
   if (!applyToolParams(command, parsed, job.params, &error) ||
@@ -141,6 +144,18 @@ bool prepare(const char* command, const std::vector<std::string>& args, std::vec
     return false;
   }
   reportChangedParams(command, changedParams(job.params));
+  if (job.params.sensor_profile == kSensorMeasured)
+  {
+    const DepthNoiseModel& noise = job.params.measured_noise;
+    if (noise.measured)
+      std::fprintf(stderr, "floor_tool %s: noise model measured by the calibration: sigma_z = %.2f mm + %.3g z^2\n",
+                   command, noise.a_m * 1000.0, noise.b_per_m);
+    else
+      std::fprintf(stderr,
+                   "floor_tool %s: sensor_profile measured, but %s holds no measured noise model: the custom "
+                   "depth_noise_* parameters are used\n",
+                   command, parsed.has("--calibration") ? "the calibration" : "--plane");
+  }
   if (!loadToolInput(parsed.positional[0], parsed, job.input, &error))
   {
     std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
