@@ -65,6 +65,9 @@ constexpr double kD4xxSubpixelPx = 0.08;
 constexpr double kD4xxBaselineM = 0.050;
 constexpr double kD4xxA = 0.001;
 constexpr double kD4xxPatchPx = 3.0;
+// Floor without texture for the matcher drops out in blobs a few to ~100 px across (the simulator's floor_holes);
+// at 2 m, 1 m up and 420 px a pixel row spans ~1 cm of floor: gaps up to 0.6 m with level floor beyond are holes.
+constexpr double kD4xxHoleMaxM = 0.6;
 // Time of flight: the a + b z^2 envelope of 1.5 mm + 0.15 % of z (Kinect v2 / Azure Kinect amplitude noise, the
 // simulator's timeOfFlight()) over 0.5-4.5 m: never below it by more than 1 % there.
 constexpr double kTofA = 0.0032;
@@ -94,6 +97,7 @@ PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
   custom.b_per_m = params.depth_noise_per_m;
   custom.step_per_m = params.depth_step_per_m;
   custom.patch_px = params.depth_noise_patch_px;
+  custom.texture_hole_max_m = params.texture_hole_max_m;
   PixelNoise noise;
   switch (params.sensor_profile)
   {
@@ -105,6 +109,7 @@ PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
       noise.a_m = kD4xxA;
       noise.b_per_m = kD4xxSubpixelPx / (std::max(1.0, std::isfinite(fx_px) ? fx_px : 1.0) * kD4xxBaselineM);
       noise.patch_px = kD4xxPatchPx;
+      noise.texture_hole_max_m = kD4xxHoleMaxM;
       return noise;
     case kSensorTimeOfFlight:
       noise.a_m = kTofA;
@@ -117,6 +122,7 @@ PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
       noise.b_per_m = params.measured_noise.b_per_m;
       noise.step_per_m = params.measured_noise.quantisation_per_m;
       noise.patch_px = params.depth_noise_patch_px;
+      noise.texture_hole_max_m = params.texture_hole_max_m;
       return noise;
     default:
       return custom;
@@ -175,6 +181,8 @@ std::string ClassifierParams::validate() const
     why << "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative; ";
   if (!(std::isfinite(depth_noise_patch_px) && depth_noise_patch_px >= 1.0))
     why << "depth_noise_patch_px must be at least 1; ";
+  if (!(std::isfinite(texture_hole_max_m) && texture_hole_max_m >= 0.0))
+    why << "texture_hole_max_m must not be negative; ";
   if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
     why << "sensor_profile must be 0 .. " << kSensorProfileCount - 1 << " (kinect_v1, realsense_d4xx, tof, measured, "
         << "custom); ";
@@ -706,7 +714,7 @@ void FloorClassifier::markUnjudgeable()
   // obstacle_gradient_m, noise alone can make an obstacle and hide one no taller, so neither floor nor an
   // obstacle of that gradient can be told. A step this many sigmas above the noise is still an edge: gradient
   // obstacles whose gradient and local step both exceed it stay, and so does every hazard of its own test
-  // (drops, holes, steep ramps, raised regions: each of them judged against the noise already).
+  // (drops, holes, steep ramps: each of them judged against the noise already) but raised regions (below).
   const int n = rows_ * cols_;
   std::uint8_t* cls = grid_.classes.data();
   const float* h = grid_.layers[layers::kElevationFilled].data();
@@ -724,8 +732,11 @@ void FloorClassifier::markUnjudgeable()
     const float noise = k * sigma[i];
     if (data && k > 0.0f && noise > obstacle && cls[i] != kUnknown)
     {
+      // A raised region's cells are judged by the region's mean, but its interior in cells this noisy may be
+      // noise pooled (far floor of one or two points a cell): its rim stays where it is an edge.
       const bool own_hazard = cls[i] == kObstacleId && hazard[i] != static_cast<float>(HazardCode::kNone) &&
-                              hazard[i] != static_cast<float>(HazardCode::kThinObject);
+                              hazard[i] != static_cast<float>(HazardCode::kThinObject) &&
+                              hazard[i] != static_cast<float>(HazardCode::kRaisedRegion);
       const bool edge = cls[i] == kObstacleId && gradient[i] > noise && localStepAt(h, i % rows_, i / rows_) > noise;
       if (!own_hazard && !edge)
       {
@@ -1550,6 +1561,56 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     return false;
   };
 
+  // Active stereo: a texture hole. The floor before the gap and the floor the camera's ray finds again beyond
+  // it, within texture_hole_max_m, are one level (level_tolerance_m and 3 sigmas of their noise): nothing
+  // there dropped. A drop shows lower floor beyond, or nothing.
+  const double hole_max = resolvePixelNoise(params_, k.fx).texture_hole_max_m;
+  const float* sigma = cell_sigma_.data();
+  auto texture_hole = [&](const Ray& ray, double source_z)
+  {
+    double before_sum = 0.0, before_var = 0.0;
+    int before = 0;
+    for (double s_m = ray.distance - 0.3; s_m < ray.distance - 0.5 * resolution; s_m += resolution)
+    {
+      const int j = cell_on(ray, s_m);
+      if (j >= 0 && (cls[j] == kFloorId || cls[j] == kRampId) && std::isfinite(h[j]))
+      {
+        before_sum += h[j];
+        before_var += static_cast<double>(sigma[j]) * sigma[j];
+        ++before;
+      }
+    }
+    if (before < 3)
+      return false;
+    const double floor_m = before_sum / before;
+    const double eye_height = source_z - floor_m;
+    double pooled_sum = 0.0, pooled_points = 0.0, pooled_var = 0.0;
+    int pooled_cells = 0, last = -1;
+    for (double s_m = ray.distance + 0.5 * resolution; s_m <= ray.distance + hole_max; s_m += 0.5 * resolution)
+    {
+      const int j = cell_on(ray, s_m);
+      if (j < 0)
+        return false;
+      if (j == last || !std::isfinite(h[j]) || sums_[j].count == 0)
+        continue;
+      last = j;
+      pooled_sum += static_cast<double>(h[j]) * sums_[j].count;
+      pooled_points += sums_[j].count;
+      pooled_var += static_cast<double>(sigma[j]) * sigma[j];
+      ++pooled_cells;
+      const double range = std::hypot(s_m, eye_height);
+      const double expected = resolution * resolution * k.fx * k.fy * eye_height / (range * range * range);
+      if (pooled_points >= std::max(2.0, 0.5 * expected) && pooled_cells >= 2)
+      {
+        const double rise = pooled_sum / pooled_points - floor_m;
+        const double noise =
+            3.0 * std::sqrt(before_var / (before * before) + pooled_var / (pooled_cells * pooled_cells));
+        return std::fabs(rise) <= params_.level_tolerance_m + noise;
+      }
+    }
+    return false;
+  };
+
   for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
   {
     const int i = frontier[k_cell];
@@ -1608,6 +1669,12 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     }
     if (shadowed)
       continue;
+    if (hole_max > 0.0)
+    {
+      Ray ray;
+      if (ray_to(centre, camera, ray) && texture_hole(ray, camera.z()))
+        continue;
+    }
     if (inside_margin)
       markEdge(i, range);
     else

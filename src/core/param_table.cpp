@@ -93,6 +93,7 @@ const Row<Cls> kClassifierRows[] = {
   { "depth_noise_per_m", 0.0, 0.02, field<&Cls::depth_noise_per_m> },
   { "depth_step_per_m", 0.0, 0.02, field<&Cls::depth_step_per_m> },
   { "depth_noise_patch_px", 1.0, 16.0, field<&Cls::depth_noise_patch_px> },
+  { "texture_hole_max", 0.0, 3.0, field<&Cls::texture_hole_max_m> },
   { "unjudgeable_sigmas", 0.0, 30.0, field<&Cls::unjudgeable_sigmas> },
   { "bump_noise_sigmas", 1.0, 30.0, field<&Cls::bump_noise_sigmas> },
   { "residual_noise_sigmas", 1.0, 30.0, field<&Cls::residual_noise_sigmas> },

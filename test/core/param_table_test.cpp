@@ -87,7 +87,7 @@ void expectTableMatchesCfg(ParamNode node, const std::string& file, int expected
 TEST(ParamTable, EveryCfgParameterIsInTheTableWithItsTypeRangeAndDefault)
 {
   expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 20);
-  expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 33);
+  expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 34);
 }
 
 TEST(ParamTable, SetsFieldsInTheCfgUnits)

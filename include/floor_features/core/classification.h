@@ -23,7 +23,7 @@ namespace floor_features
 enum SensorProfile : int
 {
   kSensorKinectV1 = 0,       ///< structured light: a 0, b 1.6e-3 /m, q 2.9e-3 /m, c 1 (the thesis's sensor)
-  kSensorRealSenseD4xx = 1,  ///< active stereo: a 1 mm, b = 0.08 px / (fx 50 mm), q 0, c 3 (matching window)
+  kSensorRealSenseD4xx = 1,  ///< active stereo: a 1 mm, b = 0.08 px / (fx 50 mm), q 0, c 3, texture holes 0.6 m
   kSensorTimeOfFlight = 2,   ///< Kinect v2 / Azure Kinect: a 3.2 mm, b 0.33e-3 /m, q 0, c 1
   kSensorMeasured = 3,       ///< the calibration's measured model (measured_noise); without one, the custom fields
   kSensorCustom = 4,         ///< depth_noise_a_m, depth_noise_per_m, depth_step_per_m, depth_noise_patch_px
@@ -40,6 +40,9 @@ struct PixelNoise
   double b_per_m = 0.0;     ///< [1/m]
   double step_per_m = 0.0;  ///< quantisation q [1/m]
   double patch_px = 1.0;    ///< noise correlation patch edge c [px]
+  /// Active stereo loses floor where it lacks texture, in blobs: an empty gap up to this long along a ray with
+  /// level floor beyond it is such a hole (unknown), not a drop edge [m]; 0: every such gap may be a drop.
+  double texture_hole_max_m = 0.0;
   bool active() const { return a_m > 0.0 || b_per_m > 0.0; }
   double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
 };
@@ -88,6 +91,8 @@ struct ClassifierParams
   /// Edge of the image patch over which the pixels' noise is correlated (stereo matching windows) [px]: a cell
   /// of n points averages n / patch^2 independent samples (at least 1).
   double depth_noise_patch_px = 1.0;
+  /// custom and measured: PixelNoise::texture_hole_max_m (realsense_d4xx: 0.6 m; others 0) [m].
+  double texture_hole_max_m = 0.0;
   /// sensor_profile measured: the calibration's model (CalibrationResult::noise, ~plane's noise fields), set by
   /// the nodelet and floor_tool; used when its `measured` is true. Not a ROS parameter.
   DepthNoiseModel measured_noise;
