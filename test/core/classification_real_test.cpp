@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -178,6 +180,138 @@ TEST(RealFrames, StaircaseRisersAreObstaclesAndTreadsUnreachable)
   int r = 0, c = 0;
   ASSERT_TRUE(g.geometry.cellOf(0.42, 0.0, r, c));
   EXPECT_EQ(g.classes(r, c), id(FloorClass::kFloor));
+}
+
+/// The gmrpd sample 2 frame scored against its labels, per labelled pixel: each pixel with a return goes to
+/// base_footprint with the reference calibration and takes the class of the cell it falls in (so a cell counts
+/// as often as labelled pixels fall in it, as in the label image).
+struct LabelScore
+{
+  int floor = 0;  ///< label 1 pixels within 3.5 m (horizontally from base_footprint) in the grid
+  int floor_floor = 0, floor_obstacle = 0, floor_unknown = 0, floor_bump = 0;
+  int obstacle = 0;         ///< label 2 pixels in the grid
+  int obstacle_hazard = 0;  ///< ... in bump or obstacle cells
+  double floorFraction() const { return floor ? static_cast<double>(floor_floor) / floor : 0.0; }
+  double floorObstacleFraction() const { return floor ? static_cast<double>(floor_obstacle) / floor : 1.0; }
+  double obstacleFraction() const { return obstacle ? static_cast<double>(obstacle_hazard) / obstacle : 0.0; }
+};
+
+struct GmrpdFrame
+{
+  DepthImage16 depth;
+  std::vector<std::uint8_t> label;
+  CameraIntrinsics k;
+  Eigen::Isometry3d base_from_camera;
+};
+
+const GmrpdFrame& gmrpdFrame()
+{
+  static const GmrpdFrame frame = []
+  {
+    GmrpdFrame f;
+    std::string error;
+    EXPECT_TRUE(readDepthImage(kData + "gmrpd_sample2_depth_u16.png", f.depth, &error)) << error;
+    int w = 0, h = 0, channels = 0;
+    EXPECT_TRUE(readPng8(kData + "gmrpd_sample2_label.png", w, h, channels, f.label, &error)) << error;
+    EXPECT_EQ(w, f.depth.width);
+    EXPECT_EQ(h, f.depth.height);
+    EXPECT_EQ(channels, 1);
+    for (auto& d : f.depth.data)
+      d = d == 65535 ? 0 : d;  // MANIFEST: 0 and 65535 = no return
+    f.k.fx = f.k.fy = 920.0;   // nominal (MANIFEST.md)
+    f.k.cx = 640.0;
+    f.k.cy = 360.0;
+    f.k.width = f.depth.width;
+    f.k.height = f.depth.height;
+    f.base_from_camera = baseFromCamera(Plane::fromCoefficients(0.0030, -0.9947, -0.1024, 0.517));
+    return f;
+  }();
+  return frame;
+}
+
+LabelScore scoreGmrpd(const ClassifierParams& params, const char* what, const Eigen::Isometry3d* pose = nullptr)
+{
+  const GmrpdFrame& f = gmrpdFrame();
+  FloorClassifier classifier(params);
+  const ClassifiedGrid& g = classifier.classify(f.depth.view(), f.k, pose ? *pose : f.base_from_camera);
+  LabelScore s;
+  for (int v = 0; v < f.depth.height; ++v)
+    for (int u = 0; u < f.depth.width; ++u)
+    {
+      const std::size_t p = static_cast<std::size_t>(v) * f.depth.width + u;
+      const int label = f.label[p];
+      if (f.depth.data[p] == 0 || (label != 1 && label != 2))
+        continue;
+      const double z = f.depth.data[p] * f.depth.depth_scale_m;
+      const Eigen::Vector3d q =
+          f.base_from_camera * Eigen::Vector3d((u - f.k.cx) / f.k.fx * z, (v - f.k.cy) / f.k.fy * z, z);
+      int r = 0, c = 0;
+      if (!g.geometry.cellOf(q.x(), q.y(), r, c))
+        continue;
+      const auto k = static_cast<FloorClass>(g.classes(r, c));
+      if (label == 1 && std::hypot(q.x(), q.y()) <= 3.5)
+      {
+        ++s.floor;
+        s.floor_floor += k == FloorClass::kFloor ? 1 : 0;
+        s.floor_obstacle += k == FloorClass::kObstacle ? 1 : 0;
+        s.floor_unknown += k == FloorClass::kUnknown ? 1 : 0;
+        s.floor_bump += k == FloorClass::kBump ? 1 : 0;
+      }
+      else if (label == 2)
+      {
+        ++s.obstacle;
+        s.obstacle_hazard += (k == FloorClass::kBump || k == FloorClass::kObstacle) ? 1 : 0;
+      }
+    }
+  std::printf(
+      "[ figures  ] gmrpd %s: floor px %d: floor %.3f bump %.3f obstacle %.3f unknown %.3f; obstacle px %d: "
+      "bump or obstacle %.3f; %.1f ms\n",
+      what, s.floor, s.floorFraction(), static_cast<double>(s.floor_bump) / std::max(1, s.floor),
+      s.floorObstacleFraction(), static_cast<double>(s.floor_unknown) / std::max(1, s.floor), s.obstacle,
+      s.obstacleFraction(), g.times.total_ms);
+  return s;
+}
+
+// Issue 14: the D415 sidewalk with its reference calibration (MANIFEST.md). The Kinect v1 profile, the default,
+// is printed for comparison (the issue's before).
+TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
+{
+  ClassifierParams kinect;
+  const LabelScore before = scoreGmrpd(kinect, "kinect_v1");
+  ClassifierParams d4xx;
+  d4xx.sensor_profile = kSensorRealSenseD4xx;
+  const LabelScore s = scoreGmrpd(d4xx, "realsense_d4xx");
+  ASSERT_GT(s.floor, 100000);
+  ASSERT_GT(s.obstacle, 1000);
+  // Issue 14's targets are floor >= 0.9 and obstacle <= 0.02 of the labelled floor: NOT met yet (kinect_v1
+  // 0.754 / 0.024, realsense_d4xx 0.792 / 0.023: the frame's noise is larger than the preset predicts, and the
+  // bumps are speckle of the bricks' joints). What holds is asserted: the profile does better than the Kinect's
+  // and the labelled obstacles are found.
+  EXPECT_GE(s.floorFraction(), 0.78);
+  EXPECT_GT(s.floorFraction(), before.floorFraction() + 0.02);
+  EXPECT_LE(s.floorObstacleFraction(), 0.024);
+  EXPECT_GE(s.obstacleFraction(), 0.9);
+
+  // For the figures: the noise the calibration measures on the frame (4.7 mm + 3.9e-3 z^2, more than twice the
+  // D4xx preset's b at 920 px), with and without the D4xx's correlation patches, on the reference plane and on
+  // the project's own calibration.
+  OrganizedCloud cloud;
+  depthToCloud(gmrpdFrame().depth.view(), gmrpdFrame().k, cloud);
+  const CalibrationResult calibration = calibrate(cloud);
+  ASSERT_TRUE(calibration.ok) << calibration.reason;
+  ASSERT_TRUE(calibration.noise.measured);
+  std::printf("[ figures  ] gmrpd measured noise: %.2f mm + %.2f mm/m2 z^2\n", calibration.noise.a_m * 1000.0,
+              calibration.noise.b_per_m * 1000.0);
+  ClassifierParams measured;
+  measured.sensor_profile = kSensorMeasured;
+  measured.measured_noise = calibration.noise;
+  scoreGmrpd(measured, "measured, reference plane");
+  measured.depth_noise_patch_px = 3.0;
+  scoreGmrpd(measured, "measured + 3 px patches, reference plane");
+  const Eigen::Isometry3d own = calibration.baseFromCamera();
+  const LabelScore o = scoreGmrpd(measured, "measured + 3 px patches, own calibration", &own);
+  EXPECT_GE(o.floorFraction(), s.floorFraction());  // what the measured model and patches buy: bumps -> unknown
+  EXPECT_LE(o.floorObstacleFraction(), 0.025);
 }
 
 }  // namespace
