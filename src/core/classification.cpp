@@ -1478,17 +1478,22 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     }
     return cells > 0 ? sum / cells : 0.0;
   };
-  auto low_blocker_explains = [&](const Ray& ray, double source_z, double blocker_s, double floor_m)
+  // The first cells with data beyond the edge on the ray, pooled until they hold half the points one cell of
+  // level floor would there and 2 at least (far away a fine cell holds one point or none), in min_cells cells or
+  // more: their mean height, the sum of their predicted variances, and where that happened. False when the ray
+  // leaves the grid or reaches end_m first.
+  const float* sigma = cell_sigma_.data();
+  struct Pooled
   {
-    const double eye_height = source_z - floor_m;
-    const double tallest = params_.bump_max_height_m;
-    const double shadow_end = blocker_s * eye_height / std::max(0.05, eye_height - tallest) + 2.0 * resolution;
-    // A point scattered into the shadow (noise off the object's top, spill past an edge) is no floor: the
-    // first cells with data beyond the gap are pooled until they hold half the points one cell of level floor
-    // would there, and 2 at least (far away a fine cell holds one point or none).
-    double pooled_sum = 0.0, pooled_points = 0.0;
+    double mean_m = 0.0, var_m2 = 0.0, s_m = 0.0;
+    int cells = 0;
+  };
+  auto pool_beyond = [&](const Ray& ray, double end_m, double eye_height, int min_cells, Pooled& out)
+  {
+    out = Pooled();
+    double sum = 0.0, points = 0.0;
     int last = -1;
-    for (double s_m = ray.distance + 0.5 * resolution; s_m <= shadow_end; s_m += 0.5 * resolution)
+    for (double s_m = ray.distance + 0.5 * resolution; s_m <= end_m; s_m += 0.5 * resolution)
     {
       const int j = cell_on(ray, s_m);
       if (j < 0)
@@ -1496,19 +1501,34 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
       if (j == last || !std::isfinite(h[j]) || sums_[j].count == 0)
         continue;
       last = j;
-      pooled_sum += static_cast<double>(h[j]) * sums_[j].count;
-      pooled_points += sums_[j].count;
+      sum += static_cast<double>(h[j]) * sums_[j].count;
+      points += sums_[j].count;
+      out.var_m2 += static_cast<double>(sigma[j]) * sigma[j];
+      ++out.cells;
       const double range = std::hypot(s_m, eye_height);
       const double expected = resolution * resolution * k.fx * k.fy * eye_height / (range * range * range);
-      // Level, or lower by a bump's height at most (a mat's far side steps down to the floor it lies on).
-      if (pooled_points >= std::max(2.0, 0.5 * expected))
+      if (points >= std::max(2.0, 0.5 * expected) && out.cells >= min_cells)
       {
-        const double rise = pooled_sum / pooled_points - floor_m;
-        const double allowance = params_.level_tolerance_m + (s_m - blocker_s) * tan_ramp;
-        return rise <= allowance && rise >= -params_.bump_max_height_m - allowance;
+        out.mean_m = sum / points;
+        out.s_m = s_m;
+        return true;
       }
     }
     return false;
+  };
+  auto low_blocker_explains = [&](const Ray& ray, double source_z, double blocker_s, double floor_m)
+  {
+    const double eye_height = source_z - floor_m;
+    const double tallest = params_.bump_max_height_m;
+    const double shadow_end = blocker_s * eye_height / std::max(0.05, eye_height - tallest) + 2.0 * resolution;
+    // A point scattered into the shadow (noise off the object's top, spill past an edge) is no floor.
+    Pooled pooled;
+    if (!pool_beyond(ray, shadow_end, eye_height, 1, pooled))
+      return false;
+    // Level, or lower by a bump's height at most (a mat's far side steps down to the floor it lies on).
+    const double rise = pooled.mean_m - floor_m;
+    const double allowance = params_.level_tolerance_m + (pooled.s_m - blocker_s) * tan_ramp;
+    return rise <= allowance && rise >= -params_.bump_max_height_m - allowance;
   };
   // The ray from a source (camera or projector) to the edge point; false when the point is too near it.
   auto ray_to = [&](const Eigen::Vector2d& edge, const Eigen::Vector3d& source, Ray& ray)
@@ -1565,7 +1585,6 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
   // it, within texture_hole_max_m, are one level (level_tolerance_m and 3 sigmas of their noise): nothing
   // there dropped. A drop shows lower floor beyond, or nothing.
   const double hole_max = resolvePixelNoise(params_, k.fx).texture_hole_max_m;
-  const float* sigma = cell_sigma_.data();
   auto texture_hole = [&](const Ray& ray, double source_z)
   {
     double before_sum = 0.0, before_var = 0.0;
@@ -1583,32 +1602,12 @@ void FloorClassifier::markDropEdges(const ViewModel& view)
     if (before < 3)
       return false;
     const double floor_m = before_sum / before;
-    const double eye_height = source_z - floor_m;
-    double pooled_sum = 0.0, pooled_points = 0.0, pooled_var = 0.0;
-    int pooled_cells = 0, last = -1;
-    for (double s_m = ray.distance + 0.5 * resolution; s_m <= ray.distance + hole_max; s_m += 0.5 * resolution)
-    {
-      const int j = cell_on(ray, s_m);
-      if (j < 0)
-        return false;
-      if (j == last || !std::isfinite(h[j]) || sums_[j].count == 0)
-        continue;
-      last = j;
-      pooled_sum += static_cast<double>(h[j]) * sums_[j].count;
-      pooled_points += sums_[j].count;
-      pooled_var += static_cast<double>(sigma[j]) * sigma[j];
-      ++pooled_cells;
-      const double range = std::hypot(s_m, eye_height);
-      const double expected = resolution * resolution * k.fx * k.fy * eye_height / (range * range * range);
-      if (pooled_points >= std::max(2.0, 0.5 * expected) && pooled_cells >= 2)
-      {
-        const double rise = pooled_sum / pooled_points - floor_m;
-        const double noise =
-            3.0 * std::sqrt(before_var / (before * before) + pooled_var / (pooled_cells * pooled_cells));
-        return std::fabs(rise) <= params_.level_tolerance_m + noise;
-      }
-    }
-    return false;
+    Pooled pooled;
+    if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled))
+      return false;
+    const double noise =
+        3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
+    return std::fabs(pooled.mean_m - floor_m) <= params_.level_tolerance_m + noise;
   };
 
   for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
