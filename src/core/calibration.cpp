@@ -19,6 +19,14 @@ namespace floor_features
 {
 namespace calibration_detail
 {
+std::string degrees(double rad)
+{
+  std::ostringstream out;
+  out.precision(3);
+  out << rad * 57.29577951308232 << " deg";
+  return out.str();
+}
+
 double median(std::vector<double> values)
 {
   if (values.empty())
@@ -217,14 +225,6 @@ namespace
 using namespace calibration_detail;
 constexpr double kHalfPi = 1.5707963267948966;
 constexpr double kRadToDeg = 57.29577951308232;
-
-std::string degrees(double rad)
-{
-  std::ostringstream out;
-  out.precision(3);
-  out << rad * kRadToDeg << " deg";
-  return out.str();
-}
 
 double noiseSigma(const CalibrationParams& params, float z)
 {

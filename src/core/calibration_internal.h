@@ -36,6 +36,8 @@ struct FrameResult
 };
 
 double median(std::vector<double> values);
+/// An angle for a reason: "12.3 deg".
+std::string degrees(double rad);
 /// Orients a plane through `centroid` with normal `normal` to the convention (n toward the camera at the origin).
 PlaneFit planeThrough(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid);
 /// Ordinary least squares (PCL): the thesis's step 5.

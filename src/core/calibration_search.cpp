@@ -29,15 +29,6 @@ namespace calibration_detail
 {
 namespace
 {
-constexpr double kRadToDeg = 57.29577951308232;
-
-std::string degrees(double rad)
-{
-  std::ostringstream out;
-  out.precision(3);
-  out << rad * kRadToDeg << " deg";
-  return out.str();
-}
 
 /// The noise prior before a surface has shown its own: the parameters' range coefficient (Kinect-like).
 DepthNoiseModel priorNoise(const CalibrationParams& params)

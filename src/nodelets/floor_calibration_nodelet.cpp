@@ -7,8 +7,8 @@
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
-#include "floor_features/ros/startup_wait.h"
 #include "floor_features/ros/reconfigure.h"
+#include "floor_features/ros/startup_wait.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -496,7 +496,7 @@ private:
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
   StartupWait camera_info_wait_;
-  OrganizedCloud cloud_;         // reused; the depth callback is not concurrent with itself
+  OrganizedCloud cloud_;  // reused; the depth callback is not concurrent with itself
 
   // ROS.
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

@@ -8,8 +8,8 @@
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
-#include "floor_features/ros/startup_wait.h"
 #include "floor_features/ros/reconfigure.h"
+#include "floor_features/ros/startup_wait.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -319,9 +319,9 @@ private:
 
   void publishUnknownLocked(const ros::Time& stamp, const std::string& why)
   {
-    StartupWait* wait = waiting_for_camera_info_                          ? &camera_info_wait_
+    StartupWait* wait = waiting_for_camera_info_                        ? &camera_info_wait_
                         : (waiting_for_calibration_ && !had_transform_) ? &calibration_wait_
-                                                                          : nullptr;
+                                                                        : nullptr;
     if (wait)
     {
       // The normal start: the first camera_info or the calibration's first result is not in yet. Said once, and

@@ -65,11 +65,11 @@ struct Case
   Outcome thesis;
 };
 
-Case run(const std::string& yaml, const std::string& label)
+/// Renders a loaded scene and calibrates it both ways; one table line.
+Case runScene(const Scene& scene, const std::string& label)
 {
   Case c;
-  std::string error;
-  EXPECT_TRUE(loadSceneString(yaml, c.scene, &error)) << label << ": " << error;
+  c.scene = scene;
   renderFrame(c.scene, c.frame);
   c.now = judge(calibrate(c.frame.cloud), c.scene.floorPlane());
   CalibrationParams literal;
@@ -80,6 +80,14 @@ Case run(const std::string& yaml, const std::string& label)
   if (!c.now.ok)
     std::printf("[ refused  ] %s: %s\n", label.c_str(), c.now.reason.c_str());
   return c;
+}
+
+Case run(const std::string& yaml, const std::string& label)
+{
+  Scene scene;
+  std::string error;
+  EXPECT_TRUE(loadSceneString(yaml, scene, &error)) << label << ": " << error;
+  return runScene(scene, label);
 }
 
 std::string camera(double height_m, double pitch_deg, double roll_deg)
@@ -94,6 +102,26 @@ std::string label(const char* what, double height_m, double pitch_deg, double ro
   std::ostringstream out;
   out << what << " h " << height_m << " pitch " << pitch_deg << " roll " << roll_deg;
   return out.str();
+}
+
+/// The simulator's sensor models, each with the camera it comes in.
+struct Sensor
+{
+  const char* name;
+  const char* camera_model;
+  const char* type;
+};
+const Sensor kSensors[] = { { "kinect v1", "kinect_v1_640x480", "structured_light" },
+                            { "d415 active stereo", "d415_1280x720", "active_stereo" },
+                            { "kinect v2 time of flight", "kinect_v2_512x424", "time_of_flight" } };
+
+std::string sensorFloorScene(const Sensor& sensor, double height_m, double pitch_deg, double roll_deg)
+{
+  std::ostringstream yaml;
+  yaml << "name: sensor\ndescription: level floor\ncamera: {model: " << sensor.camera_model
+       << ", height_m: " << height_m << ", pitch_deg: " << pitch_deg << ", roll_deg: " << roll_deg
+       << "}\nsensor: {type: " << sensor.type << "}\n";
+  return yaml.str();
 }
 
 void expectRight(const Case& c, double max_angle_deg, double max_height_mm, const std::string& what)
@@ -142,27 +170,15 @@ TEST(CalibrationMounts, LevelFloorEveryMount)
 
 TEST(CalibrationMounts, EverySensorModel)
 {
-  struct Sensor
-  {
-    const char* name;
-    const char* camera_model;
-    const char* type;
-  };
-  for (const Sensor& sensor : { Sensor { "kinect v1", "kinect_v1_640x480", "structured_light" },
-                                Sensor { "d415 active stereo", "d415_1280x720", "active_stereo" },
-                                Sensor { "kinect v2 time of flight", "kinect_v2_512x424", "time_of_flight" } })
+  for (const Sensor& sensor : kSensors)
     for (double pitch : { 0.0, 6.0, 15.0, 30.0, 50.0, 70.0 })
       for (double height : { 0.3, 0.8, 1.5 })
         for (double roll : { -10.0, 0.0, 10.0 })
         {
           if (pitch >= 70.0 && height < 0.5)
             continue;  // the floor is nearer than these cameras see (0.3-0.5 m)
-          std::ostringstream yaml;
-          yaml << "name: sensor\ndescription: level floor\ncamera: {model: " << sensor.camera_model
-               << ", height_m: " << height << ", pitch_deg: " << pitch << ", roll_deg: " << roll
-               << "}\nsensor: {type: " << sensor.type << "}\n";
           const std::string what = label(sensor.name, height, pitch, roll);
-          const Case c = run(yaml.str(), what);
+          const Case c = run(sensorFloorScene(sensor, height, pitch, roll), what);
           // Nearest floor in view: the bottom row's ray. Beyond 2.5 m a structured-light camera's disparity steps
           // (4.6 cm at 4 m) terrace the floor: there it is right to within 0.5 deg / 30 mm, or refused.
           const double bottom_ray_deg =
@@ -183,22 +199,12 @@ TEST(CalibrationMounts, EverySensorModel)
 
 TEST(CalibrationMounts, NoiseModelMeasuredPerSensor)
 {
-  struct Sensor
+  for (const Sensor& sensor : kSensors)
   {
-    const char* camera_model;
-    const char* type;
-    bool quantised;
-  };
-  for (const Sensor& sensor :
-       { Sensor { "kinect_v1_640x480", "structured_light", true }, Sensor { "d415_1280x720", "active_stereo", false },
-         Sensor { "kinect_v2_512x424", "time_of_flight", false } })
-  {
-    std::ostringstream yaml;
-    yaml << "name: noise\ndescription: level floor\ncamera: {model: " << sensor.camera_model
-         << ", height_m: 1.0, pitch_deg: 30}\nsensor: {type: " << sensor.type << "}\n";
+    const std::string yaml = sensorFloorScene(sensor, 1.0, 30.0, 0.0);
     Scene scene;
     std::string error;
-    ASSERT_TRUE(loadSceneString(yaml.str(), scene, &error)) << error;
+    ASSERT_TRUE(loadSceneString(yaml, scene, &error)) << error;
     SimulatedFrame frame;
     renderFrame(scene, frame);
     const CalibrationResult result = calibrate(frame.cloud);
@@ -305,19 +311,10 @@ TEST(CalibrationMounts, SensorScenes)
   const std::string dir = std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/sensors/";
   auto load = [&dir](const std::string& name)
   {
-    Case c;
+    Scene scene;
     std::string error;
-    EXPECT_TRUE(loadSceneFile(dir + name + ".yaml", c.scene, &error)) << error;
-    renderFrame(c.scene, c.frame);
-    c.now = judge(calibrate(c.frame.cloud), c.scene.floorPlane());
-    CalibrationParams literal;
-    literal.floor_mode = FloorModeChoice::kFullest;
-    c.thesis = judge(calibrate(c.frame.cloud, literal), c.scene.floorPlane());
-    std::printf("[ table    ] %-44s | %-24s | thesis %s\n", name.c_str(), figures(c.now).c_str(),
-                figures(c.thesis).c_str());
-    if (!c.now.ok)
-      std::printf("[ refused  ] %s: %s\n", name.c_str(), c.now.reason.c_str());
-    return c;
+    EXPECT_TRUE(loadSceneFile(dir + name + ".yaml", scene, &error)) << error;
+    return runScene(scene, name);
   };
   expectRight(load("low_mount_level_floor"), 0.3, 10.0, "low mount");
   expectRight(load("horizontal_mount_tof"), 0.3, 10.0, "horizontal time of flight");
