@@ -586,6 +586,8 @@ std::string CalibrationParams::validate() const
       max_surfaces < 1 || !(surface_normal_tolerance_rad > 0.0) || !(block_gate_sigmas > 0.0))
     why << "the surface search needs >= 16 sample columns, a normal bin in (0, 0.5) rad, >= 1 surface and positive "
            "tolerances; ";
+  if (!(max_range_m > 0.5))
+    why << "max_range_m must be above 0.5 m (" << max_range_m << "); ";
   if (!(platform_margin_m >= 0.0) || !(max_normal_disagreement_rad > 0.0) ||
       !(max_below_fraction >= 0.0 && max_below_fraction <= 1.0) || !(below_margin_m > 0.0))
     why << "platform_margin_m >= 0, max_normal_disagreement_rad > 0, max_below_fraction in 0..1, below_margin_m > 0; ";

@@ -69,6 +69,7 @@ std::vector<NormalSample> sampleNormals(const OrganizedCloud& cloud, const Calib
 {
   const int stride = std::max(1, cloud.width / std::max(1, params.normal_sample_columns));
   const DepthNoiseModel prior = priorNoise(params);
+  const float max_range = static_cast<float>(params.max_range_m);
   std::vector<NormalSample> samples;
   samples.reserve(static_cast<std::size_t>(cloud.width / stride + 1) *
                   static_cast<std::size_t>(cloud.height / stride + 1));
@@ -80,7 +81,8 @@ std::vector<NormalSample> sampleNormals(const OrganizedCloud& cloud, const Calib
       const Eigen::Vector3f& right = cloud.at(row, col + stride);
       const Eigen::Vector3f& up = cloud.at(row - stride, col);
       const Eigen::Vector3f& down = cloud.at(row + stride, col);
-      if (!p.allFinite() || !left.allFinite() || !right.allFinite() || !up.allFinite() || !down.allFinite())
+      if (!p.allFinite() || !left.allFinite() || !right.allFinite() || !up.allFinite() || !down.allFinite() ||
+          p.z() > max_range)
         continue;
       // A depth edge between the neighbours is no surface.
       const float jump = 0.05f * p.z() + 4.0f * static_cast<float>(prior.sigmaM(p.z()));
@@ -116,12 +118,13 @@ DenseGrid densePoints(const OrganizedCloud& cloud, const CalibrationParams& para
   grid.rows = cloud.height / grid.stride;
   grid.cols = cloud.width / grid.stride;
   grid.points.reserve(static_cast<std::size_t>(grid.rows) * static_cast<std::size_t>(grid.cols));
+  const float max_range = static_cast<float>(params.max_range_m);
   std::vector<std::vector<int>> by_column(static_cast<std::size_t>(grid.cols));
   for (int r = 0; r < grid.rows; ++r)
     for (int c = 0; c < grid.cols; ++c)
     {
       const Eigen::Vector3f& p = cloud.at(r * grid.stride, c * grid.stride);
-      if (!p.allFinite() || !(p.z() > 0.0f))
+      if (!p.allFinite() || !(p.z() > 0.0f) || p.z() > max_range)
         continue;
       by_column[static_cast<std::size_t>(c)].push_back(static_cast<int>(grid.points.size()));
       grid.points.push_back({ p, r, c });

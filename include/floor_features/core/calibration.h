@@ -85,6 +85,9 @@ struct CalibrationParams
   double normal_bin_rad = 0.035;               ///< bins of the pitch/roll histogram of the local normals (2 deg)
   int max_surfaces = 8;                        ///< planar surfaces tested per frame
   double surface_normal_tolerance_rad = 0.17;  ///< a sample belongs to a surface's height histogram within 10 deg
+  /// Depths beyond this are left out [m]: no depth camera measures a floor there (a D4xx's far returns at the
+  /// horizon, 20-60 m outdoors, lie "near" any floor plane, since the horizon's rays run along it).
+  double max_range_m = 10.0;
   double block_gate_sigmas = 3.0;  ///< an image block whose mean residual exceeds this many of its sigmas is
                                    ///< not the floor (a ramp's start, a mat): it neither tilts nor lifts it
   double platform_margin_m = 0.3;  ///< a lower parallel surface seen this much nearer than the chosen one, or
