@@ -16,6 +16,10 @@ PACKAGES=(
   catkin python3-catkin-pkg python3-rospkg python3-empy ros-core-dev ros-environment
   python3-roslaunch python3-rostest python3-rostopic python3-rosnode python3-rosservice
   python3-rosparam python3-rosbag python3-rosmsg rosbash
+  # the Python side of every message type the package's topics carry, so rostopic echo/hz, rosbag's Python API
+  # and rospy can load them (the C++ headers alone do not)
+  python3-diagnostic-msgs python3-nav-msgs python3-sensor-msgs python3-geometry-msgs python3-std-msgs
+  python3-visualization-msgs python3-map-msgs python3-std-srvs python3-tf2-msgs python3-rosgraph-msgs
   # nodelets, plugins, parameters, diagnostics, tf
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools python3-nodelet pluginlib-dev libbondcpp-dev
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure
