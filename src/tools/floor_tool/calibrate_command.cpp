@@ -26,7 +26,8 @@ std::vector<OptionSpec> calibrateOptions()
   std::vector<OptionSpec> specs = {
     { "--json", true, "OUT", "write the result as JSON to OUT (default: stdout)" },
     { "--yaml", true, "OUT", "also save the versioned YAML calibration file the nodelet loads" },
-    { "--fullest-bin", false, "", "pick the floor as the thesis does (appendix B, fullest height bin) instead of the nearest surface" },
+    { "--fullest-bin", false, "",
+      "pick the floor as the thesis does (appendix B, fullest height bin) instead of the nearest surface" },
     { "--table4", false, "", "print the thesis's Table 4 (rms of data sets 1, 2 against planes 1, 2, 3) to stdout" },
   };
   for (const OptionSpec& spec : inputOptionSpecs())
