@@ -810,7 +810,7 @@ DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const Ca
     std::vector<Eigen::Vector3f> floor;
     if (refineFromPlane(live, stored, params, live_plane, floor))
     {
-      const double angle = std::acos(std::max(-1.0, std::min(1.0, stored.normal.normalized().dot(live_plane.normal))));
+      const double angle = angleBetween(stored.normal.normalized(), live_plane.normal);
       if (angle < 0.175)
       {
         report.ok = true;
@@ -829,7 +829,7 @@ DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const Ca
     return report;
   }
   report.ok = true;
-  report.angle_rad = std::acos(std::max(-1.0, std::min(1.0, stored.normal.normalized().dot(now.plane.normal))));
+  report.angle_rad = angleBetween(stored.normal.normalized(), now.plane.normal);
   report.height_offset_m = now.height_m - stored.d;
   report.rms_m = rmsToPlane(diagnostics.floor_points, stored);
   return report;

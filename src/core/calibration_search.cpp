@@ -479,12 +479,12 @@ double nearestDistance(const Surface& surface)
   return distances[k];
 }
 
+}  // namespace
+
 double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   return std::acos(std::max(-1.0, std::min(1.0, a.dot(b))));
 }
-
-}  // namespace
 
 bool refineFromPlane(const OrganizedCloud& cloud, const Plane& start, const CalibrationParams& params, Plane& plane,
                      std::vector<Eigen::Vector3f>& floor_points)
