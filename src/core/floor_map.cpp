@@ -13,6 +13,18 @@ namespace floor_features
 namespace
 {
 constexpr double kPi = 3.14159265358979323846;
+constexpr int kBearingBins = 2048;  // <= 0.25 deg: 1.5 cm at 3.5 m, finer than a cell at the grid's range
+
+/// Bin of the bearing of (x, y) by its "diamond angle" in [0, 4): monotonic in the true angle, no atan2.
+int bearingBin(double x, double y)
+{
+  const double ax = std::abs(x), ay = std::abs(y), sum = ax + ay;
+  if (sum <= 0.0)
+    return 0;
+  const double r = y / sum;  // -1..1
+  const double diamond = x >= 0.0 ? (r < 0.0 ? 4.0 + r : r) : 2.0 - r;
+  return std::min(kBearingBins - 1, static_cast<int>(diamond * (kBearingBins / 4.0)));
+}
 
 double wrapAngle(double a)
 {
@@ -55,6 +67,8 @@ std::string FloorMapParams::validate() const
     why << "filled_cell_weight must be within 0..1 (" << filled_cell_weight << "); ";
   if (!inRange(default_height_sigma_m, 1e-5, 1.0))
     why << "default_height_sigma_m must be within 1e-5..1 m (" << default_height_sigma_m << "); ";
+  if (!inRange(occlusion_shadow_m, 0.0, 100.0))
+    why << "occlusion_shadow_m must be within 0..100 m (" << occlusion_shadow_m << "); ";
   if (!inRange(max_height_jump_sigmas, 1.0, 1000.0))
     why << "max_height_jump_sigmas must be within 1..1000 (" << max_height_jump_sigmas << "); ";
   if (!inRange(memory_s, 0.0, 1e6) || memory_s <= 0.0)
@@ -114,7 +128,7 @@ const char* name(int index)
 }
 }  // namespace map_layers
 
-FloorMap::FloorMap(const FloorMapParams& params)
+FloorMap::FloorMap(const FloorMapParams& params) : nearest_obstacle_m_(kBearingBins, 0.0f)
 {
   setParams(params);
 }
@@ -266,6 +280,60 @@ void FloorMap::observe(Cell& cell, FloorClass c, float weight, float elevation_m
   }
 }
 
+void FloorMap::castShadows(const GridObservation& grid)
+{
+  std::fill(nearest_obstacle_m_.begin(), nearest_obstacle_m_.end(), std::numeric_limits<float>::infinity());
+  if (params_.occlusion_shadow_m <= 0.0)
+    return;
+  const GridGeometry& g = grid.geometry;
+  const int rows = g.rows(), cols = g.cols();
+  const double half_cell = 0.5 * g.resolution_m;
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      if (grid.classes[static_cast<std::size_t>(r) + static_cast<std::size_t>(c) * rows] != 4.0f)
+        continue;
+      const Eigen::Vector2d p = g.cellCenter(r, c) - grid.camera_xy_m;
+      const double distance = p.norm();
+      if (distance < g.resolution_m)
+        continue;
+      // Every bearing the cell covers, seen from the camera's foot: the bins of its corners, and those between
+      int lo = kBearingBins, hi = -1;
+      for (int corner = 0; corner < 4; ++corner)
+      {
+        const int b = bearingBin(p.x() + ((corner & 1) ? half_cell : -half_cell),
+                                 p.y() + ((corner & 2) ? half_cell : -half_cell));
+        lo = std::min(lo, b);
+        hi = std::max(hi, b);
+      }
+      const float d = static_cast<float>(distance);
+      auto mark = [this, d](int bin)
+      {
+        nearest_obstacle_m_[static_cast<std::size_t>(bin)] =
+            std::min(nearest_obstacle_m_[static_cast<std::size_t>(bin)], d);
+      };
+      if (hi - lo <= kBearingBins / 2)
+        for (int bin = lo; bin <= hi; ++bin)
+          mark(bin);
+      else  // the cell lies across bearing 0 (straight ahead of the camera's foot, x > 0, y = 0)
+      {
+        for (int bin = hi; bin < kBearingBins; ++bin)
+          mark(bin);
+        for (int bin = 0; bin <= lo; ++bin)
+          mark(bin);
+      }
+    }
+}
+
+bool FloorMap::inShadow(double dx_m, double dy_m) const
+{
+  const double nearest = nearest_obstacle_m_[static_cast<std::size_t>(bearingBin(dx_m, dy_m))];
+  if (!std::isfinite(nearest))
+    return false;  // no obstacle on this bearing (most of them): no square root
+  const double distance = std::hypot(dx_m, dy_m);
+  return distance > nearest + params_.resolution_m && distance <= nearest + params_.occlusion_shadow_m;
+}
+
 FloorClass FloorMap::classOf(const Cell& cell, long gx, long gy, float now_s, float* evidence) const
 {
   *evidence = 0.0f;
@@ -364,6 +432,7 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   const float full_sigma = static_cast<float>(params_.full_confidence_sigma_m);
   const float default_sigma = static_cast<float>(params_.default_height_sigma_m);
   const double half_width = 0.5 * params_.footprint_width_m;
+  castShadows(grid);
   for (long gx = gx_begin; gx < gx_end; ++gx)
   {
     const double dx = (gx + 0.5) * res - odom_from_base.x_m;
@@ -379,7 +448,15 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
           static_cast<std::size_t>(r) + static_cast<std::size_t>(col) * static_cast<std::size_t>(rows);
       const float class_value = grid.classes[k];
       if (!(class_value >= 1.0f && class_value <= 4.0f))
-        continue;  // unknown (or not a class): no observation, the cell keeps what it knew
+      {
+        // Unknown: no observation, the cell keeps what it knew; unless an obstacle in view hides it now.
+        if (inShadow(bx - grid.camera_xy_m.x(), by - grid.camera_xy_m.y()))
+        {
+          Cell& cell = cells_[static_cast<std::size_t>(slotOf(gx, gy))];
+          cell.floor = cell.ramp = cell.bump = 0.0f;
+        }
+        continue;
+      }
       const FloorClass cls = static_cast<FloorClass>(static_cast<int>(class_value + 0.5f));
       float weight = 1.0f;
       float sigma = default_sigma;

@@ -79,7 +79,9 @@ TEST(FloorMap, ConfidentObstacleEntersAtOnceAndClearsOnlyWhenSeenDrivable)
   g.set(kX, kY, FloorClass::kObstacle);
   map.fuse(g.grid, Pose2D(), 0.0);
   EXPECT_EQ(map.classAt(kX, kY, 0.0), FloorClass::kObstacle);  // one confident frame
-  EXPECT_EQ(map.classAt(kX + 0.2, kY, 0.0), FloorClass::kFloor);
+  EXPECT_EQ(map.classAt(kX + 0.2, kY, 0.0), FloorClass::kUnknown) << "floor takes two frames (min_evidence 1.5)";
+  map.fuse(g.grid, Pose2D(), 0.05);
+  EXPECT_EQ(map.classAt(kX + 0.2, kY, 0.05), FloorClass::kFloor);
 
   g.fill(FloorClass::kFloor);
   map.fuse(g.grid, Pose2D(), 0.1);
@@ -128,13 +130,15 @@ TEST(FloorMap, OneFrameBumpAmongFloorFramesDoesNotLinger)
   g.set(kX, kY, FloorClass::kBump);
   map.fuse(g.grid, Pose2D(), 0.3);
   EXPECT_EQ(map.classAt(kX, kY, 0.3), FloorClass::kFloor) << "one bump frame against three floor frames";
-  // A cell seen first as a bump, then floor: floor after the next frame.
+  // A cell seen first as a bump, then floor: never shown as a bump, floor once two floor frames agree.
   FloorMap fresh;
   fresh.fuse(g.grid, Pose2D(), 0.0);
-  EXPECT_EQ(fresh.classAt(kX, kY, 0.0), FloorClass::kBump);
+  EXPECT_EQ(fresh.classAt(kX, kY, 0.0), FloorClass::kUnknown);
   g.fill(FloorClass::kFloor);
   fresh.fuse(g.grid, Pose2D(), 0.1);
-  EXPECT_EQ(fresh.classAt(kX, kY, 0.1), FloorClass::kFloor);
+  EXPECT_EQ(fresh.classAt(kX, kY, 0.1), FloorClass::kUnknown);
+  fresh.fuse(g.grid, Pose2D(), 0.2);
+  EXPECT_EQ(fresh.classAt(kX, kY, 0.2), FloorClass::kFloor);
   // A bump seen in every frame stays a bump.
   FloorMap steady;
   g.set(kX, kY, FloorClass::kBump);
@@ -153,6 +157,7 @@ TEST(FloorMap, OutOfViewCellsKeepTheirStateThenFadeHazardsLast)
   HandGrid g;
   g.set(kX, kY, FloorClass::kObstacle);
   map.fuse(g.grid, Pose2D(), 0.0);
+  map.fuse(g.grid, Pose2D(), 0.1);
   // From now on the grid sees nothing: unknown everywhere (the cells are out of view).
   HandGrid blind;
   blind.fill(FloorClass::kUnknown);
@@ -217,7 +222,8 @@ TEST(FloorMap, RotatedGridLandsRotatedWithoutHoles)
   // Every map cell whose centre lies in the rotated 1 m x 1 m grid took a class: ~2500 cells.
   EXPECT_NEAR(result.cells_observed, 2500, 100);
   ClassifiedGrid out;
-  map.snapshot(0.0, out);
+  map.fuse(g.grid, pose, 0.1);  // floor is shown from the second frame on (min_evidence 1.5)
+  map.snapshot(0.1, out);
   EXPECT_EQ(out.class_counts[static_cast<int>(FloorClass::kFloor)] +
                 out.class_counts[static_cast<int>(FloorClass::kObstacle)],
             result.cells_observed);
@@ -288,8 +294,9 @@ TEST(FloorMap, ObstaclesInTheFootprintAreTheRobotsOwnBody)
   g.set(0.1, 0.0, FloorClass::kObstacle);                // inside the footprint (front 0.3 m)
   g.set(0.451, 0.01, FloorClass::kObstacle);             // ahead of it
   map.fuse(g.grid, Pose2D(), 0.0);
-  EXPECT_EQ(map.classAt(0.11, 0.01, 0.0), FloorClass::kFloor);
-  EXPECT_EQ(map.classAt(0.451, 0.01, 0.0), FloorClass::kObstacle);
+  map.fuse(g.grid, Pose2D(), 0.1);
+  EXPECT_EQ(map.classAt(0.11, 0.01, 0.1), FloorClass::kFloor);
+  EXPECT_EQ(map.classAt(0.451, 0.01, 0.1), FloorClass::kObstacle);
 }
 
 TEST(FloorMap, OdometryJumpsAndTimeGoingBackwardsClearTheMapAndSayWhy)
@@ -335,12 +342,40 @@ TEST(FloorMap, OdometryJumpsAndTimeGoingBackwardsClearTheMapAndSayWhy)
   }
 }
 
+TEST(FloorMap, CellsHiddenBehindAnObstacleInViewLoseTheirFloor)
+{
+  FloorMap map;
+  HandGrid g;
+  map.fuse(g.grid, Pose2D(), 0.0);
+  map.fuse(g.grid, Pose2D(), 0.1);
+  ASSERT_EQ(map.classAt(1.21, 0.01, 0.1), FloorClass::kFloor);
+  // Something stands at x 0.8..0.82 now, hiding the floor behind it (no returns there this frame).
+  g.fill(FloorClass::kUnknown);
+  for (double y = -0.1; y <= 0.1; y += 0.02)
+    g.set(0.81, y + 0.001, FloorClass::kObstacle);
+  map.fuse(g.grid, Pose2D(), 0.2);
+  EXPECT_EQ(map.classAt(0.81, 0.01, 0.2), FloorClass::kObstacle);
+  EXPECT_EQ(map.classAt(1.21, 0.01, 0.2), FloorClass::kUnknown) << "hidden behind it: it may stand there";
+  EXPECT_EQ(map.classAt(1.21, 0.41, 0.2), FloorClass::kFloor) << "beside its shadow: kept";
+  EXPECT_EQ(map.classAt(0.61, 0.01, 0.2), FloorClass::kFloor) << "in front of it: kept";
+  // Occlusion off: hidden cells keep their state.
+  FloorMapParams p;
+  p.occlusion_shadow_m = 0.0;
+  FloorMap keep(p);
+  HandGrid h;
+  keep.fuse(h.grid, Pose2D(), 0.0);
+  keep.fuse(h.grid, Pose2D(), 0.1);
+  keep.fuse(g.grid, Pose2D(), 0.2);
+  EXPECT_EQ(keep.classAt(1.21, 0.01, 0.2), FloorClass::kFloor);
+}
+
 TEST(FloorMap, ClearForgetsEverything)
 {
   FloorMap map;
   HandGrid g;
   map.fuse(g.grid, Pose2D(), 0.0);
-  EXPECT_EQ(map.classAt(kX, kY, 0.0), FloorClass::kFloor);
+  map.fuse(g.grid, Pose2D(), 0.1);
+  EXPECT_EQ(map.classAt(kX, kY, 0.1), FloorClass::kFloor);
   map.clear();
   EXPECT_TRUE(map.empty());
   EXPECT_EQ(map.classAt(kX, kY, 0.0), FloorClass::kUnknown);
@@ -357,7 +392,8 @@ TEST(FloorMap, ObservationFromBareLayers)
   EXPECT_EQ(obs.validate(), "");
   FloorMap map;
   map.fuse(obs, Pose2D(), 0.0);
-  EXPECT_EQ(map.classAt(kX, kY, 0.0), FloorClass::kFloor);
+  map.fuse(obs, Pose2D(), 0.1);
+  EXPECT_EQ(map.classAt(kX, kY, 0.1), FloorClass::kFloor);
   GridObservation none;
   EXPECT_THROW(map.fuse(none, Pose2D(), 0.1), std::invalid_argument);
 }

@@ -16,6 +16,9 @@
 //   only after hazard_memory_s and only farther than hazard_keep_radius_m from the robot.
 // - An odometry jump (a pose step the robot cannot drive in the time between frames) or time going backwards
 //   by more than max_time_backwards_s (a bag looping) clears the map, and fuse() says why.
+// - A cell hidden this frame behind an obstacle in view (within occlusion_shadow_m behind it, along the rays from
+//   the camera's foot) loses its drivable evidence: the obstacle may have moved onto it (a person walking in).
+//   Its hazard, if any, stays. Cells outside the view (the blind zone, behind, beside) are not touched.
 // - The robot's footprint never turns obstacle from an observation: the camera may see the robot's own body.
 //
 // Storage: a square circular buffer, cell (gx, gy) of the infinite odom grid (gx = floor(x / resolution)) in slot
@@ -47,8 +50,8 @@ struct FloorMapParams
   double resolution_m = 0.02;  ///< cell edge [m]; the classifier's resolution is the natural choice
 
   // Evidence.
-  double min_evidence = 1.0;           ///< evidence a floor, ramp or bump class needs before it is shown
-  double evidence_decay = 0.8;         ///< old evidence is multiplied by this at each new observation (0..1)
+  double min_evidence = 1.5;    ///< evidence a floor, ramp or bump class needs to be shown (1.5: two confident frames)
+  double evidence_decay = 0.8;  ///< old evidence is multiplied by this at each new observation (0..1)
   double hazard_enter_evidence = 1.0;  ///< obstacle evidence that makes a cell a hazard (1 = one confident frame)
   double clear_evidence = 2.0;         ///< drivable evidence, since the last obstacle observation, that clears it
   int full_confidence_points = 4;      ///< a cell with this many points counts fully [points]
@@ -56,7 +59,8 @@ struct FloorMapParams
       0.01;                          ///< a cell whose mean height is predicted this noisy or better counts fully [m]
   double filled_cell_weight = 0.25;  ///< weight of a cell the classifier filled without points of its own
   double default_height_sigma_m = 0.005;  ///< a cell's height noise when the classifier has no noise model [m]
-  double max_height_jump_sigmas = 4.0;    ///< a height this many sigmas off the fused one restarts the cell (it moved)
+  double occlusion_shadow_m = 2.0;      ///< behind an obstacle in view, this far is hidden by it (0: no occlusion) [m]
+  double max_height_jump_sigmas = 4.0;  ///< a height this many sigmas off the fused one restarts the cell (it moved)
 
   // Forgetting.
   double memory_s = 30.0;             ///< a drivable cell unseen this long fades to unknown [s]
@@ -89,6 +93,7 @@ struct GridObservation
   const float* point_count = nullptr;   ///< points per cell (optional: then every cell with a class counts fully)
   const float* height_sigma = nullptr;  ///< predicted noise of the cell's mean height [m] (optional; 0: no model)
   const float* elevation = nullptr;     ///< mean height [m], NaN without points (optional: no height fused)
+  Eigen::Vector2d camera_xy_m = Eigen::Vector2d::Zero();  ///< the camera's foot in base_footprint [m] (occlusion)
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;
@@ -168,13 +173,16 @@ private:
   void moveTo(const Pose2D& pose);
   void observe(Cell& cell, FloorClass c, float weight, float elevation_m, float sigma_m, bool in_footprint,
                float now_s);
+  void castShadows(const GridObservation& grid);
+  bool inShadow(double dx_m, double dy_m) const;
   FloorClass classOf(const Cell& cell, long gx, long gy, float now_s, float* evidence) const;
   std::string checkOdometry(const Pose2D& pose, double stamp_s) const;
 
   FloorMapParams params_;
   int side_ = 0;  // cells per side
   std::vector<Cell> cells_;
-  long origin_gx_ = 0;  // odom grid index of the map's min-x, min-y cell
+  std::vector<float> nearest_obstacle_m_;  // per bearing bin from the camera's foot, this frame [m]
+  long origin_gx_ = 0;                     // odom grid index of the map's min-x, min-y cell
   long origin_gy_ = 0;
   bool has_pose_ = false;
   Pose2D last_pose_;
