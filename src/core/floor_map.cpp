@@ -433,17 +433,36 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   const float default_sigma = static_cast<float>(params_.default_height_sigma_m);
   const double half_width = 0.5 * params_.footprint_width_m;
   castShadows(grid);
+  // Grid cell coordinates of a map cell's centre, (top_x - bx) / resolution and (left_y - by) / resolution, are
+  // linear in gx and gy: stepped, not recomputed.
+  const double inv_grid_res = 1.0 / g.resolution_m;
+  const double top_x = g.center_m.x() + 0.5 * g.length_x_m;
+  const double left_y = g.center_m.y() + 0.5 * g.length_y_m;
+  const int cols = g.cols();
+  const double step_ratio = res * inv_grid_res;
+  const long n = side_;
   for (long gx = gx_begin; gx < gx_end; ++gx)
   {
     const double dx = (gx + 0.5) * res - odom_from_base.x_m;
-    for (long gy = gy_begin; gy < gy_end; ++gy)
+    const double dy0 = (gy_begin + 0.5) * res - odom_from_base.y_m;
+    double bx = c * dx + s * dy0;  // the map cell's centre in base_footprint
+    double by = -s * dx + c * dy0;
+    double from_top = (top_x - bx) * inv_grid_res;
+    double from_left = (left_y - by) * inv_grid_res;
+    const double bx_step = s * res, by_step = c * res;
+    const double top_step = -s * step_ratio, left_step = -c * step_ratio;
+    Cell* const slot_row = cells_.data() + (((gx % n) + n) % n) * n;
+    long slot_y = ((gy_begin % n) + n) % n;
+    for (long gy = gy_begin; gy < gy_end; ++gy, bx += bx_step, by += by_step, from_top += top_step,
+              from_left += left_step, slot_y = slot_y + 1 == n ? 0 : slot_y + 1)
     {
-      const double dy = (gy + 0.5) * res - odom_from_base.y_m;
-      const double bx = c * dx + s * dy;  // the map cell's centre in base_footprint
-      const double by = -s * dx + c * dy;
-      int r = 0, col = 0;
-      if (!g.cellOf(bx, by, r, col))
+      if (!(from_top >= 0.0) || !(from_left >= 0.0))
         continue;
+      const int r = static_cast<int>(from_top);
+      const int col = static_cast<int>(from_left);
+      if (r >= rows || col >= cols)
+        continue;
+      Cell& cell = slot_row[slot_y];
       const std::size_t k =
           static_cast<std::size_t>(r) + static_cast<std::size_t>(col) * static_cast<std::size_t>(rows);
       const float class_value = grid.classes[k];
@@ -451,10 +470,7 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
       {
         // Unknown: no observation, the cell keeps what it knew; unless an obstacle in view hides it now.
         if (inShadow(bx - grid.camera_xy_m.x(), by - grid.camera_xy_m.y()))
-        {
-          Cell& cell = cells_[static_cast<std::size_t>(slotOf(gx, gy))];
           cell.floor = cell.ramp = cell.bump = 0.0f;
-        }
         continue;
       }
       const FloorClass cls = static_cast<FloorClass>(static_cast<int>(class_value + 0.5f));
@@ -472,7 +488,7 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
       const float elevation = grid.elevation ? grid.elevation[k] : std::numeric_limits<float>::quiet_NaN();
       const bool in_footprint =
           bx <= params_.footprint_front_m && bx >= -params_.footprint_rear_m && std::abs(by) <= half_width;
-      observe(cells_[static_cast<std::size_t>(slotOf(gx, gy))], cls, weight, elevation, sigma, in_footprint, now_s);
+      observe(cell, cls, weight, elevation, sigma, in_footprint, now_s);
       ++result.cells_observed;
     }
   }

@@ -1,0 +1,64 @@
+// Fusing one classified grid into the floor map and moving the map with the robot (issue 15: <= 0.5 ms median at
+// 2 cm cells, one core), and taking the map's snapshot for publishing. Run with --benchmark_repetitions=N.
+#include "floor_features/core/classification.h"
+#include "floor_features/core/floor_map.h"
+#include "floor_features/core/simulator.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace floor_features
+{
+namespace
+{
+/// fig55's four objects classified once; then fused at a new pose each iteration: 0.5 m/s and 0.3 rad/s at 30 Hz,
+/// so the map moves by a cell about every frame.
+void BM_FloorMapFuse(benchmark::State& state, double resolution_m)
+{
+  Scene scene;
+  std::string error;
+  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/fig55_four_objects.yaml", scene, &error))
+    throw std::runtime_error(error);
+  SimulatedFrame frame;
+  renderFrame(scene, frame);
+  ClassifierParams params;
+  params.grid.resolution_m = resolution_m;
+  FloorClassifier classifier(params);
+  const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+  FloorMapParams map_params;
+  map_params.resolution_m = resolution_m;
+  FloorMap map(map_params);
+  Pose2D pose;
+  double t = 0.0;
+  for (auto _ : state)
+  {
+    t += 1.0 / 30.0;
+    pose.x_m += 0.5 / 30.0 * std::cos(pose.yaw_rad);
+    pose.y_m += 0.5 / 30.0 * std::sin(pose.yaw_rad);
+    pose.yaw_rad += 0.3 / 30.0;
+    const FuseResult result = map.fuse(grid, pose, t);
+    benchmark::DoNotOptimize(result.cells_observed);
+  }
+  state.counters["map_cells"] = static_cast<double>(map.cellsPerSide()) * map.cellsPerSide();
+}
+BENCHMARK_CAPTURE(BM_FloorMapFuse, 2cm, 0.02)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FloorMapFuse, 1cm, 0.01)->Unit(benchmark::kMillisecond);
+
+/// The whole 8 m x 8 m map as ordered layers (what the mapper publishes).
+void BM_FloorMapSnapshot(benchmark::State& state)
+{
+  FloorMap map;
+  ClassifiedGrid grid;
+  for (auto _ : state)
+  {
+    map.snapshot(0.0, grid);
+    benchmark::DoNotOptimize(grid.classes.data());
+  }
+}
+BENCHMARK(BM_FloorMapSnapshot)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace floor_features
