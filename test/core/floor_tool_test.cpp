@@ -1,7 +1,11 @@
 // floor_tool on files, end to end (issue 5, DESIGN.md "The file tool"): the built binary is run on a real
 // Kinect v1 depth frame, as a user would, and its outputs are read back: calibrate's JSON and its refusal,
 // classify's map_server YAML, class-id and colour PNGs and JSON summary, benchmark's timing table.
+#include "floor_features/core/class_map.h"
+#include "floor_features/core/floor_map.h"
 #include "floor_features/core/io.h"
+#include "floor_features/core/pose.h"
+#include "floor_features/core/simulator.h"
 #include "floor_features/core/types.h"
 
 #include <gtest/gtest.h>
@@ -374,6 +378,99 @@ TEST_F(FloorToolTest, ParamsRefusedWithAMessage)
     EXPECT_NE(r.exit_code, 0) << c.args;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
   }
+}
+
+// fuse: a drive written as SEQUENCE.csv + depth PNGs gives, cell for cell, the map FloorClassifier + FloorMap
+// build from the same frames in order; the map is in odom, at the last pose.
+TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
+{
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/fig55_four_objects.yaml", scene, &error)) << error;
+  const Plane plane = scene.floorPlane();
+  char plane_text[160];
+  std::snprintf(plane_text, sizeof(plane_text), "%.17g,%.17g,%.17g,%.17g", plane.normal.x(), plane.normal.y(),
+                plane.normal.z(), plane.d);
+  std::ofstream csv(dir_ / "SEQUENCE.csv");
+  csv << "file,stamp,x,y,yaw\n";
+  FloorClassifier classifier;
+  FloorMap map;
+  SimulatedFrame frame;
+  const int frames = 6;
+  for (int i = 0; i < frames; ++i)
+  {
+    // 0.5 m/s with a slow left turn, at 10 Hz: the world is odom.
+    scene.robot.x_m = 0.05 * i;
+    scene.robot.y_m = 0.01 * i;
+    scene.robot.yaw_rad = 0.02 * i;
+    ASSERT_TRUE(scene.finalize(&error)) << error;
+    renderFrame(scene, frame, static_cast<std::uint64_t>(i));
+    const std::string name = "frame_" + std::to_string(i) + ".png";
+    ASSERT_TRUE(writeDepthPng16((dir_ / name).string(), frame.depth, &error)) << error;
+    char row[200];
+    std::snprintf(row, sizeof(row), "%s,%.17g,%.17g,%.17g,%.17g\n", name.c_str(), 100.0 + 0.1 * i, scene.robot.x_m,
+                  scene.robot.y_m, scene.robot.yaw_rad);
+    csv << row;
+    GridObservation obs = observationOf(classifier.classify(
+        frame.depth.view(), frame.intrinsics,
+        baseFromCamera(Plane::fromCoefficients(plane.normal.x(), plane.normal.y(), plane.normal.z(), plane.d))));
+    obs.camera_xy_m = baseFromCamera(plane).translation().head<2>();
+    Pose2D pose;
+    pose.x_m = scene.robot.x_m;
+    pose.y_m = scene.robot.y_m;
+    pose.yaw_rad = scene.robot.yaw_rad;
+    map.fuse(obs, pose, 100.0 + 0.1 * i);
+  }
+  csv.close();
+  ClassifiedGrid expected;
+  map.snapshot(100.0 + 0.1 * (frames - 1), expected);
+
+  char intrinsics[120];
+  std::snprintf(intrinsics, sizeof(intrinsics), "--intrinsics %.17g,%.17g,%.17g,%.17g", frame.intrinsics.fx,
+                frame.intrinsics.fy, frame.intrinsics.cx, frame.intrinsics.cy);
+  const fs::path out = dir_ / "fused.yaml";
+  const ToolRun r = run("fuse " + (dir_ / "SEQUENCE.csv").string() + " " + intrinsics + " --plane " + plane_text +
+                        " --map " + out.string() + " --snapshots " + (dir_ / "snapshots").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(jsonNumber(r.out, "frames"), frames);
+  EXPECT_EQ(jsonNumber(r.out, "clears"), 0);
+  EXPECT_EQ(jsonNumber(r.out, "floor"), expected.class_counts[1]);
+  EXPECT_GT(expected.class_counts[1], 10000);
+  EXPECT_GT(expected.class_counts[4], 100);
+  int width = 0, height = 0, channels = 0;
+  std::vector<std::uint8_t> ids;
+  ASSERT_TRUE(readPng8((dir_ / "fused.png").string(), width, height, channels, ids, &error)) << error;
+  int ew = 0, eh = 0;
+  std::vector<std::uint8_t> expected_ids;
+  classMapImage(expected.classes, false, ew, eh, expected_ids);
+  ASSERT_EQ(width, ew);
+  ASSERT_EQ(height, eh);
+  EXPECT_TRUE(ids == expected_ids) << "the tool's map differs from the core's";
+  // map_server YAML in odom, origin at the map's (min x, min y) corner.
+  const std::string yaml = readText(out);
+  EXPECT_NE(yaml.find("frame: odom"), std::string::npos) << yaml;
+  const std::vector<double> origin = jsonArray("\"origin\"" + yaml.substr(yaml.find("origin:") + 6), "origin");
+  ASSERT_GE(origin.size(), 2u) << yaml;
+  EXPECT_NEAR(origin[0], expected.geometry.center_m.x() - 0.5 * expected.geometry.length_x_m, 1e-6);
+  EXPECT_NEAR(origin[1], expected.geometry.center_m.y() - 0.5 * expected.geometry.length_y_m, 1e-6);
+  for (int i = 0; i < frames; ++i)
+  {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame_%04d.yaml", i);
+    EXPECT_TRUE(fs::exists(dir_ / "snapshots" / name)) << name;
+  }
+
+  // A bad sequence says where and why.
+  std::ofstream(dir_ / "bad.csv") << "file,stamp,x,y\nframe_0.png,0,0,0\n";
+  const ToolRun bad = run("fuse " + (dir_ / "bad.csv").string() + " " + intrinsics + " --plane " + plane_text +
+                          " --map " + out.string());
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("no column 'yaw'"), std::string::npos) << bad.err;
+  std::ofstream(dir_ / "bad2.csv") << "file,stamp,x,y,yaw\nframe_0.png,zero,0,0,0\n";
+  const ToolRun bad2 = run("fuse " + (dir_ / "bad2.csv").string() + " " + intrinsics + " --plane " + plane_text +
+                           " --map " + out.string());
+  EXPECT_NE(bad2.err.find("bad2.csv:2"), std::string::npos) << bad2.err;
+  EXPECT_NE(run("fuse " + (dir_ / "SEQUENCE.csv").string() + " --plane " + plane_text).exit_code, 0) << "no --map";
 }
 
 }  // namespace

@@ -1,0 +1,157 @@
+// floor_tool's shared classifying job: calibration, parameters, the frame (classify_job.h).
+#include "classify_job.h"
+#include "tool_params.h"
+
+#include "floor_features/core/calibration_io.h"
+#include "floor_features/core/param_table.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace floor_features
+{
+namespace tool
+{
+namespace
+{
+bool parsePlane(const std::string& text, Plane& plane, std::string* error)
+{
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (end == item.c_str() || *end != '\0')
+    {
+      *error = "--plane wants four numbers a,b,c,d, not '" + text + "'";
+      return false;
+    }
+    v.push_back(x);
+  }
+  if (v.size() != 4)
+  {
+    *error = "--plane wants four numbers a,b,c,d, not '" + text + "'";
+    return false;
+  }
+  plane = Plane::fromCoefficients(v[0], v[1], v[2], v[3], error);
+  return error->empty();
+}
+
+}  // namespace
+
+std::vector<OptionSpec> classifyOptions()
+{
+  std::vector<OptionSpec> specs = {
+    { "--calibration", true, "CALIB", "calibration JSON (floor_tool calibrate) or YAML (the nodelet's file)" },
+    { "--plane", true, "A,B,C,D", "the floor plane instead of a calibration file (n.p + d = 0, optical frame)" },
+    { "--resolution", true, "M", "cell edge [m] (default 0.02)" },
+  };
+  for (const OptionSpec& spec : inputOptionSpecs())
+    specs.push_back(spec);
+  for (const OptionSpec& spec : paramOptionSpecs())
+    specs.push_back(spec);
+  return specs;
+}
+
+bool prepareJob(const char* command, const char* usage, const std::vector<std::string>& args,
+                const std::vector<OptionSpec>& specs, bool load_input, ParsedArgs& parsed, Job& job, int& exit_code)
+{
+  std::string error;
+  if (!parseArgs(args, specs, parsed, &error))
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n%s", command, error.c_str(), optionsHelp(specs).c_str());
+    exit_code = kExitUsage;
+    return false;
+  }
+  if (parsed.has("--help"))
+  {
+    std::printf(
+        "usage: floor_tool %s %s\n\n--params and --set take "
+        "floor_classifier's parameters by their ROS names and units (cfg/Classifier.cfg), e.g.\n"
+        "--set obstacle_gradient=0.03.\n\noptions:\n%s",
+        command, usage, optionsHelp(specs).c_str());
+    exit_code = 0;
+    return false;
+  }
+  exit_code = kExitUsage;
+  if (load_input && parsed.positional.size() != 1)
+  {
+    std::fprintf(stderr, "floor_tool %s: exactly one INPUT expected\n", command);
+    return false;
+  }
+  if (parsed.has("--calibration") == parsed.has("--plane"))
+  {
+    std::fprintf(stderr, "floor_tool %s: give --calibration CALIB or --plane A,B,C,D (one of them)\n", command);
+    return false;
+  }
+  if (parsed.has("--plane"))
+  {
+    if (!parsePlane(parsed.value("--plane"), job.plane, &error))
+    {
+      std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+      return false;
+    }
+  }
+  else
+  {
+    CalibrationResult calibration;
+    if (!loadCalibrationFile(parsed.value("--calibration"), calibration, &error))
+    {
+      std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+      exit_code = kExitFailed;
+      return false;
+    }
+    job.plane = calibration.plane;
+    // The file's noise model (measured by the calibration, or the Kinect v1 default of a file without one):
+    // what sensor_profile measured predicts the cells' noise from.
+    job.params.measured_noise = calibration.noise;
+  }
+  // --params, then --set, then --resolution (the same as --set resolution=M).
+  if (!applyToolParams(command, parsed, job.params, &error) ||
+      !parsed.number("--resolution", job.params.grid.resolution_m, &error))
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+    return false;
+  }
+  const std::string why = job.params.validate();
+  if (!why.empty())
+  {
+    std::fprintf(stderr, "floor_tool %s: invalid parameters: %s\n", command, why.c_str());
+    return false;
+  }
+  reportChangedParams(command, changedParams(job.params));
+  if (job.params.sensor_profile == kSensorMeasured)
+  {
+    const DepthNoiseModel& noise = job.params.measured_noise;
+    if (noise.measured)
+      std::fprintf(stderr, "floor_tool %s: noise model measured by the calibration: sigma_z = %.2f mm + %.3g z^2\n",
+                   command, noise.a_m * 1000.0, noise.b_per_m);
+    else
+      std::fprintf(stderr,
+                   "floor_tool %s: sensor_profile measured, but %s holds no measured noise model: the custom "
+                   "depth_noise_* parameters are used\n",
+                   command, parsed.has("--calibration") ? "the calibration" : "--plane");
+  }
+  if (load_input && !loadToolInput(parsed.positional[0], parsed, job.input, &error))
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+    exit_code = kExitFailed;
+    return false;
+  }
+  exit_code = 0;
+  return true;
+}
+
+const ClassifiedGrid& classifyInput(FloorClassifier& classifier, const ToolInput& input,
+                                    const Eigen::Isometry3d& base_from_camera)
+{
+  if (input.from_depth_image)
+    return classifier.classify(input.depth.view(), input.intrinsics, base_from_camera);
+  return classifier.classify(input.cloud, base_from_camera);
+}
+
+}  // namespace tool
+}  // namespace floor_features

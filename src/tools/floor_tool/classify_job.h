@@ -1,0 +1,42 @@
+// What floor_tool's classify, benchmark and fuse share: the calibration, the classifier's parameters and the
+// frame (DESIGN.md, The file tool).
+#pragma once
+
+#include "tool_input.h"
+
+#include "floor_features/core/classification.h"
+#include "floor_features/core/pose.h"
+
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace tool
+{
+constexpr int kExitFailed = 1;
+constexpr int kExitUsage = 2;
+
+/// --calibration, --plane, --resolution, the input options and --params / --set.
+std::vector<OptionSpec> classifyOptions();
+
+/// Everything a classifying command needs: the frame, the floor plane, the classifier's parameters.
+struct Job
+{
+  ToolInput input;
+  Plane plane;
+  ClassifierParams params;
+};
+
+/// Parses `args`, loads the calibration (or --plane) and the parameters into `job`, and with `input_name`
+/// (e.g. "INPUT") the one positional INPUT; without it the positional arguments are left to the caller.
+/// False with `exit_code` set (0 after --help) when the command must stop; messages go to stderr.
+bool prepareJob(const char* command, const char* usage, const std::vector<std::string>& args,
+                const std::vector<OptionSpec>& specs, bool load_input, ParsedArgs& parsed, Job& job, int& exit_code);
+
+/// The frame of `input` through the classifier.
+const ClassifiedGrid& classifyInput(FloorClassifier& classifier, const ToolInput& input,
+                                    const Eigen::Isometry3d& base_from_camera);
+
+}  // namespace tool
+}  // namespace floor_features
