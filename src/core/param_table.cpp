@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 #include <variant>
 
 namespace floor_features
@@ -44,6 +45,7 @@ FieldRef field(typename MemberOf<decltype(M)>::Class& params)
 
 using Cal = CalibrationParams;
 using Cls = ClassifierParams;
+using Map = FloorMapParams;
 
 // cfg/Calibration.cfg
 const Row<Cal> kCalibrationRows[] = {
@@ -107,6 +109,33 @@ const Row<Cls> kClassifierRows[] = {
 };
 const char* const kClassifierNodeletOnly[] = { "stale_timeout" };
 
+// cfg/Mapper.cfg (the map's resolution is the classifier's: the mapper takes it from the grids it receives)
+const Row<Map> kMapperRows[] = {
+  { "map_length", 1.0, 50.0, field<&Map::length_m> },
+  { "min_evidence", 0.0, 20.0, field<&Map::min_evidence> },
+  { "evidence_decay", 0.0, 1.0, field<&Map::evidence_decay> },
+  { "hazard_enter_evidence", 0.05, 20.0, field<&Map::hazard_enter_evidence> },
+  { "clear_evidence", 0.05, 100.0, field<&Map::clear_evidence> },
+  { "full_confidence_points", 1, 1000, field<&Map::full_confidence_points> },
+  { "full_confidence_sigma", 0.0005, 0.2, field<&Map::full_confidence_sigma_m> },
+  { "filled_cell_weight", 0.0, 1.0, field<&Map::filled_cell_weight> },
+  { "default_height_sigma", 0.0005, 0.2, field<&Map::default_height_sigma_m> },
+  { "occlusion_shadow", 0.0, 10.0, field<&Map::occlusion_shadow_m> },
+  { "max_height_jump_sigmas", 1.0, 100.0, field<&Map::max_height_jump_sigmas> },
+  { "memory_time", 0.1, 3600.0, field<&Map::memory_s> },
+  { "hazard_memory_time", 0.1, 86400.0, field<&Map::hazard_memory_s> },
+  { "hazard_keep_radius", 0.0, 50.0, field<&Map::hazard_keep_radius_m> },
+  { "max_speed", 0.1, 20.0, field<&Map::max_speed_m_s> },
+  { "max_yaw_rate", 0.1, 20.0, field<&Map::max_yaw_rate_rad_s> },
+  { "jump_tolerance", 0.0, 5.0, field<&Map::jump_tolerance_m> },
+  { "jump_tolerance_angle", 0.0, 3.14, field<&Map::jump_tolerance_rad> },
+  { "max_time_backwards", 0.0, 60.0, field<&Map::max_time_backwards_s> },
+  { "footprint_front", -5.0, 5.0, field<&Map::footprint_front_m> },
+  { "footprint_rear", -5.0, 5.0, field<&Map::footprint_rear_m> },
+  { "footprint_width", 0.0, 5.0, field<&Map::footprint_width_m> },
+};
+const char* const kMapperNodeletOnly[] = { "odom_frame", "publish_rate" };
+
 /// Everything the code below needs to know about one node's table.
 template <class P>
 struct Table;
@@ -114,7 +143,6 @@ template <>
 struct Table<Cal>
 {
   static constexpr ParamNode kNode = ParamNode::kCalibration;
-  using Other = Cls;
   static constexpr const char* kWord = "calibration";  // in the node's namespace name
   static const Row<Cal>* begin() { return std::begin(kCalibrationRows); }
   static const Row<Cal>* end() { return std::end(kCalibrationRows); }
@@ -125,12 +153,21 @@ template <>
 struct Table<Cls>
 {
   static constexpr ParamNode kNode = ParamNode::kClassifier;
-  using Other = Cal;
   static constexpr const char* kWord = "classifier";
   static const Row<Cls>* begin() { return std::begin(kClassifierRows); }
   static const Row<Cls>* end() { return std::end(kClassifierRows); }
   static const char* const* nodeletBegin() { return std::begin(kClassifierNodeletOnly); }
   static const char* const* nodeletEnd() { return std::end(kClassifierNodeletOnly); }
+};
+template <>
+struct Table<Map>
+{
+  static constexpr ParamNode kNode = ParamNode::kMapper;
+  static constexpr const char* kWord = "mapper";
+  static const Row<Map>* begin() { return std::begin(kMapperRows); }
+  static const Row<Map>* end() { return std::end(kMapperRows); }
+  static const char* const* nodeletBegin() { return std::begin(kMapperNodeletOnly); }
+  static const char* const* nodeletEnd() { return std::end(kMapperNodeletOnly); }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -181,6 +218,34 @@ bool isNodeletOnly(const std::string& name)
   return std::find(Table<P>::nodeletBegin(), Table<P>::nodeletEnd(), name) != Table<P>::nodeletEnd();
 }
 
+/// The other node whose table has a tunable of that name (nullptr: none).
+template <class P>
+const char* otherOwner(const std::string& name)
+{
+  if (!std::is_same<P, Cal>::value && findRow<Cal>(name))
+    return paramNodeName(ParamNode::kCalibration);
+  if (!std::is_same<P, Cls>::value && findRow<Cls>(name))
+    return paramNodeName(ParamNode::kClassifier);
+  if (!std::is_same<P, Map>::value && findRow<Map>(name))
+    return paramNodeName(ParamNode::kMapper);
+  return nullptr;
+}
+
+/// The other node that knows the name, as a tunable or as a setting of its nodelet (nullptr: none).
+template <class P>
+const char* otherKnower(const std::string& name)
+{
+  if (const char* owner = otherOwner<P>(name))
+    return owner;
+  if (!std::is_same<P, Cal>::value && isNodeletOnly<Cal>(name))
+    return paramNodeName(ParamNode::kCalibration);
+  if (!std::is_same<P, Cls>::value && isNodeletOnly<Cls>(name))
+    return paramNodeName(ParamNode::kClassifier);
+  if (!std::is_same<P, Map>::value && isNodeletOnly<Map>(name))
+    return paramNodeName(ParamNode::kMapper);
+  return nullptr;
+}
+
 std::size_t editDistance(const std::string& a, const std::string& b)
 {
   std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
@@ -220,9 +285,8 @@ std::string unknownNameMessage(const std::string& name)
   const char* node = paramNodeName(Table<P>::kNode);
   if (isNodeletOnly<P>(name))
     return "'" + name + "' is a setting of the " + node + " nodelet itself, with no effect on files";
-  if (findRow<typename Table<P>::Other>(name))
-    return "'" + name + "' is a " + paramNodeName(Table<typename Table<P>::Other>::kNode) + " parameter, not " + node +
-           "'s";
+  if (const char* owner = otherOwner<P>(name))
+    return "'" + name + "' is a " + owner + " parameter, not " + node + "'s";
   std::string message = "unknown " + std::string(node) + " parameter '" + name + "'";
   const std::string nearest = nearestName<P>(name, std::max<std::size_t>(2, name.size() / 3));
   if (!nearest.empty())
@@ -368,7 +432,7 @@ YAML::Node unwrapped(const YAML::Node& node)
   return node;
 }
 
-/// Finds the maps named for either node below `node`; dynparam's `groups` is not descended into.
+/// Finds the maps named for any node below `node`; dynparam's `groups` is not descended into.
 void findNodeMaps(const YAML::Node& node, const std::string& path, const std::string& word,
                   std::vector<Section>& wanted, bool& any_node_map)
 {
@@ -380,7 +444,8 @@ void findNodeMaps(const YAML::Node& node, const std::string& path, const std::st
     const std::string key = entry.first.Scalar();
     const std::string child = path + "/" + key;
     const std::string key_lower = lower(key);
-    if (key_lower.find("calibration") != std::string::npos || key_lower.find("classifier") != std::string::npos)
+    if (key_lower.find("calibration") != std::string::npos || key_lower.find("classifier") != std::string::npos ||
+        key_lower.find("mapper") != std::string::npos)
     {
       any_node_map = true;
       if (key_lower.find(word) != std::string::npos)
@@ -397,32 +462,38 @@ template <class P>
 bool applySection(const Section& section, const std::string& source, bool flat, P& params, std::string* error,
                   ParamFileReport& report)
 {
-  using Other = typename Table<P>::Other;
   const std::string where = source + (flat ? std::string() : " (" + section.path + ")");
   if (flat)
   {
     // One node's dump, or a hand-written file of both: whose is it?
     bool own = false, other = false;
+    std::string other_node;
     for (const auto& entry : section.map)
     {
       const std::string name = entry.first.Scalar();
       const bool in_own = findRow<P>(name) || isNodeletOnly<P>(name);
-      const bool in_other = findRow<Other>(name) || isNodeletOnly<Other>(name);
-      own = own || (in_own && !in_other);
-      other = other || (in_other && !in_own);
+      const char* knower = otherKnower<P>(name);
+      own = own || (in_own && !knower);
+      if (knower && !in_own)
+      {
+        other = true;
+        if (other_node.empty())
+          other_node = knower;
+      }
     }
     if (other && !own)
     {
-      report.note = source + " holds " + paramNodeName(Table<Other>::kNode) + " parameters only: none applied";
+      report.note = source + " holds " + other_node + " parameters only: none applied";
       return true;
     }
     if (other && own)
       for (const auto& entry : section.map)
-        if (findRow<P>(entry.first.Scalar()) && findRow<Other>(entry.first.Scalar()))
+        if (const char* owner = findRow<P>(entry.first.Scalar()) ? otherOwner<P>(entry.first.Scalar()) : nullptr)
         {
-          setError(error, where + ": '" + entry.first.Scalar() + "' is a parameter of both floor_calibration and " +
-                              "floor_classifier, and this flat file holds both nodes' parameters; nest them under " +
-                              "floor_calibration: and floor_classifier:");
+          const std::string mine = paramNodeName(Table<P>::kNode);
+          setError(error, where + ": '" + entry.first.Scalar() + "' is a parameter of both " + mine + " and " + owner +
+                              ", and this flat file holds several nodes' parameters; nest them under " + mine +
+                              ": and " + owner + ":");
           return false;
         }
   }
@@ -432,7 +503,7 @@ bool applySection(const Section& section, const std::string& source, bool flat, 
     if (!findRow<P>(name))
     {
       const std::string nearest = nearestName<P>(name, 2);
-      if (!nearest.empty() && !findRow<Other>(name) && !isNodeletOnly<P>(name) && !isNodeletOnly<Other>(name))
+      if (!nearest.empty() && !otherKnower<P>(name) && !isNodeletOnly<P>(name))
       {
         setError(error, where + ": unknown parameter '" + name + "' (did you mean " + nearest + "?)");
         return false;
@@ -530,17 +601,44 @@ bool applyFile(const std::string& path, P& params, std::string* error, ParamFile
 
 const char* paramNodeName(ParamNode node)
 {
-  return node == ParamNode::kCalibration ? "floor_calibration" : "floor_classifier";
+  switch (node)
+  {
+    case ParamNode::kCalibration:
+      return "floor_calibration";
+    case ParamNode::kClassifier:
+      return "floor_classifier";
+    case ParamNode::kMapper:
+      return "floor_mapper";
+  }
+  return "";
 }
 
 std::vector<ParamInfo> paramInfos(ParamNode node)
 {
-  return node == ParamNode::kCalibration ? infos<Cal>() : infos<Cls>();
+  switch (node)
+  {
+    case ParamNode::kCalibration:
+      return infos<Cal>();
+    case ParamNode::kClassifier:
+      return infos<Cls>();
+    case ParamNode::kMapper:
+      return infos<Map>();
+  }
+  return {};
 }
 
 bool isNodeletOnlyParam(ParamNode node, const std::string& name)
 {
-  return node == ParamNode::kCalibration ? isNodeletOnly<Cal>(name) : isNodeletOnly<Cls>(name);
+  switch (node)
+  {
+    case ParamNode::kCalibration:
+      return isNodeletOnly<Cal>(name);
+    case ParamNode::kClassifier:
+      return isNodeletOnly<Cls>(name);
+    case ParamNode::kMapper:
+      return isNodeletOnly<Map>(name);
+  }
+  return false;
 }
 
 bool setParam(CalibrationParams& params, const std::string& name, double value, std::string* error)
@@ -572,6 +670,23 @@ std::vector<ParamChange> changedParams(const CalibrationParams& params)
   return changes(params);
 }
 std::vector<ParamChange> changedParams(const ClassifierParams& params)
+{
+  return changes(params);
+}
+
+bool setParam(FloorMapParams& params, const std::string& name, double value, std::string* error)
+{
+  return setValue(params, name, value, error);
+}
+bool setParamText(FloorMapParams& params, const std::string& name, const std::string& text, std::string* error)
+{
+  return setText(params, name, text, error);
+}
+bool getParam(const FloorMapParams& params, const std::string& name, double& value)
+{
+  return getValue(params, name, value);
+}
+std::vector<ParamChange> changedParams(const FloorMapParams& params)
 {
   return changes(params);
 }
@@ -609,6 +724,16 @@ bool applyParamYaml(const std::string& yaml, const std::string& source, Calibrat
   return applyYaml(yaml, source, params, error, report);
 }
 bool applyParamYaml(const std::string& yaml, const std::string& source, ClassifierParams& params, std::string* error,
+                    ParamFileReport* report)
+{
+  return applyYaml(yaml, source, params, error, report);
+}
+
+bool applyParamFile(const std::string& path, FloorMapParams& params, std::string* error, ParamFileReport* report)
+{
+  return applyFile(path, params, error, report);
+}
+bool applyParamYaml(const std::string& yaml, const std::string& source, FloorMapParams& params, std::string* error,
                     ParamFileReport* report)
 {
   return applyYaml(yaml, source, params, error, report);

@@ -460,6 +460,17 @@ TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
     EXPECT_TRUE(fs::exists(dir_ / "snapshots" / name)) << name;
   }
 
+  // The mapper's parameters by their ROS names, beside the classifier's: min_evidence 20 shows no floor in 6 frames.
+  const ToolRun strict = run("fuse " + (dir_ / "SEQUENCE.csv").string() + " " + intrinsics + " --plane " + plane_text +
+                             " --map " + out.string() + " --set min_evidence=20 --set obstacle_gradient=0.035");
+  ASSERT_EQ(strict.exit_code, 0) << strict.err;
+  EXPECT_EQ(jsonNumber(strict.out, "floor"), 0);
+  EXPECT_NE(strict.err.find("min_evidence=20"), std::string::npos) << strict.err;
+  const ToolRun refused = run("fuse " + (dir_ / "SEQUENCE.csv").string() + " " + intrinsics + " --plane " + plane_text +
+                              " --map " + out.string() + " --set memory_time=0");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("memory_time"), std::string::npos) << refused.err;
+
   // A bad sequence says where and why.
   std::ofstream(dir_ / "bad.csv") << "file,stamp,x,y\nframe_0.png,0,0,0\n";
   const ToolRun bad = run("fuse " + (dir_ / "bad.csv").string() + " " + intrinsics + " --plane " + plane_text +

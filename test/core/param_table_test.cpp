@@ -42,7 +42,8 @@ std::map<std::string, CfgParam> readCfg(const std::string& file)
     CfgParam p;
     p.type = m[2];
     const std::string def = m[3];
-    p.default_value = def == "True" ? 1.0 : def == "False" ? 0.0 : std::stod(def);
+    // str_t defaults ("odom") are the nodelets' own settings, with no number.
+    p.default_value = def == "True" ? 1.0 : def == "False" ? 0.0 : def[0] == '"' ? 0.0 : std::stod(def);
     if (m[4].matched)
     {
       p.min = std::stod(m[4]);
@@ -92,6 +93,44 @@ TEST(ParamTable, EveryCfgParameterIsInTheTableWithItsTypeRangeAndDefault)
 {
   expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 20);
   expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 34);
+  expectTableMatchesCfg<FloorMapParams>(ParamNode::kMapper, "Mapper.cfg", 24);
+}
+
+TEST(ParamTable, MapperParametersByTheirRosNames)
+{
+  FloorMapParams m;
+  std::string error;
+  EXPECT_TRUE(setParam(m, "memory_time", 12.0, &error)) << error;
+  EXPECT_DOUBLE_EQ(m.memory_s, 12.0);
+  EXPECT_TRUE(setParamText(m, "footprint_width", "0.9", &error)) << error;
+  EXPECT_DOUBLE_EQ(m.footprint_width_m, 0.9);
+  EXPECT_FALSE(setParam(m, "obstacle_gradient", 0.02, &error));
+  EXPECT_NE(error.find("floor_classifier parameter"), std::string::npos) << error;
+  EXPECT_FALSE(setParam(m, "memory_tme", 1.0, &error));
+  EXPECT_NE(error.find("did you mean memory_time?"), std::string::npos) << error;
+  ClassifierParams c;
+  EXPECT_FALSE(setParam(c, "clear_evidence", 1.0, &error));
+  EXPECT_NE(error.find("floor_mapper parameter"), std::string::npos) << error;
+  EXPECT_EQ(paramNodeName(ParamNode::kMapper), std::string("floor_mapper"));
+  EXPECT_TRUE(isNodeletOnlyParam(ParamNode::kMapper, "odom_frame"));
+  ASSERT_EQ(changedParams(m).size(), 2u);
+  // A dump of the whole pipeline: each node takes its own namespace.
+  const std::string dump =
+      "camera:\n  floor_classifier: {obstacle_gradient: 0.03}\n  floor_mapper: {clear_evidence: 3.0, odom_frame: "
+      "odom}\n";
+  FloorMapParams from_file;
+  ParamFileReport report;
+  ASSERT_TRUE(applyParamYaml(dump, "dump.yaml", from_file, &error, &report)) << error;
+  EXPECT_DOUBLE_EQ(from_file.clear_evidence, 3.0);
+  EXPECT_EQ(report.section, "/camera/floor_mapper");
+  ClassifierParams classifier_from_file;
+  ASSERT_TRUE(applyParamYaml(dump, "dump.yaml", classifier_from_file, &error)) << error;
+  EXPECT_DOUBLE_EQ(classifier_from_file.obstacle_gradient_m, 0.03);
+  // A flat dump of the mapper alone applies nothing to the classifier, and says so.
+  ClassifierParams untouched;
+  ASSERT_TRUE(applyParamYaml("clear_evidence: 3.0\nmemory_time: 5.0\n", "mapper.yaml", untouched, &error, &report))
+      << error;
+  EXPECT_NE(report.note.find("floor_mapper parameters only"), std::string::npos) << report.note;
 }
 
 TEST(ParamTable, SetsFieldsInTheCfgUnits)

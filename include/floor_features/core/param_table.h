@@ -5,6 +5,7 @@
 
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/classification.h"
+#include "floor_features/core/floor_map.h"
 
 #include <string>
 #include <vector>
@@ -16,8 +17,9 @@ enum class ParamNode
 {
   kCalibration,  ///< floor_calibration (cfg/Calibration.cfg) -> CalibrationParams
   kClassifier,   ///< floor_classifier (cfg/Classifier.cfg) -> ClassifierParams
+  kMapper,       ///< floor_mapper (cfg/Mapper.cfg) -> FloorMapParams
 };
-const char* paramNodeName(ParamNode node);  ///< "floor_calibration", "floor_classifier"
+const char* paramNodeName(ParamNode node);  ///< "floor_calibration", "floor_classifier", "floor_mapper"
 
 enum class ParamType
 {
@@ -47,12 +49,15 @@ bool isNodeletOnlyParam(ParamNode node, const std::string& name);
 /// 0/1 for a bool) or when it is outside the cfg's range. `params` is unchanged on failure.
 bool setParam(CalibrationParams& params, const std::string& name, double value, std::string* error);
 bool setParam(ClassifierParams& params, const std::string& name, double value, std::string* error);
+bool setParam(FloorMapParams& params, const std::string& name, double value, std::string* error);
 /// The same from text, as on a command line or in YAML: a number, or true/false (also for bools: 1/0).
 bool setParamText(CalibrationParams& params, const std::string& name, const std::string& text, std::string* error);
 bool setParamText(ClassifierParams& params, const std::string& name, const std::string& text, std::string* error);
+bool setParamText(FloorMapParams& params, const std::string& name, const std::string& text, std::string* error);
 /// A core parameter's value (bools 0/1); false when `name` is none.
 bool getParam(const CalibrationParams& params, const std::string& name, double& value);
 bool getParam(const ClassifierParams& params, const std::string& name, double& value);
+bool getParam(const FloorMapParams& params, const std::string& name, double& value);
 
 /// A core parameter that differs from its default.
 struct ParamChange
@@ -64,6 +69,7 @@ struct ParamChange
 };
 std::vector<ParamChange> changedParams(const CalibrationParams& params);
 std::vector<ParamChange> changedParams(const ClassifierParams& params);
+std::vector<ParamChange> changedParams(const FloorMapParams& params);
 /// "obstacle_gradient=0.03 (default 0.035), max_rms=0.002 (default 0.015)"; empty when nothing changed.
 std::string describeChanges(const std::vector<ParamChange>& changes);
 /// A value as YAML and JSON write it: "0.03", "3", "true".
@@ -82,8 +88,8 @@ struct ParamFileReport
 ///  - flat (`obstacle_gradient: 0.02`, as dumped for one node; dynparam's `groups:` and other non-tunable or
 ///    non-scalar entries are ignored);
 ///  - nested by namespace (`camera: {floor_classifier: {...}, floor_calibration: {...}}`): the entries of the
-///    map whose last path component contains "calibration" (for CalibrationParams) or "classifier" (for
-///    ClassifierParams) are used, nothing else; two such maps are an error.
+///    map whose last path component contains "calibration" (for CalibrationParams), "classifier" (for
+///    ClassifierParams) or "mapper" (for FloorMapParams) are used, nothing else; two such maps are an error.
 /// A flat file holding only the other node's names applies nothing (see report.note); a flat file holding both
 /// nodes' names cannot say whose `max_height` it is: that name is an error there. A tunable with a value of the
 /// wrong type or out of range, or an unknown name one or two letters from a tunable (a typo), is an error.
@@ -91,10 +97,14 @@ bool applyParamFile(const std::string& path, CalibrationParams& params, std::str
                     ParamFileReport* report = nullptr);
 bool applyParamFile(const std::string& path, ClassifierParams& params, std::string* error,
                     ParamFileReport* report = nullptr);
+bool applyParamFile(const std::string& path, FloorMapParams& params, std::string* error,
+                    ParamFileReport* report = nullptr);
 /// The same on YAML text (`source` names it in messages).
 bool applyParamYaml(const std::string& yaml, const std::string& source, CalibrationParams& params, std::string* error,
                     ParamFileReport* report = nullptr);
 bool applyParamYaml(const std::string& yaml, const std::string& source, ClassifierParams& params, std::string* error,
+                    ParamFileReport* report = nullptr);
+bool applyParamYaml(const std::string& yaml, const std::string& source, FloorMapParams& params, std::string* error,
                     ParamFileReport* report = nullptr);
 
 }  // namespace floor_features

@@ -57,7 +57,8 @@ std::vector<OptionSpec> classifyOptions()
 }
 
 bool prepareJob(const char* command, const char* usage, const std::vector<std::string>& args,
-                const std::vector<OptionSpec>& specs, bool load_input, ParsedArgs& parsed, Job& job, int& exit_code)
+                const std::vector<OptionSpec>& specs, bool load_input, ParsedArgs& parsed, Job& job, int& exit_code,
+                bool with_mapper)
 {
   std::string error;
   if (!parseArgs(args, specs, parsed, &error))
@@ -110,19 +111,25 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
     job.params.measured_noise = calibration.noise;
   }
   // --params, then --set, then --resolution (the same as --set resolution=M).
-  if (!applyToolParams(command, parsed, job.params, &error) ||
-      !parsed.number("--resolution", job.params.grid.resolution_m, &error))
+  const bool params_ok = with_mapper ? applyToolParams(command, parsed, job.params, job.map_params, &error)
+                                     : applyToolParams(command, parsed, job.params, &error);
+  if (!params_ok || !parsed.number("--resolution", job.params.grid.resolution_m, &error))
   {
     std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
     return false;
   }
-  const std::string why = job.params.validate();
+  job.map_params.resolution_m = job.params.grid.resolution_m;  // the map's cells are the classifier's
+  std::string why = job.params.validate();
+  if (why.empty() && with_mapper)
+    why = job.map_params.validate();
   if (!why.empty())
   {
     std::fprintf(stderr, "floor_tool %s: invalid parameters: %s\n", command, why.c_str());
     return false;
   }
   reportChangedParams(command, changedParams(job.params));
+  if (with_mapper)
+    reportChangedParams(command, changedParams(job.map_params));
   if (job.params.sensor_profile == kSensorMeasured)
   {
     const DepthNoiseModel& noise = job.params.measured_noise;

@@ -5,6 +5,7 @@
 #include "tool_input.h"
 
 #include "floor_features/core/classification.h"
+#include "floor_features/core/floor_map.h"
 #include "floor_features/core/pose.h"
 
 #include <string>
@@ -26,13 +27,16 @@ struct Job
   ToolInput input;
   Plane plane;
   ClassifierParams params;
+  FloorMapParams map_params;  ///< fuse only (prepareJob's with_mapper)
 };
 
 /// Parses `args`, loads the calibration (or --plane) and the parameters into `job`, and with `input_name`
 /// (e.g. "INPUT") the one positional INPUT; without it the positional arguments are left to the caller.
-/// False with `exit_code` set (0 after --help) when the command must stop; messages go to stderr.
+/// With `with_mapper` the mapper's parameters too (--set routes each name to its node). False with `exit_code`
+/// set (0 after --help) when the command must stop; messages go to stderr.
 bool prepareJob(const char* command, const char* usage, const std::vector<std::string>& args,
-                const std::vector<OptionSpec>& specs, bool load_input, ParsedArgs& parsed, Job& job, int& exit_code);
+                const std::vector<OptionSpec>& specs, bool load_input, ParsedArgs& parsed, Job& job, int& exit_code,
+                bool with_mapper = false);
 
 /// The frame of `input` through the classifier.
 const ClassifiedGrid& classifyInput(FloorClassifier& classifier, const ToolInput& input,

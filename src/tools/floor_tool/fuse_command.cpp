@@ -139,7 +139,7 @@ int runFuse(const std::vector<std::string>& args)
   Job job;
   int exit_code = 0;
   if (!prepareJob("fuse", "SEQUENCE.csv --calibration CALIB --map OUT.yaml [--snapshots DIR] [options]", args, specs,
-                  false, parsed, job, exit_code))
+                  false, parsed, job, exit_code, true))
     return exit_code;
   if (parsed.positional.size() != 1)
   {
@@ -166,9 +166,7 @@ int runFuse(const std::vector<std::string>& args)
   }
 
   FloorClassifier classifier(job.params);
-  FloorMapParams map_params;
-  map_params.resolution_m = job.params.grid.resolution_m;  // the map's cells are the classifier's
-  FloorMap map(map_params);
+  FloorMap map(job.map_params);
   const Eigen::Isometry3d base_from_camera = baseFromCamera(job.plane);
   ClassifiedGrid fused;
   std::vector<double> fuse_ms;

@@ -8,8 +8,16 @@ namespace tool
 {
 namespace
 {
+/// Whether --set NAME=VALUE is for P: always, unless `only_own` and the name is none of P's tunables.
 template <class P>
-bool applyParams(const char* command, const ParsedArgs& args, P& params, std::string* error)
+bool ownsName(const std::string& name)
+{
+  double unused = 0.0;
+  return getParam(P(), name, unused);
+}
+
+template <class P>
+bool applyParams(const char* command, const ParsedArgs& args, P& params, std::string* error, bool only_own = false)
 {
   P result = params;
   if (args.has("--params"))
@@ -30,6 +38,8 @@ bool applyParams(const char* command, const ParsedArgs& args, P& params, std::st
         *error = "--set wants NAME=VALUE, not '" + assignment + "'";
         return false;
       }
+      if (only_own && !ownsName<P>(assignment.substr(0, equals)))
+        continue;
       std::string why;
       if (!setParamText(result, assignment.substr(0, equals), assignment.substr(equals + 1), &why))
       {
@@ -57,6 +67,29 @@ bool applyToolParams(const char* command, const ParsedArgs& args, CalibrationPar
 bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierParams& params, std::string* error)
 {
   return applyParams(command, args, params, error);
+}
+
+bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierParams& classifier, FloorMapParams& mapper,
+                     std::string* error)
+{
+  // --set goes to the node whose tunable the name is; a name of neither is the classifier's error message.
+  ClassifierParams c = classifier;
+  FloorMapParams m = mapper;
+  ParsedArgs for_classifier = args;
+  const auto sets = args.all_values.find("--set");
+  if (sets != args.all_values.end())
+  {
+    std::vector<std::string>& mine = for_classifier.all_values["--set"];
+    mine.clear();
+    for (const std::string& assignment : sets->second)
+      if (!ownsName<FloorMapParams>(assignment.substr(0, assignment.find('='))))
+        mine.push_back(assignment);
+  }
+  if (!applyParams(command, for_classifier, c, error) || !applyParams(command, args, m, error, true))
+    return false;
+  classifier = c;
+  mapper = m;
+  return true;
 }
 
 std::string changedParamsJson(const std::vector<ParamChange>& changes)

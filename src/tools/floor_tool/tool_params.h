@@ -6,6 +6,7 @@
 
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/classification.h"
+#include "floor_features/core/floor_map.h"
 #include "floor_features/core/param_table.h"
 
 #include <string>
@@ -23,6 +24,10 @@ std::vector<OptionSpec> paramOptionSpecs();
 /// "floor_tool COMMAND: ..."; false and why on an unreadable file, an unknown name in --set, a bad value.
 bool applyToolParams(const char* command, const ParsedArgs& args, CalibrationParams& params, std::string* error);
 bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierParams& params, std::string* error);
+/// fuse: the classifier's and the mapper's parameters from one --params (each node its own names or namespace)
+/// and --set (each name to the node it belongs to).
+bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierParams& classifier, FloorMapParams& mapper,
+                     std::string* error);
 
 /// The parameters that differ from the defaults, as a JSON object: {"max_rms": 0.002, ...} ("{}" when none).
 std::string changedParamsJson(const std::vector<ParamChange>& changes);
