@@ -8,6 +8,9 @@
   <class name="floor_features/floor_classifier" type="floor_features::FloorClassifierNodelet" base_class_type="nodelet::Nodelet">
     <description>Classifies a grid in front of the robot: ~grid_map, ~costmap, ~class_image, ~cloud.</description>
   </class>
+  <class name="floor_features/floor_mapper" type="floor_features::FloorMapperNodelet" base_class_type="nodelet::Nodelet">
+    <description>Fuses the classifiers' grids into a rolling floor map in odom: ~grid_map, ~costmap, ~costmap_updates, ~class_image, ~clear.</description>
+  </class>
   <class name="floor_features/scene_player" type="floor_features::ScenePlayerNodelet" base_class_type="nodelet::Nodelet">
     <description>Plays a simulator scene as depth/image_raw + depth/camera_info (the demo's and the tests' camera).</description>
   </class>

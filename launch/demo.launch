@@ -10,6 +10,7 @@
   <arg name="out_dir" default="$(env PWD)/floor_features_demo" doc="where the report is written"/>
   <arg name="rviz" default="false" doc="start rviz with the classification view"/>
   <arg name="report" default="true" doc="write the report and stop after duration (false: run until stopped)"/>
+  <arg name="mapper" default="true" doc="fuse the grids into the floor map in odom (the scene player's odometry)"/>
 
   <group ns="camera">
     <include file="$(find floor_features)/launch/includes/manager.launch.xml">
@@ -24,6 +25,7 @@
       <arg name="manager" value="floor_features_manager"/>
       <arg name="calibration_file" value="$(arg out_dir)/calibration.yaml"/>
       <arg name="ignore_saved" value="true"/>
+      <arg name="mapper" value="$(arg mapper)"/>
     </include>
     <node if="$(arg report)" pkg="floor_features" type="floor_demo_report" name="floor_demo_report" output="screen"
           required="true">

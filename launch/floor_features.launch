@@ -1,4 +1,5 @@
-<!-- On the robot: manager, depth camera, calibration, classifier (all nodelets, zero copy).
+<!-- On the robot: manager, depth camera, calibration, classifier, floor mapper (all nodelets, zero copy).
+     The mapper needs the robot's odometry as tf odom -> base_footprint (mapper:=false without one).
      roslaunch floor_features floor_features.launch [driver:=openni2_camera] [rviz:=true] -->
 <launch>
   <arg name="camera" default="camera" doc="namespace of the camera and the pipeline"/>
@@ -12,6 +13,8 @@
   <arg name="camera_x" default="0.0" doc="optical centre ahead of base_footprint's origin [m]"/>
   <arg name="camera_y" default="0.0" doc="optical centre left of base_footprint's origin [m]"/>
   <arg name="camera_yaw" default="0.0" doc="optical axis yaw relative to base_footprint's x axis [rad]"/>
+  <arg name="mapper" default="true" doc="fuse the grids into a floor map in odom (needs tf odom -> base_footprint)"/>
+  <arg name="odom_frame" default="odom" doc="the mapper's fixed frame"/>
   <arg name="rviz" default="false" doc="start rviz with the classification view"/>
 
   <group ns="$(arg camera)">
@@ -33,6 +36,8 @@
       <arg name="camera_x" value="$(arg camera_x)"/>
       <arg name="camera_y" value="$(arg camera_y)"/>
       <arg name="camera_yaw" value="$(arg camera_yaw)"/>
+      <arg name="mapper" value="$(arg mapper)"/>
+      <arg name="odom_frame" value="$(arg odom_frame)"/>
     </include>
   </group>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find floor_features)/rviz/classification.rviz"/>

@@ -11,6 +11,8 @@
   <arg name="camera_y" default="0.0" doc="optical centre left of base_footprint's origin [m]"/>
   <arg name="camera_yaw" default="0.0" doc="optical axis yaw relative to base_footprint's x axis [rad]"/>
   <arg name="classify" default="true" doc="load the classifier (false: calibration only)"/>
+  <arg name="mapper" default="false" doc="load the floor mapper: the classifier's grids fused in odom (needs tf odom -> base_footprint)"/>
+  <arg name="odom_frame" default="odom" doc="the mapper's fixed frame (REP 105)"/>
 
   <node pkg="nodelet" type="nodelet" name="floor_calibration"
         args="load floor_features/floor_calibration $(arg manager) --no-bond" output="screen">
@@ -29,5 +31,11 @@
     <param name="base_frame" value="$(arg base_frame)"/>
     <!-- the calibration's latched plane with its measured noise model (sensor_profile measured) -->
     <remap from="plane" to="floor_calibration/plane"/>
+  </node>
+  <node if="$(eval classify and mapper)" pkg="nodelet" type="nodelet" name="floor_mapper"
+        args="load floor_features/floor_mapper $(arg manager) --no-bond" output="screen">
+    <param name="base_frame" value="$(arg base_frame)"/>
+    <param name="odom_frame" value="$(arg odom_frame)"/>
+    <rosparam param="grids">[floor_classifier/grid_map]</rosparam>
   </node>
 </launch>

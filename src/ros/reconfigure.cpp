@@ -43,6 +43,11 @@ Params paramsFromConfig(const Config& config, Params params, ParamNode node)
 }
 }  // namespace
 
+FloorMapParams mapperParamsFromConfig(const MapperConfig& config, FloorMapParams params)
+{
+  return paramsFromConfig(config, params, ParamNode::kMapper);
+}
+
 ClassifierParams classifierParamsFromConfig(const ClassifierConfig& config, ClassifierParams params)
 {
   return paramsFromConfig(config, params, ParamNode::kClassifier);

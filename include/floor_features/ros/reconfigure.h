@@ -3,8 +3,10 @@
 
 #include "floor_features/CalibrationConfig.h"
 #include "floor_features/ClassifierConfig.h"
+#include "floor_features/MapperConfig.h"
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/classification.h"
+#include "floor_features/core/floor_map.h"
 
 namespace floor_features
 {
@@ -12,5 +14,6 @@ namespace floor_features
 ClassifierParams classifierParamsFromConfig(const ClassifierConfig& config, ClassifierParams base = ClassifierParams());
 CalibrationParams calibrationParamsFromConfig(const CalibrationConfig& config,
                                               CalibrationParams base = CalibrationParams());
+FloorMapParams mapperParamsFromConfig(const MapperConfig& config, FloorMapParams base = FloorMapParams());
 
 }  // namespace floor_features

@@ -1,0 +1,424 @@
+// floor_features/floor_mapper: the classifiers' grids fused into a rolling floor map in odom (core/floor_map.h):
+// ~grid_map (layers class, elevation, variance, age, evidence), ~costmap (nav_msgs/OccupancyGrid in odom) and
+// ~costmap_updates (map_msgs/OccupancyGridUpdate, for costmap_2d's static layer with subscribe_to_updates),
+// ~class_image, diagnostics, a ~clear service, dynamic_reconfigure for its rules (cfg/Mapper.cfg).
+// Inputs: ~grids, a list of grid_map topics of floor_classifier nodelets (default [floor_classifier/grid_map]),
+// each in base_footprint, and tf odom -> base_footprint at each grid's stamp. The inputs are always subscribed:
+// the map must be built while nobody looks, so it knows the hazards when somebody does.
+#include "floor_features/GridMap.h"
+#include "floor_features/core/floor_map.h"
+#include "floor_features/ros/grid_conversions.h"
+#include "floor_features/ros/log_throttle.h"
+#include "floor_features/ros/reconfigure.h"
+#include "floor_features/ros/startup_wait.h"
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <dynamic_reconfigure/server.h>
+#include <map_msgs/OccupancyGridUpdate.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Image.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/transform_listener.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace
+{
+/// The layer of that name in a received grid, checked against the grid's size; null when absent or malformed.
+const float* layerOf(const GridMap& msg, const std::string& name, std::size_t cells)
+{
+  for (std::size_t i = 0; i < msg.layers.size() && i < msg.data.size(); ++i)
+    if (msg.layers[i] == name)
+      return msg.data[i].data.size() == cells && msg.data[i].layout.data_offset == 0 ? msg.data[i].data.data()
+                                                                                     : nullptr;
+  return nullptr;
+}
+
+double yawOf(const geometry_msgs::Quaternion& q)
+{
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+}  // namespace
+
+class FloorMapperNodelet : public nodelet::Nodelet
+{
+public:
+  ~FloorMapperNodelet() override
+  {
+    // Stop every source of callbacks before the members they use go (see the classifier nodelet).
+    diagnostics_timer_.stop();
+    for (ros::Subscriber& sub : grid_subs_)
+      sub.shutdown();
+    clear_service_.shutdown();
+    grid_map_pub_.shutdown();
+    costmap_pub_.shutdown();
+    updates_pub_.shutdown();
+    class_image_pub_.shutdown();
+    reconfigure_.reset();
+    tf_listener_.reset();
+  }
+
+private:
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
+    pnh.param("tf_timeout", tf_timeout_s_, 0.05);
+    std::vector<std::string> grids;
+    if (!pnh.getParam("grids", grids) || grids.empty())
+      grids = { "floor_classifier/grid_map" };
+    // Where each camera stands on the robot, for occlusion: the optical frame of each grid's camera (optional,
+    // parallel to ~grids); without it the camera's foot is base_footprint's origin (DESIGN.md, Frames).
+    pnh.getParam("camera_frames", camera_frames_);
+    camera_frames_.resize(grids.size());
+
+    tf_buffer_.reset(new tf2_ros::Buffer);
+    tf_listener_.reset(new tf2_ros::TransformListener(*tf_buffer_, nh));
+    reconfigure_.reset(new dynamic_reconfigure::Server<MapperConfig>(reconfigure_mutex_, pnh));
+    reconfigure_->setCallback([this](MapperConfig& config, uint32_t level) { reconfigure(config, level); });
+
+    diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
+    diagnostics_->setHardwareID("floor mapper");
+    diagnostics_->add("mapper", this, &FloorMapperNodelet::diagnose);
+    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+
+    grid_map_pub_ = pnh.advertise<GridMap>("grid_map", 1);
+    costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
+    updates_pub_ = pnh.advertise<map_msgs::OccupancyGridUpdate>("costmap_updates", 10);
+    class_image_pub_ = pnh.advertise<sensor_msgs::Image>("class_image", 1);
+    clear_service_ = pnh.advertiseService("clear", &FloorMapperNodelet::onClear, this);
+    for (std::size_t i = 0; i < grids.size(); ++i)
+    {
+      grid_subs_.push_back(
+          nh.subscribe<GridMap>(grids[i], 2, [this, i](const GridMap::ConstPtr& msg) { onGrid(msg, i); }));
+      NODELET_INFO("fusing %s into the floor map in %s", grid_subs_.back().getTopic().c_str(), odomFrame().c_str());
+    }
+  }
+
+  std::string odomFrame()
+  {
+    std::lock_guard<std::mutex> lock(config_mutex_);
+    return odom_frame_;
+  }
+
+  void reconfigure(MapperConfig& config, uint32_t /*level*/)
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    FloorMapParams params = mapperParamsFromConfig(config, params_);
+    const std::string why = params.validate();
+    if (!why.empty())
+    {
+      NODELET_ERROR("reconfigure refused, keeping the previous parameters: %s", why.c_str());
+      return;
+    }
+    params_ = params;
+    if (map_)
+      map_->setParams(params_);  // a new size clears the map
+    std::lock_guard<std::mutex> config_lock(config_mutex_);
+    if (!config.odom_frame.empty() && config.odom_frame != odom_frame_)
+    {
+      odom_frame_ = config.odom_frame;
+      if (map_)
+        map_->clear();  // the map's cells are in the old frame
+    }
+    publish_period_s_ = config.publish_rate > 0.0 ? 1.0 / config.publish_rate : 0.0;
+  }
+
+  bool onClear(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response)
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    if (map_)
+      map_->clear();
+    last_event_ = "cleared by ~clear";
+    ++clears_;
+    NODELET_INFO("floor map cleared (~clear service)");
+    response.success = true;
+    response.message = "floor map cleared";
+    return true;
+  }
+
+  void onGrid(const GridMap::ConstPtr& msg, std::size_t source)
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    ++grids_received_;
+    last_input_address_ = reinterpret_cast<std::uintptr_t>(msg.get());
+    GridObservation obs;
+    std::string why = observationFrom(*msg, obs);
+    Pose2D pose;
+    const std::string odom_frame = odomFrame();
+    bool no_odometry = false;
+    if (why.empty())
+    {
+      why = lookupPose(odom_frame, msg->info.header, pose);
+      no_odometry = !why.empty();
+    }
+    if (why.empty() && !camera_frames_[source].empty())
+      cameraFoot(camera_frames_[source], msg->info.header.frame_id, obs);
+    if (!why.empty())
+    {
+      // Not fused: the map holds what it knew (never drivable from missing data: it only loses evidence).
+      ++grids_refused_;
+      if (no_odometry && !had_odometry_)
+      {
+        // The normal start: odometry's first transforms are not in yet. Said once; a WARN if it lasts.
+        const StartupWait::Say say = odometry_wait_.tick();
+        if (say == StartupWait::Say::kInfo)
+          NODELET_INFO("waiting for the odometry (tf %s -> %s): nothing fused until it comes", odom_frame.c_str(),
+                       msg->info.header.frame_id.c_str());
+        else if (say == StartupWait::Say::kWarn)
+          NODELET_WARN("still waiting for the odometry after %.0f s: %s", odometry_wait_.waitedS(), why.c_str());
+        last_error_.clear();
+        waiting_for_odometry_ = true;
+        return;
+      }
+      last_error_ = why;
+      if (log_throttle_.pass("refused", 5.0))
+        NODELET_ERROR("grid not fused, the map holds: %s", why.c_str());
+      return;
+    }
+    had_odometry_ = true;
+    waiting_for_odometry_ = false;
+    last_error_.clear();
+    try
+    {
+      if (!map_ || map_->params().resolution_m != obs.geometry.resolution_m)
+      {
+        FloorMapParams params = params_;
+        params.resolution_m = obs.geometry.resolution_m;  // the classifiers' cells
+        params_ = params;
+        map_.reset(new FloorMap(params_));
+      }
+      const FuseResult result = map_->fuse(obs, pose, msg->info.header.stamp.toSec());
+      ++grids_fused_;
+      last_fuse_ms_ = result.fuse_ms;
+      last_fused_wall_ = ros::WallTime::now();
+      last_stamp_ = std::max(last_stamp_, msg->info.header.stamp);
+      if (result.cleared)
+      {
+        ++clears_;
+        last_event_ = result.clear_reason;
+        NODELET_WARN("%s", result.clear_reason.c_str());
+      }
+    }
+    catch (const std::exception& e)
+    {
+      ++grids_refused_;
+      last_error_ = std::string("fusion failed: ") + e.what();
+      if (log_throttle_.pass("fuse", 5.0))
+        NODELET_ERROR("%s", last_error_.c_str());
+      return;
+    }
+    publishLocked(msg->info.header.stamp, odom_frame);
+  }
+
+  std::string observationFrom(const GridMap& msg, GridObservation& obs) const
+  {
+    obs.geometry.resolution_m = msg.info.resolution;
+    obs.geometry.length_x_m = msg.info.length_x;
+    obs.geometry.length_y_m = msg.info.length_y;
+    obs.geometry.center_m = Eigen::Vector2d(msg.info.pose.position.x, msg.info.pose.position.y);
+    std::string why = obs.geometry.validate();
+    if (!why.empty())
+      return "bad grid geometry: " + why;
+    if (msg.outer_start_index != 0 || msg.inner_start_index != 0)
+      return "grids with a circular-buffer start index are not supported (the classifier's start at 0)";
+    if (msg.info.header.frame_id != base_frame_)
+      return "the grid is in '" + msg.info.header.frame_id + "', not in ~base_frame '" + base_frame_ + "'";
+    const std::size_t cells =
+        static_cast<std::size_t>(obs.geometry.rows()) * static_cast<std::size_t>(obs.geometry.cols());
+    obs.classes = layerOf(msg, "class", cells);
+    if (!obs.classes)
+      return "the grid has no 'class' layer of " + std::to_string(cells) + " cells";
+    obs.point_count = layerOf(msg, "point_count", cells);
+    obs.height_sigma = layerOf(msg, "height_sigma", cells);
+    obs.elevation = layerOf(msg, "elevation", cells);
+    return std::string();
+  }
+
+  std::string lookupPose(const std::string& odom_frame, const std_msgs::Header& header, Pose2D& pose)
+  {
+    try
+    {
+      const geometry_msgs::TransformStamped t =
+          tf_buffer_->lookupTransform(odom_frame, header.frame_id, header.stamp, ros::Duration(tf_timeout_s_));
+      pose.x_m = t.transform.translation.x;
+      pose.y_m = t.transform.translation.y;
+      pose.yaw_rad = yawOf(t.transform.rotation);
+      return std::string();
+    }
+    catch (const tf2::TransformException& e)
+    {
+      return "no transform " + odom_frame + " <- " + header.frame_id + " at the grid's stamp (odometry?): " + e.what();
+    }
+  }
+
+  void cameraFoot(const std::string& camera_frame, const std::string& base_frame, GridObservation& obs)
+  {
+    try
+    {
+      const geometry_msgs::TransformStamped t =
+          tf_buffer_->lookupTransform(base_frame, camera_frame, ros::Time(0), ros::Duration(0.0));
+      obs.camera_xy_m = Eigen::Vector2d(t.transform.translation.x, t.transform.translation.y);
+    }
+    catch (const tf2::TransformException&)
+    {
+      // not calibrated yet: the default foot, base_footprint's origin
+    }
+  }
+
+  void publishLocked(const ros::Time& stamp, const std::string& odom_frame)
+  {
+    const bool any = grid_map_pub_.getNumSubscribers() > 0 || costmap_pub_.getNumSubscribers() > 0 ||
+                     updates_pub_.getNumSubscribers() > 0 || class_image_pub_.getNumSubscribers() > 0;
+    const double period_s = publish_period_s_;
+    if (!any || (period_s > 0.0 && (ros::WallTime::now() - last_publish_wall_).toSec() < period_s))
+      return;
+    last_publish_wall_ = ros::WallTime::now();
+    map_->snapshot(stamp.toSec(), snapshot_);
+    std_msgs::Header header;
+    header.stamp = stamp;
+    header.frame_id = odom_frame;
+    if (grid_map_pub_.getNumSubscribers() > 0)
+      grid_map_pub_.publish(toGridMapMessage(snapshot_, header));
+    if (class_image_pub_.getNumSubscribers() > 0)
+      class_image_pub_.publish(toClassImage(snapshot_, header));
+    if (costmap_pub_.getNumSubscribers() > 0 || updates_pub_.getNumSubscribers() > 0)
+      publishCostmapLocked(header);
+    latencies_ms_.push_back((ros::Time::now() - stamp).toSec() * 1000.0);
+    if (latencies_ms_.size() > 300)
+      latencies_ms_.erase(latencies_ms_.begin(), latencies_ms_.begin() + 150);
+  }
+
+  // The full costmap every time, and the cells that changed since the last one as an update while the map has
+  // not moved (costmap_2d's static layer takes a new full map when the origin moves).
+  void publishCostmapLocked(const std_msgs::Header& header)
+  {
+    nav_msgs::OccupancyGridPtr full = toOccupancyGrid(snapshot_, header);
+    const bool same_origin = last_costmap_ && last_costmap_->info.width == full->info.width &&
+                             last_costmap_->info.height == full->info.height &&
+                             last_costmap_->info.origin.position.x == full->info.origin.position.x &&
+                             last_costmap_->info.origin.position.y == full->info.origin.position.y;
+    if (same_origin && updates_pub_.getNumSubscribers() > 0)
+    {
+      const int w = static_cast<int>(full->info.width), h = static_cast<int>(full->info.height);
+      int x0 = w, y0 = h, x1 = -1, y1 = -1;
+      for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+          if (full->data[static_cast<std::size_t>(y) * w + x] !=
+              last_costmap_->data[static_cast<std::size_t>(y) * w + x])
+          {
+            x0 = std::min(x0, x);
+            x1 = std::max(x1, x);
+            y0 = std::min(y0, y);
+            y1 = std::max(y1, y);
+          }
+      if (x1 >= 0)
+      {
+        map_msgs::OccupancyGridUpdatePtr update(new map_msgs::OccupancyGridUpdate);
+        update->header = header;
+        update->x = x0;
+        update->y = y0;
+        update->width = static_cast<std::uint32_t>(x1 - x0 + 1);
+        update->height = static_cast<std::uint32_t>(y1 - y0 + 1);
+        update->data.reserve(static_cast<std::size_t>(update->width) * update->height);
+        for (int y = y0; y <= y1; ++y)
+          update->data.insert(update->data.end(), full->data.begin() + static_cast<std::size_t>(y) * w + x0,
+                              full->data.begin() + static_cast<std::size_t>(y) * w + x1 + 1);
+        updates_pub_.publish(update);
+      }
+    }
+    costmap_pub_.publish(full);
+    last_costmap_ = full;
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    using diagnostic_msgs::DiagnosticStatus;
+    const double since_s = grids_fused_ ? (ros::WallTime::now() - last_fused_wall_).toSec() : -1.0;
+    if (!last_error_.empty())
+      status.summary(DiagnosticStatus::ERROR, last_error_);
+    else if (waiting_for_odometry_)
+      status.summary(DiagnosticStatus::OK, "waiting for the odometry (tf odom -> base_footprint)");
+    else if (grids_fused_ == 0)
+      status.summary(DiagnosticStatus::OK, "waiting for grids");
+    else if (since_s > 1.0)
+      status.summary(DiagnosticStatus::WARN, "no grid fused for " + std::to_string(since_s) +
+                                                 " s: the map holds what it knew, unseen cells fade");
+    else
+      status.summary(DiagnosticStatus::OK, "mapping");
+    status.add("grids received", grids_received_);
+    status.add("grids fused", grids_fused_);
+    status.add("grids refused", grids_refused_);
+    status.add("rate [Hz]", static_cast<double>(grids_fused_ - fused_at_last_diagnosis_));
+    fused_at_last_diagnosis_ = grids_fused_;
+    status.add("map clears", clears_);
+    status.add("odometry", last_event_.empty() ? std::string("no jump seen") : "last clear: " + last_event_);
+    status.add("map age [s]", since_s);
+    status.add("fuse time [ms]", last_fuse_ms_);
+    if (!latencies_ms_.empty())
+    {
+      std::vector<double> sorted = latencies_ms_;
+      std::sort(sorted.begin(), sorted.end());
+      status.add("latency median [ms]", sorted[sorted.size() / 2]);
+      status.add("latency p99 [ms]", sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]);
+    }
+    // In one manager this is the address of the classifier's own message: zero copy (rostest checks it).
+    status.add("last input address", std::to_string(last_input_address_));
+    if (map_ && !snapshot_.layers.empty())
+      for (int c = 0; c < kNumFloorClasses; ++c)
+        status.add(std::string("cells ") + floorClassName(static_cast<FloorClass>(c)), snapshot_.class_counts[c]);
+  }
+
+  std::string base_frame_;
+  double tf_timeout_s_ = 0.05;
+  std::vector<std::string> camera_frames_;
+
+  std::mutex config_mutex_;  // odom_frame_
+  std::string odom_frame_ = "odom";
+  std::atomic<double> publish_period_s_ { 0.0 };
+  boost::recursive_mutex reconfigure_mutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<MapperConfig>> reconfigure_;
+
+  std::mutex map_mutex_;  // everything below
+  FloorMapParams params_;
+  std::unique_ptr<FloorMap> map_;  // made with the first grid's resolution
+  ClassifiedGrid snapshot_;
+  nav_msgs::OccupancyGridConstPtr last_costmap_;
+  LogThrottle log_throttle_;
+  std::string last_error_;
+  std::string last_event_;
+  StartupWait odometry_wait_;  // before the first transform: expected, not an error
+  bool had_odometry_ = false;
+  bool waiting_for_odometry_ = false;
+  unsigned long grids_received_ = 0, grids_fused_ = 0, grids_refused_ = 0, fused_at_last_diagnosis_ = 0, clears_ = 0;
+  double last_fuse_ms_ = 0.0;
+  ros::Time last_stamp_;
+  ros::WallTime last_fused_wall_, last_publish_wall_;
+  std::uintptr_t last_input_address_ = 0;
+  std::vector<double> latencies_ms_;
+
+  std::vector<ros::Subscriber> grid_subs_;
+  ros::ServiceServer clear_service_;
+  ros::Publisher grid_map_pub_, costmap_pub_, updates_pub_, class_image_pub_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Timer diagnostics_timer_;
+  std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+};
+
+}  // namespace floor_features
+
+PLUGINLIB_EXPORT_CLASS(floor_features::FloorMapperNodelet, nodelet::Nodelet)
