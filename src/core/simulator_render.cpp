@@ -2,6 +2,7 @@
 // (structured light, active stereo) or range noise and flying pixels (time of flight), range, grazing
 // incidence, the second viewpoint's shadow, the stereo band and floor holes, dropouts.
 #include "floor_features/core/simulator.h"
+#include "simulator_random.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,27 +14,9 @@ namespace
 {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 
-/// splitmix64: a counter-based generator, so each pixel's noise depends only on (seed, frame, pixel) and not
-/// on the order in which pixels are rendered.
-std::uint64_t mix(std::uint64_t x)
-{
-  x += 0x9E3779B97F4A7C15ull;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
-  return x ^ (x >> 31);
-}
-
-/// Uniform in (0, 1) from 53 random bits.
-double uniform(std::uint64_t bits)
-{
-  return (static_cast<double>(bits >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-}
-
-/// Standard normal from two uniforms (Box-Muller).
-double gaussian(std::uint64_t a, std::uint64_t b)
-{
-  return std::sqrt(-2.0 * std::log(uniform(a))) * std::cos(2.0 * M_PI * uniform(b));
-}
+using sim_random::gaussian;
+using sim_random::mix;
+using sim_random::uniform;
 
 std::uint8_t lossId(PixelLoss l)
 {

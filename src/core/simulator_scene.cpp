@@ -484,6 +484,123 @@ void loadRobot(const YAML::Node& node, RobotPose& robot)
   f.checkUnused();
 }
 
+/// One `trajectory:` step: a map with exactly one key, drive / stop / turn.
+TrajectorySegment loadSegment(const YAML::Node& node, std::size_t index)
+{
+  const std::string where = "trajectory[" + std::to_string(index) + "]";
+  if (!node.IsMap() || node.size() != 1)
+    throw SceneError(where + ": must be one of {drive: {...}}, {stop: {...}}, {turn: {...}}");
+  const std::string kind = node.begin()->first.as<std::string>();
+  Fields f(node.begin()->second, where + " " + kind);
+  TrajectorySegment segment;
+  if (kind == "drive")
+  {
+    // speed_mps signed (negative: backwards), and how long: distance_m (the path length) or seconds.
+    segment.kind = TrajectorySegment::Kind::kDrive;
+    segment.speed_mps = f.number("speed_mps", 0.0, true);
+    if (segment.speed_mps == 0.0 || std::abs(segment.speed_mps) > 10.0)
+      throw SceneError(f.where() + ": 'speed_mps' must be non-zero and within -10..10 m/s");
+    if (f.has("distance_m") == f.has("seconds"))
+      throw SceneError(f.where() + ": give exactly one of 'distance_m' and 'seconds'");
+    segment.duration_s =
+        f.has("seconds") ? f.positive("seconds", 0.0) : f.positive("distance_m", 0.0) / std::abs(segment.speed_mps);
+  }
+  else if (kind == "stop")
+  {
+    segment.kind = TrajectorySegment::Kind::kStop;
+    segment.duration_s = f.positive("seconds", 0.0, true);
+  }
+  else if (kind == "turn")
+  {
+    // In place. angle_deg signed (left positive) with rate_deg_s > 0, or seconds with a signed rate_deg_s.
+    segment.kind = TrajectorySegment::Kind::kTurn;
+    const double rate_deg_s = f.number("rate_deg_s", 0.0, true);
+    if (rate_deg_s == 0.0 || std::abs(rate_deg_s) > 720.0)
+      throw SceneError(f.where() + ": 'rate_deg_s' must be non-zero and within -720..720 deg/s");
+    if (f.has("angle_deg") == f.has("seconds"))
+      throw SceneError(f.where() + ": give exactly one of 'angle_deg' and 'seconds'");
+    if (f.has("angle_deg"))
+    {
+      const double angle_deg = f.number("angle_deg", 0.0);
+      if (angle_deg == 0.0 || rate_deg_s < 0.0)
+        throw SceneError(f.where() + ": with 'angle_deg' (non-zero, its sign the direction) 'rate_deg_s' is positive");
+      segment.yaw_rate_radps = std::copysign(rate_deg_s, angle_deg) * kDegToRad;
+      segment.duration_s = std::abs(angle_deg / rate_deg_s);
+    }
+    else
+    {
+      segment.yaw_rate_radps = rate_deg_s * kDegToRad;
+      segment.duration_s = f.positive("seconds", 0.0);
+    }
+  }
+  else
+    throw SceneError(where + ": unknown step '" + kind + "' (drive, stop, turn)");
+  f.checkUnused();
+  return segment;
+}
+
+void loadOdometry(const YAML::Node& node, OdometryModel& odometry)
+{
+  Fields f(node, "odometry");
+  odometry.drift_per_m = f.number("drift_per_m", odometry.drift_per_m);
+  odometry.yaw_drift_per_rad = f.number("yaw_drift_per_rad", odometry.yaw_drift_per_rad);
+  odometry.yaw_drift_rad_per_m = f.number("yaw_drift_deg_per_m", odometry.yaw_drift_rad_per_m / kDegToRad) * kDegToRad;
+  odometry.noise_m = f.number("noise_m", odometry.noise_m);
+  odometry.yaw_noise_rad = f.number("yaw_noise_deg", odometry.yaw_noise_rad / kDegToRad) * kDegToRad;
+  odometry.seed = static_cast<std::uint64_t>(f.integer("seed", static_cast<int>(odometry.seed)));
+  f.checkUnused();
+  const std::string why = odometry.validate();
+  if (!why.empty())
+    throw SceneError("odometry: " + why);
+}
+
+/// An object's `velocity_mps` with `start_s` / `stop_s`, when it has one.
+bool loadMotion(Fields& f, int object, ObjectMotion& motion)
+{
+  const bool has_times = f.has("start_s") || f.has("stop_s");
+  if (!f.has("velocity_mps"))
+  {
+    if (has_times)
+      throw SceneError(f.where() + ": 'start_s' and 'stop_s' need 'velocity_mps'");
+    return false;
+  }
+  const Eigen::VectorXd v = f.vector("velocity_mps", 2);
+  motion.object = object;
+  motion.velocity_mps = v;
+  motion.start_s = f.number("start_s", 0.0);
+  motion.stop_s = f.number("stop_s", motion.stop_s);
+  if (motion.start_s < 0.0 || !(motion.stop_s > motion.start_s))
+    throw SceneError(f.where() + ": need 0 <= start_s < stop_s");
+  return true;
+}
+
+/// The robot must find a drivable surface all along its path: a trajectory that leaves the surface, or steps up
+/// or down more than a bump (off a drop, down a stair, onto a box), is refused at load.
+void checkTrajectory(const Scene& scene)
+{
+  const double duration_s = trajectoryDuration(scene);
+  constexpr double kStepS = 0.01;  // 5 mm at 0.5 m/s: finer than any step a scene makes
+  Scene at;
+  std::string why;
+  double last_z_m = 0.0;
+  for (double t = 0.0;; t = std::min(duration_s, t + kStepS))
+  {
+    std::ostringstream message;
+    message << "trajectory: at t = " << t << " s: ";
+    if (!sceneAt(scene, t, at, &why))
+      throw SceneError(message.str() + why);
+    const double z_m = at.world_from_base.translation().z();
+    if (t > 0.0 && std::abs(z_m - last_z_m) > scene.truth.bump_max_height_m)
+    {
+      message << "the robot would step " << z_m - last_z_m << " m (more than a bump)";
+      throw SceneError(message.str());
+    }
+    last_z_m = z_m;
+    if (t >= duration_s)
+      break;
+  }
+}
+
 /// Every effect of a sensor model off, its constants kept.
 void switchEffectsOff(SensorModel& s)
 {
@@ -587,6 +704,16 @@ void loadScene(const YAML::Node& root, Scene& scene)
     loadSensor(root["sensor"], scene.camera, scene.sensor);
   if (f.has("truth"))
     loadTruth(root["truth"], scene.truth);
+  if (f.has("odometry"))
+    loadOdometry(root["odometry"], scene.odometry);
+  if (f.has("trajectory"))
+  {
+    const YAML::Node steps = root["trajectory"];
+    if (!steps.IsSequence())
+      throw SceneError("scene: 'trajectory' must be a list of steps");
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      scene.trajectory.push_back(loadSegment(steps[i], i));
+  }
   for (const char* key : { "expect", "forbid" })
   {
     if (!f.has(key))
@@ -619,8 +746,11 @@ void loadScene(const YAML::Node& root, Scene& scene)
           for (Primitive& p : *list)
             setRules(p, ClassRule::kFixed, c, ClassRule::kFixed, c);
       }
-      named.checkUnused();
       const int index = static_cast<int>(scene.object_names.size());
+      ObjectMotion motion;
+      if (loadMotion(named, index, motion))
+        scene.motions.push_back(motion);
+      named.checkUnused();
       scene.object_names.push_back(name);
       for (Primitive& p : built.solids)
       {
@@ -830,7 +960,11 @@ bool loadSceneString(const std::string& yaml, Scene& scene, std::string* error)
   try
   {
     loadScene(YAML::Load(yaml), scene);
-    return scene.finalize(error);
+    if (!scene.finalize(error))
+      return false;
+    if (scene.moves())
+      checkTrajectory(scene);
+    return true;
   }
   catch (const SceneError& e)
   {

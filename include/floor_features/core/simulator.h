@@ -222,6 +222,61 @@ struct RobotPose
   double roll_rad = 0.0;
 };
 
+/// A pose in the plane: x, y [m] and yaw about z [rad], counter-clockwise (left) positive.
+struct PlanarPose
+{
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+/// One step of a scene's trajectory (YAML `trajectory:`); the steps run in order from the scene's `robot` pose.
+/// The speed is horizontal: on a ramp the robot moves at speed_mps in the world's x-y plane.
+struct TrajectorySegment
+{
+  enum class Kind : std::uint8_t
+  {
+    kDrive,  ///< straight along the robot's heading at speed_mps
+    kStop,   ///< stand still
+    kTurn    ///< turn in place at yaw_rate_radps
+  };
+  Kind kind = Kind::kStop;
+  double speed_mps = 0.0;       ///< kDrive: negative drives backwards [m/s]
+  double yaw_rate_radps = 0.0;  ///< kTurn: left (counter-clockwise seen from above) positive [rad/s]
+  double duration_s = 0.0;      ///< > 0 [s]
+};
+
+/// An object that moves (YAML `velocity_mps` on an object): all its primitives translate at velocity_mps in the
+/// world's x-y plane between start_s and stop_s and stand still before and after.
+struct ObjectMotion
+{
+  int object = -1;  ///< Scene::object_names index
+  Eigen::Vector2d velocity_mps = Eigen::Vector2d::Zero();
+  double start_s = 0.0;
+  double stop_s = 1e300;  ///< no stop by default [s]
+
+  /// How far the object has moved from its YAML position at time t [m].
+  Eigen::Vector2d displacementM(double t_s) const;
+};
+
+/// Errors of the wheel odometry the simulator reports (YAML `odometry:`; the nodelet's ~odometry_* parameters).
+/// The default is exact odometry. The drift terms are integrated along the trajectory (they grow with the
+/// distance driven and the angle turned); the noise is white, added to each reported pose and not integrated,
+/// a pure function of (seed, time), so a pose at a given time is always the same.
+struct OdometryModel
+{
+  double drift_per_m = 0.0;          ///< distance scale error: (1 + drift_per_m) m reported per m driven
+  double yaw_drift_per_rad = 0.0;    ///< turn scale error: (1 + yaw_drift_per_rad) rad reported per rad turned
+  double yaw_drift_rad_per_m = 0.0;  ///< heading that creeps in per metre driven (unequal wheels) [rad/m]
+  double noise_m = 0.0;              ///< standard deviation of the white noise on x and y [m]
+  double yaw_noise_rad = 0.0;        ///< standard deviation of the white noise on yaw [rad]
+  std::uint64_t seed = 1;
+
+  bool exact() const;
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
 /// A scene ready to render. Ground = the half-space z <= 0 minus the cuts (holes, drop-offs, stairwells,
 /// descending ramps); solids (boxes, ramps, stairs, cables, barrels, walls) are added on top.
 struct Scene
@@ -237,6 +292,14 @@ struct Scene
   std::vector<std::string> object_names;      ///< per YAML object: its name (or type and index)
   std::vector<FloorClass> expected_classes;   ///< classes the scene's visible truth must contain (YAML `expect`)
   std::vector<FloorClass> forbidden_classes;  ///< classes it must not contain (YAML `forbid`)
+  /// A drive (issue 15): the robot's path from `robot`, the objects that move, the odometry's errors. All empty
+  /// (exact) in a static scene; sceneAt() freezes a drive at a time.
+  std::vector<TrajectorySegment> trajectory;
+  std::vector<ObjectMotion> motions;
+  OdometryModel odometry;
+
+  /// True when the scene changes with time (a trajectory or a moving object).
+  bool moves() const { return !trajectory.empty() || !motions.empty(); }
 
   /// Computed by finalize(): the robot and camera poses.
   Eigen::Isometry3d world_from_base = Eigen::Isometry3d::Identity();
@@ -252,6 +315,63 @@ struct Scene
   /// The world's level floor (z = 0) in the optical frame; differs from floorPlane() when the robot is on a ramp.
   Plane worldFloorPlane() const;
 };
+
+// ---- Drives (issue 15): a scene over time ---------------------------------------------------------------
+//
+// Frames of a drive: the odometry frame `odom` is the world frame at the robot's start pose, in the plane: its
+// origin is the start pose's (x, y) on the level floor (z = 0 of the world), its x axis the start heading, z up.
+// So base_footprint starts at (0, 0, 0) in odom. base_footprint in odom is planar (x, y, yaw), like wheel
+// odometry: on a ramp the true base_footprint is also raised and tilted (Scene::world_from_base), odom is not.
+
+/// Length of the trajectory [s] (the sum of its steps); 0 without one.
+double trajectoryDuration(const Scene& scene);
+/// The true pose of base_footprint in the world at time t: the trajectory followed from `robot` for t seconds
+/// (t <= 0: the start pose; t beyond the end: the end pose).
+PlanarPose trajectoryPose(const Scene& scene, double t_s);
+/// The true pose of base_footprint in odom at time t (the start pose is (0, 0, 0)).
+PlanarPose trueOdometry(const Scene& scene, double t_s);
+/// What the odometry reports at time t: trueOdometry with scene.odometry's drift and noise (equal to it when
+/// scene.odometry is exact).
+PlanarPose reportedOdometry(const Scene& scene, double t_s);
+/// World from odom (constant over a drive): the start pose, z = 0.
+Eigen::Isometry3d worldFromOdom(const Scene& scene);
+/// The scene frozen at time t: the robot at trajectoryPose(t), standing on the static scene (neither a moving
+/// object nor a bump, an object up to truth.bump_max_height_m high, lifts or tilts it), every moving object translated
+/// by its displacement, then finalize(). The result has no trajectory and no motions (render it with the drive's frame
+/// index for its noise). False and why when the robot finds no surface there (the loader refuses trajectories that
+/// leave the surface).
+bool sceneAt(const Scene& scene, double t_s, Scene& at, std::string* error = nullptr);
+
+/// The exact calibration of the scene's camera as floor_tool calibrate --json writes it (calibration_io).
+std::string exactCalibrationJson(const Scene& scene);
+
+/// How floor_sim drive writes a drive to files (writeDriveSequence).
+struct DriveRecordingOptions
+{
+  double rate_hz = 30.0;    ///< frames per second; frame i is rendered at t = i / rate_hz with noise frame index i
+  double seconds = -1.0;    ///< length of the recording; negative: the trajectory's duration [s]
+  bool frame_truth = true;  ///< write each frame's visible truth in base_footprint (frame_NNNN_truth.yaml + PNGs)
+  GridGeometry frame_truth_grid;          ///< the per-frame truth's grid in base_footprint
+  double odom_truth_resolution_m = 0.02;  ///< truth_odom.yaml: cell edge [m]
+  double odom_truth_margin_m = 3.5;       ///< truth_odom.yaml covers the driven path plus this on every side [m]
+
+  /// Frames the recording has: floor(seconds * rate_hz) + 1 (t = 0 and the end included).
+  int frameCount(const Scene& scene) const;
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
+/// Writes a drive into the existing directory `dir` (DESIGN.md, The file tool; floor_tool fuse reads it):
+///   SEQUENCE.csv           `file,stamp,x,y,yaw`: frame_NNNN_depth.png, t [s], reportedOdometry(t) [m, m, rad]
+///   frame_NNNN_depth.png   16-bit depth [mm], 0 = no return
+///   calibration.json       the exact calibration (floor_tool classify/fuse --calibration)
+///   intrinsics.txt         fx,fy,cx,cy (floor_tool --intrinsics)
+///   TRUTH.csv              `frame,stamp,x,y,yaw`: trueOdometry(t), for scoring against drift
+///   frame_NNNN_truth.yaml  (frame_truth) the frame's visible truth in base_footprint, map_server map + PNGs
+///   truth_odom.yaml        every cell's true class in odom at the last frame's time (visible or not), + PNGs
+/// False and why on failure. `frames` receives the frame count.
+bool writeDriveSequence(const Scene& scene, const DriveRecordingOptions& options, const std::string& dir,
+                        std::string* error, int* frames = nullptr);
 
 /// Loads a scene from a YAML file or string (format: test/scenes/README.md). False and why on a bad scene.
 bool loadSceneFile(const std::string& path, Scene& scene, std::string* error);
