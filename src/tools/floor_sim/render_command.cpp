@@ -1,8 +1,6 @@
 // floor_sim render: one frame of a scene and its ground truth, as files.
 #include "commands.h"
 
-#include "floor_features/core/calibration.h"
-#include "floor_features/core/calibration_io.h"
 #include "floor_features/core/class_map.h"
 #include "floor_features/core/io.h"
 
@@ -134,16 +132,8 @@ int runRender(const std::vector<std::string>& args_in)
   check(writePngGray8(base + "_visible.png", mw, mh, visible.data(), &error), error);
   writePose(base + "_camera.yaml", scene, frame);
 
-  CalibrationResult calibration;
-  calibration.ok = true;
-  calibration.plane = frame.floor_plane;
-  calibration.pitch_rad = pitchFromPlane(calibration.plane);
-  calibration.roll_rad = rollFromPlane(calibration.plane);
-  calibration.height_m = calibration.plane.d;
-  calibration.inlier_fraction = 1.0;
-  calibration.frames = 1;
   std::ofstream json(base + "_calibration.json");
-  json << calibrationToJson(calibration);
+  json << exactCalibrationJson(scene);
   check(static_cast<bool>(json), "cannot write " + base + "_calibration.json");
 
   std::array<int, kNumFloorClasses> counts {};
