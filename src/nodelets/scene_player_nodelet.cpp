@@ -1,14 +1,21 @@
 // floor_features/scene_player: the demo's and the tests' camera. Renders a simulator scene (test/scenes/*.yaml)
 // into a loop of noisy depth frames once, in the background, then publishes depth/image_raw (16UC1, mm) and
 // depth/camera_info at ~rate like a driver would: a new message per frame, shared, never touched after publish.
+// A scene that moves (a trajectory or moving objects, issue 15) is played as a drive: frame i shows the scene at
+// t = i / rate, and tf odom -> base_footprint carries the odometry at the image's stamp (exact, or with the
+// scene's or the ~odometry_* parameters' drift and noise). odom is the world frame at the start pose, so each
+// loop of the drive starts again at (0, 0, 0): a jump back, as a looping bag (~loop: false holds the last frame
+// and pose instead). A static scene publishes no tf, as before; base_footprint -> camera is the calibration's.
 #include "floor_features/core/simulator.h"
 #include "floor_features/ros/conversions.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <pluginlib/class_list_macros.hpp>
 
 #include <atomic>
@@ -59,6 +66,8 @@ private:
       NODELET_ERROR("scene_player: cannot load scene '%s': %s", scene_path.c_str(), error.c_str());
       return;
     }
+    if (scene_.moves())
+      setUpDrive(pnh);
     ros::NodeHandle depth_nh(nh, "depth");
     image_pub_ = depth_nh.advertise<sensor_msgs::Image>("image_raw", 2);
     info_pub_ = depth_nh.advertise<sensor_msgs::CameraInfo>("camera_info", 2);
@@ -71,30 +80,89 @@ private:
     // Rendering takes a while; onInit must not block the manager.
     renderer_ = std::thread([this] { render(); });
     timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz_), &ScenePlayerNodelet::tick, this);
-    NODELET_INFO("scene_player: '%s' (%s), %d frames at %.1f Hz", scene_.name.c_str(), scene_.description.c_str(),
-                 frame_count_, rate_hz_);
+    NODELET_INFO("scene_player: '%s' (%s), %d frames at %.1f Hz%s", scene_.name.c_str(), scene_.description.c_str(),
+                 frame_count_, rate_hz_,
+                 drive_ ? (", a drive with tf " + odom_frame_ + " -> " + base_frame_).c_str() : "");
+  }
+
+  /// A scene that moves: its frame count from the trajectory, the tf frames, the odometry's errors.
+  void setUpDrive(ros::NodeHandle& pnh)
+  {
+    drive_ = true;
+    pnh.param<std::string>("odom_frame", odom_frame_, "odom");
+    pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
+    pnh.param("loop", loop_, true);
+    // The scene's odometry block is the default; the parameters override it field by field.
+    OdometryModel odometry = scene_.odometry;
+    pnh.param("odometry_drift_per_m", odometry.drift_per_m, odometry.drift_per_m);
+    pnh.param("odometry_yaw_drift_per_rad", odometry.yaw_drift_per_rad, odometry.yaw_drift_per_rad);
+    pnh.param("odometry_yaw_drift_rad_per_m", odometry.yaw_drift_rad_per_m, odometry.yaw_drift_rad_per_m);
+    pnh.param("odometry_noise_m", odometry.noise_m, odometry.noise_m);
+    pnh.param("odometry_yaw_noise_rad", odometry.yaw_noise_rad, odometry.yaw_noise_rad);
+    int seed = static_cast<int>(scene_.odometry.seed);
+    pnh.param("odometry_seed", seed, seed);
+    odometry.seed = static_cast<std::uint64_t>(seed);
+    const std::string why = odometry.validate();
+    if (why.empty())
+      scene_.odometry = odometry;
+    else
+      NODELET_ERROR("scene_player: ~odometry_*: %s; using the scene's odometry", why.c_str());
+    // A trajectory sets the length; moving objects alone play for ~frames.
+    const double duration_s = trajectoryDuration(scene_);
+    if (duration_s > 0.0)
+    {
+      DriveRecordingOptions recording;
+      recording.rate_hz = rate_hz_;
+      const int frames = recording.frameCount(scene_);
+      frame_count_ = std::min(frames, kMaxDriveFrames);
+      if (frames > kMaxDriveFrames)
+        NODELET_ERROR("scene_player: the drive has %d frames at %.1f Hz; playing its first %d", frames, rate_hz_,
+                      kMaxDriveFrames);
+    }
+    tf_broadcaster_.reset(new tf2_ros::TransformBroadcaster());
   }
 
   void render()
   {
     SimulatedFrame frame;
+    Scene at;
     for (int i = 0; i < frame_count_ && !stop_; ++i)
     {
-      renderFrame(scene_, frame, static_cast<std::uint64_t>(i));
+      PlanarPose odometry;
+      if (drive_)
+      {
+        const double t_s = i / rate_hz_;
+        std::string error;
+        if (!sceneAt(scene_, t_s, at, &error))
+        {
+          // The loader checks the whole trajectory, so this cannot happen with a loaded scene.
+          NODELET_ERROR("scene_player: %s at t = %.3f s; the drive ends there", error.c_str(), t_s);
+          break;
+        }
+        renderFrame(at, frame, static_cast<std::uint64_t>(i));
+        odometry = reportedOdometry(scene_, t_s);
+      }
+      else
+        renderFrame(scene_, frame, static_cast<std::uint64_t>(i));
       std::lock_guard<std::mutex> lock(frames_mutex_);
       frames_.push_back(frame.depth.data);
+      poses_.push_back(odometry);
       intrinsics_ = frame.intrinsics;
     }
-    rendered_ = true;
+    rendered_ = !frames_.empty();
   }
 
   void tick(const ros::TimerEvent&)
   {
     if (!rendered_)
       return;
-    const std::vector<std::uint16_t>& depth = frames_[next_ % frames_.size()];
+    // A drive that does not loop holds its last frame and pose.
+    const std::size_t index = (drive_ && !loop_) ? std::min(next_, frames_.size() - 1) : next_ % frames_.size();
+    const std::vector<std::uint16_t>& depth = frames_[index];
     ++next_;
     const ros::Time stamp = ros::Time::now();
+    if (drive_)
+      publishOdometry(poses_[index], stamp);
     sensor_msgs::ImagePtr image =
         depthImageFromBuffer(depth.data(), intrinsics_.width, intrinsics_.height,
                              static_cast<std::size_t>(intrinsics_.width) * 2u, stamp, frame_id_);
@@ -107,7 +175,23 @@ private:
     // Hold the last frame so its address cannot be reused while the diagnostics name it.
     std::lock_guard<std::mutex> lock(frames_mutex_);
     last_published_ = image;
+    last_pose_ = poses_[index];
     ++published_;
+  }
+
+  /// tf odom -> base_footprint at the image's stamp, sent before the image so a consumer finds it at once.
+  void publishOdometry(const PlanarPose& pose, const ros::Time& stamp)
+  {
+    geometry_msgs::TransformStamped transform;
+    transform.header.stamp = stamp;
+    transform.header.frame_id = odom_frame_;
+    transform.child_frame_id = base_frame_;
+    transform.transform.translation.x = pose.x_m;
+    transform.transform.translation.y = pose.y_m;
+    transform.transform.translation.z = 0.0;
+    transform.transform.rotation.z = std::sin(0.5 * pose.yaw_rad);
+    transform.transform.rotation.w = std::cos(0.5 * pose.yaw_rad);
+    tf_broadcaster_->sendTransform(transform);
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
@@ -124,10 +208,30 @@ private:
     // In one manager, subscribers get this very object (zero copy); the classifier reports what it got.
     std::lock_guard<std::mutex> lock(frames_mutex_);
     status.add("last published address", std::to_string(reinterpret_cast<std::uintptr_t>(last_published_.get())));
+    if (drive_)
+    {
+      status.add("drive [s]", trajectoryDuration(scene_));
+      status.add("drive frames", frame_count_);
+      status.add("odometry", scene_.odometry.exact() ? std::string("exact") : std::string("with drift/noise"));
+      status.add("tf", odom_frame_ + " -> " + base_frame_);
+      status.add("odometry x, y [m], yaw [rad]", std::to_string(last_pose_.x_m) + ", " +
+                                                     std::to_string(last_pose_.y_m) + ", " +
+                                                     std::to_string(last_pose_.yaw_rad));
+    }
   }
+
+  // 60 s at 30 Hz of VGA depth: ~1.1 GB, rendered once.
+  static constexpr int kMaxDriveFrames = 1800;
 
   Scene scene_;
   std::string frame_id_;
+  bool drive_ = false;  // the scene moves: frames along its trajectory, tf odom -> base_footprint
+  bool loop_ = true;
+  std::string odom_frame_ = "odom";
+  std::string base_frame_ = "base_footprint";
+  std::vector<PlanarPose> poses_;  // the reported odometry of each frame; read-only once rendered_
+  PlanarPose last_pose_;           // under frames_mutex_
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
   double rate_hz_ = 30.0;
   int frame_count_ = 30;
   std::thread renderer_;
