@@ -17,6 +17,7 @@ namespace
 constexpr double kDegToRad = M_PI / 180.0;
 // Cuts reach this high above the floor so that they remove the ground's top face cleanly [m].
 constexpr double kCutTopM = 1.0;
+constexpr double kMaxTrajectoryS = 600.0;
 
 /// A bad scene: the message names the object and the field.
 struct SceneError : std::runtime_error
@@ -713,6 +714,9 @@ void loadScene(const YAML::Node& root, Scene& scene)
       throw SceneError("scene: 'trajectory' must be a list of steps");
     for (std::size_t i = 0; i < steps.size(); ++i)
       scene.trajectory.push_back(loadSegment(steps[i], i));
+    // The load checks the path every 10 ms: a bound keeps that (and a recording's frame count) sane.
+    if (!(trajectoryDuration(scene) <= kMaxTrajectoryS))
+      throw SceneError("trajectory: longer than 600 s");
   }
   for (const char* key : { "expect", "forbid" })
   {

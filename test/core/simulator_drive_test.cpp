@@ -129,6 +129,8 @@ TEST(SimulatorDrive, BadTrajectoriesAreRefused)
   EXPECT_NE(refusal("name: x\ntrajectory: [{stop: {seconds: 1}, drive: {speed_mps: 1, seconds: 1}}]").find("one of"),
             std::string::npos);
   EXPECT_NE(refusal("name: x\ntrajectory: {stop: {seconds: 1}}").find("list"), std::string::npos);
+  EXPECT_NE(refusal("name: x\ntrajectory: [{drive: {speed_mps: 0.001, distance_m: 1}}]").find("600 s"),
+            std::string::npos);
   // Driving over the edge of a drop: the robot would have no floor.
   const std::string off_the_edge = refusal(R"(
 name: x
