@@ -117,6 +117,12 @@ if(TARGET floor_tool_test)
   add_dependencies(floor_tool_test floor_tool)
 endif()
 
+# simulator_drive_test runs floor_sim drive.
+if(TARGET simulator_drive_test)
+  target_compile_definitions(simulator_drive_test PRIVATE FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>")
+  add_dependencies(simulator_drive_test floor_sim)
+endif()
+
 # Benchmarks (Google Benchmark): built, not run by the tests; see README.
 find_package(benchmark QUIET)
 file(GLOB FLOOR_FEATURES_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*.cpp)

@@ -6,9 +6,11 @@
 #include "floor_features/core/simulator.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,6 +23,14 @@ namespace
 {
 constexpr double kDeg = M_PI / 180.0;
 const std::string kDrives = std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/drives/";
+
+/// A scratch directory of this process (tests of other checkouts may run beside it).
+std::string scratchDir(const std::string& name)
+{
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir.string();
+}
 
 Scene loadOrDie(const std::string& yaml)
 {
@@ -365,8 +375,7 @@ trajectory:
   - {turn: {rate_deg_s: 90, seconds: 0.2}}
 odometry: {drift_per_m: 0.05, yaw_drift_per_rad: 0.02}
 )");
-  const std::string dir = (std::filesystem::temp_directory_path() / "floor_features_drive_test").string();
-  std::filesystem::remove_all(dir);
+  const std::string dir = scratchDir("floor_features_drive_test");
   DriveRecordingOptions options;
   options.rate_hz = 10.0;
   EXPECT_EQ(options.frameCount(scene), 5);
@@ -433,8 +442,7 @@ robot: {x_m: 5.0, y_m: -2.0, yaw_deg: 90}
 objects: [{type: box, at_m: [5.0, 0.0], size_m: [0.4, 0.4, 0.5], velocity_mps: [-1.0, 0.0]}]
 trajectory: [{stop: {seconds: 1.0}}]
 )");
-  const std::string dir = (std::filesystem::temp_directory_path() / "floor_features_drive_truth_test").string();
-  std::filesystem::remove_all(dir);
+  const std::string dir = scratchDir("floor_features_drive_truth_test");
   DriveRecordingOptions options;
   options.rate_hz = 2.0;
   options.frame_truth = false;
@@ -460,6 +468,41 @@ trajectory: [{stop: {seconds: 1.0}}]
   EXPECT_EQ(at(2.0, 0.0), static_cast<std::uint8_t>(FloorClass::kFloor)) << "where it stood at the start";
   EXPECT_EQ(at(0.0, 0.0), static_cast<std::uint8_t>(FloorClass::kFloor));
   std::filesystem::remove_all(dir);
+}
+
+TEST(SimulatorDrive, FloorSimDriveWritesASequence)
+{
+  const std::string dir = scratchDir("floor_features_floor_sim_drive");
+  const std::string tool = FLOOR_SIM_PATH;
+  const std::string log = dir + ".log";
+  // level_floor_drive: 3 s at 2 Hz = 7 frames, t = 0 .. 3 s, 1.5 m.
+  ASSERT_EQ(std::system((tool + " drive " + kDrives + "level_floor_drive.yaml --out " + dir +
+                         " --rate 2 --no-truth --ideal > " + log + " 2>&1")
+                            .c_str()),
+            0);
+  const auto rows = readCsv(dir + "/SEQUENCE.csv");
+  ASSERT_EQ(rows.size(), 8u);
+  EXPECT_EQ(rows[7][0], "frame_0006_depth.png");
+  EXPECT_NEAR(std::stod(rows[7][1]), 3.0, 1e-9);
+  EXPECT_NEAR(std::stod(rows[7][2]), 1.5, 1e-9);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/frame_0006_depth.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/frame_0006_truth.yaml"));
+  // --seconds sets the length; a still scene needs it.
+  ASSERT_EQ(std::system((tool + " drive " + kDrives + "level_floor_drive.yaml --out " + dir +
+                         " --rate 2 --seconds 1 --no-truth > " + log + " 2>&1")
+                            .c_str()),
+            0);
+  EXPECT_EQ(readCsv(dir + "/SEQUENCE.csv").size(), 4u);
+  EXPECT_NE(std::system((tool + " drive " + FLOOR_FEATURES_SOURCE_DIR + "/test/scenes/level_floor.yaml --out " + dir +
+                         " > " + log + " 2>&1")
+                            .c_str()),
+            0);
+  std::ifstream why(log);
+  std::stringstream text;
+  text << why.rdbuf();
+  EXPECT_NE(text.str().find("no trajectory"), std::string::npos) << text.str();
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(log);
 }
 
 }  // namespace
