@@ -336,10 +336,10 @@ PlanarPose reportedOdometry(const Scene& scene, double t_s);
 /// World from odom (constant over a drive): the start pose, z = 0.
 Eigen::Isometry3d worldFromOdom(const Scene& scene);
 /// The scene frozen at time t: the robot at trajectoryPose(t), standing on the static scene (neither a moving
-/// object nor a bump, an object up to truth.bump_max_height_m high, lifts or tilts it), every moving object translated
-/// by its displacement, then finalize(). The result has no trajectory and no motions (render it with the drive's frame
-/// index for its noise). False and why when the robot finds no surface there (the loader refuses trajectories that
-/// leave the surface).
+/// object nor a bump, an object up to truth.bump_max_height_m high, lifts or tilts it), every moving object
+/// translated by its displacement, then finalize(). The result has no trajectory and no motions (render it with
+/// the drive's frame index for its noise). False and why when the robot finds no surface there (the loader
+/// refuses trajectories that leave the surface).
 bool sceneAt(const Scene& scene, double t_s, Scene& at, std::string* error = nullptr);
 
 /// The exact calibration of the scene's camera as floor_tool calibrate --json writes it (calibration_io).
@@ -361,7 +361,7 @@ struct DriveRecordingOptions
   std::string validate() const;
 };
 
-/// Writes a drive into the existing directory `dir` (DESIGN.md, The file tool; floor_tool fuse reads it):
+/// Writes a drive into `dir`, created when missing (DESIGN.md, The file tool; floor_tool fuse reads it):
 ///   SEQUENCE.csv           `file,stamp,x,y,yaw`: frame_NNNN_depth.png, t [s], reportedOdometry(t) [m, m, rad]
 ///   frame_NNNN_depth.png   16-bit depth [mm], 0 = no return
 ///   calibration.json       the exact calibration (floor_tool classify/fuse --calibration)
