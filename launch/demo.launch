@@ -20,6 +20,8 @@
           args="load floor_features/scene_player floor_features_manager --no-bond" output="screen">
       <param name="scene" value="$(arg scene_file)"/>
       <param name="rate" value="$(arg rate)"/>
+      <!-- the robot's odometry for the mapper: a drive's, or standing still -->
+      <param name="still_odometry" value="$(arg mapper)"/>
     </node>
     <include file="$(find floor_features)/launch/includes/pipeline.launch.xml">
       <arg name="manager" value="floor_features_manager"/>

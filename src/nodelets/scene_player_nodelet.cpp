@@ -68,6 +68,15 @@ private:
     }
     if (scene_.moves())
       setUpDrive(pnh);
+    // A robot standing still has odometry too: with ~still_odometry a still scene publishes odom -> base_footprint
+    // (identity) at each image stamp, for the floor mapper (the demo).
+    pnh.param("still_odometry", still_odometry_, false);
+    if (!drive_ && still_odometry_)
+    {
+      pnh.param<std::string>("odom_frame", odom_frame_, "odom");
+      pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
+      tf_broadcaster_.reset(new tf2_ros::TransformBroadcaster());
+    }
     ros::NodeHandle depth_nh(nh, "depth");
     image_pub_ = depth_nh.advertise<sensor_msgs::Image>("image_raw", 2);
     info_pub_ = depth_nh.advertise<sensor_msgs::CameraInfo>("camera_info", 2);
@@ -163,6 +172,8 @@ private:
     const ros::Time stamp = ros::Time::now();
     if (drive_)
       publishOdometry(poses_[index], stamp);
+    else if (still_odometry_)
+      publishOdometry(PlanarPose(), stamp);
     sensor_msgs::ImagePtr image =
         depthImageFromBuffer(depth.data(), intrinsics_.width, intrinsics_.height,
                              static_cast<std::size_t>(intrinsics_.width) * 2u, stamp, frame_id_);
@@ -225,7 +236,8 @@ private:
 
   Scene scene_;
   std::string frame_id_;
-  bool drive_ = false;  // the scene moves: frames along its trajectory, tf odom -> base_footprint
+  bool still_odometry_ = false;  // a still scene publishes identity odometry
+  bool drive_ = false;           // the scene moves: frames along its trajectory, tf odom -> base_footprint
   bool loop_ = true;
   std::string odom_frame_ = "odom";
   std::string base_frame_ = "base_footprint";

@@ -1,6 +1,7 @@
 // floor_demo_report: watches the running pipeline for ~duration seconds, then writes what it saw and exits:
-// the calibration (JSON), the last class map (map_server YAML + class-id PNG + colour PNG) and a summary
-// (cells per class, map rate, latency from depth stamp to map). The demo launch ends when it exits.
+// the calibration (JSON), the last class map (map_server YAML + class-id PNG + colour PNG), the last fused map of
+// the floor mapper when it runs (fused_map.yaml, in odom) and a summary (cells per class, map rates, latency from
+// depth stamp to map and to fused map). The demo launch ends when it exits.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/GridMap.h"
 #include "floor_features/core/class_map.h"
@@ -39,6 +40,59 @@ std::string jsonNumber(double value)
   char text[32];
   std::snprintf(text, sizeof text, "%.6g", value);
   return text;
+}
+
+/// The class layer of a received grid map written as a map_server map; the cells per class in `counts`.
+bool writeMap(const floor_features::GridMap& map, const std::string& path,
+              std::array<long, floor_features::kNumFloorClasses>& counts)
+{
+  floor_features::GridGeometry geometry;
+  geometry.resolution_m = map.info.resolution;
+  geometry.length_x_m = map.info.length_x;
+  geometry.length_y_m = map.info.length_y;
+  geometry.center_m = Eigen::Vector2d(map.info.pose.position.x, map.info.pose.position.y);
+  const auto layer = std::find(map.layers.begin(), map.layers.end(), "class");
+  if (layer == map.layers.end())
+  {
+    ROS_FATAL("floor_demo_report: the grid map has no 'class' layer");
+    return false;
+  }
+  const std::vector<float>& class_data = map.data[static_cast<std::size_t>(layer - map.layers.begin())].data;
+  floor_features::ClassIdMatrix classes(geometry.rows(), geometry.cols());
+  counts.fill(0);
+  for (Eigen::Index i = 0; i < classes.size() && static_cast<std::size_t>(i) < class_data.size(); ++i)
+  {
+    const float value = class_data[static_cast<std::size_t>(i)];
+    const int id =
+        std::isfinite(value) && value >= 0.0f && value < floor_features::kNumFloorClasses ? static_cast<int>(value) : 0;
+    classes(i) = static_cast<std::uint8_t>(id);
+    ++counts[id];
+  }
+  std::string error;
+  if (!floor_features::writeClassMap(path, classes, geometry, map.info.header.frame_id, &error))
+  {
+    ROS_FATAL("floor_demo_report: %s", error.c_str());
+    return false;
+  }
+  return true;
+}
+
+std::string latencyJson(const std::vector<double>& latencies_ms)
+{
+  return "{\"median\": " + jsonNumber(percentile(latencies_ms, 0.5)) +
+         ", \"p95\": " + jsonNumber(percentile(latencies_ms, 0.95)) +
+         ", \"p99\": " + jsonNumber(percentile(latencies_ms, 0.99)) +
+         ", \"max\": " + jsonNumber(percentile(latencies_ms, 1.0)) +
+         ", \"maps\": " + std::to_string(latencies_ms.size()) + "}";
+}
+
+std::string cellsJson(const std::array<long, floor_features::kNumFloorClasses>& counts)
+{
+  std::string out = "{";
+  for (int c = 0; c < floor_features::kNumFloorClasses; ++c)
+    out += std::string(c ? ", " : "") + "\"" + floor_features::floorClassName(static_cast<FloorClass>(c)) +
+           "\": " + std::to_string(counts[c]);
+  return out + "}";
 }
 
 bool makeDirectories(const std::string& path)
@@ -98,6 +152,26 @@ int main(int argc, char** argv)
         const double latency_ms = (ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0;
         (plane ? latencies_ms : startup_latencies_ms).push_back(latency_ms);
       });
+  // The floor mapper's fused maps (when it runs): steady state only, from the first one after the plane.
+  floor_features::GridMap::ConstPtr last_fused;
+  std::vector<double> fused_latencies_ms;
+  ros::WallTime first_fused, last_fused_time;
+  unsigned long fused_maps = 0;
+  ros::Subscriber fused_sub = nh.subscribe<floor_features::GridMap>(
+      "floor_mapper/grid_map", 5,
+      [&](const floor_features::GridMap::ConstPtr& msg)
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!plane)
+          return;
+        const ros::WallTime now = ros::WallTime::now();
+        if (fused_maps == 0)
+          first_fused = now;
+        last_fused_time = now;
+        ++fused_maps;
+        last_fused = msg;
+        fused_latencies_ms.push_back((ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0);
+      });
   ros::Subscriber plane_sub =
       nh.subscribe<floor_features::FloorPlane>("floor_calibration/plane", 1,
                                                [&](const floor_features::FloorPlane::ConstPtr& msg)
@@ -131,37 +205,14 @@ int main(int argc, char** argv)
     return 1;
 
   std::lock_guard<std::mutex> lock(mutex);
-  // The class layer of the last map, back into a class-id grid.
-  const floor_features::GridMap& map = *last_map;
-  floor_features::GridGeometry geometry;
-  geometry.resolution_m = map.info.resolution;
-  geometry.length_x_m = map.info.length_x;
-  geometry.length_y_m = map.info.length_y;
-  geometry.center_m = Eigen::Vector2d(map.info.pose.position.x, map.info.pose.position.y);
-  const auto layer = std::find(map.layers.begin(), map.layers.end(), "class");
-  if (layer == map.layers.end())
-  {
-    ROS_FATAL("floor_demo_report: the grid map has no 'class' layer");
-    return 1;
-  }
-  const std::vector<float>& class_data = map.data[static_cast<std::size_t>(layer - map.layers.begin())].data;
-  floor_features::ClassIdMatrix classes(geometry.rows(), geometry.cols());
   std::array<long, floor_features::kNumFloorClasses> counts {};
-  for (Eigen::Index i = 0; i < classes.size() && static_cast<std::size_t>(i) < class_data.size(); ++i)
-  {
-    const float value = class_data[static_cast<std::size_t>(i)];
-    const int id =
-        std::isfinite(value) && value >= 0.0f && value < floor_features::kNumFloorClasses ? static_cast<int>(value) : 0;
-    classes(i) = static_cast<std::uint8_t>(id);
-    ++counts[id];
-  }
-  std::string error;
   const std::string map_path = out_dir + "/map.yaml";
-  if (!floor_features::writeClassMap(map_path, classes, geometry, map.info.header.frame_id, &error))
-  {
-    ROS_FATAL("floor_demo_report: %s", error.c_str());
+  if (!writeMap(*last_map, map_path, counts))
     return 1;
-  }
+  std::array<long, floor_features::kNumFloorClasses> fused_counts {};
+  const std::string fused_path = out_dir + "/fused_map.yaml";
+  if (last_fused && !writeMap(*last_fused, fused_path, fused_counts))
+    return 1;
 
   const std::string calibration_path = out_dir + "/calibration.json";
   if (plane)
@@ -177,24 +228,25 @@ int main(int argc, char** argv)
 
   const double span_s = (last_map_time - first_map).toSec();
   const double rate_hz = maps > 1 && span_s > 0.0 ? (maps - 1) / span_s : 0.0;
+  const double fused_span_s = (last_fused_time - first_fused).toSec();
+  const double fused_rate_hz = fused_maps > 1 && fused_span_s > 0.0 ? (fused_maps - 1) / fused_span_s : 0.0;
   const std::string summary_path = out_dir + "/summary.json";
   {
     std::ofstream json(summary_path);
     json.precision(6);
     json << "{\n  \"maps\": " << maps << ",\n  \"map_rate_hz\": " << rate_hz
-         << ",\n  \"latency_ms\": {\"median\": " << jsonNumber(percentile(latencies_ms, 0.5))
-         << ", \"p95\": " << jsonNumber(percentile(latencies_ms, 0.95))
-         << ", \"p99\": " << jsonNumber(percentile(latencies_ms, 0.99))
-         << ", \"max\": " << jsonNumber(percentile(latencies_ms, 1.0)) << ", \"maps\": " << latencies_ms.size()
-         << "},\n  \"startup_latency_ms\": {\"median\": " << jsonNumber(percentile(startup_latencies_ms, 0.5))
-         << ", \"p99\": " << jsonNumber(percentile(startup_latencies_ms, 0.99))
-         << ", \"max\": " << jsonNumber(percentile(startup_latencies_ms, 1.0))
-         << ", \"maps\": " << startup_latencies_ms.size() << "},\n  \"cells\": {";
-    for (int c = 0; c < floor_features::kNumFloorClasses; ++c)
-      json << (c ? ", " : "") << "\"" << floor_features::floorClassName(static_cast<FloorClass>(c))
-           << "\": " << counts[c];
-    json << "},\n  \"calibration\": \"" << (plane ? calibration_path : std::string("none")) << "\",\n  \"map\": \""
-         << map_path << "\"\n}\n";
+         << ",\n  \"latency_ms\": " << latencyJson(latencies_ms)
+         << ",\n  \"startup_latency_ms\": " << latencyJson(startup_latencies_ms)
+         << ",\n  \"cells\": " << cellsJson(counts) << ",\n  \"calibration\": \""
+         << (plane ? calibration_path : std::string("none")) << "\",\n  \"map\": \"" << map_path
+         << "\",\n  \"fused\": ";
+    if (last_fused)
+      json << "{\"maps\": " << fused_maps << ", \"map_rate_hz\": " << fused_rate_hz
+           << ", \"latency_ms\": " << latencyJson(fused_latencies_ms) << ", \"cells\": " << cellsJson(fused_counts)
+           << ", \"map\": \"" << fused_path << "\"}";
+    else
+      json << "null";
+    json << "\n}\n";
   }
 
   std::printf(
@@ -208,6 +260,10 @@ int main(int argc, char** argv)
                 calibration_path.c_str());
   std::printf("  cells: unknown %ld, floor %ld, ramp %ld, bump %ld, obstacle %ld\n", counts[0], counts[1], counts[2],
               counts[3], counts[4]);
+  if (last_fused)
+    std::printf("  fused map (floor mapper, odom): %lu maps at %.1f Hz, latency median %.1f ms, p99 %.1f ms -> %s\n",
+                fused_maps, fused_rate_hz, percentile(fused_latencies_ms, 0.5), percentile(fused_latencies_ms, 0.99),
+                fused_path.c_str());
   std::printf("  map: %s (+ map.png class ids, map_colour.png)\n  summary: %s\n\n", map_path.c_str(),
               summary_path.c_str());
   std::fflush(stdout);
