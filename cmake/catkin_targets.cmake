@@ -93,9 +93,11 @@ if(CATKIN_ENABLE_TESTING)
     if(EXISTS ${rostest_source})
       add_rostest_gtest(rostest_${rostest_name} test/rostest/${rostest_name}.test ${rostest_source})
       target_compile_options(rostest_${rostest_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
-      target_compile_definitions(rostest_${rostest_name} PRIVATE FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+      target_compile_definitions(rostest_${rostest_name} PRIVATE FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                 FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>" FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>")
       target_link_libraries(rostest_${rostest_name} floor_features_ros ${catkin_LIBRARIES})
-      add_dependencies(rostest_${rostest_name} ${PROJECT_NAME}_generate_messages_cpp floor_features_nodelets)
+      add_dependencies(rostest_${rostest_name} ${PROJECT_NAME}_generate_messages_cpp floor_features_nodelets floor_tool
+                       floor_sim)
     else()
       add_rostest(test/rostest/${rostest_name}.test DEPENDENCIES floor_features_nodelets)
     endif()
