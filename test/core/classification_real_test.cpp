@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,35 @@ struct RealScore
   int reachable_raised = 0;  ///< drivable cells more than 5 cm above the floor reachable from the robot
 };
 
-RealScore score(const ClassifiedGrid& g)
+/// The truth of a real frame, from its own points and the reference plane, not from the classifier: each cell's
+/// mean height above the plane of the points that fall in it (NaN: none). A cell more than 5 cm up is raised (an
+/// object, a riser, a tread); a 7 x 7 block whose means span less than 1 cm is flat floor.
+Eigen::MatrixXf truthHeights(const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera,
+                             const GridGeometry& grid)
+{
+  Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(grid.rows(), grid.cols());
+  Eigen::MatrixXi count = Eigen::MatrixXi::Zero(grid.rows(), grid.cols());
+  for (const Eigen::Vector3f& p : cloud.points)
+  {
+    if (!p.allFinite() || p.z() <= 0.0f)
+      continue;
+    const Eigen::Vector3d b = base_from_camera * p.cast<double>();
+    int r = 0, c = 0;
+    if (grid.cellOf(b.x(), b.y(), r, c))
+    {
+      sum(r, c) += b.z();
+      ++count(r, c);
+    }
+  }
+  Eigen::MatrixXf mean(grid.rows(), grid.cols());
+  for (int i = 0; i < mean.size(); ++i)
+    mean(i) = count(i) > 0 ? static_cast<float>(sum(i) / count(i)) : std::numeric_limits<float>::quiet_NaN();
+  return mean;
+}
+
+RealScore score(const ClassifiedGrid& g, const Eigen::MatrixXf& h)
 {
   RealScore s;
-  const Eigen::MatrixXf& h = g.layer("elevation_filled");
   const int rows = g.geometry.rows(), cols = g.geometry.cols();
   for (int c = 3; c < cols - 3; ++c)
     for (int r = 3; r < rows - 3; ++r)
@@ -95,9 +121,10 @@ RealScore score(const ClassifiedGrid& g)
   return s;
 }
 
-void expectObjectsAndFloor(const ClassifiedGrid& g, const char* what)
+void expectObjectsAndFloor(const ClassifiedGrid& g, const OrganizedCloud& cloud,
+                           const Eigen::Isometry3d& base_from_camera, const char* what)
 {
-  const RealScore s = score(g);
+  const RealScore s = score(g, truthHeights(cloud, base_from_camera, g.geometry));
   std::printf("%s: raised %d (obstacle %d), flat %d (floor %d, obstacle %d), reachable raised %d; %.2f ms\n", what,
               s.raised, s.raised_obstacle, s.flat, s.flat_floor, s.flat_obstacle, s.reachable_raised, g.times.total_ms);
   ASSERT_GT(s.raised, 50) << what;
@@ -119,7 +146,8 @@ TEST(RealFrames, MilkCartonBottlesOnCarpet)
   std::string error;
   ASSERT_TRUE(readPcdCloud(kData + "pcl_milk_cartoon_all_small_clorox.pcd", cloud, &error)) << error;
   FloorClassifier classifier;
-  expectObjectsAndFloor(classifier.classify(cloud, baseFromCamera(plane(0.0044, -0.8207, -0.5714, 0.465))), "milk");
+  const Eigen::Isometry3d pose = baseFromCamera(plane(0.0044, -0.8207, -0.5714, 0.465));
+  expectObjectsAndFloor(classifier.classify(cloud, pose), cloud, pose, "milk");
 }
 
 TEST(RealFrames, GrabberFrameCloudAndDepthAgree)
@@ -130,7 +158,7 @@ TEST(RealFrames, GrabberFrameCloudAndDepthAgree)
   ASSERT_TRUE(readPcdCloud(kData + "pcl_grabber_frame_20121214T142255.814212.pcd", cloud, &error)) << error;
   FloorClassifier by_cloud;
   const ClassifiedGrid& a = by_cloud.classify(cloud, baseFromCamera(reference));
-  expectObjectsAndFloor(a, "grabber cloud");
+  expectObjectsAndFloor(a, cloud, baseFromCamera(reference), "grabber cloud");
 
   DepthImage16 depth;
   ASSERT_TRUE(readDepthImage(kData + "pcl_grabber_frame_20121214T142255.814212_depth.tiff", depth, &error)) << error;
@@ -142,7 +170,9 @@ TEST(RealFrames, GrabberFrameCloudAndDepthAgree)
   k.height = depth.height;
   FloorClassifier by_depth;
   const ClassifiedGrid& b = by_depth.classify(depth.view(), k, baseFromCamera(reference));
-  expectObjectsAndFloor(b, "grabber depth");
+  OrganizedCloud depth_cloud;
+  depthToCloud(depth.view(), k, depth_cloud);
+  expectObjectsAndFloor(b, depth_cloud, baseFromCamera(reference), "grabber depth");
   int differences = 0, known = 0;
   for (int i = 0; i < a.classes.size(); ++i)
   {
@@ -170,7 +200,7 @@ TEST(RealFrames, StaircaseRisersAreObstaclesAndTreadsUnreachable)
   EXPECT_NEAR(calibration.height_m, 0.58, 0.03);  // MANIFEST: floor ~0.58 m below the camera
   FloorClassifier classifier;
   const ClassifiedGrid& g = classifier.classify(depth.view(), k, baseFromCamera(calibration.plane));
-  const RealScore s = score(g);
+  const RealScore s = score(g, truthHeights(cloud, baseFromCamera(calibration.plane), g.geometry));
   std::printf("stairs: raised %d (obstacle %d), reachable raised %d; %.2f ms\n", s.raised, s.raised_obstacle,
               s.reachable_raised, g.times.total_ms);
   ASSERT_GT(s.raised, 500);
