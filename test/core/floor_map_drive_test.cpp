@@ -68,8 +68,7 @@ int reachableHazards(const FloorMap& map, const GroundTruthGrid& truth, const Po
       const Eigen::Vector2d p = g.cellCenter(r, c);
       cls[r + c * rows] = map.classAt(p.x(), p.y(), now_s);
     }
-  std::vector<char> reached(cls.size(), 0);
-  std::vector<int> queue;
+  std::vector<int> seeds;
   const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
@@ -78,27 +77,10 @@ int reachableHazards(const FloorMap& map, const GroundTruthGrid& truth, const Po
       const double ahead = cy * (p.x() - pose.x_m) + sy * (p.y() - pose.y_m);
       const double side = -sy * (p.x() - pose.x_m) + cy * (p.y() - pose.y_m);
       if (ahead >= 0.0 && ahead <= 1.0 && std::abs(side) <= 0.35 && drivable(cls[r + c * rows]))
-      {
-        reached[r + c * rows] = 1;
-        queue.push_back(r + c * rows);
-      }
+        seeds.push_back(r + c * rows);
     }
-  for (std::size_t head = 0; head < queue.size(); ++head)
-  {
-    const int i = queue[head], r = i % rows, c = i / rows;
-    const int next[4][2] = { { r - 1, c }, { r + 1, c }, { r, c - 1 }, { r, c + 1 } };
-    for (const auto& n : next)
-    {
-      if (n[0] < 0 || n[1] < 0 || n[0] >= rows || n[1] >= cols)
-        continue;
-      const int j = n[0] + n[1] * rows;
-      if (!reached[j] && drivable(cls[j]))
-      {
-        reached[j] = 1;
-        queue.push_back(j);
-      }
-    }
-  }
+  const std::vector<char> reached =
+      test::floodFill(rows, cols, seeds, [&](int j) { return drivable(cls[static_cast<std::size_t>(j)]); });
   const std::uint8_t obstacle = static_cast<std::uint8_t>(FloorClass::kObstacle);
   int count = 0;
   for (int c = 1; c + 1 < cols; ++c)

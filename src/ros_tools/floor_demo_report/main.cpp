@@ -95,6 +95,31 @@ std::string cellsJson(const std::array<long, floor_features::kNumFloorClasses>& 
   return out + "}";
 }
 
+/// The maps of one topic: how many, when, their latency from the depth stamp.
+struct MapWatch
+{
+  unsigned long maps = 0;
+  ros::WallTime first, last;
+  std::vector<double> latencies_ms;
+  floor_features::GridMap::ConstPtr last_map;
+
+  void add(const floor_features::GridMap::ConstPtr& msg)
+  {
+    const ros::WallTime now = ros::WallTime::now();
+    if (maps == 0)
+      first = now;
+    last = now;
+    ++maps;
+    last_map = msg;
+    latencies_ms.push_back((ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0);
+  }
+  double rateHz() const
+  {
+    const double span_s = (last - first).toSec();
+    return maps > 1 && span_s > 0.0 ? (maps - 1) / span_s : 0.0;
+  }
+};
+
 bool makeDirectories(const std::string& path)
 {
   std::string partial;
@@ -131,47 +156,26 @@ int main(int argc, char** argv)
   }
 
   std::mutex mutex;
-  floor_features::GridMap::ConstPtr last_map;
   floor_features::FloorPlane::ConstPtr plane;
-  // Steady state: the maps from the first one after the calibration's plane arrived on; start-up: those before
-  // (the calibration runs in the same manager then, and the classifier publishes all-unknown maps).
-  std::vector<double> latencies_ms, startup_latencies_ms;
-  ros::WallTime first_map, last_map_time;
-  unsigned long maps = 0;
-  ros::Subscriber map_sub = nh.subscribe<floor_features::GridMap>(
-      "floor_classifier/grid_map", 5,
-      [&](const floor_features::GridMap::ConstPtr& msg)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        const ros::WallTime now = ros::WallTime::now();
-        if (maps == 0)
-          first_map = now;
-        last_map_time = now;
-        ++maps;
-        last_map = msg;
-        const double latency_ms = (ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0;
-        (plane ? latencies_ms : startup_latencies_ms).push_back(latency_ms);
-      });
-  // The floor mapper's fused maps (when it runs): steady state only, from the first one after the plane.
-  floor_features::GridMap::ConstPtr last_fused;
-  std::vector<double> fused_latencies_ms;
-  ros::WallTime first_fused, last_fused_time;
-  unsigned long fused_maps = 0;
-  ros::Subscriber fused_sub = nh.subscribe<floor_features::GridMap>(
-      "floor_mapper/grid_map", 5,
-      [&](const floor_features::GridMap::ConstPtr& msg)
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (!plane)
-          return;
-        const ros::WallTime now = ros::WallTime::now();
-        if (fused_maps == 0)
-          first_fused = now;
-        last_fused_time = now;
-        ++fused_maps;
-        last_fused = msg;
-        fused_latencies_ms.push_back((ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0);
-      });
+  // The classifier's maps: steady state from the first one after the calibration's plane arrived on, start-up
+  // before it (the calibration runs in the same manager then, and the classifier publishes all-unknown maps).
+  MapWatch all, classified, startup;
+  // The floor mapper's fused maps (when it runs): steady state only.
+  MapWatch fused;
+  ros::Subscriber map_sub = nh.subscribe<floor_features::GridMap>("floor_classifier/grid_map", 5,
+                                                                  [&](const floor_features::GridMap::ConstPtr& msg)
+                                                                  {
+                                                                    std::lock_guard<std::mutex> lock(mutex);
+                                                                    all.add(msg);
+                                                                    (plane ? classified : startup).add(msg);
+                                                                  });
+  ros::Subscriber fused_sub = nh.subscribe<floor_features::GridMap>("floor_mapper/grid_map", 5,
+                                                                    [&](const floor_features::GridMap::ConstPtr& msg)
+                                                                    {
+                                                                      std::lock_guard<std::mutex> lock(mutex);
+                                                                      if (plane)
+                                                                        fused.add(msg);
+                                                                    });
   ros::Subscriber plane_sub =
       nh.subscribe<floor_features::FloorPlane>("floor_calibration/plane", 1,
                                                [&](const floor_features::FloorPlane::ConstPtr& msg)
@@ -188,7 +192,7 @@ int main(int argc, char** argv)
   {
     {
       std::lock_guard<std::mutex> lock(mutex);
-      if (maps > 0 && (ros::WallTime::now() - first_map).toSec() >= duration_s)
+      if (all.maps > 0 && (ros::WallTime::now() - all.first).toSec() >= duration_s)
         break;
     }
     if ((ros::WallTime::now() - started).toSec() > timeout_s)
@@ -207,11 +211,11 @@ int main(int argc, char** argv)
   std::lock_guard<std::mutex> lock(mutex);
   std::array<long, floor_features::kNumFloorClasses> counts {};
   const std::string map_path = out_dir + "/map.yaml";
-  if (!writeMap(*last_map, map_path, counts))
+  if (!writeMap(*all.last_map, map_path, counts))
     return 1;
   std::array<long, floor_features::kNumFloorClasses> fused_counts {};
   const std::string fused_path = out_dir + "/fused_map.yaml";
-  if (last_fused && !writeMap(*last_fused, fused_path, fused_counts))
+  if (fused.last_map && !writeMap(*fused.last_map, fused_path, fused_counts))
     return 1;
 
   const std::string calibration_path = out_dir + "/calibration.json";
@@ -226,23 +230,20 @@ int main(int argc, char** argv)
          << ",\n  \"frames\": " << plane->frames << ",\n  \"frame_id\": \"" << plane->header.frame_id << "\"\n}\n";
   }
 
-  const double span_s = (last_map_time - first_map).toSec();
-  const double rate_hz = maps > 1 && span_s > 0.0 ? (maps - 1) / span_s : 0.0;
-  const double fused_span_s = (last_fused_time - first_fused).toSec();
-  const double fused_rate_hz = fused_maps > 1 && fused_span_s > 0.0 ? (fused_maps - 1) / fused_span_s : 0.0;
+  const double rate_hz = all.rateHz();
   const std::string summary_path = out_dir + "/summary.json";
   {
     std::ofstream json(summary_path);
     json.precision(6);
-    json << "{\n  \"maps\": " << maps << ",\n  \"map_rate_hz\": " << rate_hz
-         << ",\n  \"latency_ms\": " << latencyJson(latencies_ms)
-         << ",\n  \"startup_latency_ms\": " << latencyJson(startup_latencies_ms)
+    json << "{\n  \"maps\": " << all.maps << ",\n  \"map_rate_hz\": " << rate_hz
+         << ",\n  \"latency_ms\": " << latencyJson(classified.latencies_ms)
+         << ",\n  \"startup_latency_ms\": " << latencyJson(startup.latencies_ms)
          << ",\n  \"cells\": " << cellsJson(counts) << ",\n  \"calibration\": \""
          << (plane ? calibration_path : std::string("none")) << "\",\n  \"map\": \"" << map_path
          << "\",\n  \"fused\": ";
-    if (last_fused)
-      json << "{\"maps\": " << fused_maps << ", \"map_rate_hz\": " << fused_rate_hz
-           << ", \"latency_ms\": " << latencyJson(fused_latencies_ms) << ", \"cells\": " << cellsJson(fused_counts)
+    if (fused.last_map)
+      json << "{\"maps\": " << fused.maps << ", \"map_rate_hz\": " << fused.rateHz()
+           << ", \"latency_ms\": " << latencyJson(fused.latencies_ms) << ", \"cells\": " << cellsJson(fused_counts)
            << ", \"map\": \"" << fused_path << "\"}";
     else
       json << "null";
@@ -252,17 +253,17 @@ int main(int argc, char** argv)
   std::printf(
       "\nfloor_features demo: %lu maps at %.1f Hz, latency (after calibration) median %.1f ms, p95 %.1f ms, "
       "p99 %.1f ms; %zu start-up maps before it (p99 %.1f ms)\n",
-      maps, rate_hz, percentile(latencies_ms, 0.5), percentile(latencies_ms, 0.95), percentile(latencies_ms, 0.99),
-      startup_latencies_ms.size(), percentile(startup_latencies_ms, 0.99));
+      all.maps, rate_hz, percentile(classified.latencies_ms, 0.5), percentile(classified.latencies_ms, 0.95),
+      percentile(classified.latencies_ms, 0.99), startup.latencies_ms.size(), percentile(startup.latencies_ms, 0.99));
   if (plane)
     std::printf("  calibration: pitch %.2f deg, roll %.2f deg, height %.3f m, rms %.2f mm -> %s\n",
                 plane->pitch * 180.0 / M_PI, plane->roll * 180.0 / M_PI, plane->height, plane->rms * 1000.0,
                 calibration_path.c_str());
   std::printf("  cells: unknown %ld, floor %ld, ramp %ld, bump %ld, obstacle %ld\n", counts[0], counts[1], counts[2],
               counts[3], counts[4]);
-  if (last_fused)
+  if (fused.last_map)
     std::printf("  fused map (floor mapper, odom): %lu maps at %.1f Hz, latency median %.1f ms, p99 %.1f ms -> %s\n",
-                fused_maps, fused_rate_hz, percentile(fused_latencies_ms, 0.5), percentile(fused_latencies_ms, 0.99),
+                fused.maps, fused.rateHz(), percentile(fused.latencies_ms, 0.5), percentile(fused.latencies_ms, 0.99),
                 fused_path.c_str());
   std::printf("  map: %s (+ map.png class ids, map_colour.png)\n  summary: %s\n\n", map_path.c_str(),
               summary_path.c_str());

@@ -17,6 +17,35 @@ bool drivable(std::uint8_t c)
 }
 }  // namespace
 
+std::vector<char> floodFill(int rows, int cols, const std::vector<int>& seeds, const std::function<bool(int)>& pass)
+{
+  std::vector<char> reached(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), 0);
+  std::vector<int> queue;
+  for (int i : seeds)
+    if (!reached[static_cast<std::size_t>(i)])
+    {
+      reached[static_cast<std::size_t>(i)] = 1;
+      queue.push_back(i);
+    }
+  for (std::size_t head = 0; head < queue.size(); ++head)
+  {
+    const int i = queue[head], r = i % rows, c = i / rows;
+    const int next[4][2] = { { r - 1, c }, { r + 1, c }, { r, c - 1 }, { r, c + 1 } };
+    for (const auto& n : next)
+    {
+      if (n[0] < 0 || n[1] < 0 || n[0] >= rows || n[1] >= cols)
+        continue;
+      const int j = n[0] + n[1] * rows;
+      if (!reached[static_cast<std::size_t>(j)] && pass(j))
+      {
+        reached[static_cast<std::size_t>(j)] = 1;
+        queue.push_back(j);
+      }
+    }
+  }
+  return reached;
+}
+
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
 {
   SceneScore s;
@@ -73,8 +102,7 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
     }
 
   // Reachable: predicted drivable cells connected to the drivable cells just in front of the robot.
-  std::vector<char> reached(static_cast<std::size_t>(rows * cols), 0);
-  std::vector<int> queue;
+  std::vector<int> seeds;
   int near_row = -1;
   for (int c = 0; c < cols; ++c)
     if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
@@ -89,26 +117,9 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
       if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
         for (int r = std::max(0, near_row - 15); r <= near_row; ++r)
           if (drivable(grid.classes(r, c)))
-          {
-            reached[r + c * rows] = 1;
-            queue.push_back(r + c * rows);
-          }
-  for (std::size_t head = 0; head < queue.size(); ++head)
-  {
-    const int i = queue[head], r = i % rows, c = i / rows;
-    const int next[4][2] = { { r - 1, c }, { r + 1, c }, { r, c - 1 }, { r, c + 1 } };
-    for (const auto& n : next)
-    {
-      if (n[0] < 0 || n[1] < 0 || n[0] >= rows || n[1] >= cols)
-        continue;
-      const int j = n[0] + n[1] * rows;
-      if (!reached[j] && drivable(grid.classes(n[0], n[1])))
-      {
-        reached[j] = 1;
-        queue.push_back(j);
-      }
-    }
-  }
+            seeds.push_back(r + c * rows);
+  const std::vector<char> reached =
+      floodFill(rows, cols, seeds, [&](int j) { return drivable(grid.classes(j % rows, j / rows)); });
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {

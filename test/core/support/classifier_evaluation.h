@@ -6,7 +6,9 @@
 #include "floor_features/core/simulator.h"
 
 #include <array>
+#include <functional>
 #include <string>
+#include <vector>
 
 namespace floor_features
 {
@@ -54,6 +56,10 @@ struct SceneScore
     return floor_within_3m > 0 ? static_cast<double>(floor_within_3m_hit) / floor_within_3m : 1.0;
   }
 };
+
+/// The cells of a rows x cols grid (column-major indices) reached from `seeds` through 4-neighbours that `pass`
+/// (the seeds are taken as given): what a robot could drive to from there.
+std::vector<char> floodFill(int rows, int cols, const std::vector<int>& seeds, const std::function<bool(int)>& pass);
 
 /// Scores `grid` against `truth` (same geometry). `truth` classes are GroundTruthGrid::classes.
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth);
