@@ -47,6 +47,7 @@ void add(test::SceneScore& total, const test::SceneScore& s)
   total.false_obstacle_on_floor += s.false_obstacle_on_floor;
   total.reachable_obstacle_core += s.reachable_obstacle_core;
   total.reachable_obstacle_fringe += s.reachable_obstacle_fringe;
+  total.worst_frame_reachable_core = std::max(total.worst_frame_reachable_core, s.reachable_obstacle_core);
   total.classify_ms = std::max(total.classify_ms, s.classify_ms);
 }
 
@@ -104,16 +105,44 @@ TEST_P(SceneLibrary, MeetsTheTargets)
                 kFramesPerScene);
   printTable(title, scores);
   ASSERT_GE(scores.size(), 18u);
-  if (resolution != 0.02)
+  const bool coarse = resolution == 0.02;
+  for (const auto& entry : scores)
   {
-    // The targets hold for the default cells; 1 cm is printed for comparison (see the README note). Safety
-    // holds at 1 cm too (measured: 0 core cells in every scene), and a cable's shadow, 3-4 fine cells long,
-    // is not a drop edge (measured: 111 of the 19,758 bump cells of 3 frames obstacle, 0.6 %; 514 before
-    // markDropEdges took the shadow of a bump at the edge into account).
-    for (const auto& entry : scores)
-      EXPECT_LE(entry.second.reachable_obstacle_core, 1) << entry.first;
-    const test::SceneScore& cables = scores.at("cables_and_bumps");
-    EXPECT_LE(cables.truth_bump_as_obstacle, 0.01 * cables.classes[3].truth);
+    const test::SceneScore& s = entry.second;
+    const std::string& name = entry.first;
+    std::printf(
+        "%s at %.0f cm: false obstacles %.2f %% of the floor, worst frame's reachable core %d, fringe %d in "
+        "%d frames\n",
+        name.c_str(), resolution * 100, 100.0 * s.falseObstacleRate(), s.worst_frame_reachable_core,
+        s.reachable_obstacle_fringe, kFramesPerScene);
+    // Safety, in every frame: no obstacle, hole or drop interior reachable through drivable cells. Measured: none
+    // in any scene at either resolution, but one cell in one frame at the foot of the 12 deg ramp at 2 cm (where
+    // the truth's edge and ours fall in neighbouring cells). The "fringe", reachable truth-obstacle cells beside
+    // a truth edge (the cell an edge passes through read as floor), is not prevented: README, How it classifies.
+    EXPECT_LE(s.worst_frame_reachable_core, coarse && name == "ramp_too_steep" ? 1 : 0) << name;
+    // Bumps are never obstacles, but for a cable lying within drop_edge_margin_m of a drop (cable_at_drop): the
+    // drop's margin covers it, as it should. At 1 cm a few cable and mat shadows still read as drop edges
+    // (measured: cables_and_bumps 111, mats 40 cells in 3 frames): under 1 % of their bump cells.
+    if (name != "cable_at_drop")
+    {
+      if (coarse)
+        EXPECT_EQ(s.truth_bump_as_obstacle, 0) << name;
+      else
+        EXPECT_LE(s.truth_bump_as_obstacle, 0.01 * s.classes[3].truth) << name;
+    }
+    // False obstacles on floor: on plain floor (no object, edge or slope in view) under 0.5 % of the floor cells
+    // at either resolution; elsewhere the cells beside an edge read obstacle with it. Measured at 2 / 1 cm:
+    // objects, stairs, drops, holes up to 1.8 / 1.2 % (fig56), drivable ramps up to 3.6 / 3.4 % (fig60: the band
+    // at its foot), and before the ramp too steep to take 8.8 / 9.8 % (the blurred band kept as obstacle on
+    // purpose, README Limitations).
+    const bool plain = name == "level_floor" || name == "door_sill_5mm" || name == "fig61_on_ramp_looking_down" ||
+                       name == "fig62_on_ramp_looking_up";
+    const bool ramp = s.classes[2].truth > 1000;
+    EXPECT_LE(s.falseObstacleRate(), plain ? 0.005 : name == "ramp_too_steep" ? 0.12 : ramp ? 0.05 : 0.025) << name;
+  }
+  if (!coarse)
+  {
+    // The bump targets hold for the default cells; 1 cm is printed for comparison (see the README note).
     return;
   }
   for (const auto& entry : scores)
@@ -121,16 +150,6 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     const test::SceneScore& s = entry.second;
     const std::string& name = entry.first;
     const bool has_ramp = s.classes[2].truth > 1000;
-    // Safety: no obstacle, hole or drop reachable through drivable cells. Measured: none in any scene but
-    // one cell in three frames on the 12 deg ramp (its foot, where the truth's edge and ours fall in
-    // neighbouring cells); the "fringe" counts reachable cells beside a truth edge (one-cell placement).
-    EXPECT_LE(s.reachable_obstacle_core, 1) << name;
-    // Bumps are never obstacles, but for a cable lying within drop_edge_margin_m of a drop (cable_at_drop):
-    // the drop's margin covers it, as it should.
-    if (name.find("drop") == std::string::npos)
-    {
-      EXPECT_EQ(s.truth_bump_as_obstacle, 0) << name;
-    }
     // Floor recall within 3 m. Measured 0.96-1.00 (ramp scenes 0.964-0.987 since peelRampBorders moves the
     // blurred floor-ramp border back to the foot; 0.89-0.94 before). Before a ramp too steep to take the
     // blurred band stays obstacle, on the safe side: 0.885 there.

@@ -137,6 +137,7 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
         }
       s.reachable_obstacle_core += core ? 1 : 0;
     }
+  s.worst_frame_reachable_core = s.reachable_obstacle_core;
   s.classify_ms = grid.times.total_ms;
   return s;
 }

@@ -42,6 +42,11 @@ struct SceneScore
   /// (every 8-neighbour an obstacle too: beyond any one-cell edge placement error) / anywhere.
   int reachable_obstacle_core = 0;
   int reachable_obstacle_fringe = 0;
+  int worst_frame_reachable_core = 0;  ///< the most core cells reachable in one frame (summed scores: their max)
+  double falseObstacleRate() const
+  {
+    return classes[1].truth > 0 ? static_cast<double>(false_obstacle_on_floor) / classes[1].truth : 0.0;
+  }
   double classify_ms = 0.0;
   double bumpRecallTolerant() const
   {
