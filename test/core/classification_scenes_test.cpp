@@ -210,5 +210,56 @@ TEST(SceneLibraryCells, DoorSillStaysFloor)
   }
 }
 
+/// Share of the cells of a box of base_footprint [m] (cell centres inside it) that satisfy `pred`.
+template <typename Pred>
+double shareOfBox(const ClassifiedGrid& grid, double x0, double x1, double y0, double y1, Pred pred)
+{
+  int cells = 0, hits = 0;
+  for (int c = 0; c < grid.geometry.cols(); ++c)
+    for (int r = 0; r < grid.geometry.rows(); ++r)
+    {
+      const Eigen::Vector2d p = grid.geometry.cellCenter(r, c);
+      if (p.x() < x0 || p.x() > x1 || p.y() < y0 || p.y() > y1)
+        continue;
+      ++cells;
+      hits += pred(static_cast<FloorClass>(grid.classes(r, c))) ? 1 : 0;
+    }
+  return cells ? static_cast<double>(hits) / cells : 0.0;
+}
+
+// The hole (50 x 50 cm, near edge at x 1.55 m, y -0.05..0.45): its near rim ends in shadow and is found only by
+// the drop-edge test, in every frame, at both resolutions; with that test off (no drop inferred nearer than
+// sensor_min_range_m) the same check fails, so it checks the edge test and not only the safety flood fill.
+TEST(SceneLibraryCells, HoleRimIsAnObstacleFromTheDropEdgeTest)
+{
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/hole.yaml", scene, &error)) << error;
+  auto obstacle = [](FloorClass c) { return c == FloorClass::kObstacle; };
+  auto drivable = [](FloorClass c)
+  { return c == FloorClass::kFloor || c == FloorClass::kRamp || c == FloorClass::kBump; };
+  SimulatedFrame frame;
+  for (double resolution : { 0.02, 0.01 })
+  {
+    ClassifierParams params;
+    params.grid.resolution_m = resolution;
+    FloorClassifier classifier(params);
+    ClassifierParams no_edges = params;
+    no_edges.sensor_min_range_m = 5.0;
+    FloorClassifier without_edge_test(no_edges);
+    for (int f = 0; f < kFramesPerScene; ++f)
+    {
+      renderFrame(scene, frame, static_cast<std::uint64_t>(f));
+      const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+      // The rim: the cell the near edge passes through and the next, away from the hole's corners.
+      EXPECT_GE(shareOfBox(grid, 1.548, 1.572, 0.0, 0.4, obstacle), 0.9) << resolution << " m, frame " << f;
+      EXPECT_EQ(shareOfBox(grid, 1.57, 2.03, -0.03, 0.43, drivable), 0.0) << resolution << " m, frame " << f;
+      const ClassifiedGrid& blind =
+          without_edge_test.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+      EXPECT_LT(shareOfBox(blind, 1.548, 1.572, 0.0, 0.4, obstacle), 0.5) << resolution << " m, frame " << f;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace floor_features
