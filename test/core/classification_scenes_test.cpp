@@ -142,7 +142,10 @@ TEST_P(SceneLibrary, MeetsTheTargets)
   }
   if (!coarse)
   {
-    // The bump targets hold for the default cells; 1 cm is printed for comparison (see the README note).
+    // The bump targets hold for the default cells. At 1 cm far cells hold a point or none, so bump recall is
+    // lower (README: 0.2-0.7; measured fig54 0.71, fig55 0.42, cables_and_bumps 0.21, mats 0.68).
+    for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps", "mats" })
+      EXPECT_GE(scores.at(name).classes[3].recall(), 0.2) << name;
     return;
   }
   for (const auto& entry : scores)
