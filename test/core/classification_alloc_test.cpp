@@ -5,6 +5,7 @@
 // yaml-cpp) and glibc's own functions (strdup, fopen ...) call these. Not under the sanitizers, whose
 // allocator owns these symbols (CMakeLists.txt).
 #include "floor_features/core/classification.h"
+#include "floor_features/core/floor_map.h"
 #include "floor_features/core/simulator.h"
 
 #include <gtest/gtest.h>
@@ -156,6 +157,31 @@ TEST(ClassifierAllocation, NoneAfterWarmUp)
   }
   // The counter counts: building a classifier allocates.
   EXPECT_GT(allocationsOf([] { FloorClassifier another; }), 0);
+}
+
+// The floor map: fusing, moving with the robot (its circular buffer), clearing on an odometry jump that says why
+// only when one happens. Its snapshot allocates once, for the first map.
+TEST(FloorMapAllocation, NoneAfterWarmUp)
+{
+  const SimulatedFrame f = frame("fig56_stairs_top.yaml", 0);
+  FloorClassifier classifier;
+  const ClassifiedGrid& grid = classifier.classify(f.depth.view(), f.intrinsics, f.base_from_camera);
+  FloorMap map;
+  ClassifiedGrid snapshot;
+  Pose2D pose;
+  map.fuse(grid, pose, 0.0);  // warm-up
+  map.snapshot(0.0, snapshot);
+  const long before = g_allocations.load();
+  for (int i = 1; i <= 60; ++i)
+  {
+    pose.x_m += 0.02;  // 0.6 m/s at 30 Hz: a new row of cells every frame
+    pose.y_m += 0.005;
+    pose.yaw_rad += 0.01;
+    const FuseResult result = map.fuse(grid, pose, i / 30.0);
+    EXPECT_FALSE(result.cleared);
+    map.snapshot(i / 30.0, snapshot);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
 // Each way to the heap is counted (through the interposed entry points, not a count of operator new alone).
