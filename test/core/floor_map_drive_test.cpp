@@ -319,5 +319,33 @@ TEST(FloorMapDrive, LevelFloorNoiseDoesNotPileUp)
   EXPECT_LE(fused_false, 0.1 * single_false + 0.5);
 }
 
+// The library's turn in place (test/scenes/drives/turn_in_place.yaml: 90 deg left at 30 deg/s among a box, a
+// barrel, a wall and a mat), played with the simulator's own trajectory: the map keeps what each heading saw.
+TEST(FloorMapDrive, TurnInPlaceKeepsWhatEachHeadingSaw)
+{
+  Scene base;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/drives/turn_in_place.yaml", base, &error)) << error;
+  auto scene_at = [&](double t)
+  {
+    Scene at;
+    EXPECT_TRUE(sceneAt(base, t, at, &error)) << error;
+    return at;
+  };
+  const GroundTruthGrid truth = worldTruth(base, region(-1.0, 3.5, -2.0, 3.0));
+  const DriveStats stats =
+      drive(scene_at, trajectoryDuration(base), truth, false, [](const FloorMap&, const Pose2D&, double) {});
+  report("turn_in_place", stats);
+  const double t_end = (stats.frames - 1) / kRate;
+  // The box ahead was seen at the start (heading 0) and is out of view at the end (heading 90 deg): still there.
+  EXPECT_GE(
+      shareOf(stats.map, t_end, 1.58, 1.62, -0.55, -0.25, [](FloorClass c) { return c == FloorClass::kObstacle; }),
+      0.8);
+  // The box on the left, seen at the end: its near face (y 1.7).
+  EXPECT_GE(shareOf(stats.map, t_end, 0.1, 0.5, 1.68, 1.72, [](FloorClass c) { return c == FloorClass::kObstacle; }),
+            0.5);
+  EXPECT_GE(stats.fused[static_cast<int>(FloorClass::kFloor)].recall(), 0.9);
+}
+
 }  // namespace
 }  // namespace floor_features

@@ -86,8 +86,10 @@ TEST(FloorMap, ConfidentObstacleEntersAtOnceAndClearsOnlyWhenSeenDrivable)
   g.fill(FloorClass::kFloor);
   map.fuse(g.grid, Pose2D(), 0.1);
   EXPECT_EQ(map.classAt(kX, kY, 0.1), FloorClass::kObstacle) << "one drivable frame is not enough evidence";
+  map.fuse(g.grid, Pose2D(), 0.15);
+  EXPECT_EQ(map.classAt(kX, kY, 0.15), FloorClass::kObstacle) << "nor two";
   map.fuse(g.grid, Pose2D(), 0.2);
-  EXPECT_EQ(map.classAt(kX, kY, 0.2), FloorClass::kFloor) << "cleared by clear_evidence (2) of drivable";
+  EXPECT_EQ(map.classAt(kX, kY, 0.2), FloorClass::kFloor) << "cleared by clear_evidence (3) of drivable";
 
   // A real obstacle seen again and again is never worn down by a drivable frame now and then.
   for (int i = 0; i < 20; ++i)

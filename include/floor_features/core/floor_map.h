@@ -53,7 +53,9 @@ struct FloorMapParams
   double min_evidence = 1.5;    ///< evidence a floor, ramp or bump class needs to be shown (1.5: two confident frames)
   double evidence_decay = 0.8;  ///< old evidence is multiplied by this at each new observation (0..1)
   double hazard_enter_evidence = 1.0;  ///< obstacle evidence that makes a cell a hazard (1 = one confident frame)
-  double clear_evidence = 2.0;         ///< drivable evidence, since the last obstacle observation, that clears it
+  double clear_evidence = 3.0;         ///< drivable evidence, since the last obstacle observation, that clears it
+                                       ///< (3: three confident frames; 2 let an obstacle's edge, misread at the
+                                       ///< image border while turning, clear)
   int full_confidence_points = 4;      ///< a cell with this many points counts fully [points]
   double full_confidence_sigma_m =
       0.01;                          ///< a cell whose mean height is predicted this noisy or better counts fully [m]
