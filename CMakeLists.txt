@@ -41,7 +41,8 @@ endif()
 
 # ---------------------------------------------------------------------------------------------
 # The ROS-free core: Eigen + PCL, plain structs and pure functions.
-file(GLOB FLOOR_FEATURES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+file(GLOB FLOOR_FEATURES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classifier/*.cpp)
 add_library(floor_features_core ${FLOOR_FEATURES_CORE_SOURCES})
 target_compile_options(floor_features_core PRIVATE ${FLOOR_FEATURES_WARNINGS})
 target_include_directories(floor_features_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -53,8 +54,10 @@ target_link_libraries(floor_features_core PRIVATE ${PCL_COMMON_LIBRARIES} ${FLOO
 set_target_properties(floor_features_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The per-frame classifier runs at the camera's rate: -O3 vectorizes its per-cell loops (~8 % at 1 cm cells,
 # floor_benchmarks), and nothing reads errno after sqrt. Only these files, so PCL's headers build as before.
+file(GLOB FLOOR_FEATURES_CLASSIFIER_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classifier/*.cpp)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification_steps.cpp
+                            ${FLOOR_FEATURES_CLASSIFIER_STAGE_SOURCES}
                             PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3;-fno-math-errno>")
 
 # floor_tool: calibrate / classify / benchmark on files (DESIGN.md, The file tool).

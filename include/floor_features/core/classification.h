@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -210,16 +211,25 @@ struct ViewModel
   int valid_col_begin = 0, valid_col_end = 0, valid_row_begin = 0, valid_row_end = 0;  ///< pixels with returns [px)
 };
 
-/// Time per stage of one frame [ms].
+/// Time per stage of one frame [ms] (doc/architecture.md).
 struct StageTimes
 {
   double height_map_ms = 0.0;
   double fill_ms = 0.0;
-  double gradient_ms = 0.0;
+  double gradient_ms = 0.0;  ///< step 3: gradient, the cells' noise, short-range classes, small bump blobs
   double smooth_ms = 0.0;
-  double classify_ms = 0.0;  ///< step 5
-  double hazards_ms = 0.0;   ///< beyond the thesis: drops, steep ramps, raised regions, reachability
+  double classify_ms = 0.0;  ///< step 5: slope and ramps
+  double hazards_ms = 0.0;   ///< beyond the thesis: the sum of the stages below
   double total_ms = 0.0;
+  // Within hazards_ms:
+  double steep_ramps_ms = 0.0;  ///< ramps too steep
+  double bump_tests_ms = 0.0;   ///< residuals, block steps, small blobs again
+  double drop_edges_ms = 0.0;
+  double shadows_ms = 0.0;
+  double regions_ms = 0.0;  ///< reachable floor, regions, rims, enclosed bumps
+  double margins_ms = 0.0;  ///< bump margin, the view's border
+  double confidence_ms = 0.0;
+  double outputs_ms = 0.0;  ///< class layers, class counts
 };
 
 /// The classified grid, with grid_map-style named float layers (NaN = no data). Every layer is
@@ -238,13 +248,20 @@ struct ClassifiedGrid
   const Eigen::MatrixXf& layer(const std::string& name) const;
 };
 
-/// Classifies frames. Holds preallocated buffers: after the first frame of a given geometry, no heap
-/// allocation per frame. Not thread-safe; one per thread.
+/// Classifies frames: the orchestrator of the stages in include/floor_features/core/classifier/ (one call per
+/// stage, in the order of the README's "How it classifies"; doc/architecture.md). Holds preallocated buffers:
+/// after the first frame of a given geometry, no heap allocation per frame. Not thread-safe; one per thread.
 class FloorClassifier
 {
 public:
   /// Throws std::invalid_argument with ClassifierParams::validate()'s text when the parameters are bad.
   explicit FloorClassifier(const ClassifierParams& params = ClassifierParams());
+  ~FloorClassifier();
+  FloorClassifier(const FloorClassifier& other);
+  FloorClassifier& operator=(const FloorClassifier& other);
+  FloorClassifier(FloorClassifier&& other) noexcept;
+  FloorClassifier& operator=(FloorClassifier&& other) noexcept;
+
   void setParams(const ClassifierParams& params);  ///< same contract as the constructor
   const ClassifierParams& params() const;
 
@@ -262,96 +279,14 @@ public:
   const ClassifiedGrid& result() const { return grid_; }
 
 private:
+  struct Stages;    // the stages' own buffers (src/core/classification.cpp)
   void allocate();  // sizes every buffer for params_.grid (the only allocation)
-  template <typename DepthT>
-  void accumulateDepth(const DepthImageView& depth, const CameraIntrinsics& intrinsics,
-                       const Eigen::Isometry3d& base_from_camera, ViewModel& view);
-  void beginFrame();
-  void finishHeightMap();
   void runStages(const ViewModel* view);
-  void classifyShortRange(const ViewModel* view);
-  float localStepAt(const float* h, int r, int c) const;
-  int minBumpCells() const;
-  void suppressSmallBumps();
-  void markBelowFloorAndSteep();
-  void markBlockSteps();
-  void markDropEdges(const ViewModel& view);
-  void markOcclusionShadows(const ViewModel& view);
-  void judgeRegions(const ViewModel* view);
-  void joinRimsToRaisedRegions();
-  void enclosedBumpsToObstacles();
-  void dilateBumps();
-  void guardEdges(const ViewModel& view);
-  void markUnjudgeable();
-  int rampOpeningRadius() const;
-  void openMask(int radius);  // binary opening of mask_ in place
-  void peelRampBorders();     // ramp candidates in mask_ blurred from the floor beside them back to floor
-  void countClasses();
 
   ClassifierParams params_;
   ClassifiedGrid grid_;
-  int rows_ = 0;
-  int cols_ = 0;
-  int half_window_cells_ = 0;
-  /// A cell's point sums, together so a point touches one cache line (the accumulation's cost is its misses).
-  /// Float is enough: points are at most max_height_m high, so a cell's mean keeps ~1e-6 m and its variance,
-  /// used only against bump-sized spreads (1e-5 m^2), ~1e-7 m^2.
-  struct CellSums
-  {
-    float z = 0.0f;   // [m]
-    float z2 = 0.0f;  // [m^2]
-    int count = 0;
-  };
-  /// The 4-neighbours of cell i at row r, column c; -1 where the grid ends.
-  std::array<int, 4> neighbours4(int i, int r, int c) const
-  {
-    return { r > 0 ? i - 1 : -1, r + 1 < rows_ ? i + 1 : -1, c > 0 ? i - rows_ : -1, c + 1 < cols_ ? i + rows_ : -1 };
-  }
-  /// Whether any 4-neighbour of cell i (at r, c) satisfies pred(j).
-  template <typename Pred>
-  bool anyNeighbour4(int i, int r, int c, Pred pred) const
-  {
-    for (int j : neighbours4(i, r, c))
-      if (j >= 0 && pred(j))
-        return true;
-    return false;
-  }
-  void addPoint(int cell, float z_m)
-  {
-    CellSums& s = sums_[static_cast<std::size_t>(cell)];
-    s.z += z_m;
-    s.z2 += z_m * z_m;
-    ++s.count;
-  }
-  std::vector<CellSums> sums_;  // per cell
-  double highest_m_ = -1.0;     // the height map's highest cell [m] (-1: none)
-  /// Per image column u: the rotated column part of the ray, xu R.col(0), and xu^2, with xu = (u - cx) / fx.
-  struct ColumnRay
-  {
-    Eigen::Vector3f ray_u;
-    float xu2;
-  };
-  std::vector<ColumnRay> column_rays_;  // sized on the first frame of a width
-  Eigen::MatrixXf bump_threshold_;      // per-cell bump gradient threshold [m]
-  Eigen::MatrixXf cell_sigma_;          // predicted noise of a cell's mean height [m] (0: no model)
-  std::vector<int> scratch_a_;          // cell lists, queues, labels
-  std::vector<int> scratch_b_;
-  std::vector<int> scratch_c_;
-  classification::SmoothingScratch smoothing_;
-  classification::BoxSums box_sums_;            // heights [m] and cell counts of the floor that counts, per stage
-  classification::BoxSumsOf<int> mask_counts_;  // set cells of the ramp mask's opening
-  std::vector<float> ramp_slopes_;              // 2 x cells: the ramp regions' slopes, then half their medians
-  std::vector<double> region_sum_;              // per region
-  std::vector<double> region_ref_;
-  std::vector<int> region_n_;
-  std::vector<int> region_nref_;
-  std::vector<double> region_iref_;  // the same over the region's interior
-  std::vector<int> region_niref_;
-  std::vector<double> region_var_;  // sum of the cells' predicted height variances [m^2]
-  std::vector<std::uint8_t> reached_;
-  std::vector<std::uint8_t> shadow_;  // empty cells in the shadow of a step down along the rays
-  std::vector<std::uint8_t> mask_;
   ViewModel view_;
+  std::unique_ptr<Stages> stages_;
 };
 
 }  // namespace floor_features

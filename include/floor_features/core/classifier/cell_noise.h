@@ -1,0 +1,36 @@
+// The cells' noise, beyond the thesis: how far each cell's mean height can be trusted, from the sensor's depth
+// noise (sensor_profile: sigma_z = a + b z^2 per pixel, steps of q z^2, correlated over c x c pixel patches) at
+// the cell's range and height below the camera and its number of points. It decides the bump threshold of each
+// cell (at least bump_noise_sigmas of that noise, so far sparse floor is not a bump) and which cells spread their
+// points more than the sensor can (a cord covering part of a cell). Without a view or a noise model every cell
+// keeps bump_gradient_m and a noise of 0. Every later noise test (residuals, block steps, regions, shadows, drop
+// edges, confidence) reads `sigma_m`.
+#pragma once
+
+#include "floor_features/core/classifier/frame.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace floor_features
+{
+namespace classifier
+{
+struct CellNoise
+{
+  Eigen::MatrixXf bump_threshold_m;  ///< per-cell bump gradient threshold [m]
+  Eigen::MatrixXf sigma_m;           ///< predicted noise of a cell's mean height [m] (0: no model)
+  void allocate(GridShape shape, const ClassifierParams& params);  ///< the only allocation
+};
+
+/// Writes `noise` for every cell and `spread_flags` (1: the cell's points spread beyond the sensor's noise by
+/// more than bump_min_height_m / 2 at spread_noise_sigmas), from the height map's point sums and the filled
+/// heights. `view` null: no noise model.
+void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewModel* view,
+                      const std::vector<CellSums>& sums, const Eigen::MatrixXf& filled_m, CellNoise& noise,
+                      std::vector<std::uint8_t>& spread_flags);
+
+}  // namespace classifier
+}  // namespace floor_features

@@ -1,0 +1,30 @@
+// Drops and the view's edges, beyond the thesis: where the floor ends without a shadow to explain it.
+// - markDropEdges: an empty cell beside drivable ones, where the camera's rays would sample level floor densely
+//   (drop_min_sampling), inside the image the sensor covers and beyond its near limit, is a drop edge
+//   (obstacle, kDropEdge) unless something between the eye (or the structured-light projector) and the cell
+//   shadows it: something tall, or a drivable object (a cable, a mat) only where the floor comes back beyond
+//   the gap, level or a bump lower, within the shadow it can cast; or an active-stereo texture hole (level floor
+//   again within texture_hole_max_m). The drivable cells across the edge join it for drop_edge_margin_m (round
+//   its corners), and as long as they hold fewer points than level floor would.
+// - guardViewBorder: an obstacle that reaches the ragged border of the image goes on beyond it: floor and ramp
+//   cells beside it within the border join it, two cells along the border.
+#pragma once
+
+#include "floor_features/core/classifier/frame.h"
+
+#include <Eigen/Core>
+
+namespace floor_features
+{
+namespace classifier
+{
+/// `highest_m`: the height map's highest cell (HeightMap::highestM()), so the rays are followed only where
+/// something could block them.
+void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel& view, const Eigen::MatrixXf& filled_m,
+                   const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& sigma_m, double highest_m,
+                   ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch);
+void guardViewBorder(GridShape g, const ClassifierParams& params, const ViewModel& view, ClassMatrix& classes,
+                     Eigen::MatrixXf& hazard_codes, Scratch& scratch);
+
+}  // namespace classifier
+}  // namespace floor_features

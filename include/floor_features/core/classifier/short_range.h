@@ -1,0 +1,27 @@
+// Thesis step 3, decided: the short-range gradient (classification::shortRangeGradient) against two thresholds
+// splits floor/ramp candidates, bumps and obstacles. Beyond the thesis: an obstacle needs its local step (not
+// only the gradient, which sums both sides) past obstacle_gradient_m, so a thin object below obstacle height is a
+// bump (hazard kThinObject, informative); the part of the gradient a drivable ramp explains is taken off; the
+// bump threshold is each cell's own (cell_noise.h), and a cell whose points spread like a cord's is a bump.
+#pragma once
+
+#include "floor_features/core/classifier/frame.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace floor_features
+{
+namespace classifier
+{
+/// Writes every cell's class (unknown where `filled_m` has no data, else floor, bump or obstacle) and resets
+/// `hazard_codes` to kNone but for the thin objects.
+void classifyShortRange(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
+                        const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& bump_threshold_m,
+                        const std::vector<std::uint8_t>& spread_flags, ClassMatrix& classes,
+                        Eigen::MatrixXf& hazard_codes);
+
+}  // namespace classifier
+}  // namespace floor_features

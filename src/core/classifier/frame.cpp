@@ -1,0 +1,36 @@
+// What every stage shares: the sizes derived from the parameters, the scratch buffers.
+#include "floor_features/core/classifier/frame.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace floor_features
+{
+namespace classifier
+{
+int minBumpCells(const ClassifierParams& params)
+{
+  const double cell_area = params.grid.resolution_m * params.grid.resolution_m;
+  return std::max(params.min_bump_cells, static_cast<int>(std::ceil(params.min_bump_area_m2 / cell_area - 1e-9)));
+}
+
+int smoothingHalfWindowCells(const ClassifierParams& params)
+{
+  return std::max(1, static_cast<int>(std::lround(0.5 * params.smoothing_window_m / params.grid.resolution_m)));
+}
+
+void Scratch::allocate(GridShape shape)
+{
+  const auto n = static_cast<std::size_t>(shape.cells());
+  a.assign(4 * n, 0);
+  b.assign(n, 0);
+  c.assign(n, 0);
+  mask.assign(n, 0);
+  box_sums.allocate(shape.rows, shape.cols);
+  mask_counts.allocate(shape.rows, shape.cols);
+  ramp_slopes.assign(2 * n, 0.0f);
+  smoothing.resize(shape.rows, shape.cols);
+}
+
+}  // namespace classifier
+}  // namespace floor_features
