@@ -10,6 +10,7 @@
 #include "floor_features/core/io.h"
 #include "floor_features/core/pose.h"
 #include "floor_features/core/simulator.h"
+#include "support/classifier_evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -66,17 +67,6 @@ std::string fingerprint(const ClassifiedGrid& g)
   return line;
 }
 
-std::vector<std::string> sceneFiles()
-{
-  std::vector<std::string> files;
-  for (const char* dir : { "/test/scenes", "/test/scenes/sensors" })
-    for (const auto& entry : std::filesystem::directory_iterator(std::string(FLOOR_FEATURES_SOURCE_DIR) + dir))
-      if (entry.path().extension() == ".yaml")
-        files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 /// The profile a scene's sensor calls for (the scenes of sensors/ are not Kinects).
 int profileOf(const Scene& scene)
 {
@@ -97,15 +87,11 @@ void classifyScenes(double resolution, Table& table)
 {
   char tag[16];
   std::snprintf(tag, sizeof tag, "%.0fcm", resolution * 100.0);
-  for (const std::string& file : sceneFiles())
+  std::vector<Scene> scenes = test::loadSceneLibrary(FLOOR_FEATURES_SOURCE_DIR "/test/scenes");
+  for (Scene& scene : test::loadSceneLibrary(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/sensors"))
+    scenes.push_back(scene);
+  for (const Scene& scene : scenes)
   {
-    Scene scene;
-    std::string error;
-    if (!loadSceneFile(file, scene, &error))
-    {
-      ADD_FAILURE() << file << ": " << error;
-      continue;
-    }
     ClassifierParams params;
     params.grid.resolution_m = resolution;
     params.sensor_profile = profileOf(scene);

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,16 +17,6 @@ namespace floor_features
 namespace
 {
 constexpr int kFramesPerScene = 3;
-
-std::vector<std::string> sceneFiles()
-{
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(FLOOR_FEATURES_SOURCE_DIR "/test/scenes"))
-    if (entry.path().extension() == ".yaml")
-      files.push_back(entry.path().string());
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
 void add(test::SceneScore& total, const test::SceneScore& s)
 {
@@ -57,15 +46,8 @@ std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m)
   ClassifierParams params;
   params.grid.resolution_m = resolution_m;
   FloorClassifier classifier(params);
-  for (const std::string& file : sceneFiles())
+  for (Scene& scene : test::loadSceneLibrary(FLOOR_FEATURES_SOURCE_DIR "/test/scenes"))
   {
-    Scene scene;
-    std::string error;
-    if (!loadSceneFile(file, scene, &error))
-    {
-      ADD_FAILURE() << file << ": " << error;
-      continue;
-    }
     // Without an IMU the classifier measures slopes against the floor it stands on (thesis figs. 61, 62).
     scene.truth.slope_relative_to_robot = true;
     test::SceneScore total;

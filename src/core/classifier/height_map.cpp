@@ -26,6 +26,17 @@ inline float depthAt<float>(const std::uint8_t* row_ptr, int col, float)
   __builtin_memcpy(&metres, row_ptr + static_cast<std::size_t>(col) * 4u, 4u);
   return (std::isfinite(metres) && metres > 0.0f) ? metres : kNaN;
 }
+
+/// The image's size and the area that returned points: columns [col_begin, col_end), rows [row_begin, row_end).
+void setImageArea(int width, int height, int col_begin, int col_end, int row_begin, int row_end, ViewModel& view)
+{
+  view.intrinsics.width = width;
+  view.intrinsics.height = height;
+  view.valid_col_begin = col_begin;
+  view.valid_col_end = col_end;
+  view.valid_row_begin = row_begin;
+  view.valid_row_end = row_end;
+}
 }  // namespace
 
 void HeightMap::allocate(GridShape shape)
@@ -139,12 +150,7 @@ void HeightMap::accumulateDepth(const ClassifierParams& params, const DepthImage
   }
   view.base_from_camera = base_from_camera;
   view.intrinsics = intrinsics;
-  view.intrinsics.width = depth.width;
-  view.intrinsics.height = depth.height;
-  view.valid_col_begin = col_begin;
-  view.valid_col_end = col_end;
-  view.valid_row_begin = row_begin;
-  view.valid_row_end = row_end;
+  setImageArea(depth.width, depth.height, col_begin, col_end, row_begin, row_end, view);
 }
 
 bool HeightMap::fromDepth(const ClassifierParams& params, const DepthImageView& depth,
@@ -232,12 +238,7 @@ bool HeightMap::fromCloud(const ClassifierParams& params, const OrganizedCloud& 
       view.intrinsics.cx = (su - view.intrinsics.fx * sa) / samples;
       view.intrinsics.fy = (samples * sbv - sb * sv) / det_v;
       view.intrinsics.cy = (sv - view.intrinsics.fy * sb) / samples;
-      view.intrinsics.width = cloud.width;
-      view.intrinsics.height = cloud.height;
-      view.valid_col_begin = col_begin;
-      view.valid_col_end = col_end;
-      view.valid_row_begin = row_begin;
-      view.valid_row_end = row_end;
+      setImageArea(cloud.width, cloud.height, col_begin, col_end, row_begin, row_end, view);
       if (view.intrinsics.fx > 1.0 && view.intrinsics.fy > 1.0 && col_end > col_begin)
         return true;
     }

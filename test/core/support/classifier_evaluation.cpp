@@ -1,7 +1,11 @@
 #include "classifier_evaluation.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 namespace floor_features
@@ -16,6 +20,26 @@ bool drivable(std::uint8_t c)
          c == static_cast<std::uint8_t>(FloorClass::kBump);
 }
 }  // namespace
+
+std::vector<Scene> loadSceneLibrary(const std::string& dir)
+{
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".yaml")
+      files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  std::vector<Scene> scenes;
+  for (const std::string& file : files)
+  {
+    Scene scene;
+    std::string error;
+    if (loadSceneFile(file, scene, &error))
+      scenes.push_back(scene);
+    else
+      ADD_FAILURE() << file << ": " << error;
+  }
+  return scenes;
+}
 
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
 {

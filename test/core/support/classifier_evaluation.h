@@ -7,6 +7,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace floor_features
 {
@@ -57,6 +58,9 @@ struct SceneScore
 
 /// Scores `grid` against `truth` (same geometry). `truth` classes are GroundTruthGrid::classes.
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth);
+
+/// The scenes of a folder of the library (its *.yaml, by file name); a scene that does not load is a test failure.
+std::vector<Scene> loadSceneLibrary(const std::string& dir);
 
 /// One markdown table row / the header for SceneScore.
 std::string scoreTableHeader();
