@@ -1,0 +1,394 @@
+// The classifier's stages (include/floor_features/core/classifier/) one by one on small hand-made grids: each
+// with the layers its signature names, no FloorClassifier. The stages together are held cell for cell by
+// classification_golden_test.
+#include "floor_features/core/classifier/bump_tests.h"
+#include "floor_features/core/classifier/cell_noise.h"
+#include "floor_features/core/classifier/confidence.h"
+#include "floor_features/core/classifier/drop_edges.h"
+#include "floor_features/core/classifier/frame.h"
+#include "floor_features/core/classifier/height_map.h"
+#include "floor_features/core/classifier/outputs.h"
+#include "floor_features/core/classifier/ramps.h"
+#include "floor_features/core/classifier/regions.h"
+#include "floor_features/core/classifier/shadows.h"
+#include "floor_features/core/classifier/short_range.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace classifier
+{
+namespace
+{
+/// A small grid of 2 cm cells: rows x cols, cell (0, 0) at the +x, +y corner.
+ClassifierParams smallGrid(int rows, int cols)
+{
+  ClassifierParams params;
+  params.grid.resolution_m = 0.02;
+  params.grid.length_x_m = rows * 0.02;
+  params.grid.length_y_m = cols * 0.02;
+  params.grid.center_m = Eigen::Vector2d(0.5 + 0.5 * params.grid.length_x_m, 0.0);
+  return params;
+}
+
+GridShape shapeOf(const ClassifierParams& params)
+{
+  return GridShape { params.grid.rows(), params.grid.cols() };
+}
+
+/// Everything floor but a square of `inner` from (r0, c0), `side` cells wide.
+ClassMatrix floorWith(GridShape g, int r0, int c0, int side, std::uint8_t inner)
+{
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  classes.block(r0, c0, side, side).setConstant(inner);
+  return classes;
+}
+
+int countOf(const ClassMatrix& classes, std::uint8_t id)
+{
+  return static_cast<int>((classes.array() == id).count());
+}
+
+TEST(ClassifierFrame, NeighboursStopAtTheGridAndLocalStepReadsTheRange)
+{
+  const GridShape g { 3, 4 };
+  const auto corner = g.neighbours4(0, 0, 0);
+  EXPECT_EQ(corner[0], -1);  // no row above
+  EXPECT_EQ(corner[1], 1);
+  EXPECT_EQ(corner[2], -1);  // no column left
+  EXPECT_EQ(corner[3], 3);
+  const int centre = 1 + 1 * 3;
+  EXPECT_TRUE(g.anyNeighbour4(centre, 1, 1, [](int j) { return j == 7; }));
+  EXPECT_FALSE(g.anyNeighbour4(centre, 1, 1, [](int j) { return j == 8; }));  // a diagonal
+  std::vector<float> h(12, 0.0f);
+  h[centre] = 0.02f;
+  h[centre + 3] = -0.01f;
+  h[centre - 1] = std::numeric_limits<float>::quiet_NaN();  // no data: left out
+  EXPECT_FLOAT_EQ(localStepAt(g, h.data(), 1, 1), 0.03f);
+}
+
+TEST(ClassifierFrame, NoiseSizesFollowTheParameters)
+{
+  ClassifierParams params;
+  params.min_bump_cells = 3;
+  params.min_bump_area_m2 = 0.0012;  // 3 cells of 2 cm, 12 of 1 cm
+  EXPECT_EQ(minBumpCells(params), 3);
+  params.grid.resolution_m = 0.01;
+  EXPECT_EQ(minBumpCells(params), 12);
+  params.smoothing_window_m = 0.60;
+  EXPECT_EQ(smoothingHalfWindowCells(params), 30);
+}
+
+TEST(ClassifierHeightMap, MeanHeightPointCountAndHighestCell)
+{
+  const ClassifierParams params = smallGrid(4, 5);
+  const GridShape g = shapeOf(params);
+  HeightMap map;
+  map.allocate(g);
+  Eigen::MatrixXf given = Eigen::MatrixXf::Constant(g.rows, g.cols, std::numeric_limits<float>::quiet_NaN());
+  given(1, 2) = 0.03f;
+  given(3, 0) = -0.01f;
+  Eigen::MatrixXf elevation(g.rows, g.cols), points(g.rows, g.cols);
+  map.fromElevation(given, elevation, points);
+  EXPECT_FLOAT_EQ(elevation(1, 2), 0.03f);
+  EXPECT_TRUE(std::isnan(elevation(0, 0)));
+  EXPECT_EQ(points(1, 2), 1.0f);
+  EXPECT_EQ(points(0, 0), 0.0f);
+  EXPECT_NEAR(map.highestM(), 0.03, 1e-7);
+  EXPECT_EQ(map.sums()[1 + 2 * g.rows].count, 1);
+
+  // A depth image of level floor seen from 1 m straight down: every cell under the image has points at z = 0.
+  DepthImage16 depth;
+  depth.width = 64;
+  depth.height = 48;
+  depth.data.assign(static_cast<std::size_t>(depth.width * depth.height), 1000);  // 1 m
+  CameraIntrinsics k;
+  k.fx = k.fy = 60.0;
+  k.cx = 31.5;
+  k.cy = 23.5;
+  k.width = depth.width;
+  k.height = depth.height;
+  // Optical z down, x toward -y, y toward -x: the camera 1 m above the grid's centre.
+  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
+  base_from_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
+  base_from_camera.translation() = Eigen::Vector3d(params.grid.center_m.x(), 0.0, 1.0);
+  ViewModel view;
+  ASSERT_TRUE(map.fromDepth(params, depth.view(), k, base_from_camera, elevation, points, view));
+  EXPECT_EQ(view.valid_col_begin, 0);
+  EXPECT_EQ(view.valid_col_end, depth.width);
+  for (int i = 0; i < g.cells(); ++i)
+  {
+    EXPECT_GT(points.data()[i], 0.0f);
+    EXPECT_NEAR(elevation.data()[i], 0.0f, 1e-5f);
+  }
+}
+
+TEST(ClassifierCellNoise, WithoutAViewEveryCellKeepsTheBumpGradient)
+{
+  const ClassifierParams params = smallGrid(4, 4);
+  const GridShape g = shapeOf(params);
+  std::vector<CellSums> sums(static_cast<std::size_t>(g.cells()));
+  CellNoise noise;
+  noise.allocate(g, params);
+  std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 1);
+  predictCellNoise(g, params, nullptr, sums, Eigen::MatrixXf::Zero(g.rows, g.cols), noise, spread);
+  EXPECT_TRUE((noise.bump_threshold_m.array() == static_cast<float>(params.bump_gradient_m)).all());
+  EXPECT_TRUE((noise.sigma_m.array() == 0.0f).all());
+  for (std::uint8_t s : spread)
+    EXPECT_EQ(s, 0);
+}
+
+TEST(ClassifierShortRange, StepIsObstacleSmallStepBumpLevelFloorAndNoDataUnknown)
+{
+  const ClassifierParams params = smallGrid(12, 12);
+  const GridShape g = shapeOf(params);
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  h.block(0, 8, 12, 4).setConstant(0.10f);  // a 10 cm step: obstacle edge
+  h.block(4, 2, 2, 2).setConstant(0.015f);  // a 15 mm box: bump
+  h(10, 1) = std::numeric_limits<float>::quiet_NaN();
+  Eigen::MatrixXf gradient(g.rows, g.cols);
+  classification::shortRangeGradient(h, gradient);
+  const Eigen::MatrixXf threshold = Eigen::MatrixXf::Constant(g.rows, g.cols, params.bump_gradient_m);
+  const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
+  ClassMatrix classes(g.rows, g.cols);
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Constant(g.rows, g.cols, 7.0f);
+  classifyShortRange(g, params, h, gradient, threshold, spread, classes, hazard);
+  EXPECT_EQ(classes(6, 7), kObstacleId);
+  EXPECT_EQ(classes(6, 8), kObstacleId);
+  EXPECT_EQ(classes(4, 2), kBumpId);
+  EXPECT_EQ(classes(9, 5), kFloorId);
+  EXPECT_EQ(classes(10, 1), kUnknownId);
+  EXPECT_TRUE((hazard.array() == 0.0f).all());  // reset; no thin object here
+}
+
+TEST(ClassifierRamps, WideSlopeIsRampAThinLineIsNot)
+{
+  ClassifierParams params = smallGrid(30, 30);
+  const GridShape g = shapeOf(params);
+  Scratch scratch;
+  scratch.allocate(g);
+  Eigen::MatrixXf slope = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  slope.block(0, 15, 30, 15).setConstant(0.08f);  // 4.6 deg over half the grid
+  slope.block(0, 5, 30, 1).setConstant(0.08f);    // one column: an artefact of the mean filter
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  classifyRamps(g, params, slope, classes, scratch);
+  EXPECT_EQ(classes(15, 25), kRampId);
+  EXPECT_EQ(classes(15, 5), kFloorId);
+  EXPECT_EQ(classes(15, 2), kFloorId);
+
+  // Too steep over the whole ramp: obstacle, kSteepRamp.
+  slope.block(0, 15, 30, 15).setConstant(0.30f);
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  markSteepRamps(g, params, slope, classes, hazard, scratch);
+  EXPECT_EQ(classes(15, 25), kObstacleId);
+  EXPECT_EQ(hazard(15, 25), static_cast<float>(HazardCode::kSteepRamp));
+  EXPECT_EQ(rampOpeningRadius(params), 2);  // 10 cm of 2 cm cells
+}
+
+TEST(ClassifierRamps, OpeningDropsWhatIsNarrowerThanItsSquare)
+{
+  const GridShape g { 10, 10 };
+  classification::BoxSumsOf<int> counts;
+  counts.allocate(g.rows, g.cols);
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(g.cells()), 0);
+  for (int c = 0; c < 10; ++c)
+  {
+    mask[2 + c * 10] = 1;  // a one-cell line along row 2
+    for (int r = 5; r < 10; ++r)
+      mask[r + c * 10] = 1;  // a 5-row band at the border
+  }
+  openMask(g, 1, mask, counts);
+  for (int c = 0; c < 10; ++c)
+  {
+    EXPECT_EQ(mask[2 + c * 10], 0) << c;
+    EXPECT_EQ(mask[7 + c * 10], 1) << c;
+  }
+}
+
+TEST(ClassifierBumpTests, SmallBlobsAreNoiseAndMarginsGrow)
+{
+  ClassifierParams params = smallGrid(12, 12);
+  const GridShape g = shapeOf(params);
+  Scratch scratch;
+  scratch.allocate(g);
+  ClassMatrix classes = floorWith(g, 2, 2, 1, kBumpId);  // one cell: noise
+  classes.block(6, 6, 3, 3).setConstant(kBumpId);        // nine cells: an object
+  suppressSmallBumps(g, params, classes, scratch);
+  EXPECT_EQ(classes(2, 2), kFloorId);
+  EXPECT_EQ(countOf(classes, kBumpId), 9);
+
+  params.bump_margin_m = 0.02;  // one cell
+  dilateBumps(g, params, classes, scratch);
+  EXPECT_EQ(countOf(classes, kBumpId), 9 + 4 * 3);  // the 4-neighbours of the 3 x 3 square
+  EXPECT_EQ(classes(5, 7), kBumpId);
+  EXPECT_EQ(classes(5, 5), kFloorId);
+}
+
+TEST(ClassifierBumpTests, ResidualsAboveTheMeanAreBumpsOrObstacles)
+{
+  const ClassifierParams params = smallGrid(6, 6);
+  const GridShape g = shapeOf(params);
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  h(1, 1) = 0.015f;  // above the bump's minimum
+  h(3, 3) = 0.05f;   // above bump_max_height_m: raised
+  h(4, 4) = 0.003f;  // a sill's worth: floor
+  const Eigen::MatrixXf smooth = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  const Eigen::MatrixXf slope = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  const Eigen::MatrixXf sigma = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  markResiduals(g, params, h, smooth, slope, sigma, classes, hazard);
+  EXPECT_EQ(classes(1, 1), kBumpId);
+  EXPECT_EQ(classes(3, 3), kObstacleId);
+  EXPECT_EQ(hazard(3, 3), static_cast<float>(HazardCode::kRaisedRegion));
+  EXPECT_EQ(classes(4, 4), kFloorId);
+
+  // Without noise no threshold was raised, so the block-step test has nothing to look at.
+  CellNoise noise;
+  noise.allocate(g, params);
+  Scratch scratch;
+  scratch.allocate(g);
+  const ClassMatrix before = classes;
+  markBlockSteps(g, params, h, smooth, noise, classes, scratch);
+  EXPECT_TRUE(classes == before);
+}
+
+TEST(ClassifierRegions, ABoxTopCutOffFromTheRobotIsAnObstacleItsRimJoinsIt)
+{
+  ClassifierParams params = smallGrid(30, 30);
+  const GridShape g = shapeOf(params);
+  Scratch scratch;
+  scratch.allocate(g);
+  RegionBuffers regions;
+  regions.allocate(g);
+  // A 6 cm box top (rows 5-12) ringed by obstacle edge cells, and one bump cell on its rim.
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  h.block(4, 9, 10, 10).setConstant(0.06f);
+  ClassMatrix classes = floorWith(g, 4, 9, 10, kObstacleId);
+  classes.block(5, 10, 8, 8).setConstant(kFloorId);
+  classes(4, 12) = kBumpId;
+  const Eigen::MatrixXf sigma = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  const std::vector<std::uint8_t> no_shadow(static_cast<std::size_t>(g.cells()), 0);
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  hazard(4, 13) = static_cast<float>(HazardCode::kRaisedRegion);
+  judgeRegions(g, params, nullptr, h, sigma, no_shadow, classes, hazard, regions, scratch);
+  EXPECT_EQ(classes(8, 14), kObstacleId);  // the top
+  EXPECT_EQ(hazard(8, 14), static_cast<float>(HazardCode::kRaisedRegion));
+  EXPECT_EQ(classes(25, 14), kFloorId);  // the robot's floor
+  EXPECT_TRUE(regions.reached[25 + 14 * g.rows]);
+  joinRimsToRaisedRegions(g, params, h, classes, hazard, scratch);
+  EXPECT_EQ(classes(4, 12), kObstacleId);
+}
+
+TEST(ClassifierRegions, ABumpInsideAnObstacleIsAnObstacle)
+{
+  const GridShape g { 8, 8 };
+  Scratch scratch;
+  scratch.allocate(g);
+  ClassMatrix classes = floorWith(g, 2, 2, 4, kObstacleId);
+  classes(3, 3) = kBumpId;  // enclosed
+  classes(0, 7) = kBumpId;  // on the floor
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  enclosedBumpsToObstacles(g, classes, hazard, scratch);
+  EXPECT_EQ(classes(3, 3), kObstacleId);
+  EXPECT_EQ(hazard(3, 3), static_cast<float>(HazardCode::kRaisedRegion));
+  EXPECT_EQ(classes(0, 7), kBumpId);
+}
+
+TEST(ClassifierShadows, WithoutAViewNoCellIsInShadow)
+{
+  const ClassifierParams params = smallGrid(6, 6);
+  const GridShape g = shapeOf(params);
+  Scratch scratch;
+  scratch.allocate(g);
+  std::vector<std::uint8_t> shadow(static_cast<std::size_t>(g.cells()), kShadowBit | kSparseBit);
+  const Eigen::MatrixXf zero = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  markOcclusionShadows(g, params, nullptr, zero, zero, zero, shadow, scratch);
+  for (std::uint8_t s : shadow)
+    EXPECT_EQ(s, 0);
+}
+
+TEST(ClassifierDropEdges, ACameraBelowTheFloorInfersNothing)
+{
+  const ClassifierParams params = smallGrid(6, 6);
+  const GridShape g = shapeOf(params);
+  Scratch scratch;
+  scratch.allocate(g);
+  ViewModel view;  // identity pose: the camera at z = 0, too low to see a drop
+  view.intrinsics.fx = view.intrinsics.fy = 500.0;
+  view.intrinsics.width = 640;
+  view.intrinsics.height = 480;
+  view.valid_col_end = 640;
+  view.valid_row_end = 480;
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  h.block(3, 0, 3, 6).setConstant(std::numeric_limits<float>::quiet_NaN());
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  classes.block(3, 0, 3, 6).setConstant(kUnknownId);
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  const ClassMatrix before = classes;
+  markDropEdges(g, params, view, h, Eigen::MatrixXf::Ones(g.rows, g.cols), Eigen::MatrixXf::Zero(g.rows, g.cols), 0.0,
+                classes, hazard, scratch);
+  EXPECT_TRUE(classes == before);
+  guardViewBorder(g, params, view, classes, hazard, scratch);  // no obstacle: nothing to grow
+  EXPECT_TRUE(classes == before);
+}
+
+TEST(ClassifierConfidence, TooNoisyCellsAreUnknownARealEdgeStays)
+{
+  const ClassifierParams params = smallGrid(4, 4);
+  const GridShape g = shapeOf(params);
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  h(0, 3) = 0.5f;  // a tall edge
+  h(3, 3) = std::numeric_limits<float>::quiet_NaN();
+  Eigen::MatrixXf gradient(g.rows, g.cols);
+  classification::shortRangeGradient(h, gradient);
+  Eigen::MatrixXf sigma = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  sigma.col(3).setConstant(0.01f);  // 6 sigma = 60 mm > obstacle_gradient_m
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  classes(0, 3) = kObstacleId;
+  classes(3, 3) = kUnknownId;
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  Eigen::MatrixXf reason(g.rows, g.cols), height_sigma(g.rows, g.cols);
+  markUnjudgeable(g, params, h, gradient, sigma, classes, hazard, reason, height_sigma);
+  EXPECT_EQ(classes(1, 3), kUnknownId);
+  EXPECT_EQ(reason(1, 3), static_cast<float>(UnknownReason::kUnjudgeable));
+  EXPECT_EQ(classes(0, 3), kObstacleId);  // 0.5 m: far above the noise
+  EXPECT_EQ(classes(1, 0), kFloorId);
+  EXPECT_EQ(reason(1, 0), static_cast<float>(UnknownReason::kJudged));
+  EXPECT_EQ(reason(3, 3), static_cast<float>(UnknownReason::kNoData));
+  EXPECT_FLOAT_EQ(height_sigma(1, 3), 0.01f);
+  EXPECT_TRUE(std::isnan(height_sigma(3, 3)));
+}
+
+TEST(ClassifierOutputs, ClassLayersAndCounts)
+{
+  const GridShape g { 3, 3 };
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  classes(0, 0) = kRampId;
+  classes(2, 2) = kUnknownId;
+  const Eigen::MatrixXf slope = Eigen::MatrixXf::Constant(g.rows, g.cols, 0.07f);
+  Eigen::MatrixXf smooth(g.rows, g.cols);
+  for (int c = 0; c < g.cols; ++c)
+    for (int r = 0; r < g.rows; ++r)
+      smooth(r, c) = 0.01f * (g.rows - r);  // rising toward +x (row 0)
+  Eigen::MatrixXf ramp_slope(g.rows, g.cols), ramp_direction(g.rows, g.cols), class_layer(g.rows, g.cols);
+  writeClassLayers(g, classes, slope, smooth, ramp_slope, ramp_direction, class_layer);
+  EXPECT_FLOAT_EQ(ramp_slope(0, 0), 0.07f);
+  EXPECT_NEAR(ramp_direction(0, 0), 0.0f, 1e-5f);  // uphill along +x
+  EXPECT_TRUE(std::isnan(ramp_slope(1, 1)));
+  EXPECT_EQ(class_layer(2, 2), static_cast<float>(kUnknownId));
+  std::array<int, kNumFloorClasses> counts {};
+  countClasses(classes, counts);
+  EXPECT_EQ(counts[kUnknownId], 1);
+  EXPECT_EQ(counts[kFloorId], 7);
+  EXPECT_EQ(counts[kRampId], 1);
+}
+
+}  // namespace
+}  // namespace classifier
+}  // namespace floor_features
