@@ -1,8 +1,9 @@
 # The two commands of the README, and their parts.
 #   make demo   install what is missing, build, run the main job on its embedded input
 #   make test   install what is missing, build, run every test; prints "N passed, N failed"
+#   make diagrams  regenerate the architecture diagram (doc/architecture.md)
 
-.PHONY: all demo test build deps format clean
+.PHONY: all demo test build deps format clean diagrams
 
 all: build
 
@@ -20,6 +21,12 @@ test:
 
 format:
 	git ls-files '*.cpp' '*.h' | xargs clang-format -i
+
+# doc/architecture.md's diagram from its source, doc/architecture_table.py (needs Graphviz's dot; the build does not).
+diagrams:
+	python3 doc/architecture_table.py
+	dot -Tsvg doc/architecture.dot -o doc/images/architecture.svg
+	dot -Tpng doc/architecture.dot -o doc/images/architecture.png
 
 clean:
 	rm -rf build

@@ -30,6 +30,27 @@ void BM_ClassifyDepthVga(benchmark::State& state, const std::string& scene_name,
   ClassifierParams params;
   params.grid.resolution_m = resolution_m;
   FloorClassifier classifier(params);
+  // The thesis's steps and the stages beyond it (doc/architecture.md), averaged over the iterations.
+  struct Counter
+  {
+    const char* name;
+    double StageTimes::*field;
+  };
+  static const Counter kCounters[] = { { "1_height_map_ms", &StageTimes::height_map_ms },
+                                       { "2_fill_ms", &StageTimes::fill_ms },
+                                       { "3_gradient_ms", &StageTimes::gradient_ms },
+                                       { "4_smooth_ms", &StageTimes::smooth_ms },
+                                       { "5_classify_ms", &StageTimes::classify_ms },
+                                       { "6_hazards_ms", &StageTimes::hazards_ms },
+                                       { "6a_steep_ramps_ms", &StageTimes::steep_ramps_ms },
+                                       { "6b_bump_tests_ms", &StageTimes::bump_tests_ms },
+                                       { "6c_drop_edges_ms", &StageTimes::drop_edges_ms },
+                                       { "6d_shadows_ms", &StageTimes::shadows_ms },
+                                       { "6e_regions_ms", &StageTimes::regions_ms },
+                                       { "6f_margins_ms", &StageTimes::margins_ms },
+                                       { "6g_confidence_ms", &StageTimes::confidence_ms },
+                                       { "6h_outputs_ms", &StageTimes::outputs_ms },
+                                       { "total_ms", &StageTimes::total_ms } };
   StageTimes sum;
   int n = 0;
   for (auto _ : state)
@@ -38,24 +59,14 @@ void BM_ClassifyDepthVga(benchmark::State& state, const std::string& scene_name,
         cloud ? classifier.classify(frame.cloud, frame.base_from_camera)
               : classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
     benchmark::DoNotOptimize(grid.classes.data());
-    sum.height_map_ms += grid.times.height_map_ms;
-    sum.fill_ms += grid.times.fill_ms;
-    sum.gradient_ms += grid.times.gradient_ms;
-    sum.smooth_ms += grid.times.smooth_ms;
-    sum.classify_ms += grid.times.classify_ms;
-    sum.hazards_ms += grid.times.hazards_ms;
-    sum.total_ms += grid.times.total_ms;
+    for (const Counter& counter : kCounters)
+      sum.*counter.field += grid.times.*counter.field;
     ++n;
   }
   if (n == 0)
     return;
-  state.counters["1_height_map_ms"] = sum.height_map_ms / n;
-  state.counters["2_fill_ms"] = sum.fill_ms / n;
-  state.counters["3_gradient_ms"] = sum.gradient_ms / n;
-  state.counters["4_smooth_ms"] = sum.smooth_ms / n;
-  state.counters["5_classify_ms"] = sum.classify_ms / n;
-  state.counters["6_hazards_ms"] = sum.hazards_ms / n;
-  state.counters["total_ms"] = sum.total_ms / n;
+  for (const Counter& counter : kCounters)
+    state.counters[counter.name] = sum.*counter.field / n;
   state.counters["cells"] = params.grid.rows() * params.grid.cols();
 }
 BENCHMARK_CAPTURE(BM_ClassifyDepthVga, fig55_2cm, std::string("fig55_four_objects"), 0.02, false)

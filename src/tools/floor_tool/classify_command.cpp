@@ -245,23 +245,26 @@ int runBenchmark(const std::vector<std::string>& args)
   const Eigen::Isometry3d base_from_camera = baseFromCamera(job.plane);
   for (int i = 0; i < 3; ++i)
     classifyOnce(classifier, job, base_from_camera);
-  std::vector<double> stages[7];
+  // The thesis's steps, then hazards_ms broken down into the stages beyond the thesis (doc/architecture.md).
+  const char* names[] = { "1 height map", "2 hole fill",  "3 gradient",  "4 smooth",    "5 classify",
+                          "6 hazards",    " steep ramps", " bump tests", " drop edges", " shadows",
+                          " regions",     " margins",     " confidence", " outputs",    "frame" };
+  constexpr int kStages = sizeof names / sizeof names[0];
+  std::vector<double> stages[kStages];
   for (int i = 0; i < repeat; ++i)
   {
     const StageTimes& t = classifyOnce(classifier, job, base_from_camera).times;
-    const double values[7] = { t.height_map_ms, t.fill_ms,    t.gradient_ms, t.smooth_ms,
-                               t.classify_ms,   t.hazards_ms, t.total_ms };
-    for (int s = 0; s < 7; ++s)
+    const double values[kStages] = { t.height_map_ms, t.fill_ms,        t.gradient_ms,   t.smooth_ms,     t.classify_ms,
+                                     t.hazards_ms,    t.steep_ramps_ms, t.bump_tests_ms, t.drop_edges_ms, t.shadows_ms,
+                                     t.regions_ms,    t.margins_ms,     t.confidence_ms, t.outputs_ms,    t.total_ms };
+    for (int s = 0; s < kStages; ++s)
       stages[s].push_back(values[s]);
   }
-  const char* names[7] = {
-    "1 height map", "2 hole fill", "3 gradient", "4 smooth", "5 classify", "6 hazards", "frame"
-  };
   std::printf("%s: %s, %d x %d cells of %g m, %d frames (after 3 warm-up)\n", job.input.path.c_str(),
               job.input.from_depth_image ? "depth image" : "cloud", classifier.params().grid.rows(),
               classifier.params().grid.cols(), classifier.params().grid.resolution_m, repeat);
   std::printf("%-14s %10s %10s\n", "stage", "median ms", "p95 ms");
-  for (int s = 0; s < 7; ++s)
+  for (int s = 0; s < kStages; ++s)
     std::printf("%-14s %10.3f %10.3f\n", names[s], percentile(stages[s], 0.5), percentile(stages[s], 0.95));
   return 0;
 }
