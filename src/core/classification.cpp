@@ -284,49 +284,55 @@ void FloorClassifier::runStages(const ViewModel* view)
   Stages& s = *stages_;
   const GridShape g = s.shape;
   const ClassifierParams& p = params_;
+  // The layers, by name: each stage below reads the ones before it and writes its own.
   auto& L = grid_.layers;
-  const Eigen::MatrixXf& filled = L[layers::kElevationFilled];
-  const Eigen::MatrixXf& sigma = s.noise.sigma_m;
-  ClassMatrix& classes = grid_.classes;
+  const Eigen::MatrixXf& elevation = L[layers::kElevation];
+  const Eigen::MatrixXf& points = L[layers::kPointCount];
+  Eigen::MatrixXf& filled = L[layers::kElevationFilled];
+  Eigen::MatrixXf& gradient = L[layers::kGradient];
+  Eigen::MatrixXf& smooth = L[layers::kElevationSmooth];
+  Eigen::MatrixXf& slope = L[layers::kSlope];
   Eigen::MatrixXf& hazard = L[layers::kHazard];
+  ClassMatrix& classes = grid_.classes;
+  CellNoise& noise = s.noise;
+  const Eigen::MatrixXf& sigma = noise.sigma_m;
+  std::vector<std::uint8_t>& spread = s.scratch.mask;  // from the cell noise to step 3 only
   StageTimes& t = grid_.times;
   StageClock clock;
 
   // 2. Hole fill.
-  classification::fillIsolatedHoles(L[layers::kElevation], p.fill_max_iterations, L[layers::kElevationFilled],
-                                    s.scratch.a);
+  classification::fillIsolatedHoles(elevation, p.fill_max_iterations, filled, s.scratch.a);
   t.fill_ms = clock.lap();
-  // 3. Short-range gradient: bump and obstacle thresholds (the bump's following each cell's noise); tiny bump
-  // blobs are noise.
-  classification::shortRangeGradient(filled, L[layers::kGradient]);
-  predictCellNoise(g, p, view, s.height_map.sums(), filled, s.noise, s.scratch.mask);
-  classifyShortRange(g, p, filled, L[layers::kGradient], s.noise.bump_threshold_m, s.scratch.mask, classes, hazard);
+  // 3. Short-range gradient against the bump and obstacle thresholds, the bump's following each cell's noise;
+  // tiny bump blobs are noise.
+  classification::shortRangeGradient(filled, gradient);
+  predictCellNoise(g, p, view, s.height_map.sums(), filled, noise, spread);
+  classifyShortRange(g, p, filled, gradient, noise.bump_threshold_m, spread, classes, hazard);
   suppressSmallBumps(g, p, classes, s.scratch);
   t.gradient_ms = clock.lap();
   // 4. Floor-only mean.
-  classification::floorOnlyMean(filled, classes, s.half_window_cells, p.smoothing_cuts_at_bumps,
-                                L[layers::kElevationSmooth], s.scratch.smoothing);
+  classification::floorOnlyMean(filled, classes, s.half_window_cells, p.smoothing_cuts_at_bumps, smooth,
+                                s.scratch.smoothing);
   t.smooth_ms = clock.lap();
   // 5. Long-range slope: ramps.
-  classification::longRangeSlope(L[layers::kElevationSmooth], p.grid.resolution_m, L[layers::kSlope], nullptr);
-  classifyRamps(g, p, L[layers::kSlope], classes, s.scratch);
+  classification::longRangeSlope(smooth, p.grid.resolution_m, slope, nullptr);
+  classifyRamps(g, p, slope, classes, s.scratch);
   t.classify_ms = clock.lap();
 
   // Beyond the thesis. Ramps too steep are obstacles.
-  markSteepRamps(g, p, L[layers::kSlope], classes, hazard, s.scratch);
+  markSteepRamps(g, p, slope, classes, hazard, s.scratch);
   t.steep_ramps_ms = clock.lap();
   // Bumps and holes the gradient cannot see: residuals from the floor-only mean, steps between blocks.
-  markResiduals(g, p, filled, L[layers::kElevationSmooth], L[layers::kSlope], sigma, classes, hazard);
-  markBlockSteps(g, p, filled, L[layers::kElevationSmooth], s.noise, classes, s.scratch);
+  markResiduals(g, p, filled, smooth, slope, sigma, classes, hazard);
+  markBlockSteps(g, p, filled, smooth, noise, classes, s.scratch);
   suppressSmallBumps(g, p, classes, s.scratch);  // the residual test's single cells are the same noise
   t.bump_tests_ms = clock.lap();
   // Floor that ends where the rays should have seen it: drop edges.
   if (view)
-    markDropEdges(g, p, *view, filled, L[layers::kPointCount], sigma, s.height_map.highestM(), classes, hazard,
-                  s.scratch);
+    markDropEdges(g, p, *view, filled, points, sigma, s.height_map.highestM(), classes, hazard, s.scratch);
   t.drop_edges_ms = clock.lap();
   // The shadows of low objects' far edges.
-  markOcclusionShadows(g, p, view, filled, L[layers::kPointCount], sigma, s.shadow_flags, s.scratch);
+  markOcclusionShadows(g, p, view, filled, points, sigma, s.shadow_flags, s.scratch);
   t.shadows_ms = clock.lap();
   // The reachable floor; regions cut off from it judged by their height; rims join their regions.
   judgeRegions(g, p, view, filled, sigma, s.shadow_flags, classes, hazard, s.regions, s.scratch);
@@ -339,12 +345,10 @@ void FloorClassifier::runStages(const ViewModel* view)
     guardViewBorder(g, p, *view, classes, hazard, s.scratch);
   t.margins_ms = clock.lap();
   // Confidence: cells too noisy to judge are unknown.
-  markUnjudgeable(g, p, filled, L[layers::kGradient], sigma, classes, hazard, L[layers::kUnknownReason],
-                  L[layers::kHeightSigma]);
+  markUnjudgeable(g, p, filled, gradient, sigma, classes, hazard, L[layers::kUnknownReason], L[layers::kHeightSigma]);
   t.confidence_ms = clock.lap();
   // Outputs.
-  writeClassLayers(g, classes, L[layers::kSlope], L[layers::kElevationSmooth], L[layers::kRampSlope],
-                   L[layers::kRampDirection], L[layers::kClass]);
+  writeClassLayers(g, classes, slope, smooth, L[layers::kRampSlope], L[layers::kRampDirection], L[layers::kClass]);
   countClasses(classes, grid_.class_counts);
   t.outputs_ms = clock.lap();
   t.hazards_ms = t.steep_ramps_ms + t.bump_tests_ms + t.drop_edges_ms + t.shadows_ms + t.regions_ms + t.margins_ms +
