@@ -106,13 +106,8 @@ TEST(ClassifierHeightMap, MeanHeightPointCountAndHighestCell)
   DepthImage16 depth;
   depth.width = 64;
   depth.height = 48;
-  depth.data.assign(static_cast<std::size_t>(depth.width * depth.height), 1000);  // 1 m
-  CameraIntrinsics k;
-  k.fx = k.fy = 60.0;
-  k.cx = 31.5;
-  k.cy = 23.5;
-  k.width = depth.width;
-  k.height = depth.height;
+  depth.data.assign(static_cast<std::size_t>(depth.width * depth.height), 1000);   // 1 m
+  const CameraIntrinsics k { 60.0, 60.0, 31.5, 23.5, depth.width, depth.height };  // fx, fy, cx, cy [px]
   // Optical z down, x toward -y, y toward -x: the camera 1 m above the grid's centre.
   Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
   base_from_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
