@@ -41,7 +41,8 @@ endif()
 
 # ---------------------------------------------------------------------------------------------
 # The ROS-free core: Eigen + PCL, plain structs and pure functions.
-file(GLOB FLOOR_FEATURES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp)
+file(GLOB FLOOR_FEATURES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classifier/*.cpp)
 add_library(floor_features_core ${FLOOR_FEATURES_CORE_SOURCES})
 target_compile_options(floor_features_core PRIVATE ${FLOOR_FEATURES_WARNINGS})
 target_include_directories(floor_features_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -53,8 +54,10 @@ target_link_libraries(floor_features_core PRIVATE ${PCL_COMMON_LIBRARIES} ${FLOO
 set_target_properties(floor_features_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The per-frame classifier runs at the camera's rate: -O3 vectorizes its per-cell loops (~8 % at 1 cm cells,
 # floor_benchmarks), and nothing reads errno after sqrt. Only these files, so PCL's headers build as before.
+file(GLOB FLOOR_FEATURES_CLASSIFIER_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classifier/*.cpp)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification.cpp
                             ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification_steps.cpp
+                            ${FLOOR_FEATURES_CLASSIFIER_STAGE_SOURCES}
                             PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3;-fno-math-errno>")
 
 # floor_tool: calibrate / classify / benchmark on files (DESIGN.md, The file tool).
@@ -94,9 +97,11 @@ foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
   # scene-library evaluation (17 scenes x 3 frames x 2 resolutions) takes ~4 min under ASan, the calibration's
-  # mount sweep (~200 rendered frames, 1280x720 among them) over 7: they run unsanitized in the catkin build;
+  # mount sweep (~200 rendered frames, 1280x720 among them) over 7, the golden table (23 scenes x 2 frames x 2
+  # resolutions and the real frames) as long as the scene library: they run unsanitized in the catkin build;
   # the classifier and the calibration run sanitized in their unit, real-frame and fuzz tests.
-  if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES "(_alloc_test|classification_scenes_test|calibration_mounts_test)$")
+  if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES
+     "(_alloc_test|classification_scenes_test|classification_golden_test|calibration_mounts_test)$")
     continue()
   endif()
   if(FLOOR_FEATURES_CORE_ONLY)

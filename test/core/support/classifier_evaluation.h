@@ -69,6 +69,9 @@ std::vector<char> floodFill(int rows, int cols, const std::vector<int>& seeds, c
 /// Scores `grid` against `truth` (same geometry). `truth` classes are GroundTruthGrid::classes.
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth);
 
+/// The scenes of a folder of the library (its *.yaml, by file name); a scene that does not load is a test failure.
+std::vector<Scene> loadSceneLibrary(const std::string& dir);
+
 /// One markdown table row / the header for SceneScore.
 std::string scoreTableHeader();
 std::string scoreTableRow(const SceneScore& score);
