@@ -16,6 +16,8 @@ PACKAGES=(
   catkin python3-catkin-pkg python3-rospkg python3-empy ros-core-dev ros-environment
   python3-roslaunch python3-rostest python3-rostopic python3-rosnode python3-rosservice
   python3-rosparam python3-rosbag python3-rosmsg rosbash
+  # roswtf (ros-core brings it today; the ros_tools rostest runs it), catkin_find comes with catkin
+  python3-roswtf
   # the Python side of every message type the package's topics carry, so rostopic echo/hz, rosbag's Python API
   # and rospy can load them (the C++ headers alone do not)
   python3-diagnostic-msgs python3-nav-msgs python3-sensor-msgs python3-geometry-msgs python3-std-msgs
