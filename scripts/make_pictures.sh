@@ -6,9 +6,10 @@
 #                                               # rviz rostests take), fused (a fused map beside a single frame)
 # Work files go to build/pictures.
 set -euo pipefail
-source "$(dirname "$0")/env.sh"
 # shellcheck disable=SC1091
+source "$(dirname "$0")/env.sh"
 set +u
+# shellcheck disable=SC1091
 source "$FLOOR_FEATURES_BUILD/devel/setup.bash"
 set -u
 images="$FLOOR_FEATURES_ROOT/doc/images"
