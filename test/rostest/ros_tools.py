@@ -43,8 +43,9 @@ def package_executable(name):
                              stdout=subprocess.PIPE, universal_newlines=True, check=True).stdout.split()
     return next(os.path.join(d, name) for d in libexec if os.access(os.path.join(d, name), os.X_OK))
 
+
 # Every topic the package publishes in the demo (README, Nodelets): whether to echo it with --noarr (its arrays
-# are large), and texts its one echoed message must contain.
+# are large), and texts its echoed message must contain.
 ECHO = {
     '/camera/depth/image_raw': (True, ['encoding: "16UC1"', 'width: 640']),
     '/camera/depth/camera_info': (True, ['distortion_model: "plumb_bob"', 'frame_id: "camera_depth_optical_frame"']),
@@ -101,7 +102,7 @@ class Costmaps(object):
     def on_costmap(self, costmap):
         counts = {value: costmap.data.count(value) for value in (FLOOR, BUMP, OBSTACLE, UNKNOWN)}
         with self.lock:
-            self.received.append((time.time(), counts, len(costmap.data)))
+            self.received.append((time.time(), counts))
             del self.received[:-300]
 
     def after(self, since, count, timeout=20.0):
@@ -109,7 +110,7 @@ class Costmaps(object):
         deadline = time.time() + timeout
         while time.time() < deadline:
             with self.lock:
-                maps = [counts for stamp, counts, _ in self.received if stamp > since]
+                maps = [counts for stamp, counts in self.received if stamp > since]
             if len(maps) >= count:
                 return maps[:count]
             time.sleep(0.05)
@@ -119,7 +120,7 @@ class Costmaps(object):
         """The class counts of the costmaps that arrived between wall times `start` and `end` (waits for `end`)."""
         time.sleep(max(0.0, end - time.time()))
         with self.lock:
-            return [counts for stamp, counts, _ in self.received if start <= stamp <= end]
+            return [counts for stamp, counts in self.received if start <= stamp <= end]
 
     def mean(self, value, since, count=5):
         maps = self.after(since, count)
@@ -139,6 +140,8 @@ class RosTools(unittest.TestCase):
             if last and last[FLOOR] > 1000:
                 break
             time.sleep(0.2)
+        else:
+            raise AssertionError('the demo pipeline shows no fused floor after 90 s')
         cls.scratch = tempfile.mkdtemp(prefix='ros_tools_')
 
     @classmethod
