@@ -596,6 +596,8 @@ std::string CalibrationParams::validate() const
     why << "noise limits and max_height_change_m must be positive, expected_height_m >= 0; ";
   if (!(max_abs_roll_rad > 0.0) || !(max_angle_disagreement_rad > 0.0))
     why << "roll and angle-disagreement limits must be positive; ";
+  if (!(max_gravity_disagreement_rad > 0.0 && max_gravity_disagreement_rad < kHalfPi))
+    why << "max_gravity_disagreement_rad must be in (0, 90) deg (" << max_gravity_disagreement_rad << " rad); ";
   if (verify_slope_rows < 1 || min_smooth_constant < 1)
     why << "verify_slope_rows and min_smooth_constant must be at least 1 row; ";
   if (!(max_local_slope_disagreement_rad > 0.0) || !(parallel_tolerance_rad > 0.0))
@@ -700,6 +702,18 @@ void FloorCalibrator::reset()
   last_refusal_.clear();
 }
 
+void FloorCalibrator::setGravity(const Eigen::Vector3d& up_optical)
+{
+  has_gravity_ = true;
+  gravity_up_optical_ = up_optical;
+}
+
+void FloorCalibrator::clearGravity()
+{
+  has_gravity_ = false;
+  gravity_up_optical_.setZero();
+}
+
 CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) const
 {
   CalibrationResult result;
@@ -736,6 +750,9 @@ CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) co
     result.plane = fit.plane;
   }
 
+  result.rms_m = rmsToPlane(floor, result.plane);
+  // With gravity, pitch and roll from it: the plane normal to "up" through the fitted floor below the camera.
+  const std::string gravity_refusal = has_gravity_ ? applyGravity(gravity_up_optical_, params_, result) : "";
   result.pitch_rad = pitchFromPlane(result.plane);
   result.roll_rad = rollFromPlane(result.plane);
   result.height_m = result.plane.d;
@@ -743,7 +760,6 @@ CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) co
   result.roi_points = roi_points_.size();
   result.inlier_fraction =
       roi_points_.empty() ? 0.0 : static_cast<double>(floor.size()) / static_cast<double>(roi_points_.size());
-  result.rms_m = rmsToPlane(floor, result.plane);
 
   if (diagnostics)
   {
@@ -764,6 +780,8 @@ CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) co
   else if (!(result.rms_m <= params_.max_rms_m))
     why << "the floor is not flat enough: rms " << result.rms_m * 1000.0 << " mm > " << params_.max_rms_m * 1000.0
         << " mm";
+  else if (!gravity_refusal.empty())
+    why << gravity_refusal;
   else if (result.height_m < params_.min_height_m || result.height_m > params_.max_height_m)
     why << "implausible camera height " << result.height_m << " m (allowed " << params_.min_height_m << ".."
         << params_.max_height_m << " m)";
@@ -794,6 +812,15 @@ CalibrationResult calibrate(const OrganizedCloud& cloud, const CalibrationParams
                             CalibrationDiagnostics* diagnostics)
 {
   FloorCalibrator calibrator(params);
+  calibrator.addFrame(cloud);
+  return calibrator.solve(diagnostics);
+}
+
+CalibrationResult calibrateWithGravity(const OrganizedCloud& cloud, const Eigen::Vector3d& up_optical,
+                                       const CalibrationParams& params, CalibrationDiagnostics* diagnostics)
+{
+  FloorCalibrator calibrator(params);
+  calibrator.setGravity(up_optical);
   calibrator.addFrame(cloud);
   return calibrator.solve(diagnostics);
 }

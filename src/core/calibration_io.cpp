@@ -133,6 +133,22 @@ bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* er
                                                            : optional("angle_estimate_deg", 0.0) * kDegToRad;
     loaded.height_estimate_m = optional("height_estimate_m", 0.0);
     loaded.stamp_s = optional("stamp_s", 0.0);
+    // With gravity (issue 16; files before it have neither key): the angle between the floor fit and gravity.
+    if (root["gravity_angle_rad"] || root["gravity_angle_deg"])
+    {
+      loaded.gravity_used = true;
+      loaded.gravity_angle_rad = root["gravity_angle_rad"] ? optional("gravity_angle_rad", 0.0)
+                                                           : optional("gravity_angle_deg", 0.0) * kDegToRad;
+      const YAML::Node fit = root["floor_fit_plane"];
+      if (fit && fit.IsSequence() && fit.size() == 4)
+      {
+        std::string why;
+        loaded.floor_fit_plane = Plane::fromCoefficients(fit[0].as<double>(), fit[1].as<double>(), fit[2].as<double>(),
+                                                         fit[3].as<double>(), &why);
+        if (!why.empty())
+          throw YAML::Exception(YAML::Mark::null_mark(), "'floor_fit_plane': " + why);
+      }
+    }
     // The noise measured on the floor; files without it keep the Kinect v1 default (DepthNoiseModel).
     const YAML::Node noise = root["noise"];
     if (noise && noise.IsMap())
@@ -192,6 +208,14 @@ bool saveCalibrationYaml(const std::string& path, const CalibrationResult& resul
   out << YAML::Key << "angle_estimate_rad" << YAML::Value << result.angle_estimate_rad;
   out << YAML::Key << "height_estimate_m" << YAML::Value << result.height_estimate_m;
   out << YAML::Key << "stamp_s" << YAML::Value << result.stamp_s;
+  if (result.gravity_used)
+  {
+    out << YAML::Key << "gravity_angle_rad" << YAML::Comment("floor fit vs gravity; the plane is normal to gravity");
+    out << YAML::Value << result.gravity_angle_rad;
+    const Plane& fit = result.floor_fit_plane;
+    out << YAML::Key << "floor_fit_plane" << YAML::Value << YAML::Flow << YAML::BeginSeq << fit.normal.x()
+        << fit.normal.y() << fit.normal.z() << fit.d << YAML::EndSeq;
+  }
   if (result.noise.measured)
   {
     const DepthNoiseModel& noise = result.noise;
@@ -285,6 +309,13 @@ std::string calibrationToJson(const CalibrationResult& result)
   if (result.nearest_floor_m > 0.0)
     out << "  \"nearest_floor_m\": " << number(result.nearest_floor_m)
         << ",\n  \"below_fraction\": " << number(result.below_fraction) << ",\n";
+  if (result.gravity_used)  // the plane is normal to gravity; the floor as fitted, and the angle between them
+  {
+    const Plane& fit = result.floor_fit_plane;
+    out << "  \"gravity_angle_deg\": " << number(result.gravity_angle_rad * kRadToDeg) << ",\n";
+    out << "  \"floor_fit_plane\": [" << number(fit.normal.x()) << ", " << number(fit.normal.y()) << ", "
+        << number(fit.normal.z()) << ", " << number(fit.d) << "],\n";
+  }
   out << "  \"stamp_s\": " << number(result.stamp_s) << "\n";
   out << "}\n";
   return out.str();

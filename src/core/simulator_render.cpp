@@ -150,6 +150,7 @@ void renderFrame(const Scene& scene, const SensorModel& sensor, SimulatedFrame& 
   frame.base_from_camera = scene.base_from_camera;
   frame.world_from_camera = scene.world_from_camera;
   frame.floor_plane = scene.floorPlane();
+  frame.imu_up_optical = imuUpOptical(scene, frame_index);
   frame.depth.width = w;
   frame.depth.height = h;
   frame.depth.depth_scale_m = 0.001;

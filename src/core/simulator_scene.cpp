@@ -555,6 +555,26 @@ void loadOdometry(const YAML::Node& node, OdometryModel& odometry)
     throw SceneError("odometry: " + why);
 }
 
+void loadImu(const YAML::Node& node, ImuModel& imu)
+{
+  Fields f(node, "imu");
+  const std::string mount = f.text("mount", "camera");
+  if (mount == "camera")
+    imu.mount = ImuModel::Mount::kCamera;
+  else if (mount == "base")
+    imu.mount = ImuModel::Mount::kBase;
+  else
+    throw SceneError("imu: 'mount' must be camera or base, not '" + mount + "'");
+  imu.knock_rad = f.vector("knock_deg", 2, false, Eigen::Vector2d::Zero()) * kDegToRad;
+  imu.bias_rad = f.vector("bias_deg", 2, false, Eigen::Vector2d::Zero()) * kDegToRad;
+  imu.noise_rad = f.number("noise_deg", 0.0) * kDegToRad;
+  imu.seed = static_cast<std::uint64_t>(f.integer("seed", static_cast<int>(imu.seed)));
+  f.checkUnused();
+  const std::string why = imu.validate();
+  if (!why.empty())
+    throw SceneError("imu: " + why);
+}
+
 /// An object's `velocity_mps` with `start_s` / `stop_s`, when it has one.
 bool loadMotion(Fields& f, int object, ObjectMotion& motion)
 {
@@ -707,6 +727,8 @@ void loadScene(const YAML::Node& root, Scene& scene)
     loadTruth(root["truth"], scene.truth);
   if (f.has("odometry"))
     loadOdometry(root["odometry"], scene.odometry);
+  if (f.has("imu"))
+    loadImu(root["imu"], scene.imu);
   if (f.has("trajectory"))
   {
     const YAML::Node steps = root["trajectory"];

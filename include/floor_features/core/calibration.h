@@ -115,6 +115,11 @@ struct CalibrationParams
   double max_abs_roll_rad = 0.524;  ///< 30 deg
   double max_angle_disagreement_rad =
       0.087;  ///< step-3 estimate vs. plane fit (5 deg): a tread or a wall wins otherwise
+  /// With gravity (FloorCalibrator::setGravity): the fitted floor normal may be this far from "up" (2 deg). A floor
+  /// built level is within 1:48 (1.2 deg, the ADA's cross slope limit) and a consumer accelerometer at rest within
+  /// about 0.5 deg after its factory calibration; 2 deg holds both and still refuses a 1:20 walkway (2.9 deg) and
+  /// any ramp (from 3 deg): a robot calibrating on a ramp, or an IMU that is moving or not in the camera's frame.
+  double max_gravity_disagreement_rad = 0.03491;
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;
@@ -146,6 +151,13 @@ struct CalibrationResult
   double below_fraction = 0.0;   ///< points of the view below the floor plane
   double nearest_floor_m = 0.0;  ///< nearest floor point seen, horizontally from below the camera [m]
 
+  // With gravity (FloorCalibrator::setGravity): pitch and roll from gravity, the height from the floor. `plane` is
+  // then the plane normal to "up" through the fitted floor's point straight below the camera; rms_m, the noise
+  // model and the inliers stay those of the floor fit (the floor's own flatness).
+  bool gravity_used = false;
+  double gravity_angle_rad = 0.0;  ///< between the fitted floor normal and gravity's "up" (when gravity_used)
+  Plane floor_fit_plane;           ///< the floor plane as fitted without gravity (when gravity_used)
+
   /// optical frame -> base_footprint (yaw 0; no mount offsets).
   Eigen::Isometry3d baseFromCamera(const MountOffsets& offsets = MountOffsets()) const
   {
@@ -172,7 +184,15 @@ public:
   /// Adds one frame. Returns false (and why) when the frame cannot be used (not organized, no ROI points).
   bool addFrame(const OrganizedCloud& cloud, std::string* why = nullptr);
   int frames() const;
+  /// Clears the frames (not the gravity).
   void reset();
+
+  /// Gravity for the solve: "up" as an accelerometer at rest reads it (the reaction to gravity), in the camera's
+  /// optical frame, any scale (a level camera reads (0, -g, 0)). Pitch and roll then come from it, the height
+  /// from the floor, and a floor more than max_gravity_disagreement_rad off it is refused.
+  void setGravity(const Eigen::Vector3d& up_optical);
+  void clearGravity();
+  bool hasGravity() const { return has_gravity_; }
 
   /// The plane through the floor points of all frames added, with quality figures; refuses with a reason.
   CalibrationResult solve(CalibrationDiagnostics* diagnostics = nullptr) const;
@@ -189,11 +209,17 @@ private:
   std::size_t roi_valid_points_ = 0;
   int frames_ = 0;
   std::string last_refusal_;
+  bool has_gravity_ = false;
+  Eigen::Vector3d gravity_up_optical_ = Eigen::Vector3d::Zero();
 };
 
 /// One frame, one calibration.
 CalibrationResult calibrate(const OrganizedCloud& cloud, const CalibrationParams& params = CalibrationParams(),
                             CalibrationDiagnostics* diagnostics = nullptr);
+/// One frame and gravity ("up" in the optical frame, any scale: FloorCalibrator::setGravity), one calibration.
+CalibrationResult calibrateWithGravity(const OrganizedCloud& cloud, const Eigen::Vector3d& up_optical,
+                                       const CalibrationParams& params = CalibrationParams(),
+                                       CalibrationDiagnostics* diagnostics = nullptr);
 
 /// How far a live frame's floor is from a stored calibration.
 struct DriftReport

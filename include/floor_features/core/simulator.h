@@ -277,6 +277,30 @@ struct OdometryModel
   std::string validate() const;
 };
 
+/// The scene's accelerometer (YAML `imu:`, issue 16): it reads "up" (the reaction to gravity) at rest, and gives it
+/// in the camera's optical frame as the calibration takes it (FloorCalibrator::setGravity). On a ramp it reads the
+/// robot's tilt, which the floor under the robot does not show.
+struct ImuModel
+{
+  enum class Mount : std::uint8_t
+  {
+    kCamera,  ///< the depth camera's own accelerometer: it tilts with the camera, knocked or not
+    kBase     ///< on the robot, read in the optical frame through the camera mount as it was measured
+  };
+  Mount mount = Mount::kCamera;
+  /// kBase: the camera's true pitch and roll beyond the measured mount (knocked after it was measured) [rad]: the
+  /// scene's camera pose is the true one, the reading goes through the measured one.
+  Eigen::Vector2d knock_rad = Eigen::Vector2d::Zero();
+  /// A fixed error of the reading: as if the camera were pitched (about the optical x axis) and rolled (about the
+  /// optical axis) this much more [rad].
+  Eigen::Vector2d bias_rad = Eigen::Vector2d::Zero();
+  double noise_rad = 0.0;  ///< per frame: a random tilt of the reading, this standard deviation on each of two axes
+  std::uint64_t seed = 1;  ///< the noise is a pure function of (seed, frame index)
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+};
+
 /// A scene ready to render. Ground = the half-space z <= 0 minus the cuts (holes, drop-offs, stairwells,
 /// descending ramps); solids (boxes, ramps, stairs, cables, barrels, walls) are added on top.
 struct Scene
@@ -297,6 +321,7 @@ struct Scene
   std::vector<TrajectorySegment> trajectory;
   std::vector<ObjectMotion> motions;
   OdometryModel odometry;
+  ImuModel imu;  ///< the accelerometer (YAML `imu:`); by default the camera's own, exact
 
   /// True when the scene changes with time (a trajectory or a moving object).
   bool moves() const { return !trajectory.empty() || !motions.empty(); }
@@ -405,10 +430,17 @@ struct SimulatedFrame
   Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();  ///< exact (skip calibration)
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
   Plane floor_plane;  ///< = Scene::floorPlane()
+  /// "Up" as the scene's IMU reads it at rest, in the optical frame [m/s²]: imuUpOptical(scene, frame_index).
+  Eigen::Vector3d imu_up_optical = Eigen::Vector3d::Zero();
   std::uint64_t frame_index = 0;
 
   std::size_t validCount() const;  ///< pixels with a return
 };
+
+/// "Up" as scene.imu reads it at rest for frame `frame_index`, in the camera's optical frame [m/s², |up| = 9.80665]:
+/// the world's up seen from the true camera (kCamera) or from the robot through the measured mount (kBase), then
+/// its bias and noise. A robot on a ramp reads the ramp's tilt; a level camera with no error reads (0, -g, 0).
+Eigen::Vector3d imuUpOptical(const Scene& scene, std::uint64_t frame_index = 0);
 
 /// Renders a frame with scene.sensor (or `sensor` when given). Deterministic in (seed, frame_index); reuses
 /// the frame's storage.
