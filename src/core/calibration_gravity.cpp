@@ -21,14 +21,12 @@ std::string applyGravity(const Eigen::Vector3d& up_optical, const CalibrationPar
   // the check allows that is the fit's height to 0.06 %, where a plane through the floor points' centroid would
   // move by the centroid's distance times the angle (35 mm at 1 deg, 2 m away).
   const double cos_angle = result.plane.normal.dot(up);
-  constexpr double kCos60Deg = 0.5;
-  if (cos_angle > kCos60Deg)
+  if (result.gravity_angle_rad <= params.max_gravity_disagreement_rad)
   {
     result.plane.normal = up;
     result.plane.d = result.floor_fit_plane.d / cos_angle;
-  }
-  if (result.gravity_angle_rad <= params.max_gravity_disagreement_rad)
     return std::string();
+  }
   std::ostringstream why;
   why << "the floor plane is " << degrees(result.gravity_angle_rad) << " off gravity (allowed "
       << degrees(params.max_gravity_disagreement_rad) << "): ";

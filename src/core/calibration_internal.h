@@ -76,9 +76,8 @@ bool refineFromPlane(const OrganizedCloud& cloud, const Plane& start, const Cali
 FrameResult searchFloor(const OrganizedCloud& cloud, const CalibrationParams& params);
 
 /// Gravity for a result whose plane is the floor fit (calibration_gravity.cpp): records the fit and its angle to
-/// `up_optical` and, when they are within 60 deg, replaces the plane by the one normal to "up" through the fitted
-/// floor straight below the camera. Returns the refusal reason (empty: they agree within
-/// max_gravity_disagreement_rad).
+/// `up_optical`; when they agree within max_gravity_disagreement_rad, replaces the plane by the one normal to "up"
+/// through the fitted floor straight below the camera and returns "", else keeps the fit and returns the refusal.
 std::string applyGravity(const Eigen::Vector3d& up_optical, const CalibrationParams& params, CalibrationResult& result);
 
 }  // namespace calibration_detail

@@ -66,6 +66,7 @@ const Row<Cal> kCalibrationRows[] = {
   { "platform_margin", 0.0, 5.0, field<&Cal::platform_margin_m> },
   { "max_normal_disagreement", 0.005, 0.5, field<&Cal::max_normal_disagreement_rad> },
   { "max_height_change", 0.01, 2.0, field<&Cal::max_height_change_m> },
+  { "max_gravity_disagreement", 0.001, 0.5, field<&Cal::max_gravity_disagreement_rad> },
 };
 // ... and those the nodelet uses itself (no core field).
 const char* const kCalibrationNodeletOnly[] = { "frames", "drift_warn_angle", "drift_warn_height" };

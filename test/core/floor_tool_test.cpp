@@ -382,6 +382,59 @@ TEST_F(FloorToolTest, ParamsRefusedWithAMessage)
 
 // fuse: a drive written as SEQUENCE.csv + depth PNGs gives, cell for cell, the map FloorClassifier + FloorMap
 // build from the same frames in order; the map is in odom, at the last pose.
+// --gravity (issue 16): a simulated level floor with its IMU is accepted with gravity_angle_deg ~ 0, the robot on a
+// ramp refused; the real stairs frame with its IMU's pitch and roll is refused for its 2.6 deg (see
+// calibration_gravity_test) and accepted when the limit is raised.
+TEST_F(FloorToolTest, CalibrateWithGravity)
+{
+  const std::string sim_intrinsics = "--intrinsics 525,525,319.5,239.5";
+  for (const char* name : { "level_floor", "fig62_on_ramp_looking_up" })
+  {
+    Scene scene;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/" + std::string(name) + ".yaml", scene, &error))
+        << error;
+    SimulatedFrame frame;
+    renderFrame(scene, frame);
+    const fs::path png = dir_ / (std::string(name) + ".png");
+    ASSERT_TRUE(writeDepthPng16(png.string(), frame.depth, &error)) << error;
+    char gravity[96];
+    std::snprintf(gravity, sizeof(gravity), "--gravity %.9g,%.9g,%.9g", frame.imu_up_optical.x(),
+                  frame.imu_up_optical.y(), frame.imu_up_optical.z());
+    const ToolRun r = run("calibrate " + png.string() + " " + sim_intrinsics + " " + gravity);
+    const double angle_deg = jsonNumber(r.out, "gravity_angle_deg");
+    if (std::string(name) == "level_floor")
+    {
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_LT(angle_deg, 0.2) << r.out;
+      EXPECT_EQ(jsonArray(r.out, "floor_fit_plane").size(), 4u) << r.out;
+    }
+    else
+    {
+      EXPECT_EQ(r.exit_code, 1) << r.out;
+      EXPECT_NEAR(angle_deg, 6.0, 0.5) << r.out;
+      EXPECT_NE(r.err.find("off gravity"), std::string::npos) << r.err;
+    }
+  }
+  const std::string stairs = FLOOR_FEATURES_TEST_DATA_DIR "/real/stairperc_0001_depth.png --intrinsics 365,365,256,212";
+  // The IMU's pitch 26.96 deg and roll 0.12 deg as "up" in the optical frame (planeFromPose's normal).
+  const Eigen::Vector3d up = planeFromPose(1.0, 26.96 * M_PI / 180.0, 0.12 * M_PI / 180.0).normal;
+  char gravity[96];
+  std::snprintf(gravity, sizeof(gravity), "--gravity %.9g,%.9g,%.9g", up.x(), up.y(), up.z());
+  const ToolRun refused = run("calibrate " + stairs + " " + gravity);
+  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_GT(jsonNumber(refused.out, "gravity_angle_deg"), 2.0) << refused.out;
+  EXPECT_NE(refused.err.find("not level"), std::string::npos) << refused.err;
+  const ToolRun trusted = run("calibrate " + stairs + " " + gravity + " --set max_gravity_disagreement=0.087");
+  EXPECT_EQ(trusted.exit_code, 0) << trusted.err;
+  EXPECT_NEAR(jsonNumber(trusted.out, "pitch_deg"), 26.96, 1e-4) << trusted.out;
+  const ToolRun without = run("calibrate " + stairs);
+  EXPECT_EQ(without.exit_code, 0) << without.err;
+  EXPECT_TRUE(std::isnan(jsonNumber(without.out, "gravity_angle_deg"))) << without.out;
+  for (const char* bad : { "--gravity 0,0,0", "--gravity 1,2", "--gravity a,b,c" })
+    EXPECT_EQ(run("calibrate " + stairs + " " + bad).exit_code, 2) << bad;
+}
+
 TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
 {
   Scene scene;

@@ -91,7 +91,7 @@ void expectTableMatchesCfg(ParamNode node, const std::string& file, int expected
 
 TEST(ParamTable, EveryCfgParameterIsInTheTableWithItsTypeRangeAndDefault)
 {
-  expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 20);
+  expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 21);
   expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 34);
   expectTableMatchesCfg<FloorMapParams>(ParamNode::kMapper, "Mapper.cfg", 24);
 }

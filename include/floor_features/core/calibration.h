@@ -152,8 +152,8 @@ struct CalibrationResult
   double nearest_floor_m = 0.0;  ///< nearest floor point seen, horizontally from below the camera [m]
 
   // With gravity (FloorCalibrator::setGravity): pitch and roll from gravity, the height from the floor. `plane` is
-  // then the plane normal to "up" through the fitted floor's point straight below the camera; rms_m, the noise
-  // model and the inliers stay those of the floor fit (the floor's own flatness).
+  // then the plane normal to "up" through the fitted floor's point straight below the camera (refused: the fit);
+  // rms_m, the noise model and the inliers stay those of the floor fit (the floor's own flatness).
   bool gravity_used = false;
   double gravity_angle_rad = 0.0;  ///< between the fitted floor normal and gravity's "up" (when gravity_used)
   Plane floor_fit_plane;           ///< the floor plane as fitted without gravity (when gravity_used)

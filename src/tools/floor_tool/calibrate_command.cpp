@@ -29,6 +29,9 @@ std::vector<OptionSpec> calibrateOptions()
     { "--fullest-bin", false, "",
       "pick the floor as the thesis does (appendix B, fullest height bin) instead of the nearest surface" },
     { "--table4", false, "", "print the thesis's Table 4 (rms of data sets 1, 2 against planes 1, 2, 3) to stdout" },
+    { "--gravity", true, "X,Y,Z",
+      "'up' as an accelerometer at rest reads it, in the optical frame, any scale: pitch and roll from it, the "
+      "height from the floor; refused when the floor is more than max_gravity_disagreement off it" },
   };
   for (const OptionSpec& spec : inputOptionSpecs())
     specs.push_back(spec);
@@ -43,13 +46,16 @@ void printHelp(std::FILE* out)
       out,
       "usage: floor_tool calibrate INPUT [INPUT...] [--json OUT] [--yaml OUT] [--intrinsics FX,FY,CX,CY] "
       "[--depth-scale M]\n"
-      "       [--params FILE.yaml] [--set NAME=VALUE ...]\n\n"
+      "       [--gravity X,Y,Z] [--params FILE.yaml] [--set NAME=VALUE ...]\n\n"
       "Finds the floor (thesis appendix B, refined) in INPUT: an organized .pcd in the optical frame, or a\n"
       "16-bit depth .png/.tif/.tiff with --intrinsics. Several INPUTs of one camera pose are accumulated.\n"
       "Writes JSON with plane [a,b,c,d] (n.p + d = 0, n toward the camera, d = height), pitch_deg, roll_deg,\n"
       "height_m, rms_mm, inlier_fraction (and params: those changed from the defaults). Exit 1 with the reason\n"
       "on stderr when the calibration is refused. --params and --set take floor_calibration's parameters by their\n"
-      "ROS names and units (cfg/Calibration.cfg), e.g. --set max_rms=0.01.\n\n"
+      "ROS names and units (cfg/Calibration.cfg), e.g. --set max_rms=0.01.\n"
+      "With --gravity (e.g. 0,-9.8,0 for a level camera), pitch and roll come from gravity and the JSON adds\n"
+      "gravity_angle_deg (the fitted floor vs gravity) and floor_fit_plane; beyond max_gravity_disagreement\n"
+      "(2 deg) it refuses: the floor is not level (a ramp?) or the IMU is not at rest or not in this frame.\n\n"
       "options:\n%s",
       optionsHelp(calibrateOptions()).c_str());
 }
@@ -115,6 +121,16 @@ int runCalibrate(const std::vector<std::string>& args)
   const std::vector<ParamChange> changes = changedParams(params);
   reportChangedParams("calibrate", changes);
   FloorCalibrator calibrator(params);
+  if (parsed.has("--gravity"))
+  {
+    Eigen::Vector3d up_optical;
+    if (!parseGravity(parsed.value("--gravity"), up_optical, &error))
+    {
+      std::fprintf(stderr, "floor_tool calibrate: %s\n", error.c_str());
+      return kExitUsage;
+    }
+    calibrator.setGravity(up_optical);
+  }
   for (const std::string& path : parsed.positional)
   {
     ToolInput input;
@@ -165,7 +181,8 @@ int runCalibrate(const std::vector<std::string>& args)
 }
 
 const bool registered = registerCommand(
-    { "calibrate", "INPUT [INPUT...] [--json OUT] [--intrinsics ...] [--depth-scale M] [--params F] [--set N=V]",
+    { "calibrate",
+      "INPUT [INPUT...] [--json OUT] [--intrinsics ...] [--depth-scale M] [--gravity X,Y,Z] [--params F] [--set N=V]",
       "floor plane, pitch, roll and height of the camera (thesis appendix B)", runCalibrate });
 
 }  // namespace

@@ -179,6 +179,45 @@ std::vector<OptionSpec> inputOptionSpecs()
            { "--depth-scale", true, "M", "depth-image INPUT: metres per depth unit (default 0.001)" } };
 }
 
+bool parseNumberList(const std::string& option, const std::string& text, std::vector<double>& numbers,
+                     std::string* error)
+{
+  numbers.clear();
+  std::stringstream stream(text);
+  std::string item;
+  while (std::getline(stream, item, ','))
+  {
+    double value = 0.0;
+    if (!parseDouble(item, value))
+    {
+      setError(error, option + ": '" + item + "' is not a number");
+      return false;
+    }
+    numbers.push_back(value);
+  }
+  return true;
+}
+
+bool parseGravity(const std::string& text, Eigen::Vector3d& up_optical, std::string* error)
+{
+  std::vector<double> numbers;
+  if (!parseNumberList("--gravity", text, numbers, error))
+    return false;
+  if (numbers.size() != 3)
+  {
+    setError(error,
+             "--gravity needs X,Y,Z: 'up' as an accelerometer at rest reads it, optical frame (got '" + text + "')");
+    return false;
+  }
+  up_optical = Eigen::Vector3d(numbers[0], numbers[1], numbers[2]);
+  if (!up_optical.allFinite() || !(up_optical.norm() > 0.0))
+  {
+    setError(error, "--gravity: the vector must be finite and not zero (got '" + text + "')");
+    return false;
+  }
+  return true;
+}
+
 bool parseIntrinsics(const std::string& text, CameraIntrinsics& intrinsics, std::string* error)
 {
   if (lowerExtension(text) == "xml")
@@ -204,18 +243,8 @@ bool parseIntrinsics(const std::string& text, CameraIntrinsics& intrinsics, std:
     return false;
   }
   std::vector<double> numbers;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ','))
-  {
-    double value = 0.0;
-    if (!parseDouble(item, value))
-    {
-      setError(error, "--intrinsics: '" + item + "' is not a number");
-      return false;
-    }
-    numbers.push_back(value);
-  }
+  if (!parseNumberList("--intrinsics", text, numbers, error))
+    return false;
   if (numbers.size() != 4)
   {
     setError(error, "--intrinsics needs fx,fy,cx,cy [px] (got '" + text + "')");

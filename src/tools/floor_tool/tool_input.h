@@ -4,6 +4,8 @@
 
 #include "floor_features/core/types.h"
 
+#include <Eigen/Core>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -49,6 +51,13 @@ std::vector<OptionSpec> inputOptionSpecs();
 
 /// "fx,fy,cx,cy" [px], or a path to a PCL-grabber style intrinsics .xml (<depth><focal_length_x>...).
 bool parseIntrinsics(const std::string& text, CameraIntrinsics& intrinsics, std::string* error);
+
+/// Comma-separated numbers of `option` ("1,2.5,3"). False and why when one is not a number.
+bool parseNumberList(const std::string& option, const std::string& text, std::vector<double>& numbers,
+                     std::string* error);
+
+/// --gravity X,Y,Z: "up" as an accelerometer at rest reads it, in the optical frame, any scale (not zero).
+bool parseGravity(const std::string& text, Eigen::Vector3d& up_optical, std::string* error);
 
 /// A loaded INPUT.
 struct ToolInput
