@@ -4,6 +4,7 @@
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/core/io.h"
 #include "floor_features/core/simulator.h"
+#include "support/real_frames.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -329,18 +330,7 @@ ImuEuler readStairsImu()
 
 OrganizedCloud stairsDepthCloud(double f_px, double cx_px, double cy_px)
 {
-  DepthImage16 depth;
-  std::string error;
-  EXPECT_TRUE(readDepthImage(kReal + "stairperc_0001_depth.png", depth, &error)) << error;
-  CameraIntrinsics k;
-  k.fx = k.fy = f_px;
-  k.cx = cx_px;
-  k.cy = cy_px;
-  k.width = depth.width;
-  k.height = depth.height;
-  OrganizedCloud cloud;
-  depthToCloud(depth.view(), k, cloud);
-  return cloud;
+  return test::depthFileCloud(kReal + "stairperc_0001_depth.png", f_px, f_px, cx_px, cy_px);
 }
 
 // The raw 512x424 depth (unregistered, camera frame; intrinsics not shipped, typical Kinect v2 ones assumed) with

@@ -2,6 +2,7 @@
 // reference planes, on the stairs frame against its IMU, and its refusals.
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/io.h"
+#include "support/real_frames.h"
 #include "support/synthetic_floor.h"
 
 #include <gtest/gtest.h>
@@ -253,19 +254,7 @@ OrganizedCloud loadPcd(const std::string& name)
 
 OrganizedCloud loadDepth(const std::string& name, double fx, double fy, double cx, double cy)
 {
-  DepthImage16 depth;
-  std::string error;
-  EXPECT_TRUE(readDepthImage(kReal + name, depth, &error)) << error;
-  CameraIntrinsics k;
-  k.fx = fx;
-  k.fy = fy;
-  k.cx = cx;
-  k.cy = cy;
-  k.width = depth.width;
-  k.height = depth.height;
-  OrganizedCloud cloud;
-  depthToCloud(depth.view(), k, cloud);
-  return cloud;
+  return test::depthFileCloud(kReal + name, fx, fy, cx, cy);
 }
 
 void expectReference(const OrganizedCloud& cloud, const Reference& reference, const std::string& what)
