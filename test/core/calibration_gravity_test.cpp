@@ -238,6 +238,34 @@ TEST(CalibrationGravityTest, NoiseAndBiasWithinTheLimitAreAcceptedBeyondRefused)
   EXPECT_TRUE(calibrateWithGravity(frame.cloud, frame.imu_up_optical, loose).ok);
 }
 
+// The simulated mounts (test/scenes/sensors: D415 0.5 m up at 6 deg, ToF 0.3 m up and level, D435 0.8 m up at
+// 5 deg behind boxes) with an exact IMU: the calibration's error against the truth with and without gravity. With
+// gravity pitch and roll are exact, the height is the fit's below the camera; the floor must agree with gravity.
+TEST(CalibrationGravityTest, SimulatedMountsWithAndWithoutGravity)
+{
+  for (const char* name : { "sensors/low_mount_level_floor.yaml", "sensors/horizontal_mount_tof.yaml",
+                            "sensors/cluttered_boxes_front.yaml", "level_floor.yaml" })
+  {
+    const Scene scene = loadScene(name);
+    const SimulatedFrame frame = render(scene);
+    const CalibrationResult without = calibrate(frame.cloud);
+    const CalibrationResult with = calibrateWithGravity(frame.cloud, frame.imu_up_optical);
+    ASSERT_TRUE(without.ok) << name << ": " << without.reason;
+    ASSERT_TRUE(with.ok) << name << ": " << with.reason;
+    const Plane truth = scene.floorPlane();
+    const double without_deg = angleDeg(without.plane.normal, truth.normal);
+    const double with_deg = angleDeg(with.plane.normal, truth.normal);
+    std::printf(
+        "[ figures  ] %s: normal error %.3f deg without gravity, %.3f with; height error %.1f / %.1f mm; "
+        "fit %.3f deg off gravity\n",
+        name, without_deg, with_deg, (without.height_m - truth.d) * 1000.0, (with.height_m - truth.d) * 1000.0,
+        with.gravity_angle_rad / kDeg);
+    EXPECT_LT(with_deg, 1e-6) << name;
+    EXPECT_NEAR(with.gravity_angle_rad / kDeg, without_deg, 1e-6) << name;  // exact IMU: the angle is the fit's error
+    EXPECT_LE(std::fabs(with.height_m - truth.d), std::fabs(without.height_m - truth.d) + 0.001) << name;
+  }
+}
+
 TEST(CalibrationGravityTest, DownOrZeroGravityIsRefusedWithAHint)
 {
   const SimulatedFrame frame = render(loadScene("level_floor.yaml"));
