@@ -554,10 +554,10 @@ TEST(SimulatorTest, BadScenesAreRefusedWithAReason)
 
 TEST(SimulatorTest, EveryLibrarySceneLoadsRendersAndShowsItsClasses)
 {
-  // test/scenes (Kinect v1, also scored by classification_scenes_test) and test/scenes/sensors (other sensors
-  // and mounts, which the classifier is not tuned for yet).
+  // test/scenes (Kinect v1, also scored by classification_scenes_test), test/scenes/sensors (other sensors
+  // and mounts, which the classifier is not tuned for yet) and test/scenes/imu (the calibration with gravity).
   std::vector<std::string> files;
-  for (const std::string folder : { "/test/scenes", "/test/scenes/sensors" })
+  for (const std::string folder : { "/test/scenes", "/test/scenes/sensors", "/test/scenes/imu" })
   {
     const std::string dir = std::string(FLOOR_FEATURES_SOURCE_DIR) + folder;
     if (DIR* d = opendir(dir.c_str()))
