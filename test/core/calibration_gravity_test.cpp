@@ -65,6 +65,26 @@ TEST(SimulatedImuTest, ReadsTheCamerasUpAndTheRobotsTiltOnARamp)
   }
 }
 
+TEST(SimulatedImuTest, ADriveReadsTheRobotsTiltAtEachFrame)
+{
+  // Fig. 62 driven uphill at 0.5 m/s: on the ramp at t = 0 (6 deg), on the landing at the top from x = 1.2 m.
+  Scene scene = loadScene("fig62_on_ramp_looking_up.yaml");
+  TrajectorySegment drive;
+  drive.kind = TrajectorySegment::Kind::kDrive;
+  drive.speed_mps = 0.5;
+  drive.duration_s = 4.0;
+  scene.trajectory.push_back(drive);
+  for (const double t_s : { 0.0, 4.0 })
+  {
+    Scene at;
+    std::string error;
+    ASSERT_TRUE(sceneAt(scene, t_s, at, &error)) << error;
+    const double tilt_deg = angleDeg(imuUpOptical(at), at.floorPlane().normal);
+    EXPECT_NEAR(tilt_deg, t_s == 0.0 ? 6.0 : 0.0, 0.01) << "t = " << t_s << " s";
+    EXPECT_LT(angleDeg(imuUpOptical(at), at.worldFloorPlane().normal), 1e-6);
+  }
+}
+
 TEST(SimulatedImuTest, BiasTiltsTheReadingAsAPitchAndRoll)
 {
   Scene scene = loadScene("level_floor.yaml");
