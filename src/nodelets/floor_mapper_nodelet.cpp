@@ -77,11 +77,12 @@ private:
     pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
     pnh.param("tf_timeout", tf_timeout_s_, 0.05);
     std::vector<std::string> grids;
-    if (!pnh.getParam("grids", grids) || grids.empty())
+    pnh.param("grids", grids, std::vector<std::string> { "floor_classifier/grid_map" });
+    if (grids.empty())
       grids = { "floor_classifier/grid_map" };
     // Where each camera stands on the robot, for occlusion: the optical frame of each grid's camera (optional,
     // parallel to ~grids); without it the camera's foot is base_footprint's origin (DESIGN.md, Frames).
-    pnh.getParam("camera_frames", camera_frames_);
+    pnh.param("camera_frames", camera_frames_, std::vector<std::string>());
     camera_frames_.resize(grids.size());
 
     tf_buffer_.reset(new tf2_ros::Buffer);

@@ -74,7 +74,8 @@ std::set<std::string> privateParameters(const std::string& source, const std::st
   return names;
 }
 
-const char* const kNodelets[] = { "openni2_camera", "floor_calibration", "floor_classifier", "scene_player" };
+const char* const kNodelets[] = { "openni2_camera", "floor_calibration", "floor_classifier", "floor_mapper",
+                                  "scene_player" };
 }  // namespace
 
 TEST(Readme, ListsEveryNodelet)
@@ -85,7 +86,7 @@ TEST(Readme, ListsEveryNodelet)
   int count = 0;
   for (std::sregex_iterator it(xml.begin(), xml.end(), name), end; it != end; ++it, ++count)
     EXPECT_NE(readme.find("| `" + (*it)[1].str() + "` |"), std::string::npos) << (*it)[1].str();
-  EXPECT_EQ(count, 4);
+  EXPECT_EQ(count, 5);
 }
 
 TEST(Readme, PrivateParametersMatchTheNodelets)
@@ -121,6 +122,8 @@ TEST(Readme, ReconfigureParametersAndDefaultsMatchTheCfg)
   Table in_cfg = cfgDefaults(readFile("cfg/Calibration.cfg"), "floor_calibration");
   const Table classifier = cfgDefaults(readFile("cfg/Classifier.cfg"), "floor_classifier");
   in_cfg.insert(classifier.begin(), classifier.end());
+  const Table mapper = cfgDefaults(readFile("cfg/Mapper.cfg"), "floor_mapper");
+  in_cfg.insert(mapper.begin(), mapper.end());
   ASSERT_GT(in_cfg.size(), 10u);
   for (const auto& param : in_cfg)
   {
@@ -131,7 +134,11 @@ TEST(Readme, ReconfigureParametersAndDefaultsMatchTheCfg)
       continue;
     }
     const std::string& cfg_default = param.second;
-    if (cfg_default == "True" || cfg_default == "False")
+    if (cfg_default.size() >= 2 && cfg_default.front() == '"')
+    {
+      EXPECT_EQ(row->second, cfg_default.substr(1, cfg_default.size() - 2)) << param.first;  // a str_t
+    }
+    else if (cfg_default == "True" || cfg_default == "False")
     {
       EXPECT_EQ(row->second, cfg_default == "True" ? "true" : "false") << param.first;
     }
