@@ -24,7 +24,7 @@ find_package(TIFF REQUIRED)
 find_package(Threads REQUIRED)
 
 # The ROS-free core, compiled again with the fuzz flags.
-file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${FLOOR_FEATURES_ROOT}/src/core/*.cpp)
+file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${FLOOR_FEATURES_ROOT}/src/core/*.cpp ${FLOOR_FEATURES_ROOT}/src/core/classifier/*.cpp)
 add_library(fuzz_core STATIC ${FUZZ_CORE_SOURCES})
 target_include_directories(fuzz_core PUBLIC ${FLOOR_FEATURES_ROOT}/include)
 target_include_directories(fuzz_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})

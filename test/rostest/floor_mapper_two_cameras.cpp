@@ -76,8 +76,10 @@ TEST_F(TwoCamerasTest, FrontAndRearGridsBuildOneMap)
   ASSERT_TRUE(waitFor([&] { return anyIn(-1.84, -1.76, 0.15, 0.45, FloorClass::kObstacle); }, 30.0))
       << "the rear camera's box is not in the map";
   // Floor ahead of and behind the robot, each seen by one camera only.
-  EXPECT_EQ(classAt(1.2, -0.5), FloorClass::kFloor);
-  EXPECT_EQ(classAt(-1.2, -0.5), FloorClass::kFloor);
+  EXPECT_TRUE(waitFor([&] { return classAt(1.2, -0.5) == FloorClass::kFloor; }, 10.0))
+      << "ahead: class " << static_cast<int>(classAt(1.2, -0.5));
+  EXPECT_TRUE(waitFor([&] { return classAt(-1.2, -0.5) == FloorClass::kFloor; }, 10.0))
+      << "behind: class " << static_cast<int>(classAt(-1.2, -0.5));
   // The box behind stands left of the robot's axis (y 0.1..0.5): nothing at its mirror image on the right.
   EXPECT_FALSE(anyIn(-1.84, -1.76, -0.45, -0.15, FloorClass::kObstacle)) << "the rear box mirrored?";
   std::lock_guard<std::mutex> lock(mutex_);

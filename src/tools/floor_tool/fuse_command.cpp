@@ -191,7 +191,7 @@ int runFuse(const std::vector<std::string>& args)
     }
     if (!snapshots.empty())
     {
-      char name[32];
+      char name[48];  // room for any size_t
       std::snprintf(name, sizeof(name), "/frame_%04zu.yaml", i);
       map.snapshot(row.stamp_s, fused);
       if (!writeClassMap(snapshots + name, fused.classes, fused.geometry, "odom", &error))
