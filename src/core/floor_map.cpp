@@ -155,12 +155,15 @@ void FloorMap::clear()
   has_pose_ = false;
 }
 
-int FloorMap::slotOf(long gx, long gy) const
+long FloorMap::wrap(long g) const
 {
   const long n = side_;
-  const long sx = ((gx % n) + n) % n;
-  const long sy = ((gy % n) + n) % n;
-  return static_cast<int>(sx * n + sy);
+  return ((g % n) + n) % n;
+}
+
+int FloorMap::slotOf(long gx, long gy) const
+{
+  return static_cast<int>(wrap(gx) * side_ + wrap(gy));
 }
 
 std::string FloorMap::checkOdometry(const Pose2D& pose, double stamp_s) const
@@ -199,14 +202,14 @@ void FloorMap::moveTo(const Pose2D& pose)
     const long x_end = shift_x > 0 ? new_gx + n : origin_gx_;
     for (long gx = x_begin; gx < x_end; ++gx)
     {
-      const long sx = ((gx % n) + n) % n;
+      const long sx = wrap(gx);
       std::fill(cells_.begin() + sx * n, cells_.begin() + (sx + 1) * n, Cell());
     }
     const long y_begin = shift_y > 0 ? origin_gy_ + n : new_gy;
     const long y_end = shift_y > 0 ? new_gy + n : origin_gy_;
     for (long gy = y_begin; gy < y_end; ++gy)
     {
-      const long sy = ((gy % n) + n) % n;
+      const long sy = wrap(gy);
       for (long sx = 0; sx < n; ++sx)
         cells_[static_cast<std::size_t>(sx * n + sy)] = Cell();
     }
@@ -451,8 +454,8 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
     double from_left = (left_y - by) * inv_grid_res;
     const double bx_step = s * res, by_step = c * res;
     const double top_step = -s * step_ratio, left_step = -c * step_ratio;
-    Cell* const slot_row = cells_.data() + (((gx % n) + n) % n) * n;
-    long slot_y = ((gy_begin % n) + n) % n;
+    Cell* const slot_row = cells_.data() + wrap(gx) * n;
+    long slot_y = wrap(gy_begin);
     for (long gy = gy_begin; gy < gy_end; ++gy, bx += bx_step, by += by_step, from_top += top_step,
               from_left += left_step, slot_y = slot_y + 1 == n ? 0 : slot_y + 1)
     {

@@ -171,6 +171,7 @@ private:
     float last_seen_s = -1.0f;  // since epoch_s_; < 0: never seen
     std::uint8_t hazard = 0;
   };
+  long wrap(long g) const;  // an odom grid index's slot along one side, 0..side_-1
   int slotOf(long gx, long gy) const;
   void moveTo(const Pose2D& pose);
   void observe(Cell& cell, FloorClass c, float weight, float elevation_m, float sigma_m, bool in_footprint,
