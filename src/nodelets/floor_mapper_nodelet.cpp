@@ -205,7 +205,6 @@ private:
       ++grids_fused_;
       last_fuse_ms_ = result.fuse_ms;
       last_fused_wall_ = ros::WallTime::now();
-      last_stamp_ = std::max(last_stamp_, msg->info.header.stamp);
       if (result.cleared)
       {
         ++clears_;
@@ -406,7 +405,6 @@ private:
   bool waiting_for_odometry_ = false;
   unsigned long grids_received_ = 0, grids_fused_ = 0, grids_refused_ = 0, fused_at_last_diagnosis_ = 0, clears_ = 0;
   double last_fuse_ms_ = 0.0;
-  ros::Time last_stamp_;
   ros::WallTime last_fused_wall_, last_publish_wall_;
   std::uintptr_t last_input_address_ = 0;
   std::vector<double> latencies_ms_;
