@@ -2,6 +2,7 @@
 #include "floor_features/GridMap.h"
 #include "floor_features/core/types.h"
 
+#include "support/rostest_main.h"
 #include "support/wait_for.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -241,12 +242,5 @@ TEST_F(FloorMapperTest, MapInOdomRemembersClearsAndHolds)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "rostest_floor_mapper");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
+  return floor_features::test::runRostestNode(argc, argv, "rostest_floor_mapper");
 }

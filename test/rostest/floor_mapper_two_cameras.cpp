@@ -3,6 +3,7 @@
 #include "floor_features/GridMap.h"
 #include "floor_features/core/types.h"
 
+#include "support/rostest_main.h"
 #include "support/wait_for.h"
 
 #include <gtest/gtest.h>
@@ -91,12 +92,5 @@ TEST_F(TwoCamerasTest, FrontAndRearGridsBuildOneMap)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "rostest_floor_mapper_two_cameras");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
+  return floor_features::test::runRostestNode(argc, argv, "rostest_floor_mapper_two_cameras");
 }

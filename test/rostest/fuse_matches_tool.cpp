@@ -3,6 +3,7 @@
 #include "floor_features/core/class_map.h"
 #include "floor_features/core/io.h"
 
+#include "support/rostest_main.h"
 #include "support/wait_for.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -160,12 +161,5 @@ TEST_F(FuseMatchesToolTest, MapperAndToolMakeTheSameMapOfADrive)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "rostest_fuse_matches_tool");
-  ros::AsyncSpinner spinner(3);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
+  return floor_features::test::runRostestNode(argc, argv, "rostest_fuse_matches_tool", 3);
 }

@@ -2,6 +2,7 @@
 #include "floor_features/FloorPlane.h"
 #include "floor_features/GridMap.h"
 
+#include "support/rostest_main.h"
 #include "support/wait_for.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
@@ -78,12 +79,5 @@ TEST(MeasuredNoise, TheClassifierUsesTheNoiseTheCalibrationMeasured)
 
 int main(int argc, char** argv)
 {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "rostest_measured_noise");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int result = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return result;
+  return floor_features::test::runRostestNode(argc, argv, "rostest_measured_noise");
 }
