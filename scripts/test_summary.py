@@ -26,6 +26,8 @@ import xml.etree.ElementTree as ET
 
 RUN_TESTS_PY = 'run_tests.py'
 GTEST_OUTPUT = '--gtest_output=xml:'
+# How much of a failure's message the summary prints.
+MESSAGE_CHARS = 400
 
 
 class Tally:
@@ -52,8 +54,16 @@ def problem(case):
     for tag in ('failure', 'error'):
         element = case.find(tag)
         if element is not None:
-            detail = element.get('type') or element.get('message') or ''
-            return '%s %s' % (tag, detail.splitlines()[0] if detail else '')
+            kind = element.get('type') or ''
+            # What went wrong, for a log that shows only the summary (CI): the message, else the element's text
+            # (rostest puts its own there, e.g. "test [x] did not generate test results").
+            message = (element.get('message') or element.text or '').strip()
+            if message == kind:
+                message = ''
+            message = ' '.join(message.split())
+            if len(message) > MESSAGE_CHARS:
+                message = message[:MESSAGE_CHARS] + '...'
+            return ' '.join(part for part in (tag, kind, message and '- ' + message) if part)
     return None
 
 

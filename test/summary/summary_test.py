@@ -11,6 +11,7 @@ case, laid over pass/:
   missing_placeholder  the same, with catkin's failing MISSING- placeholder (counted once)
   missing_fuzz         a fuzz target without a result
   failure              a gtest case that failed
+  rostest_no_results   a rostest whose node wrote no results (rostest's AssertionError and its message)
 
 Run by catkin's run_tests (pyunit-summary_test.xml, counted by the summary), or by hand:
   python3 test/summary/summary_test.py [-v]
@@ -67,6 +68,12 @@ class Summary(unittest.TestCase):
     def test_rostest_timeout_after_passing_results(self):
         # The node's two passing cases count; the rostest case's time-out fails.
         self.assert_fails('rostest_timeout', PASSED, r'testsoak .*RLTestTimeoutException')
+
+    def test_rostest_failure_says_why(self):
+        # A log that shows only the summary (CI) still tells what rostest saw: its message, on one line.
+        self.assert_fails('rostest_no_results', PASSED,
+                          r'testsoak \(rostest-test_rostest_soak\.xml: failure AssertionError - test \[soak\] did '
+                          r'not generate test results File ')
 
     def test_ctest_notrun(self):
         self.assert_fails('notrun', PASSED, r'\[asan\+ubsan\] pose_test: ctest could not run it '
