@@ -1,10 +1,14 @@
 // floor_features/floor_calibration: finds the floor in depth frames (thesis appendix B, hardened in the core),
 // publishes base_footprint -> camera as a tf2 static transform, ~plane, and diagnostics. Runs whether or not
 // anyone listens: calibration is asked for (~calibrate) or runs at start-up when no saved one exists.
+// With an IMU on `imu` (issue 16): pitch and roll from gravity when the robot is at rest during the calibration's
+// frames, and a knocked camera (the live floor moved while gravity says the robot did not tilt) is a fault on
+// ~plane, which turns the classifier's cells unknown until the camera is recalibrated.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
@@ -44,6 +48,16 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // base_footprint -> optical frame before it arrives would give the optical frame two parents, and a static
 // transform cannot be taken back. So without a known parent, wait this long after start-up before assuming none.
 constexpr double kParentFrameWaitS = 1.5;
+// With an IMU, the live floor is compared with the calibration this often [s], and a knock must be seen this many
+// times in a row: a knocked camera is found within kKnockCheckS * kKnockConfirmations + a frame (0.5 s, the
+// issue's 1 s with room), and a jolt over a sill (one check) is not a knock.
+constexpr double kKnockCheckS = 0.2;
+constexpr int kKnockConfirmations = 2;
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  return std::acos(std::max(-1.0, std::min(1.0, a.normalized().dot(b.normalized()))));
+}
 
 std::string describe(const CalibrationResult& r)
 {
@@ -81,6 +95,7 @@ public:
     }
     done_.notify_all();
     diagnostics_timer_.stop();
+    imu_.shutdown();
     calibrate_service_.shutdown();
     if (service_spinner_)
       service_spinner_->stop();  // joins the service thread, released above
@@ -110,6 +125,8 @@ private:
     pnh.param("camera_yaw", offsets_.camera_yaw_rad, 0.0);
     pnh.param("drift_check_period", drift_check_period_s_, 5.0);
     pnh.param("calibration_timeout", calibration_timeout_s_, 15.0);
+    pnh.param("auto_recalibrate", auto_recalibrate_, false);
+    pnh.param("save_calibration", save_calibration_, true);
     if (input_ != "depth" && input_ != "cloud")
     {
       NODELET_ERROR("~input must be 'depth' or 'cloud', not '%s'; using 'depth'", input_.c_str());
@@ -120,6 +137,10 @@ private:
     tf_buffer_.reset(new tf2_ros::Buffer);
     tf_listener_.reset(new tf2_ros::TransformListener(*tf_buffer_, nh));
     plane_pub_ = pnh.advertise<FloorPlane>("plane", 1, true);
+    GravityEstimatorParams imu_params;
+    pnh.param("imu_timeout", imu_params.imu_timeout_s, imu_params.imu_timeout_s);
+    pnh.param("imu_rest_window", imu_params.rest_window_s, imu_params.rest_window_s);
+    imu_.start(nh, imu_params, tf_buffer_.get());
 
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor calibration");
@@ -249,8 +270,10 @@ private:
     last_input_error_.clear();
     if (camera_frame_.empty())
       camera_frame_ = header.frame_id;
+    imu_.setCameraFrame(camera_frame_);
     if (calibrated_ && !transform_published_)
       publishLocked();
+    const ImuInput::State imu = imu_.state(header.stamp);
     if (state_ == State::kCollecting)
     {
       std::string why;
@@ -260,16 +283,97 @@ private:
           NODELET_WARN("frame not usable for calibration: %s", why.c_str());
         ++frames_rejected_;
       }
+      collectGravityLocked(imu);
       if (calibrator_->frames() >= frames_wanted_)
         finishCollectingLocked(header.stamp);
       return;
     }
-    if (calibrated_ &&
-        (last_drift_check_.isZero() || (header.stamp - last_drift_check_).toSec() >= drift_check_period_s_))
+    if (!calibrated_)
+      return;
+    // With a fresh IMU the drift check is the knock check, and runs often; without one, every few seconds.
+    const double period_s = imu.fresh ? kKnockCheckS : drift_check_period_s_;
+    if (last_drift_check_.isZero() || (header.stamp - last_drift_check_).toSec() >= period_s)
     {
       last_drift_check_ = header.stamp;
       drift_ = checkDrift(current_.plane, cloud, params_);
+      if (imu.fresh)
+        checkKnockLocked(imu);
     }
+  }
+
+  /// While collecting: gravity counts only if the robot was at rest for every frame (a robot that moved while
+  /// the frames came in has no single "up").
+  void collectGravityLocked(const ImuInput::State& imu)
+  {
+    if (!imu.received)
+      return;
+    if (!imuOnCameraLocked(imu.frame_id))
+    {
+      collect_gravity_note_ = "the IMU (" + imu.frame_id +
+                              ") is on the robot: it reaches the camera through this "
+                              "calibration's own transform, so it cannot give the camera's pitch and roll";
+      collect_up_frames_ = -1;  // never all frames
+      return;
+    }
+    if (collect_up_frames_ < 0)
+      return;
+    if (imu.at_rest)
+    {
+      collect_up_sum_ += imu.rest_up;
+      ++collect_up_frames_;
+    }
+    else if (collect_gravity_note_.empty())
+      collect_gravity_note_ = imu.not_at_rest;
+  }
+
+  /// Whether the IMU's frame hangs below the camera in tf (its own accelerometer, or one on the camera's mount):
+  /// then its reading is independent of the calibration. One on the robot reaches the optical frame only through
+  /// the transform this nodelet publishes.
+  bool imuOnCameraLocked(const std::string& imu_frame) const
+  {
+    if (imu_frame.empty() || imu_frame == camera_frame_)
+      return true;
+    std::string camera_root = camera_frame_;  // the top of the camera's own subtree (what publishLocked attaches)
+    for (std::string parent; camera_root != base_frame_ && tf_buffer_->_getParent(camera_root, ros::Time(0), parent) &&
+                             parent != base_frame_;)
+      camera_root = parent;
+    std::string frame = imu_frame;
+    for (int depth = 0; depth < 32; ++depth)
+    {
+      if (frame == camera_root || frame == camera_frame_)
+        return true;
+      std::string parent;
+      if (frame == base_frame_ || !tf_buffer_->_getParent(frame, ros::Time(0), parent))
+        return false;
+      frame = parent;
+    }
+    return false;
+  }
+
+  /// Knocked: the live floor moved more than drift_warn_angle from the calibration, while gravity (in the optical
+  /// frame, against its reading at calibration) moved less than half that: the camera turned against the robot
+  /// and the IMU, not the robot against the world. A robot rolling onto a ramp tilts with the floor under it
+  /// (gravity moves, the floor does not). A camera's own IMU turns with the camera, so a knock reads as a tilt
+  /// there: the classifier then levels the view with it, and the drift warning stays.
+  void checkKnockLocked(const ImuInput::State& imu)
+  {
+    if (!drift_.ok || imu.up.isZero())
+      return;
+    const Eigen::Vector3d reference = gravity_up_cal_.isZero() ? current_.plane.normal : gravity_up_cal_;
+    knock_tilt_rad_ = angleBetween(imu.up, reference);
+    const bool knocked = drift_.angle_rad > drift_warn_angle_rad_ && knock_tilt_rad_ < 0.5 * drift_.angle_rad;
+    knock_checks_ = knocked ? knock_checks_ + 1 : 0;
+    if (knock_checks_ < kKnockConfirmations || !fault_.empty())
+      return;
+    std::ostringstream why;
+    why.precision(3);
+    why << "camera knocked: the floor moved " << drift_.angle_rad * kRadToDeg << " deg from the calibration while "
+        << "gravity moved " << knock_tilt_rad_ * kRadToDeg << " deg; recalibrate (~calibrate)";
+    fault_ = why.str();
+    NODELET_ERROR("%s%s", fault_.c_str(), auto_recalibrate_ ? "; recalibrating when the view is clean floor" : "");
+    publishPlaneLocked();
+    if (auto_recalibrate_)
+      startCollectingLocked();
   }
 
   void startCollectingLocked()
@@ -280,22 +384,44 @@ private:
     if (calibrated_)
       params.expected_height_m = current_.height_m;
     calibrator_.reset(new FloorCalibrator(params));
+    collect_up_sum_.setZero();
+    collect_up_frames_ = 0;
+    collect_gravity_note_.clear();
     state_ = State::kCollecting;
     ++attempt_;
   }
 
   void finishCollectingLocked(const ros::Time& stamp)
   {
+    // Gravity from the IMU, when the robot stood still through every frame.
+    Eigen::Vector3d collected_up = Eigen::Vector3d::Zero();
+    if (collect_up_frames_ > 0 && collect_up_frames_ >= calibrator_->frames())
+    {
+      collected_up = collect_up_sum_.normalized();
+      calibrator_->setGravity(collected_up);
+      gravity_note_ = "used: pitch and roll from gravity";
+    }
+    else if (collect_up_frames_ < 0)
+      gravity_note_ = "not used: " + collect_gravity_note_;
+    else if (collect_up_frames_ > 0 || !collect_gravity_note_.empty())
+      gravity_note_ = "not used: the robot was not at rest through the calibration (" + collect_gravity_note_ + ")";
+    else
+      gravity_note_ = "no IMU";
     CalibrationResult result = calibrator_->solve();
     result.stamp_s = stamp.toSec();
     state_ = State::kIdle;
     if (result.ok)
     {
-      NODELET_INFO("calibrated: %s", describe(result).c_str());
+      NODELET_INFO(
+          "calibrated: %s%s", describe(result).c_str(),
+          result.gravity_used
+              ? (", gravity " + std::to_string(result.gravity_angle_rad * kRadToDeg) + " deg off the floor").c_str()
+              : "");
+      gravity_up_cal_ = collected_up;
       last_refusal_.clear();
       useLocked(result, "live");
       std::string error;
-      if (!calibration_file_.empty() && !saveCalibrationYaml(calibration_file_, result, &error))
+      if (save_calibration_ && !calibration_file_.empty() && !saveCalibrationYaml(calibration_file_, result, &error))
         NODELET_ERROR("calibration not saved to %s: %s", calibration_file_.c_str(), error.c_str());
     }
     else
@@ -344,6 +470,10 @@ private:
     calibrated_ = true;
     transform_published_ = false;
     drift_ = DriftReport();
+    fault_.clear();
+    knock_checks_ = 0;
+    if (source != "live")
+      gravity_up_cal_.setZero();  // a loaded calibration carries no IMU reading: the floor's normal stands in
     if (!camera_frame_.empty())
       publishLocked();
   }
@@ -388,9 +518,14 @@ private:
     transform.header.stamp = ros::Time::now();
     transform.header.frame_id = base_frame_;
     tf_broadcaster_.sendTransform(transform);
+    publishPlaneLocked();
+    transform_published_ = true;
+  }
 
+  void publishPlaneLocked()
+  {
     FloorPlanePtr plane(new FloorPlane);
-    plane->header.stamp = transform.header.stamp;
+    plane->header.stamp = ros::Time::now();
     plane->header.frame_id = camera_frame_;
     plane->plane = { current_.plane.normal.x(), current_.plane.normal.y(), current_.plane.normal.z(),
                      current_.plane.d };
@@ -407,8 +542,11 @@ private:
     plane->noise_a = current_.noise.a_m;
     plane->noise_b = current_.noise.b_per_m;
     plane->noise_quantisation = current_.noise.quantisation_per_m;
+    plane->gravity_up = { gravity_up_cal_.x(), gravity_up_cal_.y(), gravity_up_cal_.z() };
+    plane->gravity_used = current_.gravity_used;
+    plane->gravity_angle = current_.gravity_angle_rad;
+    plane->fault = fault_;
     plane_pub_.publish(plane);
-    transform_published_ = true;
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
@@ -423,6 +561,8 @@ private:
               ? "calibrating" + (last_refusal_.empty() ? std::string() : " (last refused: " + last_refusal_ + ")")
               : "not calibrated" + (last_refusal_.empty() ? std::string() : ": " + last_refusal_));
     }
+    else if (!fault_.empty())
+      status.summary(DiagnosticStatus::ERROR, fault_);
     else if (!last_input_error_.empty())
       status.summary(DiagnosticStatus::ERROR, last_input_error_);
     else if (drift_.ok && (std::abs(drift_.angle_rad) > drift_warn_angle_rad_ ||
@@ -456,6 +596,32 @@ private:
     else if (!drift_.reason.empty())
       status.add("drift", "not measured: " + drift_.reason);
     status.add("frames rejected", frames_rejected_);
+    diagnoseImuLocked(status);
+  }
+
+  void diagnoseImuLocked(diagnostic_updater::DiagnosticStatusWrapper& status)
+  {
+    const ImuInput::State imu = imu_.state(ros::Time::now());
+    if (!imu.received)
+    {
+      status.add("imu", "none on " + imu_.topic() + (imu.last_error.empty() ? "" : " (" + imu.last_error + ")"));
+      return;
+    }
+    status.add("imu", imu.fresh ? (imu.at_rest ? "at rest" : imu.not_at_rest) : imu.not_at_rest);
+    status.add("imu frame", imu.frame_id);
+    if (!imu.last_error.empty())
+      status.add("imu last sample refused", imu.last_error);
+    if (calibrated_)
+    {
+      status.add("gravity in the calibration", gravity_note_.empty() ? "not used (loaded)" : gravity_note_);
+      if (current_.gravity_used)
+        status.add("floor vs gravity [deg]", current_.gravity_angle_rad * kRadToDeg);
+      if (imu.fresh && !imu.up.isZero())
+      {
+        const Eigen::Vector3d reference = gravity_up_cal_.isZero() ? current_.plane.normal : gravity_up_cal_;
+        status.add("gravity now vs calibration [deg]", angleBetween(imu.up, reference) * kRadToDeg);
+      }
+    }
   }
 
   // Parameters.
@@ -468,6 +634,8 @@ private:
   MountOffsets offsets_;
   double drift_check_period_s_ = 5.0;
   double calibration_timeout_s_ = 15.0;
+  bool auto_recalibrate_ = false;
+  bool save_calibration_ = true;
 
   // State, all under mutex_.
   std::mutex mutex_;
@@ -492,6 +660,16 @@ private:
   unsigned long frames_rejected_ = 0;
   DriftReport drift_;
   ros::Time last_drift_check_;
+  // Gravity (issue 16).
+  ImuInput imu_;  // its own lock
+  Eigen::Vector3d collect_up_sum_ = Eigen::Vector3d::Zero();
+  int collect_up_frames_ = 0;
+  std::string collect_gravity_note_;
+  Eigen::Vector3d gravity_up_cal_ = Eigen::Vector3d::Zero();  // "up" at the calibration in use (zero: none)
+  std::string gravity_note_;
+  std::string fault_;  // a knocked camera; cleared by a new calibration
+  int knock_checks_ = 0;
+  double knock_tilt_rad_ = 0.0;
   ros::WallTime parent_wait_until_;
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
