@@ -19,9 +19,23 @@ set +u
 # shellcheck disable=SC1091
 source "$FLOOR_FEATURES_BUILD/devel/setup.bash"
 set -u
-# rostests start their own master; one at a time (they share ports and the two cores).
-cmake --build "$FLOOR_FEATURES_BUILD" -j1 --target run_tests 2>&1 | tee build/run_tests.log | grep -E "^\[ROSTEST\]|^\[ RUN|FAILED|\[  PASSED|SUMMARY|Error"
-run_tests_status=${PIPESTATUS[0]}
+# The tests catkin registers, through ctest (the same run_tests.py commands as the run_tests target). The ones
+# without a ROS master (gtests, launch checks, the summary's own test) two at a time, one per core; then the
+# rostests one at a time and alone: they start their own master, share its port, and measure rates.
+JOBS_TESTS=${JOBS:-2}
+: >build/tests_started.stamp  # the crash report below reads the logs written after it
+(cd "$FLOOR_FEATURES_BUILD" && ctest -j"$JOBS_TESTS" -E '_rostest_' --output-on-failure) 2>&1 | tee build/run_tests.log |
+  grep -E "Test +#|tests passed|tests failed|Total Test time"
+unit_status=${PIPESTATUS[0]}
+(cd "$FLOOR_FEATURES_BUILD" && ctest -j1 -R '_rostest_' --output-on-failure) 2>&1 | tee -a build/run_tests.log |
+  grep -E "Test +#|tests passed|tests failed|Total Test time"
+rostest_status=${PIPESTATUS[0]}
+# ctest's own verdict counts only when it could not run at all (a failing test is in its result file already;
+# 8 = some test failed).
+run_tests_status=0
+for status in $unit_status $rostest_status; do
+  if [ "$status" != 0 ] && [ "$status" != 8 ]; then run_tests_status=$status; fi
+done
 # The result files to expect: catkin registers every gtest, rostest, launch check and Python test with ctest.
 (cd "$FLOOR_FEATURES_BUILD" && ctest --show-only=json-v1) >build/catkin-tests.json 2>build/catkin-tests.err
 
@@ -35,7 +49,7 @@ fi
 if [ $sanitize_ok = 1 ]; then
   mkdir -p build/sanitize/test_results
   (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --output-on-failure --output-junit test_results/ctest-junit.xml -j1) 2>&1 | tee build/sanitize-tests.log | tail -n 15
+    ctest --output-on-failure --output-junit test_results/ctest-junit.xml -j"${JOBS:-2}") 2>&1 | tee build/sanitize-tests.log | tail -n 15
 fi
 (cd build/sanitize && ctest --show-only=json-v1) >build/sanitize-tests.json 2>build/sanitize-tests.err
 
@@ -44,6 +58,14 @@ bash scripts/fuzz.sh run "${FUZZ_SECONDS:-15}" 2>&1 | tee build/fuzz-tests.log |
 
 # Every fuzz target (fuzz/<target>_fuzzer.cpp) must have a result.
 fuzz_targets=$(for f in fuzz/*_fuzzer.cpp; do basename "$f" _fuzzer.cpp; done)
+# A node that crashed (killed by a signal: a negative exit code) during this run: what makes a rostest write no
+# results. Said here, near the summary, because CI shows only the end of the log.
+crashes=$(find "$ROS_LOG_DIR" -newer build/tests_started.stamp -name '*.log' -exec grep -h 'process has died' {} + 2>/dev/null |
+  grep -E 'exit code -[0-9]+' | sed -E 's/ cmd .*//' | sort -u | head -n 20)
+if [ -n "$crashes" ]; then
+  echo "Crashed nodes during the tests:"
+  echo "$crashes"
+fi
 # shellcheck disable=SC2086
 /usr/bin/python3 scripts/test_summary.py \
   --catkin "$results" --catkin-tests build/catkin-tests.json --run-tests-status "$run_tests_status" \
