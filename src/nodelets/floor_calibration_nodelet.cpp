@@ -7,6 +7,7 @@
 #include "floor_features/FloorPlane.h"
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
+#include "floor_features/core/knock_detector.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
@@ -48,16 +49,9 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // base_footprint -> optical frame before it arrives would give the optical frame two parents, and a static
 // transform cannot be taken back. So without a known parent, wait this long after start-up before assuming none.
 constexpr double kParentFrameWaitS = 1.5;
-// With an IMU, the live floor is compared with the calibration this often [s], and a knock must be seen this many
-// times in a row: a knocked camera is found within kKnockCheckS * kKnockConfirmations + a frame (0.5 s, the
-// issue's 1 s with room), and a jolt over a sill (one check) is not a knock.
+// With an IMU, the live floor is compared with the calibration this often [s]: with KnockDetector's two checks in
+// a row, a knocked camera is found within 0.4 s and a frame (the issue asks for 1 s).
 constexpr double kKnockCheckS = 0.2;
-constexpr int kKnockConfirmations = 2;
-
-double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  return std::acos(std::max(-1.0, std::min(1.0, a.normalized().dot(b.normalized()))));
-}
 
 std::string describe(const CalibrationResult& r)
 {
@@ -207,6 +201,10 @@ private:
     params_ = params;
     frames_wanted_ = config.frames;
     drift_warn_angle_rad_ = config.drift_warn_angle;
+    KnockDetectorParams knock;
+    knock.min_floor_drift_rad = drift_warn_angle_rad_;
+    if (knock.validate().empty())
+      knock_.setParams(knock);
     drift_warn_height_m_ = config.drift_warn_height;
   }
 
@@ -350,30 +348,25 @@ private:
     return false;
   }
 
-  /// Knocked: the live floor moved more than drift_warn_angle from the calibration, while gravity (in the optical
-  /// frame, against its reading at calibration) moved less than half that: the camera turned against the robot
-  /// and the IMU, not the robot against the world. A robot rolling onto a ramp tilts with the floor under it
-  /// (gravity moves, the floor does not). A camera's own IMU turns with the camera, so a knock reads as a tilt
-  /// there: the classifier then levels the view with it, and the drift warning stays.
+  /// A knocked camera (KnockDetector): the floor against the calibration, gravity against its reading then (the
+  /// calibration's plane normal when it had none). A fault on ~plane, and with auto_recalibrate a new calibration.
   void checkKnockLocked(const ImuInput::State& imu)
   {
-    if (!drift_.ok || imu.up.isZero())
+    if (!drift_.ok || imu.up.isZero() || knock_.knocked())
       return;
-    const Eigen::Vector3d reference = gravity_up_cal_.isZero() ? current_.plane.normal : gravity_up_cal_;
-    knock_tilt_rad_ = angleBetween(imu.up, reference);
-    const bool knocked = drift_.angle_rad > drift_warn_angle_rad_ && knock_tilt_rad_ < 0.5 * drift_.angle_rad;
-    knock_checks_ = knocked ? knock_checks_ + 1 : 0;
-    if (knock_checks_ < kKnockConfirmations || !fault_.empty())
+    knock_tilt_rad_ = angleBetweenVectors(imu.up, gravityReferenceLocked());
+    if (!knock_.check(drift_.angle_rad, knock_tilt_rad_))
       return;
-    std::ostringstream why;
-    why.precision(3);
-    why << "camera knocked: the floor moved " << drift_.angle_rad * kRadToDeg << " deg from the calibration while "
-        << "gravity moved " << knock_tilt_rad_ * kRadToDeg << " deg; recalibrate (~calibrate)";
-    fault_ = why.str();
+    fault_ = knock_.reason() + "; recalibrate (~calibrate)";
     NODELET_ERROR("%s%s", fault_.c_str(), auto_recalibrate_ ? "; recalibrating when the view is clean floor" : "");
     publishPlaneLocked();
     if (auto_recalibrate_)
       startCollectingLocked();
+  }
+
+  Eigen::Vector3d gravityReferenceLocked() const
+  {
+    return gravity_up_cal_.isZero() ? current_.plane.normal : gravity_up_cal_;
   }
 
   void startCollectingLocked()
@@ -471,7 +464,7 @@ private:
     transform_published_ = false;
     drift_ = DriftReport();
     fault_.clear();
-    knock_checks_ = 0;
+    knock_.reset();
     if (source != "live")
       gravity_up_cal_.setZero();  // a loaded calibration carries no IMU reading: the floor's normal stands in
     if (!camera_frame_.empty())
@@ -618,8 +611,8 @@ private:
         status.add("floor vs gravity [deg]", current_.gravity_angle_rad * kRadToDeg);
       if (imu.fresh && !imu.up.isZero())
       {
-        const Eigen::Vector3d reference = gravity_up_cal_.isZero() ? current_.plane.normal : gravity_up_cal_;
-        status.add("gravity now vs calibration [deg]", angleBetween(imu.up, reference) * kRadToDeg);
+        status.add("gravity now vs calibration [deg]",
+                   angleBetweenVectors(imu.up, gravityReferenceLocked()) * kRadToDeg);
       }
     }
   }
@@ -668,7 +661,7 @@ private:
   Eigen::Vector3d gravity_up_cal_ = Eigen::Vector3d::Zero();  // "up" at the calibration in use (zero: none)
   std::string gravity_note_;
   std::string fault_;  // a knocked camera; cleared by a new calibration
-  int knock_checks_ = 0;
+  KnockDetector knock_;
   double knock_tilt_rad_ = 0.0;
   ros::WallTime parent_wait_until_;
   LatestIntrinsics intrinsics_;  // its own lock
