@@ -4,10 +4,10 @@
 // With an IMU on `imu` (issue 16): pitch and roll from gravity when the robot is at rest during the calibration's
 // frames, and a knocked camera (the live floor moved while gravity says the robot did not tilt) is a fault on
 // ~plane, which turns the classifier's cells unknown until the camera is recalibrated.
-#include "floor_features/FloorPlane.h"
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/core/knock_detector.h"
+#include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
@@ -25,7 +25,6 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
-#include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 #include <pluginlib/class_list_macros.hpp>
@@ -305,7 +304,8 @@ private:
   {
     if (!imu.received)
       return;
-    if (!imuOnCameraLocked(imu.frame_id))
+    // An IMU on the robot reaches the optical frame only through this calibration's own transform.
+    if (!frameOnCamera(*tf_buffer_, imu.frame_id, camera_frame_, base_frame_))
     {
       collect_gravity_note_ = "the IMU (" + imu.frame_id +
                               ") is on the robot: it reaches the camera through this "
@@ -322,30 +322,6 @@ private:
     }
     else if (collect_gravity_note_.empty())
       collect_gravity_note_ = imu.not_at_rest;
-  }
-
-  /// Whether the IMU's frame hangs below the camera in tf (its own accelerometer, or one on the camera's mount):
-  /// then its reading is independent of the calibration. One on the robot reaches the optical frame only through
-  /// the transform this nodelet publishes.
-  bool imuOnCameraLocked(const std::string& imu_frame) const
-  {
-    if (imu_frame.empty() || imu_frame == camera_frame_)
-      return true;
-    std::string camera_root = camera_frame_;  // the top of the camera's own subtree (what publishLocked attaches)
-    for (std::string parent; camera_root != base_frame_ && tf_buffer_->_getParent(camera_root, ros::Time(0), parent) &&
-                             parent != base_frame_;)
-      camera_root = parent;
-    std::string frame = imu_frame;
-    for (int depth = 0; depth < 32; ++depth)
-    {
-      if (frame == camera_root || frame == camera_frame_)
-        return true;
-      std::string parent;
-      if (frame == base_frame_ || !tf_buffer_->_getParent(frame, ros::Time(0), parent))
-        return false;
-      frame = parent;
-    }
-    return false;
   }
 
   /// A knocked camera (KnockDetector): the floor against the calibration, gravity against its reading then (the
@@ -474,42 +450,20 @@ private:
   // base_footprint -> camera frame, or -> the camera frame's parent when the tree already has one.
   void publishLocked()
   {
-    const Eigen::Isometry3d base_from_camera = current_.baseFromCamera(offsets_);
-    std::string parent = camera_parent_frame_;
-    if (parent.empty())
-    {
-      std::string found;
-      const bool known = tf_buffer_->_getParent(camera_frame_, ros::Time(0), found);
-      if (known && found != base_frame_)
-        parent = found;
-      if (!known && ros::WallTime::now() < parent_wait_until_)
-        return;  // the next frame tries again (transform_published_ stays false)
-    }
     geometry_msgs::TransformStamped transform;
-    if (!parent.empty())
+    std::string why;
+    const MountTransform made =
+        mountTransform(*tf_buffer_, current_.baseFromCamera(offsets_), base_frame_, camera_frame_, camera_parent_frame_,
+                       ros::WallTime::now() < parent_wait_until_, transform, &why);
+    if (made == MountTransform::kWait)
+      return;  // the next frame tries again (transform_published_ stays false)
+    if (made == MountTransform::kError)
     {
-      try
-      {
-        const Eigen::Isometry3d parent_from_camera =
-            tf2::transformToEigen(tf_buffer_->lookupTransform(parent, camera_frame_, ros::Time(0)));
-        transform = tf2::eigenToTransform(base_from_camera * parent_from_camera.inverse());
-        transform.child_frame_id = parent;
-      }
-      catch (const tf2::TransformException& e)
-      {
-        if (log_throttle_.pass("parent", 5.0))
-          NODELET_ERROR("camera frame %s has parent %s but no transform to it (%s); not publishing",
-                        camera_frame_.c_str(), parent.c_str(), e.what());
-        return;
-      }
-    }
-    else
-    {
-      transform = tf2::eigenToTransform(base_from_camera);
-      transform.child_frame_id = camera_frame_;
+      if (log_throttle_.pass("parent", 5.0))
+        NODELET_ERROR("%s; not publishing", why.c_str());
+      return;
     }
     transform.header.stamp = ros::Time::now();
-    transform.header.frame_id = base_frame_;
     tf_broadcaster_.sendTransform(transform);
     publishPlaneLocked();
     transform_published_ = true;
@@ -517,29 +471,7 @@ private:
 
   void publishPlaneLocked()
   {
-    FloorPlanePtr plane(new FloorPlane);
-    plane->header.stamp = ros::Time::now();
-    plane->header.frame_id = camera_frame_;
-    plane->plane = { current_.plane.normal.x(), current_.plane.normal.y(), current_.plane.normal.z(),
-                     current_.plane.d };
-    plane->pitch = current_.pitch_rad;
-    plane->roll = current_.roll_rad;
-    plane->height = current_.height_m;
-    plane->rms = current_.rms_m;
-    plane->inlier_fraction = current_.inlier_fraction;
-    plane->floor_points = static_cast<std::uint32_t>(current_.floor_points);
-    plane->frames = current_.frames;
-    plane->calibrated = ros::Time(std::max(0.0, current_.stamp_s));
-    plane->source = source_;
-    plane->noise_measured = current_.noise.measured;
-    plane->noise_a = current_.noise.a_m;
-    plane->noise_b = current_.noise.b_per_m;
-    plane->noise_quantisation = current_.noise.quantisation_per_m;
-    plane->gravity_up = { gravity_up_cal_.x(), gravity_up_cal_.y(), gravity_up_cal_.z() };
-    plane->gravity_used = current_.gravity_used;
-    plane->gravity_angle = current_.gravity_angle_rad;
-    plane->fault = fault_;
-    plane_pub_.publish(plane);
+    plane_pub_.publish(floorPlaneMessage(current_, source_, gravity_up_cal_, fault_, camera_frame_, ros::Time::now()));
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
