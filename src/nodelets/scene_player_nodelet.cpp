@@ -6,6 +6,9 @@
 // scene's or the ~odometry_* parameters' drift and noise). odom is the world frame at the start pose, so each
 // loop of the drive starts again at (0, 0, 0): a jump back, as a looping bag (~loop: false holds the last frame
 // and pose instead). A static scene publishes no tf, as before; base_footprint -> camera is the calibration's.
+// With ~imu (issue 16), the scene's accelerometer on `imu` at ~imu_rate: a camera-mounted one in the optical frame,
+// a robot-mounted one in base_footprint (the robot's tilt; the simulator's knock is the camera's alone).
+#include "floor_features/core/pose.h"
 #include "floor_features/core/simulator.h"
 #include "floor_features/ros/conversions.h"
 
@@ -15,6 +18,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
+#include <sensor_msgs/Imu.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <pluginlib/class_list_macros.hpp>
 
@@ -36,6 +40,7 @@ public:
   {
     stop_ = true;
     timer_.stop();
+    imu_timer_.stop();
     if (renderer_.joinable())
       renderer_.join();
   }
@@ -76,6 +81,20 @@ private:
       pnh.param<std::string>("odom_frame", odom_frame_, "odom");
       pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
       tf_broadcaster_.reset(new tf2_ros::TransformBroadcaster());
+    }
+    pnh.param("imu", publish_imu_, false);
+    double imu_rate_hz = 100.0;
+    pnh.param("imu_rate", imu_rate_hz, imu_rate_hz);
+    if (publish_imu_)
+    {
+      if (!(imu_rate_hz > 0.0 && imu_rate_hz <= 1000.0))
+      {
+        NODELET_ERROR("~imu_rate %.3f Hz is outside 0..1000 Hz; using 100 Hz", imu_rate_hz);
+        imu_rate_hz = 100.0;
+      }
+      pnh.param<std::string>("base_frame", base_frame_, base_frame_);
+      imu_pub_ = nh.advertise<sensor_msgs::Imu>("imu", 20);
+      imu_timer_ = nh.createTimer(ros::Duration(1.0 / imu_rate_hz), &ScenePlayerNodelet::tickImu, this);
     }
     ros::NodeHandle depth_nh(nh, "depth");
     image_pub_ = depth_nh.advertise<sensor_msgs::Image>("image_raw", 2);
@@ -153,8 +172,10 @@ private:
       }
       else
         renderFrame(scene_, frame, static_cast<std::uint64_t>(i));
+      const Eigen::Vector3d imu_up = imuReading(drive_ ? at : scene_, static_cast<std::uint64_t>(i));
       std::lock_guard<std::mutex> lock(frames_mutex_);
       frames_.push_back(frame.depth.data);
+      imu_ups_.push_back(imu_up);
       poses_.push_back(odometry);
       intrinsics_ = frame.intrinsics;
     }
@@ -187,7 +208,44 @@ private:
     std::lock_guard<std::mutex> lock(frames_mutex_);
     last_published_ = image;
     last_pose_ = poses_[index];
+    last_index_ = index;
     ++published_;
+  }
+
+  /// "Up" as the scene's IMU reads it at frame i, in the frame it is published in: the optical frame for the
+  /// camera's own, base_footprint for the robot's (the simulator gives it through the mount as measured, i.e. the
+  /// camera's pose less the knock: turned back with that same mount).
+  static Eigen::Vector3d imuReading(const Scene& scene, std::uint64_t i)
+  {
+    const Eigen::Vector3d up_optical = imuUpOptical(scene, i).normalized();
+    if (scene.imu.mount == ImuModel::Mount::kCamera)
+      return up_optical;
+    const Plane measured = planeFromPose(scene.camera.height_m, scene.camera.pitch_rad - scene.imu.knock_rad.x(),
+                                         scene.camera.roll_rad - scene.imu.knock_rad.y());
+    return baseFromCamera(measured).linear() * up_optical;
+  }
+
+  void tickImu(const ros::TimerEvent&)
+  {
+    if (!rendered_)
+      return;
+    Eigen::Vector3d up;
+    {
+      std::lock_guard<std::mutex> lock(frames_mutex_);
+      up = imu_ups_[last_index_];
+    }
+    constexpr double kGravity = 9.80665;
+    sensor_msgs::ImuPtr imu(new sensor_msgs::Imu);
+    imu->header.stamp = ros::Time::now();
+    imu->header.frame_id = scene_.imu.mount == ImuModel::Mount::kCamera ? frame_id_ : base_frame_;
+    imu->orientation_covariance[0] = -1.0;  // an accelerometer and a gyro, no orientation
+    imu->linear_acceleration.x = up.x() * kGravity;
+    imu->linear_acceleration.y = up.y() * kGravity;
+    imu->linear_acceleration.z = up.z() * kGravity;
+    // A still scene's gyro reads zero; a drive's turning is not simulated: no rate reading.
+    if (drive_)
+      imu->angular_velocity_covariance[0] = -1.0;
+    imu_pub_.publish(imu);
   }
 
   /// tf odom -> base_footprint at the image's stamp, sent before the image so a consumer finds it at once.
@@ -251,6 +309,11 @@ private:
   std::atomic<bool> rendered_ { false };
   std::mutex frames_mutex_;
   std::vector<std::vector<std::uint16_t>> frames_;  // read-only once rendered_
+  std::vector<Eigen::Vector3d> imu_ups_;            // per frame (imuReading); read-only once rendered_
+  std::size_t last_index_ = 0;                      // the frame published last, under frames_mutex_
+  bool publish_imu_ = false;
+  ros::Publisher imu_pub_;
+  ros::Timer imu_timer_;
   CameraIntrinsics intrinsics_;
   std::size_t next_ = 0;
   std::atomic<unsigned long> published_ { 0 };
