@@ -1,7 +1,7 @@
 <!-- The demo: no hardware. A simulator scene is streamed at 30 Hz through the real pipeline (calibration,
      classifier) in one manager; floor_demo_report writes the calibration, the class map and a summary to
      out_dir after `duration` seconds and ends the launch.
-     roslaunch floor_features demo.launch [scene:=fig56_stairs_top] [rviz:=true] -->
+     roslaunch floor_features demo.launch [scene:=fig56_stairs_top] [rviz:=true] [scene:=imu/on_ramp_up_imu imu:=true] -->
 <launch>
   <arg name="scene" default="fig55_four_objects" doc="a scene of test/scenes (name without .yaml)"/>
   <arg name="scene_file" default="$(find floor_features)/test/scenes/$(arg scene).yaml" doc="or any scene file"/>
@@ -11,6 +11,7 @@
   <arg name="rviz" default="false" doc="start rviz with the classification view"/>
   <arg name="report" default="true" doc="write the report and stop after duration (false: run until stopped)"/>
   <arg name="mapper" default="true" doc="fuse the grids into the floor map in odom (the scene player's odometry)"/>
+  <arg name="imu" default="false" doc="the scene's accelerometer on camera/imu (scenes in test/scenes/imu/)"/>
 
   <group ns="camera">
     <include file="$(find floor_features)/launch/includes/manager.launch.xml">
@@ -22,6 +23,7 @@
       <param name="rate" value="$(arg rate)"/>
       <!-- the robot's odometry for the mapper: a drive's, or standing still -->
       <param name="still_odometry" value="$(arg mapper)"/>
+      <param name="imu" value="$(arg imu)"/>
     </node>
     <include file="$(find floor_features)/launch/includes/pipeline.launch.xml">
       <arg name="manager" value="floor_features_manager"/>
