@@ -26,6 +26,7 @@ STAGES = [
     ("thesis", "5 long-range slope", "classification_steps.h", {"elevation_smooth": "r", "slope": "w"}),
     ("thesis", "5 ramps (opening, foot peeled)", "ramps.h", {"slope": "r", "classes": "rw"}),
     ("beyond", "steep ramps", "ramps.h", {"slope": "r", "classes": "rw", "hazard": "rw"}),
+    ("beyond", "cross slopes", "ramps.h", {"elevation_smooth": "r", "slope": "r", "classes": "rw", "hazard": "rw"}),
     ("beyond", "bump tests: residuals, block steps, small blobs", "bump_tests.h",
      {"elevation_filled": "r", "cell noise": "r", "classes": "rw", "hazard": "rw", "elevation_smooth": "r",
       "slope": "r"}),

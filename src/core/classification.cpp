@@ -99,6 +99,8 @@ std::string ClassifierParams::validate() const
         << "); ";
   if (!(ramp_slope_min_rad < ramp_slope_max_rad && ramp_slope_max_rad < 1.5))
     why << "need ramp_slope_min_rad < ramp_slope_max_rad < 1.5 rad; ";
+  if (!(std::isfinite(max_cross_slope_rad) && max_cross_slope_rad > 0.0 && max_cross_slope_rad < 1.5))
+    why << "max_cross_slope_rad must be in (0, 1.5) rad (" << max_cross_slope_rad << "); ";
   if (!(std::isfinite(min_range_m) && min_range_m >= 0.0 && min_range_m < max_range_m))
     why << "need 0 <= min_range_m < max_range_m; ";
   if (why.tellp() == 0 && !(smoothing_window_m >= 3.0 * grid.resolution_m))
@@ -151,6 +153,10 @@ struct FloorClassifier::Stages
   classifier::CellNoise noise;
   classifier::Scratch scratch;             // scratch.mask carries the spread flags from the noise to step 3
   std::vector<std::uint8_t> shadow_flags;  // occlusion shadows, for the regions
+  // Against gravity: heights above a gravity-level plane, their floor-only mean (back in base_footprint), and from
+  // it and the robot's the cross slope and uphill direction in the level frame.
+  Eigen::MatrixXf level_heights_m, level_smooth_m, cross_slope_rad, uphill_rad;
+  Eigen::MatrixXf chosen_smooth_m;  // per cell the mean the slope came from: what the residuals compare with
   classifier::RegionBuffers regions;
 };
 
@@ -212,10 +218,15 @@ void FloorClassifier::allocate()
   s.scratch.allocate(s.shape);
   s.shadow_flags.assign(static_cast<std::size_t>(n), 0);
   s.regions.allocate(s.shape);
+  s.level_heights_m.setConstant(rows, cols, kNaN);
+  s.level_smooth_m.setConstant(rows, cols, kNaN);
+  s.cross_slope_rad.setConstant(rows, cols, kNaN);
+  s.uphill_rad.setConstant(rows, cols, kNaN);
+  s.chosen_smooth_m.setConstant(rows, cols, kNaN);
 }
 
 const ClassifiedGrid& FloorClassifier::classify(const DepthImageView& depth, const CameraIntrinsics& intrinsics,
-                                                const Eigen::Isometry3d& base_from_camera)
+                                                const Eigen::Isometry3d& base_from_camera, const RobotTilt* tilt)
 {
   if (!depth.validate().empty() ||
       !(std::isfinite(intrinsics.fx) && intrinsics.fx > 0.0 && std::isfinite(intrinsics.fy) && intrinsics.fy > 0.0 &&
@@ -228,12 +239,13 @@ const ClassifiedGrid& FloorClassifier::classify(const DepthImageView& depth, con
   const bool seen = stages_->height_map.fromDepth(params_, depth, intrinsics, base_from_camera, L[layers::kElevation],
                                                   L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
-  runStages(seen ? &view_ : nullptr);
+  runStages(seen ? &view_ : nullptr, tilt);
   grid_.times.total_ms = clock.total();
   return grid_;
 }
 
-const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera)
+const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera,
+                                                const RobotTilt* tilt)
 {
   if (cloud.width <= 0 || cloud.height <= 0 ||
       cloud.points.size() != static_cast<std::size_t>(cloud.width) * static_cast<std::size_t>(cloud.height) ||
@@ -245,12 +257,13 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
   const bool seen = stages_->height_map.fromCloud(params_, cloud, base_from_camera, L[layers::kElevation],
                                                   L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
-  runStages(seen ? &view_ : nullptr);
+  runStages(seen ? &view_ : nullptr, tilt);
   grid_.times.total_ms = clock.total();
   return grid_;
 }
 
-const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& elevation_m, const ViewModel* view)
+const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& elevation_m, const ViewModel* view,
+                                                         const RobotTilt* tilt)
 {
   if (elevation_m.rows() != stages_->shape.rows || elevation_m.cols() != stages_->shape.cols)
     return unknownGrid();
@@ -258,7 +271,7 @@ const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& 
   auto& L = grid_.layers;
   stages_->height_map.fromElevation(elevation_m, L[layers::kElevation], L[layers::kPointCount]);
   grid_.times.height_map_ms = clock.lap();
-  runStages(view);
+  runStages(view, tilt);
   grid_.times.total_ms = clock.total();
   return grid_;
 }
@@ -275,10 +288,11 @@ const ClassifiedGrid& FloorClassifier::unknownGrid()
   grid_.class_counts.fill(0);
   grid_.class_counts[0] = stages_->shape.cells();
   grid_.times = StageTimes();
+  grid_.against_gravity = false;
   return grid_;
 }
 
-void FloorClassifier::runStages(const ViewModel* view)
+void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt)
 {
   using namespace classifier;
   Stages& s = *stages_;
@@ -298,6 +312,12 @@ void FloorClassifier::runStages(const ViewModel* view)
   const Eigen::MatrixXf& sigma = noise.sigma_m;
   std::vector<std::uint8_t>& spread = s.scratch.mask;  // from the cell noise to step 3 only
   StageTimes& t = grid_.times;
+  // Against gravity: the slopes from the normals turned into the gravity-level frame (no valid tilt: the robot's).
+  grid_.against_gravity = tilt && std::isfinite(tilt->angle_rad) && tilt->level_from_base.matrix().allFinite();
+  const Eigen::Matrix3f level_from_base = grid_.against_gravity
+                                              ? Eigen::Matrix3f(tilt->level_from_base.linear().cast<float>())
+                                              : Eigen::Matrix3f::Identity();
+  const Eigen::Matrix3f* level = grid_.against_gravity ? &level_from_base : nullptr;
   StageClock clock;
 
   // 2. Hole fill.
@@ -313,17 +333,44 @@ void FloorClassifier::runStages(const ViewModel* view)
   // 4. Floor-only mean.
   classification::floorOnlyMean(filled, classes, s.half_window_cells, p.smoothing_cuts_at_bumps, smooth,
                                 s.scratch.smoothing);
+  // Against gravity, a second mean for the slopes: of the heights above a gravity-level plane through the
+  // origin (level floor: constant), the plane then put back (classification::levelSlopes says why).
+  if (level)
+  {
+    // A gravity-level plane in base_footprint: up . p = const, up = the level frame's z in base (R's third row).
+    const Eigen::Vector3f up = level_from_base.row(2).transpose();
+    const float per_x = up.x() / up.z(), per_y = up.y() / up.z();
+    const float top_x = static_cast<float>(p.grid.cellCenter(0, 0).x());
+    const float left_y = static_cast<float>(p.grid.cellCenter(0, 0).y());
+    const float res = static_cast<float>(p.grid.resolution_m);
+    auto plane_below = [&](int r, int c) { return per_x * (top_x - r * res) + per_y * (left_y - c * res); };
+    for (int c = 0; c < g.cols; ++c)
+      for (int r = 0; r < g.rows; ++r)
+        s.level_heights_m(r, c) = filled(r, c) + plane_below(r, c);
+    classification::floorOnlyMean(s.level_heights_m, classes, s.half_window_cells, p.smoothing_cuts_at_bumps,
+                                  s.level_smooth_m, s.scratch.smoothing);
+    for (int c = 0; c < g.cols; ++c)
+      for (int r = 0; r < g.rows; ++r)
+        s.level_smooth_m(r, c) -= plane_below(r, c);
+  }
   t.smooth_ms = clock.lap();
-  // 5. Long-range slope: ramps.
-  classification::longRangeSlope(smooth, p.grid.resolution_m, slope, nullptr);
+  // 5. Long-range slope (against gravity: in the gravity-level frame): ramps.
+  if (level)
+    classification::levelSlopes(smooth, s.level_smooth_m, p.grid.resolution_m, level_from_base, slope,
+                                s.cross_slope_rad, s.uphill_rad, s.chosen_smooth_m);
+  else
+    classification::longRangeSlope(smooth, p.grid.resolution_m, slope, nullptr);
   classifyRamps(g, p, slope, classes, s.scratch);
   t.classify_ms = clock.lap();
 
   // Beyond the thesis. Ramps too steep are obstacles.
   markSteepRamps(g, p, slope, classes, hazard, s.scratch);
   t.steep_ramps_ms = clock.lap();
+  // Floor and ramps sloping across the heading more than a chair can stand.
+  markCrossSlopes(g, p, smooth, slope, level ? &s.cross_slope_rad : nullptr, classes, hazard, s.scratch);
+  t.cross_slopes_ms = clock.lap();
   // Bumps and holes the gradient cannot see: residuals from the floor-only mean, steps between blocks.
-  markResiduals(g, p, filled, smooth, slope, sigma, classes, hazard);
+  markResiduals(g, p, filled, level ? s.chosen_smooth_m : smooth, slope, sigma, classes, hazard);
   markBlockSteps(g, p, filled, smooth, noise, classes, s.scratch);
   suppressSmallBumps(g, p, classes, s.scratch);  // the residual test's single cells are the same noise
   t.bump_tests_ms = clock.lap();
@@ -348,11 +395,12 @@ void FloorClassifier::runStages(const ViewModel* view)
   markUnjudgeable(g, p, filled, gradient, sigma, classes, hazard, L[layers::kUnknownReason], L[layers::kHeightSigma]);
   t.confidence_ms = clock.lap();
   // Outputs.
-  writeClassLayers(g, classes, slope, smooth, L[layers::kRampSlope], L[layers::kRampDirection], L[layers::kClass]);
+  writeClassLayers(g, classes, slope, smooth, level ? &s.uphill_rad : nullptr, L[layers::kRampSlope],
+                   L[layers::kRampDirection], L[layers::kClass]);
   countClasses(classes, grid_.class_counts);
   t.outputs_ms = clock.lap();
-  t.hazards_ms = t.steep_ramps_ms + t.bump_tests_ms + t.drop_edges_ms + t.shadows_ms + t.regions_ms + t.margins_ms +
-                 t.confidence_ms + t.outputs_ms;
+  t.hazards_ms = t.steep_ramps_ms + t.cross_slopes_ms + t.bump_tests_ms + t.drop_edges_ms + t.shadows_ms +
+                 t.regions_ms + t.margins_ms + t.confidence_ms + t.outputs_ms;
 }
 
 }  // namespace floor_features

@@ -395,6 +395,17 @@ inline void riseAt(const Eigen::MatrixXf& smooth, int r, int c, float s, float& 
   else if (c + 1 < cols && std::isfinite(smooth(r, c + 1)))
     rise_y = s - smooth(r, c + 1);
 }
+
+// The height gradient (dz/dx, dz/dy) of the surface in the gravity-level frame, from its rises per cell in the
+// grid: the normal (-rise_x, -rise_y, resolution) turned by level_from_grid (nz kept above 0: a wall is steep).
+inline void levelGradient(const Eigen::Matrix3f& level_from_grid, float rise_x, float rise_y, float resolution,
+                          float& gx, float& gy)
+{
+  const Eigen::Vector3f n = level_from_grid * Eigen::Vector3f(-rise_x, -rise_y, resolution);
+  const float nz = std::max(n.z(), 1e-6f);
+  gx = -n.x() / nz;
+  gy = -n.y() / nz;
+}
 }  // namespace
 
 void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::MatrixXf& slope_rad,
@@ -433,6 +444,59 @@ float uphillAt(const Eigen::MatrixXf& smooth, int r, int c)
   float rise_x, rise_y;
   riseAt(smooth, r, c, s, rise_x, rise_y);
   return fastAtan2(rise_y, rise_x);
+}
+
+float crossSlopeAt(const Eigen::MatrixXf& smooth, double resolution_m, int r, int c)
+{
+  const float s = smooth(r, c);
+  if (!std::isfinite(s))
+    return kNaN;
+  float rise_x, rise_y;
+  riseAt(smooth, r, c, s, rise_x, rise_y);
+  return fastAtan(std::fabs(rise_y) * static_cast<float>(1.0 / resolution_m));
+}
+
+void levelSlopes(const Eigen::MatrixXf& robot_smooth, const Eigen::MatrixXf& level_smooth, double resolution_m,
+                 const Eigen::Matrix3f& level_from_grid, Eigen::MatrixXf& slope_rad, Eigen::MatrixXf& cross_slope_rad,
+                 Eigen::MatrixXf& uphill_rad, Eigen::MatrixXf& chosen_smooth)
+{
+  const int rows = static_cast<int>(robot_smooth.rows());
+  const int cols = static_cast<int>(robot_smooth.cols());
+  slope_rad.resize(rows, cols);
+  cross_slope_rad.resize(rows, cols);
+  uphill_rad.resize(rows, cols);
+  chosen_smooth.resize(rows, cols);
+  const float resolution = static_cast<float>(resolution_m);
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      const float robot = robot_smooth(r, c), level = level_smooth(r, c);
+      if (!std::isfinite(robot) || !std::isfinite(level))
+      {
+        slope_rad(r, c) = cross_slope_rad(r, c) = uphill_rad(r, c) = chosen_smooth(r, c) = kNaN;
+        continue;
+      }
+      float rise_x, rise_y, gx, gy;
+      riseAt(robot_smooth, r, c, robot, rise_x, rise_y);
+      // The robot's mean, flat in the grid: its gradient there, squared [per resolution^2].
+      const float robot_flatness = rise_x * rise_x + rise_y * rise_y;
+      levelGradient(level_from_grid, rise_x, rise_y, resolution, gx, gy);
+      float level_gx, level_gy;
+      riseAt(level_smooth, r, c, level, rise_x, rise_y);
+      levelGradient(level_from_grid, rise_x, rise_y, resolution, level_gx, level_gy);
+      // The level map, flat against gravity: its level gradient, in the same units.
+      if ((level_gx * level_gx + level_gy * level_gy) * resolution * resolution < robot_flatness)
+      {
+        gx = level_gx;
+        gy = level_gy;
+        chosen_smooth(r, c) = level;
+      }
+      else
+        chosen_smooth(r, c) = robot;
+      slope_rad(r, c) = fastAtan(std::sqrt(gx * gx + gy * gy));
+      cross_slope_rad(r, c) = fastAtan(std::fabs(gy));
+      uphill_rad(r, c) = fastAtan2(gy, gx);
+    }
 }
 
 }  // namespace classification

@@ -84,6 +84,7 @@ const Row<Cls> kClassifierRows[] = {
   { "smoothing_window", 0.04, 3.0, field<&Cls::smoothing_window_m> },
   { "ramp_slope_min", 0.005, 0.5, field<&Cls::ramp_slope_min_rad> },
   { "ramp_slope_max", 0.01, 1.0, field<&Cls::ramp_slope_max_rad> },
+  { "max_cross_slope", 0.005, 1.0, field<&Cls::max_cross_slope_rad> },
   { "drop_depth", 0.005, 1.0, field<&Cls::drop_depth_m> },
   { "min_bump_cells", 1, 100, field<&Cls::min_bump_cells> },
   { "min_range", 0.0, 5.0, field<&Cls::min_range_m> },

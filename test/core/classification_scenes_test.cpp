@@ -18,28 +18,6 @@ namespace
 {
 constexpr int kFramesPerScene = 3;
 
-void add(test::SceneScore& total, const test::SceneScore& s)
-{
-  total.visible += s.visible;
-  for (int k = 0; k < kNumFloorClasses; ++k)
-  {
-    total.classes[k].truth += s.classes[k].truth;
-    total.classes[k].predicted += s.classes[k].predicted;
-    total.classes[k].hit += s.classes[k].hit;
-  }
-  total.floor_within_3m += s.floor_within_3m;
-  total.floor_within_3m_hit += s.floor_within_3m_hit;
-  total.truth_bump_as_obstacle += s.truth_bump_as_obstacle;
-  total.bump_truth_near_hit += s.bump_truth_near_hit;
-  total.bump_predicted_near_hit += s.bump_predicted_near_hit;
-  total.truth_obstacle_as_floor += s.truth_obstacle_as_floor;
-  total.false_obstacle_on_floor += s.false_obstacle_on_floor;
-  total.reachable_obstacle_core += s.reachable_obstacle_core;
-  total.reachable_obstacle_fringe += s.reachable_obstacle_fringe;
-  total.worst_frame_reachable_core = std::max(total.worst_frame_reachable_core, s.reachable_obstacle_core);
-  total.classify_ms = std::max(total.classify_ms, s.classify_ms);
-}
-
 /// Scores of every library scene at one resolution, frames 0..kFramesPerScene-1 summed.
 std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m)
 {
@@ -59,7 +37,7 @@ std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m)
       renderFrame(scene, frame, static_cast<std::uint64_t>(f));
       const GroundTruthGrid truth = groundTruthGrid(scene, params.grid, frame);
       const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
-      add(total, test::scoreGrid(grid, truth));
+      test::addScore(total, test::scoreGrid(grid, truth));
     }
     scores[scene.name] = total;
   }

@@ -25,6 +25,7 @@ namespace classifier
 {
 namespace
 {
+constexpr double kPi = 3.14159265358979323846;
 /// A small grid of 2 cm cells: rows x cols, cell (0, 0) at the +x, +y corner.
 ClassifierParams smallGrid(int rows, int cols)
 {
@@ -183,6 +184,62 @@ TEST(ClassifierRamps, WideSlopeIsRampAThinLineIsNot)
   EXPECT_EQ(classes(15, 25), kObstacleId);
   EXPECT_EQ(hazard(15, 25), static_cast<float>(HazardCode::kSteepRamp));
   EXPECT_EQ(rampOpeningRadius(params), 2);  // 10 cm of 2 cm cells
+}
+
+// Cross slopes: a plane rising across x (toward +y, i.e. toward lower column indices) beyond max_cross_slope is an
+// obstacle (kCrossSlope), below it stays; the same slope along x is no cross slope. Against gravity the tilt turns the
+// normals first: the robot rolled 4 deg left side up on a plane level in its own frame stands on a 4 deg cross slope.
+TEST(ClassifierRamps, CrossSlopeBeyondTheLimitIsAnObstacle)
+{
+  ClassifierParams params = smallGrid(30, 30);
+  const GridShape g = shapeOf(params);
+  Scratch scratch;
+  scratch.allocate(g);
+  const float res = static_cast<float>(params.grid.resolution_m);
+  auto plane = [&](double across_deg, double along_deg)
+  {
+    Eigen::MatrixXf smooth(g.rows, g.cols);
+    for (int c = 0; c < g.cols; ++c)
+      for (int r = 0; r < g.rows; ++r)  // +x at row 0, +y at column 0
+        smooth(r, c) = static_cast<float>(std::tan(across_deg * kPi / 180.0) * (g.cols - c) * res +
+                                          std::tan(along_deg * kPi / 180.0) * (g.rows - r) * res);
+    return smooth;
+  };
+  auto classifyPlane =
+      [&](const Eigen::MatrixXf& smooth, const Eigen::Matrix3f* level, ClassMatrix& classes, Eigen::MatrixXf& hazard)
+  {
+    Eigen::MatrixXf slope, cross, uphill, chosen;
+    if (level)
+      classification::levelSlopes(smooth, smooth, params.grid.resolution_m, *level, slope, cross, uphill, chosen);
+    else
+      classification::longRangeSlope(smooth, params.grid.resolution_m, slope, nullptr);
+    classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+    hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+    classifyRamps(g, params, slope, classes, scratch);
+    markCrossSlopes(g, params, smooth, slope, level ? &cross : nullptr, classes, hazard, scratch);
+  };
+  ClassMatrix classes;
+  Eigen::MatrixXf hazard;
+  classifyPlane(plane(7.0, 0.0), nullptr, classes, hazard);
+  EXPECT_TRUE((classes.array() == kObstacleId).all());
+  EXPECT_TRUE((hazard.array() == static_cast<float>(HazardCode::kCrossSlope)).all());
+  classifyPlane(plane(4.0, 0.0), nullptr, classes, hazard);
+  EXPECT_TRUE((classes.array() == kRampId).all());
+  EXPECT_TRUE((hazard.array() == 0.0f).all());
+  classifyPlane(plane(0.0, 7.0), nullptr, classes, hazard);  // along the heading: a ramp
+  EXPECT_TRUE((classes.array() == kRampId).all());
+  // Against gravity: level in the grid, the robot rolled 7 deg (left side up): "up" leans toward +y in base, the
+  // ground under it rises toward +y in the level frame: 7 deg across.
+  const Eigen::Matrix3f rolled =
+      Eigen::AngleAxisf(static_cast<float>(7.0 * kPi / 180.0), Eigen::Vector3f::UnitX()).matrix();
+  classifyPlane(plane(0.0, 0.0), &rolled, classes, hazard);
+  EXPECT_TRUE((hazard.array() == static_cast<float>(HazardCode::kCrossSlope)).all());
+  // The same tilt on a plane that falls 7 deg toward +y in the grid: level against gravity, floor.
+  classifyPlane(plane(-7.0, 0.0), &rolled, classes, hazard);
+  EXPECT_TRUE((classes.array() == kFloorId).all());
+  ClassifierParams loose = params;
+  loose.max_cross_slope_rad = 0.0;
+  EXPECT_NE(loose.validate().find("max_cross_slope_rad"), std::string::npos);
 }
 
 TEST(ClassifierRamps, OpeningDropsWhatIsNarrowerThanItsSquare)
@@ -372,7 +429,7 @@ TEST(ClassifierOutputs, ClassLayersAndCounts)
     for (int r = 0; r < g.rows; ++r)
       smooth(r, c) = 0.01f * (g.rows - r);  // rising toward +x (row 0)
   Eigen::MatrixXf ramp_slope(g.rows, g.cols), ramp_direction(g.rows, g.cols), class_layer(g.rows, g.cols);
-  writeClassLayers(g, classes, slope, smooth, ramp_slope, ramp_direction, class_layer);
+  writeClassLayers(g, classes, slope, smooth, nullptr, ramp_slope, ramp_direction, class_layer);
   EXPECT_FLOAT_EQ(ramp_slope(0, 0), 0.07f);
   EXPECT_NEAR(ramp_direction(0, 0), 0.0f, 1e-5f);  // uphill along +x
   EXPECT_TRUE(std::isnan(ramp_slope(1, 1)));

@@ -4,6 +4,7 @@
 
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/classification_steps.h"
+#include "floor_features/core/gravity.h"
 #include "floor_features/core/grid.h"
 #include "floor_features/core/types.h"
 
@@ -74,6 +75,12 @@ struct ClassifierParams
   /// Ramps (and too-steep parts of them) narrower than this are artefacts of the mean filter along one row
   /// or column at an edge, not surfaces [m]; a wheelchair ramp is 0.9 m or more.
   double ramp_min_width_m = 0.10;
+  /// Floor and ramp sloping across the robot's heading (the grid's y) more than this are obstacles (kCrossSlope)
+  /// [rad]. 5 deg (1:11.4): ISO 7176-2 tests a powered chair's dynamic stability on 3, 6 and 10 deg slopes, and a
+  /// chair declared for 6 deg tips sideways first (turning, one wheel on a kerb), so stay below 6; built ground
+  /// stays far under it (ADA: cross slope of ramps and accessible routes 1:48 = 1.2 deg, 1:20 = 2.9 deg on trails).
+  /// Against gravity (gravity.h) it is the true cross slope; without, relative to the floor under the robot.
+  double max_cross_slope_rad = 0.0873;
   /// The same floor-noise suppression as an area, so it means the same at every resolution [m^2]:
   /// bump blobs smaller than max(min_bump_cells cells, this) that touch no obstacle become floor.
   double min_bump_area_m2 = 0.0012;
@@ -191,7 +198,8 @@ enum class HazardCode : int
   kDropEdge = 2,      ///< floor ends where the rays show it should have been seen: a drop in shadow
   kSteepRamp = 3,     ///< ramp steeper than ramp_slope_max_rad
   kRaisedRegion = 4,  ///< floor-like region cut off from the robot and above/below its floor (box top, tread)
-  kThinObject = 5     ///< (informative) obstacle-size gradient demoted to bump: a thin object below obstacle height
+  kThinObject = 5,    ///< (informative) obstacle-size gradient demoted to bump: a thin object below obstacle height
+  kCrossSlope = 6     ///< floor or ramp sloping across the robot's heading more than max_cross_slope_rad
 };
 
 /// Values of the "unknown_reason" layer.
@@ -222,8 +230,9 @@ struct StageTimes
   double hazards_ms = 0.0;   ///< beyond the thesis: the sum of the stages below
   double total_ms = 0.0;
   // Within hazards_ms:
-  double steep_ramps_ms = 0.0;  ///< ramps too steep
-  double bump_tests_ms = 0.0;   ///< residuals, block steps, small blobs again
+  double steep_ramps_ms = 0.0;   ///< ramps too steep
+  double cross_slopes_ms = 0.0;  ///< floor and ramps sloping too much across
+  double bump_tests_ms = 0.0;    ///< residuals, block steps, small blobs again
   double drop_edges_ms = 0.0;
   double shadows_ms = 0.0;
   double regions_ms = 0.0;  ///< reachable floor, regions, rims, enclosed bumps
@@ -243,6 +252,8 @@ struct ClassifiedGrid
   Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic> classes;  ///< FloorClass ids
   std::array<int, kNumFloorClasses> class_counts {};
   StageTimes times;
+  /// Slopes, ramps and cross slopes measured against gravity (a tilt was given), not against the robot's floor.
+  bool against_gravity = false;
 
   /// The layer of that name; throws std::out_of_range when there is none.
   const Eigen::MatrixXf& layer(const std::string& name) const;
@@ -266,13 +277,19 @@ public:
   const ClassifierParams& params() const;
 
   /// Points in the optical frame, `base_from_camera` from the calibration.
-  const ClassifiedGrid& classify(const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera);
+  /// Against gravity (issue 16): `tilt` = robotTilt(base_from_camera, the IMU's "up" now, its reference) measures the
+  /// slopes, the ramps (slope and direction layers) and the cross slopes against gravity, in the gravity-level frame
+  /// (x the heading); the grid, its heights and every other test stay in base_footprint, relative to the floor the
+  /// robot stands on. Null, or a tilt whose angle is NaN (no valid reading): relative to that floor, as without an IMU.
+  const ClassifiedGrid& classify(const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera,
+                                 const RobotTilt* tilt = nullptr);
   /// A depth image straight to classes, without building a cloud.
   const ClassifiedGrid& classify(const DepthImageView& depth, const CameraIntrinsics& intrinsics,
-                                 const Eigen::Isometry3d& base_from_camera);
+                                 const Eigen::Isometry3d& base_from_camera, const RobotTilt* tilt = nullptr);
   /// Steps 2-5 and the hazards on a given height map (rows x cols of params().grid, NaN = no data), e.g.
   /// analytic maps in tests. Without a view the ray-based stages (drop edges, noise model) are skipped.
-  const ClassifiedGrid& classifyElevation(const Eigen::MatrixXf& elevation_m, const ViewModel* view = nullptr);
+  const ClassifiedGrid& classifyElevation(const Eigen::MatrixXf& elevation_m, const ViewModel* view = nullptr,
+                                          const RobotTilt* tilt = nullptr);
   /// All cells unknown (stale input, bad data): the safe answer.
   const ClassifiedGrid& unknownGrid();
 
@@ -281,7 +298,7 @@ public:
 private:
   struct Stages;    // the stages' own buffers (src/core/classification.cpp)
   void allocate();  // sizes every buffer for params_.grid (the only allocation)
-  void runStages(const ViewModel* view);
+  void runStages(const ViewModel* view, const RobotTilt* tilt);
 
   ClassifierParams params_;
   ClassifiedGrid grid_;

@@ -67,6 +67,20 @@ void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::M
                     Eigen::MatrixXf* uphill_rad);
 /// longRangeSlope()'s direction of ascent for one cell [rad]: the classifier needs it on ramp cells only.
 float uphillAt(const Eigen::MatrixXf& smooth, int r, int c);
+/// longRangeSlope()'s slope across the grid's x for one cell, at most its slope: atan(|dy| / resolution) [rad].
+float crossSlopeAt(const Eigen::MatrixXf& smooth, double resolution_m, int r, int c);
+/// Step 5 against gravity (issue 16): the slope, the slope across the heading and the uphill direction in the
+/// gravity-level frame (level_from_grid: RobotTilt::level_from_base's rotation; its x is the heading), from the
+/// normals (-dx, -dy, resolution) of a smoothed map turned into that frame. Two maps: the floor-only mean of the
+/// heights in the grid (`robot_smooth`) and of the heights above a gravity-level plane, put back in the grid
+/// (`level_smooth`). Where its window is cut (the data's edge, an obstacle) a mean is the height at the centroid of
+/// what it holds, so a surface comes out flatter in the frame the mean ran in; each map reads a surface flat in its
+/// own frame exactly (the floor under the robot, level floor). Per cell the one that reads its surface flatter in its
+/// own frame gives the slope, and its height goes into `chosen_smooth` (the surface the residual tests compare with).
+/// NaN where either map is NaN.
+void levelSlopes(const Eigen::MatrixXf& robot_smooth, const Eigen::MatrixXf& level_smooth, double resolution_m,
+                 const Eigen::Matrix3f& level_from_grid, Eigen::MatrixXf& slope_rad, Eigen::MatrixXf& cross_slope_rad,
+                 Eigen::MatrixXf& uphill_rad, Eigen::MatrixXf& chosen_smooth);
 
 /// Box sums of a per-cell value and weight over a rows x cols grid (column-major, like the maps) in O(1) per
 /// box, from an integral image whose value and weight sit side by side: a box reads 4 cache lines, not 8.

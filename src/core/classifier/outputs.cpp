@@ -8,8 +8,9 @@ namespace floor_features
 namespace classifier
 {
 void writeClassLayers(GridShape g, const ClassMatrix& classes, const Eigen::MatrixXf& slope_rad,
-                      const Eigen::MatrixXf& smooth_m, Eigen::MatrixXf& ramp_slope_rad,
-                      Eigen::MatrixXf& ramp_direction_rad, Eigen::MatrixXf& class_layer_out)
+                      const Eigen::MatrixXf& smooth_m, const Eigen::MatrixXf* uphill_rad,
+                      Eigen::MatrixXf& ramp_slope_rad, Eigen::MatrixXf& ramp_direction_rad,
+                      Eigen::MatrixXf& class_layer_out)
 {
   const int rows = g.rows, cols = g.cols;
   const std::uint8_t* cls = classes.data();
@@ -23,7 +24,7 @@ void writeClassLayers(GridShape g, const ClassMatrix& classes, const Eigen::Matr
       const int i = r + c * rows;
       const bool ramp = cls[i] == kRampId;
       ramp_slope[i] = ramp ? slope[i] : kNaN;
-      ramp_direction[i] = ramp ? classification::uphillAt(smooth_m, r, c) : kNaN;
+      ramp_direction[i] = !ramp ? kNaN : uphill_rad ? uphill_rad->data()[i] : classification::uphillAt(smooth_m, r, c);
       class_layer[i] = static_cast<float>(cls[i]);
     }
 }

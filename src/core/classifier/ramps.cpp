@@ -1,6 +1,8 @@
 // Thesis step 5, decided, and the ramps beyond it: see ramps.h.
 #include "floor_features/core/classifier/ramps.h"
 
+#include "floor_features/core/classification_steps.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -152,35 +154,37 @@ void classifyRamps(GridShape g, const ClassifierParams& params, const Eigen::Mat
       cls[i] = kRampId;
 }
 
-void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& slope_rad, ClassMatrix& classes,
-                    Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+namespace
+{
+// The cells set in scratch.mask (bump cells as set, so that they do not erode a surface away), opened: floor cells
+// left become obstacle with `code`, and so does every ramp surface (through the bump cells on it) with at least
+// max(minBumpCells, a tenth of its ramp cells) left, with the ramp surfaces touching such a one.
+void condemnRampSurfaces(GridShape g, const ClassifierParams& params, bool any_set, HazardCode code,
+                         ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch)
 {
   const int n = g.cells(), rows = g.rows;
   std::uint8_t* cls = classes.data();
-  const float* slope = slope_rad.data();
   float* hazard = hazard_codes.data();
-  const float steep = static_cast<float>(params.ramp_slope_max_rad);
-
+  const float code_value = static_cast<float>(code);
   // A ramp is one surface: where enough of it is too steep, all of it is (the mean filter spreads the
   // kink at its foot over half a window, which would leave a drivable-looking strip at the start).
   int* queue = scratch.b.data();
   int* seen = scratch.c.data();
   std::fill(seen, seen + n, 0);
-  const int min_steep = minBumpCells(params);
+  const int min_set = minBumpCells(params);
   std::uint8_t* mask = scratch.mask.data();
-  // Bump cells (noise, the kink) count as set for the opening, so that they do not erode the surface away.
-  bool any_steep = false;
-  for (int i = 0; i < n; ++i)
-  {
-    const bool too_steep = cls[i] == kRampId && slope[i] > steep;
-    any_steep = any_steep || too_steep;
-    mask[i] = (too_steep || cls[i] == kBumpId) ? 1 : 0;
-  }
-  if (any_steep)
+  if (any_set)
     openMask(g, rampOpeningRadius(params), scratch.mask, scratch.mask_counts);
   for (int i = 0; i < n; ++i)
+  {
+    if (mask[i] && cls[i] == kFloorId)
+    {
+      cls[i] = kObstacleId;
+      hazard[i] = code_value;
+    }
     mask[i] = (mask[i] && cls[i] == kRampId) ? 1 : 0;
-  // Two passes: the second takes in ramp surfaces that only touch a too-steep one (its gentle foot).
+  }
+  // Two passes: the second takes in ramp surfaces that only touch a condemned one (its gentle foot).
   for (int pass = 0; pass < 2; ++pass)
   {
     if (pass == 1)
@@ -190,19 +194,19 @@ void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::Ma
       if (cls[seed] != kRampId || seen[seed])
         continue;
       // Through bump cells too: noise or the kink at the foot can part the gentle start from the steep rest.
-      int head = 0, tail = 0, too_steep = 0;
+      int head = 0, tail = 0, set = 0;
       queue[tail++] = seed;
       seen[seed] = 1;
       while (head < tail)
       {
         const int i = queue[head++];
-        too_steep += mask[i];
+        set += mask[i];
         const int r = i % rows, c = i / rows;
         const auto neighbours = g.neighbours4(i, r, c);
         if (pass == 1)
           for (int j : neighbours)
-            if (j >= 0 && cls[j] == kObstacleId && hazard[j] == static_cast<float>(HazardCode::kSteepRamp))
-              too_steep = n;
+            if (j >= 0 && cls[j] == kObstacleId && hazard[j] == code_value)
+              set = n;
         for (int j : neighbours)
           if (j >= 0 && !seen[j] && (cls[j] == kRampId || cls[j] == kBumpId))
           {
@@ -213,14 +217,63 @@ void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::Ma
       int ramp_cells = 0;
       for (int k = 0; k < tail; ++k)
         ramp_cells += cls[queue[k]] == kRampId ? 1 : 0;
-      if (too_steep >= std::max(min_steep, ramp_cells / 10))
+      if (set >= std::max({ 1, min_set, ramp_cells / 10 }))
         for (int k = 0; k < tail; ++k)
         {
           cls[queue[k]] = kObstacleId;
-          hazard[queue[k]] = static_cast<float>(HazardCode::kSteepRamp);
+          hazard[queue[k]] = code_value;
         }
     }
   }
+}
+}  // namespace
+
+void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& slope_rad, ClassMatrix& classes,
+                    Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+{
+  const int n = g.cells();
+  const std::uint8_t* cls = classes.data();
+  const float* slope = slope_rad.data();
+  const float steep = static_cast<float>(params.ramp_slope_max_rad);
+  std::uint8_t* mask = scratch.mask.data();
+  bool any_steep = false;
+  for (int i = 0; i < n; ++i)
+  {
+    const bool too_steep = cls[i] == kRampId && slope[i] > steep;
+    any_steep = any_steep || too_steep;
+    mask[i] = (too_steep || cls[i] == kBumpId) ? 1 : 0;
+  }
+  condemnRampSurfaces(g, params, any_steep, HazardCode::kSteepRamp, classes, hazard_codes, scratch);
+}
+
+void markCrossSlopes(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& smooth_m,
+                     const Eigen::MatrixXf& slope_rad, const Eigen::MatrixXf* cross_slope_rad, ClassMatrix& classes,
+                     Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+{
+  const int n = g.cells(), rows = g.rows;
+  const std::uint8_t* cls = classes.data();
+  const float* slope = slope_rad.data();
+  const float limit = static_cast<float>(params.max_cross_slope_rad);
+  std::uint8_t* mask = scratch.mask.data();
+  // A cross slope is a surface: only across cells count for the opening (unlike a steep ramp's, whose noise bumps
+  // hold it together, a cross slope is judged on the surface itself), so fewer of them than the opening's square
+  // holds are edge artefacts of the mean filter (at objects' feet, at the data's edge), and the stage ends there.
+  int across_cells = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    // The cross slope is at most the slope: most cells are done with one comparison.
+    bool across = false;
+    if ((cls[i] == kFloorId || cls[i] == kRampId) && slope[i] > limit)
+      across = (cross_slope_rad
+                    ? cross_slope_rad->data()[i]
+                    : classification::crossSlopeAt(smooth_m, params.grid.resolution_m, i % rows, i / rows)) > limit;
+    across_cells += across ? 1 : 0;
+    mask[i] = across ? 1 : 0;
+  }
+  const int side = 2 * rampOpeningRadius(params) + 1;
+  if (across_cells < side * side)
+    return;
+  condemnRampSurfaces(g, params, true, HazardCode::kCrossSlope, classes, hazard_codes, scratch);
 }
 
 }  // namespace classifier

@@ -91,6 +91,12 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
       if (t == p)
         ++s.classes[t].hit;
       const Eigen::Vector2d centre = g.cellCenter(r, c);
+      if (centre.norm() <= 3.0)
+      {
+        ++s.within_3m[t].truth;
+        ++s.within_3m[p].predicted;
+        s.within_3m[t].hit += t == p ? 1 : 0;
+      }
       if (t == floor && centre.norm() <= 3.0)
       {
         ++s.floor_within_3m;
@@ -164,6 +170,32 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
   s.worst_frame_reachable_core = s.reachable_obstacle_core;
   s.classify_ms = grid.times.total_ms;
   return s;
+}
+
+void addScore(SceneScore& total, const SceneScore& s)
+{
+  total.visible += s.visible;
+  for (int k = 0; k < kNumFloorClasses; ++k)
+  {
+    for (auto [sum, add] :
+         { std::make_pair(&total.classes[k], &s.classes[k]), std::make_pair(&total.within_3m[k], &s.within_3m[k]) })
+    {
+      sum->truth += add->truth;
+      sum->predicted += add->predicted;
+      sum->hit += add->hit;
+    }
+  }
+  total.floor_within_3m += s.floor_within_3m;
+  total.floor_within_3m_hit += s.floor_within_3m_hit;
+  total.truth_bump_as_obstacle += s.truth_bump_as_obstacle;
+  total.bump_truth_near_hit += s.bump_truth_near_hit;
+  total.bump_predicted_near_hit += s.bump_predicted_near_hit;
+  total.truth_obstacle_as_floor += s.truth_obstacle_as_floor;
+  total.false_obstacle_on_floor += s.false_obstacle_on_floor;
+  total.reachable_obstacle_core += s.reachable_obstacle_core;
+  total.reachable_obstacle_fringe += s.reachable_obstacle_fringe;
+  total.worst_frame_reachable_core = std::max(total.worst_frame_reachable_core, s.reachable_obstacle_core);
+  total.classify_ms = std::max(total.classify_ms, s.classify_ms);
 }
 
 std::string scoreTableHeader()

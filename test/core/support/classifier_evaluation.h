@@ -30,7 +30,8 @@ struct SceneScore
   std::array<ClassScore, kNumFloorClasses> classes {};
   int floor_within_3m = 0;  ///< visible truth floor cells within 3 m of the robot
   int floor_within_3m_hit = 0;
-  int truth_bump_as_obstacle = 0;  ///< visible truth bumps predicted obstacle
+  std::array<ClassScore, kNumFloorClasses> within_3m {};  ///< every class, visible cells within 3 m of the robot
+  int truth_bump_as_obstacle = 0;                         ///< visible truth bumps predicted obstacle
   /// The truth marks every cell an object's edge touches, plus a 5 mm ring: a cell beside the object is bump
   /// too (simulator README, Ground truth). For the bump class, also with one cell of tolerance: truth bumps
   /// with a predicted bump among their 8 neighbours or in the cell / predicted bumps with a truth bump there.
@@ -68,6 +69,9 @@ std::vector<char> floodFill(int rows, int cols, const std::vector<int>& seeds, c
 
 /// Scores `grid` against `truth` (same geometry). `truth` classes are GroundTruthGrid::classes.
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth);
+/// Adds the scores of another frame to `total` (counts summed; the worst frame's reachable core and the slowest
+/// frame's time kept).
+void addScore(SceneScore& total, const SceneScore& s);
 
 /// The scenes of a folder of the library (its *.yaml, by file name); a scene that does not load is a test failure.
 std::vector<Scene> loadSceneLibrary(const std::string& dir);

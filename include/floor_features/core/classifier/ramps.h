@@ -4,6 +4,11 @@
 // filter's artefacts along one row or column at an edge); the floor-only mean blurs a ramp's foot by half a
 // window, so a candidate flatter than half its region's median slope, joined to the level floor, goes back to
 // floor; and a ramp enough of which is steeper than ramp_slope_max_rad is an obstacle, all of it (kSteepRamp).
+// Cross slopes (issue 16): a wheelchair tips sideways where the ground falls across its heading, so floor and ramp
+// whose smoothed surface slopes across the grid's x axis (the y component of the long-range slope) by more than
+// max_cross_slope_rad are obstacles, a ramp surface enough of which does so all of it (kCrossSlope). Against
+// gravity (the normals turned into the gravity-level frame of gravity.h: x the robot's heading, z up) that is the
+// cross slope the robot would stand on driving straight ahead; without, the slope across the robot's own floor.
 #pragma once
 
 #include "floor_features/core/classifier/frame.h"
@@ -24,6 +29,14 @@ void classifyRamps(GridShape g, const ClassifierParams& params, const Eigen::Mat
 /// steep after the opening, and those touching them, become obstacle with hazard kSteepRamp.
 void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& slope_rad, ClassMatrix& classes,
                     Eigen::MatrixXf& hazard_codes, Scratch& scratch);
+/// Floor and ramp cells whose slope across the heading exceeds max_cross_slope_rad, after the opening (of those cells
+/// alone), become obstacle with hazard kCrossSlope, and so do ramp surfaces (through their bump cells) with at least
+/// max(minBumpCells, a tenth of their cells) of them, as in markSteepRamps. The cross slope: `cross_slope_rad`
+/// against gravity (classification::levelSlopes), or when null classification::crossSlopeAt of `smooth_m`, relative
+/// to the grid. `slope_rad` is step 5's, in the same frame.
+void markCrossSlopes(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& smooth_m,
+                     const Eigen::MatrixXf& slope_rad, const Eigen::MatrixXf* cross_slope_rad, ClassMatrix& classes,
+                     Eigen::MatrixXf& hazard_codes, Scratch& scratch);
 
 /// The opening radius [cells] that drops ramps narrower than ramp_min_width_m.
 int rampOpeningRadius(const ClassifierParams& params);
