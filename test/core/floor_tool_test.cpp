@@ -1,8 +1,11 @@
 // floor_tool on files, end to end (issue 5, DESIGN.md "The file tool"): the built binary is run on a real
 // Kinect v1 depth frame, as a user would, and its outputs are read back: calibrate's JSON and its refusal,
 // classify's map_server YAML, class-id and colour PNGs and JSON summary, benchmark's timing table.
+#include "floor_features/core/calibration_io.h"
 #include "floor_features/core/class_map.h"
+#include "floor_features/core/classification.h"
 #include "floor_features/core/floor_map.h"
+#include "floor_features/core/gravity.h"
 #include "floor_features/core/io.h"
 #include "floor_features/core/pose.h"
 #include "floor_features/core/simulator.h"
@@ -378,6 +381,83 @@ TEST_F(FloorToolTest, ParamsRefusedWithAMessage)
     EXPECT_NE(r.exit_code, 0) << c.args;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
   }
+}
+
+// classify --gravity (issue 16): calibrated with gravity on level floor, the robot then on fig. 62's ramp. The map is
+// the core's classification against gravity cell for cell (robotTilt with the calibration's plane normal as the
+// reference), still in base_footprint; the JSON gives the tilt; without --gravity the ramp under the robot is floor.
+TEST_F(FloorToolTest, ClassifyAgainstGravity)
+{
+  Scene on_ramp;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/test/scenes/fig62_on_ramp_looking_up.yaml", on_ramp, &error))
+      << error;
+  Scene level = on_ramp;  // the same robot on level floor, where it was calibrated
+  level.solids.clear();
+  level.robot = RobotPose();
+  ASSERT_TRUE(level.finalize(&error)) << error;
+  auto gravityText = [](const Eigen::Vector3d& up)
+  {
+    char text[128];
+    std::snprintf(text, sizeof(text), "%.17g,%.17g,%.17g", up.x(), up.y(), up.z());
+    return std::string(text);
+  };
+  SimulatedFrame level_frame, frame;
+  renderFrame(level, level_frame);
+  renderFrame(on_ramp, frame);
+  const fs::path level_png = dir_ / "level.png", ramp_png = dir_ / "ramp.png", calib = dir_ / "calib.json";
+  ASSERT_TRUE(writeDepthPng16(level_png.string(), level_frame.depth, &error)) << error;
+  ASSERT_TRUE(writeDepthPng16(ramp_png.string(), frame.depth, &error)) << error;
+  char intrinsics[160];
+  std::snprintf(intrinsics, sizeof(intrinsics), "--intrinsics %.17g,%.17g,%.17g,%.17g", frame.intrinsics.fx,
+                frame.intrinsics.fy, frame.intrinsics.cx, frame.intrinsics.cy);
+  ASSERT_EQ(run("calibrate " + level_png.string() + " " + intrinsics + " --gravity " +
+                gravityText(level_frame.imu_up_optical) + " --json " + calib.string())
+                .exit_code,
+            0);
+  const fs::path map = dir_ / "map.yaml";
+  const std::string classify = "classify " + ramp_png.string() + " " + intrinsics + " --calibration " + calib.string() +
+                               " --map " + map.string();
+  const ToolRun r = run(classify + " --gravity " + gravityText(frame.imu_up_optical));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NEAR(jsonNumber(r.out, "pitch"), 6.0, 0.01) << r.out;  // facing uphill: nose up
+  EXPECT_NEAR(jsonNumber(r.out, "roll"), 0.0, 0.01) << r.out;
+  EXPECT_NE(readText(map).find("frame: base_footprint"), std::string::npos) << readText(map);
+
+  CalibrationResult calibration;
+  ASSERT_TRUE(loadCalibrationFile(calib.string(), calibration, &error)) << error;
+  ASSERT_TRUE(calibration.gravity_used);
+  const Eigen::Isometry3d base_from_camera = calibration.baseFromCamera();
+  const RobotTilt tilt = robotTilt(base_from_camera, frame.imu_up_optical, calibration.plane.normal);
+  ClassifierParams params;
+  FloorClassifier classifier(params);
+  const ClassifiedGrid& expected = classifier.classify(frame.depth.view(), frame.intrinsics, base_from_camera, &tilt);
+  EXPECT_TRUE(expected.against_gravity);
+  int width = 0, height = 0, channels = 0, ew = 0, eh = 0;
+  std::vector<std::uint8_t> ids, expected_ids;
+  ASSERT_TRUE(readPng8((dir_ / "map.png").string(), width, height, channels, ids, &error)) << error;
+  classMapImage(expected.classes, false, ew, eh, expected_ids);
+  ASSERT_EQ(width, ew);
+  ASSERT_EQ(height, eh);
+  EXPECT_TRUE(ids == expected_ids) << "the tool's map differs from the core's against gravity";
+  EXPECT_EQ(jsonNumber(r.out, "ramp"), expected.class_counts[2]);
+  // The landing ahead: floor against gravity, ramp without (relative to the robot on its ramp); the ramp under the
+  // robot: ramp against gravity, floor without.
+  const ToolRun plain = run(classify);
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(plain.out.find("tilt_deg"), std::string::npos);
+  std::printf("[ figures  ] fig62 against gravity %g floor, %g ramp cells; without %g floor, %g ramp\n",
+              jsonNumber(r.out, "floor"), jsonNumber(r.out, "ramp"), jsonNumber(plain.out, "floor"),
+              jsonNumber(plain.out, "ramp"));
+  EXPECT_GT(jsonNumber(r.out, "floor"), jsonNumber(plain.out, "floor") + 5000.0);
+  EXPECT_GT(jsonNumber(r.out, "ramp"), 2000.0);
+  // A malformed vector is a usage error, benchmark takes it too.
+  EXPECT_EQ(run(classify + " --gravity 0,0").exit_code, 2);
+  const ToolRun bench = run("benchmark " + ramp_png.string() + " " + intrinsics + " --calibration " + calib.string() +
+                            " --repeat 1 --gravity " + gravityText(frame.imu_up_optical));
+  EXPECT_EQ(bench.exit_code, 0) << bench.err;
+  EXPECT_NE(bench.out.find("tilt pitch 6.00 deg"), std::string::npos) << bench.out;
+  EXPECT_NE(bench.out.find("cross slopes"), std::string::npos) << bench.out;
 }
 
 // fuse: a drive written as SEQUENCE.csv + depth PNGs gives, cell for cell, the map FloorClassifier + FloorMap

@@ -28,24 +28,32 @@ namespace tool
 {
 namespace
 {
+constexpr double kRadToDeg = 57.29577951308232;
+
 int runClassify(const std::vector<std::string>& args)
 {
   std::vector<OptionSpec> specs = classifyOptions();
   specs.push_back(
       { "--map", true, "OUT.yaml", "write the map_server map OUT.yaml + OUT.png (class ids) + OUT_colour.png" });
+  specs.push_back(gravityOption());
   ParsedArgs parsed;
   Job job;
   int exit_code = 0;
-  if (!prepareJob("classify", "INPUT --calibration CALIB --map OUT.yaml [options]", args, specs, true, parsed, job,
-                  exit_code))
+  if (!prepareJob("classify", "INPUT --calibration CALIB --map OUT.yaml [--gravity X,Y,Z] [options]", args, specs, true,
+                  parsed, job, exit_code))
     return exit_code;
   if (!parsed.has("--map"))
   {
     std::fprintf(stderr, "floor_tool classify: --map OUT.yaml is required\n");
     return kExitUsage;
   }
+  RobotTilt tilt;
+  bool with_gravity = false;
+  if (!gravityTilt("classify", parsed, job, tilt, with_gravity))
+    return kExitUsage;
   FloorClassifier classifier(job.params);
-  const ClassifiedGrid& grid = classifyInput(classifier, job.input, baseFromCamera(job.plane));
+  const ClassifiedGrid& grid =
+      classifyInput(classifier, job.input, baseFromCamera(job.plane), with_gravity ? &tilt : nullptr);
 
   const std::string yaml_path = parsed.value("--map");
   std::string error;
@@ -64,6 +72,9 @@ int runClassify(const std::vector<std::string>& args)
   for (int k = 0; k < kNumFloorClasses; ++k)
     std::printf("%s\"%s\": %d", k ? ", " : "", floorClassName(static_cast<FloorClass>(k)), grid.class_counts[k]);
   std::printf("},\n  \"params\": %s", changedParamsJson(changedParams(job.params)).c_str());
+  if (with_gravity)  // the robot's tilt against the calibration: nose up, left side up positive
+    std::printf(",\n  \"tilt_deg\": {\"pitch\": %.4f, \"roll\": %.4f, \"angle\": %.4f}", tilt.pitch_rad * kRadToDeg,
+                tilt.roll_rad * kRadToDeg, tilt.angle_rad * kRadToDeg);
   std::printf(
       ",\n  \"times_ms\": {\"height_map\": %.3f, \"fill\": %.3f, \"gradient\": %.3f, \"smooth\": %.3f, "
       "\"classify\": %.3f, \"hazards\": %.3f, \"total\": %.3f}\n}\n",
@@ -84,6 +95,7 @@ int runBenchmark(const std::vector<std::string>& args)
 {
   std::vector<OptionSpec> specs = classifyOptions();
   specs.push_back({ "--repeat", true, "N", "frames to time after 3 warm-up frames (default 100)" });
+  specs.push_back(gravityOption());
   ParsedArgs parsed;
   Job job;
   int exit_code = 0;
@@ -97,28 +109,37 @@ int runBenchmark(const std::vector<std::string>& args)
     std::fprintf(stderr, "floor_tool benchmark: %s\n", error.empty() ? "--repeat must be at least 1" : error.c_str());
     return kExitUsage;
   }
+  RobotTilt tilt;
+  bool with_gravity = false;
+  if (!gravityTilt("benchmark", parsed, job, tilt, with_gravity))
+    return kExitUsage;
   FloorClassifier classifier(job.params);
   const Eigen::Isometry3d base_from_camera = baseFromCamera(job.plane);
+  const RobotTilt* gravity = with_gravity ? &tilt : nullptr;
   for (int i = 0; i < 3; ++i)
-    classifyInput(classifier, job.input, base_from_camera);
+    classifyInput(classifier, job.input, base_from_camera, gravity);
   // The thesis's steps, then hazards_ms broken down into the stages beyond the thesis (doc/architecture.md).
-  const char* names[] = { "1 height map", "2 hole fill",  "3 gradient",  "4 smooth",    "5 classify",
-                          "6 hazards",    " steep ramps", " bump tests", " drop edges", " shadows",
-                          " regions",     " margins",     " confidence", " outputs",    "frame" };
+  const char* names[] = { "1 height map", "2 hole fill",   "3 gradient",  "4 smooth",    "5 classify", "6 hazards",
+                          " steep ramps", " cross slopes", " bump tests", " drop edges", " shadows",   " regions",
+                          " margins",     " confidence",   " outputs",    "frame" };
   constexpr int kStages = sizeof names / sizeof names[0];
   std::vector<double> stages[kStages];
   for (int i = 0; i < repeat; ++i)
   {
-    const StageTimes& t = classifyInput(classifier, job.input, base_from_camera).times;
-    const double values[kStages] = { t.height_map_ms, t.fill_ms,        t.gradient_ms,   t.smooth_ms,     t.classify_ms,
-                                     t.hazards_ms,    t.steep_ramps_ms, t.bump_tests_ms, t.drop_edges_ms, t.shadows_ms,
-                                     t.regions_ms,    t.margins_ms,     t.confidence_ms, t.outputs_ms,    t.total_ms };
+    const StageTimes& t = classifyInput(classifier, job.input, base_from_camera, gravity).times;
+    const double values[kStages] = { t.height_map_ms, t.fill_ms,       t.gradient_ms,    t.smooth_ms,
+                                     t.classify_ms,   t.hazards_ms,    t.steep_ramps_ms, t.cross_slopes_ms,
+                                     t.bump_tests_ms, t.drop_edges_ms, t.shadows_ms,     t.regions_ms,
+                                     t.margins_ms,    t.confidence_ms, t.outputs_ms,     t.total_ms };
     for (int s = 0; s < kStages; ++s)
       stages[s].push_back(values[s]);
   }
   std::printf("%s: %s, %d x %d cells of %g m, %d frames (after 3 warm-up)\n", job.input.path.c_str(),
               job.input.from_depth_image ? "depth image" : "cloud", classifier.params().grid.rows(),
               classifier.params().grid.cols(), classifier.params().grid.resolution_m, repeat);
+  if (with_gravity)
+    std::printf("against gravity: tilt pitch %.2f deg, roll %.2f deg\n", tilt.pitch_rad * kRadToDeg,
+                tilt.roll_rad * kRadToDeg);
   std::printf("%-14s %10s %10s\n", "stage", "median ms", "p95 ms");
   for (int s = 0; s < kStages; ++s)
     std::printf("%-14s %10.3f %10.3f\n", names[s], percentile(stages[s], 0.5), percentile(stages[s], 0.95));
@@ -127,13 +148,14 @@ int runBenchmark(const std::vector<std::string>& args)
 
 const bool registered_classify = registerCommand(
     { "classify",
-      "INPUT --calibration CALIB.json --map OUT.yaml [--plane A,B,C,D] [--resolution M] [--intrinsics ...] [--params "
-      "F] [--set N=V]",
+      "INPUT --calibration CALIB.json --map OUT.yaml [--gravity X,Y,Z] [--plane A,B,C,D] [--resolution M] "
+      "[--intrinsics ...] [--params F] [--set N=V]",
       "classify a frame's grid (floor, ramp, bump, obstacle, unknown): map_server map, colour PNG, JSON summary",
       runClassify });
 const bool registered_benchmark = registerCommand(
     { "benchmark",
-      "INPUT --calibration CALIB.json [--repeat N] [--resolution M] [--intrinsics ...] [--params F] [--set N=V]",
+      "INPUT --calibration CALIB.json [--repeat N] [--gravity X,Y,Z] [--resolution M] [--intrinsics ...] [--params F] "
+      "[--set N=V]",
       "time the classifier on a frame: median and p95 per frame and per stage", runBenchmark });
 
 }  // namespace

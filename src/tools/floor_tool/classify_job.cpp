@@ -106,6 +106,8 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
       return false;
     }
     job.plane = calibration.plane;
+    if (calibration.gravity_used)
+      job.gravity_reference = calibration.plane.normal;
     // The file's noise model (measured by the calibration, or the Kinect v1 default of a file without one):
     // what sensor_profile measured predicts the cells' noise from.
     job.params.measured_noise = calibration.noise;
@@ -152,12 +154,35 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
   return true;
 }
 
+OptionSpec gravityOption()
+{
+  return { "--gravity", true, "X,Y,Z",
+           "\"up\" as an accelerometer at rest reads it now (optical frame, any scale): slopes, ramps and cross "
+           "slopes against gravity (the grid stays in base_footprint)" };
+}
+
+bool gravityTilt(const char* command, const ParsedArgs& parsed, const Job& job, RobotTilt& tilt, bool& given)
+{
+  given = parsed.has("--gravity");
+  if (!given)
+    return true;
+  Eigen::Vector3d up_optical;
+  std::string error;
+  if (!parseGravity(parsed.value("--gravity"), up_optical, &error))
+  {
+    std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
+    return false;
+  }
+  tilt = robotTilt(baseFromCamera(job.plane), up_optical, job.gravity_reference);
+  return true;
+}
+
 const ClassifiedGrid& classifyInput(FloorClassifier& classifier, const ToolInput& input,
-                                    const Eigen::Isometry3d& base_from_camera)
+                                    const Eigen::Isometry3d& base_from_camera, const RobotTilt* tilt)
 {
   if (input.from_depth_image)
-    return classifier.classify(input.depth.view(), input.intrinsics, base_from_camera);
-  return classifier.classify(input.cloud, base_from_camera);
+    return classifier.classify(input.depth.view(), input.intrinsics, base_from_camera, tilt);
+  return classifier.classify(input.cloud, base_from_camera, tilt);
 }
 
 }  // namespace tool

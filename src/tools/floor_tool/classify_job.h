@@ -6,6 +6,7 @@
 
 #include "floor_features/core/classification.h"
 #include "floor_features/core/floor_map.h"
+#include "floor_features/core/gravity.h"
 #include "floor_features/core/pose.h"
 
 #include <string>
@@ -28,7 +29,16 @@ struct Job
   Plane plane;
   ClassifierParams params;
   FloorMapParams map_params;  ///< fuse only (prepareJob's with_mapper)
+  /// "Up" at calibration time in the optical frame: a calibration made with gravity has its plane normal to it;
+  /// zero for one without gravity and for --plane (robotTilt then takes base z as up at calibration).
+  Eigen::Vector3d gravity_reference = Eigen::Vector3d::Zero();
 };
+
+/// --gravity X,Y,Z for classify and benchmark: classify against gravity.
+OptionSpec gravityOption();
+/// With --gravity: `tilt` = robotTilt(the calibration's base_from_camera, X,Y,Z, job.gravity_reference) and true in
+/// `given`. False (and a message on stderr) when --gravity is malformed.
+bool gravityTilt(const char* command, const ParsedArgs& parsed, const Job& job, RobotTilt& tilt, bool& given);
 
 /// Parses `args`, loads the calibration (or --plane) and the parameters into `job`, and with `input_name`
 /// (e.g. "INPUT") the one positional INPUT; without it the positional arguments are left to the caller.
@@ -40,7 +50,7 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
 
 /// The frame of `input` through the classifier.
 const ClassifiedGrid& classifyInput(FloorClassifier& classifier, const ToolInput& input,
-                                    const Eigen::Isometry3d& base_from_camera);
+                                    const Eigen::Isometry3d& base_from_camera, const RobotTilt* tilt = nullptr);
 
 }  // namespace tool
 }  // namespace floor_features
