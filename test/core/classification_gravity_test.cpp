@@ -206,6 +206,8 @@ struct GravityRun
   std::vector<float> ramp_slope_error_deg;  ///< per cell: truth and prediction ramp, within 3 m
   /// ... of those, the cells whose smoothing window holds ramp only (no edge or kink within half of it)
   std::vector<float> interior_slope_error_deg;
+  /// Mean of (cos, sin) of the uphill direction (ramp_direction) of the predicted ramp cells within 3 m.
+  Eigen::Vector2d mean_uphill = Eigen::Vector2d::Zero();
   double pitch_deg = 0.0, roll_deg = 0.0;                ///< the tilt of the last frame (with the IMU)
   int cross_slope_cells = 0;                             ///< hazard kCrossSlope, within 3 m
   int ramp_within_3m = 0;                                ///< truth ramp cells within 3 m ...
@@ -258,12 +260,16 @@ GravityRun classifyOnSlope(const Scene& scene, bool with_imu)
         run.ramp_as_cross_obstacle += predicted == FloorClass::kObstacle && cross ? 1 : 0;
         if (predicted != FloorClass::kRamp)
           continue;
+        const float uphill = grid.layers[layers::kRampDirection](r, c);
+        run.mean_uphill += Eigen::Vector2d(std::cos(uphill), std::sin(uphill));
         const auto error_deg = static_cast<float>((ramp_slope(r, c) - truth_slope_rad) / kDeg);
         run.ramp_slope_error_deg.push_back(error_deg);
         if (onlyRampWithin(truth.classes, r, c, half_window))
           run.interior_slope_error_deg.push_back(error_deg);
       }
   }
+  if (!run.ramp_slope_error_deg.empty())
+    run.mean_uphill /= static_cast<double>(run.ramp_slope_error_deg.size());
   return run;
 }
 
@@ -340,6 +346,8 @@ TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
     EXPECT_GT(run.interior_slope_error_deg.size(), 500u) << name;
     EXPECT_LT(meanAbs(run.interior_slope_error_deg), 0.5) << name;
     EXPECT_NEAR(std::fabs(run.pitch_deg), 6.0, 0.5) << name;
+    // Uphill: ahead on fig. 62 (the robot faces uphill), behind on fig. 61.
+    EXPECT_GT((i == 0 ? -1.0 : 1.0) * run.mean_uphill.x(), 0.95) << name;
     EXPECT_EQ(run.cross_slope_cells, 0) << name;
     EXPECT_EQ(run.score.worst_frame_reachable_core, 0) << name;
     // Without the IMU the robot's own ramp passes for floor: the reason for the IMU.
@@ -368,6 +376,7 @@ TEST(CrossSlopeGravityTest, BeyondTheLimitIsAnObstacleBelowItDrivable)
   EXPECT_GE(steep.ramp_as_cross_obstacle, 0.9 * steep.ramp_within_3m);
   EXPECT_GE(gentle.ramp_as_drivable, 0.9 * gentle.ramp_within_3m);
   EXPECT_EQ(gentle.cross_slope_cells, 0);
+  EXPECT_GT(gentle.mean_uphill.y(), 0.95);  // rising to the robot's left
   // The 4 deg ramp's slope, against gravity, is its own.
   EXPECT_LT(std::fabs(median(gentle.ramp_slope_error_deg)), 0.5);
 }
