@@ -2,10 +2,16 @@
 // grid in base_footprint: ~grid_map (grid_map-compatible), ~costmap, ~class_image, ~cloud. Each output is
 // computed only while someone subscribes; without subscribers the inputs are not even subscribed.
 // No fresh frame for ~stale_timeout: everything unknown.
+// With an IMU on `imu` (issue 16): the grid is levelled with gravity (the robot's tilt now against gravity at the
+// calibration), so slopes are against gravity and a ramp under the robot is a ramp; the robot standing on a cross
+// slope beyond max_cross_slope is an error in diagnostics. A calibration with a fault (a knocked camera) on
+// ~plane: everything unknown until it is redone. An IMU that stops: classified relative to the robot, and said.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/core/classification.h"
+#include "floor_features/core/gravity.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
+#include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
@@ -55,6 +61,8 @@ public:
     depth_sub_.shutdown();
     info_sub_.shutdown();
     cloud_sub_.shutdown();
+    plane_sub_.shutdown();
+    imu_.shutdown();
     reconfigure_.reset();
     tf_listener_.reset();
   }
@@ -84,6 +92,9 @@ private:
     // measured uses it). Not lazy: one small latched message. The launch files remap plane to
     // floor_calibration/plane.
     plane_sub_ = nh.subscribe("plane", 1, &FloorClassifierNodelet::onPlane, this);
+    GravityEstimatorParams imu_params;
+    pnh.param("imu_timeout", imu_params.imu_timeout_s, imu_params.imu_timeout_s);
+    imu_.start(nh, imu_params, tf_buffer_.get());
 
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor classifier");
@@ -152,6 +163,13 @@ private:
   // neither overwrites the other's change).
   void onPlane(const FloorPlane::ConstPtr& plane)
   {
+    {
+      std::lock_guard<std::mutex> frame_lock(frame_mutex_);
+      calibration_fault_ = plane->fault;
+      gravity_reference_ = Eigen::Vector3d(plane->gravity_up[0], plane->gravity_up[1], plane->gravity_up[2]);
+    }
+    if (!plane->fault.empty())
+      NODELET_ERROR("the calibration has a fault, all cells unknown until it is redone: %s", plane->fault.c_str());
     boost::recursive_mutex::scoped_lock lock(reconfigure_mutex_);
     ClassifierParams params = *std::atomic_load(&params_);
     params.measured_noise = DepthNoiseModel();
@@ -194,7 +212,7 @@ private:
       why = "camera_info is " + std::to_string(intrinsics.width) + "x" + std::to_string(intrinsics.height) +
             ", the depth image " + std::to_string(view.width) + "x" + std::to_string(view.height);
     else
-      lookupCamera(image->header, base_from_camera, why);
+      cameraPoseLocked(image->header, base_from_camera, why);
     if (!why.empty())
     {
       publishUnknownLocked(image->header.stamp, why);
@@ -202,7 +220,7 @@ private:
     }
     last_fx_px_ = intrinsics.fx;
     classifyAndPublishLocked([&]() -> const ClassifiedGrid&
-                             { return classifier_->classify(view, intrinsics, base_from_camera); },
+                             { return classifier_->classify(view, intrinsics, base_from_camera, tiltLocked()); },
                              image->header.stamp);
   }
 
@@ -221,13 +239,14 @@ private:
     else if (!cloud_.isOrganized())
       why = "the cloud is not organized (height " + std::to_string(cloud_.height) + ")";
     else
-      lookupCamera(msg->header, base_from_camera, why);
+      cameraPoseLocked(msg->header, base_from_camera, why);
     if (!why.empty())
     {
       publishUnknownLocked(msg->header.stamp, why);
       return;
     }
-    classifyAndPublishLocked([&]() -> const ClassifiedGrid& { return classifier_->classify(cloud_, base_from_camera); },
+    classifyAndPublishLocked([&]() -> const ClassifiedGrid&
+                             { return classifier_->classify(cloud_, base_from_camera, tiltLocked()); },
                              msg->header.stamp);
   }
 
@@ -255,6 +274,33 @@ private:
         NODELET_WARN("no cell of the frame has data (no return, out of range or off the grid): all cells unknown");
     publishLocked(*grid, stamp);
   }
+
+  /// The camera's pose for this frame: the calibration's tf, refused while the calibration has a fault; while the
+  /// IMU is fresh, the robot's tilt for it (tiltLocked()).
+  bool cameraPoseLocked(const std_msgs::Header& header, Eigen::Isometry3d& base_from_camera, std::string& why)
+  {
+    if (!lookupCamera(header, base_from_camera, why))
+      return false;
+    if (!calibration_fault_.empty())
+    {
+      why = "the calibration does not hold: " + calibration_fault_;
+      return false;
+    }
+    imu_.setCameraFrame(header.frame_id);
+    const ImuInput::State imu = imu_.state(header.stamp);
+    imu_lost_ = imu.received && !imu.fresh;
+    imu_in_use_ = imu.fresh && !imu.up.isZero();
+    if (imu_lost_ && log_throttle_.pass("imu lost", 5.0))
+      NODELET_WARN("%s: classifying relative to the robot, not to gravity", imu.not_at_rest.c_str());
+    if (!imu_in_use_)
+      return true;
+    tilt_ = robotTilt(base_from_camera, imu.up, gravity_reference_);
+    imu_in_use_ = std::isfinite(tilt_.angle_rad);
+    return true;
+  }
+
+  /// Slopes against gravity while the IMU gives a tilt, else relative to the robot's floor (null).
+  const RobotTilt* tiltLocked() const { return imu_in_use_ ? &tilt_ : nullptr; }
 
   bool lookupCamera(const std_msgs::Header& header, Eigen::Isometry3d& base_from_camera, std::string& why)
   {
@@ -405,12 +451,20 @@ private:
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
     using diagnostic_msgs::DiagnosticStatus;
+    const double max_cross_slope_rad = std::atomic_load(&params_)->max_cross_slope_rad;
+    const bool on_cross_slope = imu_in_use_ && std::abs(tilt_.roll_rad) > max_cross_slope_rad;
     if (!last_error_.empty())
       status.summary(DiagnosticStatus::ERROR, last_error_);
+    else if (on_cross_slope)
+      status.summary(DiagnosticStatus::ERROR,
+                     "the robot stands on a cross slope of " + std::to_string(std::abs(tilt_.roll_rad) * 180.0 / M_PI) +
+                         " deg, beyond max_cross_slope " + std::to_string(max_cross_slope_rad * 180.0 / M_PI) + " deg");
     else if (stale_)
       status.summary(DiagnosticStatus::ERROR, "stale input: all cells unknown");
     else if (no_known_cell_)
       status.summary(DiagnosticStatus::WARN, "no cell of the last frame has data: all cells unknown");
+    else if (imu_lost_)
+      status.summary(DiagnosticStatus::WARN, "IMU lost: classifying relative to the robot, not to gravity");
     else if (frames_received_ == 0)
       status.summary(DiagnosticStatus::OK, anySubscriber() ? "waiting for frames" : "idle (no subscribers)");
     else
@@ -426,6 +480,14 @@ private:
                     : "");
       status.add("noise model", model.str());
     }
+    if (imu_in_use_)
+    {
+      status.add("gravity", "in use: slopes against gravity");
+      status.add("robot pitch [deg]", tilt_.pitch_rad * 180.0 / M_PI);
+      status.add("robot roll [deg]", tilt_.roll_rad * 180.0 / M_PI);
+    }
+    else
+      status.add("gravity", imu_lost_ ? "IMU lost" : "no IMU on " + imu_.topic());
     status.add("frames received", frames_received_);
     status.add("frames classified", frames_classified_);
     status.add("frames refused", frames_refused_);
@@ -485,6 +547,13 @@ private:
   double last_fx_px_ = 0.0;  // of the last depth frame (the D4xx profile's b depends on it)
   std::array<int, kNumFloorClasses> last_counts_ {};
   std::vector<double> latencies_ms_;
+  // From the calibration's ~plane and the IMU (frame_mutex_).
+  std::string calibration_fault_;
+  Eigen::Vector3d gravity_reference_ = Eigen::Vector3d::Zero();
+  ImuInput imu_;  // its own lock
+  bool imu_in_use_ = false;
+  bool imu_lost_ = false;
+  RobotTilt tilt_;
 
   std::mutex connect_mutex_;
   bool shutting_down_ = false;  // under connect_mutex_
