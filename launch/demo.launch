@@ -1,7 +1,7 @@
 <!-- The demo: no hardware. A simulator scene is streamed at 30 Hz through the real pipeline (calibration,
      classifier) in one manager; floor_demo_report writes the calibration, the class map and a summary to
      out_dir after `duration` seconds and ends the launch.
-     roslaunch floor_features demo.launch [scene:=fig56_stairs_top] [rviz:=true] [scene:=imu/on_ramp_up_imu imu:=true] -->
+     roslaunch floor_features demo.launch [scene:=fig56_stairs_top] [rviz:=true] [scene:=imu/level_floor_imu imu:=true] -->
 <launch>
   <arg name="scene" default="fig55_four_objects" doc="a scene of test/scenes (name without .yaml)"/>
   <arg name="scene_file" default="$(find floor_features)/test/scenes/$(arg scene).yaml" doc="or any scene file"/>

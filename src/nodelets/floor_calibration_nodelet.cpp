@@ -49,8 +49,9 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // transform cannot be taken back. So without a known parent, wait this long after start-up before assuming none.
 constexpr double kParentFrameWaitS = 1.5;
 // With an IMU, the live floor is compared with the calibration this often [s]: with KnockDetector's two checks in
-// a row, a knocked camera is found within 0.4 s and a frame (the issue asks for 1 s).
-constexpr double kKnockCheckS = 0.2;
+// a row, a knocked camera is found within 0.2 s and two frames (the issue asks for 1 s); the check costs a plane
+// refinement near the calibrated floor, a few ms, ten times a second.
+constexpr double kKnockCheckS = 0.1;
 
 std::string describe(const CalibrationResult& r)
 {
