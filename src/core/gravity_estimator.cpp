@@ -100,6 +100,11 @@ bool GravityEstimator::fresh(double now_s) const
   return samples_seen_ > 0 && now_s - last_stamp_s_ <= params_.imu_timeout_s;
 }
 
+bool GravityEstimator::settling(double now_s) const
+{
+  return fresh(now_s) && (window_.empty() || last_stamp_s_ - window_.front().stamp_s < params_.rest_window_s);
+}
+
 Eigen::Vector3d GravityEstimator::up() const
 {
   return smoothed_;
@@ -124,17 +129,23 @@ std::string GravityEstimator::notAtRestReason(double now_s) const
     text << "IMU lost (no sample for " << now_s - last_stamp_s_ << " s)";
     return text.str();
   }
-  if (window_.empty() || last_stamp_s_ - window_.front().stamp_s < params_.rest_window_s)
+  if (settling(now_s))
     return "not enough IMU samples yet to tell rest";
   const Eigen::Vector3d mean = restUp();
-  double worst_rate = 0.0, worst_accel = 0.0, worst_spread = 0.0;
+  // Rate and acceleration: the worst sample (a turn or a start shows in each sample). The direction: the rms
+  // spread about the mean, so per-sample noise (a MEMS accelerometer's ~0.1 deg) averages out while a rocking
+  // seat does not.
+  double worst_rate = 0.0, worst_accel = 0.0, spread_sq = 0.0;
   for (const ImuSample& s : window_)
   {
     if (s.rate_known)
       worst_rate = std::max(worst_rate, s.rate_optical.norm());
     worst_accel = std::max(worst_accel, std::abs(s.accel_optical.norm() - params_.gravity_m_s2));
-    worst_spread = std::max(worst_spread, std::acos(std::min(1.0, s.accel_optical.normalized().dot(mean))));
+    const Eigen::Vector3d up = s.accel_optical.normalized();
+    const double angle = std::atan2(up.cross(mean).norm(), up.dot(mean));
+    spread_sq += angle * angle;
   }
+  const double worst_spread = std::sqrt(spread_sq / static_cast<double>(window_.size()));
   std::ostringstream text;
   text.precision(3);
   if (worst_rate > params_.max_rest_rate_rad_s)
@@ -143,7 +154,7 @@ std::string GravityEstimator::notAtRestReason(double now_s) const
     text << "moving: accelerating, |a| off g by " << worst_accel << " m/s^2 (at rest within "
          << params_.max_rest_accel_error_m_s2 << ")";
   else if (worst_spread > params_.max_rest_spread_rad)
-    text << "moving: gravity's direction wanders by " << worst_spread << " rad (at rest within "
+    text << "moving: gravity's direction wanders by " << worst_spread << " rad rms (at rest within "
          << params_.max_rest_spread_rad << ")";
   return text.str();
 }

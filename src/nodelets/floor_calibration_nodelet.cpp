@@ -274,15 +274,21 @@ private:
     const ImuInput::State imu = imu_.state(header.stamp);
     if (state_ == State::kCollecting)
     {
-      std::string why;
-      if (!calibrator_->addFrame(cloud, &why))
+      // The frames are in but the IMU has only just begun (its rest window is not full): wait for it to tell
+      // rest, half a second at most, rather than calibrate without gravity.
+      const bool waiting_for_imu = imu.settling && !collect_imu_unusable_;
+      if (calibrator_->frames() < frames_wanted_)
       {
-        if (log_throttle_.pass("frame", 5.0))
-          NODELET_WARN("frame not usable for calibration: %s", why.c_str());
-        ++frames_rejected_;
+        std::string why;
+        if (!calibrator_->addFrame(cloud, &why))
+        {
+          if (log_throttle_.pass("frame", 5.0))
+            NODELET_WARN("frame not usable for calibration: %s", why.c_str());
+          ++frames_rejected_;
+        }
       }
       collectGravityLocked(imu);
-      if (calibrator_->frames() >= frames_wanted_)
+      if (calibrator_->frames() >= frames_wanted_ && !waiting_for_imu)
         finishCollectingLocked(header.stamp);
       return;
     }
@@ -299,30 +305,32 @@ private:
     }
   }
 
-  /// While collecting: gravity counts only if the robot was at rest for every frame (a robot that moved while
-  /// the frames came in has no single "up").
+  /// While collecting: gravity counts when the robot was at rest at the last frame and never seen moving during
+  /// the others (the IMU's first half second, too short to tell, is no motion).
   void collectGravityLocked(const ImuInput::State& imu)
   {
-    if (!imu.received)
+    if (!imu.received || collect_imu_unusable_)
       return;
     // An IMU on the robot reaches the optical frame only through this calibration's own transform.
     if (!frameOnCamera(*tf_buffer_, imu.frame_id, camera_frame_, base_frame_))
     {
       collect_gravity_note_ = "the IMU (" + imu.frame_id +
-                              ") is on the robot: it reaches the camera through this "
-                              "calibration's own transform, so it cannot give the camera's pitch and roll";
-      collect_up_frames_ = -1;  // never all frames
+                              ") is on the robot: it reaches the camera through this calibration's own transform, "
+                              "so it cannot give the camera's pitch and roll";
+      collect_imu_unusable_ = true;
       return;
     }
-    if (collect_up_frames_ < 0)
-      return;
+    collect_rest_last_ = imu.at_rest;
     if (imu.at_rest)
     {
       collect_up_sum_ += imu.rest_up;
       ++collect_up_frames_;
     }
-    else if (collect_gravity_note_.empty())
+    else if (!imu.settling)
+    {
       collect_gravity_note_ = imu.not_at_rest;
+      collect_imu_unusable_ = true;
+    }
   }
 
   /// A knocked camera (KnockDetector): the floor against the calibration, gravity against its reading then (the
@@ -356,6 +364,8 @@ private:
     calibrator_.reset(new FloorCalibrator(params));
     collect_up_sum_.setZero();
     collect_up_frames_ = 0;
+    collect_rest_last_ = false;
+    collect_imu_unusable_ = false;
     collect_gravity_note_.clear();
     state_ = State::kCollecting;
     ++attempt_;
@@ -363,18 +373,18 @@ private:
 
   void finishCollectingLocked(const ros::Time& stamp)
   {
-    // Gravity from the IMU, when the robot stood still through every frame.
+    // Gravity from the IMU, when the robot stood still through the frames.
     Eigen::Vector3d collected_up = Eigen::Vector3d::Zero();
-    if (collect_up_frames_ > 0 && collect_up_frames_ >= calibrator_->frames())
+    if (!collect_imu_unusable_ && collect_rest_last_ && collect_up_frames_ > 0)
     {
       collected_up = collect_up_sum_.normalized();
       calibrator_->setGravity(collected_up);
       gravity_note_ = "used: pitch and roll from gravity";
     }
-    else if (collect_up_frames_ < 0)
+    else if (!collect_gravity_note_.empty())
       gravity_note_ = "not used: " + collect_gravity_note_;
-    else if (collect_up_frames_ > 0 || !collect_gravity_note_.empty())
-      gravity_note_ = "not used: the robot was not at rest through the calibration (" + collect_gravity_note_ + ")";
+    else if (collect_up_frames_ > 0 || collect_rest_last_)
+      gravity_note_ = "not used: the IMU was not at rest at the last frame";
     else
       gravity_note_ = "no IMU";
     CalibrationResult result = calibrator_->solve();
@@ -590,6 +600,8 @@ private:
   ImuInput imu_;  // its own lock
   Eigen::Vector3d collect_up_sum_ = Eigen::Vector3d::Zero();
   int collect_up_frames_ = 0;
+  bool collect_rest_last_ = false;     // at rest at the last frame collected
+  bool collect_imu_unusable_ = false;  // seen moving, or on the robot: no gravity for this calibration
   std::string collect_gravity_note_;
   Eigen::Vector3d gravity_up_cal_ = Eigen::Vector3d::Zero();  // "up" at the calibration in use (zero: none)
   std::string gravity_note_;

@@ -99,6 +99,7 @@ ImuInput::State ImuInput::state(const ros::Time& now) const
   state.fresh = estimator_.fresh(now_s);
   state.not_at_rest = estimator_.notAtRestReason(now_s);
   state.at_rest = state.not_at_rest.empty();
+  state.settling = estimator_.settling(now_s);
   state.up = estimator_.up();
   state.rest_up = estimator_.restUp();
   state.last_error = last_error_;

@@ -59,6 +59,15 @@ TEST(GravityEstimator, AtRestGivesUpWithinTheNoise)
   EXPECT_NEAR(estimator.restUp().norm(), 1.0, 1e-9);
 }
 
+TEST(GravityEstimator, PerSampleNoiseIsStillRest)
+{
+  // 0.2 deg of direction noise per sample (the simulator's IMU), 0.05 m/s^2 per axis: still at rest.
+  GravityEstimator estimator;
+  double t = 0.0;
+  feed(estimator, t, 1.0, kLevelUp, 0.0349 * kG / std::sqrt(2.0) * 0.1);
+  EXPECT_TRUE(estimator.atRest(t)) << estimator.notAtRestReason(t);
+}
+
 TEST(GravityEstimator, NotAtRestUntilTheWindowIsFull)
 {
   GravityEstimator estimator;
@@ -66,8 +75,11 @@ TEST(GravityEstimator, NotAtRestUntilTheWindowIsFull)
   feed(estimator, t, 0.2, kLevelUp);
   EXPECT_FALSE(estimator.atRest(t));
   EXPECT_NE(estimator.notAtRestReason(t).find("not enough"), std::string::npos);
+  EXPECT_TRUE(estimator.settling(t));
   feed(estimator, t, 0.4, kLevelUp);
   EXPECT_TRUE(estimator.atRest(t)) << estimator.notAtRestReason(t);
+  EXPECT_FALSE(estimator.settling(t));
+  EXPECT_FALSE(estimator.settling(t + 1.0));  // lost, not settling
 }
 
 TEST(GravityEstimator, TurningAcceleratingOrRockingIsNotRest)
@@ -96,10 +108,14 @@ TEST(GravityEstimator, TurningAcceleratingOrRockingIsNotRest)
     GravityEstimator estimator;
     double t = 0.0;
     feed(estimator, t, 1.0, kLevelUp);
-    // Rocking: the direction wanders 2 deg with |a| = g and no rate reading (an accelerometer-only IMU).
-    ImuSample rocked = sample(t, Eigen::AngleAxisd(0.035, Eigen::Vector3d::UnitX()) * kLevelUp * kG);
-    rocked.rate_known = false;
-    ASSERT_TRUE(estimator.add(rocked));
+    // Rocking: the direction sways +-2 deg at 2 Hz with |a| = g and no rate reading (an accelerometer-only IMU).
+    for (double end = t + 0.5; t < end; t += 0.005)
+    {
+      ImuSample rocked =
+          sample(t, Eigen::AngleAxisd(0.035 * std::sin(4.0 * M_PI * t), Eigen::Vector3d::UnitX()) * kLevelUp * kG);
+      rocked.rate_known = false;
+      ASSERT_TRUE(estimator.add(rocked));
+    }
     EXPECT_FALSE(estimator.atRest(t));
     EXPECT_NE(estimator.notAtRestReason(t).find("wanders"), std::string::npos) << estimator.notAtRestReason(t);
   }

@@ -26,7 +26,8 @@ struct GravityEstimatorParams
   /// At rest: every sample's acceleration within this of g [m/s^2]. A chair starting or braking accelerates at
   /// 0.5-1.5 m/s^2; a MEMS accelerometer's noise is ~0.02 m/s^2 per sample.
   double max_rest_accel_error_m_s2 = 0.25;
-  /// At rest: every sample's direction within this of the window's mean [rad] (a chair rocking on its seat).
+  /// At rest: the samples' directions within this of the window's mean, rms [rad] (a chair rocking on its seat;
+  /// a MEMS accelerometer's per-sample noise, ~0.002 rad, is far below).
   double max_rest_spread_rad = 0.01;
   /// No sample for this long: the IMU is lost [s].
   double imu_timeout_s = 0.5;
@@ -65,6 +66,8 @@ public:
   /// Whether any sample came, and none is older than imu_timeout_s at now_s.
   bool received() const { return samples_seen_ > 0; }
   bool fresh(double now_s) const;
+  /// Fresh and the window not yet full (rest_window_s of samples): too early to tell rest, no sign of motion.
+  bool settling(double now_s) const;
   /// Fresh, the window full (rest_window_s of samples) and every sample in it still.
   bool atRest(double now_s) const;
   /// The unit "up" (optical frame): the low-passed reading; zero before the first sample.
