@@ -153,8 +153,9 @@ struct FloorClassifier::Stages
   classifier::CellNoise noise;
   classifier::Scratch scratch;             // scratch.mask carries the spread flags from the noise to step 3
   std::vector<std::uint8_t> shadow_flags;  // occlusion shadows, for the regions
-  // Against gravity: heights above a gravity-level plane, their floor-only mean (back in base_footprint), and from
-  // it and the robot's the cross slope and uphill direction in the level frame.
+  // Against gravity: heights above a gravity-level plane, their floor-only mean (back in base_footprint; after step 5
+  // the chosen mean above the plane), and from it and the robot's the cross slope and uphill direction in the level
+  // frame.
   Eigen::MatrixXf level_heights_m, level_smooth_m, cross_slope_rad, uphill_rad;
   Eigen::MatrixXf chosen_smooth_m;  // per cell the mean the slope came from: what the residuals compare with
   classifier::RegionBuffers regions;
@@ -334,16 +335,16 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt)
   classification::floorOnlyMean(filled, classes, s.half_window_cells, p.smoothing_cuts_at_bumps, smooth,
                                 s.scratch.smoothing);
   // Against gravity, a second mean for the slopes: of the heights above a gravity-level plane through the
-  // origin (level floor: constant), the plane then put back (classification::levelSlopes says why).
+  // origin (level floor: constant), the plane then put back (classification::levelSlopes says why). The plane in
+  // base_footprint: up . p = const, up = the level frame's z in base (R's third row).
+  const Eigen::Vector3f up = level_from_base.row(2).transpose();
+  const float per_x = up.x() / up.z(), per_y = up.y() / up.z();
+  const float top_x = static_cast<float>(p.grid.cellCenter(0, 0).x());
+  const float left_y = static_cast<float>(p.grid.cellCenter(0, 0).y());
+  const float res = static_cast<float>(p.grid.resolution_m);
+  auto plane_below = [&](int r, int c) { return per_x * (top_x - r * res) + per_y * (left_y - c * res); };
   if (level)
   {
-    // A gravity-level plane in base_footprint: up . p = const, up = the level frame's z in base (R's third row).
-    const Eigen::Vector3f up = level_from_base.row(2).transpose();
-    const float per_x = up.x() / up.z(), per_y = up.y() / up.z();
-    const float top_x = static_cast<float>(p.grid.cellCenter(0, 0).x());
-    const float left_y = static_cast<float>(p.grid.cellCenter(0, 0).y());
-    const float res = static_cast<float>(p.grid.resolution_m);
-    auto plane_below = [&](int r, int c) { return per_x * (top_x - r * res) + per_y * (left_y - c * res); };
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)
         s.level_heights_m(r, c) = filled(r, c) + plane_below(r, c);
@@ -361,6 +362,10 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt)
   else
     classification::longRangeSlope(smooth, p.grid.resolution_m, slope, nullptr);
   classifyRamps(g, p, slope, classes, s.scratch);
+  if (level)  // the chosen mean above the level plane, beside the heights there: for the block steps below
+    for (int c = 0; c < g.cols; ++c)
+      for (int r = 0; r < g.rows; ++r)
+        s.level_smooth_m(r, c) = s.chosen_smooth_m(r, c) + plane_below(r, c);
   t.classify_ms = clock.lap();
 
   // Beyond the thesis. Ramps too steep are obstacles.
@@ -371,7 +376,10 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt)
   t.cross_slopes_ms = clock.lap();
   // Bumps and holes the gradient cannot see: residuals from the floor-only mean, steps between blocks.
   markResiduals(g, p, filled, level ? s.chosen_smooth_m : smooth, slope, sigma, classes, hazard);
-  markBlockSteps(g, p, filled, smooth, noise, classes, s.scratch);
+  // Its blocks on either side of a floor cell may differ by level floor's slope only: against gravity floor is level
+  // in the level frame, not in the grid (a robot on a ramp), so there the heights above the level plane.
+  markBlockSteps(g, p, level ? s.level_heights_m : filled, level ? s.level_smooth_m : smooth, noise, classes,
+                 s.scratch);
   suppressSmallBumps(g, p, classes, s.scratch);  // the residual test's single cells are the same noise
   t.bump_tests_ms = clock.lap();
   // Floor that ends where the rays should have seen it: drop edges.

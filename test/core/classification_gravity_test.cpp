@@ -161,7 +161,9 @@ struct LevelCalibration
   Eigen::Vector3d up_optical_reference = Eigen::Vector3d::Zero();
 };
 
-LevelCalibration calibrateOnLevelFloor(const Scene& scene)
+/// The floor fit and the IMU's mean reading beside it (its error then cancels), or with_gravity a calibration that
+/// takes pitch and roll from that reading (its error is then in the plane, and the plane's normal is the reference).
+LevelCalibration calibrateOnLevelFloor(const Scene& scene, bool with_gravity)
 {
   const Scene level = levelTwin(scene);
   FloorCalibrator calibrator;
@@ -173,9 +175,14 @@ LevelCalibration calibrateOnLevelFloor(const Scene& scene)
     EXPECT_TRUE(calibrator.addFrame(frame.cloud));
     out.up_optical_reference += frame.imu_up_optical / kFrames;
   }
+  if (with_gravity)
+    calibrator.setGravity(out.up_optical_reference);
   const CalibrationResult result = calibrator.solve();
   EXPECT_TRUE(result.ok) << result.reason;
+  EXPECT_EQ(result.gravity_used, with_gravity);
   out.base_from_camera = result.baseFromCamera();
+  if (with_gravity)
+    out.up_optical_reference = result.plane.normal;
   return out;
 }
 
@@ -216,16 +223,18 @@ struct GravityRun
 
 /// Classifies kFrames frames of `scene` at 2 cm after the level calibration, against gravity (with_imu: robotTilt of
 /// the frame's IMU reading against the calibration's) or as without an IMU, and scores them against the world's truth.
-GravityRun classifyOnSlope(const Scene& scene, bool with_imu)
+GravityRun classifyOnSlope(const Scene& scene, bool with_imu, bool calibrated_with_gravity = false)
 {
-  const LevelCalibration calibration = calibrateOnLevelFloor(scene);
+  const LevelCalibration calibration = calibrateOnLevelFloor(scene, calibrated_with_gravity);
   ClassifierParams params;
   params.grid.resolution_m = 0.02;
   FloorClassifier classifier(params);
   const double truth_slope_rad = trueRampSlopeRad(scene);
   const int half_window = static_cast<int>(std::lround(0.5 * params.smoothing_window_m / params.grid.resolution_m));
   GravityRun run;
-  run.score.scene = scene.name + (with_imu ? " (IMU)" : " (no IMU)");
+  run.score.scene = scene.name + (!with_imu                 ? " (no IMU)"
+                                  : calibrated_with_gravity ? " (IMU, calibrated with it)"
+                                                            : " (IMU)");
   SimulatedFrame frame;
   for (int f = 0; f < kFrames; ++f)
   {
@@ -322,16 +331,29 @@ void printRuns(const char* title, const std::vector<GravityRun>& runs)
 // round (the ramp under the robot reads as level floor, the level floor ahead as a ramp).
 TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
 {
-  std::vector<GravityRun> with, without;
+  std::vector<GravityRun> with, without, gravity_calibrated;
   for (const char* name : { "imu/on_ramp_down_imu.yaml", "imu/on_ramp_up_imu.yaml" })
   {
     const Scene scene = loadScene(name);
     with.push_back(classifyOnSlope(scene, true));
     without.push_back(classifyOnSlope(scene, false));
+    gravity_calibrated.push_back(classifyOnSlope(scene, true, true));
   }
   printRuns("On-ramp scenes with the IMU, 2 cm cells, 3 frames, against the world's truth (recall, truth cells):",
             with);
   printRuns("... the same without the IMU (slopes relative to the floor under the robot):", without);
+  printRuns("... with the IMU, calibrated with gravity (the reading's 0.7 deg error in the plane):",
+            gravity_calibrated);
+  // Calibrated with gravity the IMU's error stays in the plane (within the 2 deg the calibration accepts): the slopes
+  // move by it (measured: interior +0.39 / -0.39 deg) and the ramp's blurred border with them (ramp recall fig. 61
+  // 0.988, fig. 62 0.855). A floor-fit calibration with the reading kept as the reference cancels it (above).
+  for (const GravityRun& run : gravity_calibrated)
+  {
+    EXPECT_GE(run.score.within_3m[1].recall(), 0.9) << run.score.scene;
+    EXPECT_GE(run.score.within_3m[2].recall(), 0.8) << run.score.scene;
+    EXPECT_LT(run.score.within_3m[3].predicted, 0.005 * run.score.visible) << run.score.scene;  // no false bumps
+    EXPECT_LT(std::fabs(median(run.ramp_slope_error_deg)), 1.0) << run.score.scene;
+  }
   for (std::size_t i = 0; i < with.size(); ++i)
   {
     const GravityRun& run = with[i];
@@ -350,6 +372,7 @@ TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
     EXPECT_GT((i == 0 ? -1.0 : 1.0) * run.mean_uphill.x(), 0.95) << name;
     EXPECT_EQ(run.cross_slope_cells, 0) << name;
     EXPECT_EQ(run.score.worst_frame_reachable_core, 0) << name;
+    EXPECT_LT(run.score.within_3m[3].predicted, 0.005 * run.score.visible) << name;  // no bump in the scenes
     // Without the IMU the robot's own ramp passes for floor: the reason for the IMU.
     EXPECT_LT(without[i].score.within_3m[2].recall(), 0.5) << without[i].score.scene;
   }

@@ -47,6 +47,9 @@ void writePose(const std::string& path, const Scene& scene, const SimulatedFrame
       << "world_floor_plane: [" << w.normal.x() << ", " << w.normal.y() << ", " << w.normal.z() << ", " << w.d << "]\n"
       << "height_m: " << scene.camera.height_m << "\npitch_deg: " << scene.camera.pitch_rad * 180.0 / M_PI
       << "\nroll_deg: " << scene.camera.roll_rad * 180.0 / M_PI << "\n";
+  // The scene's accelerometer for this frame (floor_tool calibrate/classify --gravity X,Y,Z).
+  const Eigen::Vector3d& up = frame.imu_up_optical;
+  out << "imu_up_optical: [" << up.x() << ", " << up.y() << ", " << up.z() << "]\n";
   for (const auto& [name, t] : { std::make_pair("base_from_camera", frame.base_from_camera),
                                  std::make_pair("world_from_camera", frame.world_from_camera) })
   {
@@ -73,7 +76,7 @@ int runRender(const std::vector<std::string>& args_in)
         "  NAME_truth.png/.yaml    visible cell truth in base_footprint as a map_server map, and _colour.png\n"
         "  NAME_truth_all.png      cell truth whether visible or not; NAME_visible.png (255 = seen)\n"
         "  NAME_calibration.json   the exact calibration (floor_tool classify --calibration)\n"
-        "  NAME_camera.yaml        intrinsics, floor planes, base_from_camera, world_from_camera\n");
+        "  NAME_camera.yaml        intrinsics, floor planes, the IMU's \"up\", base_from_camera, world_from_camera\n");
     return 0;
   }
   const SceneOptions options = takeSceneOptions(args);
