@@ -6,6 +6,7 @@
 // allocator owns these symbols (CMakeLists.txt).
 #include "floor_features/core/classification.h"
 #include "floor_features/core/floor_map.h"
+#include "floor_features/core/gravity.h"
 #include "floor_features/core/simulator.h"
 
 #include <gtest/gtest.h>
@@ -157,6 +158,24 @@ TEST(ClassifierAllocation, NoneAfterWarmUp)
   }
   // The counter counts: building a classifier allocates.
   EXPECT_GT(allocationsOf([] { FloorClassifier another; }), 0);
+}
+
+// Against gravity (issue 16): the second mean and the level slopes use buffers of their own, sized with the rest.
+TEST(ClassifierAllocation, NoneAgainstGravityAfterWarmUp)
+{
+  const SimulatedFrame frames[] = { frame("imu/on_ramp_up_imu.yaml", 0), frame("imu/cross_slope_7deg.yaml", 0) };
+  FloorClassifier classifier;
+  const RobotTilt warm = robotTilt(frames[0].base_from_camera, frames[0].imu_up_optical);
+  classifier.classify(frames[0].depth.view(), frames[0].intrinsics, frames[0].base_from_camera, &warm);
+  const long before = g_allocations.load();
+  for (const SimulatedFrame& f : frames)
+  {
+    const RobotTilt tilt = robotTilt(f.base_from_camera, f.imu_up_optical);
+    EXPECT_TRUE(classifier.classify(f.depth.view(), f.intrinsics, f.base_from_camera, &tilt).against_gravity);
+    classifier.classify(f.cloud, f.base_from_camera, &tilt);
+    classifier.classify(f.cloud, f.base_from_camera);  // and back without
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
 // The floor map: fusing, moving with the robot (its circular buffer), clearing on an odometry jump that says why
