@@ -21,6 +21,7 @@ TEST(Reconfigure, ClassifierDefaultsAreTheCoreDefaults)
   EXPECT_DOUBLE_EQ(from_config.smoothing_window_m, core.smoothing_window_m);
   EXPECT_DOUBLE_EQ(from_config.ramp_slope_min_rad, core.ramp_slope_min_rad);
   EXPECT_DOUBLE_EQ(from_config.ramp_slope_max_rad, core.ramp_slope_max_rad);
+  EXPECT_DOUBLE_EQ(from_config.max_cross_slope_rad, core.max_cross_slope_rad);
   EXPECT_DOUBLE_EQ(from_config.drop_depth_m, core.drop_depth_m);
   EXPECT_EQ(from_config.min_bump_cells, core.min_bump_cells);
   EXPECT_DOUBLE_EQ(from_config.min_range_m, core.min_range_m);
