@@ -172,6 +172,7 @@ protected:
   std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics_;
 };
 
+// imu.test.
 TEST_F(ImuFixture, AKnockedCameraTheCalibrationWithGravityAndALostImu)
 {
   // The saved 40 deg calibration is in use, and the classifier maps with it.
@@ -292,6 +293,28 @@ TEST_F(ImuFixture, AKnockedCameraTheCalibrationWithGravityAndALostImu)
       << classifier.message;
   EXPECT_EQ(classifier.level, diagnostic_msgs::DiagnosticStatus::WARN);
   EXPECT_TRUE(classifierKnows(2.0));
+}
+
+// imu_auto_recalibrate.test: the same knock with ~auto_recalibrate: the fault, then a new calibration by itself
+// as soon as the view is clean floor (here at once: the knocked camera still sees level floor).
+TEST_F(ImuFixture, AutoRecalibrateAfterAKnock)
+{
+  ASSERT_TRUE(waitFor([this] { return plane() != nullptr; }, 30.0)) << "no ~plane";
+  ASSERT_TRUE(classifierKnows(30.0)) << "the classifier maps nothing";
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    watching_unknown_ = true;
+  }
+  startImu("base_footprint", Eigen::Vector3d::UnitZ());
+  ASSERT_TRUE(waitFor([this] { return !plane()->fault.empty(); }, 5.0)) << "no fault on ~plane";
+  EXPECT_NE(plane()->fault.find("camera knocked"), std::string::npos) << plane()->fault;
+  ASSERT_TRUE(waitFor([this] { return plane()->source == "live" && plane()->fault.empty(); }, 10.0))
+      << "no new calibration after the knock: " << plane()->fault;
+  EXPECT_NEAR(plane()->pitch * kRadToDeg, 43.0, 0.5);
+  EXPECT_TRUE(classifierKnows(5.0)) << "the classifier does not map again after the recalibration";
+  // The new calibration is the knocked pose: no second knock.
+  ros::WallDuration(1.0).sleep();
+  EXPECT_TRUE(plane()->fault.empty()) << plane()->fault;
 }
 
 }  // namespace
