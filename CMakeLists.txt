@@ -93,6 +93,8 @@ if(FLOOR_FEATURES_CORE_ONLY)
 elseif(NOT CATKIN_ENABLE_TESTING)
   set(FLOOR_FEATURES_CORE_TESTS "")  # catkin_add_gtest needs catkin's testing
 endif()
+set(FLOOR_FEATURES_LONG_TESTS simulator_test classification_gravity_test simulator_drive_test calibration_mounts_test
+    floor_map_drive_test calibration_test classification_scenes_test)
 foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
@@ -111,6 +113,16 @@ foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   else()
     catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+  # ctest -j2 (scripts/run_tests.sh) starts the long tests first, so they run beside the short ones instead of
+  # alone at the end (under ASan: simulator_test 165 s, classification_gravity_test 135 s, 20 s or less for most).
+  list(FIND FLOOR_FEATURES_LONG_TESTS ${test_name} long_test_index)
+  if(long_test_index GREATER -1)
+    if(FLOOR_FEATURES_CORE_ONLY)
+      set_tests_properties(${test_name} PROPERTIES COST 100)
+    else()
+      set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES COST 100)
+    endif()
   endif()
   target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
   target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
@@ -132,7 +144,8 @@ endif()
 # Benchmarks (Google Benchmark): built, not run by the tests; see README.
 find_package(benchmark QUIET)
 file(GLOB FLOOR_FEATURES_BENCHMARKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/*.cpp)
-if(benchmark_FOUND AND FLOOR_FEATURES_BENCHMARKS)
+# Not in the sanitizer build: benchmarks under ASan measure nothing, and their build costs the test command time.
+if(benchmark_FOUND AND FLOOR_FEATURES_BENCHMARKS AND NOT FLOOR_FEATURES_SANITIZE)
   add_executable(floor_benchmarks ${FLOOR_FEATURES_BENCHMARKS})
   target_compile_options(floor_benchmarks PRIVATE ${FLOOR_FEATURES_WARNINGS})
   target_compile_definitions(floor_benchmarks PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"

@@ -164,4 +164,50 @@ bool GravityEstimator::atRest(double now_s) const
   return notAtRestReason(now_s).empty();
 }
 
+void GravityCollector::add(const Frame& frame)
+{
+  if (!frame.received)
+    return;
+  received_ = true;
+  rest_last_ = frame.at_rest;
+  settling_last_ = frame.settling;
+  if (ruled_out_)
+    return;
+  if (!frame.on_camera)
+  {
+    ruled_out_ = true;
+    why_not_ = "the IMU (" + frame.frame_id +
+               ") is on the robot: it reaches the camera through this calibration's own transform, so it cannot "
+               "give the camera's pitch and roll";
+  }
+  else if (frame.at_rest)
+  {
+    sum_ += frame.rest_up;
+    ++rest_frames_;
+  }
+  else if (!frame.settling)
+  {
+    ruled_out_ = true;
+    why_not_ = frame.not_at_rest;
+  }
+}
+
+Eigen::Vector3d GravityCollector::up() const
+{
+  if (ruled_out_ || !rest_last_ || rest_frames_ == 0 || sum_.isZero())
+    return Eigen::Vector3d::Zero();
+  return sum_.normalized();
+}
+
+std::string GravityCollector::note() const
+{
+  if (!received_)
+    return "no IMU";
+  if (!up().isZero())
+    return "used: pitch and roll from gravity";
+  if (ruled_out_)
+    return "not used: " + why_not_;
+  return "not used: the IMU was not at rest at the last frame";
+}
+
 }  // namespace floor_features

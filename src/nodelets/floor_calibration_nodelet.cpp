@@ -276,7 +276,7 @@ private:
     {
       // The frames are in but the IMU has only just begun (its rest window is not full): wait for it to tell
       // rest, half a second at most, rather than calibrate without gravity.
-      const bool waiting_for_imu = imu.settling && !collect_imu_unusable_;
+      const bool waiting_for_imu = gravity_collector_.waiting();
       if (calibrator_->frames() < frames_wanted_)
       {
         std::string why;
@@ -305,32 +305,18 @@ private:
     }
   }
 
-  /// While collecting: gravity counts when the robot was at rest at the last frame and never seen moving during
-  /// the others (the IMU's first half second, too short to tell, is no motion).
+  /// While collecting: the IMU's state at this frame, for GravityCollector's rule.
   void collectGravityLocked(const ImuInput::State& imu)
   {
-    if (!imu.received || collect_imu_unusable_)
-      return;
-    // An IMU on the robot reaches the optical frame only through this calibration's own transform.
-    if (!frameOnCamera(*tf_buffer_, imu.frame_id, camera_frame_, base_frame_))
-    {
-      collect_gravity_note_ = "the IMU (" + imu.frame_id +
-                              ") is on the robot: it reaches the camera through this calibration's own transform, "
-                              "so it cannot give the camera's pitch and roll";
-      collect_imu_unusable_ = true;
-      return;
-    }
-    collect_rest_last_ = imu.at_rest;
-    if (imu.at_rest)
-    {
-      collect_up_sum_ += imu.rest_up;
-      ++collect_up_frames_;
-    }
-    else if (!imu.settling)
-    {
-      collect_gravity_note_ = imu.not_at_rest;
-      collect_imu_unusable_ = true;
-    }
+    GravityCollector::Frame frame;
+    frame.received = imu.received;
+    frame.on_camera = !imu.received || frameOnCamera(*tf_buffer_, imu.frame_id, camera_frame_, base_frame_);
+    frame.at_rest = imu.at_rest;
+    frame.settling = imu.settling;
+    frame.rest_up = imu.rest_up;
+    frame.not_at_rest = imu.not_at_rest;
+    frame.frame_id = imu.frame_id;
+    gravity_collector_.add(frame);
   }
 
   /// A knocked camera (KnockDetector): the floor against the calibration, gravity against its reading then (the
@@ -362,11 +348,7 @@ private:
     if (calibrated_)
       params.expected_height_m = current_.height_m;
     calibrator_.reset(new FloorCalibrator(params));
-    collect_up_sum_.setZero();
-    collect_up_frames_ = 0;
-    collect_rest_last_ = false;
-    collect_imu_unusable_ = false;
-    collect_gravity_note_.clear();
+    gravity_collector_.reset();
     state_ = State::kCollecting;
     ++attempt_;
   }
@@ -374,19 +356,10 @@ private:
   void finishCollectingLocked(const ros::Time& stamp)
   {
     // Gravity from the IMU, when the robot stood still through the frames.
-    Eigen::Vector3d collected_up = Eigen::Vector3d::Zero();
-    if (!collect_imu_unusable_ && collect_rest_last_ && collect_up_frames_ > 0)
-    {
-      collected_up = collect_up_sum_.normalized();
+    const Eigen::Vector3d collected_up = gravity_collector_.up();
+    if (!collected_up.isZero())
       calibrator_->setGravity(collected_up);
-      gravity_note_ = "used: pitch and roll from gravity";
-    }
-    else if (!collect_gravity_note_.empty())
-      gravity_note_ = "not used: " + collect_gravity_note_;
-    else if (collect_up_frames_ > 0 || collect_rest_last_)
-      gravity_note_ = "not used: the IMU was not at rest at the last frame";
-    else
-      gravity_note_ = "no IMU";
+    gravity_note_ = gravity_collector_.note();
     CalibrationResult result = calibrator_->solve();
     result.stamp_s = stamp.toSec();
     state_ = State::kIdle;
@@ -597,12 +570,8 @@ private:
   DriftReport drift_;
   ros::Time last_drift_check_;
   // Gravity (issue 16).
-  ImuInput imu_;  // its own lock
-  Eigen::Vector3d collect_up_sum_ = Eigen::Vector3d::Zero();
-  int collect_up_frames_ = 0;
-  bool collect_rest_last_ = false;     // at rest at the last frame collected
-  bool collect_imu_unusable_ = false;  // seen moving, or on the robot: no gravity for this calibration
-  std::string collect_gravity_note_;
+  ImuInput imu_;                                              // its own lock
+  GravityCollector gravity_collector_;                        // the calibration being collected
   Eigen::Vector3d gravity_up_cal_ = Eigen::Vector3d::Zero();  // "up" at the calibration in use (zero: none)
   std::string gravity_note_;
   std::string fault_;  // a knocked camera; cleared by a new calibration

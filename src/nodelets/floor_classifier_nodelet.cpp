@@ -2,9 +2,9 @@
 // grid in base_footprint: ~grid_map (grid_map-compatible), ~costmap, ~class_image, ~cloud. Each output is
 // computed only while someone subscribes; without subscribers the inputs are not even subscribed.
 // No fresh frame for ~stale_timeout: everything unknown.
-// With an IMU on `imu` (issue 16): the grid is levelled with gravity (the robot's tilt now against gravity at the
-// calibration), so slopes are against gravity and a ramp under the robot is a ramp; the robot standing on a cross
-// slope beyond max_cross_slope is an error in diagnostics. A calibration with a fault (a knocked camera) on
+// With an IMU on `imu` (issue 16): slopes, ramps and cross slopes are measured against gravity (the robot's tilt
+// now against gravity at the calibration), so a ramp under the robot is a ramp; the grid stays in base_footprint.
+// The robot standing on a cross slope beyond max_cross_slope is an error in diagnostics. A calibration with a fault (a knocked camera) on
 // ~plane: everything unknown until it is redone. An IMU that stops: classified relative to the robot, and said.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/core/classification.h"

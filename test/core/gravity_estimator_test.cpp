@@ -186,3 +186,72 @@ TEST(GravityEstimatorParams, ValidateSaysWhat)
 
 }  // namespace
 }  // namespace floor_features
+
+namespace floor_features
+{
+namespace
+{
+GravityCollector::Frame restFrame(const Eigen::Vector3d& up)
+{
+  GravityCollector::Frame frame;
+  frame.received = true;
+  frame.at_rest = true;
+  frame.rest_up = up;
+  return frame;
+}
+
+GravityCollector::Frame settlingFrame()
+{
+  GravityCollector::Frame frame;
+  frame.received = true;
+  frame.settling = true;
+  frame.not_at_rest = "not enough IMU samples yet to tell rest";
+  return frame;
+}
+
+TEST(GravityCollector, AtRestThroughTheFramesGivesTheMeanUp)
+{
+  GravityCollector collector;
+  EXPECT_EQ(collector.note(), "no IMU");
+  const Eigen::Vector3d a(0.0, -0.766, -0.643), b = Eigen::AngleAxisd(0.002, Eigen::Vector3d::UnitX()) * a;
+  collector.add(settlingFrame());  // the IMU's first half second: no motion
+  EXPECT_TRUE(collector.waiting());
+  collector.add(restFrame(a));
+  collector.add(restFrame(b));
+  EXPECT_FALSE(collector.waiting());
+  EXPECT_LT((collector.up() - (a + b).normalized()).norm(), 1e-12);
+  EXPECT_EQ(collector.note(), "used: pitch and roll from gravity");
+  collector.reset();
+  EXPECT_TRUE(collector.up().isZero());
+}
+
+TEST(GravityCollector, MovingOnceOrOnTheRobotGivesNone)
+{
+  GravityCollector moved;
+  moved.add(restFrame(kLevelUp));
+  GravityCollector::Frame turning;
+  turning.received = true;
+  turning.not_at_rest = "moving: turning at 0.3 rad/s";
+  moved.add(turning);
+  moved.add(restFrame(kLevelUp));
+  EXPECT_TRUE(moved.up().isZero());
+  EXPECT_EQ(moved.note(), "not used: moving: turning at 0.3 rad/s");
+
+  GravityCollector robot;
+  GravityCollector::Frame frame = restFrame(kLevelUp);
+  frame.on_camera = false;
+  frame.frame_id = "imu_link";
+  robot.add(frame);
+  EXPECT_TRUE(robot.up().isZero());
+  EXPECT_NE(robot.note().find("imu_link) is on the robot"), std::string::npos) << robot.note();
+  EXPECT_FALSE(robot.waiting());
+
+  GravityCollector still_settling;
+  still_settling.add(restFrame(kLevelUp));
+  still_settling.add(settlingFrame());  // e.g. the bag looped: not at rest at the last frame
+  EXPECT_TRUE(still_settling.up().isZero());
+  EXPECT_EQ(still_settling.note(), "not used: the IMU was not at rest at the last frame");
+}
+
+}  // namespace
+}  // namespace floor_features

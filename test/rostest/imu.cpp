@@ -5,6 +5,7 @@
 // - ~calibrate clears it (the robot's IMU is not used for the camera's pitch and roll: it reaches the camera through
 //   the calibration itself);
 // - the camera's own accelerometer (in the optical frame) gives the next calibration its pitch and roll;
+// - the robot on a 7 deg cross slope: an error, no knock;
 // - the IMU stops: the classifier says so and classifies on.
 #include "floor_features/FloorPlane.h"
 
@@ -283,6 +284,19 @@ TEST_F(ImuFixture, AKnockedCameraTheCalibrationWithGravityAndALostImu)
       5.0))
       << classifier.message << " / " << value(classifier, "gravity");
   EXPECT_TRUE(classifierKnows(5.0));
+
+  // The robot rolled 7 deg, its left side up (an IMU on the robot, read through the calibration): beyond
+  // max_cross_slope (5 deg), an error; the camera has not moved against the robot, so no knock.
+  const double roll_rad = 7.0 / kRadToDeg;
+  startImu("base_footprint", Eigen::Vector3d(0.0, std::sin(roll_rad), std::cos(roll_rad)));
+  ASSERT_TRUE(waitFor(
+      [&]
+      { return status("floor_classifier", classifier) && classifier.message.find("cross slope") != std::string::npos; },
+      5.0))
+      << classifier.message;
+  EXPECT_EQ(classifier.level, diagnostic_msgs::DiagnosticStatus::ERROR);
+  EXPECT_NEAR(std::stod(value(classifier, "robot roll [deg]")), 7.0, 0.2) << value(classifier, "robot roll [deg]");
+  EXPECT_TRUE(plane()->fault.empty()) << plane()->fault;
 
   // The IMU stops: the classifier says so and goes on mapping, relative to the robot.
   stopImu();

@@ -87,4 +87,42 @@ private:
   std::size_t samples_seen_ = 0;
 };
 
+/// Gravity for one calibration, from the IMU's state at each of its frames (the calibration nodelet's rule). It
+/// counts when the robot was at rest at the last frame and never seen moving at the others; the IMU's first half
+/// second (settling, too short to tell) is no motion. An IMU off the camera (on the robot: it reaches the optical
+/// frame only through the calibration's own transform) gives none.
+class GravityCollector
+{
+public:
+  /// The IMU at one frame of the calibration.
+  struct Frame
+  {
+    bool received = false;  ///< any IMU sample so far
+    bool on_camera = true;  ///< the IMU's frame hangs below the camera in tf
+    bool at_rest = false;
+    bool settling = false;
+    Eigen::Vector3d rest_up = Eigen::Vector3d::Zero();  ///< the rest window's mean (when at_rest)
+    std::string not_at_rest;                            ///< why not (when neither at rest nor settling)
+    std::string frame_id;                               ///< the IMU's frame, for the note
+  };
+
+  void reset() { *this = GravityCollector(); }
+  void add(const Frame& frame);
+  /// The frames are in but the IMU is still settling with nothing against it: worth waiting (half a second).
+  bool waiting() const { return settling_last_ && !ruled_out_; }
+  /// "Up" for FloorCalibrator::setGravity, unit; zero when gravity does not count.
+  Eigen::Vector3d up() const;
+  /// For diagnostics: used, or why not.
+  std::string note() const;
+
+private:
+  Eigen::Vector3d sum_ = Eigen::Vector3d::Zero();
+  int rest_frames_ = 0;
+  bool received_ = false;
+  bool rest_last_ = false;
+  bool settling_last_ = false;
+  bool ruled_out_ = false;  // seen moving, or the IMU is not on the camera
+  std::string why_not_;
+};
+
 }  // namespace floor_features
