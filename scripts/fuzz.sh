@@ -4,7 +4,8 @@
 #   scripts/fuzz.sh run [SECONDS]    build, then fuzz each target for SECONDS (default 20) from the seed
 #                                    corpus; writes build/fuzz/test_results/fuzz.xml (JUnit, one case per
 #                                    target); exits non-zero on a crash, a sanitizer report or a build failure
-#   FUZZ_TARGETS="pcd_reader ..."    only these targets; FUZZ_JOBS=N parallel fuzzing processes per target
+#   FUZZ_TARGETS="pcd_reader ..."    only these targets; FUZZ_JOBS=N parallel fuzzing processes per target;
+#   FUZZ_PARALLEL=N                  targets fuzzed at a time (default 2)
 # A crashing input is kept in build/fuzz/artifacts/; once fixed, add it to fuzz/regressions/<target>/.
 set -uo pipefail
 source "$(dirname "$0")/env.sh"
@@ -45,21 +46,20 @@ fi
 
 rm -rf "$build/seeds"
 /usr/bin/python3 fuzz/make_seeds.py "$build/seeds" "$FLOOR_FEATURES_ROOT" || exit 1
-status=0
-cases=""
 parallel=()
 # -jobs forks workers that log to fuzz-N.log in the working directory: only when asked for.
 [ "${FUZZ_JOBS:-1}" -gt 1 ] && parallel=(-jobs="$FUZZ_JOBS" -workers="$FUZZ_JOBS")
-for target in $targets; do
-  binary="$build/fuzz_$target"
-  log="$build/$target.log"
-  corpus="$build/corpus/$target"
+
+# One target: its JUnit case into $build/$target.case, 1 into $build/$target.failed when it failed.
+fuzz_one() {
+  local target=$1 binary="$build/fuzz_$1" log="$build/$1.log" corpus="$build/corpus/$1" start rc runs message
+  rm -f "$build/$target.case" "$build/$target.failed"
   mkdir -p "$corpus" "$build/artifacts"
   start=$(date +%s)
   if [ ! -x "$binary" ]; then
-    cases+="$(junit_case "$target" 0 "fuzz_$target was not built" /dev/null)"$'\n'
-    status=1
-    continue
+    junit_case "$target" 0 "fuzz_$target was not built" /dev/null >"$build/$target.case"
+    echo 1 >"$build/$target.failed"
+    return
   fi
   # The corpus grows across runs in build/fuzz/corpus; the seeds (and the regressions) are read every run.
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -72,9 +72,32 @@ for target in $targets; do
   if [ $rc -ne 0 ] || [ "$runs" -eq 0 ]; then
     message="fuzz_$target exit $rc after $runs executions (see $log, build/fuzz/artifacts)"
     grep -E "ERROR: |SUMMARY: |runtime error" "$log" | head -n 5
+    echo 1 >"$build/$target.failed"
+  fi
+  junit_case "$target" $(( $(date +%s) - start )) "$message" "$log" >"$build/$target.case"
+}
+
+# FUZZ_PARALLEL targets at a time (default 2: one per core; each fuzzer is one process).
+running=0
+for target in $targets; do
+  fuzz_one "$target" &
+  running=$((running + 1))
+  if [ "$running" -ge "${FUZZ_PARALLEL:-2}" ]; then
+    wait -n
+    running=$((running - 1))
+  fi
+done
+wait
+status=0
+cases=""
+for target in $targets; do
+  [ -e "$build/$target.failed" ] && status=1
+  if [ -e "$build/$target.case" ]; then
+    cases+="$(cat "$build/$target.case")"$'\n'
+  else
+    cases+="$(junit_case "$target" 0 "fuzz_$target left no result" /dev/null)"$'\n'
     status=1
   fi
-  cases+="$(junit_case "$target" $(( $(date +%s) - start )) "$message" "$log")"$'\n'
 done
 {
   echo '<?xml version="1.0" encoding="UTF-8"?>'
