@@ -383,8 +383,9 @@ private:
       if (log_throttle_.pass("refused", 5.0))
         NODELET_ERROR("calibration refused (%s); %s", result.reason.c_str(),
                       calibrated_ ? "keeping the previous one" : "no calibration yet");
-      // At start-up without any calibration, keep trying: the floor may come into view.
-      if (!calibrated_ && auto_calibrate_ && !service_waiting_)
+      // At start-up without any calibration, keep trying: the floor may come into view. So after a knock with
+      // auto_recalibrate, until the view is clean floor again.
+      if (((!calibrated_ && auto_calibrate_) || (!fault_.empty() && auto_recalibrate_)) && !service_waiting_)
         startCollectingLocked();
     }
     last_result_ = result;
