@@ -94,7 +94,7 @@ elseif(NOT CATKIN_ENABLE_TESTING)
   set(FLOOR_FEATURES_CORE_TESTS "")  # catkin_add_gtest needs catkin's testing
 endif()
 set(FLOOR_FEATURES_LONG_TESTS simulator_test classification_gravity_test simulator_drive_test calibration_mounts_test
-    floor_map_drive_test calibration_test classification_scenes_test)
+    floor_map_drive_test calibration_test classification_scenes_test classification_cords_test calibration_gravity_test)
 foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
