@@ -4,8 +4,9 @@
 // No fresh frame for ~stale_timeout: everything unknown.
 // With an IMU on `imu` (issue 16): slopes, ramps and cross slopes are measured against gravity (the robot's tilt
 // now against gravity at the calibration), so a ramp under the robot is a ramp; the grid stays in base_footprint.
-// The robot standing on a cross slope beyond max_cross_slope is an error in diagnostics. A calibration with a fault (a knocked camera) on
-// ~plane: everything unknown until it is redone. An IMU that stops: classified relative to the robot, and said.
+// The robot standing on a cross slope beyond max_cross_slope is an error in diagnostics. A calibration with a fault (a
+// knocked camera) on ~plane: everything unknown until it is redone. An IMU that stops: classified relative to the
+// robot, and said.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/core/classification.h"
 #include "floor_features/core/gravity.h"

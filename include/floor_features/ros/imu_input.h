@@ -24,8 +24,8 @@ public:
     bool received = false;  ///< a usable sample ever arrived
     bool fresh = false;     ///< and the last is younger than imu_timeout_s
     bool at_rest = false;
-    bool settling = false;  ///< fresh, but too few samples yet to tell rest (no sign of motion)
-    Eigen::Vector3d up = Eigen::Vector3d::Zero();       ///< low-passed, unit, optical frame (zero: none)
+    bool settling = false;                         ///< fresh, but too few samples yet to tell rest (no sign of motion)
+    Eigen::Vector3d up = Eigen::Vector3d::Zero();  ///< low-passed, unit, optical frame (zero: none)
     Eigen::Vector3d rest_up = Eigen::Vector3d::Zero();  ///< the rest window's mean (meaningful when at_rest)
     std::string not_at_rest;                            ///< why not at rest (empty when at rest)
     std::string last_error;  ///< the last sample refused, and why (no tf to the camera, not gravity, ...)
