@@ -325,8 +325,8 @@ private:
   {
     if (!drift_.ok || imu.up.isZero() || knock_.knocked())
       return;
-    knock_tilt_rad_ = angleBetweenVectors(imu.up, gravityReferenceLocked());
-    if (!knock_.check(drift_.angle_rad, knock_tilt_rad_))
+    const double gravity_move_rad = angleBetweenVectors(imu.up, gravityReferenceLocked());
+    if (!knock_.check(drift_.angle_rad, gravity_move_rad))
       return;
     fault_ = knock_.reason() + "; recalibrate (~calibrate)";
     NODELET_ERROR("%s%s", fault_.c_str(), auto_recalibrate_ ? "; recalibrating when the view is clean floor" : "");
@@ -577,7 +577,6 @@ private:
   std::string gravity_note_;
   std::string fault_;  // a knocked camera; cleared by a new calibration
   KnockDetector knock_;
-  double knock_tilt_rad_ = 0.0;
   ros::WallTime parent_wait_until_;
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock

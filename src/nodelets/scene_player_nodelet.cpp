@@ -82,10 +82,11 @@ private:
       pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
       tf_broadcaster_.reset(new tf2_ros::TransformBroadcaster());
     }
-    pnh.param("imu", publish_imu_, false);
+    bool publish_imu = false;
+    pnh.param("imu", publish_imu, false);
     double imu_rate_hz = 100.0;
     pnh.param("imu_rate", imu_rate_hz, imu_rate_hz);
-    if (publish_imu_)
+    if (publish_imu)
     {
       if (!(imu_rate_hz > 0.0 && imu_rate_hz <= 1000.0))
       {
@@ -311,7 +312,6 @@ private:
   std::vector<std::vector<std::uint16_t>> frames_;  // read-only once rendered_
   std::vector<Eigen::Vector3d> imu_ups_;            // per frame (imuReading); read-only once rendered_
   std::size_t last_index_ = 0;                      // the frame published last, under frames_mutex_
-  bool publish_imu_ = false;
   ros::Publisher imu_pub_;
   ros::Timer imu_timer_;
   CameraIntrinsics intrinsics_;
