@@ -36,16 +36,23 @@ void BM_ClassifyDepthVga(benchmark::State& state, const std::string& scene_name,
     const char* name;
     double StageTimes::*field;
   };
-  static const Counter kCounters[] = {
-    { "1_height_map_ms", &StageTimes::height_map_ms },    { "2_fill_ms", &StageTimes::fill_ms },
-    { "3_gradient_ms", &StageTimes::gradient_ms },        { "4_smooth_ms", &StageTimes::smooth_ms },
-    { "5_classify_ms", &StageTimes::classify_ms },        { "6_hazards_ms", &StageTimes::hazards_ms },
-    { "6a_steep_ramps_ms", &StageTimes::steep_ramps_ms }, { "6a_cross_slopes_ms", &StageTimes::cross_slopes_ms },
-    { "6b_bump_tests_ms", &StageTimes::bump_tests_ms },   { "6c_drop_edges_ms", &StageTimes::drop_edges_ms },
-    { "6d_shadows_ms", &StageTimes::shadows_ms },         { "6e_regions_ms", &StageTimes::regions_ms },
-    { "6f_margins_ms", &StageTimes::margins_ms },         { "6g_confidence_ms", &StageTimes::confidence_ms },
-    { "6h_outputs_ms", &StageTimes::outputs_ms },         { "total_ms", &StageTimes::total_ms }
-  };
+  static const Counter kCounters[] = { { "1_height_map_ms", &StageTimes::height_map_ms },
+                                       { "2_fill_ms", &StageTimes::fill_ms },
+                                       { "3_gradient_ms", &StageTimes::gradient_ms },
+                                       { "4_smooth_ms", &StageTimes::smooth_ms },
+                                       { "5_classify_ms", &StageTimes::classify_ms },
+                                       { "6_hazards_ms", &StageTimes::hazards_ms },
+                                       { "6a_steep_ramps_ms", &StageTimes::steep_ramps_ms },
+                                       { "6a_cross_slopes_ms", &StageTimes::cross_slopes_ms },
+                                       { "6b_bump_tests_ms", &StageTimes::bump_tests_ms },
+                                       { "6b_pixel_bumps_ms", &StageTimes::pixel_bumps_ms },
+                                       { "6c_drop_edges_ms", &StageTimes::drop_edges_ms },
+                                       { "6d_shadows_ms", &StageTimes::shadows_ms },
+                                       { "6e_regions_ms", &StageTimes::regions_ms },
+                                       { "6f_margins_ms", &StageTimes::margins_ms },
+                                       { "6g_confidence_ms", &StageTimes::confidence_ms },
+                                       { "6h_outputs_ms", &StageTimes::outputs_ms },
+                                       { "total_ms", &StageTimes::total_ms } };
   StageTimes sum;
   int n = 0;
   for (auto _ : state)

@@ -4,16 +4,17 @@ and the layers each reads (r) and writes (w). The table here is the source; `mak
 Graphviz into doc/images/architecture.svg and .png (the build does not need Graphviz)."""
 import os
 
-LAYERS = ["input", "view", "sums", "elevation", "point_count", "elevation_filled", "gradient", "cell noise",
+LAYERS = ["input", "view", "sums", "pixels", "elevation", "point_count", "elevation_filled", "gradient", "cell noise",
           "spread", "classes", "hazard", "elevation_smooth", "slope", "shadow", "confidence", "outputs"]
 HEADERS = {"input": "depth image / cloud", "view": "view (camera, image area)", "sums": "point sums, highest cell",
+           "pixels": "pixel cells, heights",
            "cell noise": "cell sigma, bump threshold", "spread": "spread flags", "shadow": "shadow flags",
            "confidence": "unknown_reason, height_sigma",
            "outputs": "class, ramp_slope, ramp_direction, class_counts"}
 # (group, stage, file, {layer: "r" | "w" | "rw"})
 STAGES = [
     ("thesis", "1 height map", "height_map.h",
-     {"input": "r", "view": "w", "sums": "w", "elevation": "w", "point_count": "w"}),
+     {"input": "r", "view": "w", "sums": "w", "pixels": "w", "elevation": "w", "point_count": "w"}),
     ("thesis", "2 hole fill", "classification_steps.h", {"elevation": "r", "elevation_filled": "w"}),
     ("thesis", "3 short-range gradient", "classification_steps.h", {"elevation_filled": "r", "gradient": "w"}),
     ("beyond", "cell noise", "cell_noise.h",
@@ -27,9 +28,14 @@ STAGES = [
     ("thesis", "5 ramps (opening, foot peeled)", "ramps.h", {"slope": "r", "classes": "rw"}),
     ("beyond", "steep ramps", "ramps.h", {"slope": "r", "classes": "rw", "hazard": "rw"}),
     ("beyond", "cross slopes", "ramps.h", {"elevation_smooth": "r", "slope": "r", "classes": "rw", "hazard": "rw"}),
-    ("beyond", "bump tests: residuals, block steps, small blobs", "bump_tests.h",
+    ("beyond", "bump tests: residuals", "bump_tests.h",
      {"elevation_filled": "r", "cell noise": "r", "classes": "rw", "hazard": "rw", "elevation_smooth": "r",
       "slope": "r"}),
+    ("beyond", "bump tests: raised pixels (thin cords)", "pixel_bumps.h",
+     {"input": "r", "pixels": "r", "elevation": "r", "point_count": "r", "elevation_smooth": "r", "slope": "r",
+      "classes": "rw"}),
+    ("beyond", "bump tests: block steps, small blobs", "bump_tests.h",
+     {"elevation_filled": "r", "cell noise": "r", "classes": "rw", "elevation_smooth": "r"}),
     ("beyond", "drop edges", "drop_edges.h",
      {"view": "r", "sums": "r", "point_count": "r", "elevation_filled": "r", "cell noise": "r", "classes": "rw",
       "hazard": "rw"}),

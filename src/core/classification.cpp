@@ -12,6 +12,7 @@
 #include "floor_features/core/classifier/frame.h"
 #include "floor_features/core/classifier/height_map.h"
 #include "floor_features/core/classifier/outputs.h"
+#include "floor_features/core/classifier/pixel_bumps.h"
 #include "floor_features/core/classifier/ramps.h"
 #include "floor_features/core/classifier/regions.h"
 #include "floor_features/core/classifier/shadows.h"
@@ -49,6 +50,19 @@ private:
   using Clock = std::chrono::steady_clock;
   Clock::time_point start_, last_;
 };
+
+/// The height map's pixels for the stages that go back to them; the caller sets the depth image or cloud.
+classifier::FramePixels framePixels(const classifier::HeightMap& height_map, const Eigen::Isometry3d& base_from_camera,
+                                    double fx_px)
+{
+  classifier::FramePixels pixels;
+  pixels.cells = height_map.pixelCells().data();
+  pixels.heights = height_map.pixelHeights().data();
+  pixels.count = static_cast<int>(height_map.pixelCells().size());
+  pixels.fx_px = fx_px;
+  pixels.base_from_camera = base_from_camera;
+  return pixels;
+}
 }  // namespace
 
 namespace layers
@@ -129,6 +143,12 @@ std::string ClassifierParams::validate() const
     why << "the measured noise model must have finite a, b, q >= 0 and a + b > 0; ";
   if (!(std::isfinite(spread_noise_sigmas) && spread_noise_sigmas >= 0.0) || spread_min_points < 2)
     why << "spread_noise_sigmas must not be negative, spread_min_points at least 2; ";
+  positive(pixel_bump_min_height_m, "pixel_bump_min_height_m");
+  if (!(std::isfinite(pixel_bump_sigmas) && pixel_bump_sigmas >= 0.0) ||
+      !(std::isfinite(pixel_bump_false_rate) && pixel_bump_false_rate > 0.0 && pixel_bump_false_rate < 1.0) ||
+      !(std::isfinite(pixel_bump_min_fraction) && pixel_bump_min_fraction >= 0.0 && pixel_bump_min_fraction <= 1.0))
+    why << "pixel_bump_sigmas must not be negative, pixel_bump_false_rate in (0, 1), pixel_bump_min_fraction in "
+           "[0, 1]; ";
   if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
     why << "occlusion_margin_m must not be negative; ";
   if (block_step_max_half_cells < 0 || block_step_max_half_cells > 8)
@@ -159,6 +179,7 @@ struct FloorClassifier::Stages
   Eigen::MatrixXf level_heights_m, level_smooth_m, cross_slope_rad, uphill_rad;
   Eigen::MatrixXf chosen_smooth_m;  // per cell the mean the slope came from: what the residuals compare with
   classifier::RegionBuffers regions;
+  classifier::PixelBumpCounts pixel_bumps;
 };
 
 FloorClassifier::FloorClassifier(const ClassifierParams& params) : stages_(std::make_unique<Stages>())
@@ -219,6 +240,7 @@ void FloorClassifier::allocate()
   s.scratch.allocate(s.shape);
   s.shadow_flags.assign(static_cast<std::size_t>(n), 0);
   s.regions.allocate(s.shape);
+  s.pixel_bumps.allocate(s.shape);
   s.level_heights_m.setConstant(rows, cols, kNaN);
   s.level_smooth_m.setConstant(rows, cols, kNaN);
   s.cross_slope_rad.setConstant(rows, cols, kNaN);
@@ -240,7 +262,9 @@ const ClassifiedGrid& FloorClassifier::classify(const DepthImageView& depth, con
   const bool seen = stages_->height_map.fromDepth(params_, depth, intrinsics, base_from_camera, L[layers::kElevation],
                                                   L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
-  runStages(seen ? &view_ : nullptr, tilt);
+  classifier::FramePixels pixels = framePixels(stages_->height_map, base_from_camera, intrinsics.fx);
+  pixels.depth = &depth;
+  runStages(seen ? &view_ : nullptr, tilt, &pixels);
   grid_.times.total_ms = clock.total();
   return grid_;
 }
@@ -258,7 +282,9 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
   const bool seen = stages_->height_map.fromCloud(params_, cloud, base_from_camera, L[layers::kElevation],
                                                   L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
-  runStages(seen ? &view_ : nullptr, tilt);
+  classifier::FramePixels pixels = framePixels(stages_->height_map, base_from_camera, view_.intrinsics.fx);
+  pixels.cloud = &cloud;
+  runStages(seen ? &view_ : nullptr, tilt, &pixels);
   grid_.times.total_ms = clock.total();
   return grid_;
 }
@@ -272,7 +298,7 @@ const ClassifiedGrid& FloorClassifier::classifyElevation(const Eigen::MatrixXf& 
   auto& L = grid_.layers;
   stages_->height_map.fromElevation(elevation_m, L[layers::kElevation], L[layers::kPointCount]);
   grid_.times.height_map_ms = clock.lap();
-  runStages(view, tilt);
+  runStages(view, tilt, nullptr);
   grid_.times.total_ms = clock.total();
   return grid_;
 }
@@ -293,7 +319,7 @@ const ClassifiedGrid& FloorClassifier::unknownGrid()
   return grid_;
 }
 
-void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt)
+void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, const classifier::FramePixels* pixels)
 {
   using namespace classifier;
   Stages& s = *stages_;
@@ -375,7 +401,16 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt)
   markCrossSlopes(g, p, smooth, slope, level ? &s.cross_slope_rad : nullptr, classes, hazard, s.scratch);
   t.cross_slopes_ms = clock.lap();
   // Bumps and holes the gradient cannot see: residuals from the floor-only mean, steps between blocks.
-  markResiduals(g, p, filled, level ? s.chosen_smooth_m : smooth, slope, sigma, classes, hazard);
+  const Eigen::MatrixXf& floor_mean = level ? s.chosen_smooth_m : smooth;
+  markResiduals(g, p, filled, floor_mean, slope, sigma, classes, hazard);
+  // ... and at the pixels' own resolution: thin cords a cell's mean spreads below every threshold.
+  const auto pixel_start = std::chrono::steady_clock::now();
+  if (pixels && view)
+  {
+    countRaisedPixels(g, p, *pixels, elevation, floor_mean, slope, points, classes, s.pixel_bumps);
+    markRaisedPixelCells(g, p, s.pixel_bumps, classes);
+  }
+  t.pixel_bumps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pixel_start).count();
   // Its blocks on either side of a floor cell may differ by level floor's slope only: against gravity floor is level
   // in the level frame, not in the grid (a robot on a ramp), so there the heights above the level plane.
   markBlockSteps(g, p, level ? s.level_heights_m : filled, level ? s.level_smooth_m : smooth, noise, classes,

@@ -8,6 +8,7 @@
 #include "floor_features/core/classifier/frame.h"
 #include "floor_features/core/classifier/height_map.h"
 #include "floor_features/core/classifier/outputs.h"
+#include "floor_features/core/classifier/pixel_bumps.h"
 #include "floor_features/core/classifier/ramps.h"
 #include "floor_features/core/classifier/regions.h"
 #include "floor_features/core/classifier/shadows.h"
@@ -16,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -308,6 +310,133 @@ TEST(ClassifierBumpTests, ResidualsAboveTheMeanAreBumpsOrObstacles)
   const ClassMatrix before = classes;
   markBlockSteps(g, params, h, smooth, noise, classes, scratch);
   EXPECT_TRUE(classes == before);
+}
+
+/// A frame for the pixel stage: kPixelsPerCell pixels in every cell of the grid, all on the floor (height 0) at
+/// 2 m depth from a camera 1 m up (Kinect v1: a pixel's height sigma ~3.6 mm there), as a one-row float image.
+struct PixelFrame
+{
+  static constexpr int kPixelsPerCell = 40;
+  std::vector<int> cells;
+  std::vector<float> heights;
+  std::vector<float> depth_m;
+  DepthImageView depth;
+  Eigen::MatrixXf floor_m, slope_rad, point_count;
+  explicit PixelFrame(GridShape g)
+  {
+    const int n = g.cells() * kPixelsPerCell;
+    for (int k = 0; k < n; ++k)
+      cells.push_back(k / kPixelsPerCell);
+    heights.assign(static_cast<std::size_t>(n), 0.0f);
+    depth_m.assign(static_cast<std::size_t>(n), 2.0f);
+    depth.data = reinterpret_cast<const std::uint8_t*>(depth_m.data());
+    depth.width = n;
+    depth.height = 1;
+    depth.step_bytes = static_cast<std::size_t>(n) * sizeof(float);
+    depth.encoding = DepthEncoding::kFloat32;
+    floor_m = Eigen::MatrixXf::Zero(g.rows, g.cols);
+    slope_rad = Eigen::MatrixXf::Zero(g.rows, g.cols);
+    point_count = Eigen::MatrixXf::Constant(g.rows, g.cols, kPixelsPerCell);
+  }
+  /// `count` pixels of cell (r, c) raised to `height_m`.
+  void raise(GridShape g, int r, int c, int count, float height_m)
+  {
+    for (int k = 0; k < count; ++k)
+      heights[static_cast<std::size_t>((r + c * g.rows) * kPixelsPerCell + k)] = height_m;
+  }
+  /// The cells' mean heights, as the height map gives them.
+  Eigen::MatrixXf cellMeans(GridShape g) const
+  {
+    Eigen::MatrixXf means = Eigen::MatrixXf::Zero(g.rows, g.cols);
+    for (std::size_t k = 0; k < heights.size(); ++k)
+      means.data()[cells[k]] += heights[k] / kPixelsPerCell;
+    return means;
+  }
+  FramePixels pixels() const
+  {
+    FramePixels p;
+    p.cells = cells.data();
+    p.heights = heights.data();
+    p.count = static_cast<int>(cells.size());
+    p.depth = &depth;
+    p.base_from_camera.translation() = Eigen::Vector3d(0.0, 0.0, 1.0);
+    return p;
+  }
+};
+
+ClassMatrix markPixelBumps(GridShape g, const ClassifierParams& params, const PixelFrame& frame, ClassMatrix classes)
+{
+  PixelBumpCounts counts;
+  counts.allocate(g);
+  countRaisedPixels(g, params, frame.pixels(), frame.cellMeans(g), frame.floor_m, frame.slope_rad, frame.point_count,
+                    classes, counts);
+  markRaisedPixelCells(g, params, counts, classes);
+  return classes;
+}
+
+TEST(ClassifierPixelBumps, AThinLineOfRaisedPixelsIsABumpWhereverItLies)
+{
+  const ClassifierParams params = smallGrid(20, 20);
+  const GridShape g = shapeOf(params);
+  PixelFrame frame(g);
+  // A cord across nine cells, 6 of their 40 pixels each 12 mm up (the cell means move by 1.8 mm only); an obstacle
+  // beside it with raised pixels too; one raised pixel alone; a cell whose pixels stand 7 mm up (below
+  // pixel_bump_min_height_m).
+  for (int c = 3; c < 12; ++c)
+    frame.raise(g, 10, c, 6, 0.012f);
+  frame.raise(g, 11, 7, 40, 0.03f);
+  frame.raise(g, 3, 3, 1, 0.03f);
+  frame.raise(g, 15, 15, 40, 0.007f);
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  classes(11, 7) = kObstacleId;
+  const ClassMatrix marked = markPixelBumps(g, params, frame, classes);
+  for (int c = 4; c < 11; ++c)  // the ends' windows reach past the cord: the margins (dilateBumps) add them
+    EXPECT_EQ(marked(10, c), kBumpId) << c;
+  EXPECT_EQ(marked(11, 7), kObstacleId);  // never an obstacle made or unmade
+  EXPECT_EQ(marked(3, 3), kFloorId);
+  EXPECT_EQ(marked(15, 15), kFloorId);
+  EXPECT_LE(countOf(marked, kBumpId), 9);
+  EXPECT_EQ(marked(9, 7), kFloorId);
+
+  // The same cord on a slope's kink: the mean may be off by up to slope * window / 4 there, so it is not evidence.
+  frame.slope_rad.setConstant(0.1f);
+  EXPECT_EQ(countOf(markPixelBumps(g, params, frame, classes), kBumpId), 0);
+  frame.slope_rad.setZero();
+  // Without a noise model, or with the test off, nothing is counted.
+  ClassifierParams quiet = params;
+  quiet.sensor_profile = kSensorCustom;
+  quiet.depth_noise_a_m = quiet.depth_noise_per_m = 0.0;
+  EXPECT_EQ(countOf(markPixelBumps(g, quiet, frame, classes), kBumpId), 0);
+  ClassifierParams off = params;
+  off.pixel_bump_sigmas = 0.0;
+  EXPECT_EQ(countOf(markPixelBumps(g, off, frame, classes), kBumpId), 0);
+}
+
+TEST(ClassifierPixelBumps, NoiseAtItsOwnRateOrInClumpsIsNoBump)
+{
+  const ClassifierParams params = smallGrid(20, 20);
+  const GridShape g = shapeOf(params);
+  const ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  // 2 % of the pixels raised at random (three times the normal tail at 2.5 sigma: the rate is measured).
+  PixelFrame scattered(g);
+  std::uint32_t state = 12345u;
+  for (float& h : scattered.heights)
+  {
+    state = state * 1664525u + 1013904223u;
+    h = (state >> 8) % 1000 < 20 ? 0.012f : 0.0f;
+  }
+  EXPECT_EQ(countOf(markPixelBumps(g, params, scattered, classes), kBumpId), 0);
+  // Whole cells of raised pixels, sparse (a sensor whose errors are correlated far beyond its profile's patch): on
+  // a Poisson count of single pixels each would be a bump, but they are the band's clumps (measured: the median
+  // touched cell holds one), so a window holding one clump is not a line of raised pixels.
+  const ClassifierParams large = smallGrid(60, 30);  // 0.5-1.7 m: the clumps in the bands up to 1.5 m
+  const GridShape lg = shapeOf(large);
+  PixelFrame clumped(lg);
+  for (int i = 0; i < lg.cells(); i += 23)
+    if (i % lg.rows >= 12)
+      clumped.raise(lg, i % lg.rows, i / lg.rows, PixelFrame::kPixelsPerCell, 0.012f);
+  const ClassMatrix large_classes = ClassMatrix::Constant(lg.rows, lg.cols, kFloorId);
+  EXPECT_EQ(countOf(markPixelBumps(lg, large, clumped, large_classes), kBumpId), 0);
 }
 
 TEST(ClassifierRegions, ABoxTopCutOffFromTheRobotIsAnObstacleItsRimJoinsIt)

@@ -19,6 +19,11 @@
 
 namespace floor_features
 {
+namespace classifier
+{
+struct FramePixels;
+}
+
 /// Which depth noise model predicts the height noise of a cell (README, Parameters: the table of profiles). The
 /// model is sigma_z(z) = a + b z^2 per pixel along the optical axis, depth steps of q z^2, and noise correlated
 /// over patches of c x c pixels (a cell's mean averages over its points / c^2 independent samples).
@@ -126,6 +131,19 @@ struct ClassifierParams
   /// predicted spread, by more than this many sigmas of the variance estimate, is a bump: a cord only part of
   /// the cell covers (its mean hides it). 0 disables the test.
   double spread_noise_sigmas = 6.0;
+  /// A pixel standing above its cell's floor-only mean by more than this many of its own predicted height sigmas
+  /// is raised (classifier/pixel_bumps.h); 0 disables the pixel test.
+  double pixel_bump_sigmas = 2.5;
+  /// ... and by at least this [m]: a 5 mm sill's pixels and a real floor's own relief (paving joints) stay below
+  /// it, the top of a 12 mm cord does not (objects up to 8 mm count as floor in the simulator's truth).
+  double pixel_bump_min_height_m = 0.010;
+  /// A floor or ramp cell with a raised pixel is a bump when its 3 x 3 neighbourhood or a line of cells through it
+  /// holds so many raised samples that the noise (the frame's own rate in its range band) reaches that count with a
+  /// chance below this: a thin cord counts fully in the cells it touches, whatever its angle and phase to the grid.
+  double pixel_bump_false_rate = 1e-5;
+  /// ... and at least this fraction of the window's pixels raised: a thin object raises most of its few pixels,
+  /// a low plateau's noise (a 5 mm sill seen with 3 mm of noise per pixel) a few of its many.
+  double pixel_bump_min_fraction = 0.10;
   /// Steps between the mean heights of (2 half + 1)^2-cell blocks on either side of a level floor cell, above
   /// bump_noise_sigmas of the blocks' noise, make it a bump: far away, where one cell's noise hides a 2 cm step.
   /// Blocks of half = 1 .. this; 0 disables the test.
@@ -233,6 +251,7 @@ struct StageTimes
   double steep_ramps_ms = 0.0;   ///< ramps too steep
   double cross_slopes_ms = 0.0;  ///< floor and ramps sloping too much across
   double bump_tests_ms = 0.0;    ///< residuals, block steps, small blobs again
+  double pixel_bumps_ms = 0.0;   ///< raised pixels (thin cords), a part of bump_tests_ms
   double drop_edges_ms = 0.0;
   double shadows_ms = 0.0;
   double regions_ms = 0.0;  ///< reachable floor, regions, rims, enclosed bumps
@@ -298,7 +317,8 @@ public:
 private:
   struct Stages;    // the stages' own buffers (src/core/classification.cpp)
   void allocate();  // sizes every buffer for params_.grid (the only allocation)
-  void runStages(const ViewModel* view, const RobotTilt* tilt);
+  /// `pixels`: the frame's depth image or cloud, for the stages that go back to the pixels (null: none).
+  void runStages(const ViewModel* view, const RobotTilt* tilt, const classifier::FramePixels* pixels);
 
   ClassifierParams params_;
   ClassifiedGrid grid_;

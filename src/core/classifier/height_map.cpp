@@ -91,16 +91,24 @@ void HeightMap::accumulateDepth(const ClassifierParams& params, const DepthImage
     const std::uint8_t* data;
     Eigen::Vector3f ray_v;
     float q_v;
-    bool any;  // the sensor covers a pixel of this row, whatever the range
+    std::size_t first_pixel;  // v * width
+    bool any;                 // the sensor covers a pixel of this row, whatever the range
   };
   auto row_at = [&](int v)
   {
     const float yv = (static_cast<float>(v) - cy) * inv_fy;
     return Row { depth.data + static_cast<std::size_t>(v) * depth.step_bytes, rotation.col(1) * yv + rotation.col(2),
-                 1.0f + yv * yv, false };
+                 1.0f + yv * yv, static_cast<std::size_t>(v) * depth.width, false };
   };
+  // Per pixel its cell (-1: none) and height, for the stages that go back to the pixels (pixel_bumps.h).
+  pixel_cells_.resize(static_cast<std::size_t>(depth.width) * depth.height);  // allocates only on a new size
+  pixel_heights_.resize(pixel_cells_.size());
+  int* pixel_cells = pixel_cells_.data();
+  float* pixel_heights = pixel_heights_.data();
   auto pixel = [&](Row& row, int u)
   {
+    int& cell = pixel_cells[row.first_pixel + u];
+    cell = -1;
     const float z = depthAt<DepthT>(row.data, u, scale);
     if (!(z > 0.0f))
       return;
@@ -116,7 +124,11 @@ void HeightMap::accumulateDepth(const ClassifierParams& params, const DepthImage
       return;
     const int i = locate.index(p.x(), p.y());
     if (i >= 0)
+    {
       addPoint(i, p.z());
+      cell = i;
+      pixel_heights[row.first_pixel + u] = p.z();
+    }
   };
   auto finish_row = [&](const Row& row, int v)
   {
@@ -182,6 +194,8 @@ bool HeightMap::fromCloud(const ClassifierParams& params, const OrganizedCloud& 
   double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;
   int samples = 0;
   int col_begin = cloud.width, col_end = 0, row_begin = cloud.height, row_end = 0;
+  pixel_cells_.assign(cloud.points.size(), -1);  // allocates only on a new size
+  pixel_heights_.resize(cloud.points.size());
   for (int v = 0; v < cloud.height; ++v)
   {
     const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
@@ -218,6 +232,9 @@ bool HeightMap::fromCloud(const ClassifierParams& params, const OrganizedCloud& 
       if (i < 0)
         continue;
       addPoint(i, p.z());
+      const std::size_t k = static_cast<std::size_t>(v) * cloud.width + u;
+      pixel_cells_[k] = i;
+      pixel_heights_[k] = p.z();
     }
     if (any)
     {
@@ -249,6 +266,7 @@ bool HeightMap::fromCloud(const ClassifierParams& params, const OrganizedCloud& 
 void HeightMap::fromElevation(const Eigen::MatrixXf& elevation_in, Eigen::MatrixXf& elevation,
                               Eigen::MatrixXf& point_count_layer)
 {
+  pixel_cells_.clear();
   elevation = elevation_in;
   float* point_count = point_count_layer.data();
   const int n = shape_.cells();

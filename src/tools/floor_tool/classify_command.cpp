@@ -119,18 +119,19 @@ int runBenchmark(const std::vector<std::string>& args)
   for (int i = 0; i < 3; ++i)
     classifyInput(classifier, job.input, base_from_camera, gravity);
   // The thesis's steps, then hazards_ms broken down into the stages beyond the thesis (doc/architecture.md).
-  const char* names[] = { "1 height map", "2 hole fill",   "3 gradient",  "4 smooth",    "5 classify", "6 hazards",
-                          " steep ramps", " cross slopes", " bump tests", " drop edges", " shadows",   " regions",
-                          " margins",     " confidence",   " outputs",    "frame" };
+  const char* names[] = { "1 height map", "2 hole fill",   "3 gradient",  "4 smooth",    "5 classify",  "6 hazards",
+                          " steep ramps", " cross slopes", " bump tests", "  raised px", " drop edges", " shadows",
+                          " regions",     " margins",      " confidence", " outputs",    "frame" };
   constexpr int kStages = sizeof names / sizeof names[0];
   std::vector<double> stages[kStages];
   for (int i = 0; i < repeat; ++i)
   {
     const StageTimes& t = classifyInput(classifier, job.input, base_from_camera, gravity).times;
-    const double values[kStages] = { t.height_map_ms, t.fill_ms,       t.gradient_ms,    t.smooth_ms,
-                                     t.classify_ms,   t.hazards_ms,    t.steep_ramps_ms, t.cross_slopes_ms,
-                                     t.bump_tests_ms, t.drop_edges_ms, t.shadows_ms,     t.regions_ms,
-                                     t.margins_ms,    t.confidence_ms, t.outputs_ms,     t.total_ms };
+    const double values[kStages] = { t.height_map_ms, t.fill_ms,        t.gradient_ms,    t.smooth_ms,
+                                     t.classify_ms,   t.hazards_ms,     t.steep_ramps_ms, t.cross_slopes_ms,
+                                     t.bump_tests_ms, t.pixel_bumps_ms, t.drop_edges_ms,  t.shadows_ms,
+                                     t.regions_ms,    t.margins_ms,     t.confidence_ms,  t.outputs_ms,
+                                     t.total_ms };
     for (int s = 0; s < kStages; ++s)
       stages[s].push_back(values[s]);
   }

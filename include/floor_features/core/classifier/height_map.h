@@ -38,6 +38,10 @@ public:
   const std::vector<CellSums>& sums() const { return sums_; }
   /// The highest cell's mean height [m] (-1: none): nothing in the grid stands higher, the hole fill included.
   double highestM() const { return highest_m_; }
+  /// Per pixel of the last depth image or cloud (row-major, v * width + u): the cell its point fell in (-1: none,
+  /// or filtered out) and its height [m]; empty after fromElevation().
+  const std::vector<int>& pixelCells() const { return pixel_cells_; }
+  const std::vector<float>& pixelHeights() const { return pixel_heights_; }
 
 private:
   template <typename DepthT>
@@ -53,7 +57,9 @@ private:
   }
 
   GridShape shape_;
-  std::vector<CellSums> sums_;  // per cell
+  std::vector<CellSums> sums_;        // per cell
+  std::vector<int> pixel_cells_;      // per pixel, sized on the first frame of a size
+  std::vector<float> pixel_heights_;  // per pixel [m]
   double highest_m_ = -1.0;
   /// Per image column u: the rotated column part of the ray, xu R.col(0), and xu^2, with xu = (u - cx) / fx.
   struct ColumnRay
