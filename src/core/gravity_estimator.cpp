@@ -1,6 +1,6 @@
 #include "floor_features/core/gravity_estimator.h"
 
-#include <Eigen/Geometry>
+#include "floor_features/core/geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -142,7 +142,7 @@ std::string GravityEstimator::notAtRestReason(double now_s) const
       worst_rate = std::max(worst_rate, s.rate_optical.norm());
     worst_accel = std::max(worst_accel, std::abs(s.accel_optical.norm() - params_.gravity_m_s2));
     const Eigen::Vector3d up = s.accel_optical.normalized();
-    const double angle = std::atan2(up.cross(mean).norm(), up.dot(mean));
+    const double angle = angleBetweenVectors(up, mean);
     spread_sq += angle * angle;
   }
   const double worst_spread = std::sqrt(spread_sq / static_cast<double>(window_.size()));

@@ -1,8 +1,5 @@
 #include "floor_features/core/knock_detector.h"
 
-#include <Eigen/Geometry>
-
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -67,12 +64,6 @@ void KnockDetector::reset()
   in_a_row_ = 0;
   knocked_ = false;
   reason_.clear();
-}
-
-double angleBetweenVectors(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  // atan2 of the cross and dot products: accurate at small angles, where acos of the dot product is not.
-  return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
 }  // namespace floor_features

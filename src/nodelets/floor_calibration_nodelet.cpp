@@ -6,6 +6,7 @@
 // ~plane, which turns the classifier's cells unknown until the camera is recalibrated.
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/calibration_io.h"
+#include "floor_features/core/geometry.h"
 #include "floor_features/core/knock_detector.h"
 #include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/conversions.h"

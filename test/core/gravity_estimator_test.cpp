@@ -1,5 +1,6 @@
 // GravityEstimator: "up" from IMU samples, rest, a lost IMU (issue 16).
 #include "floor_features/core/gravity_estimator.h"
+#include "floor_features/core/geometry.h"
 
 #include <gtest/gtest.h>
 
@@ -39,11 +40,6 @@ void feed(GravityEstimator& estimator, double& t, double seconds, const Eigen::V
   }
 }
 
-double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  return std::acos(std::min(1.0, a.normalized().dot(b.normalized())));
-}
-
 TEST(GravityEstimator, AtRestGivesUpWithinTheNoise)
 {
   GravityEstimator estimator;
@@ -54,8 +50,8 @@ TEST(GravityEstimator, AtRestGivesUpWithinTheNoise)
   const Eigen::Vector3d up(0.0, -std::cos(0.698), -std::sin(0.698));
   feed(estimator, t, 1.0, up, 0.02);  // a MEMS accelerometer's noise
   EXPECT_TRUE(estimator.atRest(t)) << estimator.notAtRestReason(t);
-  EXPECT_LT(angleBetween(estimator.restUp(), up), 0.001);
-  EXPECT_LT(angleBetween(estimator.up(), up), 0.005);
+  EXPECT_LT(angleBetweenVectors(estimator.restUp(), up), 0.001);
+  EXPECT_LT(angleBetweenVectors(estimator.up(), up), 0.005);
   EXPECT_NEAR(estimator.restUp().norm(), 1.0, 1e-9);
 }
 
@@ -144,9 +140,9 @@ TEST(GravityEstimator, SmoothingFollowsATiltWithItsTimeConstant)
   // The robot rolls onto a 6 deg ramp: after one time constant ~63 % of the step, after five all of it.
   const Eigen::Vector3d tilted = Eigen::AngleAxisd(0.105, Eigen::Vector3d::UnitX()) * kLevelUp;
   feed(estimator, t, 0.2, tilted);
-  EXPECT_NEAR(angleBetween(estimator.up(), kLevelUp), 0.63 * 0.105, 0.01);
+  EXPECT_NEAR(angleBetweenVectors(estimator.up(), kLevelUp), 0.63 * 0.105, 0.01);
   feed(estimator, t, 0.8, tilted);
-  EXPECT_LT(angleBetween(estimator.up(), tilted), 0.002);
+  EXPECT_LT(angleBetweenVectors(estimator.up(), tilted), 0.002);
 }
 
 TEST(GravityEstimator, RefusesWhatIsNotGravity)

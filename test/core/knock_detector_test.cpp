@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -73,15 +71,6 @@ TEST(KnockDetector, ParametersSayWhatIsWrong)
   params.confirmations = 1;
   KnockDetector once(params);
   EXPECT_TRUE(once.check(3.0 * kDeg, 0.0));
-}
-
-TEST(AngleBetweenVectors, AccurateAtSmallAngles)
-{
-  const Eigen::Vector3d up(0.0, -0.766, -0.643);
-  const Eigen::Vector3d tilted = Eigen::AngleAxisd(1e-6, Eigen::Vector3d::UnitX()) * up;
-  EXPECT_NEAR(angleBetweenVectors(up, tilted), 1e-6, 1e-9);
-  EXPECT_NEAR(angleBetweenVectors(up * 9.8, tilted), 1e-6, 1e-9);  // any scale
-  EXPECT_NEAR(angleBetweenVectors(up, -up), M_PI, 1e-9);
 }
 
 }  // namespace

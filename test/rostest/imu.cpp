@@ -8,6 +8,7 @@
 // - the robot on a 7 deg cross slope: an error, no knock;
 // - the IMU stops: the classifier says so and classifies on.
 #include "floor_features/FloorPlane.h"
+#include "floor_features/core/geometry.h"
 
 #include "support/rostest_main.h"
 #include "support/wait_for.h"
@@ -19,7 +20,7 @@
 #include <sensor_msgs/Imu.h>
 #include <std_srvs/Trigger.h>
 
-#include <Eigen/Geometry>
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <atomic>
@@ -270,7 +271,7 @@ TEST_F(ImuFixture, AKnockedCameraTheCalibrationWithGravityAndALostImu)
               with_gravity->pitch * kRadToDeg, with_gravity->roll * kRadToDeg, with_gravity->gravity_angle * kRadToDeg);
   // The fitted floor is off gravity by the IMU's error: 0.5 deg about the optical axis, of which the floor normal
   // (mostly along y and z) shows the part off that axis.
-  const double imu_error_rad = std::atan2(floor_up.cross(imu_up).norm(), floor_up.dot(imu_up));
+  const double imu_error_rad = angleBetweenVectors(floor_up, imu_up);
   EXPECT_NEAR(with_gravity->gravity_angle, imu_error_rad, 0.1 / kRadToDeg);
   const Eigen::Vector3d recorded(with_gravity->gravity_up[0], with_gravity->gravity_up[1], with_gravity->gravity_up[2]);
   EXPECT_LT((recorded - imu_up).norm(), 1e-3);

@@ -7,8 +7,6 @@
 // so for it a knock reads as a tilt: not a knock here, and the classifier levels the view with it.
 #pragma once
 
-#include <Eigen/Core>
-
 #include <string>
 
 namespace floor_features
@@ -50,8 +48,5 @@ private:
   bool knocked_ = false;
   std::string reason_;
 };
-
-/// The angle between two nonzero vectors [rad], in [0, pi].
-double angleBetweenVectors(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 }  // namespace floor_features
