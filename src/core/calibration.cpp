@@ -1,6 +1,7 @@
 // Floor calibration: thesis appendix B steps 1-5, then a refinement, accumulation, quality figures and
 // refusals. PCL (plane fit) stays in this file.
 #include "floor_features/core/calibration.h"
+#include "floor_features/core/geometry.h"
 
 #include "calibration_internal.h"
 
@@ -837,7 +838,7 @@ DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const Ca
     std::vector<Eigen::Vector3f> floor;
     if (refineFromPlane(live, stored, params, live_plane, floor))
     {
-      const double angle = angleBetween(stored.normal.normalized(), live_plane.normal);
+      const double angle = angleBetweenVectors(stored.normal, live_plane.normal);
       if (angle < 0.175)
       {
         report.ok = true;
@@ -856,7 +857,7 @@ DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const Ca
     return report;
   }
   report.ok = true;
-  report.angle_rad = angleBetween(stored.normal.normalized(), now.plane.normal);
+  report.angle_rad = angleBetweenVectors(stored.normal, now.plane.normal);
   report.height_offset_m = now.height_m - stored.d;
   report.rms_m = rmsToPlane(diagnostics.floor_points, stored);
   return report;

@@ -1,5 +1,7 @@
 // Calibration with gravity (issue 16): pitch and roll from an accelerometer at rest, the height from the floor, the
 // two cross-checked.
+#include "floor_features/core/geometry.h"
+
 #include "calibration_internal.h"
 
 #include <cmath>
@@ -16,7 +18,7 @@ std::string applyGravity(const Eigen::Vector3d& up_optical, const CalibrationPar
   if (!up_optical.allFinite() || !(up_optical.norm() > 0.0))
     return "the gravity vector is zero or not finite: give 'up' as an accelerometer at rest reads it";
   const Eigen::Vector3d up = up_optical.normalized();
-  result.gravity_angle_rad = angleBetween(result.plane.normal, up);
+  result.gravity_angle_rad = angleBetweenVectors(result.plane.normal, up);
   // The fitted floor straight below the camera along gravity: d / cos(angle) from the camera. Within the 2 deg
   // the check allows that is the fit's height to 0.06 %, where a plane through the floor points' centroid would
   // move by the centroid's distance times the angle (35 mm at 1 deg, 2 m away).

@@ -36,8 +36,6 @@ struct FrameResult
 };
 
 double median(std::vector<double> values);
-/// Angle between two unit vectors [rad], the dot product clamped to [-1, 1].
-double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 /// An angle for a reason: "12.3 deg".
 std::string degrees(double rad);
 /// Orients a plane through `centroid` with normal `normal` to the convention (n toward the camera at the origin).

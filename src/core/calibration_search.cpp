@@ -16,6 +16,8 @@
 //     surface farther away (a ramp, a lower level, a box top, a wall) never replaces it.
 //  5. What does not pass (seen from above, its own normals, what lies below it) is refused with the reason; the
 //     search never falls back to a surface farther up the image.
+#include "floor_features/core/geometry.h"
+
 #include "calibration_internal.h"
 
 #include <algorithm>
@@ -481,11 +483,6 @@ double nearestDistance(const Surface& surface)
 
 }  // namespace
 
-double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
-{
-  return std::acos(std::max(-1.0, std::min(1.0, a.dot(b))));
-}
-
 bool refineFromPlane(const OrganizedCloud& cloud, const Plane& start, const CalibrationParams& params, Plane& plane,
                      std::vector<Eigen::Vector3f>& floor_points)
 {
@@ -561,9 +558,9 @@ FrameResult searchFloor(const OrganizedCloud& cloud, const CalibrationParams& pa
         continue;
       bool duplicate = false;
       for (const Surface& other : surfaces)
-        duplicate =
-            duplicate || (angleBetween(other.plane.normal, surface.plane.normal) < params.parallel_tolerance_rad &&
-                          std::fabs(other.plane.d - surface.plane.d) < 2.0 * params.height_bin_m);
+        duplicate = duplicate ||
+                    (angleBetweenVectors(other.plane.normal, surface.plane.normal) < params.parallel_tolerance_rad &&
+                     std::fabs(other.plane.d - surface.plane.d) < 2.0 * params.height_bin_m);
       if (!duplicate)
         surfaces.push_back(std::move(surface));
     }
@@ -615,7 +612,7 @@ FrameResult searchFloor(const OrganizedCloud& cloud, const CalibrationParams& pa
     {
       const Surface& s = surfaces[i];
       const Surface& f = surfaces[floor];
-      if (i == floor || angleBetween(s.plane.normal, f.plane.normal) > params.parallel_tolerance_rad ||
+      if (i == floor || angleBetweenVectors(s.plane.normal, f.plane.normal) > params.parallel_tolerance_rad ||
           s.plane.d < f.plane.d + params.height_bin_m || s.points.size() * 4 < f.points.size())
         continue;
       if (s.nearest_m <= f.nearest_m + params.platform_margin_m)
@@ -661,7 +658,7 @@ FrameResult searchFloor(const OrganizedCloud& cloud, const CalibrationParams& pa
         s.normal.dot(n) > kCos45)
       mean_normal += static_cast<double>(s.weight) * s.normal.cast<double>();
   const double normal_disagreement =
-      mean_normal.norm() > 0.0 ? angleBetween(mean_normal.normalized(), f.plane.normal) : 0.0;
+      mean_normal.norm() > 0.0 ? angleBetweenVectors(mean_normal.normalized(), f.plane.normal) : 0.0;
   std::ostringstream why;
   const std::string where = "the nearest surface below the camera (pitch " + degrees(pitchFromPlane(f.plane)) + ", " +
                             std::to_string(f.plane.d).substr(0, 5) + " m down)";
