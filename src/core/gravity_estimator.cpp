@@ -1,6 +1,7 @@
 #include "floor_features/core/gravity_estimator.h"
 
 #include "floor_features/core/geometry.h"
+#include "floor_features/core/validation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,25 +12,15 @@ namespace floor_features
 {
 std::string GravityEstimatorParams::validate() const
 {
-  std::ostringstream why;
-  if (!(rest_window_s > 0.0 && rest_window_s <= 10.0))
-    why << "rest_window_s must be in (0, 10] s; ";
-  if (!(max_rest_rate_rad_s > 0.0))
-    why << "max_rest_rate_rad_s must be > 0; ";
-  if (!(max_rest_accel_error_m_s2 > 0.0))
-    why << "max_rest_accel_error_m_s2 must be > 0; ";
-  if (!(max_rest_spread_rad > 0.0 && max_rest_spread_rad < 0.5))
-    why << "max_rest_spread_rad must be in (0, 0.5) rad; ";
-  if (!(imu_timeout_s > 0.0))
-    why << "imu_timeout_s must be > 0; ";
-  if (!(smoothing_s >= 0.0))
-    why << "smoothing_s must be >= 0; ";
-  if (!(gravity_m_s2 > 1.0 && gravity_m_s2 < 20.0))
-    why << "gravity_m_s2 must be in (1, 20) m/s^2; ";
-  std::string text = why.str();
-  if (!text.empty())
-    text.resize(text.size() - 2);
-  return text;
+  Reasons why;
+  why.check(rest_window_s > 0.0 && rest_window_s <= 10.0, "rest_window_s must be in (0, 10] s");
+  why.check(max_rest_rate_rad_s > 0.0, "max_rest_rate_rad_s must be > 0");
+  why.check(max_rest_accel_error_m_s2 > 0.0, "max_rest_accel_error_m_s2 must be > 0");
+  why.check(max_rest_spread_rad > 0.0 && max_rest_spread_rad < 0.5, "max_rest_spread_rad must be in (0, 0.5) rad");
+  why.check(imu_timeout_s > 0.0, "imu_timeout_s must be > 0");
+  why.check(smoothing_s >= 0.0, "smoothing_s must be >= 0");
+  why.check(gravity_m_s2 > 1.0 && gravity_m_s2 < 20.0, "gravity_m_s2 must be in (1, 20) m/s^2");
+  return why.str();
 }
 
 GravityEstimator::GravityEstimator(const GravityEstimatorParams& params)

@@ -1,5 +1,7 @@
 #include "floor_features/core/knock_detector.h"
 
+#include "floor_features/core/validation.h"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -13,17 +15,11 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 
 std::string KnockDetectorParams::validate() const
 {
-  std::ostringstream why;
-  if (!(min_floor_drift_rad > 0.0 && min_floor_drift_rad < 0.5))
-    why << "min_floor_drift_rad must be in (0, 0.5) rad; ";
-  if (!(max_gravity_share > 0.0 && max_gravity_share < 1.0))
-    why << "max_gravity_share must be in (0, 1); ";
-  if (confirmations < 1)
-    why << "confirmations must be >= 1; ";
-  std::string text = why.str();
-  if (!text.empty())
-    text.resize(text.size() - 2);
-  return text;
+  Reasons why;
+  why.check(min_floor_drift_rad > 0.0 && min_floor_drift_rad < 0.5, "min_floor_drift_rad must be in (0, 0.5) rad");
+  why.check(max_gravity_share > 0.0 && max_gravity_share < 1.0, "max_gravity_share must be in (0, 1)");
+  why.check(confirmations >= 1, "confirmations must be >= 1");
+  return why.str();
 }
 
 KnockDetector::KnockDetector(const KnockDetectorParams& params)
