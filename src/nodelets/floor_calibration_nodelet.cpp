@@ -8,6 +8,7 @@
 #include "floor_features/core/calibration_io.h"
 #include "floor_features/core/geometry.h"
 #include "floor_features/core/knock_detector.h"
+#include "floor_features/ros/calibration_diagnostics.h"
 #include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/imu_input.h"
@@ -462,77 +463,29 @@ private:
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    using diagnostic_msgs::DiagnosticStatus;
-    if (!calibrated_)
+    const ros::Time now = ros::Time::now();
+    CalibrationSnapshot snapshot;
+    snapshot.now_s = now.toSec();
+    snapshot.imu = imu_.state(now);  // its own lock
+    snapshot.imu_topic = imu_.topic();
     {
-      status.summary(
-          DiagnosticStatus::ERROR,
-          state_ == State::kCollecting
-              ? "calibrating" + (last_refusal_.empty() ? std::string() : " (last refused: " + last_refusal_ + ")")
-              : "not calibrated" + (last_refusal_.empty() ? std::string() : ": " + last_refusal_));
+      std::lock_guard<std::mutex> lock(mutex_);
+      snapshot.calibrated = calibrated_;
+      snapshot.collecting = state_ == State::kCollecting;
+      snapshot.last_refusal = last_refusal_;
+      snapshot.fault = fault_;
+      snapshot.last_input_error = last_input_error_;
+      snapshot.drift = drift_;
+      snapshot.drift_warn_angle_rad = drift_warn_angle_rad_;
+      snapshot.drift_warn_height_m = drift_warn_height_m_;
+      snapshot.current = current_;
+      snapshot.source = source_;
+      snapshot.transform_published = transform_published_;
+      snapshot.frames_rejected = frames_rejected_;
+      snapshot.gravity_note = gravity_note_;
+      snapshot.gravity_reference = gravityReferenceLocked();
     }
-    else if (!fault_.empty())
-      status.summary(DiagnosticStatus::ERROR, fault_);
-    else if (!last_input_error_.empty())
-      status.summary(DiagnosticStatus::ERROR, last_input_error_);
-    else if (drift_.ok && (std::abs(drift_.angle_rad) > drift_warn_angle_rad_ ||
-                           std::abs(drift_.height_offset_m) > drift_warn_height_m_))
-      status.summary(DiagnosticStatus::WARN, "the live floor has drifted from the calibration");
-    else if (!last_refusal_.empty())
-      status.summary(DiagnosticStatus::WARN,
-                     "keeping the previous calibration; the last one was refused: " + last_refusal_);
-    else
-      status.summary(DiagnosticStatus::OK, "calibrated");
-    if (calibrated_)
-    {
-      status.add("source", source_);
-      status.add("pitch [deg]", current_.pitch_rad * kRadToDeg);
-      status.add("roll [deg]", current_.roll_rad * kRadToDeg);
-      status.add("height [m]", current_.height_m);
-      status.add("rms [mm]", current_.rms_m * 1000.0);
-      status.add("inlier fraction", current_.inlier_fraction);
-      if (current_.noise.measured)
-        status.add("depth noise sigma_z [mm]", std::to_string(current_.noise.a_m * 1000.0) + " + " +
-                                                   std::to_string(current_.noise.b_per_m * 1000.0) + " * z^2 [m]");
-      status.add("age [s]", current_.stamp_s > 0.0 ? ros::Time::now().toSec() - current_.stamp_s : -1.0);
-      status.add("tf published", transform_published_ ? "yes" : "no (waiting for a frame and the camera's parent)");
-    }
-    if (drift_.ok)
-    {
-      status.add("drift angle [deg]", drift_.angle_rad * kRadToDeg);
-      status.add("drift height [mm]", drift_.height_offset_m * 1000.0);
-      status.add("drift rms [mm]", drift_.rms_m * 1000.0);
-    }
-    else if (!drift_.reason.empty())
-      status.add("drift", "not measured: " + drift_.reason);
-    status.add("frames rejected", frames_rejected_);
-    diagnoseImuLocked(status);
-  }
-
-  void diagnoseImuLocked(diagnostic_updater::DiagnosticStatusWrapper& status)
-  {
-    const ImuInput::State imu = imu_.state(ros::Time::now());
-    if (!imu.received)
-    {
-      status.add("imu", "none on " + imu_.topic() + (imu.last_error.empty() ? "" : " (" + imu.last_error + ")"));
-      return;
-    }
-    status.add("imu", imu.fresh ? (imu.at_rest ? "at rest" : imu.not_at_rest) : imu.not_at_rest);
-    status.add("imu frame", imu.frame_id);
-    if (!imu.last_error.empty())
-      status.add("imu last sample refused", imu.last_error);
-    if (calibrated_)
-    {
-      status.add("gravity in the calibration", gravity_note_.empty() ? "not used (loaded)" : gravity_note_);
-      if (current_.gravity_used)
-        status.add("floor vs gravity [deg]", current_.gravity_angle_rad * kRadToDeg);
-      if (imu.fresh && !imu.up.isZero())
-      {
-        status.add("gravity now vs calibration [deg]",
-                   angleBetweenVectors(imu.up, gravityReferenceLocked()) * kRadToDeg);
-      }
-    }
+    diagnoseCalibration(snapshot, status);  // outside the lock: the frames need not wait for the text
   }
 
   // Parameters.
