@@ -280,7 +280,7 @@ PlaneFit refine(const std::vector<Eigen::Vector3f>& roi, const Plane& start, con
     if (!next.ok)
       return next;
     const double change =
-        std::acos(std::min(1.0, next.plane.normal.dot(fit.plane.normal))) + std::fabs(next.plane.d - fit.plane.d);
+        angleBetweenVectors(next.plane.normal, fit.plane.normal) + std::fabs(next.plane.d - fit.plane.d);
     fit = next;
     if (inliers.size() == previous && change < 1e-7)
       break;
@@ -541,7 +541,7 @@ FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& p
         best = i;
     const Eigen::Vector3d tilt = found[best].plane.normal;
     for (std::size_t i = 0; i < found.size(); ++i)
-      if (std::acos(std::min(1.0, found[i].plane.normal.dot(tilt))) <= params.parallel_tolerance_rad &&
+      if (angleBetweenVectors(found[i].plane.normal, tilt) <= params.parallel_tolerance_rad &&
           found[i].plane.d > found[best].plane.d + params.height_bin_m)
         best = i;
     found[best].roi_points = std::move(roi.points);

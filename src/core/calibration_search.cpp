@@ -418,7 +418,7 @@ bool refineSurface(const DenseGrid& grid, const Plane& start, const CalibrationP
     if (!fit.ok)
       return false;
     const double change =
-        std::acos(std::min(1.0, fit.plane.normal.dot(surface.plane.normal))) + std::fabs(fit.plane.d - surface.plane.d);
+        angleBetweenVectors(fit.plane.normal, surface.plane.normal) + std::fabs(fit.plane.d - surface.plane.d);
     surface.plane = fit.plane;
     DepthNoiseModel measured = surface.noise;
     measureNoise(surface.points, surface.plane, measured);
