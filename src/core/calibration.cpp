@@ -1,6 +1,7 @@
 // Floor calibration: thesis appendix B steps 1-5, then a refinement, accumulation, quality figures and
 // refusals. PCL (plane fit) stays in this file.
 #include "floor_features/core/calibration.h"
+#include "floor_features/core/geometry.h"
 
 #include "calibration_internal.h"
 
@@ -279,7 +280,7 @@ PlaneFit refine(const std::vector<Eigen::Vector3f>& roi, const Plane& start, con
     if (!next.ok)
       return next;
     const double change =
-        std::acos(std::min(1.0, next.plane.normal.dot(fit.plane.normal))) + std::fabs(next.plane.d - fit.plane.d);
+        angleBetweenVectors(next.plane.normal, fit.plane.normal) + std::fabs(next.plane.d - fit.plane.d);
     fit = next;
     if (inliers.size() == previous && change < 1e-7)
       break;
@@ -540,7 +541,7 @@ FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& p
         best = i;
     const Eigen::Vector3d tilt = found[best].plane.normal;
     for (std::size_t i = 0; i < found.size(); ++i)
-      if (std::acos(std::min(1.0, found[i].plane.normal.dot(tilt))) <= params.parallel_tolerance_rad &&
+      if (angleBetweenVectors(found[i].plane.normal, tilt) <= params.parallel_tolerance_rad &&
           found[i].plane.d > found[best].plane.d + params.height_bin_m)
         best = i;
     found[best].roi_points = std::move(roi.points);
@@ -837,7 +838,7 @@ DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const Ca
     std::vector<Eigen::Vector3f> floor;
     if (refineFromPlane(live, stored, params, live_plane, floor))
     {
-      const double angle = angleBetween(stored.normal.normalized(), live_plane.normal);
+      const double angle = angleBetweenVectors(stored.normal, live_plane.normal);
       if (angle < 0.175)
       {
         report.ok = true;
@@ -856,7 +857,7 @@ DriftReport checkDrift(const Plane& stored, const OrganizedCloud& live, const Ca
     return report;
   }
   report.ok = true;
-  report.angle_rad = angleBetween(stored.normal.normalized(), now.plane.normal);
+  report.angle_rad = angleBetweenVectors(stored.normal, now.plane.normal);
   report.height_offset_m = now.height_m - stored.d;
   report.rms_m = rmsToPlane(diagnostics.floor_points, stored);
   return report;
