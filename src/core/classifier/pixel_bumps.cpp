@@ -123,6 +123,7 @@ void PixelBumpCounts::allocate(GridShape shape)
   raised.assign(static_cast<std::size_t>(shape.cells()), 0);
   clump_ratios.assign(static_cast<std::size_t>(shape.cells()), 0.0f);
   band.assign(static_cast<std::size_t>(shape.cells()), 0);
+  band_camera_x_m = band_camera_y_m = std::numeric_limits<float>::quiet_NaN();  // none computed yet
   raise_above_m.setConstant(shape.rows, shape.cols, kNaN);
   reference_m.setConstant(shape.rows, shape.cols, kNaN);
   plateau_m.setConstant(shape.rows, shape.cols, kNaN);
@@ -163,12 +164,24 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   float* raise_above = counts.raise_above_m.data();
   float* reference = counts.reference_m.data();
   std::uint16_t* seen = counts.seen.data();
-  std::uint8_t* band = counts.band.data();
-  const float top_x = static_cast<float>(params.grid.center_m.x() + 0.5 * params.grid.length_x_m);
-  const float left_y = static_cast<float>(params.grid.center_m.y() + 0.5 * params.grid.length_y_m);
-  const float res = static_cast<float>(params.grid.resolution_m);
+  // The cells' range bands change only with the camera's place over the grid (a new calibration).
   const float camera_x = static_cast<float>(pixels.base_from_camera.translation().x());
   const float camera_y = static_cast<float>(pixels.base_from_camera.translation().y());
+  if (!(camera_x == counts.band_camera_x_m && camera_y == counts.band_camera_y_m))
+  {
+    const float top_x = static_cast<float>(params.grid.center_m.x() + 0.5 * params.grid.length_x_m);
+    const float left_y = static_cast<float>(params.grid.center_m.y() + 0.5 * params.grid.length_y_m);
+    const float res = static_cast<float>(params.grid.resolution_m);
+    for (int c = 0; c < g.cols; ++c)
+      for (int r = 0; r < g.rows; ++r)
+      {
+        const float dx = top_x - (r + 0.5f) * res - camera_x, dy = left_y - (c + 0.5f) * res - camera_y;
+        counts.band[static_cast<std::size_t>(r + c * g.rows)] = static_cast<std::uint8_t>(
+            std::min(kRangeBands - 1, static_cast<int>(std::sqrt(dx * dx + dy * dy) / kRangeBandM)));
+      }
+    counts.band_camera_x_m = camera_x;
+    counts.band_camera_y_m = camera_y;
+  }
   for (int c = 0; c < g.cols; ++c)
     for (int r = 0; r < g.rows; ++r)
     {
@@ -181,9 +194,6 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       // of a low plateau under it (a 5 mm sill, a mat: its pixels are only noise around that).
       reference[i] = tested ? std::max(floor[i] + rounding, std::isfinite(plateau[i]) ? plateau[i] : -1e9f) : kNaN;
       seen[i] = tested ? static_cast<std::uint16_t>(std::min(points[i], 65535.0f)) : 0;
-      const float dx = top_x - (r + 0.5f) * res - camera_x, dy = left_y - (c + 0.5f) * res - camera_y;
-      band[i] = static_cast<std::uint8_t>(
-          std::min(kRangeBands - 1, static_cast<int>(std::sqrt(dx * dx + dy * dy) / kRangeBandM)));
     }
   const float sigmas = static_cast<float>(params.pixel_bump_sigmas);
   const RaisedTest test { reference,
@@ -200,10 +210,10 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   if (pixels.depth)
   {
     const DepthImageView& depth = *pixels.depth;
-    for (int v = 0, k = 0; v < depth.height; ++v)
-      for (int u = 0; u < depth.width; ++u, ++k)
-        if (cells[k] >= 0)
-          test.add(cells[k], heights[k], camera_z, [&] { return depth.depthMetres(v, u); });
+    const int width = depth.width;
+    for (int k = 0; k < pixels.count; ++k)
+      if (cells[k] >= 0)
+        test.add(cells[k], heights[k], camera_z, [&] { return depth.depthMetres(k / width, k % width); });
   }
   else
   {

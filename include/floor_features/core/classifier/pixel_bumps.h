@@ -50,11 +50,12 @@ struct PixelBumpCounts
   Eigen::MatrixXf reference_m;        ///< where a pixel's noise is measured from: floor + kink, or a plateau [m]
   Eigen::MatrixXf plateau_m;          ///< the cell means opened by 3 x 3 cells: plateaus wider than 2 cells [m]
   Eigen::MatrixXf opening_scratch_m;
-  std::vector<std::uint8_t> band;   ///< the cell's band of horizontal range from the camera (kRangeBandM each)
-  std::vector<float> clump_ratios;  ///< scratch of markRaisedPixelCells (per touched cell)
-  float patch_area_px = 1.0f;       ///< pixels per independent sample (the noise's c x c patch)
-  bool counted = false;             ///< false: no pixels or no noise model this frame
-  void allocate(GridShape shape);   ///< the only allocation
+  std::vector<std::uint8_t> band;  ///< the cell's band of horizontal range from the camera (kRangeBandM each)
+  float band_camera_x_m = 0.0f, band_camera_y_m = 0.0f;  ///< the camera's place `band` was computed for [m]
+  std::vector<float> clump_ratios;                       ///< scratch of markRaisedPixelCells (per touched cell)
+  float patch_area_px = 1.0f;                            ///< pixels per independent sample (the noise's c x c patch)
+  bool counted = false;                                  ///< false: no pixels or no noise model this frame
+  void allocate(GridShape shape);                        ///< the only allocation
 };
 
 /// Raised independent samples a cell's neighbourhood needs at the least, however quiet the noise: fewer could be
