@@ -290,13 +290,22 @@ TEST_F(ImuFixture, AKnockedCameraTheCalibrationWithGravityAndALostImu)
   // max_cross_slope (5 deg), an error; the camera has not moved against the robot, so no knock.
   const double roll_rad = 7.0 / kRadToDeg;
   startImu("base_footprint", Eigen::Vector3d(0.0, std::sin(roll_rad), std::cos(roll_rad)));
+  // The roll is low-passed (0.2 s): the error comes once it passes 5 deg, the reading settles at 7 after.
+  auto roll_deg = [&]
+  {
+    const std::string text = value(classifier, "robot roll [deg]");
+    return text.empty() ? std::nan("") : std::stod(text);
+  };
   ASSERT_TRUE(waitFor(
       [&]
-      { return status("floor_classifier", classifier) && classifier.message.find("cross slope") != std::string::npos; },
+      {
+        return status("floor_classifier", classifier) && classifier.message.find("cross slope") != std::string::npos &&
+               std::abs(roll_deg() - 7.0) < 0.2;
+      },
       5.0))
-      << classifier.message;
+      << classifier.message << " / roll " << value(classifier, "robot roll [deg]");
   EXPECT_EQ(classifier.level, diagnostic_msgs::DiagnosticStatus::ERROR);
-  EXPECT_NEAR(std::stod(value(classifier, "robot roll [deg]")), 7.0, 0.2) << value(classifier, "robot roll [deg]");
+  EXPECT_NEAR(roll_deg(), 7.0, 0.2) << value(classifier, "robot roll [deg]");
   EXPECT_TRUE(plane()->fault.empty()) << plane()->fault;
 
   // The IMU stops: the classifier says so and goes on mapping, relative to the robot.

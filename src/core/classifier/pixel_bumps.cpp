@@ -87,6 +87,9 @@ void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scrat
 /// P(X >= k) for X ~ Poisson(lambda).
 double poissonTail(double lambda, int k)
 {
+  // Large lambda: the normal approximation (with continuity), where e^-lambda would underflow and the sum run long.
+  if (lambda > 100.0)
+    return 0.5 * std::erfc((k - 0.5 - lambda) / std::sqrt(2.0 * lambda));
   double term = std::exp(-lambda), below = 0.0;
   for (int j = 0; j < k; ++j)
   {
@@ -96,7 +99,7 @@ double poissonTail(double lambda, int k)
   return std::max(0.0, 1.0 - below);
 }
 
-/// Per angle (0, 22.5, ... 157.5 deg), the cells of a line of kLineCells through the cell: (row, column) offsets.
+/// Per angle (0, 180 / kLineAngles, ... deg), the cells of a line of kLineCells through the cell: (row, column) offsets.
 std::array<std::array<std::array<int, 2>, kLineCells>, kLineAngles> lineOffsets()
 {
   std::array<std::array<std::array<int, 2>, kLineCells>, kLineAngles> lines {};
