@@ -404,13 +404,13 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   const Eigen::MatrixXf& floor_mean = level ? s.chosen_smooth_m : smooth;
   markResiduals(g, p, filled, floor_mean, slope, sigma, classes, hazard);
   // ... and at the pixels' own resolution: thin cords a cell's mean spreads below every threshold.
-  const auto pixel_start = std::chrono::steady_clock::now();
+  StageClock pixel_clock;  // a part of the bump tests' lap
   if (pixels && view)
   {
     countRaisedPixels(g, p, *pixels, elevation, floor_mean, slope, points, classes, s.pixel_bumps);
     markRaisedPixelCells(g, p, s.pixel_bumps, classes);
   }
-  t.pixel_bumps_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pixel_start).count();
+  t.pixel_bumps_ms = pixel_clock.lap();
   // Its blocks on either side of a floor cell may differ by level floor's slope only: against gravity floor is level
   // in the level frame, not in the grid (a robot on a ramp), so there the heights above the level plane.
   markBlockSteps(g, p, level ? s.level_heights_m : filled, level ? s.level_smooth_m : smooth, noise, classes,

@@ -85,6 +85,9 @@ TEST(ClassifierFrame, NoiseSizesFollowTheParameters)
   EXPECT_EQ(minBumpCells(params), 12);
   params.smoothing_window_m = 0.60;
   EXPECT_EQ(smoothingHalfWindowCells(params), 30);
+  EXPECT_NEAR(smoothingWindowM(params), 0.61, 1e-12);  // 61 cells of 1 cm: odd, the cell at its centre
+  params.ramp_slope_max_rad = std::atan(0.1);
+  EXPECT_NEAR(smoothingKinkM(params), 0.1 * 0.61 / 8.0, 1e-12);
 }
 
 TEST(ClassifierHeightMap, MeanHeightPointCountAndHighestCell)

@@ -68,12 +68,10 @@ void markResiduals(GridShape g, const ClassifierParams& params, const Eigen::Mat
   const float bump_max = static_cast<float>(params.bump_max_height_m);
   const float residual_sigmas = static_cast<float>(params.residual_noise_sigmas);
   const float bump_min = static_cast<float>(params.bump_min_height_m);
-  // The mean filter rounds the kink at a ramp's foot and top by up to tan(slope) window / 8 (half the window
-  // of a box filter over a corner); on sloped ground that much residual is the filter, not an object.
+  // The mean filter rounds the kink at a ramp's foot and top (smoothingKinkM); on sloped ground that much
+  // residual is the filter, not an object.
   const float sloped = static_cast<float>(0.5 * params.ramp_slope_min_rad);
-  const float kink = std::max(
-      bump_min, static_cast<float>(std::tan(params.ramp_slope_max_rad) * (2 * smoothingHalfWindowCells(params) + 1) *
-                                   params.grid.resolution_m / 8.0));
+  const float kink = std::max(bump_min, static_cast<float>(smoothingKinkM(params)));
 
   for (int i = 0; i < n; ++i)
   {

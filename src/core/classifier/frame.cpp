@@ -19,6 +19,16 @@ int smoothingHalfWindowCells(const ClassifierParams& params)
   return std::max(1, static_cast<int>(std::lround(0.5 * params.smoothing_window_m / params.grid.resolution_m)));
 }
 
+double smoothingWindowM(const ClassifierParams& params)
+{
+  return (2 * smoothingHalfWindowCells(params) + 1) * params.grid.resolution_m;
+}
+
+double smoothingKinkM(const ClassifierParams& params)
+{
+  return std::tan(params.ramp_slope_max_rad) * smoothingWindowM(params) / 8.0;
+}
+
 void Scratch::allocate(GridShape shape)
 {
   const auto n = static_cast<std::size_t>(shape.cells());

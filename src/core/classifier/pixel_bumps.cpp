@@ -16,7 +16,7 @@ namespace
 /// is measured from [m] (NaN: the cell is not tested), and the sensor's noise per depth.
 struct RaisedTest
 {
-  const float* reference_m;    // floor + its kink, or the lowest cell mean around where higher
+  const float* reference_m;    // floor + its kink, or the plateau under it where higher
   const float* raise_above_m;  // floor + the least height that counts
   float sigmas2;               // pixel_bump_sigmas^2
   float a_m, b_per_m;          // sigma_z = a + b z^2 [m]
@@ -99,7 +99,8 @@ double poissonTail(double lambda, int k)
   return std::max(0.0, 1.0 - below);
 }
 
-/// Per angle (0, 180 / kLineAngles, ... deg), the cells of a line of kLineCells through the cell: (row, column) offsets.
+/// Per angle (0, 180 / kLineAngles, ... deg), the cells of a line of kLineCells through the cell: (row, column)
+/// offsets.
 std::array<std::array<std::array<int, 2>, kLineCells>, kLineAngles> lineOffsets()
 {
   std::array<std::array<std::array<int, 2>, kLineCells>, kLineAngles> lines {};
@@ -154,8 +155,8 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   // slope s seen through the window w is off by s (w/2 - d)^2 / (2 w) at d from it, where the mean's own slope
   // is s (w/2 - d) / w, so by at most slope w / 4 (and never more than the kink of the steepest drivable ramp).
   const float bump_min = static_cast<float>(params.pixel_bump_min_height_m);
-  const float window_m = static_cast<float>((2 * smoothingHalfWindowCells(params) + 1) * params.grid.resolution_m);
-  const float kink = static_cast<float>(std::tan(params.ramp_slope_max_rad)) * window_m / 8.0f;
+  const float window_m = static_cast<float>(smoothingWindowM(params));
+  const float kink = static_cast<float>(smoothingKinkM(params));
   const std::uint8_t* cls = classes.data();
   const float* floor = floor_m.data();
   const float* slope = slope_rad.data();
@@ -296,8 +297,8 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
   }
   // A cell the raised pixels touch is a bump when the cells around it hold more of them than the noise explains:
   // a thin object is a line of raised pixels, whatever its angle and phase. The windows: its 3 x 3 neighbourhood
-  // (a short or bent piece) and lines of kLineCells cells through it at 8 angles (a cord far away, a pixel or two
-  // in each cell, pooled along its length). In independent samples (patches of c x c pixels): at least
+  // (a short or bent piece) and lines of kLineCells cells through it at kLineAngles angles (a cord far away, a pixel or
+  // two in each cell, pooled along its length). In independent samples (patches of c x c pixels): at least
   // kMinRaisedSamples, and so many that the noise's Poisson count reaches them with a chance below
   // pixel_bump_false_rate over all the windows tried.
   const double false_rate = params.pixel_bump_false_rate / (1 + kLineAngles);
