@@ -81,7 +81,7 @@ TEST(CordSweep, TwoCentimetreCells)
   std::printf(
       "[ figures  ] cord sweep, 2 cm cells, offsets 0 1/4 1/2 3/4 of a cell: bump recall / within one cell "
       "(cord cells, obstacle cells)\n");
-  double worst_12 = 1.0, worst_20 = 1.0, sum_12 = 0.0;
+  double worst_12 = 1.0, worst_20 = 1.0, sum_12 = 0.0, across_border_12 = 0.0;
   int cases_12 = 0, reached_12 = 0;
   int obstacles = 0;
   for (double d : diameters)
@@ -100,6 +100,8 @@ TEST(CordSweep, TwoCentimetreCells)
           sum_12 += r.recall();
           ++cases_12;
           reached_12 += r.recall() >= 0.8 ? 1 : 0;
+          if (angle == 90.0 && offset == 0.0)
+            across_border_12 = r.recall();
         }
         if (d >= 0.020)
           worst_20 = std::min(worst_20, r.recall());
@@ -113,12 +115,13 @@ TEST(CordSweep, TwoCentimetreCells)
       worst_12, worst_20, sum_12 / cases_12, reached_12, cases_12, obstacles);
   EXPECT_EQ(obstacles, 0);  // a cord is drivable: never an obstacle
   // Issue 14's target, recall >= 0.8 for every cord of 12 mm and more at every angle and offset: the pixels' own
-  // evidence (classifier/pixel_bumps.h) brings the 12 mm cords from 0.15-0.75 (mean 0.39) to 0.76-0.99 (mean
-  // 0.88), 16 of the 20 at 0.8 or more. Below: the 45 deg cords at 0.797-0.802, the cord lying across on a cell border
-  // (its points, smeared along the rays over 4 rows of cells, read as a low plateau there), and at 30 deg 3/4 of a cell
-  // off (its far end, ~10 pixels a cell with 3.5 mm of noise each, stays floor).
-  EXPECT_GE(worst_12, 0.72);
-  EXPECT_GE(sum_12 / cases_12, 0.85);
+  // evidence (classifier/pixel_bumps.h) brings the 12 mm cords from 0.15-0.75 (mean 0.39) to 0.77-0.99 (mean
+  // 0.89), 17 of the 20 at 0.8 or more; the cord lying across on a cell border went from 0.76 to 0.91 when the
+  // second count opened the means without its raised pixels. Below: the 45 deg cords at 0.797-0.80, and at 30 deg
+  // 3/4 of a cell off (its far end, ~10 pixels a cell with 3.5 mm of noise each, stays floor).
+  EXPECT_GE(worst_12, 0.75);
+  EXPECT_GE(sum_12 / cases_12, 0.87);
+  EXPECT_GE(across_border_12, 0.85);
   EXPECT_GE(worst_20, 0.9);
 }
 

@@ -106,6 +106,10 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     // lower (README: 0.2-0.7; measured fig54 0.71, fig55 0.42, cables_and_bumps 0.21, mats 0.68).
     for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps", "mats" })
       EXPECT_GE(scores.at(name).classes[3].recall(), 0.2) << name;
+    // The 20 mm cable before the drop: its pixels were most of the raised ones in the bands beyond 1.5 m (the drop
+    // leaves little floor there), and raised the noise rate they were held against (recall 0.62); measured without
+    // the cells dense with raised pixels: 0.97.
+    EXPECT_GE(scores.at("cable_at_drop").classes[3].recall(), 0.9);
     return;
   }
   for (const auto& entry : scores)

@@ -12,34 +12,26 @@ namespace classifier
 {
 namespace
 {
-/// What a pixel is held against: per cell the height it must pass to be tested further and the surface its noise
-/// is measured from [m] (NaN: the cell is not tested), and the sensor's noise per depth.
-struct RaisedTest
-{
-  const float* reference_m;    // floor + its kink, or the plateau under it where higher
-  const float* raise_above_m;  // floor + the least height that counts
-  float sigmas2;               // pixel_bump_sigmas^2
-  float a_m, b_per_m;          // sigma_z = a + b z^2 [m]
-  float step2_per_m4;          // (q^2 / 12): the quantisation's variance per z^4 [1/m^2]
-  std::uint16_t* raised;       // per cell
+/// The plateaus are taken again without the raised pixels of cells that hold this many times the raised fraction a
+/// window needs (countRaisedPixels says why).
+constexpr float kTrimFractions = 2.0f;
 
-  /// One pixel: its cell, its base point's height z_base_m, and depth_of(), its depth (optical) when needed. Most
-  /// pixels are floor and leave at the first test, with no store.
-  template <typename DepthOf>
-  inline void add(int cell, float z_base_m, float camera_z_m, DepthOf depth_of) const
+/// The noise a candidate pixel's height is held against: the sensor's depth noise and quantisation at its depth, seen
+/// vertically along its ray.
+struct HeightNoise
+{
+  float a_m, b_per_m;  // sigma_z = a + b z^2 [m]
+  float step2_per_m4;  // (q^2 / 12): the quantisation's variance per z^4 [1/m^2]
+  float camera_z_m;    // the camera's height [m]
+
+  /// The variance of a base point's height z_base_m seen at optical depth depth_m [m^2].
+  inline float variance(float z_base_m, float depth_m) const
   {
-    if (!(z_base_m > raise_above_m[cell]))  // NaN: not floor or ramp, or no floor height
-      return;
-    const float h = z_base_m - reference_m[cell];
-    const float depth_m = depth_of();
     const float depth2 = depth_m * depth_m;
     const float sigma_z = a_m + b_per_m * depth2;
     // A depth error moves the point along its ray: vertically by (z_base - camera z) / depth per metre of depth.
     const float ray_vertical = (z_base_m - camera_z_m) / depth_m;
-    const float sigma_h2 = ray_vertical * ray_vertical * (sigma_z * sigma_z + step2_per_m4 * depth2 * depth2);
-    if (h > 0.0f && h * h > sigmas2 * sigma_h2)
-      raised[cell] =
-          static_cast<std::uint16_t>(std::min<int>(raised[cell] + 1, std::numeric_limits<std::uint16_t>::max()));
+    return ray_vertical * ray_vertical * (sigma_z * sigma_z + step2_per_m4 * depth2 * depth2);
   }
 };
 
@@ -127,10 +119,14 @@ void PixelBumpCounts::allocate(GridShape shape)
   raised.assign(static_cast<std::size_t>(shape.cells()), 0);
   clump_ratios.assign(static_cast<std::size_t>(shape.cells()), 0.0f);
   band.assign(static_cast<std::size_t>(shape.cells()), 0);
+  noise_only.assign(static_cast<std::size_t>(shape.cells()), 0);
   band_camera_x_m = band_camera_y_m = std::numeric_limits<float>::quiet_NaN();  // none computed yet
   raise_above_m.setConstant(shape.rows, shape.cols, kNaN);
   reference_m.setConstant(shape.rows, shape.cols, kNaN);
+  trimmed_m.setConstant(shape.rows, shape.cols, kNaN);
   plateau_m.setConstant(shape.rows, shape.cols, kNaN);
+  floor_reference_m.setConstant(shape.rows, shape.cols, kNaN);
+  raised_sum_m.assign(static_cast<std::size_t>(shape.cells()), 0.0f);
   opening_scratch_m.setConstant(shape.rows, shape.cols, kNaN);
   counted = false;
 }
@@ -149,7 +145,6 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const PixelNoise noise = resolvePixelNoise(params, pixels.fx_px);
   if (!noise.active())
     return;
-  std::fill(counts.raised.begin(), counts.raised.end(), 0);
   // The least height a pixel must stand above its cell's floor-only mean: pixel_bump_min_height_m; where the mean
   // rounds a slope's kink (a ramp's foot or top), what the box filter can lift or lower it by there: a corner of
   // slope s seen through the window w is off by s (w/2 - d)^2 / (2 w) at d from it, where the mean's own slope
@@ -161,12 +156,9 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const float* floor = floor_m.data();
   const float* slope = slope_rad.data();
   const float* points = point_count.data();
-  // The plateaus: the cells' means opened by 3 x 3 cells (erosion, then dilation). What is wider than two cells
-  // keeps its height, edges included; a cord, thinner than a cell, is gone and leaves the floor.
-  openCells(g, elevation_m, counts.opening_scratch_m, counts.plateau_m);
-  const float* plateau = counts.plateau_m.data();
   float* raise_above = counts.raise_above_m.data();
   float* reference = counts.reference_m.data();
+  float* floor_reference = counts.floor_reference_m.data();
   std::uint16_t* seen = counts.seen.data();
   // The cells' range bands change only with the camera's place over the grid (a new calibration).
   const float camera_x = static_cast<float>(pixels.base_from_camera.translation().x());
@@ -194,38 +186,93 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       const bool tested = isLevelCandidate(cls[i]) && std::isfinite(floor[i]);
       const float rounding = std::isfinite(slope[i]) ? std::min(kink, std::fabs(slope[i]) * window_m / 4.0f) : kink;
       raise_above[i] = tested ? floor[i] + std::max(bump_min, rounding) : kNaN;
-      // Its noise is measured from the floor, as far as the mean may be off there (the kink), or from the surface
-      // of a low plateau under it (a 5 mm sill, a mat: its pixels are only noise around that).
-      reference[i] = tested ? std::max(floor[i] + rounding, std::isfinite(plateau[i]) ? plateau[i] : -1e9f) : kNaN;
+      floor_reference[i] = tested ? floor[i] + rounding : kNaN;  // a plateau may lift it, below
       seen[i] = tested ? static_cast<std::uint16_t>(std::min(points[i], 65535.0f)) : 0;
     }
-  const float sigmas = static_cast<float>(params.pixel_bump_sigmas);
-  const RaisedTest test { reference,
-                          raise_above,
-                          sigmas * sigmas,
-                          static_cast<float>(noise.a_m),
-                          static_cast<float>(noise.b_per_m),
-                          static_cast<float>(noise.step_per_m * noise.step_per_m / 12.0),
-                          counts.raised.data() };
-  // The height map's pixels: their cells and heights, the depth looked up for the few that pass the first test.
+  // The candidates: pixels above their cell's floor by the least height that counts (NaN: not tested). Most pixels
+  // are floor and leave at this first test, with no store.
   const int* cells = pixels.cells;
   const float* heights = pixels.heights;
-  const float camera_z = static_cast<float>(pixels.base_from_camera.translation().z());
+  if (counts.candidates.size() < static_cast<std::size_t>(pixels.count))  // allocates only on a larger image
+  {
+    counts.candidates.resize(static_cast<std::size_t>(pixels.count));
+    counts.candidate_limit2_m2.resize(static_cast<std::size_t>(pixels.count));
+  }
+  int* candidates = counts.candidates.data();
+  int candidate_count = 0;
+  for (int k = 0; k < pixels.count; ++k)
+  {
+    const int cell = cells[k];
+    if (cell >= 0 && heights[k] > raise_above[cell])
+      candidates[candidate_count++] = k;
+  }
+  // Each candidate's noise variance, times the sigmas asked for.
+  const float sigmas = static_cast<float>(params.pixel_bump_sigmas);
+  const HeightNoise height_noise { static_cast<float>(noise.a_m), static_cast<float>(noise.b_per_m),
+                                   static_cast<float>(noise.step_per_m * noise.step_per_m / 12.0),
+                                   static_cast<float>(pixels.base_from_camera.translation().z()) };
+  float* limit2 = counts.candidate_limit2_m2.data();
   if (pixels.depth)
   {
     const DepthImageView& depth = *pixels.depth;
-    const int width = depth.width;
-    for (int k = 0; k < pixels.count; ++k)
-      if (cells[k] >= 0)
-        test.add(cells[k], heights[k], camera_z, [&] { return depth.depthMetres(k / width, k % width); });
+    for (int j = 0; j < candidate_count; ++j)
+    {
+      const int k = candidates[j];
+      limit2[j] =
+          sigmas * sigmas * height_noise.variance(heights[k], depth.depthMetres(k / depth.width, k % depth.width));
+    }
   }
   else
+    for (int j = 0; j < candidate_count; ++j)
+    {
+      const int k = candidates[j];
+      limit2[j] = sigmas * sigmas * height_noise.variance(heights[k], pixels.cloud->points[k].z());
+    }
+  // The plateaus: the cells' means opened by 3 x 3 cells (erosion, then dilation). What is wider than two cells keeps
+  // its height, edges included (a sill, a mat); a cord, thinner than a cell, is gone and leaves the floor. A candidate
+  // is raised when it stands above the plateau under it (or the floor and its kink, where higher) by its noise.
+  auto count_raised = [&](const Eigen::MatrixXf& means, std::uint16_t* raised, float* raised_sum_m)
   {
-    const Eigen::Vector3f* points = pixels.cloud->points.data();
-    for (int k = 0; k < pixels.count; ++k)
-      if (cells[k] >= 0)
-        test.add(cells[k], heights[k], camera_z, [&] { return points[k].z(); });
+    openCells(g, means, counts.opening_scratch_m, counts.plateau_m);
+    const float* plateau = counts.plateau_m.data();
+    for (int i = 0; i < g.cells(); ++i)
+    {
+      reference[i] = floor_reference[i];
+      if (std::isfinite(plateau[i]) && plateau[i] > reference[i])
+        reference[i] = plateau[i];
+    }
+    std::fill(raised, raised + g.cells(), 0);
+    for (int j = 0; j < candidate_count; ++j)
+    {
+      const int k = candidates[j], cell = cells[k];
+      const float h = heights[k] - reference[cell];
+      if (h > 0.0f && h * h > limit2[j])
+      {
+        raised[cell] = static_cast<std::uint16_t>(std::min<int>(raised[cell] + 1, 65535));
+        if (raised_sum_m)
+          raised_sum_m[cell] += heights[k];
+      }
+    }
+  };
+  // Twice: a cord smeared along the rays over a few rows of cells (one lying across on a cell border) lifts its own
+  // cells' means into a plateau that hides part of it; so the second time the plateaus are those of the means without
+  // the pixels the first found raised, in the cells where they are kTrimFractions times the fraction a window needs.
+  // A sill's quantised noise raises that many in a few of its cells at 1 times (door_sill_5mm: 11 false cells in one
+  // frame), none at 1.5 times; 2 keeps a margin and frees the cord (recall 0.76 -> 0.90).
+  std::uint16_t* raised = counts.raised.data();
+  float* raised_sum = counts.raised_sum_m.data();
+  std::fill(raised_sum, raised_sum + g.cells(), 0.0f);
+  count_raised(elevation_m, raised, raised_sum);
+  float* trimmed = counts.trimmed_m.data();
+  const float trim_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
+  const float* means = elevation_m.data();
+  for (int i = 0; i < g.cells(); ++i)
+  {
+    const float rest = points[i] - static_cast<float>(raised[i]);
+    const bool trim = raised[i] > 0 && rest > 0.5f && raised[i] >= trim_fraction * points[i];
+    trimmed[i] = trim ? (means[i] * points[i] - raised_sum[i]) / rest : means[i];
   }
+  count_raised(counts.trimmed_m, raised, nullptr);
   counts.patch_area_px = static_cast<float>(noise.patch_px * noise.patch_px);
   counts.counted = true;
 }
@@ -241,14 +288,39 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
   // The rate at which floor pixels are raised by the noise alone, measured on this frame per band of range (a
   // sensor's tails are heavier than its sigma says, more so far away), never below the normal tail the sigmas
   // promise. A cord's few hundred pixels hardly move a band's tens of thousands.
+  // Without the cells whose 3 x 3 neighbourhood holds an object's evidence (kTrimFractions times the fraction a window
+  // needs, in at least kMinRaisedSamples samples): where a drop or the view's edge leaves a band little floor, a
+  // cable's pixels would otherwise be most of its raised ones, and raise the rate it is held against.
   std::array<double, kRangeBands> band_seen {}, band_raised {};
   const std::uint8_t* band = counts.band.data();
+  const float object_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
+  const float object_pixels = static_cast<float>(kMinRaisedSamples) * counts.patch_area_px;
+  auto box_sums = [&](int r, int c, int& box_seen, int& box_raised)
+  {
+    box_seen = box_raised = 0;
+    for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
+      for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
+      {
+        box_seen += seen[rr + cc * rows];
+        box_raised += raised[rr + cc * rows];
+      }
+  };
+  std::uint8_t* noise_only = counts.noise_only.data();
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {
       const int i = r + c * rows;
+      noise_only[i] = 0;
       if (seen[i] == 0)
         continue;
+      if (raised[i] > 0)
+      {
+        int box_seen = 0, box_raised = 0;
+        box_sums(r, c, box_seen, box_raised);
+        if (box_raised >= object_fraction * box_seen && box_raised >= object_pixels)
+          continue;
+      }
+      noise_only[i] = 1;
       const int b = band[i];
       band_seen[b] += seen[i];
       band_raised[b] += raised[i];
@@ -270,7 +342,7 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
     std::array<int, kRangeBands + 1> begin {};
     for (int c = 0; c < cols; ++c)
       for (int r = 0; r < rows; ++r)
-        if (raised[r + c * rows] > 0)
+        if (raised[r + c * rows] > 0 && noise_only[r + c * rows])
           ++begin[band[r + c * rows] + 1];
     for (int b = 0; b < kRangeBands; ++b)
       begin[b + 1] += begin[b];
@@ -280,7 +352,7 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
       for (int r = 0; r < rows; ++r)
       {
         const int i = r + c * rows;
-        if (raised[i] == 0)
+        if (raised[i] == 0 || !noise_only[i])
           continue;
         const int b = band[i];
         const double lambda = seen[i] * inv_patch * band_rate[b];
@@ -326,12 +398,7 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
         return poissonTail(expected, clumps) < false_rate;
       };
       int box_seen = 0, box_raised = 0;
-      for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
-        for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
-        {
-          box_seen += seen[rr + cc * rows];
-          box_raised += raised[rr + cc * rows];
-        }
+      box_sums(r, c, box_seen, box_raised);
       bool bump = significant(box_seen, box_raised);
       for (int a = 0; a < kLineAngles && !bump; ++a)
       {

@@ -5,14 +5,17 @@
 // less than 1 % of the time at 1.6 m; a 12 mm cord's top does), and by pixel_bump_sigmas of its predicted noise
 // sigma_h (the sensor's depth noise and quantisation at its depth, seen vertically along its ray) beyond what the
 // mean may be off by there (a slope's kink), or beyond the surface of a low plateau under it (the cell means opened
-// by 3 x 3 cells: a sill's pixels are its noise; a cord, thinner than a cell, is opened away). Far away a cord leaves
-// one or two raised pixels in a cell, as the noise may; but it leaves them in a line of cells. So a floor or ramp cell
-// with a raised pixel becomes a bump when the cells around it (its 3 x 3 neighbourhood, or a line of cells through it
-// at any of 8 angles) hold more raised samples (noise patches of c x c pixels) than the noise explains: at least
+// by 3 x 3 cells: a sill's pixels are its noise; a cord, thinner than a cell, is opened away). Counted twice: a cord
+// smeared along the rays over a few rows of cells lifts their means into a plateau, so the second count opens the
+// means without the pixels the first found raised, where they are many. Far away a cord leaves one or two raised
+// pixels in a cell, as the noise may; but it leaves them in a line of cells. So a floor or ramp cell with a raised
+// pixel becomes a bump when the cells around it (its 3 x 3 neighbourhood, or a line of cells through it at any of
+// kLineAngles angles) hold more raised samples (noise patches of c x c pixels) than the noise explains: at least
 // kMinRaisedSamples, and a count the noise's Poisson scatter reaches with a chance below pixel_bump_false_rate. The
 // noise's rate is measured on the frame itself per band of range, never below the normal tail: a sensor noisier than
-// its profile asks for more, and so does one whose raised pixels come in clumps (measured per band too). Only floor and
-// ramp become bump, never an obstacle: the test can hide no hazard.
+// its profile asks for more, and so does one whose raised pixels come in clumps (measured per band too). Cells whose
+// neighbourhood is dense with raised pixels (an object) are left out of both measures. Only floor and ramp become
+// bump, never an obstacle: the test can hide no hazard.
 #pragma once
 
 #include "floor_features/core/classifier/frame.h"
@@ -48,14 +51,20 @@ struct PixelBumpCounts
   std::vector<std::uint16_t> raised;  ///< ... of them standing above the floor beyond their noise
   Eigen::MatrixXf raise_above_m;      ///< the cell's floor + the least height a pixel must stand above it [m]
   Eigen::MatrixXf reference_m;        ///< where a pixel's noise is measured from: floor + kink, or a plateau [m]
-  Eigen::MatrixXf plateau_m;          ///< the cell means opened by 3 x 3 cells: plateaus wider than 2 cells [m]
+  Eigen::MatrixXf floor_reference_m;  ///< the cell's floor + the most its mean may round a kink by [m]
+  Eigen::MatrixXf trimmed_m;          ///< the cell means without the pixels the first count found raised [m]
+  Eigen::MatrixXf plateau_m;          ///< the means (then trimmed_m) opened by 3 x 3 cells: plateaus wider than 2 [m]
+  std::vector<float> raised_sum_m;    ///< per cell, the first count's raised pixels' heights summed [m]
+  std::vector<int> candidates;        ///< this frame's pixels above their cell's raise_above_m (v * width + u)
+  std::vector<float> candidate_limit2_m2;  ///< per candidate, (pixel_bump_sigmas its height noise)^2 [m^2]
   Eigen::MatrixXf opening_scratch_m;
   std::vector<std::uint8_t> band;  ///< the cell's band of horizontal range from the camera (kRangeBandM each)
   float band_camera_x_m = 0.0f, band_camera_y_m = 0.0f;  ///< the camera's place `band` was computed for [m]
-  std::vector<float> clump_ratios;                       ///< scratch of markRaisedPixelCells (per touched cell)
-  float patch_area_px = 1.0f;                            ///< pixels per independent sample (the noise's c x c patch)
-  bool counted = false;                                  ///< false: no pixels or no noise model this frame
-  void allocate(GridShape shape);                        ///< the only allocation
+  std::vector<std::uint8_t> noise_only;  ///< 1: a seen cell whose raised pixels may be noise (they set the rates)
+  std::vector<float> clump_ratios;       ///< scratch of markRaisedPixelCells (per touched cell)
+  float patch_area_px = 1.0f;            ///< pixels per independent sample (the noise's c x c patch)
+  bool counted = false;                  ///< false: no pixels or no noise model this frame
+  void allocate(GridShape shape);        ///< the only allocation
 };
 
 /// Raised independent samples a cell's neighbourhood needs at the least, however quiet the noise: fewer could be
