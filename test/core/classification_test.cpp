@@ -621,6 +621,48 @@ TEST(ClassifierFrames, FloorEndingAtADropIsAnObstacleEdgeButABoxShadowIsNot)
   EXPECT_EQ(classAt(boxed, 2.0, 0.0), FloorClass::kUnknown);
 }
 
+// At 1 cm cells a 20 mm cable's shadow (~3.5 cm at 1.7 m) is more than the probe, and the cell right before it holds
+// only the points the depth noise spills past the cable's back (lower than a cable cell): the cable still explains
+// the gap. Behind the same cable a real drop is still an edge.
+TEST(ClassifierFrames, ACableShadowAtFineCellsIsNoDropButADropBehindItIs)
+{
+  test::ClassifierCamera camera;
+  const double radius = 0.010, axis_x = 1.70;
+  auto cable = [=](double x)
+  {
+    const double dx = x - axis_x;
+    return std::fabs(dx) < radius ? radius + std::sqrt(radius * radius - dx * dx) : 0.0;
+  };
+  auto drop_edges_between = [](const ClassifiedGrid& grid, double x0, double x1)
+  {
+    int edges = 0;
+    for (double x = x0; x < x1; x += 0.01)
+      for (double y = -0.5; y <= 0.5; y += 0.01)
+      {
+        int r = 0, c = 0;
+        if (grid.geometry.cellOf(x, y, r, c) && grid.layer("hazard")(r, c) == static_cast<float>(HazardCode::kDropEdge))
+          ++edges;
+      }
+    return edges;
+  };
+  FloorClassifier classifier(defaultParams(0.01));
+  for (unsigned seed = 1; seed <= 3; ++seed)
+  {
+    const ClassifiedGrid& lying =
+        classifier.classify(test::renderDepth(
+                                camera, [&](double x, double) { return cable(x); }, 0.03, 1.6e-3, seed)
+                                .view(),
+                            camera.intrinsics, camera.baseFromCamera());
+    EXPECT_EQ(drop_edges_between(lying, 1.6, 1.9), 0) << seed;
+    const ClassifiedGrid& at_drop = classifier.classify(
+        test::renderDepth(
+            camera, [&](double x, double) { return x < axis_x + 0.04 ? cable(x) : -0.4; }, 0.03, 1.6e-3, seed)
+            .view(),
+        camera.intrinsics, camera.baseFromCamera());
+    EXPECT_GE(drop_edges_between(at_drop, 1.6, 1.9), 80) << seed;  // the edge across the view's middle metre
+  }
+}
+
 TEST(ClassifierFrames, NoisyFloorHasFewFalseObstaclesAndHighRecall)
 {
   test::ClassifierCamera camera;

@@ -260,7 +260,9 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // bump_min_height_m; it still casts a shadow a few fine cells long.
   auto bump_at_edge = [&](const Ray& ray, const Eigen::Vector3d& source)
   {
-    const double zone = 2.0 * resolution;
+    // Two cells, and at fine cells as wide as the widest drivable cable (bump_max_height_m across) and the cell of
+    // points its noise spills past its back: at 1 cm the cell right before a 20 mm cable's shadow holds that spill.
+    const double zone = std::max(2.0 * resolution, params.bump_max_height_m + resolution);
     const double floor_m = floor_on(ray, ray.distance - zone - 3.0 * resolution, ray.distance - zone,
                                     std::numeric_limits<double>::infinity());
     for (double s_m = ray.distance - zone; s_m < ray.distance; s_m += 0.5 * resolution)
@@ -268,8 +270,9 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       const int j = cell_on(ray, s_m);
       if (j < 0 || !std::isfinite(h[j]) || h[j] - floor_m > params.bump_max_height_m)
         continue;
-      if (cls[j] == kBumpId || h[j] - floor_m > params.bump_min_height_m)
-        return low_blocker_explains(ray, source.z(), s_m, floor_m);
+      if ((cls[j] == kBumpId || h[j] - floor_m > params.bump_min_height_m) &&
+          low_blocker_explains(ray, source.z(), s_m, floor_m))
+        return true;
     }
     return false;
   };
