@@ -42,10 +42,12 @@ void expectFewFalseCells(const Mount& m)
   FloorClassifier classifier(params);
   Band bands[3] = { { 0.5, 1.5 }, { 1.5, 2.5 }, { 2.5, 3.5 } };
   long floor_cells = 0, bump = 0, obstacle = 0;
+  double worst_bump = 0.0, worst_obstacle = 0.0;  // the worst frame's fractions of its floor cells
   const int frames = 3;
   SimulatedFrame frame;
   for (int f = 0; f < frames; ++f)
   {
+    const long frame_cells_before = floor_cells, frame_bump_before = bump, frame_obstacle_before = obstacle;
     renderFrame(scene, frame, static_cast<std::uint64_t>(f));
     const ClassifiedGrid& g = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
     const Eigen::MatrixXf& points = g.layer("point_count");
@@ -69,14 +71,21 @@ void expectFewFalseCells(const Mount& m)
             b.unknown += k == FloorClass::kUnknown ? 1 : 0;
           }
       }
+    const double frame_cells = static_cast<double>(std::max(1L, floor_cells - frame_cells_before));
+    worst_bump = std::max(worst_bump, (bump - frame_bump_before) / frame_cells);
+    worst_obstacle = std::max(worst_obstacle, (obstacle - frame_obstacle_before) / frame_cells);
   }
   std::printf("[ figures  ] %s %s %.2f m %.0f deg, per frame:", m.sensor, m.camera, m.height_m, m.pitch_deg);
   for (const Band& b : bands)
     std::printf("  %.1f-%.1f m: %ld cells, bump %.3f %%, obstacle %.3f %%, unknown %.1f %%;", b.from_m, b.to_m,
                 b.floor_cells / frames, 100.0 * b.bump / std::max(1L, b.floor_cells),
                 100.0 * b.obstacle / std::max(1L, b.floor_cells), 100.0 * b.unknown / std::max(1L, b.floor_cells));
-  std::printf("\n");
+  std::printf("  worst frame: bump %.3f %%, obstacle %.3f %%\n", 100.0 * worst_bump, 100.0 * worst_obstacle);
   ASSERT_GT(floor_cells, 1000L * frames) << m.camera;
+  // Issue 14's targets, false bumps at most 0.05 % and false obstacles 0.01 % of the floor cells, over the 3 frames.
+  // Per frame (printed) they are missed by the time of flight at 50 deg (0.065 % bumps in one frame: one far cell of a
+  // point or two lifts the gradients of the cells around it, a blob the small-blob suppression keeps) and by the D435
+  // at 30 deg (0.050 % obstacles in one frame, below).
   EXPECT_LE(bump, 0.0005 * floor_cells) << m.sensor << " " << m.pitch_deg << " deg";
   EXPECT_LE(obstacle, m.max_obstacle_fraction * floor_cells) << m.sensor << " " << m.pitch_deg << " deg";
 }
