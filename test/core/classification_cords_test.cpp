@@ -115,12 +115,12 @@ TEST(CordSweep, TwoCentimetreCells)
       worst_12, worst_20, sum_12 / cases_12, reached_12, cases_12, obstacles);
   EXPECT_EQ(obstacles, 0);  // a cord is drivable: never an obstacle
   // Issue 14's target, recall >= 0.8 for every cord of 12 mm and more at every angle and offset: the pixels' own
-  // evidence (classifier/pixel_bumps.h) brings the 12 mm cords from 0.15-0.75 (mean 0.39) to 0.77-0.99 (mean
-  // 0.89), 17 of the 20 at 0.8 or more; the cord lying across on a cell border went from 0.76 to 0.91 when the
-  // second count opened the means without its raised pixels. Below: the 45 deg cords at 0.797-0.80, and at 30 deg
-  // 3/4 of a cell off (its far end, ~10 pixels a cell with 3.5 mm of noise each, stays floor).
-  EXPECT_GE(worst_12, 0.75);
-  EXPECT_GE(sum_12 / cases_12, 0.87);
+  // evidence (classifier/pixel_bumps.h) brings the 12 mm cords from 0.15-0.75 (mean 0.39) to 0.81-0.99 (mean
+  // 0.91). Steps on the way: lines of 5 cells left the 45 deg cords at 0.80 and the far end of the one at 30 deg,
+  // 3/4 of a cell off, at 0.77 (lines of 7: 0.81 and 0.86); the cord lying across on a cell border went from 0.76
+  // to 0.91 when the second count opened the means without its raised pixels.
+  EXPECT_GE(worst_12, 0.8);
+  EXPECT_GE(sum_12 / cases_12, 0.88);
   EXPECT_GE(across_border_12, 0.85);
   EXPECT_GE(worst_20, 0.9);
 }

@@ -75,8 +75,11 @@ constexpr float kRangeBandM = 0.5f;
 constexpr int kRangeBands = 16;
 /// A band's clumping of raised pixels is measured where they touch at least this many cells (else 1).
 constexpr int kMinClumpCells = 20;
-/// The line windows: this many cells long, at this many angles over 180 deg.
-constexpr int kLineCells = 5;
+/// The line windows: this many cells long, at this many angles over 180 deg. A cord's evidence grows with the line's
+/// length faster than the noise's (its count by the length, the noise's scatter by its root): with lines of 5 the far
+/// ends of 12 mm cords at 30-45 deg stayed floor (recall 0.77-0.80), with 7 they are 0.81 or more, with no new false
+/// bumps on the scene library's plain floor and sill or on the sensor models' level floor.
+constexpr int kLineCells = 7;
 constexpr int kLineAngles = 16;
 
 /// Counts, for every floor and ramp cell with a floor height in `floor_m` (the floor-only mean) and the cells'
