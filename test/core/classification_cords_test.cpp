@@ -25,21 +25,13 @@ struct CordResult
   double nearRecall() const { return truth ? static_cast<double>(near) / truth : 0.0; }
 };
 
-CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells, double resolution_m)
+/// Bump recall over the scene's bump cells (the simulator's truth; with `below_truth`, the visible cells its
+/// objects rise in by more than 4 mm, for objects the truth counts as floor), and obstacles on them.
+CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_truth)
 {
-  const double a = angle_deg * M_PI / 180.0;
-  // From 1.0 to 2.5 m ahead: along x for 0 deg; across the path (1.5 m long, centred on x = 1.75) for 90 deg.
-  const double half = 0.75;
-  const double shift = offset_cells * resolution_m;
-  const double cx = 1.75 + shift, cy = shift;
-  const double x0 = cx - half * std::cos(a), y0 = cy - half * std::sin(a);
-  const double x1 = cx + half * std::cos(a), y1 = cy + half * std::sin(a);
-  std::ostringstream yaml;
-  yaml << "name: cord\nobjects:\n  - {type: cable, from_m: [" << x0 << ", " << y0 << "], to_m: [" << x1 << ", " << y1
-       << "], radius_m: " << 0.5 * diameter_m << "}\n";
   Scene scene;
   std::string error;
-  EXPECT_TRUE(loadSceneString(yaml.str(), scene, &error)) << error << "\n" << yaml.str();
+  EXPECT_TRUE(loadSceneString(yaml, scene, &error)) << error << "\n" << yaml;
   SimulatedFrame frame;
   renderFrame(scene, frame, 0);
   ClassifierParams params;
@@ -51,10 +43,9 @@ CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells
   for (int c = 0; c < g.geometry.cols(); ++c)
     for (int r = 0; r < g.geometry.rows(); ++r)
     {
-      // The cord's cells: the truth's bump cells; an 8 mm cord is floor to the truth (objects up to 8 mm are),
-      // so there the visible cells it rises in by more than 4 mm.
+      // The object's cells.
       const bool cord = truth.visible_classes(r, c) == static_cast<std::uint8_t>(FloorClass::kBump) ||
-                        (diameter_m < 0.0085 && truth.visible(r, c) && truth.max_height_m(r, c) > 0.004f);
+                        (below_truth && truth.visible(r, c) && truth.max_height_m(r, c) > 0.004f);
       if (!cord)
         continue;
       ++result.truth;
@@ -71,6 +62,22 @@ CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells
       result.near += near ? 1 : 0;
     }
   return result;
+}
+
+CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells, double resolution_m)
+{
+  const double a = angle_deg * M_PI / 180.0;
+  // From 1.0 to 2.5 m ahead: along x for 0 deg; across the path (1.5 m long, centred on x = 1.75) for 90 deg.
+  const double half = 0.75;
+  const double shift = offset_cells * resolution_m;
+  const double cx = 1.75 + shift, cy = shift;
+  const double x0 = cx - half * std::cos(a), y0 = cy - half * std::sin(a);
+  const double x1 = cx + half * std::cos(a), y1 = cy + half * std::sin(a);
+  std::ostringstream yaml;
+  yaml << "name: cord\nobjects:\n  - {type: cable, from_m: [" << x0 << ", " << y0 << "], to_m: [" << x1 << ", " << y1
+       << "], radius_m: " << 0.5 * diameter_m << "}\n";
+  // An 8 mm cord is floor to the truth (objects up to 8 mm are): its cells are where it rises more than 4 mm.
+  return scoreBumps(yaml.str(), resolution_m, diameter_m < 0.0085);
 }
 
 TEST(CordSweep, TwoCentimetreCells)
@@ -123,6 +130,35 @@ TEST(CordSweep, TwoCentimetreCells)
   EXPECT_GE(sum_12 / cases_12, 0.88);
   EXPECT_GE(across_border_12, 0.85);
   EXPECT_GE(worst_20, 0.9);
+}
+
+// The sweep's boxes: 2 cm tall, 16 x 16 cm, at 1.2, 1.7 and 2.2 m ahead (and 0.4 m to either side), their edges on
+// the cell borders and 1/4, 1/2 and 3/4 of a cell off them.
+TEST(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
+{
+  const double res = 0.02;
+  std::printf(
+      "[ figures  ] 2 cm boxes, 2 cm cells, edges 0 1/4 1/2 3/4 of a cell off the borders: bump recall / within "
+      "one cell (box cells, obstacle cells)\n[ figures  ]");
+  double worst = 1.0;
+  int obstacles = 0;
+  for (double offset : { 0.0, 0.25, 0.5, 0.75 })
+  {
+    std::ostringstream yaml;
+    yaml << "name: boxes\nobjects:\n";
+    for (double x : { 1.2, 1.7, 2.2 })
+      for (double y : { -0.4, 0.0, 0.4 })
+        yaml << "  - {type: box, at_m: [" << x + offset * res << ", " << y + offset * res
+             << "], size_m: [0.16, 0.16, 0.02]}\n";
+    const CordResult r = scoreBumps(yaml.str(), res, false);
+    std::printf("  %.2f/%.2f (%d, %d obst)", r.recall(), r.nearRecall(), r.truth, r.obstacle);
+    EXPECT_GT(r.truth, 100) << offset;
+    worst = std::min(worst, r.recall());
+    obstacles += r.obstacle;
+  }
+  std::printf("\n");
+  EXPECT_GE(worst, 0.8);    // the target for the sweep
+  EXPECT_EQ(obstacles, 0);  // a 2 cm box is drivable
 }
 
 }  // namespace
