@@ -1,6 +1,8 @@
 // One VGA frame to classes (issue 5: <= 5 ms at 2 cm cells, <= 10 ms at 1 cm, one core), with the time of
 // every stage as counters. Run with --benchmark_repetitions=N to get medians of the frame and of each stage.
 #include "floor_features/core/classification.h"
+#include "floor_features/core/io.h"
+#include "floor_features/core/pose.h"
 #include "floor_features/core/simulator.h"
 
 #include <benchmark/benchmark.h>
@@ -85,6 +87,45 @@ BENCHMARK_CAPTURE(BM_ClassifyDepthVga, fig59_ramp_1cm, std::string("fig59_ramp_u
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClassifyDepthVga, fig55_cloud_2cm, std::string("fig55_four_objects"), 0.02, true)
     ->Unit(benchmark::kMillisecond);
+
+/// The real RealSense D415 frame (1280 x 720, test/data/real/MANIFEST.md: gmrpd sample 2) with its reference
+/// calibration and the realsense_d4xx profile: the issue's 1280 x 720 figure.
+void BM_ClassifyDepthD415(benchmark::State& state, double resolution_m)
+{
+  DepthImage16 depth;
+  std::string error;
+  if (!readDepthImage(std::string(FLOOR_FEATURES_TEST_DATA_DIR) + "/real/gmrpd_sample2_depth_u16.png", depth, &error))
+  {
+    state.SkipWithError(error.c_str());
+    return;
+  }
+  for (auto& d : depth.data)
+    d = d == 65535 ? 0 : d;  // MANIFEST: 0 and 65535 = no return
+  CameraIntrinsics k;
+  k.fx = k.fy = 920.0;  // nominal (MANIFEST.md)
+  k.cx = 640.0;
+  k.cy = 360.0;
+  k.width = depth.width;
+  k.height = depth.height;
+  const Eigen::Isometry3d base_from_camera = baseFromCamera(Plane::fromCoefficients(0.0030, -0.9947, -0.1024, 0.517));
+  ClassifierParams params;
+  params.grid.resolution_m = resolution_m;
+  params.sensor_profile = kSensorRealSenseD4xx;
+  FloorClassifier classifier(params);
+  double pixel_ms = 0.0;
+  int n = 0;
+  for (auto _ : state)
+  {
+    const ClassifiedGrid& grid = classifier.classify(depth.view(), k, base_from_camera);
+    benchmark::DoNotOptimize(grid.classes.data());
+    pixel_ms += grid.times.pixel_bumps_ms;
+    ++n;
+  }
+  if (n > 0)
+    state.counters["6b_pixel_bumps_ms"] = pixel_ms / n;
+}
+BENCHMARK_CAPTURE(BM_ClassifyDepthD415, 2cm, 0.02)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClassifyDepthD415, 1cm, 0.01)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace floor_features
