@@ -35,45 +35,63 @@ struct HeightNoise
   }
 };
 
-/// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows); NaN is no data.
+/// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows). No data is held as
+/// +inf for a min and -inf for a max, so it never wins against data: no branch per neighbour.
 template <bool kMax>
 void extremum3(GridShape g, const float* in, float* out, bool along_columns)
 {
-  for (int c = 0; c < g.cols; ++c)
-    for (int r = 0; r < g.rows; ++r)
+  auto best = [](float a, float b) { return kMax ? std::max(a, b) : std::min(a, b); };
+  if (along_columns)
+  {
+    const int rows = g.rows, n = g.cells();
+    if (g.cols == 1)
     {
-      const int i = r + c * g.rows;
-      float best = in[i];
-      auto take = [&](float v)
-      {
-        if (std::isfinite(v) && (!std::isfinite(best) || (kMax ? v > best : v < best)))
-          best = v;
-      };
-      if (along_columns)
-      {
-        if (c > 0)
-          take(in[i - g.rows]);
-        if (c + 1 < g.cols)
-          take(in[i + g.rows]);
-      }
-      else
-      {
-        if (r > 0)
-          take(in[i - 1]);
-        if (r + 1 < g.rows)
-          take(in[i + 1]);
-      }
-      out[i] = best;
+      std::copy(in, in + n, out);
+      return;
     }
+    for (int i = 0; i < rows; ++i)
+      out[i] = best(in[i], in[i + rows]);
+    for (int i = rows; i < n - rows; ++i)
+      out[i] = best(best(in[i - rows], in[i]), in[i + rows]);
+    for (int i = n - rows; i < n; ++i)
+      out[i] = best(in[i - rows], in[i]);
+    return;
+  }
+  for (int c = 0; c < g.cols; ++c)
+  {
+    const float* column_in = in + c * g.rows;
+    float* column_out = out + c * g.rows;
+    if (g.rows == 1)
+    {
+      column_out[0] = column_in[0];
+      continue;
+    }
+    column_out[0] = best(column_in[0], column_in[1]);
+    for (int r = 1; r + 1 < g.rows; ++r)
+      column_out[r] = best(best(column_in[r - 1], column_in[r]), column_in[r + 1]);
+    column_out[g.rows - 1] = best(column_in[g.rows - 2], column_in[g.rows - 1]);
+  }
 }
 
-/// Morphological opening of the cell means by 3 x 3 cells, separably: erosion then dilation.
+/// Morphological opening of the cell means by 3 x 3 cells, separably: erosion then dilation. A cell without data
+/// takes the extremum of the cells with data around it; NaN where there are none.
 void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scratch, Eigen::MatrixXf& opened)
 {
-  extremum3<false>(g, means.data(), scratch.data(), false);
-  extremum3<false>(g, scratch.data(), opened.data(), true);
-  extremum3<true>(g, opened.data(), scratch.data(), false);
-  extremum3<true>(g, scratch.data(), opened.data(), true);
+  const int n = g.cells();
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  float* a = scratch.data();
+  float* b = opened.data();
+  const float* m = means.data();
+  for (int i = 0; i < n; ++i)
+    b[i] = std::isnan(m[i]) ? kInf : m[i];
+  extremum3<false>(g, b, a, false);
+  extremum3<false>(g, a, b, true);
+  for (int i = 0; i < n; ++i)
+    b[i] = b[i] == kInf ? -kInf : b[i];
+  extremum3<true>(g, b, a, false);
+  extremum3<true>(g, a, b, true);
+  for (int i = 0; i < n; ++i)
+    b[i] = b[i] == -kInf ? kNaN : b[i];
 }
 
 /// P(X >= k) for X ~ Poisson(lambda).
@@ -266,13 +284,16 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   float* trimmed = counts.trimmed_m.data();
   const float trim_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
   const float* means = elevation_m.data();
+  bool any_trimmed = false;
   for (int i = 0; i < g.cells(); ++i)
   {
     const float rest = points[i] - static_cast<float>(raised[i]);
     const bool trim = raised[i] > 0 && rest > 0.5f && raised[i] >= trim_fraction * points[i];
     trimmed[i] = trim ? (means[i] * points[i] - raised_sum[i]) / rest : means[i];
+    any_trimmed = any_trimmed || trim;
   }
-  count_raised(counts.trimmed_m, raised, nullptr);
+  if (any_trimmed)  // else the second count is the first
+    count_raised(counts.trimmed_m, raised, nullptr);
   counts.patch_area_px = static_cast<float>(noise.patch_px * noise.patch_px);
   counts.counted = true;
 }
