@@ -80,7 +80,9 @@ const char* name(int index)
 std::string ClassifierParams::validate() const
 {
   std::ostringstream why;
-  why << grid.validate();
+  const std::string grid_why = grid.validate();
+  if (!grid_why.empty())
+    why << grid_why << "; ";
   auto positive = [&why](double value, const char* name)
   {
     if (!(std::isfinite(value) && value > 0.0))

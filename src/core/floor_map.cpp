@@ -1,5 +1,7 @@
 #include "floor_features/core/floor_map.h"
 
+#include "floor_features/core/validation.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -95,10 +97,10 @@ std::string FloorMapParams::validate() const
 
 std::string GridObservation::validate() const
 {
-  std::string why = geometry.validate();
-  if (!classes)
-    why += "no class layer; ";
-  return why;
+  Reasons why;
+  why.include(geometry.validate());
+  why.check(classes != nullptr, "no class layer");
+  return why.str();
 }
 
 GridObservation observationOf(const ClassifiedGrid& grid)

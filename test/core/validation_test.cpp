@@ -27,5 +27,20 @@ TEST(Reasons, JoinedWithoutATrailingSeparator)
   EXPECT_EQ(why.str(), "a must be > 0; b must be in 0..1 (2); c must be > 0");
 }
 
+TEST(Reasons, PositiveNotNegativeAndParts)
+{
+  Reasons why;
+  why.positive(1.0, "a");
+  why.notNegative(0.0, "b");
+  EXPECT_TRUE(why.empty());
+  why.include("");
+  EXPECT_TRUE(why.empty());
+  why.positive(0.0, "a");
+  why.notNegative(std::nan(""), "b");
+  why.include("c must be > 0; d must be > 0");
+  EXPECT_FALSE(why.empty());
+  EXPECT_EQ(why.str(), "a must be positive (0); b must not be negative; c must be > 0; d must be > 0");
+}
+
 }  // namespace
 }  // namespace floor_features

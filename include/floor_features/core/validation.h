@@ -2,6 +2,7 @@
 // them joined by "; ", with no separator left to trim at the end.
 #pragma once
 
+#include <cmath>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -17,18 +18,40 @@ public:
     if (!ok)
       add() << reason;
   }
+  /// "`name` must be positive (`value`)" unless it is (finite and > 0).
+  void positive(double value, const char* name)
+  {
+    if (!(std::isfinite(value) && value > 0.0))
+      add() << name << " must be positive (" << value << ")";
+  }
+  /// "`name` must not be negative" unless it is finite and >= 0.
+  void notNegative(double value, const char* name)
+  {
+    if (!(std::isfinite(value) && value >= 0.0))
+      add() << name << " must not be negative";
+  }
+  /// Adds the reasons of another validate() (a part's: already joined), if any.
+  void include(const std::string& reasons)
+  {
+    if (!reasons.empty())
+      add() << reasons;
+  }
   /// Starts a new reason, to stream into (for a reason that carries the values).
   std::ostream& add()
   {
-    if (text_.tellp() > 0)
+    if (any_)
       text_ << "; ";
+    any_ = true;
     return text_;
   }
+  /// True while nothing is wrong.
+  bool empty() const { return !any_; }
   /// Empty when nothing is wrong.
   std::string str() const { return text_.str(); }
 
 private:
   std::ostringstream text_;
+  bool any_ = false;
 };
 
 }  // namespace floor_features
