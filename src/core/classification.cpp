@@ -88,72 +88,76 @@ std::string ClassifierParams::validate() const
     if (!(std::isfinite(value) && value > 0.0))
       why << name << " must be positive (" << value << "); ";
   };
-  positive(bump_gradient_m, "bump_gradient_m");
-  positive(obstacle_gradient_m, "obstacle_gradient_m");
-  positive(smoothing_window_m, "smoothing_window_m");
-  positive(ramp_slope_min_rad, "ramp_slope_min_rad");
-  positive(ramp_slope_max_rad, "ramp_slope_max_rad");
-  positive(max_range_m, "max_range_m");
-  positive(drop_depth_m, "drop_depth_m");
-  positive(max_height_m, "max_height_m");
-  positive(level_tolerance_m, "level_tolerance_m");
-  positive(bump_max_height_m, "bump_max_height_m");
-  positive(bump_min_height_m, "bump_min_height_m");
-  if (!(std::isfinite(bump_margin_m) && bump_margin_m >= 0.0))
+  positive(thesis.bump_gradient_m, "bump_gradient_m");
+  positive(thesis.obstacle_gradient_m, "obstacle_gradient_m");
+  positive(thesis.smoothing_window_m, "smoothing_window_m");
+  positive(ramps.ramp_slope_min_rad, "ramp_slope_min_rad");
+  positive(ramps.ramp_slope_max_rad, "ramp_slope_max_rad");
+  positive(height_map.max_range_m, "max_range_m");
+  positive(regions.drop_depth_m, "drop_depth_m");
+  positive(height_map.max_height_m, "max_height_m");
+  positive(regions.level_tolerance_m, "level_tolerance_m");
+  positive(regions.bump_max_height_m, "bump_max_height_m");
+  positive(bumps.bump_min_height_m, "bump_min_height_m");
+  if (!(std::isfinite(bumps.bump_margin_m) && bumps.bump_margin_m >= 0.0))
     why << "bump_margin_m must not be negative; ";
-  positive(island_reference_radius_m, "island_reference_radius_m");
-  positive(robot_half_width_m, "robot_half_width_m");
-  positive(seed_depth_m, "seed_depth_m");
-  if (!(std::isfinite(ramp_min_width_m) && ramp_min_width_m >= 0.0))
+  positive(regions.island_reference_radius_m, "island_reference_radius_m");
+  positive(regions.robot_half_width_m, "robot_half_width_m");
+  positive(regions.seed_depth_m, "seed_depth_m");
+  if (!(std::isfinite(ramps.ramp_min_width_m) && ramps.ramp_min_width_m >= 0.0))
     why << "ramp_min_width_m must not be negative; ";
-  positive(drop_min_sampling, "drop_min_sampling");
-  positive(drop_probe_m, "drop_probe_m");
-  if (!(std::isfinite(drop_edge_margin_m) && drop_edge_margin_m >= 0.0))
+  positive(drops.drop_min_sampling, "drop_min_sampling");
+  positive(drops.drop_probe_m, "drop_probe_m");
+  if (!(std::isfinite(drops.drop_edge_margin_m) && drops.drop_edge_margin_m >= 0.0))
     why << "drop_edge_margin_m must not be negative; ";
-  if (!(bump_gradient_m < obstacle_gradient_m))
-    why << "bump_gradient_m (" << bump_gradient_m << ") must be below obstacle_gradient_m (" << obstacle_gradient_m
-        << "); ";
-  if (!(ramp_slope_min_rad < ramp_slope_max_rad && ramp_slope_max_rad < 1.5))
+  if (!(thesis.bump_gradient_m < thesis.obstacle_gradient_m))
+    why << "bump_gradient_m (" << thesis.bump_gradient_m << ") must be below obstacle_gradient_m ("
+        << thesis.obstacle_gradient_m << "); ";
+  if (!(ramps.ramp_slope_min_rad < ramps.ramp_slope_max_rad && ramps.ramp_slope_max_rad < 1.5))
     why << "need ramp_slope_min_rad < ramp_slope_max_rad < 1.5 rad; ";
-  if (!(std::isfinite(max_cross_slope_rad) && max_cross_slope_rad > 0.0 && max_cross_slope_rad < 1.5))
-    why << "max_cross_slope_rad must be in (0, 1.5) rad (" << max_cross_slope_rad << "); ";
-  if (!(std::isfinite(min_range_m) && min_range_m >= 0.0 && min_range_m < max_range_m))
+  if (!(std::isfinite(ramps.max_cross_slope_rad) && ramps.max_cross_slope_rad > 0.0 && ramps.max_cross_slope_rad < 1.5))
+    why << "max_cross_slope_rad must be in (0, 1.5) rad (" << ramps.max_cross_slope_rad << "); ";
+  if (!(std::isfinite(height_map.min_range_m) && height_map.min_range_m >= 0.0 &&
+        height_map.min_range_m < height_map.max_range_m))
     why << "need 0 <= min_range_m < max_range_m; ";
-  if (why.tellp() == 0 && !(smoothing_window_m >= 3.0 * grid.resolution_m))
+  if (why.tellp() == 0 && !(thesis.smoothing_window_m >= 3.0 * grid.resolution_m))
     why << "smoothing_window_m must span at least 3 cells; ";
-  if (min_bump_cells < 0 || !(std::isfinite(min_bump_area_m2) && min_bump_area_m2 >= 0.0))
+  if (thesis.min_bump_cells < 0 || !(std::isfinite(thesis.min_bump_area_m2) && thesis.min_bump_area_m2 >= 0.0))
     why << "min_bump_cells and min_bump_area_m2 must not be negative; ";
-  if (fill_max_iterations < 0)
+  if (thesis.fill_max_iterations < 0)
     why << "fill_max_iterations must not be negative; ";
-  if (!(std::isfinite(depth_noise_per_m) && depth_noise_per_m >= 0.0) ||
-      !(std::isfinite(depth_noise_a_m) && depth_noise_a_m >= 0.0) ||
-      !(std::isfinite(depth_step_per_m) && depth_step_per_m >= 0.0) ||
-      !(std::isfinite(bump_noise_sigmas) && bump_noise_sigmas >= 0.0) ||
-      !(std::isfinite(unjudgeable_sigmas) && unjudgeable_sigmas >= 0.0))
+  if (!(std::isfinite(noise.depth_noise_per_m) && noise.depth_noise_per_m >= 0.0) ||
+      !(std::isfinite(noise.depth_noise_a_m) && noise.depth_noise_a_m >= 0.0) ||
+      !(std::isfinite(noise.depth_step_per_m) && noise.depth_step_per_m >= 0.0) ||
+      !(std::isfinite(bumps.bump_noise_sigmas) && bumps.bump_noise_sigmas >= 0.0) ||
+      !(std::isfinite(noise.unjudgeable_sigmas) && noise.unjudgeable_sigmas >= 0.0))
     why << "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative; ";
-  if (!(std::isfinite(depth_noise_patch_px) && depth_noise_patch_px >= 1.0))
+  if (!(std::isfinite(noise.depth_noise_patch_px) && noise.depth_noise_patch_px >= 1.0))
     why << "depth_noise_patch_px must be at least 1; ";
-  if (!(std::isfinite(texture_hole_max_m) && texture_hole_max_m >= 0.0))
+  if (!(std::isfinite(noise.texture_hole_max_m) && noise.texture_hole_max_m >= 0.0))
     why << "texture_hole_max_m must not be negative; ";
-  if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
+  if (noise.sensor_profile < 0 || noise.sensor_profile >= kSensorProfileCount)
     why << "sensor_profile must be 0 .. " << kSensorProfileCount - 1 << " (kinect_v1, realsense_d4xx, tof, measured, "
         << "custom); ";
-  if (sensor_profile == kSensorMeasured && measured_noise.measured &&
-      !(std::isfinite(measured_noise.a_m) && measured_noise.a_m >= 0.0 && std::isfinite(measured_noise.b_per_m) &&
-        measured_noise.b_per_m >= 0.0 && std::isfinite(measured_noise.quantisation_per_m) &&
-        measured_noise.quantisation_per_m >= 0.0 && measured_noise.a_m + measured_noise.b_per_m > 0.0))
+  if (noise.sensor_profile == kSensorMeasured && noise.measured_noise.measured &&
+      !(std::isfinite(noise.measured_noise.a_m) && noise.measured_noise.a_m >= 0.0 &&
+        std::isfinite(noise.measured_noise.b_per_m) && noise.measured_noise.b_per_m >= 0.0 &&
+        std::isfinite(noise.measured_noise.quantisation_per_m) && noise.measured_noise.quantisation_per_m >= 0.0 &&
+        noise.measured_noise.a_m + noise.measured_noise.b_per_m > 0.0))
     why << "the measured noise model must have finite a, b, q >= 0 and a + b > 0; ";
-  if (!(std::isfinite(spread_noise_sigmas) && spread_noise_sigmas >= 0.0) || spread_min_points < 2)
+  if (!(std::isfinite(bumps.spread_noise_sigmas) && bumps.spread_noise_sigmas >= 0.0) || bumps.spread_min_points < 2)
     why << "spread_noise_sigmas must not be negative, spread_min_points at least 2; ";
-  positive(pixel_bump_min_height_m, "pixel_bump_min_height_m");
-  if (!(std::isfinite(pixel_bump_sigmas) && pixel_bump_sigmas >= 0.0) ||
-      !(std::isfinite(pixel_bump_false_rate) && pixel_bump_false_rate > 0.0 && pixel_bump_false_rate < 1.0) ||
-      !(std::isfinite(pixel_bump_min_fraction) && pixel_bump_min_fraction >= 0.0 && pixel_bump_min_fraction <= 1.0))
+  positive(bumps.pixel_bump_min_height_m, "pixel_bump_min_height_m");
+  if (!(std::isfinite(bumps.pixel_bump_sigmas) && bumps.pixel_bump_sigmas >= 0.0) ||
+      !(std::isfinite(bumps.pixel_bump_false_rate) && bumps.pixel_bump_false_rate > 0.0 &&
+        bumps.pixel_bump_false_rate < 1.0) ||
+      !(std::isfinite(bumps.pixel_bump_min_fraction) && bumps.pixel_bump_min_fraction >= 0.0 &&
+        bumps.pixel_bump_min_fraction <= 1.0))
     why << "pixel_bump_sigmas must not be negative, pixel_bump_false_rate in (0, 1), pixel_bump_min_fraction in "
            "[0, 1]; ";
-  if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
+  if (!(std::isfinite(drops.occlusion_margin_m) && drops.occlusion_margin_m >= 0.0))
     why << "occlusion_margin_m must not be negative; ";
-  if (block_step_max_half_cells < 0 || block_step_max_half_cells > 8)
+  if (bumps.block_step_max_half_cells < 0 || bumps.block_step_max_half_cells > 8)
     why << "block_step_max_half_cells must be 0 .. 8; ";
   return why.str();
 }
@@ -350,7 +354,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   StageClock clock;
 
   // 2. Hole fill.
-  classification::fillIsolatedHoles(elevation, p.fill_max_iterations, filled, s.scratch.a);
+  classification::fillIsolatedHoles(elevation, p.thesis.fill_max_iterations, filled, s.scratch.a);
   t.fill_ms = clock.lap();
   // 3. Short-range gradient against the bump and obstacle thresholds, the bump's following each cell's noise;
   // tiny bump blobs are noise.
@@ -360,7 +364,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   suppressSmallBumps(g, p, classes, s.scratch);
   t.gradient_ms = clock.lap();
   // 4. Floor-only mean.
-  classification::floorOnlyMean(filled, classes, s.half_window_cells, p.smoothing_cuts_at_bumps, smooth,
+  classification::floorOnlyMean(filled, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps, smooth,
                                 s.scratch.smoothing);
   // Against gravity, a second mean for the slopes: of the heights above a gravity-level plane through the
   // origin (level floor: constant), the plane then put back (classification::levelSlopes says why). The plane in
@@ -376,7 +380,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)
         s.level_heights_m(r, c) = filled(r, c) + plane_below(r, c);
-    classification::floorOnlyMean(s.level_heights_m, classes, s.half_window_cells, p.smoothing_cuts_at_bumps,
+    classification::floorOnlyMean(s.level_heights_m, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps,
                                   s.level_smooth_m, s.scratch.smoothing);
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)

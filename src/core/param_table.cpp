@@ -36,11 +36,15 @@ struct MemberOf<F C::*>
 {
   using Class = C;
 };
-/// The row's accessor for a direct member: field<&CalibrationParams::max_rms_m>.
-template <auto M>
+/// The row's accessor for a direct member, field<&CalibrationParams::max_rms_m>, or for a member of a member,
+/// field<&ClassifierParams::thesis, &ThesisParams::bump_gradient_m>.
+template <auto M, auto... Nested>
 FieldRef field(typename MemberOf<decltype(M)>::Class& params)
 {
-  return &(params.*M);
+  if constexpr (sizeof...(Nested) == 0)
+    return &(params.*M);
+  else
+    return field<Nested...>(params.*M);
 }
 
 using Cal = CalibrationParams;
@@ -79,39 +83,39 @@ const Row<Cls> kClassifierRows[] = {
   { "length_y", 0.5, 10.0, [](Cls& p) -> FieldRef { return &p.grid.length_y_m; } },
   { "center_x", -10.0, 10.0, [](Cls& p) -> FieldRef { return &p.grid.center_m.x(); } },
   { "center_y", -10.0, 10.0, [](Cls& p) -> FieldRef { return &p.grid.center_m.y(); } },
-  { "bump_gradient", 0.001, 0.2, field<&Cls::bump_gradient_m> },
-  { "obstacle_gradient", 0.002, 0.5, field<&Cls::obstacle_gradient_m> },
-  { "smoothing_window", 0.04, 3.0, field<&Cls::smoothing_window_m> },
-  { "ramp_slope_min", 0.005, 0.5, field<&Cls::ramp_slope_min_rad> },
-  { "ramp_slope_max", 0.01, 1.0, field<&Cls::ramp_slope_max_rad> },
-  { "max_cross_slope", 0.005, 1.0, field<&Cls::max_cross_slope_rad> },
-  { "drop_depth", 0.005, 1.0, field<&Cls::drop_depth_m> },
-  { "min_bump_cells", 1, 100, field<&Cls::min_bump_cells> },
-  { "min_range", 0.0, 5.0, field<&Cls::min_range_m> },
-  { "max_range", 0.5, 10.0, field<&Cls::max_range_m> },
-  { "max_height", 0.1, 5.0, field<&Cls::max_height_m> },
-  { "bump_max_height", 0.005, 0.3, field<&Cls::bump_max_height_m> },
-  { "bump_min_height", 0.001, 0.05, field<&Cls::bump_min_height_m> },
-  { "sensor_profile", 0, 4, field<&Cls::sensor_profile>, kSensorProfiles },
-  { "depth_noise_a_m", 0.0, 0.05, field<&Cls::depth_noise_a_m> },
-  { "depth_noise_per_m", 0.0, 0.02, field<&Cls::depth_noise_per_m> },
-  { "depth_step_per_m", 0.0, 0.02, field<&Cls::depth_step_per_m> },
-  { "depth_noise_patch_px", 1.0, 16.0, field<&Cls::depth_noise_patch_px> },
-  { "texture_hole_max", 0.0, 3.0, field<&Cls::texture_hole_max_m> },
-  { "unjudgeable_sigmas", 0.0, 30.0, field<&Cls::unjudgeable_sigmas> },
-  { "bump_noise_sigmas", 1.0, 30.0, field<&Cls::bump_noise_sigmas> },
-  { "residual_noise_sigmas", 1.0, 30.0, field<&Cls::residual_noise_sigmas> },
-  { "spread_noise_sigmas", 1.0, 30.0, field<&Cls::spread_noise_sigmas> },
-  { "pixel_bump_sigmas", 0.0, 30.0, field<&Cls::pixel_bump_sigmas> },
-  { "pixel_bump_min_height", 0.001, 0.05, field<&Cls::pixel_bump_min_height_m> },
-  { "pixel_bump_false_rate", 1e-12, 0.1, field<&Cls::pixel_bump_false_rate> },
-  { "pixel_bump_min_fraction", 0.0, 1.0, field<&Cls::pixel_bump_min_fraction> },
-  { "min_bump_area", 0.0, 0.1, field<&Cls::min_bump_area_m2> },
-  { "ramp_min_width", 0.0, 2.0, field<&Cls::ramp_min_width_m> },
-  { "level_tolerance", 0.001, 0.05, field<&Cls::level_tolerance_m> },
-  { "robot_half_width", 0.05, 2.0, field<&Cls::robot_half_width_m> },
-  { "drop_edge_margin", 0.0, 0.2, field<&Cls::drop_edge_margin_m> },
-  { "smoothing_cuts_at_bumps", 0, 1, field<&Cls::smoothing_cuts_at_bumps> },
+  { "bump_gradient", 0.001, 0.2, field<&Cls::thesis, &ThesisParams::bump_gradient_m> },
+  { "obstacle_gradient", 0.002, 0.5, field<&Cls::thesis, &ThesisParams::obstacle_gradient_m> },
+  { "smoothing_window", 0.04, 3.0, field<&Cls::thesis, &ThesisParams::smoothing_window_m> },
+  { "ramp_slope_min", 0.005, 0.5, field<&Cls::ramps, &RampParams::ramp_slope_min_rad> },
+  { "ramp_slope_max", 0.01, 1.0, field<&Cls::ramps, &RampParams::ramp_slope_max_rad> },
+  { "max_cross_slope", 0.005, 1.0, field<&Cls::ramps, &RampParams::max_cross_slope_rad> },
+  { "drop_depth", 0.005, 1.0, field<&Cls::regions, &RegionParams::drop_depth_m> },
+  { "min_bump_cells", 1, 100, field<&Cls::thesis, &ThesisParams::min_bump_cells> },
+  { "min_range", 0.0, 5.0, field<&Cls::height_map, &HeightMapParams::min_range_m> },
+  { "max_range", 0.5, 10.0, field<&Cls::height_map, &HeightMapParams::max_range_m> },
+  { "max_height", 0.1, 5.0, field<&Cls::height_map, &HeightMapParams::max_height_m> },
+  { "bump_max_height", 0.005, 0.3, field<&Cls::regions, &RegionParams::bump_max_height_m> },
+  { "bump_min_height", 0.001, 0.05, field<&Cls::bumps, &BumpTestParams::bump_min_height_m> },
+  { "sensor_profile", 0, 4, field<&Cls::noise, &NoiseParams::sensor_profile>, kSensorProfiles },
+  { "depth_noise_a_m", 0.0, 0.05, field<&Cls::noise, &NoiseParams::depth_noise_a_m> },
+  { "depth_noise_per_m", 0.0, 0.02, field<&Cls::noise, &NoiseParams::depth_noise_per_m> },
+  { "depth_step_per_m", 0.0, 0.02, field<&Cls::noise, &NoiseParams::depth_step_per_m> },
+  { "depth_noise_patch_px", 1.0, 16.0, field<&Cls::noise, &NoiseParams::depth_noise_patch_px> },
+  { "texture_hole_max", 0.0, 3.0, field<&Cls::noise, &NoiseParams::texture_hole_max_m> },
+  { "unjudgeable_sigmas", 0.0, 30.0, field<&Cls::noise, &NoiseParams::unjudgeable_sigmas> },
+  { "bump_noise_sigmas", 1.0, 30.0, field<&Cls::bumps, &BumpTestParams::bump_noise_sigmas> },
+  { "residual_noise_sigmas", 1.0, 30.0, field<&Cls::bumps, &BumpTestParams::residual_noise_sigmas> },
+  { "spread_noise_sigmas", 1.0, 30.0, field<&Cls::bumps, &BumpTestParams::spread_noise_sigmas> },
+  { "pixel_bump_sigmas", 0.0, 30.0, field<&Cls::bumps, &BumpTestParams::pixel_bump_sigmas> },
+  { "pixel_bump_min_height", 0.001, 0.05, field<&Cls::bumps, &BumpTestParams::pixel_bump_min_height_m> },
+  { "pixel_bump_false_rate", 1e-12, 0.1, field<&Cls::bumps, &BumpTestParams::pixel_bump_false_rate> },
+  { "pixel_bump_min_fraction", 0.0, 1.0, field<&Cls::bumps, &BumpTestParams::pixel_bump_min_fraction> },
+  { "min_bump_area", 0.0, 0.1, field<&Cls::thesis, &ThesisParams::min_bump_area_m2> },
+  { "ramp_min_width", 0.0, 2.0, field<&Cls::ramps, &RampParams::ramp_min_width_m> },
+  { "level_tolerance", 0.001, 0.05, field<&Cls::regions, &RegionParams::level_tolerance_m> },
+  { "robot_half_width", 0.05, 2.0, field<&Cls::regions, &RegionParams::robot_half_width_m> },
+  { "drop_edge_margin", 0.0, 0.2, field<&Cls::drops, &DropParams::drop_edge_margin_m> },
+  { "smoothing_cuts_at_bumps", 0, 1, field<&Cls::thesis, &ThesisParams::smoothing_cuts_at_bumps> },
 };
 const char* const kClassifierNodeletOnly[] = { "stale_timeout" };
 

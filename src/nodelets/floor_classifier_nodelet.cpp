@@ -173,18 +173,18 @@ private:
       NODELET_ERROR("the calibration has a fault, all cells unknown until it is redone: %s", plane->fault.c_str());
     boost::recursive_mutex::scoped_lock lock(reconfigure_mutex_);
     ClassifierParams params = *std::atomic_load(&params_);
-    params.measured_noise = DepthNoiseModel();
-    params.measured_noise.measured = plane->noise_measured;
-    params.measured_noise.a_m = plane->noise_a;
-    params.measured_noise.b_per_m = plane->noise_b;
-    params.measured_noise.quantisation_per_m = plane->noise_quantisation;
+    params.noise.measured_noise = DepthNoiseModel();
+    params.noise.measured_noise.measured = plane->noise_measured;
+    params.noise.measured_noise.a_m = plane->noise_a;
+    params.noise.measured_noise.b_per_m = plane->noise_b;
+    params.noise.measured_noise.quantisation_per_m = plane->noise_quantisation;
     const std::string why = params.validate();
     if (!why.empty())
     {
       NODELET_ERROR("the calibration's noise model is unusable, keeping the previous one: %s", why.c_str());
       return;
     }
-    if (params.sensor_profile == kSensorMeasured)
+    if (params.noise.sensor_profile == kSensorMeasured)
       NODELET_INFO("noise model from the calibration: %s",
                    plane->noise_measured ? "measured" : "not measured (default)");
     std::atomic_store(&params_, std::make_shared<const ClassifierParams>(params));
@@ -452,7 +452,7 @@ private:
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
     using diagnostic_msgs::DiagnosticStatus;
-    const double max_cross_slope_rad = std::atomic_load(&params_)->max_cross_slope_rad;
+    const double max_cross_slope_rad = std::atomic_load(&params_)->ramps.max_cross_slope_rad;
     const bool on_cross_slope = imu_in_use_ && std::abs(tilt_.roll_rad) > max_cross_slope_rad;
     if (!last_error_.empty())
       status.summary(DiagnosticStatus::ERROR, last_error_);
@@ -474,9 +474,9 @@ private:
       const std::shared_ptr<const ClassifierParams> params = std::atomic_load(&params_);
       const PixelNoise noise = resolvePixelNoise(*params, last_fx_px_);
       std::ostringstream model;
-      model << sensorProfileName(params->sensor_profile) << ": sigma_z = " << noise.a_m * 1000.0 << " mm + "
+      model << sensorProfileName(params->noise.sensor_profile) << ": sigma_z = " << noise.a_m * 1000.0 << " mm + "
             << noise.b_per_m << " z^2, patch " << noise.patch_px << " px"
-            << (params->sensor_profile == kSensorMeasured && !params->measured_noise.measured
+            << (params->noise.sensor_profile == kSensorMeasured && !params->noise.measured_noise.measured
                     ? " (no measured model yet: the custom fields)"
                     : "");
       status.add("noise model", model.str());

@@ -94,7 +94,7 @@ void classifyScenes(double resolution, Table& table)
   {
     ClassifierParams params;
     params.grid.resolution_m = resolution;
-    params.sensor_profile = profileOf(scene);
+    params.noise.sensor_profile = profileOf(scene);
     FloorClassifier classifier(params);
     SimulatedFrame frame;
     for (int f = 0; f < kFramesPerScene; ++f)
@@ -156,7 +156,7 @@ void classifyRealFrames(double resolution, Table& table)
     const CalibrationResult calibration = calibrate(cloud);
     ASSERT_TRUE(calibration.ok) << calibration.reason;
     ClassifierParams tof = params;
-    tof.sensor_profile = kSensorTimeOfFlight;
+    tof.noise.sensor_profile = kSensorTimeOfFlight;
     FloorClassifier kinect(params), time_of_flight(tof);
     put("stairperc_depth", kinect.classify(depth.view(), k, baseFromCamera(calibration.plane)));
     put("stairperc_depth_tof", time_of_flight.classify(depth.view(), k, baseFromCamera(calibration.plane)));
@@ -169,7 +169,7 @@ void classifyRealFrames(double resolution, Table& table)
     const CameraIntrinsics k = pinhole(920.0, 640.0, 360.0, depth.width, depth.height);
     const Eigen::Isometry3d pose = baseFromCamera(Plane::fromCoefficients(0.0030, -0.9947, -0.1024, 0.517));
     ClassifierParams d4xx = params;
-    d4xx.sensor_profile = kSensorRealSenseD4xx;
+    d4xx.noise.sensor_profile = kSensorRealSenseD4xx;
     FloorClassifier kinect(params), stereo(d4xx);
     put("gmrpd_depth", kinect.classify(depth.view(), k, pose));
     put("gmrpd_depth_d4xx", stereo.classify(depth.view(), k, pose));

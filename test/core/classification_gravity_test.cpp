@@ -230,7 +230,8 @@ GravityRun classifyOnSlope(const Scene& scene, bool with_imu, bool calibrated_wi
   params.grid.resolution_m = 0.02;
   FloorClassifier classifier(params);
   const double truth_slope_rad = trueRampSlopeRad(scene);
-  const int half_window = static_cast<int>(std::lround(0.5 * params.smoothing_window_m / params.grid.resolution_m));
+  const int half_window =
+      static_cast<int>(std::lround(0.5 * params.thesis.smoothing_window_m / params.grid.resolution_m));
   GravityRun run;
   run.score.scene = scene.name + (!with_imu                 ? " (no IMU)"
                                   : calibrated_with_gravity ? " (IMU, calibrated with it)"

@@ -309,7 +309,7 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   ClassifierParams kinect;
   const LabelScore before = scoreGmrpd(kinect, "kinect_v1");
   ClassifierParams d4xx;
-  d4xx.sensor_profile = kSensorRealSenseD4xx;
+  d4xx.noise.sensor_profile = kSensorRealSenseD4xx;
   const LabelScore s = scoreGmrpd(d4xx, "realsense_d4xx");
   ASSERT_GT(s.floor, 100000);
   ASSERT_GT(s.obstacle, 1000);
@@ -333,10 +333,10 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   std::printf("[ figures  ] gmrpd measured noise: %.2f mm + %.2f mm/m2 z^2\n", calibration.noise.a_m * 1000.0,
               calibration.noise.b_per_m * 1000.0);
   ClassifierParams measured;
-  measured.sensor_profile = kSensorMeasured;
-  measured.measured_noise = calibration.noise;
+  measured.noise.sensor_profile = kSensorMeasured;
+  measured.noise.measured_noise = calibration.noise;
   scoreGmrpd(measured, "measured, reference plane");
-  measured.depth_noise_patch_px = 3.0;
+  measured.noise.depth_noise_patch_px = 3.0;
   scoreGmrpd(measured, "measured + 3 px patches, reference plane");
   const Eigen::Isometry3d own = calibration.baseFromCamera();
   const LabelScore o = scoreGmrpd(measured, "measured + 3 px patches, own calibration", &own);

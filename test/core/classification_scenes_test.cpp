@@ -208,7 +208,7 @@ TEST(SceneLibraryCells, HoleRimIsAnObstacleFromTheDropEdgeTest)
     params.grid.resolution_m = resolution;
     FloorClassifier classifier(params);
     ClassifierParams no_edges = params;
-    no_edges.sensor_min_range_m = 5.0;
+    no_edges.drops.sensor_min_range_m = 5.0;
     FloorClassifier without_edge_test(no_edges);
     for (int f = 0; f < kFramesPerScene; ++f)
     {

@@ -38,7 +38,7 @@ void expectFewFalseCells(const Mount& m)
                            "}\nsensor: {type: " + m.sensor + "}\nexpect: [floor]\n";
   ASSERT_TRUE(loadSceneString(yaml, scene, &error)) << error;
   ClassifierParams params;
-  params.sensor_profile = m.profile;
+  params.noise.sensor_profile = m.profile;
   FloorClassifier classifier(params);
   Band bands[3] = { { 0.5, 1.5 }, { 1.5, 2.5 }, { 2.5, 3.5 } };
   long floor_cells = 0, bump = 0, obstacle = 0;

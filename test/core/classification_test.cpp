@@ -492,13 +492,13 @@ TEST(Classifier, TinyBumpBlobsAreNoise)
   map(121, 30) = 0.015f;
   FloorClassifier classifier(p);
   // The spike's 4 neighbours read 15 mm too: a 5-cell blob. 3 cells (the default) keep it.
-  p.min_bump_cells = 6;
-  p.min_bump_area_m2 = 0.0;
+  p.thesis.min_bump_cells = 6;
+  p.thesis.min_bump_area_m2 = 0.0;
   classifier.setParams(p);
   const ClassifiedGrid& out = classifier.classifyElevation(map);
   EXPECT_EQ(out.classes(60, 70), id(FloorClass::kFloor));
   EXPECT_EQ(out.classes(120, 30), id(FloorClass::kBump));  // a 2-cell object makes an 8-cell blob
-  p.min_bump_cells = 0;
+  p.thesis.min_bump_cells = 0;
   classifier.setParams(p);
   EXPECT_EQ(classifier.classifyElevation(map).classes(60, 70), id(FloorClass::kBump));
 }
@@ -653,24 +653,24 @@ TEST(ClassifierNoise, ProfilesResolveToTheirDocumentedModels)
   EXPECT_DOUBLE_EQ(kinect.a_m, 0.0);
   EXPECT_DOUBLE_EQ(kinect.b_per_m, 1.6e-3);
   EXPECT_DOUBLE_EQ(kinect.step_per_m, 2.9e-3);
-  p.sensor_profile = kSensorRealSenseD4xx;
+  p.noise.sensor_profile = kSensorRealSenseD4xx;
   EXPECT_NEAR(resolvePixelNoise(p, 420.0).b_per_m, 3.8e-3, 0.1e-3);    // D435 at 848x480
   EXPECT_NEAR(resolvePixelNoise(p, 920.0).b_per_m, 1.74e-3, 0.01e-3);  // D415 at 1280x720
   EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).a_m, 1e-3);
-  p.sensor_profile = kSensorTimeOfFlight;
+  p.noise.sensor_profile = kSensorTimeOfFlight;
   const PixelNoise tof = resolvePixelNoise(p, 365.0);
   for (double z = 0.5; z <= 4.5; z += 0.1)  // the envelope of 1.5 mm + 0.15 % of z
     EXPECT_GE(tof.sigmaM(z), 0.99 * (0.0015 + 0.0015 * z)) << z;
   // measured: the calibration's model when it measured one, else the custom fields (Kinect v1 by default).
-  p.sensor_profile = kSensorMeasured;
+  p.noise.sensor_profile = kSensorMeasured;
   EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).b_per_m, 1.6e-3);
-  p.measured_noise.measured = true;
-  p.measured_noise.a_m = 0.002;
-  p.measured_noise.b_per_m = 4e-3;
+  p.noise.measured_noise.measured = true;
+  p.noise.measured_noise.a_m = 0.002;
+  p.noise.measured_noise.b_per_m = 4e-3;
   EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).a_m, 0.002);
   EXPECT_DOUBLE_EQ(resolvePixelNoise(p, 920.0).b_per_m, 4e-3);
   EXPECT_TRUE(p.validate().empty()) << p.validate();
-  p.measured_noise.b_per_m = -1.0;
+  p.noise.measured_noise.b_per_m = -1.0;
   EXPECT_FALSE(p.validate().empty());
   int profile = -1;
   EXPECT_TRUE(parseSensorProfile("tof", profile));
@@ -692,19 +692,19 @@ TEST(ClassifierNoise, TooNoisyCellsAreUnknownButAFarTallStepStaysObstacle)
   const test::HeightField scene = [](double x, double y)
   { return x > 3.0 && x < 3.5 && std::fabs(y) < 0.4 ? 0.10 : 0.0; };
   ClassifierParams params = defaultParams();
-  params.sensor_profile = kSensorCustom;
-  params.depth_noise_per_m = 3.5e-3;
-  params.depth_step_per_m = 0.0;
+  params.noise.sensor_profile = kSensorCustom;
+  params.noise.depth_noise_per_m = 3.5e-3;
+  params.noise.depth_step_per_m = 0.0;
   const DepthImage16 depth = test::renderDepth(camera, scene, 0.11, 3.5e-3, 5);
   FloorClassifier classifier(params);
   const ClassifiedGrid& out = classifier.classify(depth.view(), camera.intrinsics, camera.baseFromCamera());
-  params.unjudgeable_sigmas = 0.0;
+  params.noise.unjudgeable_sigmas = 0.0;
   FloorClassifier plain(params);
   const ClassifiedGrid& without = plain.classify(depth.view(), camera.intrinsics, camera.baseFromCamera());
   const Eigen::MatrixXf& sigma = out.layer("height_sigma");
   const Eigen::MatrixXf& reason = out.layer("unknown_reason");
   const Eigen::MatrixXf& gradient = out.layer("gradient");
-  const double k = ClassifierParams().unjudgeable_sigmas;
+  const double k = ClassifierParams().noise.unjudgeable_sigmas;
   // The test means something: at the step the confidence limit lies between obstacle_gradient and the step.
   // (mean over the floor just before it, 2.9-3.0 m)
   int r = 0, c = 0;
@@ -718,7 +718,7 @@ TEST(ClassifierNoise, TooNoisyCellsAreUnknownButAFarTallStepStaysObstacle)
         ++n;
       }
   ASSERT_GT(n, 50);
-  EXPECT_GT(sum / n, ClassifierParams().obstacle_gradient_m);
+  EXPECT_GT(sum / n, ClassifierParams().thesis.obstacle_gradient_m);
   EXPECT_LT(sum / n, 0.08);
   // Across the step's front: an obstacle in (nearly) every column, and every obstacle the classifier finds
   // without the confidence test whose gradient and local step (range of the cell and its 4 neighbours) stand k

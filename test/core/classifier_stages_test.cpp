@@ -78,15 +78,15 @@ TEST(ClassifierFrame, NeighboursStopAtTheGridAndLocalStepReadsTheRange)
 TEST(ClassifierFrame, NoiseSizesFollowTheParameters)
 {
   ClassifierParams params;
-  params.min_bump_cells = 3;
-  params.min_bump_area_m2 = 0.0012;  // 3 cells of 2 cm, 12 of 1 cm
+  params.thesis.min_bump_cells = 3;
+  params.thesis.min_bump_area_m2 = 0.0012;  // 3 cells of 2 cm, 12 of 1 cm
   EXPECT_EQ(minBumpCells(params), 3);
   params.grid.resolution_m = 0.01;
   EXPECT_EQ(minBumpCells(params), 12);
-  params.smoothing_window_m = 0.60;
+  params.thesis.smoothing_window_m = 0.60;
   EXPECT_EQ(smoothingHalfWindowCells(params), 30);
   EXPECT_NEAR(smoothingWindowM(params), 0.61, 1e-12);  // 61 cells of 1 cm: odd, the cell at its centre
-  params.ramp_slope_max_rad = std::atan(0.1);
+  params.ramps.ramp_slope_max_rad = std::atan(0.1);
   EXPECT_NEAR(smoothingKinkM(params), 0.1 * 0.61 / 8.0, 1e-12);
 }
 
@@ -138,7 +138,7 @@ TEST(ClassifierCellNoise, WithoutAViewEveryCellKeepsTheBumpGradient)
   noise.allocate(g, params);
   std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 1);
   predictCellNoise(g, params, nullptr, sums, Eigen::MatrixXf::Zero(g.rows, g.cols), noise, spread);
-  EXPECT_TRUE((noise.bump_threshold_m.array() == static_cast<float>(params.bump_gradient_m)).all());
+  EXPECT_TRUE((noise.bump_threshold_m.array() == static_cast<float>(params.thesis.bump_gradient_m)).all());
   EXPECT_TRUE((noise.sigma_m.array() == 0.0f).all());
   for (std::uint8_t s : spread)
     EXPECT_EQ(s, 0);
@@ -154,7 +154,7 @@ TEST(ClassifierShortRange, StepIsObstacleSmallStepBumpLevelFloorAndNoDataUnknown
   h(10, 1) = std::numeric_limits<float>::quiet_NaN();
   Eigen::MatrixXf gradient(g.rows, g.cols);
   classification::shortRangeGradient(h, gradient);
-  const Eigen::MatrixXf threshold = Eigen::MatrixXf::Constant(g.rows, g.cols, params.bump_gradient_m);
+  const Eigen::MatrixXf threshold = Eigen::MatrixXf::Constant(g.rows, g.cols, params.thesis.bump_gradient_m);
   const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
   ClassMatrix classes(g.rows, g.cols);
   Eigen::MatrixXf hazard = Eigen::MatrixXf::Constant(g.rows, g.cols, 7.0f);
@@ -243,7 +243,7 @@ TEST(ClassifierRamps, CrossSlopeBeyondTheLimitIsAnObstacle)
   classifyPlane(plane(-7.0, 0.0), &rolled, classes, hazard);
   EXPECT_TRUE((classes.array() == kFloorId).all());
   ClassifierParams loose = params;
-  loose.max_cross_slope_rad = 0.0;
+  loose.ramps.max_cross_slope_rad = 0.0;
   EXPECT_NE(loose.validate().find("max_cross_slope_rad"), std::string::npos);
 }
 
@@ -279,7 +279,7 @@ TEST(ClassifierBumpTests, SmallBlobsAreNoiseAndMarginsGrow)
   EXPECT_EQ(classes(2, 2), kFloorId);
   EXPECT_EQ(countOf(classes, kBumpId), 9);
 
-  params.bump_margin_m = 0.02;  // one cell
+  params.bumps.bump_margin_m = 0.02;  // one cell
   dilateBumps(g, params, classes, scratch);
   EXPECT_EQ(countOf(classes, kBumpId), 9 + 4 * 3);  // the 4-neighbours of the 3 x 3 square
   EXPECT_EQ(classes(5, 7), kBumpId);
@@ -407,11 +407,11 @@ TEST(ClassifierPixelBumps, AThinLineOfRaisedPixelsIsABumpWhereverItLies)
   frame.slope_rad.setZero();
   // Without a noise model, or with the test off, nothing is counted.
   ClassifierParams quiet = params;
-  quiet.sensor_profile = kSensorCustom;
-  quiet.depth_noise_a_m = quiet.depth_noise_per_m = 0.0;
+  quiet.noise.sensor_profile = kSensorCustom;
+  quiet.noise.depth_noise_a_m = quiet.noise.depth_noise_per_m = 0.0;
   EXPECT_EQ(countOf(markPixelBumps(g, quiet, frame, classes), kBumpId), 0);
   ClassifierParams off = params;
-  off.pixel_bump_sigmas = 0.0;
+  off.bumps.pixel_bump_sigmas = 0.0;
   EXPECT_EQ(countOf(markPixelBumps(g, off, frame, classes), kBumpId), 0);
 }
 

@@ -125,7 +125,7 @@ TEST(ParamTable, MapperParametersByTheirRosNames)
   EXPECT_EQ(report.section, "/camera/floor_mapper");
   ClassifierParams classifier_from_file;
   ASSERT_TRUE(applyParamYaml(dump, "dump.yaml", classifier_from_file, &error)) << error;
-  EXPECT_DOUBLE_EQ(classifier_from_file.obstacle_gradient_m, 0.03);
+  EXPECT_DOUBLE_EQ(classifier_from_file.thesis.obstacle_gradient_m, 0.03);
   // A flat dump of the mapper alone applies nothing to the classifier, and says so.
   ClassifierParams untouched;
   ASSERT_TRUE(applyParamYaml("clear_evidence: 3.0\nmemory_time: 5.0\n", "mapper.yaml", untouched, &error, &report))
@@ -138,15 +138,15 @@ TEST(ParamTable, SetsFieldsInTheCfgUnits)
   ClassifierParams c;
   std::string error;
   ASSERT_TRUE(setParamText(c, "obstacle_gradient", "0.02", &error)) << error;
-  EXPECT_DOUBLE_EQ(c.obstacle_gradient_m, 0.02);
+  EXPECT_DOUBLE_EQ(c.thesis.obstacle_gradient_m, 0.02);
   ASSERT_TRUE(setParamText(c, "center_y", "-0.5", &error)) << error;
   EXPECT_DOUBLE_EQ(c.grid.center_m.y(), -0.5);
   ASSERT_TRUE(setParamText(c, "ramp_slope_max", "0.2", &error)) << error;  // radians
-  EXPECT_DOUBLE_EQ(c.ramp_slope_max_rad, 0.2);
+  EXPECT_DOUBLE_EQ(c.ramps.ramp_slope_max_rad, 0.2);
   ASSERT_TRUE(setParamText(c, "smoothing_cuts_at_bumps", "False", &error)) << error;
-  EXPECT_FALSE(c.smoothing_cuts_at_bumps);
+  EXPECT_FALSE(c.thesis.smoothing_cuts_at_bumps);
   ASSERT_TRUE(setParamText(c, "min_bump_cells", "7", &error)) << error;
-  EXPECT_EQ(c.min_bump_cells, 7);
+  EXPECT_EQ(c.thesis.min_bump_cells, 7);
 
   CalibrationParams k;
   ASSERT_TRUE(setParam(k, "min_floor_points", 5000, &error)) << error;
@@ -181,8 +181,8 @@ TEST(ParamTable, RefusesUnknownNamesAndBadValuesWithAMessage)
   EXPECT_NE(error.find("integer"), std::string::npos) << error;
   EXPECT_FALSE(setParamText(c, "smoothing_cuts_at_bumps", "maybe", &error));
   EXPECT_NE(error.find("true or false"), std::string::npos) << error;
-  EXPECT_DOUBLE_EQ(c.obstacle_gradient_m, before.obstacle_gradient_m);
-  EXPECT_EQ(c.min_bump_cells, before.min_bump_cells);
+  EXPECT_DOUBLE_EQ(c.thesis.obstacle_gradient_m, before.thesis.obstacle_gradient_m);
+  EXPECT_EQ(c.thesis.min_bump_cells, before.thesis.min_bump_cells);
 }
 
 TEST(ParamFile, FlatAsRosparamDumpOfOneNode)
@@ -195,8 +195,8 @@ TEST(ParamFile, FlatAsRosparamDumpOfOneNode)
                      "smoothing_cuts_at_bumps: false\nstale_timeout: 0.5\n",
                      "flat.yaml", c, &error, &report))
       << error;
-  EXPECT_DOUBLE_EQ(c.obstacle_gradient_m, 0.02);
-  EXPECT_FALSE(c.smoothing_cuts_at_bumps);
+  EXPECT_DOUBLE_EQ(c.thesis.obstacle_gradient_m, 0.02);
+  EXPECT_FALSE(c.thesis.smoothing_cuts_at_bumps);
   EXPECT_EQ(report.section, "/");
   EXPECT_EQ(report.applied.size(), 2u);
   EXPECT_EQ(report.ignored.size(), 4u);  // input, base_frame, tf_timeout, stale_timeout
@@ -236,8 +236,8 @@ camera:
   EXPECT_DOUBLE_EQ(k.max_height_m, 1.8);  // the calibration's max_height, not the classifier's
   ASSERT_TRUE(applyParamYaml(yaml, "all.yaml", c, &error, &report)) << error;
   EXPECT_EQ(report.section, "/camera/floor_classifier");
-  EXPECT_DOUBLE_EQ(c.obstacle_gradient_m, 0.03);
-  EXPECT_DOUBLE_EQ(c.max_height_m, 1.5);
+  EXPECT_DOUBLE_EQ(c.thesis.obstacle_gradient_m, 0.03);
+  EXPECT_DOUBLE_EQ(c.height_map.max_height_m, 1.5);
 
   // Two cameras: which one is meant cannot be guessed.
   EXPECT_FALSE(
@@ -283,7 +283,7 @@ groups: {groups: {grid: {name: grid, parameters: {resolution: 0.05}}}, name: Def
     std::string error;
     ParamFileReport report;
     ASSERT_TRUE(applyParamYaml(text, "tuned.yaml", c, &error, &report)) << error;
-    EXPECT_DOUBLE_EQ(c.obstacle_gradient_m, 0.025);
+    EXPECT_DOUBLE_EQ(c.thesis.obstacle_gradient_m, 0.025);
     EXPECT_DOUBLE_EQ(c.grid.resolution_m, 0.03);  // the top-level value, not the groups' copy
   }
 }
@@ -305,7 +305,8 @@ TEST(ParamFile, RefusesBadValuesAndTyposButNotNonTunables)
   EXPECT_FALSE(applyParamYaml("- 1\n- 2\n", "list.yaml", c, &error));
   EXPECT_FALSE(applyParamYaml("obstacle_gradient: [0.02\n", "broken.yaml", c, &error));
   EXPECT_NE(error.find("not YAML"), std::string::npos) << error;
-  EXPECT_DOUBLE_EQ(c.obstacle_gradient_m, ClassifierParams().obstacle_gradient_m);  // untouched on failure
+  EXPECT_DOUBLE_EQ(c.thesis.obstacle_gradient_m,
+                   ClassifierParams().thesis.obstacle_gradient_m);  // untouched on failure
 
   // A flat file of both nodes cannot say whose max_height it is.
   CalibrationParams k;

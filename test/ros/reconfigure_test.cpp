@@ -16,29 +16,29 @@ TEST(Reconfigure, ClassifierDefaultsAreTheCoreDefaults)
   EXPECT_DOUBLE_EQ(from_config.grid.length_y_m, core.grid.length_y_m);
   EXPECT_DOUBLE_EQ(from_config.grid.center_m.x(), core.grid.center_m.x());
   EXPECT_DOUBLE_EQ(from_config.grid.center_m.y(), core.grid.center_m.y());
-  EXPECT_DOUBLE_EQ(from_config.bump_gradient_m, core.bump_gradient_m);
-  EXPECT_DOUBLE_EQ(from_config.obstacle_gradient_m, core.obstacle_gradient_m);
-  EXPECT_DOUBLE_EQ(from_config.smoothing_window_m, core.smoothing_window_m);
-  EXPECT_DOUBLE_EQ(from_config.ramp_slope_min_rad, core.ramp_slope_min_rad);
-  EXPECT_DOUBLE_EQ(from_config.ramp_slope_max_rad, core.ramp_slope_max_rad);
-  EXPECT_DOUBLE_EQ(from_config.max_cross_slope_rad, core.max_cross_slope_rad);
-  EXPECT_DOUBLE_EQ(from_config.drop_depth_m, core.drop_depth_m);
-  EXPECT_EQ(from_config.min_bump_cells, core.min_bump_cells);
-  EXPECT_DOUBLE_EQ(from_config.min_range_m, core.min_range_m);
-  EXPECT_DOUBLE_EQ(from_config.max_range_m, core.max_range_m);
-  EXPECT_DOUBLE_EQ(from_config.max_height_m, core.max_height_m);
-  EXPECT_DOUBLE_EQ(from_config.bump_max_height_m, core.bump_max_height_m);
-  EXPECT_DOUBLE_EQ(from_config.bump_min_height_m, core.bump_min_height_m);
-  EXPECT_DOUBLE_EQ(from_config.depth_noise_per_m, core.depth_noise_per_m);
-  EXPECT_DOUBLE_EQ(from_config.bump_noise_sigmas, core.bump_noise_sigmas);
-  EXPECT_DOUBLE_EQ(from_config.residual_noise_sigmas, core.residual_noise_sigmas);
-  EXPECT_DOUBLE_EQ(from_config.spread_noise_sigmas, core.spread_noise_sigmas);
-  EXPECT_DOUBLE_EQ(from_config.min_bump_area_m2, core.min_bump_area_m2);
-  EXPECT_DOUBLE_EQ(from_config.ramp_min_width_m, core.ramp_min_width_m);
-  EXPECT_DOUBLE_EQ(from_config.level_tolerance_m, core.level_tolerance_m);
-  EXPECT_DOUBLE_EQ(from_config.robot_half_width_m, core.robot_half_width_m);
-  EXPECT_DOUBLE_EQ(from_config.drop_edge_margin_m, core.drop_edge_margin_m);
-  EXPECT_EQ(from_config.smoothing_cuts_at_bumps, core.smoothing_cuts_at_bumps);
+  EXPECT_DOUBLE_EQ(from_config.thesis.bump_gradient_m, core.thesis.bump_gradient_m);
+  EXPECT_DOUBLE_EQ(from_config.thesis.obstacle_gradient_m, core.thesis.obstacle_gradient_m);
+  EXPECT_DOUBLE_EQ(from_config.thesis.smoothing_window_m, core.thesis.smoothing_window_m);
+  EXPECT_DOUBLE_EQ(from_config.ramps.ramp_slope_min_rad, core.ramps.ramp_slope_min_rad);
+  EXPECT_DOUBLE_EQ(from_config.ramps.ramp_slope_max_rad, core.ramps.ramp_slope_max_rad);
+  EXPECT_DOUBLE_EQ(from_config.ramps.max_cross_slope_rad, core.ramps.max_cross_slope_rad);
+  EXPECT_DOUBLE_EQ(from_config.regions.drop_depth_m, core.regions.drop_depth_m);
+  EXPECT_EQ(from_config.thesis.min_bump_cells, core.thesis.min_bump_cells);
+  EXPECT_DOUBLE_EQ(from_config.height_map.min_range_m, core.height_map.min_range_m);
+  EXPECT_DOUBLE_EQ(from_config.height_map.max_range_m, core.height_map.max_range_m);
+  EXPECT_DOUBLE_EQ(from_config.height_map.max_height_m, core.height_map.max_height_m);
+  EXPECT_DOUBLE_EQ(from_config.regions.bump_max_height_m, core.regions.bump_max_height_m);
+  EXPECT_DOUBLE_EQ(from_config.bumps.bump_min_height_m, core.bumps.bump_min_height_m);
+  EXPECT_DOUBLE_EQ(from_config.noise.depth_noise_per_m, core.noise.depth_noise_per_m);
+  EXPECT_DOUBLE_EQ(from_config.bumps.bump_noise_sigmas, core.bumps.bump_noise_sigmas);
+  EXPECT_DOUBLE_EQ(from_config.bumps.residual_noise_sigmas, core.bumps.residual_noise_sigmas);
+  EXPECT_DOUBLE_EQ(from_config.bumps.spread_noise_sigmas, core.bumps.spread_noise_sigmas);
+  EXPECT_DOUBLE_EQ(from_config.thesis.min_bump_area_m2, core.thesis.min_bump_area_m2);
+  EXPECT_DOUBLE_EQ(from_config.ramps.ramp_min_width_m, core.ramps.ramp_min_width_m);
+  EXPECT_DOUBLE_EQ(from_config.regions.level_tolerance_m, core.regions.level_tolerance_m);
+  EXPECT_DOUBLE_EQ(from_config.regions.robot_half_width_m, core.regions.robot_half_width_m);
+  EXPECT_DOUBLE_EQ(from_config.drops.drop_edge_margin_m, core.drops.drop_edge_margin_m);
+  EXPECT_EQ(from_config.thesis.smoothing_cuts_at_bumps, core.thesis.smoothing_cuts_at_bumps);
   EXPECT_EQ(from_config.validate(), "");
 }
 
@@ -67,7 +67,7 @@ TEST(Reconfigure, ConfigValuesReachTheParameters)
   config.obstacle_gradient = 0.05;
   const ClassifierParams params = classifierParamsFromConfig(config);
   EXPECT_DOUBLE_EQ(params.grid.resolution_m, 0.04);
-  EXPECT_DOUBLE_EQ(params.obstacle_gradient_m, 0.05);
+  EXPECT_DOUBLE_EQ(params.thesis.obstacle_gradient_m, 0.05);
 }
 
 }  // namespace floor_features

@@ -54,41 +54,38 @@ struct PixelNoise
   double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
 };
 
-/// Every threshold is a physical quantity (DESIGN.md, Classification). Defaults are justified in the README.
-struct ClassifierParams
+/// Thesis steps 2-5 (hole fill, gradient thresholds, small bump blobs, floor-only mean): read by most stages.
+struct ThesisParams
 {
-  GridGeometry grid;
   // Thesis steps 3-5. A sharp step of height h gives a short-range gradient of about h on both sides of
   // the edge whatever the cell size, so these two thresholds are step heights.
   double bump_gradient_m = 0.010;  ///< short-range gradient above which a cell is a bump [m] (a 5 mm sill stays below)
   double obstacle_gradient_m =
       0.035;  ///< ... above which it is an obstacle [m] (between a 25 mm bump and a 50 mm object)
-  double smoothing_window_m = 0.60;   ///< edge of the floor-only mean filter (thesis: 30 cells of 2 cm) [m]
-  double ramp_slope_min_rad = 0.044;  ///< long-range slope above which floor is ramp (~2.5 deg; ADA 1:12 is 4.8 deg)
-  double ramp_slope_max_rad = 0.157;  ///< ramps steeper than this are obstacles (~9 deg)
-  double min_range_m = 0.0;           ///< points nearer the camera are ignored [m]
-  double max_range_m = 4.5;           ///< points farther are ignored [m]
-  double drop_depth_m = 0.05;         ///< points this far below the floor mark a drop or hole [m]
-  double max_height_m = 2.0;          ///< points higher above the floor are ignored (ceiling, door frames) [m]
-  int min_bump_cells = 3;             ///< smaller bump blobs are noise (thesis ch. 5) and become floor
-  int fill_max_iterations = 10;       ///< isolated-hole fill iterations (thesis: until nothing changes)
+  double smoothing_window_m = 0.60;  ///< edge of the floor-only mean filter (thesis: 30 cells of 2 cm) [m]
+  int min_bump_cells = 3;            ///< smaller bump blobs are noise (thesis ch. 5) and become floor
+  int fill_max_iterations = 10;      ///< isolated-hole fill iterations (thesis: until nothing changes)
 
   // Beyond the thesis.
   /// The floor-only mean cuts at bump edges as well as at obstacle edges (the thesis: obstacles only), so
   /// the top of a 2 cm mat or box is smoothed by itself and never tilts the floor around it into "ramp".
   bool smoothing_cuts_at_bumps = true;
-  /// Ramps (and too-steep parts of them) narrower than this are artefacts of the mean filter along one row
-  /// or column at an edge, not surfaces [m]; a wheelchair ramp is 0.9 m or more.
-  double ramp_min_width_m = 0.10;
-  /// Floor and ramp sloping across the robot's heading (the grid's y) more than this are obstacles (kCrossSlope)
-  /// [rad]. 5 deg (1:11.4): ISO 7176-2 tests a powered chair's dynamic stability on 3, 6 and 10 deg slopes, and a
-  /// chair declared for 6 deg tips sideways first (turning, one wheel on a kerb), so stay below 6; built ground
-  /// stays far under it (ADA: cross slope of ramps and accessible routes 1:48 = 1.2 deg, 1:20 = 2.9 deg on trails).
-  /// Against gravity (gravity.h) it is the true cross slope; without, relative to the floor under the robot.
-  double max_cross_slope_rad = 0.0873;
   /// The same floor-noise suppression as an area, so it means the same at every resolution [m^2]:
   /// bump blobs smaller than max(min_bump_cells cells, this) that touch no obstacle become floor.
   double min_bump_area_m2 = 0.0012;
+};
+
+/// Stage 1, the height map (height_map.h); the drop edges read the range limits too.
+struct HeightMapParams
+{
+  double min_range_m = 0.0;   ///< points nearer the camera are ignored [m]
+  double max_range_m = 4.5;   ///< points farther are ignored [m]
+  double max_height_m = 2.0;  ///< points higher above the floor are ignored (ceiling, door frames) [m]
+};
+
+/// The sensor's noise model (resolvePixelNoise): the cell noise, raised pixels and drop edges; the confidence.
+struct NoiseParams
+{
   /// Which noise model predicts the cells' height noise (SensorProfile): kinect_v1 by default, the sensor the
   /// scene library's thresholds were tuned on. With the camera pose it predicts the height noise of every
   /// cell, so far, sparse cells need a larger gradient to be a bump, and cells whose noise cannot tell level
@@ -118,6 +115,11 @@ struct ClassifierParams
   /// (a real edge, far above the noise) or one of a hazard test of its own (drop, hole, steep ramp, raised region). 0
   /// disables the test.
   double unjudgeable_sigmas = 6.0;
+};
+
+/// The bump tests (bump_tests.h, pixel_bumps.h) and the cell noise's (cell_noise.h); drop edges and regions read two.
+struct BumpTestParams
+{
   /// The bump threshold is at least this many predicted cell sigmas: the thesis gradient of pure noise
   /// exceeds 8.3 sigma in 1 % of cells, 10.5 in 0.1 % (what blob suppression then removes).
   double bump_noise_sigmas = 8.0;
@@ -131,6 +133,11 @@ struct ClassifierParams
   /// predicted spread, by more than this many sigmas of the variance estimate, is a bump: a cord only part of
   /// the cell covers (its mean hides it). 0 disables the test.
   double spread_noise_sigmas = 6.0;
+  int spread_min_points = 8;  ///< ... with at least this many points (a variance of fewer is too uncertain)
+  /// Steps between the mean heights of (2 half + 1)^2-cell blocks on either side of a level floor cell, above
+  /// bump_noise_sigmas of the blocks' noise, make it a bump: far away, where one cell's noise hides a 2 cm step.
+  /// Blocks of half = 1 .. this; 0 disables the test.
+  int block_step_max_half_cells = 2;
   /// A pixel standing above its cell's floor-only mean by more than this many of its own predicted height sigmas
   /// is raised (classifier/pixel_bumps.h); 0 disables the pixel test.
   double pixel_bump_sigmas = 2.5;
@@ -144,13 +151,29 @@ struct ClassifierParams
   /// ... and at least this fraction of the window's pixels raised: a thin object raises most of its few pixels,
   /// a low plateau's noise (a 5 mm sill seen with 3 mm of noise per pixel) a few of its many.
   double pixel_bump_min_fraction = 0.10;
-  /// Steps between the mean heights of (2 half + 1)^2-cell blocks on either side of a level floor cell, above
-  /// bump_noise_sigmas of the blocks' noise, make it a bump: far away, where one cell's noise hides a 2 cm step.
-  /// Blocks of half = 1 .. this; 0 disables the test.
-  int block_step_max_half_cells = 2;
-  int spread_min_points = 8;  ///< ... with at least this many points (a variance of fewer is too uncertain)
   /// Floor cells this close to a bump become bump: the object may cover part of them [m] (rounded to cells).
   double bump_margin_m = 0.01;
+};
+
+/// Ramps, steep ramps and cross slopes (ramps.h); the slope limits also short range, bump tests and drop edges.
+struct RampParams
+{
+  double ramp_slope_min_rad = 0.044;  ///< long-range slope above which floor is ramp (~2.5 deg; ADA 1:12 is 4.8 deg)
+  double ramp_slope_max_rad = 0.157;  ///< ramps steeper than this are obstacles (~9 deg)
+  /// Ramps (and too-steep parts of them) narrower than this are artefacts of the mean filter along one row
+  /// or column at an edge, not surfaces [m]; a wheelchair ramp is 0.9 m or more.
+  double ramp_min_width_m = 0.10;
+  /// Floor and ramp sloping across the robot's heading (the grid's y) more than this are obstacles (kCrossSlope)
+  /// [rad]. 5 deg (1:11.4): ISO 7176-2 tests a powered chair's dynamic stability on 3, 6 and 10 deg slopes, and a
+  /// chair declared for 6 deg tips sideways first (turning, one wheel on a kerb), so stay below 6; built ground
+  /// stays far under it (ADA: cross slope of ramps and accessible routes 1:48 = 1.2 deg, 1:20 = 2.9 deg on trails).
+  /// Against gravity (gravity.h) it is the true cross slope; without, relative to the floor under the robot.
+  double max_cross_slope_rad = 0.0873;
+};
+
+/// The reachable floor and its regions (regions.h); the height limits also bump tests, shadows and drop edges.
+struct RegionParams
+{
   /// Heights within this of the robot's floor nearby count as "the same level" when a region cut off
   /// from the robot by bump or obstacle edges is judged (box tops, stair treads) [m].
   double level_tolerance_m = 0.008;
@@ -162,6 +185,12 @@ struct ClassifierParams
       0.10;                          ///< how near reachable floor must be to serve as that region's reference [m]
   double robot_half_width_m = 0.35;  ///< seeds of the reachable floor: |y| below this ... [m]
   double seed_depth_m = 0.30;        ///< ... and within this beyond the nearest visible floor [m]
+  double drop_depth_m = 0.05;        ///< points this far below the floor mark a drop or hole [m]
+};
+
+/// The drop edges and the view's border (drop_edges.h).
+struct DropParams
+{
   /// A missing floor cell is evidence of a drop only where the pixel rays would sample the floor
   /// densely: predicted ray spacing on the floor below this fraction of a cell.
   double drop_min_sampling = 0.8;
@@ -177,6 +206,19 @@ struct ClassifierParams
       0.7;  ///< nearer than this the sensor may return nothing (Kinect v1: 0.5-0.8 m): no drop inferred
   double image_margin_px =
       8.0;  ///< and a drop is inferred this far inside the covered area only (Kinect v1: 8 px ragged border)
+};
+
+/// Every threshold is a physical quantity (DESIGN.md, Classification). Defaults are justified in the README.
+struct ClassifierParams
+{
+  GridGeometry grid;
+  ThesisParams thesis;
+  HeightMapParams height_map;
+  NoiseParams noise;
+  BumpTestParams bumps;
+  RampParams ramps;
+  RegionParams regions;
+  DropParams drops;
 
   /// Empty when usable, else what is wrong.
   std::string validate() const;

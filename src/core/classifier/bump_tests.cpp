@@ -64,13 +64,13 @@ void markResiduals(GridShape g, const ClassifierParams& params, const Eigen::Mat
   const float* slope = slope_rad.data();
   const float* sigma = sigma_m.data();
   float* hazard = hazard_codes.data();
-  const float drop = static_cast<float>(params.drop_depth_m);
-  const float bump_max = static_cast<float>(params.bump_max_height_m);
-  const float residual_sigmas = static_cast<float>(params.residual_noise_sigmas);
-  const float bump_min = static_cast<float>(params.bump_min_height_m);
+  const float drop = static_cast<float>(params.regions.drop_depth_m);
+  const float bump_max = static_cast<float>(params.regions.bump_max_height_m);
+  const float residual_sigmas = static_cast<float>(params.bumps.residual_noise_sigmas);
+  const float bump_min = static_cast<float>(params.bumps.bump_min_height_m);
   // The mean filter rounds the kink at a ramp's foot and top (smoothingKinkM); on sloped ground that much
   // residual is the filter, not an object.
-  const float sloped = static_cast<float>(0.5 * params.ramp_slope_min_rad);
+  const float sloped = static_cast<float>(0.5 * params.ramps.ramp_slope_min_rad);
   const float kink = std::max(bump_min, static_cast<float>(smoothingKinkM(params)));
 
   for (int i = 0; i < n; ++i)
@@ -108,8 +108,8 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
   // a cell average that noise down by the block's size, so the step is seen where one cell cannot show it.
   // Its rim found, the plateau inside is judged as a region (judgeRegions). Only level floor is tested (a
   // ramp's blocks differ by its slope) and only floor becomes bump: the test can never make an obstacle.
-  const int max_half = params.block_step_max_half_cells;
-  if (max_half <= 0 || !(params.bump_noise_sigmas > 0.0))
+  const int max_half = params.bumps.block_step_max_half_cells;
+  if (max_half <= 0 || !(params.bumps.bump_noise_sigmas > 0.0))
     return;
   const int n = rows * cols;
   std::uint8_t* cls = classes.data();
@@ -117,7 +117,7 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
   const float* sigma = noise.sigma_m.data();
   const float* threshold = noise.bump_threshold_m.data();
   const float* smooth = smooth_m.data();
-  const float bump_gradient = static_cast<float>(params.bump_gradient_m);
+  const float bump_gradient = static_cast<float>(params.thesis.bump_gradient_m);
   // Floor and ramp only: an obstacle's height must not leak into a block (that edge is found anyway).
   scratch.box_sums.build(
       [&](int i, double& value, double& weight)
@@ -137,9 +137,9 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
     mean_m = sum / cells;
     return true;
   };
-  const double sigmas = params.bump_noise_sigmas;
+  const double sigmas = params.bumps.bump_noise_sigmas;
   // Level floor may rise by ramp_slope_min_rad between two blocks' centres.
-  const double rise_per_cell = params.grid.resolution_m * std::tan(params.ramp_slope_min_rad);
+  const double rise_per_cell = params.grid.resolution_m * std::tan(params.ramps.ramp_slope_min_rad);
   std::uint8_t* mark = scratch.mask.data();
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
@@ -167,7 +167,7 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
             continue;
           const double step = std::fabs(a - b) - allowance;
           // On the high side of the step only: the rim stays on the object, the floor before it stays floor.
-          if (!(step > params.bump_gradient_m && step > best && h[i] - std::min(a, b) > 0.5 * std::fabs(a - b)))
+          if (!(step > params.thesis.bump_gradient_m && step > best && h[i] - std::min(a, b) > 0.5 * std::fabs(a - b)))
             continue;
           // The cells' noise averages down over each block (neighbouring cells see nearly the same noise
           // level): step > sigmas sigma sqrt(1/na + 1/nb), squared (the hot loop's sqrt stalled it).
@@ -176,7 +176,7 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
             best = step;
         }
       // Up to a bump's height: a taller step is an obstacle's, and its edge is the gradient's to find.
-      mark[i] = best > 0.0 && best <= params.bump_max_height_m ? 1 : 0;
+      mark[i] = best > 0.0 && best <= params.regions.bump_max_height_m ? 1 : 0;
     }
   for (int i = 0; i < n; ++i)
     if (mark[i])
@@ -188,7 +188,7 @@ void dilateBumps(GridShape g, const ClassifierParams& params, ClassMatrix& class
   const int rows = g.rows, cols = g.cols;
   // An object covering part of a cell moves its mean by that part only: the cells beside a bump may hold
   // some of it. They become bump too (still drivable, but the planner sees the object's full extent).
-  const int passes = std::max(0, static_cast<int>(std::lround(params.bump_margin_m / params.grid.resolution_m)));
+  const int passes = std::max(0, static_cast<int>(std::lround(params.bumps.bump_margin_m / params.grid.resolution_m)));
   std::uint8_t* cls = classes.data();
   int* grow = scratch.b.data();
   for (int pass = 0; pass < passes; ++pass)

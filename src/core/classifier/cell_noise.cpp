@@ -49,13 +49,13 @@ bool parseSensorProfile(const std::string& name, int& profile)
 PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
 {
   PixelNoise custom;
-  custom.a_m = params.depth_noise_a_m;
-  custom.b_per_m = params.depth_noise_per_m;
-  custom.step_per_m = params.depth_step_per_m;
-  custom.patch_px = params.depth_noise_patch_px;
-  custom.texture_hole_max_m = params.texture_hole_max_m;
+  custom.a_m = params.noise.depth_noise_a_m;
+  custom.b_per_m = params.noise.depth_noise_per_m;
+  custom.step_per_m = params.noise.depth_step_per_m;
+  custom.patch_px = params.noise.depth_noise_patch_px;
+  custom.texture_hole_max_m = params.noise.texture_hole_max_m;
   PixelNoise noise;
-  switch (params.sensor_profile)
+  switch (params.noise.sensor_profile)
   {
     case kSensorKinectV1:
       noise.b_per_m = 1.6e-3;
@@ -72,13 +72,13 @@ PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
       noise.b_per_m = kTofB;
       return noise;
     case kSensorMeasured:
-      if (!params.measured_noise.measured)
+      if (!params.noise.measured_noise.measured)
         return custom;
-      noise.a_m = params.measured_noise.a_m;
-      noise.b_per_m = params.measured_noise.b_per_m;
-      noise.step_per_m = params.measured_noise.quantisation_per_m;
-      noise.patch_px = params.depth_noise_patch_px;
-      noise.texture_hole_max_m = params.texture_hole_max_m;
+      noise.a_m = params.noise.measured_noise.a_m;
+      noise.b_per_m = params.noise.measured_noise.b_per_m;
+      noise.step_per_m = params.noise.measured_noise.quantisation_per_m;
+      noise.patch_px = params.noise.depth_noise_patch_px;
+      noise.texture_hole_max_m = params.noise.texture_hole_max_m;
       return noise;
     default:
       return custom;
@@ -89,7 +89,7 @@ namespace classifier
 {
 void CellNoise::allocate(GridShape shape, const ClassifierParams& params)
 {
-  bump_threshold_m.setConstant(shape.rows, shape.cols, static_cast<float>(params.bump_gradient_m));
+  bump_threshold_m.setConstant(shape.rows, shape.cols, static_cast<float>(params.thesis.bump_gradient_m));
   sigma_m.setConstant(shape.rows, shape.cols, 0.0f);
 }
 
@@ -99,14 +99,14 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
 {
   const int rows = g.rows, cols = g.cols;
   const float* h = filled_m.data();
-  const float bump = static_cast<float>(params.bump_gradient_m);
+  const float bump = static_cast<float>(params.thesis.bump_gradient_m);
 
   // Predicted noise of a cell's mean height: a point at range r seen from height H moves vertically by
   // sigma_z(r) H / r = (a / r^2 + b) r H; a cell of n points averages that down by sqrt(n / c^2) (c: the
   // sensor's noise correlation patch).
   float* threshold = noise.bump_threshold_m.data();
   const PixelNoise pixel_noise = resolvePixelNoise(params, view ? view->intrinsics.fx : 0.0);
-  const bool noise_model = view != nullptr && pixel_noise.active() && params.bump_noise_sigmas > 0.0;
+  const bool noise_model = view != nullptr && pixel_noise.active() && params.bumps.bump_noise_sigmas > 0.0;
   const Eigen::Vector3d camera = view ? Eigen::Vector3d(view->base_from_camera.translation()) : Eigen::Vector3d::Zero();
   const float k_noise = static_cast<float>(pixel_noise.b_per_m);
   const float k_noise2 = static_cast<float>(pixel_noise.b_per_m * pixel_noise.b_per_m);
@@ -115,13 +115,13 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
   const float k_step2 = static_cast<float>(pixel_noise.step_per_m * pixel_noise.step_per_m / 12.0);
   const float inv_patch_area = static_cast<float>(1.0 / (pixel_noise.patch_px * pixel_noise.patch_px));
   const bool correlated = pixel_noise.patch_px > 1.0;
-  const float sigmas = static_cast<float>(params.bump_noise_sigmas);
+  const float sigmas = static_cast<float>(params.bumps.bump_noise_sigmas);
   // Spread of the points inside a cell (second moment): a cord covering part of a cell hides in the cell's
   // mean (a 12 mm cord leaves at most 5.6 mm in a 2 cm cell) but spreads its points by ~5 mm around it. A
   // step of height h spreads them by at most h / 2, so an excess spread above bump_min_height_m / 2 is an
   // object no sill can be; it must also stand out of what the sensor's noise spreads a floor cell by.
-  const bool spread_test = noise_model && params.spread_noise_sigmas > 0.0;
-  const double min_excess_var = 0.25 * params.bump_min_height_m * params.bump_min_height_m;
+  const bool spread_test = noise_model && params.bumps.spread_noise_sigmas > 0.0;
+  const double min_excess_var = 0.25 * params.bumps.bump_min_height_m * params.bumps.bump_min_height_m;
   const double step_var_per_m4 = pixel_noise.step_per_m * pixel_noise.step_per_m / 12.0;
   const double b_var_per_m4 = pixel_noise.b_per_m * pixel_noise.b_per_m;
   std::uint8_t* spread = spread_flags.data();
@@ -160,7 +160,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
         sigma = std::sqrt(rh2 * (pixel2 / samples + k_step2));
         t = std::max(t, sigmas * sigma);
         spread[i] = 0;
-        if (spread_test && points >= params.spread_min_points)
+        if (spread_test && points >= params.bumps.spread_min_points)
         {
           // Per point: noise and quantisation (uniform within a step) both seen vertically as H / r of depth.
           const double per_m4 = has_a ? static_cast<double>(pixel2) : b_var_per_m4;
@@ -170,7 +170,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
           // The sample variance of n normal points scatters by var sqrt(2 / (n - 1)).
           const double excess = var - floor_var;
           spread[i] = (excess > min_excess_var &&
-                       excess > params.spread_noise_sigmas * floor_var * std::sqrt(2.0 / (points - 1)))
+                       excess > params.bumps.spread_noise_sigmas * floor_var * std::sqrt(2.0 / (points - 1)))
                           ? 1
                           : 0;
         }

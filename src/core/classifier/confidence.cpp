@@ -27,8 +27,8 @@ void markUnjudgeable(GridShape g, const ClassifierParams& params, const Eigen::M
   float* reason = unknown_reasons.data();
   float* height_sigma = height_sigma_m.data();
   const float* sigma = sigma_m.data();
-  const float k = static_cast<float>(params.unjudgeable_sigmas);
-  const float obstacle = static_cast<float>(params.obstacle_gradient_m);
+  const float k = static_cast<float>(params.noise.unjudgeable_sigmas);
+  const float obstacle = static_cast<float>(params.thesis.obstacle_gradient_m);
   for (int i = 0; i < n; ++i)
   {
     const bool data = std::isfinite(h[i]);

@@ -29,11 +29,11 @@ struct ViewBounds
     : camera_from_base(view.base_from_camera.inverse()),
       k(view.intrinsics),
       focal(std::min(view.intrinsics.fx, view.intrinsics.fy)),
-      margin_px(params.image_margin_px),
+      margin_px(params.drops.image_margin_px),
       resolution(params.grid.resolution_m)
   {
     // A blank block wider than the sensor's band is the scene (the rows above a drop return nothing).
-    const int band = params.sensor_band_max_px;
+    const int band = params.drops.sensor_band_max_px;
     col_begin = view.valid_col_begin <= band ? view.valid_col_begin : 0;
     col_end = k.width - view.valid_col_end <= band ? view.valid_col_end : k.width;
     row_begin = view.valid_row_begin <= band ? view.valid_row_begin : 0;
@@ -70,9 +70,9 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   const double resolution = params.grid.resolution_m;
   // The gap that counts as evidence is at least drop_probe_m long (fine cells are sparsely hit far away even
   // on level floor; a drop leaves a long gap).
-  const double probe = std::max(resolution, params.drop_probe_m);
+  const double probe = std::max(resolution, params.drops.drop_probe_m);
   const int probe_cells = std::max(1, static_cast<int>(std::lround(probe / resolution)));
-  const double max_spacing = params.drop_min_sampling * probe;
+  const double max_spacing = params.drops.drop_min_sampling * probe;
   // The structured-light projector sits beside the camera: floor it cannot light returns nothing either,
   // so shadow from its viewpoint is excused too (Kinect v1 baseline 7.5 cm; both sides, sign varies).
   const double projector_baseline_m = 0.075;
@@ -83,7 +83,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   const float* point_count = point_counts.data();
   float* hazard = hazard_codes.data();
   std::uint8_t* cls = classes.data();
-  const float bump = static_cast<float>(params.bump_gradient_m);
+  const float bump = static_cast<float>(params.thesis.bump_gradient_m);
   const CellLocator locate(params.grid, g);
 
   const ViewBounds bounds(view, params);
@@ -115,7 +115,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     // noise spills floor points a little past it: the drivable cells across the edge join it, for
     // drop_edge_margin_m and then for as long as they hold fewer points than level floor there would.
     const double expected_points = resolution * resolution * k.fx * k.fy * camera_height / (range * range * range);
-    const int margin_cells = std::max(1, static_cast<int>(std::lround(params.drop_edge_margin_m / resolution)));
+    const int margin_cells = std::max(1, static_cast<int>(std::lround(params.drops.drop_edge_margin_m / resolution)));
     // The diagonals too, for the margin only: where the edge turns a corner its margin goes round it.
     const int steps[8][2] = { { -1, 0 }, { 1, 0 }, { 0, -1 }, { 0, 1 }, { -1, -1 }, { -1, 1 }, { 1, -1 }, { 1, 1 } };
     for (const auto& step : steps)
@@ -142,7 +142,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // shadow excuses the gap only where the rays find the floor again beyond the gap, level with the floor
   // before the object, no farther than the shadow the tallest bump could cast from there. A drop shows
   // lower floor there, or nothing.
-  const double tan_ramp = std::tan(params.ramp_slope_max_rad);
+  const double tan_ramp = std::tan(params.ramps.ramp_slope_max_rad);
   const double ray_step = std::max(0.5 * resolution, 0.01);
   struct Ray
   {
@@ -212,7 +212,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   auto low_blocker_explains = [&](const Ray& ray, double source_z, double blocker_s, double floor_m)
   {
     const double eye_height = source_z - floor_m;
-    const double tallest = params.bump_max_height_m;
+    const double tallest = params.regions.bump_max_height_m;
     const double shadowend = blocker_s * eye_height / std::max(0.05, eye_height - tallest) + 2.0 * resolution;
     // A point scattered into the shadow (noise off the object's top, spill past an edge) is no floor.
     Pooled pooled;
@@ -220,8 +220,8 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       return false;
     // Level, or lower by a bump's height at most (a mat's far side steps down to the floor it lies on).
     const double rise = pooled.mean_m - floor_m;
-    const double allowance = params.level_tolerance_m + (pooled.s_m - blocker_s) * tan_ramp;
-    return rise <= allowance && rise >= -params.bump_max_height_m - allowance;
+    const double allowance = params.regions.level_tolerance_m + (pooled.s_m - blocker_s) * tan_ramp;
+    return rise <= allowance && rise >= -params.regions.bump_max_height_m - allowance;
   };
   // The ray from a source (camera or projector) to the edge point; false when the point is too near it.
   auto ray_to = [&](const Eigen::Vector2d& edge, const Eigen::Vector3d& source, Ray& ray)
@@ -238,19 +238,19 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   {
     const double end = ray.distance - 1.5 * resolution;
     // Nothing in the grid stands higher than highest_m: the ray can only be blocked where it is lower.
-    const double low_enough = ray.distance * (1.0 - (highest_m + params.occlusion_margin_m) / source.z());
+    const double low_enough = ray.distance * (1.0 - (highest_m + params.drops.occlusion_margin_m) / source.z());
     for (double s_m = std::max(ray_step, low_enough); s_m < end; s_m += ray_step)
     {
       const int j = cell_on(ray, s_m);
       if (j < 0 || !std::isfinite(h[j]))
         continue;
       const double ray_z = source.z() * (1.0 - s_m / ray.distance);
-      if (!(h[j] > bump && h[j] > ray_z - params.occlusion_margin_m))
+      if (!(h[j] > bump && h[j] > ray_z - params.drops.occlusion_margin_m))
         continue;
       // The floor the object stands on: before it on the ray, leaving out its own top (a box's top is floor
       // to the classifier until its region is judged).
-      const double floor_m = floor_on(ray, s_m - 1.0, s_m - 0.5 * resolution, h[j] - params.bump_min_height_m);
-      if (h[j] - floor_m > params.bump_max_height_m || low_blocker_explains(ray, source.z(), s_m, floor_m))
+      const double floor_m = floor_on(ray, s_m - 1.0, s_m - 0.5 * resolution, h[j] - params.bumps.bump_min_height_m);
+      if (h[j] - floor_m > params.regions.bump_max_height_m || low_blocker_explains(ray, source.z(), s_m, floor_m))
         return true;
     }
     return false;
@@ -266,9 +266,9 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     for (double s_m = ray.distance - zone; s_m < ray.distance; s_m += 0.5 * resolution)
     {
       const int j = cell_on(ray, s_m);
-      if (j < 0 || !std::isfinite(h[j]) || h[j] - floor_m > params.bump_max_height_m)
+      if (j < 0 || !std::isfinite(h[j]) || h[j] - floor_m > params.regions.bump_max_height_m)
         continue;
-      if (cls[j] == kBumpId || h[j] - floor_m > params.bump_min_height_m)
+      if (cls[j] == kBumpId || h[j] - floor_m > params.bumps.bump_min_height_m)
         return low_blocker_explains(ray, source.z(), s_m, floor_m);
     }
     return false;
@@ -300,7 +300,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       return false;
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
-    return std::fabs(pooled.mean_m - floor_m) <= params.level_tolerance_m + noise;
+    return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise;
   };
 
   for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
@@ -325,7 +325,8 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
         (toward_known.norm() > 0.0 ? 0.49 * resolution * toward_known.normalized() : Eigen::Vector2d::Zero().eval());
     const Eigen::Vector3d floor_point(centre.x(), centre.y(), 0.0);
     const double range = (floor_point - camera).norm();
-    if (range < std::max(params.min_range_m, params.sensor_min_range_m) || range > params.max_range_m - resolution)
+    if (range < std::max(params.height_map.min_range_m, params.drops.sensor_min_range_m) ||
+        range > params.height_map.max_range_m - resolution)
       continue;
     // Rays sample level floor every range^2 / (f H) along the line of sight: only where that is well
     // below a cell does an empty cell mean "no floor" rather than "no ray happened to land here".

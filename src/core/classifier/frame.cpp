@@ -11,12 +11,13 @@ namespace classifier
 int minBumpCells(const ClassifierParams& params)
 {
   const double cell_area = params.grid.resolution_m * params.grid.resolution_m;
-  return std::max(params.min_bump_cells, static_cast<int>(std::ceil(params.min_bump_area_m2 / cell_area - 1e-9)));
+  return std::max(params.thesis.min_bump_cells,
+                  static_cast<int>(std::ceil(params.thesis.min_bump_area_m2 / cell_area - 1e-9)));
 }
 
 int smoothingHalfWindowCells(const ClassifierParams& params)
 {
-  return std::max(1, static_cast<int>(std::lround(0.5 * params.smoothing_window_m / params.grid.resolution_m)));
+  return std::max(1, static_cast<int>(std::lround(0.5 * params.thesis.smoothing_window_m / params.grid.resolution_m)));
 }
 
 double smoothingWindowM(const ClassifierParams& params)
@@ -26,7 +27,7 @@ double smoothingWindowM(const ClassifierParams& params)
 
 double smoothingKinkM(const ClassifierParams& params)
 {
-  return std::tan(params.ramp_slope_max_rad) * smoothingWindowM(params) / 8.0;
+  return std::tan(params.ramps.ramp_slope_max_rad) * smoothingWindowM(params) / 8.0;
 }
 
 void Scratch::allocate(GridShape shape)

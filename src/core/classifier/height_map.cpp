@@ -73,9 +73,9 @@ void HeightMap::accumulateDepth(const ClassifierParams& params, const DepthImage
   const float inv_fy = static_cast<float>(1.0 / intrinsics.fy);
   const float cx = static_cast<float>(intrinsics.cx);
   const float cy = static_cast<float>(intrinsics.cy);
-  const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
-  const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
-  const float max_height = static_cast<float>(params.max_height_m);
+  const float min_range2 = static_cast<float>(params.height_map.min_range_m * params.height_map.min_range_m);
+  const float max_range2 = static_cast<float>(params.height_map.max_range_m * params.height_map.max_range_m);
+  const float max_height = static_cast<float>(params.height_map.max_height_m);
   const float scale = static_cast<float>(depth.depth_scale_m);
   int col_begin = depth.width, col_end = 0, row_begin = depth.height, row_end = 0;
   column_rays_.resize(static_cast<std::size_t>(depth.width));  // allocates only when the width changes
@@ -186,9 +186,9 @@ bool HeightMap::fromCloud(const ClassifierParams& params, const OrganizedCloud& 
   const CellLocator locate(params.grid, shape_);
   const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
   const Eigen::Vector3f translation = base_from_camera.translation().cast<float>();
-  const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
-  const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
-  const float max_height = static_cast<float>(params.max_height_m);
+  const float min_range2 = static_cast<float>(params.height_map.min_range_m * params.height_map.min_range_m);
+  const float max_range2 = static_cast<float>(params.height_map.max_range_m * params.height_map.max_range_m);
+  const float max_height = static_cast<float>(params.height_map.max_height_m);
   // For the ray-based stages an organized cloud gives its pinhole back: column = fx x/z + cx (least
   // squares on a sparse sample), and the image area that returned points.
   double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;

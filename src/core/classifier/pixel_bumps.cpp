@@ -144,7 +144,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const bool have_pixels = pixels.cells && pixels.heights && (pixels.depth || pixels.cloud) &&
                            pixels.count == (pixels.depth ? pixels.depth->width * pixels.depth->height
                                                          : static_cast<int>(pixels.cloud->points.size()));
-  if (!have_pixels || !(params.pixel_bump_sigmas > 0.0))
+  if (!have_pixels || !(params.bumps.pixel_bump_sigmas > 0.0))
     return;
   const PixelNoise noise = resolvePixelNoise(params, pixels.fx_px);
   if (!noise.active())
@@ -154,7 +154,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   // rounds a slope's kink (a ramp's foot or top), what the box filter can lift or lower it by there: a corner of
   // slope s seen through the window w is off by s (w/2 - d)^2 / (2 w) at d from it, where the mean's own slope
   // is s (w/2 - d) / w, so by at most slope w / 4 (and never more than the kink of the steepest drivable ramp).
-  const float bump_min = static_cast<float>(params.pixel_bump_min_height_m);
+  const float bump_min = static_cast<float>(params.bumps.pixel_bump_min_height_m);
   const float window_m = static_cast<float>(smoothingWindowM(params));
   const float kink = static_cast<float>(smoothingKinkM(params));
   const std::uint8_t* cls = classes.data();
@@ -199,7 +199,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       reference[i] = tested ? std::max(floor[i] + rounding, std::isfinite(plateau[i]) ? plateau[i] : -1e9f) : kNaN;
       seen[i] = tested ? static_cast<std::uint16_t>(std::min(points[i], 65535.0f)) : 0;
     }
-  const float sigmas = static_cast<float>(params.pixel_bump_sigmas);
+  const float sigmas = static_cast<float>(params.bumps.pixel_bump_sigmas);
   const RaisedTest test { reference,
                           raise_above,
                           sigmas * sigmas,
@@ -253,7 +253,7 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
       band_seen[b] += seen[i];
       band_raised[b] += raised[i];
     }
-  const double normal_tail = 0.5 * std::erfc(params.pixel_bump_sigmas / std::sqrt(2.0));
+  const double normal_tail = 0.5 * std::erfc(params.bumps.pixel_bump_sigmas / std::sqrt(2.0));
   std::array<float, kRangeBands> band_rate {};
   for (int b = 0; b < kRangeBands; ++b)
     band_rate[b] = static_cast<float>(std::max(normal_tail, band_seen[b] > 0.0 ? band_raised[b] / band_seen[b] : 0.0));
@@ -301,8 +301,8 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
   // two in each cell, pooled along its length). In independent samples (patches of c x c pixels): at least
   // kMinRaisedSamples, and so many that the noise's Poisson count reaches them with a chance below
   // pixel_bump_false_rate over all the windows tried.
-  const double false_rate = params.pixel_bump_false_rate / (1 + kLineAngles);
-  const float min_fraction = static_cast<float>(params.pixel_bump_min_fraction);
+  const double false_rate = params.bumps.pixel_bump_false_rate / (1 + kLineAngles);
+  const float min_fraction = static_cast<float>(params.bumps.pixel_bump_min_fraction);
 
   static const std::array<std::array<std::array<int, 2>, kLineCells>, kLineAngles> lines = lineOffsets();
   for (int c = 0; c < cols; ++c)

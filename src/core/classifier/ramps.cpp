@@ -30,7 +30,7 @@ void peelRampBorders(GridShape g, const ClassifierParams& params, const ClassMat
   float* values = scratch.ramp_slopes.data();
   float* half_median = values + n;
   auto candidate = [&](int i) { return cls[i] == kFloorId && mask[i] != 0; };
-  const float steep = static_cast<float>(params.ramp_slope_max_rad);
+  const float steep = static_cast<float>(params.ramps.ramp_slope_max_rad);
   std::fill(label, label + n, -1);
   int regions = 0;
   for (int seed = 0; seed < n; ++seed)
@@ -85,7 +85,7 @@ void peelRampBorders(GridShape g, const ClassifierParams& params, const ClassMat
 
 int rampOpeningRadius(const ClassifierParams& params)
 {
-  return std::max(0, static_cast<int>((params.ramp_min_width_m / params.grid.resolution_m - 1.0) / 2.0));
+  return std::max(0, static_cast<int>((params.ramps.ramp_min_width_m / params.grid.resolution_m - 1.0) / 2.0));
 }
 
 void openMask(GridShape g, int radius, std::vector<std::uint8_t>& mask_flags,
@@ -132,7 +132,7 @@ void classifyRamps(GridShape g, const ClassifierParams& params, const Eigen::Mat
   const int n = g.cells();
   std::uint8_t* cls = classes.data();
   const float* slope = slope_rad.data();
-  const float ramp_min = static_cast<float>(params.ramp_slope_min_rad);
+  const float ramp_min = static_cast<float>(params.ramps.ramp_slope_min_rad);
   // Beyond the thesis: a ramp is a surface, not a line. Where an edge lets the mean filter see a little of
   // another surface along a single row or column, the slope jumps along that line only; an opening of the
   // ramp mask drops features narrower than ramp_min_width_m.
@@ -234,7 +234,7 @@ void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::Ma
   const int n = g.cells();
   const std::uint8_t* cls = classes.data();
   const float* slope = slope_rad.data();
-  const float steep = static_cast<float>(params.ramp_slope_max_rad);
+  const float steep = static_cast<float>(params.ramps.ramp_slope_max_rad);
   std::uint8_t* mask = scratch.mask.data();
   bool any_steep = false;
   for (int i = 0; i < n; ++i)
@@ -253,7 +253,7 @@ void markCrossSlopes(GridShape g, const ClassifierParams& params, const Eigen::M
   const int n = g.cells(), rows = g.rows;
   const std::uint8_t* cls = classes.data();
   const float* slope = slope_rad.data();
-  const float limit = static_cast<float>(params.max_cross_slope_rad);
+  const float limit = static_cast<float>(params.ramps.max_cross_slope_rad);
   std::uint8_t* mask = scratch.mask.data();
   // A cross slope is a surface: only across cells count for the opening (unlike a steep ramp's, whose noise bumps
   // hold it together, a cross slope is judged on the surface itself), so fewer of them than the opening's square

@@ -30,7 +30,7 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
   std::uint8_t* cls = classes.data();
   const float* h = filled_m.data();
   float* hazard = hazard_codes.data();
-  const float level_step = static_cast<float>(params.bump_gradient_m);
+  const float level_step = static_cast<float>(params.thesis.bump_gradient_m);
   int* queue = scratch.b.data();
   int* label = scratch.c.data();
   std::fill(regions.reached.begin(), regions.reached.end(), 0);
@@ -42,7 +42,7 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
   for (int c = 0; c < cols; ++c)
   {
     const double y = params.grid.cellCenter(0, c).y();
-    if (std::fabs(y - camera.y()) > params.robot_half_width_m)
+    if (std::fabs(y - camera.y()) > params.regions.robot_half_width_m)
       continue;
     for (int r = rows - 1; r > near_row; --r)
       if (std::isfinite(h[r + c * rows]) && cls[r + c * rows] != kUnknownId)
@@ -54,11 +54,11 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
   int head = 0, tail = 0;
   if (near_row >= 0)
   {
-    const int band = static_cast<int>(std::lround(params.seed_depth_m / params.grid.resolution_m));
+    const int band = static_cast<int>(std::lround(params.regions.seed_depth_m / params.grid.resolution_m));
     for (int c = 0; c < cols; ++c)
     {
       const double y = params.grid.cellCenter(0, c).y();
-      if (std::fabs(y - camera.y()) > params.robot_half_width_m)
+      if (std::fabs(y - camera.y()) > params.regions.robot_half_width_m)
         continue;
       for (int r = std::max(0, near_row - band); r <= near_row; ++r)
       {
@@ -107,7 +107,7 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
         }
       });
   const int radius =
-      std::max(1, static_cast<int>(std::lround(params.island_reference_radius_m / params.grid.resolution_m)));
+      std::max(1, static_cast<int>(std::lround(params.regions.island_reference_radius_m / params.grid.resolution_m)));
 
   // Every other floor-like region: label it and compare it with the reachable floor beside it.
   std::fill(label, label + n, -1);
@@ -170,7 +170,7 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
   // A region level with the floor beside it (floor past a cord, past a shadow) keeps its class; one that is
   // not is a box top, a tread or a pit: not floor the robot can reach. Without reachable floor nearby the
   // robot's own floor (z = 0) is the reference.
-  const double tolerance = params.level_tolerance_m;
+  const double tolerance = params.regions.level_tolerance_m;
   const int min_region_cells = minBumpCells(params);
   for (int i = 0; i < n; ++i)
   {
@@ -185,15 +185,15 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
     const double mean_height = regions.sum[region] / regions.n_cells[region];
     if (std::fabs(mean_height) <= tolerance && std::fabs(dh) > tolerance)
       continue;
-    if (dh < -params.drop_depth_m)
+    if (dh < -params.regions.drop_depth_m)
     {
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kBelowFloor);
     }
     // A region's mean is as uncertain as its few cells are noisy (a one-cell gap in a far mat's rim): it is
     // an obstacle only beyond that noise, a bump short of it (drivable, still an object).
-    else if (dh > params.bump_max_height_m +
-                      params.residual_noise_sigmas * std::sqrt(regions.var[region]) / regions.n_cells[region])
+    else if (dh > params.regions.bump_max_height_m +
+                      params.bumps.residual_noise_sigmas * std::sqrt(regions.var[region]) / regions.n_cells[region])
     {
       cls[i] = kObstacleId;
       hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
@@ -268,9 +268,9 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
     float* lower = heights + measured / 4;
     std::nth_element(heights, lower, upper);
     HazardCode code = HazardCode::kNone;
-    if (*upper > params.bump_max_height_m)
+    if (*upper > params.regions.bump_max_height_m)
       code = HazardCode::kRaisedRegion;
-    else if (*lower < -params.drop_depth_m)
+    else if (*lower < -params.regions.drop_depth_m)
       code = HazardCode::kBelowFloor;
     if (code != HazardCode::kNone)
       for (int k = 0; k < tail; ++k)
@@ -294,7 +294,7 @@ void joinRimsToRaisedRegions(GridShape g, const ClassifierParams& params, const 
   const auto raised = static_cast<float>(HazardCode::kRaisedRegion);
   const auto below = static_cast<float>(HazardCode::kBelowFloor);
   const auto drop_edge = static_cast<float>(HazardCode::kDropEdge);
-  const float tolerance = static_cast<float>(params.level_tolerance_m);
+  const float tolerance = static_cast<float>(params.regions.level_tolerance_m);
   int* rim = scratch.b.data();
   float* rim_code = reinterpret_cast<float*>(scratch.c.data());
   for (int pass = 0; pass < 2; ++pass)

@@ -39,8 +39,8 @@ void markOcclusionShadows(GridShape g, const ClassifierParams& params, const Vie
   // is sparse. Only where that half is a point or more does a sparse cell say anything.
   const double points_per_cell_m3 = resolution * resolution * k.fx * k.fy * camera_height;
   const double max_dense_range = std::cbrt(0.5 * points_per_cell_m3);
-  const double min_step = params.level_tolerance_m;
-  const double max_step = params.bump_max_height_m;  // a taller edge is an obstacle's, which cuts anyway
+  const double min_step = params.regions.level_tolerance_m;
+  const double max_step = params.regions.bump_max_height_m;  // a taller edge is an obstacle's, which cuts anyway
   constexpr std::uint8_t kShadow = kShadowBit, kSparse = kSparseBit;
   bool any_sparse = false;
   {

@@ -19,7 +19,7 @@ void classifyShortRange(GridShape grid, const ClassifierParams& params, const Ei
   hazard_codes.setZero();
   float* hazard = hazard_codes.data();
   std::uint8_t* cls = classes.data();
-  const float obstacle = static_cast<float>(params.obstacle_gradient_m);
+  const float obstacle = static_cast<float>(params.thesis.obstacle_gradient_m);
   const float* threshold = bump_threshold_m.data();
   const std::uint8_t* spread = spread_flags.data();
 
@@ -27,7 +27,7 @@ void classifyShortRange(GridShape grid, const ClassifierParams& params, const Ei
   // gradient adds up (a 12 deg ramp reads 8.5 mm at 2 cm cells): for floor-or-bump, the part of a monotone
   // pair of differences that a drivable ramp (up to ramp_slope_max_rad) explains is taken off. Peaks
   // (cords) and obstacles keep the thesis's full gradient.
-  const float ramp_part = static_cast<float>(params.grid.resolution_m * std::tan(params.ramp_slope_max_rad));
+  const float ramp_part = static_cast<float>(params.grid.resolution_m * std::tan(params.ramps.ramp_slope_max_rad));
   auto axis_term = [ramp_part](float centre, float before, float after)
   {
     const bool has_before = std::isfinite(before), has_after = std::isfinite(after);

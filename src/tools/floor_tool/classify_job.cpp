@@ -110,7 +110,7 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
       job.gravity_reference = calibration.plane.normal;
     // The file's noise model (measured by the calibration, or the Kinect v1 default of a file without one):
     // what sensor_profile measured predicts the cells' noise from.
-    job.params.measured_noise = calibration.noise;
+    job.params.noise.measured_noise = calibration.noise;
   }
   // --params, then --set, then --resolution (the same as --set resolution=M).
   const bool params_ok = with_mapper ? applyToolParams(command, parsed, job.params, job.map_params, &error)
@@ -132,9 +132,9 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
   reportChangedParams(command, changedParams(job.params));
   if (with_mapper)
     reportChangedParams(command, changedParams(job.map_params));
-  if (job.params.sensor_profile == kSensorMeasured)
+  if (job.params.noise.sensor_profile == kSensorMeasured)
   {
-    const DepthNoiseModel& noise = job.params.measured_noise;
+    const DepthNoiseModel& noise = job.params.noise.measured_noise;
     if (noise.measured)
       std::fprintf(stderr, "floor_tool %s: noise model measured by the calibration: sigma_z = %.2f mm + %.3g z^2\n",
                    command, noise.a_m * 1000.0, noise.b_per_m);
