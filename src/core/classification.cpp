@@ -17,11 +17,11 @@
 #include "floor_features/core/classifier/regions.h"
 #include "floor_features/core/classifier/shadows.h"
 #include "floor_features/core/classifier/short_range.h"
+#include "floor_features/core/validation.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace floor_features
@@ -77,88 +77,121 @@ const char* name(int index)
 }
 }  // namespace layers
 
+std::string ThesisParams::validate() const
+{
+  Reasons why;
+  why.positive(bump_gradient_m, "bump_gradient_m");
+  why.positive(obstacle_gradient_m, "obstacle_gradient_m");
+  why.positive(smoothing_window_m, "smoothing_window_m");
+  if (!(bump_gradient_m < obstacle_gradient_m))
+    why.add() << "bump_gradient_m (" << bump_gradient_m << ") must be below obstacle_gradient_m ("
+              << obstacle_gradient_m << ")";
+  why.check(min_bump_cells >= 0 && std::isfinite(min_bump_area_m2) && min_bump_area_m2 >= 0.0,
+            "min_bump_cells and min_bump_area_m2 must not be negative");
+  why.check(fill_max_iterations >= 0, "fill_max_iterations must not be negative");
+  return why.str();
+}
+
+std::string HeightMapParams::validate() const
+{
+  Reasons why;
+  why.positive(max_range_m, "max_range_m");
+  why.positive(max_height_m, "max_height_m");
+  why.check(std::isfinite(min_range_m) && min_range_m >= 0.0 && min_range_m < max_range_m,
+            "need 0 <= min_range_m < max_range_m");
+  return why.str();
+}
+
+std::string NoiseParams::validate() const
+{
+  Reasons why;
+  why.check(std::isfinite(depth_noise_patch_px) && depth_noise_patch_px >= 1.0,
+            "depth_noise_patch_px must be at least 1");
+  why.notNegative(texture_hole_max_m, "texture_hole_max_m");
+  if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
+    why.add() << "sensor_profile must be 0 .. " << kSensorProfileCount - 1
+              << " (kinect_v1, realsense_d4xx, tof, measured, custom)";
+  const DepthNoiseModel& m = measured_noise;
+  if (sensor_profile == kSensorMeasured && m.measured)
+    why.check(std::isfinite(m.a_m) && m.a_m >= 0.0 && std::isfinite(m.b_per_m) && m.b_per_m >= 0.0 &&
+                  std::isfinite(m.quantisation_per_m) && m.quantisation_per_m >= 0.0 && m.a_m + m.b_per_m > 0.0,
+              "the measured noise model must have finite a, b, q >= 0 and a + b > 0");
+  return why.str();
+}
+
+std::string BumpTestParams::validate() const
+{
+  Reasons why;
+  why.positive(bump_min_height_m, "bump_min_height_m");
+  why.notNegative(bump_margin_m, "bump_margin_m");
+  why.check(std::isfinite(spread_noise_sigmas) && spread_noise_sigmas >= 0.0 && spread_min_points >= 2,
+            "spread_noise_sigmas must not be negative, spread_min_points at least 2");
+  why.positive(pixel_bump_min_height_m, "pixel_bump_min_height_m");
+  why.check(
+      std::isfinite(pixel_bump_sigmas) && pixel_bump_sigmas >= 0.0 && std::isfinite(pixel_bump_false_rate) &&
+          pixel_bump_false_rate > 0.0 && pixel_bump_false_rate < 1.0 && std::isfinite(pixel_bump_min_fraction) &&
+          pixel_bump_min_fraction >= 0.0 && pixel_bump_min_fraction <= 1.0,
+      "pixel_bump_sigmas must not be negative, pixel_bump_false_rate in (0, 1), pixel_bump_min_fraction in [0, 1]");
+  why.check(block_step_max_half_cells >= 0 && block_step_max_half_cells <= 8,
+            "block_step_max_half_cells must be 0 .. 8");
+  return why.str();
+}
+
+std::string RampParams::validate() const
+{
+  Reasons why;
+  why.positive(ramp_slope_min_rad, "ramp_slope_min_rad");
+  why.positive(ramp_slope_max_rad, "ramp_slope_max_rad");
+  why.notNegative(ramp_min_width_m, "ramp_min_width_m");
+  why.check(ramp_slope_min_rad < ramp_slope_max_rad && ramp_slope_max_rad < 1.5,
+            "need ramp_slope_min_rad < ramp_slope_max_rad < 1.5 rad");
+  if (!(std::isfinite(max_cross_slope_rad) && max_cross_slope_rad > 0.0 && max_cross_slope_rad < 1.5))
+    why.add() << "max_cross_slope_rad must be in (0, 1.5) rad (" << max_cross_slope_rad << ")";
+  return why.str();
+}
+
+std::string RegionParams::validate() const
+{
+  Reasons why;
+  why.positive(level_tolerance_m, "level_tolerance_m");
+  why.positive(bump_max_height_m, "bump_max_height_m");
+  why.positive(island_reference_radius_m, "island_reference_radius_m");
+  why.positive(robot_half_width_m, "robot_half_width_m");
+  why.positive(seed_depth_m, "seed_depth_m");
+  why.positive(drop_depth_m, "drop_depth_m");
+  return why.str();
+}
+
+std::string DropParams::validate() const
+{
+  Reasons why;
+  why.positive(drop_min_sampling, "drop_min_sampling");
+  why.positive(drop_probe_m, "drop_probe_m");
+  why.notNegative(drop_edge_margin_m, "drop_edge_margin_m");
+  why.notNegative(occlusion_margin_m, "occlusion_margin_m");
+  return why.str();
+}
+
 std::string ClassifierParams::validate() const
 {
-  std::ostringstream why;
-  const std::string grid_why = grid.validate();
-  if (!grid_why.empty())
-    why << grid_why << "; ";
-  auto positive = [&why](double value, const char* name)
-  {
-    if (!(std::isfinite(value) && value > 0.0))
-      why << name << " must be positive (" << value << "); ";
-  };
-  positive(thesis.bump_gradient_m, "bump_gradient_m");
-  positive(thesis.obstacle_gradient_m, "obstacle_gradient_m");
-  positive(thesis.smoothing_window_m, "smoothing_window_m");
-  positive(ramps.ramp_slope_min_rad, "ramp_slope_min_rad");
-  positive(ramps.ramp_slope_max_rad, "ramp_slope_max_rad");
-  positive(height_map.max_range_m, "max_range_m");
-  positive(regions.drop_depth_m, "drop_depth_m");
-  positive(height_map.max_height_m, "max_height_m");
-  positive(regions.level_tolerance_m, "level_tolerance_m");
-  positive(regions.bump_max_height_m, "bump_max_height_m");
-  positive(bumps.bump_min_height_m, "bump_min_height_m");
-  if (!(std::isfinite(bumps.bump_margin_m) && bumps.bump_margin_m >= 0.0))
-    why << "bump_margin_m must not be negative; ";
-  positive(regions.island_reference_radius_m, "island_reference_radius_m");
-  positive(regions.robot_half_width_m, "robot_half_width_m");
-  positive(regions.seed_depth_m, "seed_depth_m");
-  if (!(std::isfinite(ramps.ramp_min_width_m) && ramps.ramp_min_width_m >= 0.0))
-    why << "ramp_min_width_m must not be negative; ";
-  positive(drops.drop_min_sampling, "drop_min_sampling");
-  positive(drops.drop_probe_m, "drop_probe_m");
-  if (!(std::isfinite(drops.drop_edge_margin_m) && drops.drop_edge_margin_m >= 0.0))
-    why << "drop_edge_margin_m must not be negative; ";
-  if (!(thesis.bump_gradient_m < thesis.obstacle_gradient_m))
-    why << "bump_gradient_m (" << thesis.bump_gradient_m << ") must be below obstacle_gradient_m ("
-        << thesis.obstacle_gradient_m << "); ";
-  if (!(ramps.ramp_slope_min_rad < ramps.ramp_slope_max_rad && ramps.ramp_slope_max_rad < 1.5))
-    why << "need ramp_slope_min_rad < ramp_slope_max_rad < 1.5 rad; ";
-  if (!(std::isfinite(ramps.max_cross_slope_rad) && ramps.max_cross_slope_rad > 0.0 && ramps.max_cross_slope_rad < 1.5))
-    why << "max_cross_slope_rad must be in (0, 1.5) rad (" << ramps.max_cross_slope_rad << "); ";
-  if (!(std::isfinite(height_map.min_range_m) && height_map.min_range_m >= 0.0 &&
-        height_map.min_range_m < height_map.max_range_m))
-    why << "need 0 <= min_range_m < max_range_m; ";
-  if (why.tellp() == 0 && !(thesis.smoothing_window_m >= 3.0 * grid.resolution_m))
-    why << "smoothing_window_m must span at least 3 cells; ";
-  if (thesis.min_bump_cells < 0 || !(std::isfinite(thesis.min_bump_area_m2) && thesis.min_bump_area_m2 >= 0.0))
-    why << "min_bump_cells and min_bump_area_m2 must not be negative; ";
-  if (thesis.fill_max_iterations < 0)
-    why << "fill_max_iterations must not be negative; ";
-  if (!(std::isfinite(noise.depth_noise_per_m) && noise.depth_noise_per_m >= 0.0) ||
-      !(std::isfinite(noise.depth_noise_a_m) && noise.depth_noise_a_m >= 0.0) ||
-      !(std::isfinite(noise.depth_step_per_m) && noise.depth_step_per_m >= 0.0) ||
-      !(std::isfinite(bumps.bump_noise_sigmas) && bumps.bump_noise_sigmas >= 0.0) ||
-      !(std::isfinite(noise.unjudgeable_sigmas) && noise.unjudgeable_sigmas >= 0.0))
-    why << "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative; ";
-  if (!(std::isfinite(noise.depth_noise_patch_px) && noise.depth_noise_patch_px >= 1.0))
-    why << "depth_noise_patch_px must be at least 1; ";
-  if (!(std::isfinite(noise.texture_hole_max_m) && noise.texture_hole_max_m >= 0.0))
-    why << "texture_hole_max_m must not be negative; ";
-  if (noise.sensor_profile < 0 || noise.sensor_profile >= kSensorProfileCount)
-    why << "sensor_profile must be 0 .. " << kSensorProfileCount - 1 << " (kinect_v1, realsense_d4xx, tof, measured, "
-        << "custom); ";
-  if (noise.sensor_profile == kSensorMeasured && noise.measured_noise.measured &&
-      !(std::isfinite(noise.measured_noise.a_m) && noise.measured_noise.a_m >= 0.0 &&
-        std::isfinite(noise.measured_noise.b_per_m) && noise.measured_noise.b_per_m >= 0.0 &&
-        std::isfinite(noise.measured_noise.quantisation_per_m) && noise.measured_noise.quantisation_per_m >= 0.0 &&
-        noise.measured_noise.a_m + noise.measured_noise.b_per_m > 0.0))
-    why << "the measured noise model must have finite a, b, q >= 0 and a + b > 0; ";
-  if (!(std::isfinite(bumps.spread_noise_sigmas) && bumps.spread_noise_sigmas >= 0.0) || bumps.spread_min_points < 2)
-    why << "spread_noise_sigmas must not be negative, spread_min_points at least 2; ";
-  positive(bumps.pixel_bump_min_height_m, "pixel_bump_min_height_m");
-  if (!(std::isfinite(bumps.pixel_bump_sigmas) && bumps.pixel_bump_sigmas >= 0.0) ||
-      !(std::isfinite(bumps.pixel_bump_false_rate) && bumps.pixel_bump_false_rate > 0.0 &&
-        bumps.pixel_bump_false_rate < 1.0) ||
-      !(std::isfinite(bumps.pixel_bump_min_fraction) && bumps.pixel_bump_min_fraction >= 0.0 &&
-        bumps.pixel_bump_min_fraction <= 1.0))
-    why << "pixel_bump_sigmas must not be negative, pixel_bump_false_rate in (0, 1), pixel_bump_min_fraction in "
-           "[0, 1]; ";
-  if (!(std::isfinite(drops.occlusion_margin_m) && drops.occlusion_margin_m >= 0.0))
-    why << "occlusion_margin_m must not be negative; ";
-  if (bumps.block_step_max_half_cells < 0 || bumps.block_step_max_half_cells > 8)
-    why << "block_step_max_half_cells must be 0 .. 8; ";
+  Reasons why;
+  const std::string grid_why = grid.validate(), thesis_why = thesis.validate();
+  why.include(grid_why);
+  why.include(thesis_why);
+  why.include(height_map.validate());
+  why.include(noise.validate());
+  why.include(bumps.validate());
+  why.include(ramps.validate());
+  why.include(regions.validate());
+  why.include(drops.validate());
+  // Across the groups.
+  if (grid_why.empty() && thesis_why.empty())
+    why.check(thesis.smoothing_window_m >= 3.0 * grid.resolution_m, "smoothing_window_m must span at least 3 cells");
+  auto non_negative = [](double value) { return std::isfinite(value) && value >= 0.0; };
+  why.check(non_negative(noise.depth_noise_per_m) && non_negative(noise.depth_noise_a_m) &&
+                non_negative(noise.depth_step_per_m) && non_negative(bumps.bump_noise_sigmas) &&
+                non_negative(noise.unjudgeable_sigmas),
+            "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative");
   return why.str();
 }
 

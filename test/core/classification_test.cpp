@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
 
 namespace floor_features
 {
@@ -316,6 +317,28 @@ TEST(LongRangeSlope, PlaneSlopeAndDirection)
   EXPECT_NEAR(slope(2, 2), std::atan(0.5), 1e-5);
   EXPECT_NEAR(uphill(2, 2), 0.0, 1e-6);
   EXPECT_NEAR(slope(0, 2), std::atan(0.5), 1e-5);  // first row falls back to the next one
+}
+
+TEST(ClassifierParams, EachGroupGivesItsReasonsAndTheWholeJoinsThem)
+{
+  ClassifierParams p;
+  EXPECT_EQ(p.validate(), "");
+  p.thesis.bump_gradient_m = 0.05;
+  p.drops.drop_probe_m = -1.0;
+  EXPECT_EQ(p.thesis.validate(), "bump_gradient_m (0.05) must be below obstacle_gradient_m (0.035)");
+  EXPECT_EQ(p.drops.validate(), "drop_probe_m must be positive (-1)");
+  EXPECT_EQ(p.ramps.validate(), "");
+  EXPECT_EQ(p.validate(), p.thesis.validate() + "; " + p.drops.validate());
+  EXPECT_THROW(FloorClassifier { p }, std::invalid_argument);
+  // Across the groups: the floor-only mean's window against the grid's cells.
+  ClassifierParams coarse;
+  coarse.grid.resolution_m = 0.25;
+  EXPECT_EQ(coarse.validate(), "smoothing_window_m must span at least 3 cells");
+  coarse.bumps.bump_noise_sigmas = -1.0;
+  EXPECT_EQ(coarse.bumps.validate(), "");
+  EXPECT_EQ(coarse.validate(),
+            "smoothing_window_m must span at least 3 cells; depth_noise_a_m, depth_noise_per_m, "
+            "bump_noise_sigmas and unjudgeable_sigmas must not be negative");
 }
 
 TEST(Classifier, LevelFloorIsFloorAndUnknownStaysUnknown)

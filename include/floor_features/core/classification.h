@@ -73,6 +73,9 @@ struct ThesisParams
   /// The same floor-noise suppression as an area, so it means the same at every resolution [m^2]:
   /// bump blobs smaller than max(min_bump_cells cells, this) that touch no obstacle become floor.
   double min_bump_area_m2 = 0.0012;
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
 };
 
 /// Stage 1, the height map (height_map.h); the drop edges read the range limits too.
@@ -81,6 +84,9 @@ struct HeightMapParams
   double min_range_m = 0.0;   ///< points nearer the camera are ignored [m]
   double max_range_m = 4.5;   ///< points farther are ignored [m]
   double max_height_m = 2.0;  ///< points higher above the floor are ignored (ceiling, door frames) [m]
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
 };
 
 /// The sensor's noise model (resolvePixelNoise): the cell noise, raised pixels and drop edges; the confidence.
@@ -115,6 +121,9 @@ struct NoiseParams
   /// (a real edge, far above the noise) or one of a hazard test of its own (drop, hole, steep ramp, raised region). 0
   /// disables the test.
   double unjudgeable_sigmas = 6.0;
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
 };
 
 /// The bump tests (bump_tests.h, pixel_bumps.h) and the cell noise's (cell_noise.h); drop edges and regions read two.
@@ -153,6 +162,9 @@ struct BumpTestParams
   double pixel_bump_min_fraction = 0.10;
   /// Floor cells this close to a bump become bump: the object may cover part of them [m] (rounded to cells).
   double bump_margin_m = 0.01;
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
 };
 
 /// Ramps, steep ramps and cross slopes (ramps.h); the slope limits also short range, bump tests and drop edges.
@@ -169,6 +181,9 @@ struct RampParams
   /// stays far under it (ADA: cross slope of ramps and accessible routes 1:48 = 1.2 deg, 1:20 = 2.9 deg on trails).
   /// Against gravity (gravity.h) it is the true cross slope; without, relative to the floor under the robot.
   double max_cross_slope_rad = 0.0873;
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
 };
 
 /// The reachable floor and its regions (regions.h); the height limits also bump tests, shadows and drop edges.
@@ -186,6 +201,9 @@ struct RegionParams
   double robot_half_width_m = 0.35;  ///< seeds of the reachable floor: |y| below this ... [m]
   double seed_depth_m = 0.30;        ///< ... and within this beyond the nearest visible floor [m]
   double drop_depth_m = 0.05;        ///< points this far below the floor mark a drop or hole [m]
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
 };
 
 /// The drop edges and the view's border (drop_edges.h).
@@ -206,6 +224,9 @@ struct DropParams
       0.7;  ///< nearer than this the sensor may return nothing (Kinect v1: 0.5-0.8 m): no drop inferred
   double image_margin_px =
       8.0;  ///< and a drop is inferred this far inside the covered area only (Kinect v1: 8 px ragged border)
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
 };
 
 /// Every threshold is a physical quantity (DESIGN.md, Classification). Defaults are justified in the README.
