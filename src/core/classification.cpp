@@ -264,7 +264,7 @@ void FloorClassifier::allocate()
   Stages& s = *stages_;
   s.shape = classifier::GridShape { params_.grid.rows(), params_.grid.cols() };
   const int rows = s.shape.rows, cols = s.shape.cols, n = s.shape.cells();
-  s.half_window_cells = classifier::smoothingHalfWindowCells(params_);
+  s.half_window_cells = classifier::smoothingHalfWindowCells(params_.grid, params_.thesis);
   grid_.geometry = params_.grid;
   grid_.layer_names.clear();
   for (int i = 0; i < layers::kCount; ++i)
@@ -275,7 +275,7 @@ void FloorClassifier::allocate()
   grid_.class_counts[0] = n;
   grid_.times = StageTimes();
   s.height_map.allocate(s.shape);
-  s.noise.allocate(s.shape, params_);
+  s.noise.allocate(s.shape, params_.thesis);
   s.scratch.allocate(s.shape);
   s.shadow_flags.assign(static_cast<std::size_t>(n), 0);
   s.regions.allocate(s.shape);
@@ -298,8 +298,8 @@ const ClassifiedGrid& FloorClassifier::classify(const DepthImageView& depth, con
   StageClock clock;
   auto& L = grid_.layers;
   // 1. Height map.
-  const bool seen = stages_->height_map.fromDepth(params_, depth, intrinsics, base_from_camera, L[layers::kElevation],
-                                                  L[layers::kPointCount], view_);
+  const bool seen = stages_->height_map.fromDepth(params_.grid, params_.height_map, depth, intrinsics, base_from_camera,
+                                                  L[layers::kElevation], L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
   classifier::FramePixels pixels = framePixels(stages_->height_map, base_from_camera, intrinsics.fx);
   pixels.depth = &depth;
@@ -318,8 +318,8 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
   StageClock clock;
   auto& L = grid_.layers;
   // 1. Height map.
-  const bool seen = stages_->height_map.fromCloud(params_, cloud, base_from_camera, L[layers::kElevation],
-                                                  L[layers::kPointCount], view_);
+  const bool seen = stages_->height_map.fromCloud(params_.grid, params_.height_map, cloud, base_from_camera,
+                                                  L[layers::kElevation], L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
   classifier::FramePixels pixels = framePixels(stages_->height_map, base_from_camera, view_.intrinsics.fx);
   pixels.cloud = &cloud;
@@ -393,8 +393,8 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   // tiny bump blobs are noise.
   classification::shortRangeGradient(filled, gradient);
   predictCellNoise(g, p, view, s.height_map.sums(), filled, noise, spread);
-  classifyShortRange(g, p, filled, gradient, noise.bump_threshold_m, spread, classes, hazard);
-  suppressSmallBumps(g, p, classes, s.scratch);
+  classifyShortRange(g, p.grid, p.thesis, p.ramps, filled, gradient, noise.bump_threshold_m, spread, classes, hazard);
+  suppressSmallBumps(g, p.grid, p.thesis, classes, s.scratch);
   t.gradient_ms = clock.lap();
   // 4. Floor-only mean.
   classification::floorOnlyMean(filled, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps, smooth,
@@ -426,7 +426,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
                                 s.cross_slope_rad, s.uphill_rad, s.chosen_smooth_m);
   else
     classification::longRangeSlope(smooth, p.grid.resolution_m, slope, nullptr);
-  classifyRamps(g, p, slope, classes, s.scratch);
+  classifyRamps(g, p.grid, p.ramps, slope, classes, s.scratch);
   if (level)  // the chosen mean above the level plane, beside the heights there: for the block steps below
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)
@@ -434,10 +434,11 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   t.classify_ms = clock.lap();
 
   // Beyond the thesis. Ramps too steep are obstacles.
-  markSteepRamps(g, p, slope, classes, hazard, s.scratch);
+  markSteepRamps(g, p.grid, p.thesis, p.ramps, slope, classes, hazard, s.scratch);
   t.steep_ramps_ms = clock.lap();
   // Floor and ramps sloping across the heading more than a chair can stand.
-  markCrossSlopes(g, p, smooth, slope, level ? &s.cross_slope_rad : nullptr, classes, hazard, s.scratch);
+  markCrossSlopes(g, p.grid, p.thesis, p.ramps, smooth, slope, level ? &s.cross_slope_rad : nullptr, classes, hazard,
+                  s.scratch);
   t.cross_slopes_ms = clock.lap();
   // Bumps and holes the gradient cannot see: residuals from the floor-only mean, steps between blocks.
   const Eigen::MatrixXf& floor_mean = level ? s.chosen_smooth_m : smooth;
@@ -447,34 +448,35 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   if (pixels && view)
   {
     countRaisedPixels(g, p, *pixels, elevation, floor_mean, slope, points, classes, s.pixel_bumps);
-    markRaisedPixelCells(g, p, s.pixel_bumps, classes);
+    markRaisedPixelCells(g, p.bumps, s.pixel_bumps, classes);
   }
   t.pixel_bumps_ms = pixel_clock.lap();
   // Its blocks on either side of a floor cell may differ by level floor's slope only: against gravity floor is level
   // in the level frame, not in the grid (a robot on a ramp), so there the heights above the level plane.
   markBlockSteps(g, p, level ? s.level_heights_m : filled, level ? s.level_smooth_m : smooth, noise, classes,
                  s.scratch);
-  suppressSmallBumps(g, p, classes, s.scratch);  // the residual test's single cells are the same noise
+  suppressSmallBumps(g, p.grid, p.thesis, classes, s.scratch);  // the residual test's single cells are the same noise
   t.bump_tests_ms = clock.lap();
   // Floor that ends where the rays should have seen it: drop edges.
   if (view)
     markDropEdges(g, p, *view, filled, points, sigma, s.height_map.highestM(), classes, hazard, s.scratch);
   t.drop_edges_ms = clock.lap();
   // The shadows of low objects' far edges.
-  markOcclusionShadows(g, p, view, filled, points, sigma, s.shadow_flags, s.scratch);
+  markOcclusionShadows(g, p.grid, p.regions, view, filled, points, sigma, s.shadow_flags, s.scratch);
   t.shadows_ms = clock.lap();
   // The reachable floor; regions cut off from it judged by their height; rims join their regions.
   judgeRegions(g, p, view, filled, sigma, s.shadow_flags, classes, hazard, s.regions, s.scratch);
-  joinRimsToRaisedRegions(g, p, filled, classes, hazard, s.scratch);
+  joinRimsToRaisedRegions(g, p.regions, filled, classes, hazard, s.scratch);
   enclosedBumpsToObstacles(g, classes, hazard, s.scratch);
   t.regions_ms = clock.lap();
   // Margins: around bumps, and obstacles going on beyond the view's border.
-  dilateBumps(g, p, classes, s.scratch);
+  dilateBumps(g, p.grid, p.bumps, classes, s.scratch);
   if (view)
-    guardViewBorder(g, p, *view, classes, hazard, s.scratch);
+    guardViewBorder(g, p.grid, p.drops, *view, classes, hazard, s.scratch);
   t.margins_ms = clock.lap();
   // Confidence: cells too noisy to judge are unknown.
-  markUnjudgeable(g, p, filled, gradient, sigma, classes, hazard, L[layers::kUnknownReason], L[layers::kHeightSigma]);
+  markUnjudgeable(g, p.thesis, p.noise, filled, gradient, sigma, classes, hazard, L[layers::kUnknownReason],
+                  L[layers::kHeightSigma]);
   t.confidence_ms = clock.lap();
   // Outputs.
   writeClassLayers(g, classes, slope, smooth, level ? &s.uphill_rad : nullptr, L[layers::kRampSlope],

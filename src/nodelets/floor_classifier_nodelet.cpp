@@ -472,7 +472,7 @@ private:
       status.summary(DiagnosticStatus::OK, "classifying");
     {
       const std::shared_ptr<const ClassifierParams> params = std::atomic_load(&params_);
-      const PixelNoise noise = resolvePixelNoise(*params, last_fx_px_);
+      const PixelNoise noise = resolvePixelNoise(params->noise, last_fx_px_);
       std::ostringstream model;
       model << sensorProfileName(params->noise.sensor_profile) << ": sigma_z = " << noise.a_m * 1000.0 << " mm + "
             << noise.b_per_m << " z^2, patch " << noise.patch_px << " px"

@@ -80,14 +80,15 @@ TEST(ClassifierFrame, NoiseSizesFollowTheParameters)
   ClassifierParams params;
   params.thesis.min_bump_cells = 3;
   params.thesis.min_bump_area_m2 = 0.0012;  // 3 cells of 2 cm, 12 of 1 cm
-  EXPECT_EQ(minBumpCells(params), 3);
+  EXPECT_EQ(minBumpCells(params.grid, params.thesis), 3);
   params.grid.resolution_m = 0.01;
-  EXPECT_EQ(minBumpCells(params), 12);
+  EXPECT_EQ(minBumpCells(params.grid, params.thesis), 12);
   params.thesis.smoothing_window_m = 0.60;
-  EXPECT_EQ(smoothingHalfWindowCells(params), 30);
-  EXPECT_NEAR(smoothingWindowM(params), 0.61, 1e-12);  // 61 cells of 1 cm: odd, the cell at its centre
+  EXPECT_EQ(smoothingHalfWindowCells(params.grid, params.thesis), 30);
+  EXPECT_NEAR(smoothingWindowM(params.grid, params.thesis), 0.61,
+              1e-12);  // 61 cells of 1 cm: odd, the cell at its centre
   params.ramps.ramp_slope_max_rad = std::atan(0.1);
-  EXPECT_NEAR(smoothingKinkM(params), 0.1 * 0.61 / 8.0, 1e-12);
+  EXPECT_NEAR(smoothingKinkM(params.grid, params.thesis, params.ramps), 0.1 * 0.61 / 8.0, 1e-12);
 }
 
 TEST(ClassifierHeightMap, MeanHeightPointCountAndHighestCell)
@@ -119,7 +120,8 @@ TEST(ClassifierHeightMap, MeanHeightPointCountAndHighestCell)
   base_from_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;
   base_from_camera.translation() = Eigen::Vector3d(params.grid.center_m.x(), 0.0, 1.0);
   ViewModel view;
-  ASSERT_TRUE(map.fromDepth(params, depth.view(), k, base_from_camera, elevation, points, view));
+  ASSERT_TRUE(
+      map.fromDepth(params.grid, params.height_map, depth.view(), k, base_from_camera, elevation, points, view));
   EXPECT_EQ(view.valid_col_begin, 0);
   EXPECT_EQ(view.valid_col_end, depth.width);
   for (int i = 0; i < g.cells(); ++i)
@@ -135,7 +137,7 @@ TEST(ClassifierCellNoise, WithoutAViewEveryCellKeepsTheBumpGradient)
   const GridShape g = shapeOf(params);
   std::vector<CellSums> sums(static_cast<std::size_t>(g.cells()));
   CellNoise noise;
-  noise.allocate(g, params);
+  noise.allocate(g, params.thesis);
   std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 1);
   predictCellNoise(g, params, nullptr, sums, Eigen::MatrixXf::Zero(g.rows, g.cols), noise, spread);
   EXPECT_TRUE((noise.bump_threshold_m.array() == static_cast<float>(params.thesis.bump_gradient_m)).all());
@@ -158,7 +160,7 @@ TEST(ClassifierShortRange, StepIsObstacleSmallStepBumpLevelFloorAndNoDataUnknown
   const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
   ClassMatrix classes(g.rows, g.cols);
   Eigen::MatrixXf hazard = Eigen::MatrixXf::Constant(g.rows, g.cols, 7.0f);
-  classifyShortRange(g, params, h, gradient, threshold, spread, classes, hazard);
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread, classes, hazard);
   EXPECT_EQ(classes(6, 7), kObstacleId);
   EXPECT_EQ(classes(6, 8), kObstacleId);
   EXPECT_EQ(classes(4, 2), kBumpId);
@@ -177,7 +179,7 @@ TEST(ClassifierRamps, WideSlopeIsRampAThinLineIsNot)
   slope.block(0, 15, 30, 15).setConstant(0.08f);  // 4.6 deg over half the grid
   slope.block(0, 5, 30, 1).setConstant(0.08f);    // one column: an artefact of the mean filter
   ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
-  classifyRamps(g, params, slope, classes, scratch);
+  classifyRamps(g, params.grid, params.ramps, slope, classes, scratch);
   EXPECT_EQ(classes(15, 25), kRampId);
   EXPECT_EQ(classes(15, 5), kFloorId);
   EXPECT_EQ(classes(15, 2), kFloorId);
@@ -185,10 +187,10 @@ TEST(ClassifierRamps, WideSlopeIsRampAThinLineIsNot)
   // Too steep over the whole ramp: obstacle, kSteepRamp.
   slope.block(0, 15, 30, 15).setConstant(0.30f);
   Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
-  markSteepRamps(g, params, slope, classes, hazard, scratch);
+  markSteepRamps(g, params.grid, params.thesis, params.ramps, slope, classes, hazard, scratch);
   EXPECT_EQ(classes(15, 25), kObstacleId);
   EXPECT_EQ(hazard(15, 25), static_cast<float>(HazardCode::kSteepRamp));
-  EXPECT_EQ(rampOpeningRadius(params), 2);  // 10 cm of 2 cm cells
+  EXPECT_EQ(rampOpeningRadius(params.grid, params.ramps), 2);  // 10 cm of 2 cm cells
 }
 
 // Cross slopes: a plane rising across x (toward +y, i.e. toward lower column indices) beyond max_cross_slope is an
@@ -220,8 +222,9 @@ TEST(ClassifierRamps, CrossSlopeBeyondTheLimitIsAnObstacle)
       classification::longRangeSlope(smooth, params.grid.resolution_m, slope, nullptr);
     classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
     hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
-    classifyRamps(g, params, slope, classes, scratch);
-    markCrossSlopes(g, params, smooth, slope, level ? &cross : nullptr, classes, hazard, scratch);
+    classifyRamps(g, params.grid, params.ramps, slope, classes, scratch);
+    markCrossSlopes(g, params.grid, params.thesis, params.ramps, smooth, slope, level ? &cross : nullptr, classes,
+                    hazard, scratch);
   };
   ClassMatrix classes;
   Eigen::MatrixXf hazard;
@@ -275,12 +278,12 @@ TEST(ClassifierBumpTests, SmallBlobsAreNoiseAndMarginsGrow)
   scratch.allocate(g);
   ClassMatrix classes = floorWith(g, 2, 2, 1, kBumpId);  // one cell: noise
   classes.block(6, 6, 3, 3).setConstant(kBumpId);        // nine cells: an object
-  suppressSmallBumps(g, params, classes, scratch);
+  suppressSmallBumps(g, params.grid, params.thesis, classes, scratch);
   EXPECT_EQ(classes(2, 2), kFloorId);
   EXPECT_EQ(countOf(classes, kBumpId), 9);
 
   params.bumps.bump_margin_m = 0.02;  // one cell
-  dilateBumps(g, params, classes, scratch);
+  dilateBumps(g, params.grid, params.bumps, classes, scratch);
   EXPECT_EQ(countOf(classes, kBumpId), 9 + 4 * 3);  // the 4-neighbours of the 3 x 3 square
   EXPECT_EQ(classes(5, 7), kBumpId);
   EXPECT_EQ(classes(5, 5), kFloorId);
@@ -307,7 +310,7 @@ TEST(ClassifierBumpTests, ResidualsAboveTheMeanAreBumpsOrObstacles)
 
   // Without noise no threshold was raised, so the block-step test has nothing to look at.
   CellNoise noise;
-  noise.allocate(g, params);
+  noise.allocate(g, params.thesis);
   Scratch scratch;
   scratch.allocate(g);
   const ClassMatrix before = classes;
@@ -373,7 +376,7 @@ ClassMatrix markPixelBumps(GridShape g, const ClassifierParams& params, const Pi
   counts.allocate(g);
   countRaisedPixels(g, params, frame.pixels(), frame.cellMeans(g), frame.floor_m, frame.slope_rad, frame.point_count,
                     classes, counts);
-  markRaisedPixelCells(g, params, counts, classes);
+  markRaisedPixelCells(g, params.bumps, counts, classes);
   return classes;
 }
 
@@ -465,7 +468,7 @@ TEST(ClassifierRegions, ABoxTopCutOffFromTheRobotIsAnObstacleItsRimJoinsIt)
   EXPECT_EQ(hazard(8, 14), static_cast<float>(HazardCode::kRaisedRegion));
   EXPECT_EQ(classes(25, 14), kFloorId);  // the robot's floor
   EXPECT_TRUE(regions.reached[25 + 14 * g.rows]);
-  joinRimsToRaisedRegions(g, params, h, classes, hazard, scratch);
+  joinRimsToRaisedRegions(g, params.regions, h, classes, hazard, scratch);
   EXPECT_EQ(classes(4, 12), kObstacleId);
 }
 
@@ -492,7 +495,7 @@ TEST(ClassifierShadows, WithoutAViewNoCellIsInShadow)
   scratch.allocate(g);
   std::vector<std::uint8_t> shadow(static_cast<std::size_t>(g.cells()), kShadowBit | kSparseBit);
   const Eigen::MatrixXf zero = Eigen::MatrixXf::Zero(g.rows, g.cols);
-  markOcclusionShadows(g, params, nullptr, zero, zero, zero, shadow, scratch);
+  markOcclusionShadows(g, params.grid, params.regions, nullptr, zero, zero, zero, shadow, scratch);
   for (std::uint8_t s : shadow)
     EXPECT_EQ(s, 0);
 }
@@ -518,7 +521,7 @@ TEST(ClassifierDropEdges, ACameraBelowTheFloorInfersNothing)
   markDropEdges(g, params, view, h, Eigen::MatrixXf::Ones(g.rows, g.cols), Eigen::MatrixXf::Zero(g.rows, g.cols), 0.0,
                 classes, hazard, scratch);
   EXPECT_TRUE(classes == before);
-  guardViewBorder(g, params, view, classes, hazard, scratch);  // no obstacle: nothing to grow
+  guardViewBorder(g, params.grid, params.drops, view, classes, hazard, scratch);  // no obstacle: nothing to grow
   EXPECT_TRUE(classes == before);
 }
 
@@ -538,7 +541,7 @@ TEST(ClassifierConfidence, TooNoisyCellsAreUnknownARealEdgeStays)
   classes(3, 3) = kUnknownId;
   Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
   Eigen::MatrixXf reason(g.rows, g.cols), height_sigma(g.rows, g.cols);
-  markUnjudgeable(g, params, h, gradient, sigma, classes, hazard, reason, height_sigma);
+  markUnjudgeable(g, params.thesis, params.noise, h, gradient, sigma, classes, hazard, reason, height_sigma);
   EXPECT_EQ(classes(1, 3), kUnknownId);
   EXPECT_EQ(reason(1, 3), static_cast<float>(UnknownReason::kUnjudgeable));
   EXPECT_EQ(classes(0, 3), kObstacleId);  // 0.5 m: far above the noise

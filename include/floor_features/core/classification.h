@@ -247,7 +247,7 @@ struct ClassifierParams
 
 /// The pixel noise model of params.sensor_profile for a depth image of focal length fx_px (the D4xx's b depends
 /// on it: b = sigma_d / (f B)).
-PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px);
+PixelNoise resolvePixelNoise(const NoiseParams& params, double fx_px);
 
 /// Layer names (grid_map style) and their indices in ClassifiedGrid::layers.
 namespace layers

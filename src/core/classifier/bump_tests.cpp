@@ -8,10 +8,11 @@ namespace floor_features
 {
 namespace classifier
 {
-void suppressSmallBumps(GridShape g, const ClassifierParams& params, ClassMatrix& classes, Scratch& scratch)
+void suppressSmallBumps(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, ClassMatrix& classes,
+                        Scratch& scratch)
 {
   const int rows = g.rows, cols = g.cols;
-  const int min_cells = minBumpCells(params);
+  const int min_cells = minBumpCells(grid, thesis);
   if (min_cells <= 1)
     return;
   const int n = rows * cols;
@@ -71,7 +72,7 @@ void markResiduals(GridShape g, const ClassifierParams& params, const Eigen::Mat
   // The mean filter rounds the kink at a ramp's foot and top (smoothingKinkM); on sloped ground that much
   // residual is the filter, not an object.
   const float sloped = static_cast<float>(0.5 * params.ramps.ramp_slope_min_rad);
-  const float kink = std::max(bump_min, static_cast<float>(smoothingKinkM(params)));
+  const float kink = std::max(bump_min, static_cast<float>(smoothingKinkM(params.grid, params.thesis, params.ramps)));
 
   for (int i = 0; i < n; ++i)
   {
@@ -183,12 +184,13 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
       cls[i] = kBumpId;
 }
 
-void dilateBumps(GridShape g, const ClassifierParams& params, ClassMatrix& classes, Scratch& scratch)
+void dilateBumps(GridShape g, const GridGeometry& grid, const BumpTestParams& bumps, ClassMatrix& classes,
+                 Scratch& scratch)
 {
   const int rows = g.rows, cols = g.cols;
   // An object covering part of a cell moves its mean by that part only: the cells beside a bump may hold
   // some of it. They become bump too (still drivable, but the planner sees the object's full extent).
-  const int passes = std::max(0, static_cast<int>(std::lround(params.bumps.bump_margin_m / params.grid.resolution_m)));
+  const int passes = std::max(0, static_cast<int>(std::lround(bumps.bump_margin_m / grid.resolution_m)));
   std::uint8_t* cls = classes.data();
   int* grow = scratch.b.data();
   for (int pass = 0; pass < passes; ++pass)

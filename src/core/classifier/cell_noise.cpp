@@ -46,16 +46,16 @@ bool parseSensorProfile(const std::string& name, int& profile)
   return false;
 }
 
-PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
+PixelNoise resolvePixelNoise(const NoiseParams& params, double fx_px)
 {
   PixelNoise custom;
-  custom.a_m = params.noise.depth_noise_a_m;
-  custom.b_per_m = params.noise.depth_noise_per_m;
-  custom.step_per_m = params.noise.depth_step_per_m;
-  custom.patch_px = params.noise.depth_noise_patch_px;
-  custom.texture_hole_max_m = params.noise.texture_hole_max_m;
+  custom.a_m = params.depth_noise_a_m;
+  custom.b_per_m = params.depth_noise_per_m;
+  custom.step_per_m = params.depth_step_per_m;
+  custom.patch_px = params.depth_noise_patch_px;
+  custom.texture_hole_max_m = params.texture_hole_max_m;
   PixelNoise noise;
-  switch (params.noise.sensor_profile)
+  switch (params.sensor_profile)
   {
     case kSensorKinectV1:
       noise.b_per_m = 1.6e-3;
@@ -72,13 +72,13 @@ PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
       noise.b_per_m = kTofB;
       return noise;
     case kSensorMeasured:
-      if (!params.noise.measured_noise.measured)
+      if (!params.measured_noise.measured)
         return custom;
-      noise.a_m = params.noise.measured_noise.a_m;
-      noise.b_per_m = params.noise.measured_noise.b_per_m;
-      noise.step_per_m = params.noise.measured_noise.quantisation_per_m;
-      noise.patch_px = params.noise.depth_noise_patch_px;
-      noise.texture_hole_max_m = params.noise.texture_hole_max_m;
+      noise.a_m = params.measured_noise.a_m;
+      noise.b_per_m = params.measured_noise.b_per_m;
+      noise.step_per_m = params.measured_noise.quantisation_per_m;
+      noise.patch_px = params.depth_noise_patch_px;
+      noise.texture_hole_max_m = params.texture_hole_max_m;
       return noise;
     default:
       return custom;
@@ -87,9 +87,9 @@ PixelNoise resolvePixelNoise(const ClassifierParams& params, double fx_px)
 
 namespace classifier
 {
-void CellNoise::allocate(GridShape shape, const ClassifierParams& params)
+void CellNoise::allocate(GridShape shape, const ThesisParams& thesis)
 {
-  bump_threshold_m.setConstant(shape.rows, shape.cols, static_cast<float>(params.thesis.bump_gradient_m));
+  bump_threshold_m.setConstant(shape.rows, shape.cols, static_cast<float>(thesis.bump_gradient_m));
   sigma_m.setConstant(shape.rows, shape.cols, 0.0f);
 }
 
@@ -105,7 +105,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
   // sigma_z(r) H / r = (a / r^2 + b) r H; a cell of n points averages that down by sqrt(n / c^2) (c: the
   // sensor's noise correlation patch).
   float* threshold = noise.bump_threshold_m.data();
-  const PixelNoise pixel_noise = resolvePixelNoise(params, view ? view->intrinsics.fx : 0.0);
+  const PixelNoise pixel_noise = resolvePixelNoise(params.noise, view ? view->intrinsics.fx : 0.0);
   const bool noise_model = view != nullptr && pixel_noise.active() && params.bumps.bump_noise_sigmas > 0.0;
   const Eigen::Vector3d camera = view ? Eigen::Vector3d(view->base_from_camera.translation()) : Eigen::Vector3d::Zero();
   const float k_noise = static_cast<float>(pixel_noise.b_per_m);

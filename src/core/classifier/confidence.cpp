@@ -7,7 +7,7 @@ namespace floor_features
 {
 namespace classifier
 {
-void markUnjudgeable(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
+void markUnjudgeable(GridShape g, const ThesisParams& thesis, const NoiseParams& noise, const Eigen::MatrixXf& filled_m,
                      const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& sigma_m, ClassMatrix& classes,
                      Eigen::MatrixXf& hazard_codes, Eigen::MatrixXf& unknown_reasons, Eigen::MatrixXf& height_sigma_m)
 {
@@ -27,21 +27,22 @@ void markUnjudgeable(GridShape g, const ClassifierParams& params, const Eigen::M
   float* reason = unknown_reasons.data();
   float* height_sigma = height_sigma_m.data();
   const float* sigma = sigma_m.data();
-  const float k = static_cast<float>(params.noise.unjudgeable_sigmas);
-  const float obstacle = static_cast<float>(params.thesis.obstacle_gradient_m);
+  const float k = static_cast<float>(noise.unjudgeable_sigmas);
+  const float obstacle = static_cast<float>(thesis.obstacle_gradient_m);
   for (int i = 0; i < n; ++i)
   {
     const bool data = std::isfinite(h[i]);
     height_sigma[i] = data ? sigma[i] : kNaN;
-    const float noise = k * sigma[i];
-    if (data && k > 0.0f && noise > obstacle && cls[i] != kUnknownId)
+    const float noise_m = k * sigma[i];
+    if (data && k > 0.0f && noise_m > obstacle && cls[i] != kUnknownId)
     {
       // A raised region's cells are judged by the region's mean, but its interior in cells this noisy may be
       // noise pooled (far floor of one or two points a cell): its rim stays where it is an edge.
       const bool own_hazard = cls[i] == kObstacleId && hazard[i] != static_cast<float>(HazardCode::kNone) &&
                               hazard[i] != static_cast<float>(HazardCode::kThinObject) &&
                               hazard[i] != static_cast<float>(HazardCode::kRaisedRegion);
-      const bool edge = cls[i] == kObstacleId && gradient[i] > noise && localStepAt(g, h, i % rows, i / rows) > noise;
+      const bool edge =
+          cls[i] == kObstacleId && gradient[i] > noise_m && localStepAt(g, h, i % rows, i / rows) > noise_m;
       if (!own_hazard && !edge)
       {
         cls[i] = kUnknownId;

@@ -25,15 +25,15 @@ struct ViewBounds
   Eigen::Isometry3d camera_from_base;
   CameraIntrinsics k;
   double focal, col_begin, col_end, row_begin, row_end, margin_px, resolution;
-  ViewBounds(const ViewModel& view, const ClassifierParams& params)
+  ViewBounds(const ViewModel& view, const GridGeometry& grid, const DropParams& drops)
     : camera_from_base(view.base_from_camera.inverse()),
       k(view.intrinsics),
       focal(std::min(view.intrinsics.fx, view.intrinsics.fy)),
-      margin_px(params.drops.image_margin_px),
-      resolution(params.grid.resolution_m)
+      margin_px(drops.image_margin_px),
+      resolution(grid.resolution_m)
   {
     // A blank block wider than the sensor's band is the scene (the rows above a drop return nothing).
-    const int band = params.drops.sensor_band_max_px;
+    const int band = drops.sensor_band_max_px;
     col_begin = view.valid_col_begin <= band ? view.valid_col_begin : 0;
     col_end = k.width - view.valid_col_end <= band ? view.valid_col_end : k.width;
     row_begin = view.valid_row_begin <= band ? view.valid_row_begin : 0;
@@ -86,7 +86,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   const float bump = static_cast<float>(params.thesis.bump_gradient_m);
   const CellLocator locate(params.grid, g);
 
-  const ViewBounds bounds(view, params);
+  const ViewBounds bounds(view, params.grid, params.drops);
 
   // Candidates first (marking changes the classes the frontier test reads).
   int* frontier = scratch.b.data();
@@ -277,7 +277,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // Active stereo: a texture hole. The floor before the gap and the floor the camera's ray finds again beyond
   // it, within texture_hole_max_m, are one level (level_tolerance_m and 3 sigmas of their noise): nothing
   // there dropped. A drop shows lower floor beyond, or nothing.
-  const double hole_max = resolvePixelNoise(params, k.fx).texture_hole_max_m;
+  const double hole_max = resolvePixelNoise(params.noise, k.fx).texture_hole_max_m;
   auto texture_hole = [&](const Ray& ray, double source_z)
   {
     double before_sum = 0.0, before_var = 0.0;
@@ -391,8 +391,8 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     }
 }
 
-void guardViewBorder(GridShape g, const ClassifierParams& params, const ViewModel& view, ClassMatrix& classes,
-                     Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+void guardViewBorder(GridShape g, const GridGeometry& grid, const DropParams& drops, const ViewModel& view,
+                     ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch)
 {
   const int rows = g.rows, cols = g.cols;
   // Beyond the thesis, for the person on the chair: an obstacle that reaches the ragged border of the image
@@ -403,7 +403,7 @@ void guardViewBorder(GridShape g, const ClassifierParams& params, const ViewMode
   float* hazard = hazard_codes.data();
   int* grow = scratch.b.data();
   float* grow_hazard = reinterpret_cast<float*>(scratch.a.data());
-  const ViewBounds bounds(view, params);
+  const ViewBounds bounds(view, grid, drops);
   for (int pass = 0; pass < 2; ++pass)
   {
     int num_grow = 0;
@@ -417,7 +417,7 @@ void guardViewBorder(GridShape g, const ClassifierParams& params, const ViewMode
         for (int j : g.neighbours4(i, r, c))
           if (j >= 0 && cls[j] == kObstacleId)
             obstacle = j;
-        if (obstacle < 0 || bounds.place(params.grid.cellCenter(r, c)) != ViewPlace::kBorder)
+        if (obstacle < 0 || bounds.place(grid.cellCenter(r, c)) != ViewPlace::kBorder)
           continue;
         grow_hazard[num_grow] = hazard[obstacle];
         grow[num_grow++] = i;

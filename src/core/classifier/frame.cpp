@@ -8,26 +8,25 @@ namespace floor_features
 {
 namespace classifier
 {
-int minBumpCells(const ClassifierParams& params)
+int minBumpCells(const GridGeometry& grid, const ThesisParams& thesis)
 {
-  const double cell_area = params.grid.resolution_m * params.grid.resolution_m;
-  return std::max(params.thesis.min_bump_cells,
-                  static_cast<int>(std::ceil(params.thesis.min_bump_area_m2 / cell_area - 1e-9)));
+  const double cell_area = grid.resolution_m * grid.resolution_m;
+  return std::max(thesis.min_bump_cells, static_cast<int>(std::ceil(thesis.min_bump_area_m2 / cell_area - 1e-9)));
 }
 
-int smoothingHalfWindowCells(const ClassifierParams& params)
+int smoothingHalfWindowCells(const GridGeometry& grid, const ThesisParams& thesis)
 {
-  return std::max(1, static_cast<int>(std::lround(0.5 * params.thesis.smoothing_window_m / params.grid.resolution_m)));
+  return std::max(1, static_cast<int>(std::lround(0.5 * thesis.smoothing_window_m / grid.resolution_m)));
 }
 
-double smoothingWindowM(const ClassifierParams& params)
+double smoothingWindowM(const GridGeometry& grid, const ThesisParams& thesis)
 {
-  return (2 * smoothingHalfWindowCells(params) + 1) * params.grid.resolution_m;
+  return (2 * smoothingHalfWindowCells(grid, thesis) + 1) * grid.resolution_m;
 }
 
-double smoothingKinkM(const ClassifierParams& params)
+double smoothingKinkM(const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps)
 {
-  return std::tan(params.ramps.ramp_slope_max_rad) * smoothingWindowM(params) / 8.0;
+  return std::tan(ramps.ramp_slope_max_rad) * smoothingWindowM(grid, thesis) / 8.0;
 }
 
 void Scratch::allocate(GridShape shape)

@@ -62,20 +62,20 @@ void HeightMap::finish(Eigen::MatrixXf& elevation_layer, Eigen::MatrixXf& point_
 }
 
 template <typename DepthT>
-void HeightMap::accumulateDepth(const ClassifierParams& params, const DepthImageView& depth,
+void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
                                 const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& base_from_camera,
                                 ViewModel& view)
 {
-  const CellLocator locate(params.grid, shape_);
+  const CellLocator locate(grid, shape_);
   const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
   const Eigen::Vector3f translation = base_from_camera.translation().cast<float>();
   const float inv_fx = static_cast<float>(1.0 / intrinsics.fx);
   const float inv_fy = static_cast<float>(1.0 / intrinsics.fy);
   const float cx = static_cast<float>(intrinsics.cx);
   const float cy = static_cast<float>(intrinsics.cy);
-  const float min_range2 = static_cast<float>(params.height_map.min_range_m * params.height_map.min_range_m);
-  const float max_range2 = static_cast<float>(params.height_map.max_range_m * params.height_map.max_range_m);
-  const float max_height = static_cast<float>(params.height_map.max_height_m);
+  const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
+  const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
+  const float max_height = static_cast<float>(params.max_height_m);
   const float scale = static_cast<float>(depth.depth_scale_m);
   int col_begin = depth.width, col_end = 0, row_begin = depth.height, row_end = 0;
   column_rays_.resize(static_cast<std::size_t>(depth.width));  // allocates only when the width changes
@@ -165,30 +165,30 @@ void HeightMap::accumulateDepth(const ClassifierParams& params, const DepthImage
   setImageArea(depth.width, depth.height, col_begin, col_end, row_begin, row_end, view);
 }
 
-bool HeightMap::fromDepth(const ClassifierParams& params, const DepthImageView& depth,
+bool HeightMap::fromDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
                           const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& base_from_camera,
                           Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count, ViewModel& view)
 {
   std::fill(sums_.begin(), sums_.end(), CellSums());
   if (depth.encoding == DepthEncoding::kUnsigned16)
-    accumulateDepth<std::uint16_t>(params, depth, intrinsics, base_from_camera, view);
+    accumulateDepth<std::uint16_t>(grid, params, depth, intrinsics, base_from_camera, view);
   else
-    accumulateDepth<float>(params, depth, intrinsics, base_from_camera, view);
+    accumulateDepth<float>(grid, params, depth, intrinsics, base_from_camera, view);
   finish(elevation, point_count);
   return view.valid_col_end > view.valid_col_begin;
 }
 
-bool HeightMap::fromCloud(const ClassifierParams& params, const OrganizedCloud& cloud,
+bool HeightMap::fromCloud(const GridGeometry& grid, const HeightMapParams& params, const OrganizedCloud& cloud,
                           const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation,
                           Eigen::MatrixXf& point_count, ViewModel& view)
 {
   std::fill(sums_.begin(), sums_.end(), CellSums());
-  const CellLocator locate(params.grid, shape_);
+  const CellLocator locate(grid, shape_);
   const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
   const Eigen::Vector3f translation = base_from_camera.translation().cast<float>();
-  const float min_range2 = static_cast<float>(params.height_map.min_range_m * params.height_map.min_range_m);
-  const float max_range2 = static_cast<float>(params.height_map.max_range_m * params.height_map.max_range_m);
-  const float max_height = static_cast<float>(params.height_map.max_height_m);
+  const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
+  const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
+  const float max_height = static_cast<float>(params.max_height_m);
   // For the ray-based stages an organized cloud gives its pinhole back: column = fx x/z + cx (least
   // squares on a sparse sample), and the image area that returned points.
   double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;

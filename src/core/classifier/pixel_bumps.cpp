@@ -146,7 +146,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
                                                          : static_cast<int>(pixels.cloud->points.size()));
   if (!have_pixels || !(params.bumps.pixel_bump_sigmas > 0.0))
     return;
-  const PixelNoise noise = resolvePixelNoise(params, pixels.fx_px);
+  const PixelNoise noise = resolvePixelNoise(params.noise, pixels.fx_px);
   if (!noise.active())
     return;
   std::fill(counts.raised.begin(), counts.raised.end(), 0);
@@ -155,8 +155,8 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   // slope s seen through the window w is off by s (w/2 - d)^2 / (2 w) at d from it, where the mean's own slope
   // is s (w/2 - d) / w, so by at most slope w / 4 (and never more than the kink of the steepest drivable ramp).
   const float bump_min = static_cast<float>(params.bumps.pixel_bump_min_height_m);
-  const float window_m = static_cast<float>(smoothingWindowM(params));
-  const float kink = static_cast<float>(smoothingKinkM(params));
+  const float window_m = static_cast<float>(smoothingWindowM(params.grid, params.thesis));
+  const float kink = static_cast<float>(smoothingKinkM(params.grid, params.thesis, params.ramps));
   const std::uint8_t* cls = classes.data();
   const float* floor = floor_m.data();
   const float* slope = slope_rad.data();
@@ -230,7 +230,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   counts.counted = true;
 }
 
-void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBumpCounts& counts, ClassMatrix& classes)
+void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes)
 {
   if (!counts.counted)
     return;
@@ -253,7 +253,7 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
       band_seen[b] += seen[i];
       band_raised[b] += raised[i];
     }
-  const double normal_tail = 0.5 * std::erfc(params.bumps.pixel_bump_sigmas / std::sqrt(2.0));
+  const double normal_tail = 0.5 * std::erfc(params.pixel_bump_sigmas / std::sqrt(2.0));
   std::array<float, kRangeBands> band_rate {};
   for (int b = 0; b < kRangeBands; ++b)
     band_rate[b] = static_cast<float>(std::max(normal_tail, band_seen[b] > 0.0 ? band_raised[b] / band_seen[b] : 0.0));
@@ -301,8 +301,8 @@ void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBump
   // two in each cell, pooled along its length). In independent samples (patches of c x c pixels): at least
   // kMinRaisedSamples, and so many that the noise's Poisson count reaches them with a chance below
   // pixel_bump_false_rate over all the windows tried.
-  const double false_rate = params.bumps.pixel_bump_false_rate / (1 + kLineAngles);
-  const float min_fraction = static_cast<float>(params.bumps.pixel_bump_min_fraction);
+  const double false_rate = params.pixel_bump_false_rate / (1 + kLineAngles);
+  const float min_fraction = static_cast<float>(params.pixel_bump_min_fraction);
 
   static const std::array<std::array<std::array<int, 2>, kLineCells>, kLineAngles> lines = lineOffsets();
   for (int c = 0; c < cols; ++c)

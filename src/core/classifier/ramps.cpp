@@ -12,8 +12,8 @@ namespace classifier
 {
 namespace
 {
-void peelRampBorders(GridShape g, const ClassifierParams& params, const ClassMatrix& classes,
-                     const Eigen::MatrixXf& slope_rad, Scratch& scratch)
+void peelRampBorders(GridShape g, const RampParams& ramps, const ClassMatrix& classes, const Eigen::MatrixXf& slope_rad,
+                     Scratch& scratch)
 {
   const int rows = g.rows, cols = g.cols;
   // The floor-only mean blurs a ramp's foot and top by half a window: floor there sees part of the ramp, and
@@ -30,7 +30,7 @@ void peelRampBorders(GridShape g, const ClassifierParams& params, const ClassMat
   float* values = scratch.ramp_slopes.data();
   float* half_median = values + n;
   auto candidate = [&](int i) { return cls[i] == kFloorId && mask[i] != 0; };
-  const float steep = static_cast<float>(params.ramps.ramp_slope_max_rad);
+  const float steep = static_cast<float>(ramps.ramp_slope_max_rad);
   std::fill(label, label + n, -1);
   int regions = 0;
   for (int seed = 0; seed < n; ++seed)
@@ -83,9 +83,9 @@ void peelRampBorders(GridShape g, const ClassifierParams& params, const ClassMat
 }
 }  // namespace
 
-int rampOpeningRadius(const ClassifierParams& params)
+int rampOpeningRadius(const GridGeometry& grid, const RampParams& ramps)
 {
-  return std::max(0, static_cast<int>((params.ramps.ramp_min_width_m / params.grid.resolution_m - 1.0) / 2.0));
+  return std::max(0, static_cast<int>((ramps.ramp_min_width_m / grid.resolution_m - 1.0) / 2.0));
 }
 
 void openMask(GridShape g, int radius, std::vector<std::uint8_t>& mask_flags,
@@ -126,13 +126,13 @@ void openMask(GridShape g, int radius, std::vector<std::uint8_t>& mask_flags,
     }
 }
 
-void classifyRamps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& slope_rad, ClassMatrix& classes,
-                   Scratch& scratch)
+void classifyRamps(GridShape g, const GridGeometry& grid, const RampParams& ramps, const Eigen::MatrixXf& slope_rad,
+                   ClassMatrix& classes, Scratch& scratch)
 {
   const int n = g.cells();
   std::uint8_t* cls = classes.data();
   const float* slope = slope_rad.data();
-  const float ramp_min = static_cast<float>(params.ramps.ramp_slope_min_rad);
+  const float ramp_min = static_cast<float>(ramps.ramp_slope_min_rad);
   // Beyond the thesis: a ramp is a surface, not a line. Where an edge lets the mean filter see a little of
   // another surface along a single row or column, the slope jumps along that line only; an opening of the
   // ramp mask drops features narrower than ramp_min_width_m.
@@ -146,8 +146,8 @@ void classifyRamps(GridShape g, const ClassifierParams& params, const Eigen::Mat
   }
   if (any_ramp)
   {
-    openMask(g, rampOpeningRadius(params), scratch.mask, scratch.mask_counts);
-    peelRampBorders(g, params, classes, slope_rad, scratch);
+    openMask(g, rampOpeningRadius(grid, ramps), scratch.mask, scratch.mask_counts);
+    peelRampBorders(g, ramps, classes, slope_rad, scratch);
   }
   for (int i = 0; i < n; ++i)
     if (cls[i] == kFloorId && mask[i])
@@ -159,8 +159,9 @@ namespace
 // The cells set in scratch.mask (bump cells as set, so that they do not erode a surface away), opened: floor cells
 // left become obstacle with `code`, and so does every ramp surface (through the bump cells on it) with at least
 // max(minBumpCells, a tenth of its ramp cells) left, with the ramp surfaces touching such a one.
-void condemnRampSurfaces(GridShape g, const ClassifierParams& params, bool any_set, HazardCode code,
-                         ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+void condemnRampSurfaces(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps,
+                         bool any_set, HazardCode code, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes,
+                         Scratch& scratch)
 {
   const int n = g.cells(), rows = g.rows;
   std::uint8_t* cls = classes.data();
@@ -171,10 +172,10 @@ void condemnRampSurfaces(GridShape g, const ClassifierParams& params, bool any_s
   int* queue = scratch.b.data();
   int* seen = scratch.c.data();
   std::fill(seen, seen + n, 0);
-  const int min_set = minBumpCells(params);
+  const int min_set = minBumpCells(grid, thesis);
   std::uint8_t* mask = scratch.mask.data();
   if (any_set)
-    openMask(g, rampOpeningRadius(params), scratch.mask, scratch.mask_counts);
+    openMask(g, rampOpeningRadius(grid, ramps), scratch.mask, scratch.mask_counts);
   for (int i = 0; i < n; ++i)
   {
     if (mask[i] && cls[i] == kFloorId)
@@ -228,13 +229,14 @@ void condemnRampSurfaces(GridShape g, const ClassifierParams& params, bool any_s
 }
 }  // namespace
 
-void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& slope_rad, ClassMatrix& classes,
-                    Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+void markSteepRamps(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps,
+                    const Eigen::MatrixXf& slope_rad, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes,
+                    Scratch& scratch)
 {
   const int n = g.cells();
   const std::uint8_t* cls = classes.data();
   const float* slope = slope_rad.data();
-  const float steep = static_cast<float>(params.ramps.ramp_slope_max_rad);
+  const float steep = static_cast<float>(ramps.ramp_slope_max_rad);
   std::uint8_t* mask = scratch.mask.data();
   bool any_steep = false;
   for (int i = 0; i < n; ++i)
@@ -243,17 +245,18 @@ void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::Ma
     any_steep = any_steep || too_steep;
     mask[i] = (too_steep || cls[i] == kBumpId) ? 1 : 0;
   }
-  condemnRampSurfaces(g, params, any_steep, HazardCode::kSteepRamp, classes, hazard_codes, scratch);
+  condemnRampSurfaces(g, grid, thesis, ramps, any_steep, HazardCode::kSteepRamp, classes, hazard_codes, scratch);
 }
 
-void markCrossSlopes(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& smooth_m,
-                     const Eigen::MatrixXf& slope_rad, const Eigen::MatrixXf* cross_slope_rad, ClassMatrix& classes,
-                     Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+void markCrossSlopes(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps,
+                     const Eigen::MatrixXf& smooth_m, const Eigen::MatrixXf& slope_rad,
+                     const Eigen::MatrixXf* cross_slope_rad, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes,
+                     Scratch& scratch)
 {
   const int n = g.cells(), rows = g.rows;
   const std::uint8_t* cls = classes.data();
   const float* slope = slope_rad.data();
-  const float limit = static_cast<float>(params.ramps.max_cross_slope_rad);
+  const float limit = static_cast<float>(ramps.max_cross_slope_rad);
   std::uint8_t* mask = scratch.mask.data();
   // A cross slope is a surface: only across cells count for the opening (unlike a steep ramp's, whose noise bumps
   // hold it together, a cross slope is judged on the surface itself), so fewer of them than the opening's square
@@ -264,16 +267,16 @@ void markCrossSlopes(GridShape g, const ClassifierParams& params, const Eigen::M
     // The cross slope is at most the slope: most cells are done with one comparison.
     bool across = false;
     if ((cls[i] == kFloorId || cls[i] == kRampId) && slope[i] > limit)
-      across = (cross_slope_rad
-                    ? cross_slope_rad->data()[i]
-                    : classification::crossSlopeAt(smooth_m, params.grid.resolution_m, i % rows, i / rows)) > limit;
+      across =
+          (cross_slope_rad ? cross_slope_rad->data()[i]
+                           : classification::crossSlopeAt(smooth_m, grid.resolution_m, i % rows, i / rows)) > limit;
     across_cells += across ? 1 : 0;
     mask[i] = across ? 1 : 0;
   }
-  const int side = 2 * rampOpeningRadius(params) + 1;
+  const int side = 2 * rampOpeningRadius(grid, ramps) + 1;
   if (across_cells < side * side)
     return;
-  condemnRampSurfaces(g, params, true, HazardCode::kCrossSlope, classes, hazard_codes, scratch);
+  condemnRampSurfaces(g, grid, thesis, ramps, true, HazardCode::kCrossSlope, classes, hazard_codes, scratch);
 }
 
 }  // namespace classifier

@@ -171,7 +171,7 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
   // not is a box top, a tread or a pit: not floor the robot can reach. Without reachable floor nearby the
   // robot's own floor (z = 0) is the reference.
   const double tolerance = params.regions.level_tolerance_m;
-  const int min_region_cells = minBumpCells(params);
+  const int min_region_cells = minBumpCells(params.grid, params.thesis);
   for (int i = 0; i < n; ++i)
   {
     const int region = label[i];
@@ -281,7 +281,7 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
   }
 }
 
-void joinRimsToRaisedRegions(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
+void joinRimsToRaisedRegions(GridShape g, const RegionParams& regions, const Eigen::MatrixXf& filled_m,
                              ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch)
 {
   const int rows = g.rows, cols = g.cols;
@@ -294,7 +294,7 @@ void joinRimsToRaisedRegions(GridShape g, const ClassifierParams& params, const 
   const auto raised = static_cast<float>(HazardCode::kRaisedRegion);
   const auto below = static_cast<float>(HazardCode::kBelowFloor);
   const auto drop_edge = static_cast<float>(HazardCode::kDropEdge);
-  const float tolerance = static_cast<float>(params.regions.level_tolerance_m);
+  const float tolerance = static_cast<float>(regions.level_tolerance_m);
   int* rim = scratch.b.data();
   float* rim_code = reinterpret_cast<float*>(scratch.c.data());
   for (int pass = 0; pass < 2; ++pass)

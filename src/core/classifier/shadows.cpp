@@ -8,10 +8,10 @@ namespace floor_features
 {
 namespace classifier
 {
-void markOcclusionShadows(GridShape g, const ClassifierParams& params, const ViewModel* view_or_null,
-                          const Eigen::MatrixXf& filled_m, const Eigen::MatrixXf& point_counts,
-                          const Eigen::MatrixXf& cell_sigma_m, std::vector<std::uint8_t>& shadow_flags,
-                          Scratch& scratch)
+void markOcclusionShadows(GridShape g, const GridGeometry& grid, const RegionParams& regions,
+                          const ViewModel* view_or_null, const Eigen::MatrixXf& filled_m,
+                          const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& cell_sigma_m,
+                          std::vector<std::uint8_t>& shadow_flags, Scratch& scratch)
 {
   const int rows = g.rows, cols = g.cols;
   // Beyond the thesis: the far edge of a low object (a 2 cm mat) faces away from the camera and casts a
@@ -32,22 +32,22 @@ void markOcclusionShadows(GridShape g, const ClassifierParams& params, const Vie
   const float* h = filled_m.data();
   const float* point_count = point_counts.data();  // dense floats: fewer cache misses
   const float* sigma = cell_sigma_m.data();
-  const double resolution = params.grid.resolution_m;
+  const double resolution = grid.resolution_m;
   const CameraIntrinsics& k = view.intrinsics;
   const double focal = std::min(k.fx, k.fy);
   // Level floor at range d puts points_per_cell_m3 / d^3 points in a cell; a cell with under half of them
   // is sparse. Only where that half is a point or more does a sparse cell say anything.
   const double points_per_cell_m3 = resolution * resolution * k.fx * k.fy * camera_height;
   const double max_dense_range = std::cbrt(0.5 * points_per_cell_m3);
-  const double min_step = params.regions.level_tolerance_m;
-  const double max_step = params.regions.bump_max_height_m;  // a taller edge is an obstacle's, which cuts anyway
+  const double min_step = regions.level_tolerance_m;
+  const double max_step = regions.bump_max_height_m;  // a taller edge is an obstacle's, which cuts anyway
   constexpr std::uint8_t kShadow = kShadowBit, kSparse = kSparseBit;
   bool any_sparse = false;
   {
     // count < expected / 2 as count^2 range^6 < ppc^2 / 4, without a root or a division per cell; cells
     // beyond max_dense_range are never sparse.
-    const float top_x = static_cast<float>(params.grid.center_m.x() + 0.5 * params.grid.length_x_m - camera.x());
-    const float left_y = static_cast<float>(params.grid.center_m.y() + 0.5 * params.grid.length_y_m - camera.y());
+    const float top_x = static_cast<float>(grid.center_m.x() + 0.5 * grid.length_x_m - camera.x());
+    const float left_y = static_cast<float>(grid.center_m.y() + 0.5 * grid.length_y_m - camera.y());
     const float res = static_cast<float>(resolution);
     const float height2 = static_cast<float>(camera_height * camera_height);
     const float max_range2 = static_cast<float>(max_dense_range * max_dense_range);
@@ -73,7 +73,7 @@ void markOcclusionShadows(GridShape g, const ClassifierParams& params, const Vie
   if (!any_sparse)
     return;
   const double ds = 0.5 * resolution;
-  const CellLocator locate(params.grid, g);
+  const CellLocator locate(grid, g);
   int* band = scratch.b.data();
   // Well sampled: points, and not sparse (beyond max_dense_range any cell with points counts).
   auto dense = [&](int j) { return j >= 0 && point_count[j] > 0.0f && !(shadow_flags[j] & kSparse); };
@@ -85,7 +85,7 @@ void markOcclusionShadows(GridShape g, const ClassifierParams& params, const Vie
       // toward -x, columns toward -y).
       if (!dense(i))
         continue;
-      const Eigen::Vector2d centre = params.grid.cellCenter(r, c);
+      const Eigen::Vector2d centre = grid.cellCenter(r, c);
       const Eigen::Vector2d along = centre - camera.head<2>();
       const bool far_row = along.x() > 0.0 ? (r > 0 && (shadow_flags[i - 1] & kSparse))
                                            : (r + 1 < rows && (shadow_flags[i + 1] & kSparse));
@@ -167,7 +167,7 @@ void markOcclusionShadows(GridShape g, const ClassifierParams& params, const Vie
       const int j = r + c * rows;
       if (shadow_flags[j] != kSparse || !std::isfinite(h[j]))
         continue;
-      const Eigen::Vector2d to_camera = camera.head<2>() - params.grid.cellCenter(r, c);
+      const Eigen::Vector2d to_camera = camera.head<2>() - grid.cellCenter(r, c);
       const double distance2 = to_camera.squaredNorm();
       if (!(distance2 > resolution * resolution) ||
           distance2 + camera_height * camera_height > max_dense_range * max_dense_range)

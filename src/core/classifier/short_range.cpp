@@ -8,18 +8,18 @@ namespace floor_features
 {
 namespace classifier
 {
-void classifyShortRange(GridShape grid, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
-                        const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& bump_threshold_m,
-                        const std::vector<std::uint8_t>& spread_flags, ClassMatrix& classes,
-                        Eigen::MatrixXf& hazard_codes)
+void classifyShortRange(GridShape shape, const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps,
+                        const Eigen::MatrixXf& filled_m, const Eigen::MatrixXf& gradient_m,
+                        const Eigen::MatrixXf& bump_threshold_m, const std::vector<std::uint8_t>& spread_flags,
+                        ClassMatrix& classes, Eigen::MatrixXf& hazard_codes)
 {
-  const int rows = grid.rows, cols = grid.cols;
+  const int rows = shape.rows, cols = shape.cols;
   const float* h = filled_m.data();
   const float* gradient = gradient_m.data();
   hazard_codes.setZero();
   float* hazard = hazard_codes.data();
   std::uint8_t* cls = classes.data();
-  const float obstacle = static_cast<float>(params.thesis.obstacle_gradient_m);
+  const float obstacle = static_cast<float>(thesis.obstacle_gradient_m);
   const float* threshold = bump_threshold_m.data();
   const std::uint8_t* spread = spread_flags.data();
 
@@ -27,7 +27,7 @@ void classifyShortRange(GridShape grid, const ClassifierParams& params, const Ei
   // gradient adds up (a 12 deg ramp reads 8.5 mm at 2 cm cells): for floor-or-bump, the part of a monotone
   // pair of differences that a drivable ramp (up to ramp_slope_max_rad) explains is taken off. Peaks
   // (cords) and obstacles keep the thesis's full gradient.
-  const float ramp_part = static_cast<float>(params.grid.resolution_m * std::tan(params.ramps.ramp_slope_max_rad));
+  const float ramp_part = static_cast<float>(grid.resolution_m * std::tan(ramps.ramp_slope_max_rad));
   auto axis_term = [ramp_part](float centre, float before, float after)
   {
     const bool has_before = std::isfinite(before), has_after = std::isfinite(after);
@@ -49,7 +49,7 @@ void classifyShortRange(GridShape grid, const ClassifierParams& params, const Ei
         continue;
       }
       const float g = gradient[i];
-      if (g > obstacle && localStepAt(grid, h, r, c) > obstacle)
+      if (g > obstacle && localStepAt(shape, h, r, c) > obstacle)
       {
         cls[i] = kObstacleId;
         continue;

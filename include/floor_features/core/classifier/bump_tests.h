@@ -18,14 +18,16 @@ namespace floor_features
 {
 namespace classifier
 {
-void suppressSmallBumps(GridShape g, const ClassifierParams& params, ClassMatrix& classes, Scratch& scratch);
+void suppressSmallBumps(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, ClassMatrix& classes,
+                        Scratch& scratch);
 void markResiduals(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
                    const Eigen::MatrixXf& smooth_m, const Eigen::MatrixXf& slope_rad, const Eigen::MatrixXf& sigma_m,
                    ClassMatrix& classes, Eigen::MatrixXf& hazard_codes);
 /// Only level floor whose threshold the noise raised is tested; only floor becomes bump, never obstacle.
 void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
                     const Eigen::MatrixXf& smooth_m, const CellNoise& noise, ClassMatrix& classes, Scratch& scratch);
-void dilateBumps(GridShape g, const ClassifierParams& params, ClassMatrix& classes, Scratch& scratch);
+void dilateBumps(GridShape g, const GridGeometry& grid, const BumpTestParams& bumps, ClassMatrix& classes,
+                 Scratch& scratch);
 
 }  // namespace classifier
 }  // namespace floor_features

@@ -22,7 +22,7 @@ struct CellNoise
 {
   Eigen::MatrixXf bump_threshold_m;  ///< per-cell bump gradient threshold [m]
   Eigen::MatrixXf sigma_m;           ///< predicted noise of a cell's mean height [m] (0: no model)
-  void allocate(GridShape shape, const ClassifierParams& params);  ///< the only allocation
+  void allocate(GridShape shape, const ThesisParams& thesis);  ///< the only allocation
 };
 
 /// Writes `noise` for every cell and `spread_flags` (1: the cell's points spread beyond the sensor's noise by

@@ -15,7 +15,7 @@ namespace classifier
 {
 /// Writes `unknown_reasons` (UnknownReason) and `height_sigma_m` (the predicted noise where there is data,
 /// NaN elsewhere) for every cell; turns the unjudgeable cells unknown (hazard kNone).
-void markUnjudgeable(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
+void markUnjudgeable(GridShape g, const ThesisParams& thesis, const NoiseParams& noise, const Eigen::MatrixXf& filled_m,
                      const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& sigma_m, ClassMatrix& classes,
                      Eigen::MatrixXf& hazard_codes, Eigen::MatrixXf& unknown_reasons, Eigen::MatrixXf& height_sigma_m);
 

@@ -23,8 +23,8 @@ namespace classifier
 void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel& view, const Eigen::MatrixXf& filled_m,
                    const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& sigma_m, double highest_m,
                    ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch);
-void guardViewBorder(GridShape g, const ClassifierParams& params, const ViewModel& view, ClassMatrix& classes,
-                     Eigen::MatrixXf& hazard_codes, Scratch& scratch);
+void guardViewBorder(GridShape g, const GridGeometry& grid, const DropParams& drops, const ViewModel& view,
+                     ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch);
 
 }  // namespace classifier
 }  // namespace floor_features

@@ -86,14 +86,14 @@ inline float localStepAt(GridShape g, const float* h, int r, int c)
 
 /// Bump blobs (and too-steep ramp parts, and regions) smaller than this many cells are noise:
 /// max(min_bump_cells, min_bump_area_m2 in cells).
-int minBumpCells(const ClassifierParams& params);
+int minBumpCells(const GridGeometry& grid, const ThesisParams& thesis);
 /// Half the floor-only mean's window in cells (the thesis's 30 cells; an odd window keeps the cell at its centre).
-int smoothingHalfWindowCells(const ClassifierParams& params);
+int smoothingHalfWindowCells(const GridGeometry& grid, const ThesisParams& thesis);
 /// The floor-only mean's full window [m]: (2 half + 1) cells.
-double smoothingWindowM(const ClassifierParams& params);
+double smoothingWindowM(const GridGeometry& grid, const ThesisParams& thesis);
 /// How far the floor-only mean rounds the kink at the foot or top of the steepest drivable ramp [m]:
 /// tan(ramp_slope_max_rad) window / 8 (half the window of a box filter over a corner).
-double smoothingKinkM(const ClassifierParams& params);
+double smoothingKinkM(const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps);
 
 /// A cell's point sums, together so a point touches one cache line (the accumulation's cost is its misses).
 /// Float is enough: points are at most max_height_m high, so a cell's mean keeps ~1e-6 m and its variance,

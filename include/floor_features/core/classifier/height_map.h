@@ -24,13 +24,14 @@ public:
   /// A depth image straight to the layers: `elevation` (mean z [m], NaN: no points) and `point_count`; `view` the
   /// camera, its intrinsics and the image area that returned points. Points nearer than min_range_m, farther than
   /// max_range_m or higher than max_height_m are left out. True when any pixel returned (the view is usable).
-  bool fromDepth(const ClassifierParams& params, const DepthImageView& depth, const CameraIntrinsics& intrinsics,
-                 const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count,
-                 ViewModel& view);
+  bool fromDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
+                 const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& base_from_camera,
+                 Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count, ViewModel& view);
   /// Points in the optical frame to the layers, as fromDepth(). An organized cloud gives its pinhole back
   /// (column = fx x / z + cx, least squares on a sparse sample) for `view`; true when that view is usable.
-  bool fromCloud(const ClassifierParams& params, const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera,
-                 Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count, ViewModel& view);
+  bool fromCloud(const GridGeometry& grid, const HeightMapParams& params, const OrganizedCloud& cloud,
+                 const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count,
+                 ViewModel& view);
   /// A given height map (NaN = no data): one sample a cell with data, so no spread to judge.
   void fromElevation(const Eigen::MatrixXf& elevation_in, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count);
 
@@ -45,8 +46,8 @@ public:
 
 private:
   template <typename DepthT>
-  void accumulateDepth(const ClassifierParams& params, const DepthImageView& depth, const CameraIntrinsics& intrinsics,
-                       const Eigen::Isometry3d& base_from_camera, ViewModel& view);
+  void accumulateDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
+                       const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& base_from_camera, ViewModel& view);
   void finish(Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count);
   void addPoint(int cell, float z_m)
   {

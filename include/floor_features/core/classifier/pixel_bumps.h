@@ -82,7 +82,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
 
 /// Floor and ramp cells with a raised pixel whose 3 x 3 neighbourhood or line of cells holds more raised samples
 /// than the noise explains (its rate and clumping measured on the frame per range band) become bump.
-void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBumpCounts& counts, ClassMatrix& classes);
+void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes);
 
 }  // namespace classifier
 }  // namespace floor_features

@@ -23,23 +23,25 @@ namespace floor_features
 namespace classifier
 {
 /// Floor cells of `classes` become ramp where `slope_rad` says so (as above). Uses scratch.mask and the rest.
-void classifyRamps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& slope_rad, ClassMatrix& classes,
-                   Scratch& scratch);
+void classifyRamps(GridShape g, const GridGeometry& grid, const RampParams& ramps, const Eigen::MatrixXf& slope_rad,
+                   ClassMatrix& classes, Scratch& scratch);
 /// Ramp surfaces (through the bump cells on them) with at least max(minBumpCells, a tenth of their cells) too
 /// steep after the opening, and those touching them, become obstacle with hazard kSteepRamp.
-void markSteepRamps(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& slope_rad, ClassMatrix& classes,
-                    Eigen::MatrixXf& hazard_codes, Scratch& scratch);
+void markSteepRamps(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps,
+                    const Eigen::MatrixXf& slope_rad, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes,
+                    Scratch& scratch);
 /// Floor and ramp cells whose slope across the heading exceeds max_cross_slope_rad, after the opening (of those cells
 /// alone), become obstacle with hazard kCrossSlope, and so do ramp surfaces (through their bump cells) with at least
 /// max(minBumpCells, a tenth of their cells) of them, as in markSteepRamps. The cross slope: `cross_slope_rad`
 /// against gravity (classification::levelSlopes), or when null classification::crossSlopeAt of `smooth_m`, relative
 /// to the grid. `slope_rad` is step 5's, in the same frame.
-void markCrossSlopes(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& smooth_m,
-                     const Eigen::MatrixXf& slope_rad, const Eigen::MatrixXf* cross_slope_rad, ClassMatrix& classes,
-                     Eigen::MatrixXf& hazard_codes, Scratch& scratch);
+void markCrossSlopes(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps,
+                     const Eigen::MatrixXf& smooth_m, const Eigen::MatrixXf& slope_rad,
+                     const Eigen::MatrixXf* cross_slope_rad, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes,
+                     Scratch& scratch);
 
 /// The opening radius [cells] that drops ramps narrower than ramp_min_width_m.
-int rampOpeningRadius(const ClassifierParams& params);
+int rampOpeningRadius(const GridGeometry& grid, const RampParams& ramps);
 /// Binary opening of `mask_flags` (bit 0) in place with a (2 radius + 1)^2 square, by integral images; cells
 /// outside the grid count as set, so the grid's border erodes nothing. radius <= 0: unchanged.
 void openMask(GridShape g, int radius, std::vector<std::uint8_t>& mask_flags,

@@ -41,7 +41,7 @@ struct RegionBuffers
 void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* view, const Eigen::MatrixXf& filled_m,
                   const Eigen::MatrixXf& sigma_m, const std::vector<std::uint8_t>& shadow_flags, ClassMatrix& classes,
                   Eigen::MatrixXf& hazard_codes, RegionBuffers& regions, Scratch& scratch);
-void joinRimsToRaisedRegions(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
+void joinRimsToRaisedRegions(GridShape g, const RegionParams& regions, const Eigen::MatrixXf& filled_m,
                              ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch);
 void enclosedBumpsToObstacles(GridShape g, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch);
 

@@ -21,10 +21,10 @@ constexpr std::uint8_t kShadowBit = 1;  ///< shadow_flags: the cell lies in an o
 constexpr std::uint8_t kSparseBit = 2;  ///< shadow_flags: fewer than half the points level floor would give
 
 /// Writes `shadow_flags` for every cell (all 0 without a view).
-void markOcclusionShadows(GridShape g, const ClassifierParams& params, const ViewModel* view_or_null,
-                          const Eigen::MatrixXf& filled_m, const Eigen::MatrixXf& point_counts,
-                          const Eigen::MatrixXf& cell_sigma_m, std::vector<std::uint8_t>& shadow_flags,
-                          Scratch& scratch);
+void markOcclusionShadows(GridShape g, const GridGeometry& grid, const RegionParams& regions,
+                          const ViewModel* view_or_null, const Eigen::MatrixXf& filled_m,
+                          const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& cell_sigma_m,
+                          std::vector<std::uint8_t>& shadow_flags, Scratch& scratch);
 
 }  // namespace classifier
 }  // namespace floor_features

@@ -18,10 +18,10 @@ namespace classifier
 {
 /// Writes every cell's class (unknown where `filled_m` has no data, else floor, bump or obstacle) and resets
 /// `hazard_codes` to kNone but for the thin objects.
-void classifyShortRange(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
-                        const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& bump_threshold_m,
-                        const std::vector<std::uint8_t>& spread_flags, ClassMatrix& classes,
-                        Eigen::MatrixXf& hazard_codes);
+void classifyShortRange(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, const RampParams& ramps,
+                        const Eigen::MatrixXf& filled_m, const Eigen::MatrixXf& gradient_m,
+                        const Eigen::MatrixXf& bump_threshold_m, const std::vector<std::uint8_t>& spread_flags,
+                        ClassMatrix& classes, Eigen::MatrixXf& hazard_codes);
 
 }  // namespace classifier
 }  // namespace floor_features
