@@ -1,6 +1,8 @@
 // The robot's tilt from gravity: see gravity.h.
 #include "floor_features/core/gravity.h"
 
+#include "floor_features/core/geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -30,7 +32,7 @@ RobotTilt robotTilt(const Eigen::Isometry3d& base_from_camera, const Eigen::Vect
   // "Up" in base of a robot whose level_from_base is Ry(-pitch) Rx(roll): (sin p, cos p sin r, cos p cos r).
   tilt.pitch_rad = std::asin(std::max(-1.0, std::min(1.0, up_base.x())));
   tilt.roll_rad = std::atan2(up_base.y(), up_base.z());
-  tilt.angle_rad = std::acos(std::max(-1.0, std::min(1.0, up_base.z())));
+  tilt.angle_rad = angleBetweenVectors(up_base, Eigen::Vector3d::UnitZ());
   tilt.level_from_base.linear() = (Eigen::AngleAxisd(-tilt.pitch_rad, Eigen::Vector3d::UnitY()) *
                                    Eigen::AngleAxisd(tilt.roll_rad, Eigen::Vector3d::UnitX()))
                                       .toRotationMatrix();

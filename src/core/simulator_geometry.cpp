@@ -2,6 +2,8 @@
 // classes of the surfaces hit.
 #include "floor_features/core/simulator.h"
 
+#include "floor_features/core/geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -195,7 +197,7 @@ FloorClass surfaceClass(const Scene& scene, const Primitive& primitive, const Ei
       const Eigen::Vector3d up = scene.truth.slope_relative_to_robot
                                      ? Eigen::Vector3d(scene.world_from_base.linear().col(2))
                                      : Eigen::Vector3d::UnitZ();
-      const double slope_rad = std::acos(std::max(-1.0, std::min(1.0, normal.dot(up))));
+      const double slope_rad = angleBetweenVectors(normal, up);
       if (slope_rad < scene.truth.ramp_min_slope_rad)
         return FloorClass::kFloor;
       if (slope_rad <= scene.truth.ramp_max_slope_rad)
