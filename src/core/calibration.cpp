@@ -2,6 +2,7 @@
 // refusals. PCL (plane fit) stays in this file.
 #include "floor_features/core/calibration.h"
 #include "floor_features/core/geometry.h"
+#include "floor_features/core/validation.h"
 
 #include "calibration_internal.h"
 
@@ -556,55 +557,57 @@ FrameResult analyseFrame(const OrganizedCloud& cloud, const CalibrationParams& p
 
 std::string CalibrationParams::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!(roi_col_begin >= 0.0 && roi_col_begin < roi_col_end && roi_col_end <= 1.0))
-    why << "ROI columns must satisfy 0 <= begin < end <= 1 (" << roi_col_begin << ".." << roi_col_end << "); ";
+    why.add() << "ROI columns must satisfy 0 <= begin < end <= 1 (" << roi_col_begin << ".." << roi_col_end << ")";
   if (!(roi_row_begin >= 0.0 && roi_row_begin < roi_row_end && roi_row_end <= 1.0))
-    why << "ROI rows must satisfy 0 <= begin < end <= 1 (" << roi_row_begin << ".." << roi_row_end << "); ";
+    why.add() << "ROI rows must satisfy 0 <= begin < end <= 1 (" << roi_row_begin << ".." << roi_row_end << ")";
   if (smooth_constant < 1)
-    why << "smooth_constant must be at least 1 row (" << smooth_constant << "); ";
+    why.add() << "smooth_constant must be at least 1 row (" << smooth_constant << ")";
   if (angle_bins < 3 || angle_bins > 100000)
-    why << "angle_bins must be in 3..100000 (" << angle_bins << "); ";
+    why.add() << "angle_bins must be in 3..100000 (" << angle_bins << ")";
   if (!(height_bin_m > 0.0005 && height_bin_m < 1.0))
-    why << "height_bin_m must be in (0.0005, 1) m (" << height_bin_m << "); ";
+    why.add() << "height_bin_m must be in (0.0005, 1) m (" << height_bin_m << ")";
   if (!(min_mode_fraction > 0.0 && min_mode_fraction <= 1.0))
-    why << "min_mode_fraction must be in (0, 1] (" << min_mode_fraction << "); ";
+    why.add() << "min_mode_fraction must be in (0, 1] (" << min_mode_fraction << ")";
   if (refine_iterations < 0 || refine_iterations > 100)
-    why << "refine_iterations must be in 0..100 (" << refine_iterations << "); ";
+    why.add() << "refine_iterations must be in 0..100 (" << refine_iterations << ")";
   if (!(refine_gate_sigmas > 0.0) || !(refine_min_gate_m > 0.0))
-    why << "the refinement gate must be positive; ";
+    why.add() << "the refinement gate must be positive";
   if (!(range_noise_coeff_per_m >= 0.0) || !(min_noise_sigma_m > 0.0))
-    why << "the noise model must be non-negative with a positive floor; ";
+    why.add() << "the noise model must be non-negative with a positive floor";
   if (!(min_inlier_fraction >= 0.0 && min_inlier_fraction <= 1.0))
-    why << "min_inlier_fraction must be in 0..1 (" << min_inlier_fraction << "); ";
+    why.add() << "min_inlier_fraction must be in 0..1 (" << min_inlier_fraction << ")";
   if (!(max_rms_m > 0.0))
-    why << "max_rms_m must be positive (" << max_rms_m << " m); ";
+    why.add() << "max_rms_m must be positive (" << max_rms_m << " m)";
   if (!(min_height_m >= 0.0 && min_height_m < max_height_m))
-    why << "heights must satisfy 0 <= min < max (" << min_height_m << ".." << max_height_m << " m); ";
+    why.add() << "heights must satisfy 0 <= min < max (" << min_height_m << ".." << max_height_m << " m)";
   if (!(min_pitch_rad >= -0.5 * kHalfPi && min_pitch_rad < max_pitch_rad && max_pitch_rad <= kHalfPi))
-    why << "pitch range must satisfy -45 deg <= min < max <= 90 deg; ";
+    why.add() << "pitch range must satisfy -45 deg <= min < max <= 90 deg";
   if (normal_sample_columns < 16 || dense_sample_columns < 16 || !(normal_bin_rad > 0.0 && normal_bin_rad < 0.5) ||
       max_surfaces < 1 || !(surface_normal_tolerance_rad > 0.0) || !(block_gate_sigmas > 0.0))
-    why << "the surface search needs >= 16 sample columns, a normal bin in (0, 0.5) rad, >= 1 surface and positive "
-           "tolerances; ";
+    why.add()
+        << "the surface search needs >= 16 sample columns, a normal bin in (0, 0.5) rad, >= 1 surface and positive "
+           "tolerances";
   if (!(max_range_m > 0.5))
-    why << "max_range_m must be above 0.5 m (" << max_range_m << "); ";
+    why.add() << "max_range_m must be above 0.5 m (" << max_range_m << ")";
   if (!(platform_margin_m >= 0.0) || !(max_normal_disagreement_rad > 0.0) ||
       !(max_below_fraction >= 0.0 && max_below_fraction <= 1.0) || !(below_margin_m > 0.0))
-    why << "platform_margin_m >= 0, max_normal_disagreement_rad > 0, max_below_fraction in 0..1, below_margin_m > 0; ";
+    why.add()
+        << "platform_margin_m >= 0, max_normal_disagreement_rad > 0, max_below_fraction in 0..1, below_margin_m > 0";
   if (!(max_noise_a_m > 0.0) || !(max_noise_b_per_m > 0.0) || !(expected_height_m >= 0.0) ||
       !(max_height_change_m > 0.0))
-    why << "noise limits and max_height_change_m must be positive, expected_height_m >= 0; ";
+    why.add() << "noise limits and max_height_change_m must be positive, expected_height_m >= 0";
   if (!(max_abs_roll_rad > 0.0) || !(max_angle_disagreement_rad > 0.0))
-    why << "roll and angle-disagreement limits must be positive; ";
+    why.add() << "roll and angle-disagreement limits must be positive";
   if (!(max_gravity_disagreement_rad > 0.0 && max_gravity_disagreement_rad < kHalfPi))
-    why << "max_gravity_disagreement_rad must be in (0, 90) deg (" << max_gravity_disagreement_rad << " rad); ";
+    why.add() << "max_gravity_disagreement_rad must be in (0, 90) deg (" << max_gravity_disagreement_rad << " rad)";
   if (verify_slope_rows < 1 || min_smooth_constant < 1)
-    why << "verify_slope_rows and min_smooth_constant must be at least 1 row; ";
+    why.add() << "verify_slope_rows and min_smooth_constant must be at least 1 row";
   if (!(max_local_slope_disagreement_rad > 0.0) || !(parallel_tolerance_rad > 0.0))
-    why << "max_local_slope_disagreement_rad must be positive; ";
+    why.add() << "max_local_slope_disagreement_rad must be positive";
   if (min_floor_points < 3)
-    why << "min_floor_points must be at least 3; ";
+    why.add() << "min_floor_points must be at least 3";
   return why.str();
 }
 

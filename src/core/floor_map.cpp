@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -46,52 +45,52 @@ long floorIndex(double x_m, double resolution_m)
 
 std::string FloorMapParams::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!inRange(resolution_m, 0.005, 1.0))
-    why << "resolution_m must be within 0.005..1 m (" << resolution_m << "); ";
+    why.add() << "resolution_m must be within 0.005..1 m (" << resolution_m << ")";
   if (!inRange(length_m, 0.5, 100.0))
-    why << "length_m must be within 0.5..100 m (" << length_m << "); ";
+    why.add() << "length_m must be within 0.5..100 m (" << length_m << ")";
   else if (inRange(resolution_m, 0.005, 1.0) && length_m / resolution_m > 5000.0)
-    why << "length_m / resolution_m must be at most 5000 cells a side (" << length_m / resolution_m << "); ";
+    why.add() << "length_m / resolution_m must be at most 5000 cells a side (" << length_m / resolution_m << ")";
   if (!inRange(min_evidence, 0.0, 100.0))
-    why << "min_evidence must be within 0..100 (" << min_evidence << "); ";
+    why.add() << "min_evidence must be within 0..100 (" << min_evidence << ")";
   if (!inRange(evidence_decay, 0.0, 1.0))
-    why << "evidence_decay must be within 0..1 (" << evidence_decay << "); ";
+    why.add() << "evidence_decay must be within 0..1 (" << evidence_decay << ")";
   if (!inRange(hazard_enter_evidence, 0.0, 100.0) || hazard_enter_evidence <= 0.0)
-    why << "hazard_enter_evidence must be within (0, 100] (" << hazard_enter_evidence << "); ";
+    why.add() << "hazard_enter_evidence must be within (0, 100] (" << hazard_enter_evidence << ")";
   if (!inRange(clear_evidence, 0.0, 1000.0) || clear_evidence <= 0.0)
-    why << "clear_evidence must be within (0, 1000] (" << clear_evidence << "); ";
+    why.add() << "clear_evidence must be within (0, 1000] (" << clear_evidence << ")";
   if (full_confidence_points < 1 || full_confidence_points > 10000)
-    why << "full_confidence_points must be within 1..10000 (" << full_confidence_points << "); ";
+    why.add() << "full_confidence_points must be within 1..10000 (" << full_confidence_points << ")";
   if (!inRange(full_confidence_sigma_m, 1e-5, 1.0))
-    why << "full_confidence_sigma_m must be within 1e-5..1 m (" << full_confidence_sigma_m << "); ";
+    why.add() << "full_confidence_sigma_m must be within 1e-5..1 m (" << full_confidence_sigma_m << ")";
   if (!inRange(filled_cell_weight, 0.0, 1.0))
-    why << "filled_cell_weight must be within 0..1 (" << filled_cell_weight << "); ";
+    why.add() << "filled_cell_weight must be within 0..1 (" << filled_cell_weight << ")";
   if (!inRange(default_height_sigma_m, 1e-5, 1.0))
-    why << "default_height_sigma_m must be within 1e-5..1 m (" << default_height_sigma_m << "); ";
+    why.add() << "default_height_sigma_m must be within 1e-5..1 m (" << default_height_sigma_m << ")";
   if (!inRange(occlusion_shadow_m, 0.0, 100.0))
-    why << "occlusion_shadow_m must be within 0..100 m (" << occlusion_shadow_m << "); ";
+    why.add() << "occlusion_shadow_m must be within 0..100 m (" << occlusion_shadow_m << ")";
   if (!inRange(max_height_jump_sigmas, 1.0, 1000.0))
-    why << "max_height_jump_sigmas must be within 1..1000 (" << max_height_jump_sigmas << "); ";
+    why.add() << "max_height_jump_sigmas must be within 1..1000 (" << max_height_jump_sigmas << ")";
   if (!inRange(memory_s, 0.0, 1e6) || memory_s <= 0.0)
-    why << "memory_s must be within (0, 1e6] s (" << memory_s << "); ";
+    why.add() << "memory_s must be within (0, 1e6] s (" << memory_s << ")";
   if (!inRange(hazard_memory_s, memory_s, 1e6))
-    why << "hazard_memory_s must be within memory_s..1e6 s: hazards last longest (" << hazard_memory_s << "); ";
+    why.add() << "hazard_memory_s must be within memory_s..1e6 s: hazards last longest (" << hazard_memory_s << ")";
   if (!inRange(hazard_keep_radius_m, 0.0, 1000.0))
-    why << "hazard_keep_radius_m must be within 0..1000 m (" << hazard_keep_radius_m << "); ";
+    why.add() << "hazard_keep_radius_m must be within 0..1000 m (" << hazard_keep_radius_m << ")";
   if (!inRange(max_speed_m_s, 0.0, 100.0) || max_speed_m_s <= 0.0)
-    why << "max_speed_m_s must be within (0, 100] m/s (" << max_speed_m_s << "); ";
+    why.add() << "max_speed_m_s must be within (0, 100] m/s (" << max_speed_m_s << ")";
   if (!inRange(max_yaw_rate_rad_s, 0.0, 100.0) || max_yaw_rate_rad_s <= 0.0)
-    why << "max_yaw_rate_rad_s must be within (0, 100] rad/s (" << max_yaw_rate_rad_s << "); ";
+    why.add() << "max_yaw_rate_rad_s must be within (0, 100] rad/s (" << max_yaw_rate_rad_s << ")";
   if (!inRange(jump_tolerance_m, 0.0, 100.0))
-    why << "jump_tolerance_m must be within 0..100 m (" << jump_tolerance_m << "); ";
+    why.add() << "jump_tolerance_m must be within 0..100 m (" << jump_tolerance_m << ")";
   if (!inRange(jump_tolerance_rad, 0.0, kPi))
-    why << "jump_tolerance_rad must be within 0..pi (" << jump_tolerance_rad << "); ";
+    why.add() << "jump_tolerance_rad must be within 0..pi (" << jump_tolerance_rad << ")";
   if (!inRange(max_time_backwards_s, 0.0, 1e6))
-    why << "max_time_backwards_s must be within 0..1e6 s (" << max_time_backwards_s << "); ";
+    why.add() << "max_time_backwards_s must be within 0..1e6 s (" << max_time_backwards_s << ")";
   if (!inRange(footprint_front_m, -10.0, 10.0) || !inRange(footprint_rear_m, -10.0, 10.0) ||
       !inRange(footprint_width_m, 0.0, 10.0))
-    why << "footprint_front_m, footprint_rear_m must be within -10..10 m and footprint_width_m within 0..10 m; ";
+    why.add() << "footprint_front_m, footprint_rear_m must be within -10..10 m and footprint_width_m within 0..10 m";
   return why.str();
 }
 

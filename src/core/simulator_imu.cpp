@@ -2,10 +2,11 @@
 // with a mount, a bias and noise.
 #include "floor_features/core/simulator.h"
 
+#include "floor_features/core/validation.h"
+
 #include "simulator_random.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace floor_features
 {
@@ -17,15 +18,15 @@ constexpr double kMaxImuErrorRad = 0.5236;    // 30 deg: beyond it no IMU is rea
 
 std::string ImuModel::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!knock_rad.allFinite() || knock_rad.cwiseAbs().maxCoeff() > kMaxImuErrorRad)
-    why << "knock must be finite and within 30 deg; ";
+    why.add() << "knock must be finite and within 30 deg";
   if (mount == Mount::kCamera && !knock_rad.isZero())
-    why << "a knock needs mount: base (the camera's own accelerometer is knocked with it); ";
+    why.add() << "a knock needs mount: base (the camera's own accelerometer is knocked with it)";
   if (!bias_rad.allFinite() || bias_rad.cwiseAbs().maxCoeff() > kMaxImuErrorRad)
-    why << "bias must be finite and within 30 deg; ";
+    why.add() << "bias must be finite and within 30 deg";
   if (!(noise_rad >= 0.0 && noise_rad <= kMaxImuErrorRad))
-    why << "noise must be in 0..30 deg; ";
+    why.add() << "noise must be in 0..30 deg";
   return why.str();
 }
 

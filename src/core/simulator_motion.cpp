@@ -1,10 +1,10 @@
 // Drives (issue 15): the robot along a scene's trajectory, moving objects, and the odometry it reports.
 #include "floor_features/core/simulator.h"
+#include "floor_features/core/validation.h"
 #include "simulator_random.h"
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace floor_features
 {
@@ -92,13 +92,13 @@ bool OdometryModel::exact() const
 
 std::string OdometryModel::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!(std::abs(drift_per_m) < 0.5) || !(std::abs(yaw_drift_per_rad) < 0.5))
-    why << "drift_per_m and yaw_drift_per_rad must be within -0.5..0.5 (fractions of the motion); ";
+    why.add() << "drift_per_m and yaw_drift_per_rad must be within -0.5..0.5 (fractions of the motion)";
   if (!(std::abs(yaw_drift_rad_per_m) < 1.0))
-    why << "yaw_drift_rad_per_m must be within -1..1 rad/m; ";
+    why.add() << "yaw_drift_rad_per_m must be within -1..1 rad/m";
   if (!(noise_m >= 0.0 && noise_m < 1.0) || !(yaw_noise_rad >= 0.0 && yaw_noise_rad < 1.0))
-    why << "noise_m and yaw_noise_rad must be within 0..1; ";
+    why.add() << "noise_m and yaw_noise_rad must be within 0..1";
   return why.str();
 }
 

@@ -2,6 +2,8 @@
 // the placement of the robot and the camera.
 #include "floor_features/core/simulator.h"
 
+#include "floor_features/core/validation.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -854,41 +856,41 @@ double SensorModel::depthStepM(double z_m) const
 
 std::string SensorModel::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!(disparity_focal_px > 0.0) || !(baseline_m > 0.0))
-    why << "disparity focal length and baseline must be positive; ";
+    why.add() << "disparity focal length and baseline must be positive";
   if (!(disparity_step_px > 0.0))
-    why << "disparity step must be positive; ";
+    why.add() << "disparity step must be positive";
   if (!(disparity_sigma_px >= 0.0))
-    why << "disparity sigma must not be negative; ";
+    why.add() << "disparity sigma must not be negative";
   if (!(min_range_m >= 0.0 && max_range_m > min_range_m))
-    why << "range must satisfy 0 <= min < max (" << min_range_m << ", " << max_range_m << " m); ";
+    why.add() << "range must satisfy 0 <= min < max (" << min_range_m << ", " << max_range_m << " m)";
   if (!(max_incidence_rad > 0.0 && max_incidence_rad <= M_PI_2))
-    why << "max incidence must be within 0..90 deg; ";
+    why.add() << "max incidence must be within 0..90 deg";
   if (!(dropout_probability >= 0.0 && dropout_probability <= 1.0))
-    why << "dropout probability must be within 0..1; ";
+    why.add() << "dropout probability must be within 0..1";
   if (!projector_offset_m.allFinite())
-    why << "projector offset must be finite; ";
+    why.add() << "projector offset must be finite";
   if (!(tof_sigma_a_m >= 0.0 && tof_sigma_b >= 0.0))
-    why << "time-of-flight sigma terms must not be negative; ";
+    why.add() << "time-of-flight sigma terms must not be negative";
   if (!(hole_fraction >= 0.0 && hole_fraction < 1.0) || !(hole_scale_px > 0.0))
-    why << "hole fraction must be within 0..1 and the hole scale positive; ";
+    why.add() << "hole fraction must be within 0..1 and the hole scale positive";
   if (!(flying_pixel_probability >= 0.0 && flying_pixel_probability <= 1.0) || !(flying_pixel_min_jump_m > 0.0))
-    why << "flying-pixel probability must be within 0..1 and its jump positive; ";
+    why.add() << "flying-pixel probability must be within 0..1 and its jump positive";
   return why.str();
 }
 
 std::string TruthParams::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!(floor_max_height_m >= 0.0 && bump_max_height_m >= floor_max_height_m))
-    why << "need 0 <= floor_max_height <= bump_max_height; ";
+    why.add() << "need 0 <= floor_max_height <= bump_max_height";
   if (!(ramp_min_slope_rad >= 0.0 && ramp_max_slope_rad >= ramp_min_slope_rad && ramp_max_slope_rad < M_PI_2))
-    why << "need 0 <= ramp_min_slope <= ramp_max_slope < 90 deg; ";
+    why.add() << "need 0 <= ramp_min_slope <= ramp_max_slope < 90 deg";
   if (samples_per_cell < 1 || samples_per_cell > 16)
-    why << "samples_per_cell must be 1..16; ";
+    why.add() << "samples_per_cell must be 1..16";
   if (min_visible_points < 1)
-    why << "min_visible_points must be at least 1; ";
+    why.add() << "min_visible_points must be at least 1";
   return why.str();
 }
 

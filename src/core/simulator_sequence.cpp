@@ -5,6 +5,7 @@
 #include "floor_features/core/class_map.h"
 #include "floor_features/core/io.h"
 #include "floor_features/core/simulator.h"
+#include "floor_features/core/validation.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -12,7 +13,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace floor_features
 {
@@ -80,18 +80,18 @@ int DriveRecordingOptions::frameCount(const Scene& scene) const
 
 std::string DriveRecordingOptions::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!(rate_hz > 0.0 && rate_hz <= 1000.0))
-    why << "rate must be within 0..1000 Hz; ";
+    why.add() << "rate must be within 0..1000 Hz";
   if (!(seconds < 0.0 || seconds <= 3600.0))
-    why << "seconds must be at most an hour; ";
+    why.add() << "seconds must be at most an hour";
   if (!(odom_truth_resolution_m >= 0.005 && odom_truth_resolution_m <= 1.0))
-    why << "the odom truth's resolution must be within 0.005..1 m; ";
+    why.add() << "the odom truth's resolution must be within 0.005..1 m";
   if (!(odom_truth_margin_m >= 0.0 && odom_truth_margin_m <= 20.0))
-    why << "the odom truth's margin must be within 0..20 m; ";
+    why.add() << "the odom truth's margin must be within 0..20 m";
   const std::string grid = frame_truth_grid.validate();
   if (!grid.empty())
-    why << "frame truth grid: " << grid << "; ";
+    why.add() << "frame truth grid: " << grid;
   return why.str();
 }
 

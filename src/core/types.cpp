@@ -1,18 +1,20 @@
 #include "floor_features/core/types.h"
 
-#include <sstream>
+#include "floor_features/core/validation.h"
+
+#include <cmath>
 
 namespace floor_features
 {
 std::string CameraIntrinsics::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (!(std::isfinite(fx) && fx > 0.0) || !(std::isfinite(fy) && fy > 0.0))
-    why << "focal lengths must be finite and positive (fx=" << fx << ", fy=" << fy << " px); ";
+    why.add() << "focal lengths must be finite and positive (fx=" << fx << ", fy=" << fy << " px)";
   if (!std::isfinite(cx) || !std::isfinite(cy))
-    why << "principal point must be finite (cx=" << cx << ", cy=" << cy << " px); ";
+    why.add() << "principal point must be finite (cx=" << cx << ", cy=" << cy << " px)";
   if (width <= 0 || height <= 0)
-    why << "image size must be positive (" << width << "x" << height << "); ";
+    why.add() << "image size must be positive (" << width << "x" << height << ")";
   return why.str();
 }
 
@@ -30,16 +32,17 @@ CameraIntrinsics CameraIntrinsics::kinectV1Vga()
 
 std::string DepthImageView::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   const std::size_t bytes_per_pixel = encoding == DepthEncoding::kUnsigned16 ? 2u : 4u;
   if (data == nullptr)
-    why << "no data; ";
+    why.add() << "no data";
   if (width <= 0 || height <= 0)
-    why << "image size must be positive (" << width << "x" << height << "); ";
+    why.add() << "image size must be positive (" << width << "x" << height << ")";
   else if (step_bytes < static_cast<std::size_t>(width) * bytes_per_pixel)
-    why << "row step " << step_bytes << " B is shorter than " << width << " pixels of " << bytes_per_pixel << " B; ";
+    why.add() << "row step " << step_bytes << " B is shorter than " << width << " pixels of " << bytes_per_pixel
+              << " B";
   if (encoding == DepthEncoding::kUnsigned16 && !(std::isfinite(depth_scale_m) && depth_scale_m > 0.0))
-    why << "depth scale must be positive (" << depth_scale_m << " m/unit); ";
+    why.add() << "depth scale must be positive (" << depth_scale_m << " m/unit)";
   return why.str();
 }
 
