@@ -110,7 +110,7 @@ void BM_ClassifyDepthD415(benchmark::State& state, double resolution_m)
   const Eigen::Isometry3d base_from_camera = baseFromCamera(Plane::fromCoefficients(0.0030, -0.9947, -0.1024, 0.517));
   ClassifierParams params;
   params.grid.resolution_m = resolution_m;
-  params.sensor_profile = kSensorRealSenseD4xx;
+  params.noise.sensor_profile = kSensorRealSenseD4xx;
   FloorClassifier classifier(params);
   double pixel_ms = 0.0;
   int n = 0;

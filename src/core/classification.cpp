@@ -17,11 +17,11 @@
 #include "floor_features/core/classifier/regions.h"
 #include "floor_features/core/classifier/shadows.h"
 #include "floor_features/core/classifier/short_range.h"
+#include "floor_features/core/validation.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace floor_features
@@ -77,82 +77,121 @@ const char* name(int index)
 }
 }  // namespace layers
 
+std::string ThesisParams::validate() const
+{
+  Reasons why;
+  why.positive(bump_gradient_m, "bump_gradient_m");
+  why.positive(obstacle_gradient_m, "obstacle_gradient_m");
+  why.positive(smoothing_window_m, "smoothing_window_m");
+  if (!(bump_gradient_m < obstacle_gradient_m))
+    why.add() << "bump_gradient_m (" << bump_gradient_m << ") must be below obstacle_gradient_m ("
+              << obstacle_gradient_m << ")";
+  why.check(min_bump_cells >= 0 && std::isfinite(min_bump_area_m2) && min_bump_area_m2 >= 0.0,
+            "min_bump_cells and min_bump_area_m2 must not be negative");
+  why.check(fill_max_iterations >= 0, "fill_max_iterations must not be negative");
+  return why.str();
+}
+
+std::string HeightMapParams::validate() const
+{
+  Reasons why;
+  why.positive(max_range_m, "max_range_m");
+  why.positive(max_height_m, "max_height_m");
+  why.check(std::isfinite(min_range_m) && min_range_m >= 0.0 && min_range_m < max_range_m,
+            "need 0 <= min_range_m < max_range_m");
+  return why.str();
+}
+
+std::string NoiseParams::validate() const
+{
+  Reasons why;
+  why.check(std::isfinite(depth_noise_patch_px) && depth_noise_patch_px >= 1.0,
+            "depth_noise_patch_px must be at least 1");
+  why.notNegative(texture_hole_max_m, "texture_hole_max_m");
+  if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
+    why.add() << "sensor_profile must be 0 .. " << kSensorProfileCount - 1
+              << " (kinect_v1, realsense_d4xx, tof, measured, custom)";
+  const DepthNoiseModel& m = measured_noise;
+  if (sensor_profile == kSensorMeasured && m.measured)
+    why.check(std::isfinite(m.a_m) && m.a_m >= 0.0 && std::isfinite(m.b_per_m) && m.b_per_m >= 0.0 &&
+                  std::isfinite(m.quantisation_per_m) && m.quantisation_per_m >= 0.0 && m.a_m + m.b_per_m > 0.0,
+              "the measured noise model must have finite a, b, q >= 0 and a + b > 0");
+  return why.str();
+}
+
+std::string BumpTestParams::validate() const
+{
+  Reasons why;
+  why.positive(bump_min_height_m, "bump_min_height_m");
+  why.notNegative(bump_margin_m, "bump_margin_m");
+  why.check(std::isfinite(spread_noise_sigmas) && spread_noise_sigmas >= 0.0 && spread_min_points >= 2,
+            "spread_noise_sigmas must not be negative, spread_min_points at least 2");
+  why.positive(pixel_bump_min_height_m, "pixel_bump_min_height_m");
+  why.check(
+      std::isfinite(pixel_bump_sigmas) && pixel_bump_sigmas >= 0.0 && std::isfinite(pixel_bump_false_rate) &&
+          pixel_bump_false_rate > 0.0 && pixel_bump_false_rate < 1.0 && std::isfinite(pixel_bump_min_fraction) &&
+          pixel_bump_min_fraction >= 0.0 && pixel_bump_min_fraction <= 1.0,
+      "pixel_bump_sigmas must not be negative, pixel_bump_false_rate in (0, 1), pixel_bump_min_fraction in [0, 1]");
+  why.check(block_step_max_half_cells >= 0 && block_step_max_half_cells <= 8,
+            "block_step_max_half_cells must be 0 .. 8");
+  return why.str();
+}
+
+std::string RampParams::validate() const
+{
+  Reasons why;
+  why.positive(ramp_slope_min_rad, "ramp_slope_min_rad");
+  why.positive(ramp_slope_max_rad, "ramp_slope_max_rad");
+  why.notNegative(ramp_min_width_m, "ramp_min_width_m");
+  why.check(ramp_slope_min_rad < ramp_slope_max_rad && ramp_slope_max_rad < 1.5,
+            "need ramp_slope_min_rad < ramp_slope_max_rad < 1.5 rad");
+  if (!(std::isfinite(max_cross_slope_rad) && max_cross_slope_rad > 0.0 && max_cross_slope_rad < 1.5))
+    why.add() << "max_cross_slope_rad must be in (0, 1.5) rad (" << max_cross_slope_rad << ")";
+  return why.str();
+}
+
+std::string RegionParams::validate() const
+{
+  Reasons why;
+  why.positive(level_tolerance_m, "level_tolerance_m");
+  why.positive(bump_max_height_m, "bump_max_height_m");
+  why.positive(island_reference_radius_m, "island_reference_radius_m");
+  why.positive(robot_half_width_m, "robot_half_width_m");
+  why.positive(seed_depth_m, "seed_depth_m");
+  why.positive(drop_depth_m, "drop_depth_m");
+  return why.str();
+}
+
+std::string DropParams::validate() const
+{
+  Reasons why;
+  why.positive(drop_min_sampling, "drop_min_sampling");
+  why.positive(drop_probe_m, "drop_probe_m");
+  why.notNegative(drop_edge_margin_m, "drop_edge_margin_m");
+  why.notNegative(occlusion_margin_m, "occlusion_margin_m");
+  return why.str();
+}
+
 std::string ClassifierParams::validate() const
 {
-  std::ostringstream why;
-  why << grid.validate();
-  auto positive = [&why](double value, const char* name)
-  {
-    if (!(std::isfinite(value) && value > 0.0))
-      why << name << " must be positive (" << value << "); ";
-  };
-  positive(bump_gradient_m, "bump_gradient_m");
-  positive(obstacle_gradient_m, "obstacle_gradient_m");
-  positive(smoothing_window_m, "smoothing_window_m");
-  positive(ramp_slope_min_rad, "ramp_slope_min_rad");
-  positive(ramp_slope_max_rad, "ramp_slope_max_rad");
-  positive(max_range_m, "max_range_m");
-  positive(drop_depth_m, "drop_depth_m");
-  positive(max_height_m, "max_height_m");
-  positive(level_tolerance_m, "level_tolerance_m");
-  positive(bump_max_height_m, "bump_max_height_m");
-  positive(bump_min_height_m, "bump_min_height_m");
-  if (!(std::isfinite(bump_margin_m) && bump_margin_m >= 0.0))
-    why << "bump_margin_m must not be negative; ";
-  positive(island_reference_radius_m, "island_reference_radius_m");
-  positive(robot_half_width_m, "robot_half_width_m");
-  positive(seed_depth_m, "seed_depth_m");
-  if (!(std::isfinite(ramp_min_width_m) && ramp_min_width_m >= 0.0))
-    why << "ramp_min_width_m must not be negative; ";
-  positive(drop_min_sampling, "drop_min_sampling");
-  positive(drop_probe_m, "drop_probe_m");
-  if (!(std::isfinite(drop_edge_margin_m) && drop_edge_margin_m >= 0.0))
-    why << "drop_edge_margin_m must not be negative; ";
-  if (!(bump_gradient_m < obstacle_gradient_m))
-    why << "bump_gradient_m (" << bump_gradient_m << ") must be below obstacle_gradient_m (" << obstacle_gradient_m
-        << "); ";
-  if (!(ramp_slope_min_rad < ramp_slope_max_rad && ramp_slope_max_rad < 1.5))
-    why << "need ramp_slope_min_rad < ramp_slope_max_rad < 1.5 rad; ";
-  if (!(std::isfinite(max_cross_slope_rad) && max_cross_slope_rad > 0.0 && max_cross_slope_rad < 1.5))
-    why << "max_cross_slope_rad must be in (0, 1.5) rad (" << max_cross_slope_rad << "); ";
-  if (!(std::isfinite(min_range_m) && min_range_m >= 0.0 && min_range_m < max_range_m))
-    why << "need 0 <= min_range_m < max_range_m; ";
-  if (why.tellp() == 0 && !(smoothing_window_m >= 3.0 * grid.resolution_m))
-    why << "smoothing_window_m must span at least 3 cells; ";
-  if (min_bump_cells < 0 || !(std::isfinite(min_bump_area_m2) && min_bump_area_m2 >= 0.0))
-    why << "min_bump_cells and min_bump_area_m2 must not be negative; ";
-  if (fill_max_iterations < 0)
-    why << "fill_max_iterations must not be negative; ";
-  if (!(std::isfinite(depth_noise_per_m) && depth_noise_per_m >= 0.0) ||
-      !(std::isfinite(depth_noise_a_m) && depth_noise_a_m >= 0.0) ||
-      !(std::isfinite(depth_step_per_m) && depth_step_per_m >= 0.0) ||
-      !(std::isfinite(bump_noise_sigmas) && bump_noise_sigmas >= 0.0) ||
-      !(std::isfinite(unjudgeable_sigmas) && unjudgeable_sigmas >= 0.0))
-    why << "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative; ";
-  if (!(std::isfinite(depth_noise_patch_px) && depth_noise_patch_px >= 1.0))
-    why << "depth_noise_patch_px must be at least 1; ";
-  if (!(std::isfinite(texture_hole_max_m) && texture_hole_max_m >= 0.0))
-    why << "texture_hole_max_m must not be negative; ";
-  if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
-    why << "sensor_profile must be 0 .. " << kSensorProfileCount - 1 << " (kinect_v1, realsense_d4xx, tof, measured, "
-        << "custom); ";
-  if (sensor_profile == kSensorMeasured && measured_noise.measured &&
-      !(std::isfinite(measured_noise.a_m) && measured_noise.a_m >= 0.0 && std::isfinite(measured_noise.b_per_m) &&
-        measured_noise.b_per_m >= 0.0 && std::isfinite(measured_noise.quantisation_per_m) &&
-        measured_noise.quantisation_per_m >= 0.0 && measured_noise.a_m + measured_noise.b_per_m > 0.0))
-    why << "the measured noise model must have finite a, b, q >= 0 and a + b > 0; ";
-  if (!(std::isfinite(spread_noise_sigmas) && spread_noise_sigmas >= 0.0) || spread_min_points < 2)
-    why << "spread_noise_sigmas must not be negative, spread_min_points at least 2; ";
-  positive(pixel_bump_min_height_m, "pixel_bump_min_height_m");
-  if (!(std::isfinite(pixel_bump_sigmas) && pixel_bump_sigmas >= 0.0) ||
-      !(std::isfinite(pixel_bump_false_rate) && pixel_bump_false_rate > 0.0 && pixel_bump_false_rate < 1.0) ||
-      !(std::isfinite(pixel_bump_min_fraction) && pixel_bump_min_fraction >= 0.0 && pixel_bump_min_fraction <= 1.0))
-    why << "pixel_bump_sigmas must not be negative, pixel_bump_false_rate in (0, 1), pixel_bump_min_fraction in "
-           "[0, 1]; ";
-  if (!(std::isfinite(occlusion_margin_m) && occlusion_margin_m >= 0.0))
-    why << "occlusion_margin_m must not be negative; ";
-  if (block_step_max_half_cells < 0 || block_step_max_half_cells > 8)
-    why << "block_step_max_half_cells must be 0 .. 8; ";
+  Reasons why;
+  const std::string grid_why = grid.validate(), thesis_why = thesis.validate();
+  why.include(grid_why);
+  why.include(thesis_why);
+  why.include(height_map.validate());
+  why.include(noise.validate());
+  why.include(bumps.validate());
+  why.include(ramps.validate());
+  why.include(regions.validate());
+  why.include(drops.validate());
+  // Across the groups.
+  if (grid_why.empty() && thesis_why.empty())
+    why.check(thesis.smoothing_window_m >= 3.0 * grid.resolution_m, "smoothing_window_m must span at least 3 cells");
+  auto non_negative = [](double value) { return std::isfinite(value) && value >= 0.0; };
+  why.check(non_negative(noise.depth_noise_per_m) && non_negative(noise.depth_noise_a_m) &&
+                non_negative(noise.depth_step_per_m) && non_negative(bumps.bump_noise_sigmas) &&
+                non_negative(noise.unjudgeable_sigmas),
+            "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative");
   return why.str();
 }
 
@@ -225,7 +264,7 @@ void FloorClassifier::allocate()
   Stages& s = *stages_;
   s.shape = classifier::GridShape { params_.grid.rows(), params_.grid.cols() };
   const int rows = s.shape.rows, cols = s.shape.cols, n = s.shape.cells();
-  s.half_window_cells = classifier::smoothingHalfWindowCells(params_);
+  s.half_window_cells = classifier::smoothingHalfWindowCells(params_.grid, params_.thesis);
   grid_.geometry = params_.grid;
   grid_.layer_names.clear();
   for (int i = 0; i < layers::kCount; ++i)
@@ -236,7 +275,7 @@ void FloorClassifier::allocate()
   grid_.class_counts[0] = n;
   grid_.times = StageTimes();
   s.height_map.allocate(s.shape);
-  s.noise.allocate(s.shape, params_);
+  s.noise.allocate(s.shape, params_.thesis);
   s.scratch.allocate(s.shape);
   s.shadow_flags.assign(static_cast<std::size_t>(n), 0);
   s.regions.allocate(s.shape);
@@ -259,8 +298,8 @@ const ClassifiedGrid& FloorClassifier::classify(const DepthImageView& depth, con
   StageClock clock;
   auto& L = grid_.layers;
   // 1. Height map.
-  const bool seen = stages_->height_map.fromDepth(params_, depth, intrinsics, base_from_camera, L[layers::kElevation],
-                                                  L[layers::kPointCount], view_);
+  const bool seen = stages_->height_map.fromDepth(params_.grid, params_.height_map, depth, intrinsics, base_from_camera,
+                                                  L[layers::kElevation], L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
   classifier::FramePixels pixels = framePixels(stages_->height_map, base_from_camera, intrinsics.fx);
   pixels.depth = &depth;
@@ -279,8 +318,8 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
   StageClock clock;
   auto& L = grid_.layers;
   // 1. Height map.
-  const bool seen = stages_->height_map.fromCloud(params_, cloud, base_from_camera, L[layers::kElevation],
-                                                  L[layers::kPointCount], view_);
+  const bool seen = stages_->height_map.fromCloud(params_.grid, params_.height_map, cloud, base_from_camera,
+                                                  L[layers::kElevation], L[layers::kPointCount], view_);
   grid_.times.height_map_ms = clock.lap();
   classifier::FramePixels pixels = framePixels(stages_->height_map, base_from_camera, view_.intrinsics.fx);
   pixels.cloud = &cloud;
@@ -348,17 +387,17 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   StageClock clock;
 
   // 2. Hole fill.
-  classification::fillIsolatedHoles(elevation, p.fill_max_iterations, filled, s.scratch.a);
+  classification::fillIsolatedHoles(elevation, p.thesis.fill_max_iterations, filled, s.scratch.a);
   t.fill_ms = clock.lap();
   // 3. Short-range gradient against the bump and obstacle thresholds, the bump's following each cell's noise;
   // tiny bump blobs are noise.
   classification::shortRangeGradient(filled, gradient);
   predictCellNoise(g, p, view, s.height_map.sums(), filled, noise, spread);
-  classifyShortRange(g, p, filled, gradient, noise.bump_threshold_m, spread, classes, hazard);
-  suppressSmallBumps(g, p, classes, s.scratch);
+  classifyShortRange(g, p.grid, p.thesis, p.ramps, filled, gradient, noise.bump_threshold_m, spread, classes, hazard);
+  suppressSmallBumps(g, p.grid, p.thesis, classes, s.scratch);
   t.gradient_ms = clock.lap();
   // 4. Floor-only mean.
-  classification::floorOnlyMean(filled, classes, s.half_window_cells, p.smoothing_cuts_at_bumps, smooth,
+  classification::floorOnlyMean(filled, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps, smooth,
                                 s.scratch.smoothing);
   // Against gravity, a second mean for the slopes: of the heights above a gravity-level plane through the
   // origin (level floor: constant), the plane then put back (classification::levelSlopes says why). The plane in
@@ -374,7 +413,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)
         s.level_heights_m(r, c) = filled(r, c) + plane_below(r, c);
-    classification::floorOnlyMean(s.level_heights_m, classes, s.half_window_cells, p.smoothing_cuts_at_bumps,
+    classification::floorOnlyMean(s.level_heights_m, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps,
                                   s.level_smooth_m, s.scratch.smoothing);
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)
@@ -387,7 +426,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
                                 s.cross_slope_rad, s.uphill_rad, s.chosen_smooth_m);
   else
     classification::longRangeSlope(smooth, p.grid.resolution_m, slope, nullptr);
-  classifyRamps(g, p, slope, classes, s.scratch);
+  classifyRamps(g, p.grid, p.ramps, slope, classes, s.scratch);
   if (level)  // the chosen mean above the level plane, beside the heights there: for the block steps below
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)
@@ -395,10 +434,11 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   t.classify_ms = clock.lap();
 
   // Beyond the thesis. Ramps too steep are obstacles.
-  markSteepRamps(g, p, slope, classes, hazard, s.scratch);
+  markSteepRamps(g, p.grid, p.thesis, p.ramps, slope, classes, hazard, s.scratch);
   t.steep_ramps_ms = clock.lap();
   // Floor and ramps sloping across the heading more than a chair can stand.
-  markCrossSlopes(g, p, smooth, slope, level ? &s.cross_slope_rad : nullptr, classes, hazard, s.scratch);
+  markCrossSlopes(g, p.grid, p.thesis, p.ramps, smooth, slope, level ? &s.cross_slope_rad : nullptr, classes, hazard,
+                  s.scratch);
   t.cross_slopes_ms = clock.lap();
   // Bumps and holes the gradient cannot see: residuals from the floor-only mean, steps between blocks.
   const Eigen::MatrixXf& floor_mean = level ? s.chosen_smooth_m : smooth;
@@ -408,34 +448,35 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   if (pixels && view)
   {
     countRaisedPixels(g, p, *pixels, elevation, floor_mean, slope, points, classes, s.pixel_bumps);
-    markRaisedPixelCells(g, p, s.pixel_bumps, classes);
+    markRaisedPixelCells(g, p.bumps, s.pixel_bumps, classes);
   }
   t.pixel_bumps_ms = pixel_clock.lap();
   // Its blocks on either side of a floor cell may differ by level floor's slope only: against gravity floor is level
   // in the level frame, not in the grid (a robot on a ramp), so there the heights above the level plane.
   markBlockSteps(g, p, level ? s.level_heights_m : filled, level ? s.level_smooth_m : smooth, noise, classes,
                  s.scratch);
-  suppressSmallBumps(g, p, classes, s.scratch);  // the residual test's single cells are the same noise
+  suppressSmallBumps(g, p.grid, p.thesis, classes, s.scratch);  // the residual test's single cells are the same noise
   t.bump_tests_ms = clock.lap();
   // Floor that ends where the rays should have seen it: drop edges.
   if (view)
     markDropEdges(g, p, *view, filled, points, sigma, s.height_map.highestM(), classes, hazard, s.scratch);
   t.drop_edges_ms = clock.lap();
   // The shadows of low objects' far edges.
-  markOcclusionShadows(g, p, view, filled, points, sigma, s.shadow_flags, s.scratch);
+  markOcclusionShadows(g, p.grid, p.regions, view, filled, points, sigma, s.shadow_flags, s.scratch);
   t.shadows_ms = clock.lap();
   // The reachable floor; regions cut off from it judged by their height; rims join their regions.
   judgeRegions(g, p, view, filled, sigma, s.shadow_flags, classes, hazard, s.regions, s.scratch);
-  joinRimsToRaisedRegions(g, p, filled, classes, hazard, s.scratch);
+  joinRimsToRaisedRegions(g, p.regions, filled, classes, hazard, s.scratch);
   enclosedBumpsToObstacles(g, classes, hazard, s.scratch);
   t.regions_ms = clock.lap();
   // Margins: around bumps, and obstacles going on beyond the view's border.
-  dilateBumps(g, p, classes, s.scratch);
+  dilateBumps(g, p.grid, p.bumps, classes, s.scratch);
   if (view)
-    guardViewBorder(g, p, *view, classes, hazard, s.scratch);
+    guardViewBorder(g, p.grid, p.drops, *view, classes, hazard, s.scratch);
   t.margins_ms = clock.lap();
   // Confidence: cells too noisy to judge are unknown.
-  markUnjudgeable(g, p, filled, gradient, sigma, classes, hazard, L[layers::kUnknownReason], L[layers::kHeightSigma]);
+  markUnjudgeable(g, p.thesis, p.noise, filled, gradient, sigma, classes, hazard, L[layers::kUnknownReason],
+                  L[layers::kHeightSigma]);
   t.confidence_ms = clock.lap();
   // Outputs.
   writeClassLayers(g, classes, slope, smooth, level ? &s.uphill_rad : nullptr, L[layers::kRampSlope],

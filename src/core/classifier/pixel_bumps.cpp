@@ -158,18 +158,18 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const bool have_pixels = pixels.cells && pixels.heights && (pixels.depth || pixels.cloud) &&
                            pixels.count == (pixels.depth ? pixels.depth->width * pixels.depth->height
                                                          : static_cast<int>(pixels.cloud->points.size()));
-  if (!have_pixels || !(params.pixel_bump_sigmas > 0.0))
+  if (!have_pixels || !(params.bumps.pixel_bump_sigmas > 0.0))
     return;
-  const PixelNoise noise = resolvePixelNoise(params, pixels.fx_px);
+  const PixelNoise noise = resolvePixelNoise(params.noise, pixels.fx_px);
   if (!noise.active())
     return;
   // The least height a pixel must stand above its cell's floor-only mean: pixel_bump_min_height_m; where the mean
   // rounds a slope's kink (a ramp's foot or top), what the box filter can lift or lower it by there: a corner of
   // slope s seen through the window w is off by s (w/2 - d)^2 / (2 w) at d from it, where the mean's own slope
   // is s (w/2 - d) / w, so by at most slope w / 4 (and never more than the kink of the steepest drivable ramp).
-  const float bump_min = static_cast<float>(params.pixel_bump_min_height_m);
-  const float window_m = static_cast<float>(smoothingWindowM(params));
-  const float kink = static_cast<float>(smoothingKinkM(params));
+  const float bump_min = static_cast<float>(params.bumps.pixel_bump_min_height_m);
+  const float window_m = static_cast<float>(smoothingWindowM(params.grid, params.thesis));
+  const float kink = static_cast<float>(smoothingKinkM(params.grid, params.thesis, params.ramps));
   const std::uint8_t* cls = classes.data();
   const float* floor = floor_m.data();
   const float* slope = slope_rad.data();
@@ -225,7 +225,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       candidates[candidate_count++] = k;
   }
   // Each candidate's noise variance, times the sigmas asked for.
-  const float sigmas = static_cast<float>(params.pixel_bump_sigmas);
+  const float sigmas = static_cast<float>(params.bumps.pixel_bump_sigmas);
   const HeightNoise height_noise { static_cast<float>(noise.a_m), static_cast<float>(noise.b_per_m),
                                    static_cast<float>(noise.step_per_m * noise.step_per_m / 12.0),
                                    static_cast<float>(pixels.base_from_camera.translation().z()) };
@@ -282,7 +282,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   std::fill(raised_sum, raised_sum + g.cells(), 0.0f);
   count_raised(elevation_m, raised, raised_sum);
   float* trimmed = counts.trimmed_m.data();
-  const float trim_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
+  const float trim_fraction = kTrimFractions * static_cast<float>(params.bumps.pixel_bump_min_fraction);
   const float* means = elevation_m.data();
   bool any_trimmed = false;
   for (int i = 0; i < g.cells(); ++i)
@@ -298,7 +298,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   counts.counted = true;
 }
 
-void markRaisedPixelCells(GridShape g, const ClassifierParams& params, PixelBumpCounts& counts, ClassMatrix& classes)
+void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes)
 {
   if (!counts.counted)
     return;
