@@ -55,6 +55,16 @@ private:
     pnh.param<std::string>("depth_frame_id", frame_id_, "camera_depth_optical_frame");
     pnh.param("rate", rate_hz_, 30.0);
     pnh.param("frames", frame_count_, 30);
+    // As rosbag play's --delay: a pipeline loaded alongside (a calibration from its file, its tf) is up before the
+    // first frame, so that frame is not refused.
+    double start_delay_s = 0.0;
+    pnh.param("start_delay", start_delay_s, 0.0);
+    if (!(start_delay_s >= 0.0 && start_delay_s <= 3600.0))
+    {
+      NODELET_ERROR("~start_delay %.3f s is outside 0..3600 s; starting at once", start_delay_s);
+      start_delay_s = 0.0;
+    }
+    start_after_ = ros::Time::now() + ros::Duration(start_delay_s);
     if (!(rate_hz_ > 0.0 && rate_hz_ <= 1000.0))
     {
       NODELET_ERROR("~rate %.3f Hz is outside 0..1000 Hz; using 30 Hz", rate_hz_);
@@ -185,7 +195,7 @@ private:
 
   void tick(const ros::TimerEvent&)
   {
-    if (!rendered_)
+    if (!rendered_ || ros::Time::now() < start_after_)
       return;
     // A drive that does not loop holds its last frame and pose.
     const std::size_t index = (drive_ && !loop_) ? std::min(next_, frames_.size() - 1) : next_ % frames_.size();
@@ -305,6 +315,7 @@ private:
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
   double rate_hz_ = 30.0;
   int frame_count_ = 30;
+  ros::Time start_after_;  // no frame before this (~start_delay after loading)
   std::thread renderer_;
   std::atomic<bool> stop_ { false };
   std::atomic<bool> rendered_ { false };
