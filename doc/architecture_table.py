@@ -22,6 +22,8 @@ STAGES = [
     ("thesis", "3 bump and obstacle thresholds", "short_range.h",
      {"elevation_filled": "r", "gradient": "r", "cell noise": "r", "spread": "r", "classes": "w", "hazard": "w"}),
     ("beyond", "3 small bump blobs are noise", "bump_tests.h", {"classes": "rw"}),
+    ("beyond", "3 one cell's noise", "short_range.h",
+     {"elevation_filled": "r", "cell noise": "r", "spread": "r", "hazard": "r", "classes": "rw"}),
     ("thesis", "4 floor-only mean", "classification_steps.h",
      {"elevation_filled": "r", "classes": "r", "elevation_smooth": "w"}),
     ("thesis", "5 long-range slope", "classification_steps.h", {"elevation_smooth": "r", "slope": "w"}),

@@ -395,6 +395,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   predictCellNoise(g, p, view, s.height_map.sums(), filled, noise, spread);
   classifyShortRange(g, p.grid, p.thesis, p.ramps, filled, gradient, noise.bump_threshold_m, spread, classes, hazard);
   suppressSmallBumps(g, p.grid, p.thesis, classes, s.scratch);
+  dismissOneCellNoise(g, p.grid, p.ramps, filled, noise.bump_threshold_m, sigma, spread, hazard, classes, s.scratch);
   t.gradient_ms = clock.lap();
   // 4. Floor-only mean.
   classification::floorOnlyMean(filled, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps, smooth,

@@ -83,9 +83,9 @@ void expectFewFalseCells(const Mount& m)
   std::printf("  worst frame: bump %.3f %%, obstacle %.3f %%\n", 100.0 * worst_bump, 100.0 * worst_obstacle);
   ASSERT_GT(floor_cells, 1000L * frames) << m.camera;
   // Issue 14's targets, false bumps at most 0.05 % and false obstacles 0.01 % of the floor cells, over the 3 frames.
-  // Per frame (printed) they are missed by the time of flight at 50 deg (0.065 % bumps in one frame: one far cell of a
-  // point or two lifts the gradients of the cells around it, a blob the small-blob suppression keeps) and by the D435
-  // at 30 deg (0.050 % obstacles in one frame, below).
+  // Per frame (printed) they are missed by the D435 at 30 deg (0.050 % obstacles in one frame, below). The time of
+  // flight at 50 deg had 0.065 % bumps in one frame (one far cell of a point lifting the gradients of the cells around
+  // it), which dismissOneCellNoise takes to 0.
   EXPECT_LE(bump, 0.0005 * floor_cells) << m.sensor << " " << m.pitch_deg << " deg";
   EXPECT_LE(obstacle, m.max_obstacle_fraction * floor_cells) << m.sensor << " " << m.pitch_deg << " deg";
 }

@@ -169,6 +169,49 @@ TEST(ClassifierShortRange, StepIsObstacleSmallStepBumpLevelFloorAndNoDataUnknown
   EXPECT_TRUE((hazard.array() == 0.0f).all());  // reset; no thin object here
 }
 
+/// Level floor of cell noise `sigma_m` with one sparse cell of noise `sparse_sigma_m` at `height_m`, through the
+/// gradient, the small-blob suppression and (`dismiss`) dismissOneCellNoise: the classes.
+ClassMatrix oneCellThroughShortRange(const ClassifierParams& params, float height_m, float sigma_m,
+                                     float sparse_sigma_m, bool dismiss = true)
+{
+  const GridShape g = shapeOf(params);
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  h(6, 6) = height_m;
+  Eigen::MatrixXf sigma = Eigen::MatrixXf::Constant(g.rows, g.cols, sigma_m);
+  sigma(6, 6) = sparse_sigma_m;
+  const Eigen::MatrixXf threshold =
+      (static_cast<float>(params.bumps.bump_noise_sigmas) * sigma).cwiseMax(static_cast<float>(params.thesis.bump_gradient_m));
+  Eigen::MatrixXf gradient(g.rows, g.cols);
+  classification::shortRangeGradient(h, gradient);
+  const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
+  ClassMatrix classes(g.rows, g.cols);
+  Eigen::MatrixXf hazard(g.rows, g.cols);
+  Scratch scratch;
+  scratch.allocate(g);
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread, classes, hazard);
+  suppressSmallBumps(g, params.grid, params.thesis, classes, scratch);
+  if (dismiss)
+    dismissOneCellNoise(g, params.grid, params.ramps, h, threshold, sigma, spread, hazard, classes, scratch);
+  return classes;
+}
+
+// The time of flight's far floor (issue 14): a sparse cell a few of its sigmas low lifts the gradient of its
+// neighbours above their bump threshold too, a blob of 5 the small-blob suppression keeps. Its own noise explains
+// it; a cell standing out far beyond its noise (a pebble) stays a bump, and so does the same dip without a noise
+// model.
+TEST(ClassifierShortRange, ABlobOneNoisyCellMakesIsFloorAnObjectIsNot)
+{
+  const ClassifierParams params = smallGrid(12, 12);
+  const float sigma = 0.0013f, sparse = 0.003f;  // neighbours' bump threshold 10 mm, the sparse cell's 24 mm
+  // -11 mm: 3.6 sigmas of the cell against its neighbours' mean.
+  EXPECT_EQ(countOf(oneCellThroughShortRange(params, -0.011f, sigma, sparse, false), kBumpId), 5);  // the premise
+  EXPECT_EQ(countOf(oneCellThroughShortRange(params, -0.011f, sigma, sparse), kBumpId), 0);
+  const ClassMatrix pebble = oneCellThroughShortRange(params, 0.020f, sigma, sparse);  // 6.5 sigmas
+  EXPECT_EQ(pebble(6, 6), kBumpId);
+  EXPECT_EQ(countOf(pebble, kBumpId), 5);
+  EXPECT_EQ(countOf(oneCellThroughShortRange(params, -0.011f, 0.0f, 0.0f), kBumpId), 5);  // no noise model
+}
+
 TEST(ClassifierRamps, WideSlopeIsRampAThinLineIsNot)
 {
   ClassifierParams params = smallGrid(30, 30);

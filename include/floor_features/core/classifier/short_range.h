@@ -23,5 +23,14 @@ void classifyShortRange(GridShape g, const GridGeometry& grid, const ThesisParam
                         const Eigen::MatrixXf& bump_threshold_m, const std::vector<std::uint8_t>& spread_flags,
                         ClassMatrix& classes, Eigen::MatrixXf& hazard_codes);
 
+/// After suppressSmallBumps: bump blobs of at most 5 cells that one cell's noise explains (that cell within 4
+/// sigmas of its neighbours' mean, and read as that mean it leaves every cell of the blob below its bump
+/// threshold) become floor: a far cell of a point or two lifts the gradients of its neighbours too. Gradient
+/// bumps only (no spread flag, no hazard code, no obstacle beside the blob); `sigma_m` 0 (no noise model): none.
+void dismissOneCellNoise(GridShape g, const GridGeometry& grid, const RampParams& ramps,
+                         const Eigen::MatrixXf& filled_m, const Eigen::MatrixXf& bump_threshold_m,
+                         const Eigen::MatrixXf& sigma_m, const std::vector<std::uint8_t>& spread_flags,
+                         const Eigen::MatrixXf& hazard_codes, ClassMatrix& classes, Scratch& scratch);
+
 }  // namespace classifier
 }  // namespace floor_features
