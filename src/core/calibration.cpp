@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <sstream>
 
@@ -218,6 +219,45 @@ bool measureNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane
   model.max_range_m = errors.back().z;
   model.samples = points.size();
   return both;
+}
+
+double measureCorrelationPx(const std::vector<std::array<Eigen::Vector3f, 3>>& triples, const Plane& plane,
+                            const DepthNoiseModel& noise, double min_sigma_m)
+{
+  // Each point's depth error along its ray (as measureNoise), in units of its predicted sigma so near and far
+  // floor weigh alike; then the correlation of a pixel's error with its neighbours'.
+  double s00 = 0.0, s11 = 0.0, s22 = 0.0, s01 = 0.0, s02 = 0.0;
+  std::size_t used = 0;
+  for (const auto& t : triples)
+  {
+    double e[3];
+    bool floor = true;
+    for (int k = 0; k < 3 && floor; ++k)
+    {
+      const Eigen::Vector3d p = t[k].cast<double>();
+      const double np = std::fabs(plane.normal.dot(p));
+      const double r = plane.signedDistance(p);
+      floor = np > 1e-3 && p.z() > 0.0 && std::fabs(r) <= 3.0 * perpendicularSigma(noise, p.z(), plane.d, min_sigma_m);
+      if (floor)
+        e[k] = r * p.z() / np / std::max(noise.sigmaM(p.z()), 1e-6);
+    }
+    if (!floor)
+      continue;
+    s00 += e[0] * e[0];
+    s11 += e[1] * e[1];
+    s22 += e[2] * e[2];
+    s01 += e[0] * e[1];
+    s02 += e[0] * e[2];
+    ++used;
+  }
+  constexpr std::size_t kMinTriples = 500;
+  if (used < kMinTriples || !(s00 > 0.0) || !(s11 > 0.0) || !(s22 > 0.0))
+    return 0.0;
+  // Patches of c pixels that share their noise: a neighbour 1 pixel away shares 1 - 1/c of it.
+  const double rho = 0.5 * (s01 / std::sqrt(s00 * s11) + s02 / std::sqrt(s00 * s22));
+  if (!(rho > 0.0))
+    return 1.0;
+  return std::min(DepthNoiseModel::kMaxCorrelationPx, 1.0 / std::max(1e-6, 1.0 - rho));
 }
 
 }  // namespace calibration_detail
@@ -674,6 +714,27 @@ bool FloorCalibrator::addFrame(const OrganizedCloud& cloud, std::string* why)
       *why = frame.reason;
     return false;
   }
+  // ~kTriplesPerFrame pixels with their right and lower neighbours, for the noise's correlation: one in each square of
+  // a lattice, at a place that varies from square to square (a regular lattice would see only some phases of a
+  // sensor's own pixel blocks).
+  constexpr double kTriplesPerFrame = 20000.0;
+  constexpr std::size_t kMaxTriples = 400000;  // 14 MB at most, however many frames
+  const int lattice =
+      std::max(3, static_cast<int>(std::sqrt(static_cast<double>(cloud.width) * cloud.height / kTriplesPerFrame)));
+  std::uint32_t jitter = 0x9E3779B9u;
+  for (int square_row = 0; square_row + lattice < cloud.height && neighbour_triples_.size() < kMaxTriples;
+       square_row += lattice)
+    for (int square_col = 0; square_col + lattice < cloud.width; square_col += lattice)
+    {
+      jitter = jitter * 1664525u + 1013904223u;  // a fixed sequence: the same frame measures the same
+      const int row = square_row + static_cast<int>((jitter >> 8) % static_cast<std::uint32_t>(lattice));
+      const int col = square_col + static_cast<int>((jitter >> 20) % static_cast<std::uint32_t>(lattice));
+      const Eigen::Vector3f& p = cloud.at(row, col);
+      const Eigen::Vector3f& right = cloud.at(row, col + 1);
+      const Eigen::Vector3f& below = cloud.at(row + 1, col);
+      if (p.allFinite() && right.allFinite() && below.allFinite())
+        neighbour_triples_.push_back({ p, right, below });
+    }
   roi_points_.insert(roi_points_.end(), frame.roi_points.begin(), frame.roi_points.end());
   floor_points_.insert(floor_points_.end(), frame.floor_points.begin(), frame.floor_points.end());
   thesis_points_.insert(thesis_points_.end(), frame.thesis_points.begin(), frame.thesis_points.end());
@@ -695,6 +756,7 @@ int FloorCalibrator::frames() const
 void FloorCalibrator::reset()
 {
   floor_points_.clear();
+  neighbour_triples_.clear();
   roi_points_.clear();
   thesis_points_.clear();
   angle_estimates_rad_.clear();
@@ -755,6 +817,9 @@ CalibrationResult FloorCalibrator::solve(CalibrationDiagnostics* diagnostics) co
   }
 
   result.rms_m = rmsToPlane(floor, result.plane);
+  if (result.noise.measured)
+    result.noise.correlation_px =
+        measureCorrelationPx(neighbour_triples_, result.plane, result.noise, params_.min_noise_sigma_m);
   // With gravity, pitch and roll from it: the plane normal to "up" through the fitted floor below the camera.
   const std::string gravity_refusal = has_gravity_ ? applyGravity(gravity_up_optical_, params_, result) : "";
   result.pitch_rad = pitchFromPlane(result.plane);

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,12 @@ inline double perpendicularSigma(const DepthNoiseModel& noise, double z_m, doubl
   const double s = noise.sigmaM(z_m) * d_m / std::max(z_m, 1e-3);
   return std::max(s, min_sigma_m);
 }
+
+/// The depth errors' correlation between neighbouring pixels, as DepthNoiseModel::correlation_px, from triples of a
+/// pixel and its right and lower neighbours: those whose three points all lie within 3 sigmas (`noise`) of `plane`
+/// count. 0 when fewer than 500 do.
+double measureCorrelationPx(const std::vector<std::array<Eigen::Vector3f, 3>>& triples, const Plane& plane,
+                            const DepthNoiseModel& noise, double min_sigma_m);
 
 /// Measures sigma_z(z) = a + b·z² from points near `plane` (robust spread of their depth errors per range band).
 /// False when the points span too little range to tell a from b; `model` then has b only (a = 0) when at least

@@ -165,9 +165,13 @@ bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* er
       model.min_range_m = value("min_range_m", 0.0);
       model.max_range_m = value("max_range_m", 0.0);
       const double samples = value("samples", 0.0);
+      model.correlation_px = value("correlation_px", 0.0);  // older files: not measured
       if (!(model.a_m >= 0.0 && model.a_m < 1.0) || !(model.b_per_m >= 0.0 && model.b_per_m < 1.0) ||
           !(model.quantisation_per_m >= 0.0 && model.quantisation_per_m < 1.0) || !(samples >= 0.0 && samples <= 1e12))
         throw YAML::Exception(YAML::Mark::null_mark(), "'noise' needs a_m, b_per_m, quantisation_per_m in [0, 1)");
+      if (!(model.correlation_px == 0.0 ||
+            (model.correlation_px >= 1.0 && model.correlation_px <= DepthNoiseModel::kMaxCorrelationPx)))
+        throw YAML::Exception(YAML::Mark::null_mark(), "'noise': correlation_px must be 0 (not measured) or 1 .. 32");
       model.samples = static_cast<std::size_t>(samples);
       model.measured = true;
     }
@@ -227,6 +231,8 @@ bool saveCalibrationYaml(const std::string& path, const CalibrationResult& resul
     out << YAML::Key << "min_range_m" << YAML::Value << noise.min_range_m;
     out << YAML::Key << "max_range_m" << YAML::Value << noise.max_range_m;
     out << YAML::Key << "samples" << YAML::Value << noise.samples;
+    out << YAML::Key << "correlation_px" << YAML::Value << noise.correlation_px
+        << YAML::Comment("patch of pixels whose depth errors are correlated");
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
@@ -305,7 +311,7 @@ std::string calibrationToJson(const CalibrationResult& result)
         << ", \"quantisation_per_m\": " << number(result.noise.quantisation_per_m)
         << ", \"min_range_m\": " << number(result.noise.min_range_m)
         << ", \"max_range_m\": " << number(result.noise.max_range_m) << ", \"samples\": " << result.noise.samples
-        << "},\n";
+        << ", \"correlation_px\": " << number(result.noise.correlation_px) << "},\n";
   if (result.nearest_floor_m > 0.0)
     out << "  \"nearest_floor_m\": " << number(result.nearest_floor_m)
         << ",\n  \"below_fraction\": " << number(result.below_fraction) << ",\n";

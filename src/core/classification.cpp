@@ -116,6 +116,10 @@ std::string NoiseParams::validate() const
     why.check(std::isfinite(m.a_m) && m.a_m >= 0.0 && std::isfinite(m.b_per_m) && m.b_per_m >= 0.0 &&
                   std::isfinite(m.quantisation_per_m) && m.quantisation_per_m >= 0.0 && m.a_m + m.b_per_m > 0.0,
               "the measured noise model must have finite a, b, q >= 0 and a + b > 0");
+  if (sensor_profile == kSensorMeasured && m.measured)
+    why.check(
+        m.correlation_px == 0.0 || (m.correlation_px >= 1.0 && m.correlation_px <= DepthNoiseModel::kMaxCorrelationPx),
+        "the measured noise's correlation_px must be 0 (not measured) or 1 .. 32");
   return why.str();
 }
 
@@ -395,7 +399,8 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   predictCellNoise(g, p, view, s.height_map.sums(), filled, noise, spread);
   classifyShortRange(g, p.grid, p.thesis, p.ramps, filled, gradient, noise.bump_threshold_m, spread, classes, hazard);
   suppressSmallBumps(g, p.grid, p.thesis, classes, s.scratch);
-  dismissOneCellNoise(g, p.grid, p.ramps, filled, noise.bump_threshold_m, sigma, spread, hazard, classes, s.scratch);
+  dismissOneCellNoise(g, p.grid, p.ramps, filled, noise.bump_threshold_m, noise.gradient_sigma_m, spread, hazard,
+                      classes, s.scratch);
   t.gradient_ms = clock.lap();
   // 4. Floor-only mean.
   classification::floorOnlyMean(filled, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps, smooth,
@@ -476,8 +481,8 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
     guardViewBorder(g, p.grid, p.drops, *view, classes, hazard, s.scratch);
   t.margins_ms = clock.lap();
   // Confidence: cells too noisy to judge are unknown.
-  markUnjudgeable(g, p.thesis, p.noise, filled, gradient, sigma, classes, hazard, L[layers::kUnknownReason],
-                  L[layers::kHeightSigma]);
+  markUnjudgeable(g, p.thesis, p.noise, filled, gradient, sigma, noise.gradient_sigma_m, classes, hazard,
+                  L[layers::kUnknownReason], L[layers::kHeightSigma]);
   t.confidence_ms = clock.lap();
   // Outputs.
   writeClassLayers(g, classes, slope, smooth, level ? &s.uphill_rad : nullptr, L[layers::kRampSlope],

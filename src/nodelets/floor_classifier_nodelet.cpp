@@ -178,6 +178,7 @@ private:
     params.noise.measured_noise.a_m = plane->noise_a;
     params.noise.measured_noise.b_per_m = plane->noise_b;
     params.noise.measured_noise.quantisation_per_m = plane->noise_quantisation;
+    params.noise.measured_noise.correlation_px = plane->noise_correlation_px;
     const std::string why = params.validate();
     if (!why.empty())
     {

@@ -74,6 +74,8 @@ void diagnoseCalibration(const CalibrationSnapshot& s, diagnostic_updater::Diagn
     if (c.noise.measured)
       status.add("depth noise sigma_z [mm]", std::to_string(c.noise.a_m * 1000.0) + " + " +
                                                  std::to_string(c.noise.b_per_m * 1000.0) + " * z^2 [m]");
+    if (c.noise.measured && c.noise.correlation_px > 0.0)
+      status.add("depth noise correlation [px]", c.noise.correlation_px);
     status.add("age [s]", c.stamp_s > 0.0 ? s.now_s - c.stamp_s : -1.0);
     status.add("tf published", s.transform_published ? "yes" : "no (waiting for a frame and the camera's parent)");
   }

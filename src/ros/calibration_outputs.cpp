@@ -104,6 +104,7 @@ FloorPlanePtr floorPlaneMessage(const CalibrationResult& calibration, const std:
   plane->noise_a = calibration.noise.a_m;
   plane->noise_b = calibration.noise.b_per_m;
   plane->noise_quantisation = calibration.noise.quantisation_per_m;
+  plane->noise_correlation_px = calibration.noise.correlation_px;
   plane->gravity_up = { gravity_up.x(), gravity_up.y(), gravity_up.z() };
   plane->gravity_used = calibration.gravity_used;
   plane->gravity_angle = calibration.gravity_angle_rad;

@@ -1,6 +1,7 @@
 // Calibration on analytic floors (noise, quantisation, roll, clutter), on the real frames against the MANIFEST
 // reference planes, on the stairs frame against its IMU, and its refusals.
 #include "floor_features/core/calibration.h"
+#include "floor_features/core/calibration_io.h"
 #include "floor_features/core/io.h"
 #include "support/real_frames.h"
 #include "support/synthetic_floor.h"
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 
 namespace floor_features
@@ -93,6 +95,56 @@ std::vector<FloorCase> floorCases()
 }
 
 INSTANTIATE_TEST_SUITE_P(PitchRollHeight, AnalyticFloorTest, ::testing::ValuesIn(floorCases()));
+
+// The noise's correlation (DepthNoiseModel::correlation_px) from neighbouring pixels: independent pixels read 1,
+// noise shared over patches of 6 x 6 pixels (what a stereo matcher's window and a depth filter do) reads 6.
+OrganizedCloud withDepthNoise(const OrganizedCloud& clean, int patch_px, std::uint32_t seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gaussian(0.0, 1.0);
+  const int patches_per_row = clean.width / patch_px + 1;
+  std::vector<double> shared(static_cast<std::size_t>(patches_per_row) * (clean.height / patch_px + 1));
+  for (double& e : shared)
+    e = gaussian(random);
+  OrganizedCloud noisy = clean;
+  for (int row = 0; row < clean.height; ++row)
+    for (int col = 0; col < clean.width; ++col)
+    {
+      Eigen::Vector3f& p = noisy.points[static_cast<std::size_t>(row) * clean.width + col];
+      if (!p.allFinite())
+        continue;
+      const double e = patch_px > 1
+                           ? shared[static_cast<std::size_t>(row / patch_px) * patches_per_row + col / patch_px]
+                           : gaussian(random);
+      const double z = p.z();
+      p *= static_cast<float>((z + 2e-3 * z * z * e) / z);  // 2e-3 z^2 along the ray
+    }
+  return noisy;
+}
+
+TEST(CalibrationNoise, TheNoisesCorrelationIsMeasuredFromNeighbouringPixels)
+{
+  const SyntheticCamera camera = makeCamera(40.0, 0.0, 1.0);
+  SyntheticNoise clean;
+  clean.sigma_coeff_per_m = 0.0;
+  clean.quantise = false;
+  const OrganizedCloud floor = test::renderScene(camera, SyntheticScene(), clean).cloud;
+  const CalibrationResult independent = calibrate(withDepthNoise(floor, 1, 3));
+  ASSERT_TRUE(independent.ok) << independent.reason;
+  EXPECT_GE(independent.noise.correlation_px, 1.0);
+  EXPECT_LE(independent.noise.correlation_px, 1.2);
+  const CalibrationResult patches = calibrate(withDepthNoise(floor, 6, 4));
+  ASSERT_TRUE(patches.ok) << patches.reason;
+  EXPECT_NEAR(patches.noise.correlation_px, 6.0, 1.0);
+  EXPECT_NEAR(patches.noise.b_per_m, 2e-3, 0.5e-3);  // the per-pixel model is the same
+  // The file keeps it; a file without it reads 0 (not measured).
+  const std::string path = ::testing::TempDir() + "/correlation_calibration.yaml";
+  std::string error;
+  ASSERT_TRUE(saveCalibrationYaml(path, patches, &error)) << error;
+  CalibrationResult loaded;
+  ASSERT_TRUE(loadCalibrationYaml(path, loaded, &error)) << error;
+  EXPECT_NEAR(loaded.noise.correlation_px, patches.noise.correlation_px, 1e-6);
+}
 
 // ------------------------------------------------------------------------------------------------
 // Clutter covering a third of the ROI: a box, a chair-like block, a wall; within 0.5 deg and 5 mm.

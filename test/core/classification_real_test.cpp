@@ -313,35 +313,45 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   const LabelScore s = scoreGmrpd(d4xx, "realsense_d4xx");
   ASSERT_GT(s.floor, 100000);
   ASSERT_GT(s.obstacle, 1000);
-  // Issue 14's targets are floor >= 0.9 and obstacle <= 0.02 of the labelled floor: NOT met yet (kinect_v1
-  // 0.754 / 0.024, realsense_d4xx 0.792 / 0.023: the frame's noise is larger than the preset predicts, and the
-  // bumps are speckle of the bricks' joints). What holds is asserted: the profile does better than the Kinect's
-  // and the labelled obstacles are found.
+  // The D4xx preset predicts less noise than this frame has: floor 0.79 (0.18 bump), obstacle 0.023. What holds is
+  // asserted: the profile does better than the Kinect's and the labelled obstacles are found.
   EXPECT_GE(s.floorFraction(), 0.78);
   EXPECT_GT(s.floorFraction(), before.floorFraction() + 0.02);
   EXPECT_LE(s.floorObstacleFraction(), 0.024);
   EXPECT_GE(s.obstacleFraction(), 0.9);
 
-  // For the figures: the noise the calibration measures on the frame (4.7 mm + 3.9e-3 z^2, more than twice the
-  // D4xx preset's b at 920 px), with and without the D4xx's correlation patches, on the reference plane and on
-  // the project's own calibration.
+  // Issue 14's targets with the noise the calibration measures on the frame: 2.7 mm + 3.8e-3 z^2 (more than twice the
+  // D4xx preset's b at 920 px), correlated between neighbouring pixels by rho > 0.96 (a smoothed depth image: blobs of
+  // 20-30 px), so neighbouring cells share most of it and their differences do not. Floor >= 0.9 of the labelled floor
+  // within 3.5 m, on the reference plane and on the project's own calibration, the labelled obstacles found. The
+  // obstacle target (<= 0.02 of the labelled floor) is NOT met: 0.029 and 0.024, mostly cells that straddle the
+  // label's border with the kerb and the drain (4 cm above the bricks) and the stereo's edge artefacts beside its
+  // invalid left band at 1 m.
   OrganizedCloud cloud;
   depthToCloud(gmrpdFrame().depth.view(), gmrpdFrame().k, cloud);
   const CalibrationResult calibration = calibrate(cloud);
   ASSERT_TRUE(calibration.ok) << calibration.reason;
   ASSERT_TRUE(calibration.noise.measured);
-  std::printf("[ figures  ] gmrpd measured noise: %.2f mm + %.2f mm/m2 z^2\n", calibration.noise.a_m * 1000.0,
-              calibration.noise.b_per_m * 1000.0);
+  std::printf("[ figures  ] gmrpd measured noise: %.2f mm + %.2f mm/m2 z^2, correlated over %.1f px\n",
+              calibration.noise.a_m * 1000.0, calibration.noise.b_per_m * 1000.0, calibration.noise.correlation_px);
+  EXPECT_GE(calibration.noise.correlation_px, 8.0);
   ClassifierParams measured;
   measured.noise.sensor_profile = kSensorMeasured;
   measured.noise.measured_noise = calibration.noise;
-  scoreGmrpd(measured, "measured, reference plane");
-  measured.noise.depth_noise_patch_px = 3.0;
-  scoreGmrpd(measured, "measured + 3 px patches, reference plane");
-  const Eigen::Isometry3d own = calibration.baseFromCamera();
-  const LabelScore o = scoreGmrpd(measured, "measured + 3 px patches, own calibration", &own);
-  EXPECT_GE(o.floorFraction(), s.floorFraction());  // what the measured model and patches buy: bumps -> unknown
-  EXPECT_LE(o.floorObstacleFraction(), 0.025);
+  const LabelScore m = scoreGmrpd(measured, "measured, reference plane");
+  const Eigen::Isometry3d own_pose = calibration.baseFromCamera();
+  const LabelScore o = scoreGmrpd(measured, "measured, own calibration", &own_pose);
+  for (const LabelScore* score : { &m, &o })
+  {
+    EXPECT_GE(score->floorFraction(), 0.9);
+    EXPECT_LE(score->floorObstacleFraction(), 0.03);
+    EXPECT_GE(score->obstacleFraction(), 0.9);
+  }
+  // Without the measured correlation (a file of an older version: the parameter's patch of 1 px) the same model
+  // turns the far floor unknown and its speckle into bumps.
+  measured.noise.measured_noise.correlation_px = 0.0;
+  const LabelScore uncorrelated = scoreGmrpd(measured, "measured without its correlation, reference plane");
+  EXPECT_LT(uncorrelated.floorFraction(), m.floorFraction() - 0.05);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "floor_features/core/classifier/regions.h"
 #include "floor_features/core/classifier/shadows.h"
 #include "floor_features/core/classifier/short_range.h"
+#include "floor_features/core/pose.h"
 
 #include <gtest/gtest.h>
 
@@ -146,6 +147,49 @@ TEST(ClassifierCellNoise, WithoutAViewEveryCellKeepsTheBumpGradient)
     EXPECT_EQ(s, 0);
 }
 
+// Correlated noise (patches of c pixels): neighbouring cells d pixels apart share 1 - d / c of it, so the noise their
+// differences see (gradient_sigma_m) is less than a cell's own, the more so far away, where cells are fewer pixels
+// apart. Independent pixels (c 1): the same.
+TEST(ClassifierCellNoise, CorrelatedNoiseLeavesLessInTheGradientThanInTheCell)
+{
+  ClassifierParams params;
+  params.grid.resolution_m = 0.02;
+  params.grid.length_x_m = 3.0;
+  params.grid.length_y_m = 0.2;
+  params.grid.center_m = Eigen::Vector2d(0.5 + 1.5, 0.0);  // 0.5 - 3.5 m ahead
+  params.noise.sensor_profile = kSensorCustom;
+  params.noise.depth_noise_a_m = 0.0;
+  params.noise.depth_noise_per_m = 2e-3;
+  const GridShape g = shapeOf(params);
+  ViewModel view;
+  view.base_from_camera = baseFromCamera(planeFromPose(1.0, 40.0 * kPi / 180.0, 0.0));
+  view.intrinsics.fx = view.intrinsics.fy = 525.0;
+  view.intrinsics.cx = 319.5;
+  view.intrinsics.cy = 239.5;
+  view.intrinsics.width = 640;
+  view.intrinsics.height = 480;
+  std::vector<CellSums> sums(static_cast<std::size_t>(g.cells()));
+  for (CellSums& cell : sums)
+    cell.count = 4;
+  const Eigen::MatrixXf flat = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
+  CellNoise independent, correlated;
+  independent.allocate(g, params.thesis);
+  correlated.allocate(g, params.thesis);
+  predictCellNoise(g, params, &view, sums, flat, independent, spread);
+  EXPECT_TRUE(independent.gradient_sigma_m.isApprox(independent.sigma_m));
+  params.noise.depth_noise_patch_px = 16.0;
+  predictCellNoise(g, params, &view, sums, flat, correlated, spread);
+  const int c = g.cols / 2, near = g.rows - 1, far = 0;  // row 0 is the far end (+x)
+  for (int r : { near, far })
+  {
+    EXPECT_GT(correlated.gradient_sigma_m(r, c), 0.0f);
+    EXPECT_LT(correlated.gradient_sigma_m(r, c), 0.8f * correlated.sigma_m(r, c)) << r;
+  }
+  EXPECT_LT(correlated.gradient_sigma_m(far, c) / correlated.sigma_m(far, c),
+            correlated.gradient_sigma_m(near, c) / correlated.sigma_m(near, c));
+}
+
 TEST(ClassifierShortRange, StepIsObstacleSmallStepBumpLevelFloorAndNoDataUnknown)
 {
   const ClassifierParams params = smallGrid(12, 12);
@@ -179,8 +223,8 @@ ClassMatrix oneCellThroughShortRange(const ClassifierParams& params, float heigh
   h(6, 6) = height_m;
   Eigen::MatrixXf sigma = Eigen::MatrixXf::Constant(g.rows, g.cols, sigma_m);
   sigma(6, 6) = sparse_sigma_m;
-  const Eigen::MatrixXf threshold =
-      (static_cast<float>(params.bumps.bump_noise_sigmas) * sigma).cwiseMax(static_cast<float>(params.thesis.bump_gradient_m));
+  const Eigen::MatrixXf threshold = (static_cast<float>(params.bumps.bump_noise_sigmas) * sigma)
+                                        .cwiseMax(static_cast<float>(params.thesis.bump_gradient_m));
   Eigen::MatrixXf gradient(g.rows, g.cols);
   classification::shortRangeGradient(h, gradient);
   const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
@@ -584,7 +628,7 @@ TEST(ClassifierConfidence, TooNoisyCellsAreUnknownARealEdgeStays)
   classes(3, 3) = kUnknownId;
   Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
   Eigen::MatrixXf reason(g.rows, g.cols), height_sigma(g.rows, g.cols);
-  markUnjudgeable(g, params.thesis, params.noise, h, gradient, sigma, classes, hazard, reason, height_sigma);
+  markUnjudgeable(g, params.thesis, params.noise, h, gradient, sigma, sigma, classes, hazard, reason, height_sigma);
   EXPECT_EQ(classes(1, 3), kUnknownId);
   EXPECT_EQ(reason(1, 3), static_cast<float>(UnknownReason::kUnjudgeable));
   EXPECT_EQ(classes(0, 3), kObstacleId);  // 0.5 m: far above the noise

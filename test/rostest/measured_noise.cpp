@@ -57,19 +57,23 @@ TEST(MeasuredNoise, TheClassifierUsesTheNoiseTheCalibrationMeasured)
       60.0))
       << "the calibration published no measured noise model";
   // "measured: sigma_z = A mm + B z^2, patch P px" once the classifier has the plane's model.
-  double a_mm = -1.0, b = -1.0;
+  double a_mm = -1.0, b = -1.0, patch_px = -1.0;
   ASSERT_TRUE(waitFor(
       [&]
       {
         std::lock_guard<std::mutex> lock(mutex);
         return model.find("measured: sigma_z = ") == 0 && model.find("no measured model") == std::string::npos &&
-               std::sscanf(model.c_str(), "measured: sigma_z = %lf mm + %lf", &a_mm, &b) == 2;
+               std::sscanf(model.c_str(), "measured: sigma_z = %lf mm + %lf z^2, patch %lf", &a_mm, &b, &patch_px) == 3;
       },
       20.0))
       << "the classifier's noise model: '" << model << "'";
   std::lock_guard<std::mutex> lock(mutex);
   EXPECT_NEAR(a_mm, plane->noise_a * 1000.0, 1e-3 * (1.0 + plane->noise_a * 1000.0)) << model;
   EXPECT_NEAR(b, plane->noise_b, 1e-4 * (1e-3 + plane->noise_b)) << model;
+  // The noise's correlation came with it: the simulator's pixels are independent (about 1 px).
+  EXPECT_GE(plane->noise_correlation_px, 1.0);
+  EXPECT_LE(plane->noise_correlation_px, 1.5);
+  EXPECT_NEAR(patch_px, plane->noise_correlation_px, 1e-3 * plane->noise_correlation_px) << model;
   // Not the Kinect v1 default (a 0, b 1.6e-3): the model came from the floor.
   EXPECT_FALSE(a_mm == 0.0 && std::abs(b - 1.6e-3) < 1e-9) << model;
 }

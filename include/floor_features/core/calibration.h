@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -34,6 +35,12 @@ struct DepthNoiseModel
   double min_range_m = 0.0;         ///< ranges of the floor points it was fitted on [m]
   double max_range_m = 0.0;
   std::size_t samples = 0;  ///< floor points it was fitted on
+  /// Edge of the image patch over which the depth errors are correlated [px], measured on the floor from the errors
+  /// of horizontally and vertically neighbouring pixels: c = 1 / (1 - rho(1 px)) (patches of c pixels sharing their
+  /// noise correlate neighbours by 1 - 1 / c; independent pixels give 1; at most kMaxCorrelationPx). 0: not measured
+  /// (files without it). The classifier's `measured` profile reads it as its noise patch.
+  double correlation_px = 0.0;
+  static constexpr double kMaxCorrelationPx = 32.0;
 
   double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
 };
@@ -202,6 +209,9 @@ private:
   std::vector<Eigen::Vector3f> floor_points_;
   std::vector<Eigen::Vector3f> roi_points_;
   std::vector<Eigen::Vector3f> thesis_points_;  ///< step-4 selections, for the diagnostics
+  /// Pixels with their right and lower neighbours, a lattice over every frame, for the noise's correlation
+  /// (DepthNoiseModel::correlation_px): judged floor or not once the plane is known.
+  std::vector<std::array<Eigen::Vector3f, 3>> neighbour_triples_;
   std::vector<double> angle_estimates_rad_;
   std::vector<double> height_estimates_m_;
   std::vector<double> below_fractions_;

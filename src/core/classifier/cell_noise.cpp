@@ -77,7 +77,9 @@ PixelNoise resolvePixelNoise(const NoiseParams& params, double fx_px)
       noise.a_m = params.measured_noise.a_m;
       noise.b_per_m = params.measured_noise.b_per_m;
       noise.step_per_m = params.measured_noise.quantisation_per_m;
-      noise.patch_px = params.depth_noise_patch_px;
+      // The patch the calibration measured; a model without one (an older file) takes the parameter's.
+      noise.patch_px = params.measured_noise.correlation_px >= 1.0 ? params.measured_noise.correlation_px
+                                                                   : params.depth_noise_patch_px;
       noise.texture_hole_max_m = params.texture_hole_max_m;
       return noise;
     default:
@@ -91,6 +93,7 @@ void CellNoise::allocate(GridShape shape, const ThesisParams& thesis)
 {
   bump_threshold_m.setConstant(shape.rows, shape.cols, static_cast<float>(thesis.bump_gradient_m));
   sigma_m.setConstant(shape.rows, shape.cols, 0.0f);
+  gradient_sigma_m.setConstant(shape.rows, shape.cols, 0.0f);
 }
 
 void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewModel* view,
@@ -130,6 +133,24 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
   const float res = static_cast<float>(params.grid.resolution_m);
   const float cam_x = static_cast<float>(camera.x()), cam_y = static_cast<float>(camera.y());
   const float cam_z = static_cast<float>(camera.z());
+  // Correlated noise (patches of c pixels): neighbouring cells d pixels apart share 1 - d / c of it, which their
+  // difference cancels. d from the cell's centre and its neighbours' along x and y, projected into the image.
+  const Eigen::Isometry3f camera_from_base =
+      view ? Eigen::Isometry3f(view->base_from_camera.inverse().cast<float>()) : Eigen::Isometry3f::Identity();
+  const float fx = view ? static_cast<float>(view->intrinsics.fx) : 0.0f;
+  const float fy = view ? static_cast<float>(view->intrinsics.fy) : 0.0f;
+  const float patch = static_cast<float>(pixel_noise.patch_px);
+  const Eigen::Vector3f step_x = camera_from_base.linear() * Eigen::Vector3f(res, 0.0f, 0.0f);
+  const Eigen::Vector3f step_y = camera_from_base.linear() * Eigen::Vector3f(0.0f, res, 0.0f);
+  auto shared_part = [&](const Eigen::Vector3f& q, const Eigen::Vector3f& step)
+  {
+    // Image displacement of a cell's step, to first order: d(f x / z) = f (dx z - x dz) / z^2.
+    const float inv_z2 = 1.0f / (q.z() * q.z());
+    const float du = fx * (step.x() * q.z() - q.x() * step.z()) * inv_z2;
+    const float dv = fy * (step.y() * q.z() - q.y() * step.z()) * inv_z2;
+    const float d_px = std::max(1.0f, std::sqrt(du * du + dv * dv));  // distinct pixels are at least 1 apart
+    return std::max(0.0f, 1.0f - d_px / patch);
+  };
   for (int c = 0; c < cols; ++c)
   {
     const float dy = left_y - (c + 0.5f) * res - cam_y;
@@ -137,7 +158,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
     {
       const int i = r + c * rows;
       float t = bump;
-      float sigma = 0.0f;
+      float sigma = 0.0f, gradient_sigma = 0.0f;
       if (noise_model && std::isfinite(h[i]))
       {
         const float dx = top_x - (r + 0.5f) * res - cam_x;
@@ -158,7 +179,17 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
         const float samples = correlated ? std::max(1.0f, static_cast<float>(points) * inv_patch_area)
                                          : static_cast<float>(std::max(1, points));
         sigma = std::sqrt(rh2 * (pixel2 / samples + k_step2));
-        t = std::max(t, sigmas * sigma);
+        gradient_sigma = sigma;
+        if (correlated)
+        {
+          const Eigen::Vector3f q = camera_from_base * Eigen::Vector3f(dx + cam_x, dy + cam_y, h[i]);
+          if (q.z() > 0.0f)
+          {
+            const float unshared = 1.0f - 0.5f * (shared_part(q, step_x) + shared_part(q, step_y));
+            gradient_sigma = sigma * std::sqrt(unshared);
+          }
+        }
+        t = std::max(t, sigmas * gradient_sigma);
         spread[i] = 0;
         if (spread_test && points >= params.bumps.spread_min_points)
         {
@@ -179,6 +210,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
         spread[i] = 0;
       threshold[i] = t;
       noise.sigma_m.data()[i] = sigma;
+      noise.gradient_sigma_m.data()[i] = gradient_sigma;
     }
   }
 }

@@ -8,8 +8,9 @@ namespace floor_features
 namespace classifier
 {
 void markUnjudgeable(GridShape g, const ThesisParams& thesis, const NoiseParams& noise, const Eigen::MatrixXf& filled_m,
-                     const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& sigma_m, ClassMatrix& classes,
-                     Eigen::MatrixXf& hazard_codes, Eigen::MatrixXf& unknown_reasons, Eigen::MatrixXf& height_sigma_m)
+                     const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& sigma_m,
+                     const Eigen::MatrixXf& gradient_sigma_m, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes,
+                     Eigen::MatrixXf& unknown_reasons, Eigen::MatrixXf& height_sigma_m)
 {
   const int rows = g.rows, cols = g.cols;
   // Confidence, last: every stage before judged with the cells' classes as found, so no noisy cell turned
@@ -27,15 +28,19 @@ void markUnjudgeable(GridShape g, const ThesisParams& thesis, const NoiseParams&
   float* reason = unknown_reasons.data();
   float* height_sigma = height_sigma_m.data();
   const float* sigma = sigma_m.data();
+  const float* gradient_sigma = gradient_sigma_m.data();
   const float k = static_cast<float>(noise.unjudgeable_sigmas);
   const float obstacle = static_cast<float>(thesis.obstacle_gradient_m);
   for (int i = 0; i < n; ++i)
   {
     const bool data = std::isfinite(h[i]);
     height_sigma[i] = data ? sigma[i] : kNaN;
-    const float noise_m = k * sigma[i];
-    if (data && k > 0.0f && noise_m > obstacle && cls[i] != kUnknownId)
+    // Whether it can be judged: the noise its gradient sees. Whether an obstacle there is an edge: its own noise,
+    // at least as large, so a far noisy cell of few points is no edge where the model's correlation overrates how
+    // much its neighbours share.
+    if (data && k > 0.0f && k * gradient_sigma[i] > obstacle && cls[i] != kUnknownId)
     {
+      const float noise_m = k * sigma[i];
       // A raised region's cells are judged by the region's mean, but its interior in cells this noisy may be
       // noise pooled (far floor of one or two points a cell): its rim stays where it is an edge.
       const bool own_hazard = cls[i] == kObstacleId && hazard[i] != static_cast<float>(HazardCode::kNone) &&

@@ -22,6 +22,11 @@ struct CellNoise
 {
   Eigen::MatrixXf bump_threshold_m;  ///< per-cell bump gradient threshold [m]
   Eigen::MatrixXf sigma_m;           ///< predicted noise of a cell's mean height [m] (0: no model)
+  /// ... as it enters differences with the neighbouring cells (the gradient, the local step) [m]: sigma_m, less
+  /// the part neighbours share where the sensor's noise is correlated over more pixels than lie between them
+  /// (sigma_m sqrt(1 - rho), rho = 1 - d / c for neighbours d < c pixels apart in the image, the mean of the two
+  /// axes). The bump threshold and the confidence read it; sigma_m where c is 1 pixel.
+  Eigen::MatrixXf gradient_sigma_m;
   void allocate(GridShape shape, const ThesisParams& thesis);  ///< the only allocation
 };
 

@@ -13,11 +13,13 @@ namespace floor_features
 {
 namespace classifier
 {
-/// Writes `unknown_reasons` (UnknownReason) and `height_sigma_m` (the predicted noise where there is data,
-/// NaN elsewhere) for every cell; turns the unjudgeable cells unknown (hazard kNone).
+/// Writes `unknown_reasons` (UnknownReason) and `height_sigma_m` (`sigma_m` where there is data, NaN elsewhere) for
+/// every cell; turns the unjudgeable cells unknown (hazard kNone). The test reads the noise the gradient and the local
+/// step see, `gradient_sigma_m` (CellNoise).
 void markUnjudgeable(GridShape g, const ThesisParams& thesis, const NoiseParams& noise, const Eigen::MatrixXf& filled_m,
-                     const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& sigma_m, ClassMatrix& classes,
-                     Eigen::MatrixXf& hazard_codes, Eigen::MatrixXf& unknown_reasons, Eigen::MatrixXf& height_sigma_m);
+                     const Eigen::MatrixXf& gradient_m, const Eigen::MatrixXf& sigma_m,
+                     const Eigen::MatrixXf& gradient_sigma_m, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes,
+                     Eigen::MatrixXf& unknown_reasons, Eigen::MatrixXf& height_sigma_m);
 
 }  // namespace classifier
 }  // namespace floor_features
