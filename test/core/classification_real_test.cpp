@@ -323,10 +323,10 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   // Issue 14's targets with the noise the calibration measures on the frame: 2.7 mm + 3.8e-3 z^2 (more than twice the
   // D4xx preset's b at 920 px), correlated between neighbouring pixels by rho > 0.96 (a smoothed depth image: blobs of
   // 20-30 px), so neighbouring cells share most of it and their differences do not. Floor >= 0.9 of the labelled floor
-  // within 3.5 m, on the reference plane and on the project's own calibration, the labelled obstacles found. The
-  // obstacle target (<= 0.02 of the labelled floor) is NOT met: 0.029 and 0.024, mostly cells that straddle the
-  // label's border with the kerb and the drain (4 cm above the bricks) and the stereo's edge artefacts beside its
-  // invalid left band at 1 m.
+  // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.920 and 0.915), the
+  // labelled obstacles found (0.978, 0.980). The obstacle target (<= 0.02 of the labelled floor) is NOT met: 0.029
+  // and 0.022, mostly cells that straddle the label's border with the kerb and the drain (4 cm above the bricks) or
+  // the grass (no returns: a drop edge), and the stereo's edge artefacts beside its invalid left band at 1 m.
   OrganizedCloud cloud;
   depthToCloud(gmrpdFrame().depth.view(), gmrpdFrame().k, cloud);
   const CalibrationResult calibration = calibrate(cloud);

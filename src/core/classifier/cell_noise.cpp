@@ -189,7 +189,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
             gradient_sigma = sigma * std::sqrt(unshared);
           }
         }
-        t = std::max(t, sigmas * gradient_sigma);
+        t = std::max(t, sigmas * sigma);
         spread[i] = 0;
         if (spread_test && points >= params.bumps.spread_min_points)
         {

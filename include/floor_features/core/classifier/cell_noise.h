@@ -25,7 +25,9 @@ struct CellNoise
   /// ... as it enters differences with the neighbouring cells (the gradient, the local step) [m]: sigma_m, less
   /// the part neighbours share where the sensor's noise is correlated over more pixels than lie between them
   /// (sigma_m sqrt(1 - rho), rho = 1 - d / c for neighbours d < c pixels apart in the image, the mean of the two
-  /// axes). The bump threshold and the confidence read it; sigma_m where c is 1 pixel.
+  /// axes). The confidence (whether a cell can be judged) and the one-cell-noise test read it; sigma_m where c is 1
+  /// pixel. The bump threshold keeps sigma_m: a patch overrated (a calibration floor of more texture than the floor
+  /// driven on) then hides small bumps, it never makes noise into bumps (which could cut a steep ramp into ramps).
   Eigen::MatrixXf gradient_sigma_m;
   void allocate(GridShape shape, const ThesisParams& thesis);  ///< the only allocation
 };
