@@ -465,7 +465,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   t.bump_tests_ms = clock.lap();
   // Floor that ends where the rays should have seen it: drop edges.
   if (view)
-    markDropEdges(g, p, *view, filled, points, sigma, s.height_map.highestM(), classes, hazard, s.scratch);
+    markDropEdges(g, p, *view, filled, points, sigma, s.height_map.highestM(), pixels, classes, hazard, s.scratch);
   t.drop_edges_ms = clock.lap();
   // The shadows of low objects' far edges.
   markOcclusionShadows(g, p.grid, p.regions, view, filled, points, sigma, s.shadow_flags, s.scratch);

@@ -3,6 +3,7 @@
 // obstacle cells per frame, as fractions of the floor cells with points, by range band.
 #include "floor_features/core/classification.h"
 #include "floor_features/core/simulator.h"
+#include "support/classifier_evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -26,7 +27,6 @@ struct Mount
   const char* sensor;
   int profile;
   double height_m, pitch_deg;
-  double max_obstacle_fraction = 0.0001;  ///< issue 14's target: 0.01 % of the floor cells
 };
 
 void expectFewFalseCells(const Mount& m)
@@ -82,21 +82,59 @@ void expectFewFalseCells(const Mount& m)
                 100.0 * b.obstacle / std::max(1L, b.floor_cells), 100.0 * b.unknown / std::max(1L, b.floor_cells));
   std::printf("  worst frame: bump %.3f %%, obstacle %.3f %%\n", 100.0 * worst_bump, 100.0 * worst_obstacle);
   ASSERT_GT(floor_cells, 1000L * frames) << m.camera;
-  // Issue 14's targets, false bumps at most 0.05 % and false obstacles 0.01 % of the floor cells, over the 3 frames.
-  // Per frame (printed) they are missed by the D435 at 30 deg (0.050 % obstacles in one frame, below). The time of
-  // flight at 50 deg had 0.065 % bumps in one frame (one far cell of a point lifting the gradients of the cells around
-  // it), which dismissOneCellNoise takes to 0.
-  EXPECT_LE(bump, 0.0005 * floor_cells) << m.sensor << " " << m.pitch_deg << " deg";
-  EXPECT_LE(obstacle, m.max_obstacle_fraction * floor_cells) << m.sensor << " " << m.pitch_deg << " deg";
+  // Issue 14's targets, in every frame: false bumps at most 0.05 % and false obstacles 0.01 % of the floor cells.
+  // Measured: none in any frame. Before, the time of flight at 50 deg had 0.065 % bumps in one frame (one far cell of
+  // a point lifting the gradients of the cells around it: dismissOneCellNoise), the D435 at 30 deg 0.050 % obstacles
+  // (a texture hole running into the grid's side: the floor beyond it is read from the image now).
+  EXPECT_LE(worst_bump, 0.0005) << m.sensor << " " << m.pitch_deg << " deg";
+  EXPECT_LE(worst_obstacle, 0.0001) << m.sensor << " " << m.pitch_deg << " deg";
+}
+
+/// A drop-off seen by an active-stereo camera, whose texture holes are excused where level floor goes on beyond them
+/// (in the grid or, at its side, in the image): the drop's edge is found across the whole grid, to its sides, and
+/// nothing below it is reachable.
+void expectDropFound(const char* camera, double height_m, double pitch_deg, const char* drop)
+{
+  Scene scene;
+  std::string error;
+  const std::string yaml = std::string("name: drop\ncamera: {model: ") + camera + ", height_m: " +
+                           std::to_string(height_m) + ", pitch_deg: " + std::to_string(pitch_deg) +
+                           "}\nsensor: {type: active_stereo}\nobjects:\n  - " + drop + "\nexpect: [floor, obstacle]\n";
+  ASSERT_TRUE(loadSceneString(yaml, scene, &error)) << error;
+  scene.truth.slope_relative_to_robot = true;
+  ClassifierParams params;
+  params.noise.sensor_profile = kSensorRealSenseD4xx;
+  FloorClassifier classifier(params);
+  SimulatedFrame frame;
+  for (int f = 0; f < 3; ++f)
+  {
+    renderFrame(scene, frame, static_cast<std::uint64_t>(f));
+    const ClassifiedGrid& g = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+    const test::SceneScore score = test::scoreGrid(g, groundTruthGrid(scene, params.grid, frame));
+    EXPECT_EQ(score.reachable_obstacle_core, 0) << drop << ", frame " << f;
+    int edge_cells = 0;
+    const Eigen::MatrixXf& hazard = g.layer("hazard");
+    for (int c = 0; c < g.geometry.cols(); ++c)
+      for (int r = 0; r < g.geometry.rows(); ++r)
+        edge_cells += hazard(r, c) == static_cast<float>(HazardCode::kDropEdge) ? 1 : 0;
+    EXPECT_GT(edge_cells, 20) << drop << ", frame " << f;
+  }
+}
+
+TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
+{
+  // Ahead across the view, and along the left side (its edge runs out of the grid's side border).
+  expectDropFound("d435_848x480", 1.0, 30.0, "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
+  expectDropFound("d435_848x480", 1.0, 30.0,
+                  "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}");
+  expectDropFound("d415_1280x720", 0.5, 6.0, "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
 }
 
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)
 {
   for (const Mount& m : { Mount { "d415_1280x720", "active_stereo", kSensorRealSenseD4xx, 0.5, 6.0 },
                           Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 0.8, 15.0 },
-                          // Target missed here: 0.017 % (10 cells in 3 frames), drop edges where a texture hole
-                          // runs into the grid's side border, so the floor beyond it cannot be seen in the grid.
-                          Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 1.0, 30.0, 0.0002 },
+                          Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 1.0, 30.0 },
                           Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 1.0, 50.0 } })
     expectFewFalseCells(m);
 }

@@ -606,7 +606,7 @@ TEST(ClassifierDropEdges, ACameraBelowTheFloorInfersNothing)
   Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
   const ClassMatrix before = classes;
   markDropEdges(g, params, view, h, Eigen::MatrixXf::Ones(g.rows, g.cols), Eigen::MatrixXf::Zero(g.rows, g.cols), 0.0,
-                classes, hazard, scratch);
+                nullptr, classes, hazard, scratch);
   EXPECT_TRUE(classes == before);
   guardViewBorder(g, params.grid, params.drops, view, classes, hazard, scratch);  // no obstacle: nothing to grow
   EXPECT_TRUE(classes == before);

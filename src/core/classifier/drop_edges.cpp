@@ -1,6 +1,8 @@
 // Drops and the view's edges: see drop_edges.h.
 #include "floor_features/core/classifier/drop_edges.h"
 
+#include "floor_features/core/classifier/pixel_bumps.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -56,9 +58,13 @@ struct ViewBounds
 };
 }  // namespace
 
+/// A frontier cell whose rays sample level floor up to this much more sparsely than drop_min_sampling allows
+/// is a drop edge only where an edge found with dense rays leads into it.
+constexpr double kWeakSamplingFactor = 1.5;
+
 void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel& view, const Eigen::MatrixXf& filled_m,
                    const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& sigma_m, double highest_m,
-                   ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch)
+                   const FramePixels* pixels, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch)
 {
   const int rows = g.rows, cols = g.cols;
   const Eigen::Vector3d camera = view.base_from_camera.translation();
@@ -181,7 +187,8 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     double mean_m = 0.0, var_m2 = 0.0, s_m = 0.0;
     int cells = 0;
   };
-  auto pool_beyond = [&](const Ray& ray, double end_m, double eye_height, int min_cells, Pooled& out)
+  auto pool_beyond =
+      [&](const Ray& ray, double end_m, double eye_height, int min_cells, Pooled& out, double* left_grid_at_m = nullptr)
   {
     out = Pooled();
     double sum = 0.0, points = 0.0;
@@ -190,7 +197,11 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     {
       const int j = cell_on(ray, s_m);
       if (j < 0)
+      {
+        if (left_grid_at_m)
+          *left_grid_at_m = s_m;
         return false;
+      }
       if (j == last || !std::isfinite(h[j]) || point_count[j] == 0)
         continue;
       last = j;
@@ -280,7 +291,38 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // Active stereo: a texture hole. The floor before the gap and the floor the camera's ray finds again beyond
   // it, within texture_hole_max_m, are one level (level_tolerance_m and 3 sigmas of their noise): nothing
   // there dropped. A drop shows lower floor beyond, or nothing.
-  const double hole_max = resolvePixelNoise(params.noise, k.fx).texture_hole_max_m;
+  const PixelNoise pixel_noise = resolvePixelNoise(params.noise, k.fx);
+  const double hole_max = pixel_noise.texture_hole_max_m;
+  // Where the ray leaves the grid (its side) within that, the image goes on: the pixels that level floor beyond the
+  // gap would show, read from the depth image. The first of them with a return must be level floor (its height
+  // within level_tolerance_m and 3 of one pixel's sigmas), and 2 such: one pixel may be a stray. Outside the image,
+  // or none: not a hole.
+  const bool image_heights = pixels != nullptr && pixels->heights != nullptr && k.width > 0 && k.height > 0 &&
+                             pixels->count == k.width * k.height;
+  const Eigen::Isometry3d camera_from_base = view.base_from_camera.inverse();
+  auto floor_in_image = [&](const Ray& ray, double from_m, double end_m, double floor_m, double eye_height)
+  {
+    int level = 0;
+    for (double s_m = from_m; s_m <= end_m; s_m += 0.5 * resolution)
+    {
+      const Eigen::Vector2d ground = ray.from + s_m * ray.unit;
+      const Eigen::Vector3d q = camera_from_base * Eigen::Vector3d(ground.x(), ground.y(), floor_m);
+      if (!(q.z() > 0.0))
+        return false;
+      const long u = std::lround(k.fx * q.x() / q.z() + k.cx), v = std::lround(k.fy * q.y() / q.z() + k.cy);
+      if (u < 0 || v < 0 || u >= k.width || v >= k.height)
+        return false;
+      const float height_m = pixels->heights[static_cast<std::size_t>(v) * k.width + static_cast<std::size_t>(u)];
+      if (!std::isfinite(height_m))
+        continue;
+      const double pixel_sigma = pixel_noise.sigmaM(q.z()) * eye_height / std::max(q.norm(), 0.1);
+      if (!(std::fabs(height_m - floor_m) <= params.regions.level_tolerance_m + 3.0 * pixel_sigma))
+        return false;
+      if (++level >= 2)
+        return true;
+    }
+    return false;
+  };
   auto texture_hole = [&](const Ray& ray, double source_z)
   {
     double before_sum = 0.0, before_var = 0.0;
@@ -299,8 +341,10 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       return false;
     const double floor_m = before_sum / before;
     Pooled pooled;
-    if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled))
-      return false;
+    double left_grid_at_m = -1.0;
+    if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled, &left_grid_at_m))
+      return image_heights && left_grid_at_m > 0.0 &&
+             floor_in_image(ray, left_grid_at_m, ray.distance + hole_max, floor_m, source_z - floor_m);
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
     return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise;
@@ -332,9 +376,13 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
         range > params.height_map.max_range_m - resolution)
       continue;
     // Rays sample level floor every range^2 / (f H) along the line of sight: only where that is well
-    // below a cell does an empty cell mean "no floor" rather than "no ray happened to land here".
-    if (range * range / (focal * camera_height) > max_spacing)
+    // below a cell does an empty cell mean "no floor" rather than "no ray happened to land here". Up to half as
+    // sparse again the evidence is weak on its own: it counts where an edge found with dense rays leads (as in
+    // the image's border, below), so an edge does not stop a cell short where the sampling crosses the limit.
+    const double spacing = range * range / (focal * camera_height);
+    if (spacing > kWeakSamplingFactor * max_spacing)
       continue;
+    const bool weak_sampling = spacing > max_spacing;
     if (probe_cells > 1)
     {
       // The gap must go on for the probe's length away from the floor.
@@ -371,25 +419,32 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       if (ray_to(centre, camera, ray) && texture_hole(ray, camera.z()))
         continue;
     }
-    if (inside_margin)
+    if (inside_margin && !weak_sampling)
       markEdge(i, range);
     else
     {
       deferred[num_deferred] = i;
-      deferred_range[num_deferred++] = static_cast<float>(range);
+      // Negative: weakly sampled (one step from an edge of dense rays, never a chain of them).
+      deferred_range[num_deferred++] = static_cast<float>(weak_sampling ? -range : range);
     }
   }
-  // The edge goes on into the border where it was found inside it.
+  auto beside_edge = [&](int i)
+  {
+    const int r = i % rows, c = i / rows;
+    const auto edge = static_cast<float>(HazardCode::kDropEdge);
+    return (r > 0 && hazard[i - 1] == edge) || (r + 1 < rows && hazard[i + 1] == edge) ||
+           (c > 0 && hazard[i - rows] == edge) || (c + 1 < cols && hazard[i + rows] == edge);
+  };
+  // The edge goes on into weakly sampled cells beside it, one step; then into the border where it was found inside
+  // it.
+  for (int d = 0; d < num_deferred; ++d)
+    if (deferred_range[d] < 0.0f && beside_edge(deferred[d]))
+      markEdge(deferred[d], -deferred_range[d]);
   for (int pass = 0; pass < 4; ++pass)
     for (int d = 0; d < num_deferred; ++d)
     {
       const int i = deferred[d];
-      if (cls[i] != kUnknownId)
-        continue;
-      const int r = i % rows, c = i / rows;
-      const auto edge = static_cast<float>(HazardCode::kDropEdge);
-      if ((r > 0 && hazard[i - 1] == edge) || (r + 1 < rows && hazard[i + 1] == edge) ||
-          (c > 0 && hazard[i - rows] == edge) || (c + 1 < cols && hazard[i + rows] == edge))
+      if (cls[i] == kUnknownId && deferred_range[d] > 0.0f && beside_edge(i))
         markEdge(i, deferred_range[d]);
     }
 }
