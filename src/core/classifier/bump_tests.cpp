@@ -11,47 +11,19 @@ namespace classifier
 void suppressSmallBumps(GridShape g, const GridGeometry& grid, const ThesisParams& thesis, ClassMatrix& classes,
                         Scratch& scratch)
 {
-  const int rows = g.rows, cols = g.cols;
   const int min_cells = minBumpCells(grid, thesis);
   if (min_cells <= 1)
     return;
-  const int n = rows * cols;
   std::uint8_t* cls = classes.data();
-  int* visited = scratch.b.data();
-  int* queue = scratch.c.data();
-  std::fill(visited, visited + n, 0);
-  for (int seed = 0; seed < n; ++seed)
-  {
-    if (cls[seed] != kBumpId || visited[seed])
-      continue;
-    int head = 0, tail = 0;
-    queue[tail++] = seed;
-    visited[seed] = 1;
-    bool touches_obstacle = false;
-    while (head < tail)
-    {
-      const int i = queue[head++];
-      const int r = i % rows;
-      const int c = i / rows;
-      const auto neighbours = g.neighbours4(i, r, c);
-      for (int j : neighbours)
+  // The thesis's noise: a few cells of bump on open floor. Part of an object's edge is never noise.
+  forEachBumpBlob(
+      g, classes, scratch, [](std::uint8_t c) { return c == kObstacleId; },
+      [&](const int* cells, int count, bool touches_obstacle)
       {
-        if (j < 0)
-          continue;
-        if (cls[j] == kObstacleId)
-          touches_obstacle = true;
-        else if (cls[j] == kBumpId && !visited[j])
-        {
-          visited[j] = 1;
-          queue[tail++] = j;
-        }
-      }
-    }
-    // The thesis's noise: a few cells of bump on open floor. Part of an object's edge is never noise.
-    if (tail < min_cells && !touches_obstacle)
-      for (int k = 0; k < tail; ++k)
-        cls[queue[k]] = kFloorId;
-  }
+        if (count < min_cells && !touches_obstacle)
+          for (int k = 0; k < count; ++k)
+            cls[cells[k]] = kFloorId;
+      });
 }
 
 void markResiduals(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,

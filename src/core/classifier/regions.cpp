@@ -331,48 +331,20 @@ void joinRimsToRaisedRegions(GridShape g, const RegionParams& regions, const Eig
 
 void enclosedBumpsToObstacles(GridShape g, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch)
 {
-  const int rows = g.rows, cols = g.cols;
   // A bump that touches no floor or ramp is inside an obstacle (speckle on a too-steep ramp, a box's
   // rim): nothing leads onto it, so nothing may drive there.
-  const int n = rows * cols;
   std::uint8_t* cls = classes.data();
   float* hazard = hazard_codes.data();
-  int* queue = scratch.b.data();
-  int* seen = scratch.c.data();
-  std::fill(seen, seen + n, 0);
-  for (int seed = 0; seed < n; ++seed)
-  {
-    if (cls[seed] != kBumpId || seen[seed])
-      continue;
-    int head = 0, tail = 0;
-    bool open = false;
-    queue[tail++] = seed;
-    seen[seed] = 1;
-    while (head < tail)
-    {
-      const int i = queue[head++];
-      const int r = i % rows, c = i / rows;
-      const auto neighbours = g.neighbours4(i, r, c);
-      for (int j : neighbours)
-      {
-        if (j < 0)
-          continue;
-        if (isLevelCandidate(cls[j]))
-          open = true;
-        else if (cls[j] == kBumpId && !seen[j])
-        {
-          seen[j] = 1;
-          queue[tail++] = j;
-        }
-      }
-    }
-    if (!open)
-      for (int k = 0; k < tail; ++k)
-      {
-        cls[queue[k]] = kObstacleId;
-        hazard[queue[k]] = static_cast<float>(HazardCode::kRaisedRegion);
-      }
-  }
+  forEachBumpBlob(g, classes, scratch, isLevelCandidate,
+                  [&](const int* cells, int count, bool open)
+                  {
+                    if (!open)
+                      for (int k = 0; k < count; ++k)
+                      {
+                        cls[cells[k]] = kObstacleId;
+                        hazard[cells[k]] = static_cast<float>(HazardCode::kRaisedRegion);
+                      }
+                  });
 }
 
 }  // namespace classifier

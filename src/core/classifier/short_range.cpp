@@ -107,7 +107,7 @@ void dismissOneCellNoise(GridShape g, const GridGeometry& grid, const RampParams
   // object, no blob touching an obstacle), and without a noise model (sigma 0) none do.
   constexpr float kOneCellSigmas = 4.0f;
   constexpr int kMaxBlob = 5;  // the cell and its 4 neighbours
-  const int rows = g.rows, n = g.cells();
+  const int rows = g.rows;
   const float* h = filled_m.data();
   const float* threshold = bump_threshold_m.data();
   const float* sigma = sigma_m.data();
@@ -115,86 +115,65 @@ void dismissOneCellNoise(GridShape g, const GridGeometry& grid, const RampParams
   const float* hazard = hazard_codes.data();
   std::uint8_t* cls = classes.data();
   const float ramp_part = rampPartM(grid, ramps);
-  int* visited = scratch.b.data();
-  int* queue = scratch.c.data();
-  std::fill(visited, visited + n, 0);
-  for (int seed = 0; seed < n; ++seed)
-  {
-    if (cls[seed] != kBumpId || visited[seed])
-      continue;
-    int head = 0, tail = 0;
-    queue[tail++] = seed;
-    visited[seed] = 1;
-    bool eligible = true;
-    while (head < tail)
-    {
-      const int i = queue[head++];
-      eligible = eligible && !spread[i] && hazard[i] == static_cast<float>(HazardCode::kNone);
-      for (int j : g.neighbours4(i, i % rows, i / rows))
+  forEachBumpBlob(
+      g, classes, scratch, [](std::uint8_t c) { return c == kObstacleId; },
+      [&](const int* queue, int tail, bool touches_obstacle)
       {
-        if (j < 0)
-          continue;
-        if (cls[j] == kObstacleId)
-          eligible = false;
-        else if (cls[j] == kBumpId && !visited[j])
+        bool eligible = !touches_obstacle;
+        for (int k = 0; k < tail && eligible; ++k)
+          eligible = !spread[queue[k]] && hazard[queue[k]] == static_cast<float>(HazardCode::kNone);
+        if (!eligible || tail > kMaxBlob)
+          return;
+        // The cell whose noise it may be: in the blob or beside it, with every cell of the blob in its
+        // plus.
+        auto in_plus = [rows](int centre, int i)
         {
-          visited[j] = 1;
-          if (tail < n)
-            queue[tail++] = j;
-        }
-      }
-    }
-    if (!eligible || tail > kMaxBlob)
-      continue;
-    // The cell whose noise it may be: in the blob or beside it, with every cell of the blob in its plus.
-    auto in_plus = [rows](int centre, int i)
-    {
-      const int dr = std::abs(centre % rows - i % rows), dc = std::abs(centre / rows - i / rows);
-      return dr + dc <= 1;
-    };
-    auto explains = [&](int centre)
-    {
-      if (!std::isfinite(h[centre]) || !(sigma[centre] > 0.0f))
-        return false;
-      for (int k = 0; k < tail; ++k)
-        if (!in_plus(centre, queue[k]))
-          return false;
-      double sum = 0.0, var = 0.0;
-      int around = 0;
-      for (int j : g.neighbours4(centre, centre % rows, centre / rows))
-        if (j >= 0 && std::isfinite(h[j]))
+          const int dr = std::abs(centre % rows - i % rows), dc = std::abs(centre / rows - i / rows);
+          return dr + dc <= 1;
+        };
+        auto explains = [&](int centre)
         {
-          sum += h[j];
-          var += static_cast<double>(sigma[j]) * sigma[j];
-          ++around;
+          if (!std::isfinite(h[centre]) || !(sigma[centre] > 0.0f))
+            return false;
+          for (int k = 0; k < tail; ++k)
+            if (!in_plus(centre, queue[k]))
+              return false;
+          double sum = 0.0, var = 0.0;
+          int around = 0;
+          for (int j : g.neighbours4(centre, centre % rows, centre / rows))
+            if (j >= 0 && std::isfinite(h[j]))
+            {
+              sum += h[j];
+              var += static_cast<double>(sigma[j]) * sigma[j];
+              ++around;
+            }
+          if (around < 3)
+            return false;
+          const double mean = sum / around;
+          const double noise = std::sqrt(static_cast<double>(sigma[centre]) * sigma[centre] + var / (around * around));
+          if (!(std::fabs(h[centre] - mean) <= kOneCellSigmas * noise))
+            return false;
+          for (int k = 0; k < tail; ++k)
+          {
+            const int i = queue[k];
+            if (bumpGradient2(g, h, i % rows, i / rows, ramp_part, centre, static_cast<float>(mean)) >
+                threshold[i] * threshold[i])
+              return false;
+          }
+          return true;
+        };
+        bool dismissed = false;
+        for (int k = 0; k < tail && !dismissed; ++k)
+        {
+          const int i = queue[k];
+          dismissed = explains(i);
+          for (int j : g.neighbours4(i, i % rows, i / rows))
+            dismissed = dismissed || (j >= 0 && cls[j] != kBumpId && explains(j));
         }
-      if (around < 3)
-        return false;
-      const double mean = sum / around;
-      const double noise = std::sqrt(static_cast<double>(sigma[centre]) * sigma[centre] + var / (around * around));
-      if (!(std::fabs(h[centre] - mean) <= kOneCellSigmas * noise))
-        return false;
-      for (int k = 0; k < tail; ++k)
-      {
-        const int i = queue[k];
-        if (bumpGradient2(g, h, i % rows, i / rows, ramp_part, centre, static_cast<float>(mean)) >
-            threshold[i] * threshold[i])
-          return false;
-      }
-      return true;
-    };
-    bool dismissed = false;
-    for (int k = 0; k < tail && !dismissed; ++k)
-    {
-      const int i = queue[k];
-      dismissed = explains(i);
-      for (int j : g.neighbours4(i, i % rows, i / rows))
-        dismissed = dismissed || (j >= 0 && cls[j] != kBumpId && explains(j));
-    }
-    if (dismissed)
-      for (int k = 0; k < tail; ++k)
-        cls[queue[k]] = kFloorId;
-  }
+        if (dismissed)
+          for (int k = 0; k < tail; ++k)
+            cls[queue[k]] = kFloorId;
+      });
 }
 
 }  // namespace classifier

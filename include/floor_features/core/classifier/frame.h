@@ -146,5 +146,44 @@ struct Scratch
   void allocate(GridShape shape);
 };
 
+/// Calls on_blob(cells, count, touches) once for every 4-connected blob of bump cells, in index order of their first
+/// cell (`cells` its indices; touches: a cell 4-adjacent to it, not a bump, has a class `touch` is true of). on_blob
+/// may change the blob's classes (later blobs then see them). Uses scratch.b and c.
+template <typename Touch, typename OnBlob>
+void forEachBumpBlob(GridShape g, ClassMatrix& classes, Scratch& scratch, Touch touch, OnBlob on_blob)
+{
+  const int rows = g.rows, n = g.cells();
+  std::uint8_t* cls = classes.data();
+  int* visited = scratch.b.data();
+  int* queue = scratch.c.data();
+  std::fill(visited, visited + n, 0);
+  for (int seed = 0; seed < n; ++seed)
+  {
+    if (cls[seed] != kBumpId || visited[seed])
+      continue;
+    int head = 0, tail = 0;
+    queue[tail++] = seed;
+    visited[seed] = 1;
+    bool touches = false;
+    while (head < tail)
+    {
+      const int i = queue[head++];
+      for (int j : g.neighbours4(i, i % rows, i / rows))
+      {
+        if (j < 0)
+          continue;
+        if (cls[j] != kBumpId)
+          touches = touches || touch(cls[j]);
+        else if (!visited[j])
+        {
+          visited[j] = 1;
+          queue[tail++] = j;
+        }
+      }
+    }
+    on_blob(static_cast<const int*>(queue), tail, touches);
+  }
+}
+
 }  // namespace classifier
 }  // namespace floor_features
