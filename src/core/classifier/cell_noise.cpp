@@ -134,26 +134,27 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
   const float cam_x = static_cast<float>(camera.x()), cam_y = static_cast<float>(camera.y());
   const float cam_z = static_cast<float>(camera.z());
   // Correlated noise (patches of c pixels): neighbouring cells d pixels apart share 1 - d / c of it, which their
-  // difference cancels. d from the cell's centre and its neighbours' along x and y, projected into the image.
+  // difference cancels. d from the cell's centre and its neighbours' along x and y, projected into the image: to
+  // first order d(f x / z) = f (dx z - x dz) / z^2 in the optical frame.
   const Eigen::Isometry3f camera_from_base =
       view ? Eigen::Isometry3f(view->base_from_camera.inverse().cast<float>()) : Eigen::Isometry3f::Identity();
   const float fx = view ? static_cast<float>(view->intrinsics.fx) : 0.0f;
   const float fy = view ? static_cast<float>(view->intrinsics.fy) : 0.0f;
-  const float patch = static_cast<float>(pixel_noise.patch_px);
+  const float inv_patch = static_cast<float>(1.0 / pixel_noise.patch_px);
   const Eigen::Vector3f step_x = camera_from_base.linear() * Eigen::Vector3f(res, 0.0f, 0.0f);
   const Eigen::Vector3f step_y = camera_from_base.linear() * Eigen::Vector3f(0.0f, res, 0.0f);
-  auto shared_part = [&](const Eigen::Vector3f& q, const Eigen::Vector3f& step)
+  const Eigen::Vector3f up = camera_from_base.linear() * Eigen::Vector3f::UnitZ();
+  auto shared_part = [&](const Eigen::Vector3f& q, float inv_z2, const Eigen::Vector3f& step)
   {
-    // Image displacement of a cell's step, to first order: d(f x / z) = f (dx z - x dz) / z^2.
-    const float inv_z2 = 1.0f / (q.z() * q.z());
     const float du = fx * (step.x() * q.z() - q.x() * step.z()) * inv_z2;
     const float dv = fy * (step.y() * q.z() - q.y() * step.z()) * inv_z2;
     const float d_px = std::max(1.0f, std::sqrt(du * du + dv * dv));  // distinct pixels are at least 1 apart
-    return std::max(0.0f, 1.0f - d_px / patch);
+    return std::max(0.0f, 1.0f - d_px * inv_patch);
   };
   for (int c = 0; c < cols; ++c)
   {
     const float dy = left_y - (c + 0.5f) * res - cam_y;
+    const Eigen::Vector3f column_q = camera_from_base * Eigen::Vector3f(top_x - 0.5f * res, dy + cam_y, 0.0f);
     for (int r = 0; r < rows; ++r)
     {
       const int i = r + c * rows;
@@ -182,11 +183,13 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
         gradient_sigma = sigma;
         if (correlated)
         {
-          const Eigen::Vector3f q = camera_from_base * Eigen::Vector3f(dx + cam_x, dy + cam_y, h[i]);
+          // The cell's centre in the optical frame: its column's floor point, stepped down the rows, and its height.
+          const Eigen::Vector3f q = column_q - static_cast<float>(r) * step_x + h[i] * up;
           if (q.z() > 0.0f)
           {
-            const float unshared = 1.0f - 0.5f * (shared_part(q, step_x) + shared_part(q, step_y));
-            gradient_sigma = sigma * std::sqrt(unshared);
+            const float inv_z2 = 1.0f / (q.z() * q.z());
+            gradient_sigma =
+                sigma * std::sqrt(1.0f - 0.5f * (shared_part(q, inv_z2, step_x) + shared_part(q, inv_z2, step_y)));
           }
         }
         t = std::max(t, sigmas * sigma);

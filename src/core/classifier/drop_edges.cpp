@@ -111,6 +111,9 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
 
   int* deferred = scratch.a.data();
   float* deferred_range = reinterpret_cast<float*>(scratch.a.data() + rows * cols);
+  // Weakly sampled cells keep the point their rays were to be followed to, tested only beside an edge.
+  float* deferred_x = reinterpret_cast<float*>(scratch.a.data() + 2 * rows * cols);
+  float* deferred_y = reinterpret_cast<float*>(scratch.a.data() + 3 * rows * cols);
   int num_deferred = 0;
   auto markEdge = [&](int i, double range)
   {
@@ -294,12 +297,31 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   const PixelNoise pixel_noise = resolvePixelNoise(params.noise, k.fx);
   const double hole_max = pixel_noise.texture_hole_max_m;
   // Where the ray leaves the grid (its side) within that, the image goes on: the pixels that level floor beyond the
-  // gap would show, read from the depth image. The first of them with a return must be level floor (its height
-  // within level_tolerance_m and 3 of one pixel's sigmas), and 2 such: one pixel may be a stray. Outside the image,
-  // or none: not a hole.
-  const bool image_heights = pixels != nullptr && pixels->heights != nullptr && k.width > 0 && k.height > 0 &&
-                             pixels->count == k.width * k.height;
+  // gap would show, read from the depth image or the cloud. The first of them with a return must be level floor (its
+  // height within level_tolerance_m and 3 of one pixel's sigmas), and 2 such: one pixel may be a stray. Outside the
+  // image, or none: not a hole.
+  const int image_width = pixels && pixels->depth   ? pixels->depth->width
+                          : pixels && pixels->cloud ? pixels->cloud->width
+                                                    : 0;
+  const int image_height = pixels && pixels->depth   ? pixels->depth->height
+                           : pixels && pixels->cloud ? pixels->cloud->height
+                                                     : 0;
+  const bool image_heights = image_width > 1 && image_height > 1;
   const Eigen::Isometry3d camera_from_base = view.base_from_camera.inverse();
+  // A pixel's height in base_footprint [m], NaN without a return.
+  auto pixel_height = [&](int u, int v)
+  {
+    Eigen::Vector3d optical;
+    if (pixels->depth)
+    {
+      const double z = pixels->depth->depthMetres(v, u);
+      optical = Eigen::Vector3d((u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z);
+    }
+    else
+      optical = pixels->cloud->at(v, u).cast<double>();
+    return optical.allFinite() && optical.z() > 0.0 ? (view.base_from_camera * optical).z()
+                                                    : std::numeric_limits<double>::quiet_NaN();
+  };
   auto floor_in_image = [&](const Ray& ray, double from_m, double end_m, double floor_m, double eye_height)
   {
     int level = 0;
@@ -310,9 +332,9 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       if (!(q.z() > 0.0))
         return false;
       const long u = std::lround(k.fx * q.x() / q.z() + k.cx), v = std::lround(k.fy * q.y() / q.z() + k.cy);
-      if (u < 0 || v < 0 || u >= k.width || v >= k.height)
+      if (u < 0 || v < 0 || u >= image_width || v >= image_height)
         return false;
-      const float height_m = pixels->heights[static_cast<std::size_t>(v) * k.width + static_cast<std::size_t>(u)];
+      const double height_m = pixel_height(static_cast<int>(u), static_cast<int>(v));
       if (!std::isfinite(height_m))
         continue;
       const double pixel_sigma = pixel_noise.sigmaM(q.z()) * eye_height / std::max(q.norm(), 0.1);
@@ -348,6 +370,20 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
     return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise;
+  };
+
+  // A gap the floor point `centre` [m] lies at is no drop: a shadow of something standing up between the eye (or
+  // the projector) and it, or an active-stereo texture hole.
+  auto excused = [&](const Eigen::Vector2d& centre)
+  {
+    for (const Eigen::Vector3d& source : sources)
+    {
+      Ray ray;
+      if (ray_to(centre, source, ray) && (in_shadow(ray, source) || bump_at_edge(ray, source)))
+        return true;
+    }
+    Ray ray;
+    return hole_max > 0.0 && ray_to(centre, camera, ray) && texture_hole(ray, camera.z());
   };
 
   for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
@@ -404,28 +440,23 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     if (place == ViewPlace::kOutside)
       continue;
     const bool inside_margin = place == ViewPlace::kInside;
-    // Shadow of something standing up between the eye (or the projector) and this floor point?
-    bool shadowed = false;
-    for (const Eigen::Vector3d& source : sources)
+    if (weak_sampling)
     {
-      Ray ray;
-      shadowed = shadowed || (ray_to(centre, source, ray) && (in_shadow(ray, source) || bump_at_edge(ray, source)));
-    }
-    if (shadowed)
+      // Negative: weakly sampled (one step from an edge of dense rays, never a chain of them), judged below.
+      deferred[num_deferred] = i;
+      deferred_x[num_deferred] = static_cast<float>(centre.x());
+      deferred_y[num_deferred] = static_cast<float>(centre.y());
+      deferred_range[num_deferred++] = static_cast<float>(-range);
       continue;
-    if (hole_max > 0.0)
-    {
-      Ray ray;
-      if (ray_to(centre, camera, ray) && texture_hole(ray, camera.z()))
-        continue;
     }
-    if (inside_margin && !weak_sampling)
+    if (excused(centre))
+      continue;
+    if (inside_margin)
       markEdge(i, range);
     else
     {
       deferred[num_deferred] = i;
-      // Negative: weakly sampled (one step from an edge of dense rays, never a chain of them).
-      deferred_range[num_deferred++] = static_cast<float>(weak_sampling ? -range : range);
+      deferred_range[num_deferred++] = static_cast<float>(range);
     }
   }
   auto beside_edge = [&](int i)
@@ -438,7 +469,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // The edge goes on into weakly sampled cells beside it, one step; then into the border where it was found inside
   // it.
   for (int d = 0; d < num_deferred; ++d)
-    if (deferred_range[d] < 0.0f && beside_edge(deferred[d]))
+    if (deferred_range[d] < 0.0f && beside_edge(deferred[d]) && !excused(Eigen::Vector2d(deferred_x[d], deferred_y[d])))
       markEdge(deferred[d], -deferred_range[d]);
   for (int pass = 0; pass < 4; ++pass)
     for (int d = 0; d < num_deferred; ++d)

@@ -108,9 +108,7 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
   auto pixel = [&](Row& row, int u)
   {
     int& cell = pixel_cells[row.first_pixel + u];
-    float& height = pixel_heights[row.first_pixel + u];
     cell = -1;
-    height = kNaN;
     const float z = depthAt<DepthT>(row.data, u, scale);
     if (!(z > 0.0f))
       return;
@@ -124,12 +122,12 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
     const Eigen::Vector3f p = z * (column.ray_u + row.ray_v) + translation;
     if (p.z() > max_height)
       return;
-    height = p.z();
     const int i = locate.index(p.x(), p.y());
     if (i >= 0)
     {
       addPoint(i, p.z());
       cell = i;
+      pixel_heights[row.first_pixel + u] = p.z();
     }
   };
   auto finish_row = [&](const Row& row, int v)
@@ -197,7 +195,7 @@ bool HeightMap::fromCloud(const GridGeometry& grid, const HeightMapParams& param
   int samples = 0;
   int col_begin = cloud.width, col_end = 0, row_begin = cloud.height, row_end = 0;
   pixel_cells_.assign(cloud.points.size(), -1);  // allocates only on a new size
-  pixel_heights_.assign(cloud.points.size(), kNaN);
+  pixel_heights_.resize(cloud.points.size());
   for (int v = 0; v < cloud.height; ++v)
   {
     const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
@@ -230,13 +228,13 @@ bool HeightMap::fromCloud(const GridGeometry& grid, const HeightMapParams& param
       const Eigen::Vector3f p = rotation * q + translation;
       if (p.z() > max_height)
         continue;
-      const std::size_t k = static_cast<std::size_t>(v) * cloud.width + u;
-      pixel_heights_[k] = p.z();
       const int i = locate.index(p.x(), p.y());
       if (i < 0)
         continue;
       addPoint(i, p.z());
+      const std::size_t k = static_cast<std::size_t>(v) * cloud.width + u;
       pixel_cells_[k] = i;
+      pixel_heights_[k] = p.z();
     }
     if (any)
     {

@@ -21,8 +21,8 @@ namespace classifier
 struct FramePixels;  // pixel_bumps.h
 
 /// `highest_m`: the height map's highest cell (HeightMap::highestM()), so the rays are followed only where
-/// something could block them. `pixels` (may be null): the frame's pixel heights, where an active-stereo texture
-/// hole runs into the grid's side and the floor beyond it is only in the image.
+/// something could block them. `pixels` (may be null): the frame's depth image or cloud, where an active-stereo
+/// texture hole runs into the grid's side and the floor beyond it is only in the image.
 void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel& view, const Eigen::MatrixXf& filled_m,
                    const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& sigma_m, double highest_m,
                    const FramePixels* pixels, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes, Scratch& scratch);

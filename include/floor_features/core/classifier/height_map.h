@@ -40,8 +40,7 @@ public:
   /// The highest cell's mean height [m] (-1: none): nothing in the grid stands higher, the hole fill included.
   double highestM() const { return highest_m_; }
   /// Per pixel of the last depth image or cloud (row-major, v * width + u): the cell its point fell in (-1: none,
-  /// or filtered out) and its height [m] wherever it has a return within the range and height limits, in the grid
-  /// or beside it (NaN elsewhere); empty after fromElevation().
+  /// or filtered out) and its height [m]; empty after fromElevation().
   const std::vector<int>& pixelCells() const { return pixel_cells_; }
   const std::vector<float>& pixelHeights() const { return pixel_heights_; }
 
