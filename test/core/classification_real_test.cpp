@@ -213,16 +213,23 @@ TEST(RealFrames, StaircaseRisersAreObstaclesAndTreadsUnreachable)
 }
 
 /// The gmrpd sample 2 frame scored against its labels, per labelled pixel: each pixel with a return goes to
-/// base_footprint with the reference calibration and takes the class of the cell it falls in (so a cell counts
-/// as often as labelled pixels fall in it, as in the label image).
+/// base_footprint with the calibration it was classified with and takes the class of the cell it falls in (so a
+/// cell counts as often as labelled pixels fall in it, as in the label image).
 struct LabelScore
 {
   int floor = 0;  ///< label 1 pixels within 3.5 m (horizontally from base_footprint) in the grid
   int floor_floor = 0, floor_obstacle = 0, floor_unknown = 0, floor_bump = 0;
+  /// floor_obstacle pixels in cells no more than 2 cells from one holding a pixel labelled other than floor (the
+  /// kerb, the drain, the grass, the objects): where a cell straddles the label's border.
+  int floor_obstacle_at_border = 0;
   int obstacle = 0;         ///< label 2 pixels in the grid
   int obstacle_hazard = 0;  ///< ... in bump or obstacle cells
   double floorFraction() const { return floor ? static_cast<double>(floor_floor) / floor : 0.0; }
   double floorObstacleFraction() const { return floor ? static_cast<double>(floor_obstacle) / floor : 1.0; }
+  double floorObstacleAwayFromBorderFraction() const
+  {
+    return floor ? static_cast<double>(floor_obstacle - floor_obstacle_at_border) / floor : 1.0;
+  }
   double obstacleFraction() const { return obstacle ? static_cast<double>(obstacle_hazard) / obstacle : 0.0; }
 };
 
@@ -263,27 +270,56 @@ LabelScore scoreGmrpd(const ClassifierParams& params, const char* what, const Ei
 {
   const GmrpdFrame& f = gmrpdFrame();
   FloorClassifier classifier(params);
-  const ClassifiedGrid& g = classifier.classify(f.depth.view(), f.k, pose ? *pose : f.base_from_camera);
+  const Eigen::Isometry3d& base_from_camera = pose ? *pose : f.base_from_camera;
+  const ClassifiedGrid& g = classifier.classify(f.depth.view(), f.k, base_from_camera);
   LabelScore s;
+  const int rows = g.geometry.rows(), cols = g.geometry.cols();
+  auto cell_of_pixel = [&](int u, int v, int& r, int& c, double& distance_m)
+  {
+    const std::size_t p = static_cast<std::size_t>(v) * f.depth.width + u;
+    if (f.depth.data[p] == 0)
+      return false;
+    const double z = f.depth.data[p] * f.depth.depth_scale_m;
+    const Eigen::Vector3d q =
+        base_from_camera * Eigen::Vector3d((u - f.k.cx) / f.k.fx * z, (v - f.k.cy) / f.k.fy * z, z);
+    distance_m = std::hypot(q.x(), q.y());
+    return g.geometry.cellOf(q.x(), q.y(), r, c);
+  };
+  std::vector<char> holds_other(static_cast<std::size_t>(rows) * cols, 0);  // a pixel labelled other than floor
   for (int v = 0; v < f.depth.height; ++v)
     for (int u = 0; u < f.depth.width; ++u)
     {
-      const std::size_t p = static_cast<std::size_t>(v) * f.depth.width + u;
-      const int label = f.label[p];
-      if (f.depth.data[p] == 0 || (label != 1 && label != 2))
-        continue;
-      const double z = f.depth.data[p] * f.depth.depth_scale_m;
-      const Eigen::Vector3d q =
-          f.base_from_camera * Eigen::Vector3d((u - f.k.cx) / f.k.fx * z, (v - f.k.cy) / f.k.fy * z, z);
       int r = 0, c = 0;
-      if (!g.geometry.cellOf(q.x(), q.y(), r, c))
+      double distance_m = 0.0;
+      if (f.label[static_cast<std::size_t>(v) * f.depth.width + u] != 1 && cell_of_pixel(u, v, r, c, distance_m))
+        holds_other[r + c * rows] = 1;
+    }
+  auto at_border = [&](int r, int c)
+  {
+    for (int dc = -2; dc <= 2; ++dc)
+      for (int dr = -2; dr <= 2; ++dr)
+      {
+        const int rr = r + dr, cc = c + dc;
+        if (rr >= 0 && cc >= 0 && rr < rows && cc < cols && holds_other[rr + cc * rows])
+          return true;
+      }
+    return false;
+  };
+  for (int v = 0; v < f.depth.height; ++v)
+    for (int u = 0; u < f.depth.width; ++u)
+    {
+      const int label = f.label[static_cast<std::size_t>(v) * f.depth.width + u];
+      int r = 0, c = 0;
+      double distance_m = 0.0;
+      if ((label != 1 && label != 2) || !cell_of_pixel(u, v, r, c, distance_m))
         continue;
       const auto k = static_cast<FloorClass>(g.classes(r, c));
-      if (label == 1 && std::hypot(q.x(), q.y()) <= 3.5)
+      if (label == 1 && distance_m <= 3.5)
       {
         ++s.floor;
         s.floor_floor += k == FloorClass::kFloor ? 1 : 0;
         s.floor_obstacle += k == FloorClass::kObstacle ? 1 : 0;
+        s.floor_obstacle_at_border += k == FloorClass::kObstacle && at_border(r, c) ? 1 : 0;
         s.floor_unknown += k == FloorClass::kUnknown ? 1 : 0;
         s.floor_bump += k == FloorClass::kBump ? 1 : 0;
       }
@@ -294,11 +330,11 @@ LabelScore scoreGmrpd(const ClassifierParams& params, const char* what, const Ei
       }
     }
   std::printf(
-      "[ figures  ] gmrpd %s: floor px %d: floor %.3f bump %.3f obstacle %.3f unknown %.3f; obstacle px %d: "
-      "bump or obstacle %.3f; %.1f ms\n",
+      "[ figures  ] gmrpd %s: floor px %d: floor %.3f bump %.3f obstacle %.3f (%.4f away from the label's border) "
+      "unknown %.3f; obstacle px %d: bump or obstacle %.3f; %.1f ms\n",
       what, s.floor, s.floorFraction(), static_cast<double>(s.floor_bump) / std::max(1, s.floor),
-      s.floorObstacleFraction(), static_cast<double>(s.floor_unknown) / std::max(1, s.floor), s.obstacle,
-      s.obstacleFraction(), g.times.total_ms);
+      s.floorObstacleFraction(), s.floorObstacleAwayFromBorderFraction(),
+      static_cast<double>(s.floor_unknown) / std::max(1, s.floor), s.obstacle, s.obstacleFraction(), g.times.total_ms);
   return s;
 }
 
@@ -323,10 +359,11 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   // Issue 14's targets with the noise the calibration measures on the frame: 2.7 mm + 3.8e-3 z^2 (more than twice the
   // D4xx preset's b at 920 px), correlated between neighbouring pixels by rho > 0.96 (a smoothed depth image: blobs of
   // 20-30 px), so neighbouring cells share most of it and their differences do not. Floor >= 0.9 of the labelled floor
-  // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.920 and 0.915), the
+  // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.920 and 0.916), the
   // labelled obstacles found (0.978, 0.980). The obstacle target (<= 0.02 of the labelled floor) is NOT met: 0.029
-  // and 0.022, mostly cells that straddle the label's border with the kerb and the drain (4 cm above the bricks) or
-  // the grass (no returns: a drop edge), and the stereo's edge artefacts beside its invalid left band at 1 m.
+  // and 0.021. On the own calibration all of it lies within 2 cells of a pixel labelled other than floor (cells
+  // that straddle the label's border with the kerb and the drain, 4 cm above the bricks); on the reference plane
+  // 0.008 lies elsewhere, drop edges where the bricks end at the grass, which returns nothing.
   OrganizedCloud cloud;
   depthToCloud(gmrpdFrame().depth.view(), gmrpdFrame().k, cloud);
   const CalibrationResult calibration = calibrate(cloud);
@@ -345,6 +382,7 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   {
     EXPECT_GE(score->floorFraction(), 0.9);
     EXPECT_LE(score->floorObstacleFraction(), 0.03);
+    EXPECT_LE(score->floorObstacleAwayFromBorderFraction(), 0.01);
     EXPECT_GE(score->obstacleFraction(), 0.9);
   }
   // Without the measured correlation (a file of an older version: the parameter's patch of 1 px) the same model

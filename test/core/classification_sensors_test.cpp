@@ -97,8 +97,8 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
 {
   Scene scene;
   std::string error;
-  const std::string yaml = std::string("name: drop\ncamera: {model: ") + camera + ", height_m: " +
-                           std::to_string(height_m) + ", pitch_deg: " + std::to_string(pitch_deg) +
+  const std::string yaml = std::string("name: drop\ncamera: {model: ") + camera +
+                           ", height_m: " + std::to_string(height_m) + ", pitch_deg: " + std::to_string(pitch_deg) +
                            "}\nsensor: {type: active_stereo}\nobjects:\n  - " + drop + "\nexpect: [floor, obstacle]\n";
   ASSERT_TRUE(loadSceneString(yaml, scene, &error)) << error;
   scene.truth.slope_relative_to_robot = true;
@@ -124,10 +124,12 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
 TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
 {
   // Ahead across the view, and along the left side (its edge runs out of the grid's side border).
-  expectDropFound("d435_848x480", 1.0, 30.0, "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
+  expectDropFound("d435_848x480", 1.0, 30.0,
+                  "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
   expectDropFound("d435_848x480", 1.0, 30.0,
                   "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}");
-  expectDropFound("d415_1280x720", 0.5, 6.0, "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
+  expectDropFound("d415_1280x720", 0.5, 6.0,
+                  "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
 }
 
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)
