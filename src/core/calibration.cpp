@@ -225,8 +225,8 @@ double measureCorrelationPx(const std::vector<std::array<Eigen::Vector3f, 3>>& t
                             const DepthNoiseModel& noise, double min_sigma_m)
 {
   // Each point's depth error along its ray (as measureNoise), in units of its predicted sigma so near and far
-  // floor weigh alike; then the correlation of a pixel's error with its neighbours'.
-  double s00 = 0.0, s11 = 0.0, s22 = 0.0, s01 = 0.0, s02 = 0.0;
+  // floor weigh alike; then the correlation of a pixel's error with its neighbours', about the errors' mean.
+  double s00 = 0.0, s11 = 0.0, s22 = 0.0, s01 = 0.0, s02 = 0.0, m0 = 0.0, m1 = 0.0, m2 = 0.0;
   std::size_t used = 0;
   for (const auto& t : triples)
   {
@@ -248,10 +248,24 @@ double measureCorrelationPx(const std::vector<std::array<Eigen::Vector3f, 3>>& t
     s22 += e[2] * e[2];
     s01 += e[0] * e[1];
     s02 += e[0] * e[2];
+    m0 += e[0];
+    m1 += e[1];
+    m2 += e[2];
     ++used;
   }
   constexpr std::size_t kMinTriples = 500;
-  if (used < kMinTriples || !(s00 > 0.0) || !(s11 > 0.0) || !(s22 > 0.0))
+  if (used < kMinTriples)
+    return 0.0;
+  const double n = static_cast<double>(used);
+  m0 /= n;
+  m1 /= n;
+  m2 /= n;
+  s00 -= n * m0 * m0;
+  s11 -= n * m1 * m1;
+  s22 -= n * m2 * m2;
+  s01 -= n * m0 * m1;
+  s02 -= n * m0 * m2;
+  if (!(s00 > 0.0) || !(s11 > 0.0) || !(s22 > 0.0))
     return 0.0;
   // Patches of c pixels that share their noise: a neighbour 1 pixel away shares 1 - 1/c of it.
   const double rho = 0.5 * (s01 / std::sqrt(s00 * s11) + s02 / std::sqrt(s00 * s22));

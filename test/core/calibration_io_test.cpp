@@ -123,6 +123,30 @@ TEST(CalibrationIoTest, RefusesOtherVersionsAndBadFiles)
   std::remove(path.c_str());
 }
 
+// The noise's correlation (DepthNoiseModel::correlation_px): a file without it is "not measured" (0); values the
+// calibration cannot give are refused.
+TEST(CalibrationIoTest, NoiseCorrelationIsOptionalAndChecked)
+{
+  const std::string path = tempPath("correlation.yaml");
+  const std::string head = "version: 1\nplane: [0, -1, 0, 1]\nnoise: {a_m: 0.001, b_per_m: 0.002";
+  CalibrationResult back;
+  std::string error;
+  writeText(path, head + "}\n");
+  ASSERT_TRUE(loadCalibrationYaml(path, back, &error)) << error;
+  EXPECT_TRUE(back.noise.measured);
+  EXPECT_EQ(back.noise.correlation_px, 0.0);
+  writeText(path, head + ", correlation_px: 7.5}\n");
+  ASSERT_TRUE(loadCalibrationYaml(path, back, &error)) << error;
+  EXPECT_DOUBLE_EQ(back.noise.correlation_px, 7.5);
+  for (const char* bad : { "0.5", "-1", "33", ".nan", "wide" })
+  {
+    writeText(path, head + ", correlation_px: " + bad + "}\n");
+    EXPECT_FALSE(loadCalibrationYaml(path, back, &error)) << bad;
+    EXPECT_FALSE(error.empty()) << bad;
+  }
+  std::remove(path.c_str());
+}
+
 TEST(CalibrationIoTest, JsonHasTheDesignFieldsAndLoadsBack)
 {
   const CalibrationResult r = sample();

@@ -130,6 +130,14 @@ TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
                   "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}");
   expectDropFound("d415_1280x720", 0.5, 6.0,
                   "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
+  // Trenches along the side, level floor beyond them at the grid's border and outside it: the rays cross their
+  // bottom before they leave the grid, so the floor beyond (in the image) does not make them texture holes. The D435
+  // 1 m up at 30 deg. (From the D415 0.5 m up at 6 deg, the trench's far wall seen at a grazing angle reads as bump
+  // cells a few cm deep, and the cells at its ends as floor: README, Limitations.)
+  for (const char* trench :
+       { "{type: drop, at_m: [0.0, 1.2], yaw_deg: 90, width_m: 10.0, length_m: 0.25, depth_m: 0.3}",
+         "{type: drop, at_m: [1.6, -1.3], yaw_deg: -90, width_m: 1.6, length_m: 0.15, depth_m: 0.2}" })
+    expectDropFound("d435_848x480", 1.0, 30.0, trench);
 }
 
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)

@@ -337,7 +337,8 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       const double height_m = pixel_height(static_cast<int>(u), static_cast<int>(v));
       if (!std::isfinite(height_m))
         continue;
-      const double pixel_sigma = pixel_noise.sigmaM(q.z()) * eye_height / std::max(q.norm(), 0.1);
+      // Depth noise along the optical axis moves a point vertically by sigma_z H / z.
+      const double pixel_sigma = pixel_noise.sigmaM(q.z()) * eye_height / std::max(q.z(), 0.1);
       if (!(std::fabs(height_m - floor_m) <= params.regions.level_tolerance_m + 3.0 * pixel_sigma))
         return false;
       if (++level >= 2)
@@ -365,8 +366,10 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     Pooled pooled;
     double left_grid_at_m = -1.0;
     if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled, &left_grid_at_m))
+      // From the gap on, not from where the ray left the grid: cells of a lower level it crossed first, too few
+      // to pool, show lower in the image too.
       return image_heights && left_grid_at_m > 0.0 &&
-             floor_in_image(ray, left_grid_at_m, ray.distance + hole_max, floor_m, source_z - floor_m);
+             floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m, source_z - floor_m);
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
     return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise;
@@ -468,8 +471,12 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   };
   // The edge goes on into weakly sampled cells beside it, one step; then into the border where it was found inside
   // it.
+  // Judged all first, then marked: a weak cell beside one just marked must not follow it (no chain).
   for (int d = 0; d < num_deferred; ++d)
-    if (deferred_range[d] < 0.0f && beside_edge(deferred[d]) && !excused(Eigen::Vector2d(deferred_x[d], deferred_y[d])))
+    if (deferred_range[d] < 0.0f)
+      deferred_x[d] = beside_edge(deferred[d]) && !excused(Eigen::Vector2d(deferred_x[d], deferred_y[d])) ? 1.0f : 0.0f;
+  for (int d = 0; d < num_deferred; ++d)
+    if (deferred_range[d] < 0.0f && deferred_x[d] > 0.0f)
       markEdge(deferred[d], -deferred_range[d]);
   for (int pass = 0; pass < 4; ++pass)
     for (int d = 0; d < num_deferred; ++d)

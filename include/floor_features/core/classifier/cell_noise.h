@@ -28,6 +28,8 @@ struct CellNoise
   /// axes). The confidence (whether a cell can be judged) and the one-cell-noise test read it; sigma_m where c is 1
   /// pixel. The bump threshold keeps sigma_m: a patch overrated (a calibration floor of more texture than the floor
   /// driven on) then hides small bumps, it never makes noise into bumps (which could cut a steep ramp into ramps).
+  /// It does make the residual and raised-region obstacle tests, which read sigma_m, less sensitive (README,
+  /// Limitations).
   Eigen::MatrixXf gradient_sigma_m;
   void allocate(GridShape shape, const ThesisParams& thesis);  ///< the only allocation
 };
