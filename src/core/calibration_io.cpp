@@ -169,8 +169,7 @@ bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* er
       if (!(model.a_m >= 0.0 && model.a_m < 1.0) || !(model.b_per_m >= 0.0 && model.b_per_m < 1.0) ||
           !(model.quantisation_per_m >= 0.0 && model.quantisation_per_m < 1.0) || !(samples >= 0.0 && samples <= 1e12))
         throw YAML::Exception(YAML::Mark::null_mark(), "'noise' needs a_m, b_per_m, quantisation_per_m in [0, 1)");
-      if (!(model.correlation_px == 0.0 ||
-            (model.correlation_px >= 1.0 && model.correlation_px <= DepthNoiseModel::kMaxCorrelationPx)))
+      if (!model.correlationValid())
         throw YAML::Exception(YAML::Mark::null_mark(), "'noise': correlation_px must be 0 (not measured) or 1 .. 32");
       model.samples = static_cast<std::size_t>(samples);
       model.measured = true;

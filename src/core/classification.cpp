@@ -117,9 +117,7 @@ std::string NoiseParams::validate() const
                   std::isfinite(m.quantisation_per_m) && m.quantisation_per_m >= 0.0 && m.a_m + m.b_per_m > 0.0,
               "the measured noise model must have finite a, b, q >= 0 and a + b > 0");
   if (sensor_profile == kSensorMeasured && m.measured)
-    why.check(
-        m.correlation_px == 0.0 || (m.correlation_px >= 1.0 && m.correlation_px <= DepthNoiseModel::kMaxCorrelationPx),
-        "the measured noise's correlation_px must be 0 (not measured) or 1 .. 32");
+    why.check(m.correlationValid(), "the measured noise's correlation_px must be 0 (not measured) or 1 .. 32");
   return why.str();
 }
 

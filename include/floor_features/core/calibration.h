@@ -41,6 +41,11 @@ struct DepthNoiseModel
   /// (files without it). The classifier's `measured` profile reads it as its noise patch.
   double correlation_px = 0.0;
   static constexpr double kMaxCorrelationPx = 32.0;
+  /// correlation_px is 0 (not measured) or within 1 .. kMaxCorrelationPx (what the calibration gives).
+  bool correlationValid() const
+  {
+    return correlation_px == 0.0 || (correlation_px >= 1.0 && correlation_px <= kMaxCorrelationPx);
+  }
 
   double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
 };

@@ -191,7 +191,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     int cells = 0;
   };
   auto pool_beyond =
-      [&](const Ray& ray, double end_m, double eye_height, int min_cells, Pooled& out, double* left_grid_at_m = nullptr)
+      [&](const Ray& ray, double end_m, double eye_height, int min_cells, Pooled& out, bool* left_grid = nullptr)
   {
     out = Pooled();
     double sum = 0.0, points = 0.0;
@@ -201,8 +201,8 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       const int j = cell_on(ray, s_m);
       if (j < 0)
       {
-        if (left_grid_at_m)
-          *left_grid_at_m = s_m;
+        if (left_grid)
+          *left_grid = true;
         return false;
       }
       if (j == last || !std::isfinite(h[j]) || point_count[j] == 0)
@@ -364,11 +364,11 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       return false;
     const double floor_m = before_sum / before;
     Pooled pooled;
-    double left_grid_at_m = -1.0;
-    if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled, &left_grid_at_m))
+    bool left_grid = false;
+    if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled, &left_grid))
       // From the gap on, not from where the ray left the grid: cells of a lower level it crossed first, too few
       // to pool, show lower in the image too.
-      return image_heights && left_grid_at_m > 0.0 &&
+      return image_heights && left_grid &&
              floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m, source_z - floor_m);
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
