@@ -90,10 +90,46 @@ void expectFewFalseCells(const Mount& m)
   EXPECT_LE(worst_obstacle, 0.0001) << m.sensor << " " << m.pitch_deg << " deg";
 }
 
+/// How far inside a drop the reachable cells of `g` lie, in units of the sensor's depth noise there: the largest
+/// distance from such a cell's centre to the nearest floor of the scene (a surface within 1 cm of the robot's floor,
+/// found with vertical rays around the centre), over 3 sigma_z at the cell's depth. Above 1, the robot could drive
+/// into the drop farther than the noise blurs its edge.
+double deepestReachableInNoise(const Scene& scene, const ClassifiedGrid& g, const GroundTruthGrid& truth,
+                               const SimulatedFrame& frame, const PixelNoise& noise)
+{
+  const int rows = g.geometry.rows(), cols = g.geometry.cols();
+  const std::vector<char> reached = test::reachableCells(g);
+  const Eigen::Isometry3d camera_from_base = frame.base_from_camera.inverse();
+  const Eigen::Isometry3d world_from_base = frame.world_from_camera * camera_from_base;
+  auto on_floor = [&](const Eigen::Vector2d& p)
+  {
+    const Eigen::Vector3d top = world_from_base * Eigen::Vector3d(p.x(), p.y(), 1.0);
+    const RayHit hit = castRay(scene, top, -Eigen::Vector3d::UnitZ());
+    return hit.hit && std::fabs(1.0 - hit.t) < 0.01;
+  };
+  double deepest = 0.0;
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      if (!reached[r + c * rows] || truth.classes(r, c) != static_cast<std::uint8_t>(FloorClass::kObstacle))
+        continue;
+      const Eigen::Vector2d centre = g.geometry.cellCenter(r, c);
+      double inside_m = 0.1;
+      for (double d = 0.0; d < inside_m; d += 0.002)
+        for (int k = 0; k < 16 && d < inside_m; ++k)
+          if (on_floor(centre + d * Eigen::Vector2d(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8))))
+            inside_m = d;
+      const double depth_m = (camera_from_base * Eigen::Vector3d(centre.x(), centre.y(), 0.0)).z();
+      deepest = std::max(deepest, inside_m / (3.0 * noise.sigmaM(depth_m)));
+    }
+  return deepest;
+}
+
 /// A drop-off seen by an active-stereo camera, whose texture holes are excused where level floor goes on beyond them
 /// (in the grid or, at its side, in the image): the drop's edge is found across the whole grid, to its sides, and
-/// nothing below it is reachable.
-void expectDropFound(const char* camera, double height_m, double pitch_deg, const char* drop)
+/// nothing below it is reachable. `within_noise`: nothing below it is reachable farther inside than 3 sigma_z of the
+/// sensor's depth noise (deepestReachableInNoise), for a view where that is more than the truth's one-cell core.
+void expectDropFound(const char* camera, double height_m, double pitch_deg, const char* drop, bool within_noise = false)
 {
   Scene scene;
   std::string error;
@@ -110,8 +146,16 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
   {
     renderFrame(scene, frame, static_cast<std::uint64_t>(f));
     const ClassifiedGrid& g = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
-    const test::SceneScore score = test::scoreGrid(g, groundTruthGrid(scene, params.grid, frame));
-    EXPECT_EQ(score.reachable_obstacle_core, 0) << drop << ", frame " << f;
+    const GroundTruthGrid truth = groundTruthGrid(scene, params.grid, frame);
+    const test::SceneScore score = test::scoreGrid(g, truth);
+    const double deepest =
+        deepestReachableInNoise(scene, g, truth, frame, resolvePixelNoise(params.noise, frame.intrinsics.fx));
+    std::printf("[ figures  ] %s %.1f m %.0f deg, %s, frame %d: reachable core cells %d, deepest %.2f of 3 sigma_z\n",
+                camera, height_m, pitch_deg, drop, f, score.reachable_obstacle_core, deepest);
+    if (within_noise)
+      EXPECT_LE(deepest, 1.0) << drop << ", frame " << f;
+    else
+      EXPECT_EQ(score.reachable_obstacle_core, 0) << drop << ", frame " << f;
     int edge_cells = 0;
     const Eigen::MatrixXf& hazard = g.layer("hazard");
     for (int c = 0; c < g.geometry.cols(); ++c)
@@ -131,13 +175,23 @@ TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
   expectDropFound("d415_1280x720", 0.5, 6.0,
                   "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
   // Trenches along the side, level floor beyond them at the grid's border and outside it: the rays cross their
-  // bottom before they leave the grid, so the floor beyond (in the image) does not make them texture holes. The D435
-  // 1 m up at 30 deg. (From the D415 0.5 m up at 6 deg, the trench's far wall seen at a grazing angle reads as bump
-  // cells a few cm deep, and the cells at its ends as floor: README, Limitations.)
-  for (const char* trench :
-       { "{type: drop, at_m: [0.0, 1.2], yaw_deg: 90, width_m: 10.0, length_m: 0.25, depth_m: 0.3}",
-         "{type: drop, at_m: [1.6, -1.3], yaw_deg: -90, width_m: 1.6, length_m: 0.15, depth_m: 0.2}" })
+  // bottom before they leave the grid, so the floor beyond (in the image) does not make them texture holes.
+  const char* const trenches[] = {
+    "{type: drop, at_m: [0.0, 1.2], yaw_deg: 90, width_m: 10.0, length_m: 0.25, "
+    "depth_m: 0.3}",
+    "{type: drop, at_m: [1.6, -1.3], yaw_deg: -90, width_m: 1.6, length_m: 0.15, "
+    "depth_m: 0.2}"
+  };
+  for (const char* trench : trenches)
     expectDropFound("d435_848x480", 1.0, 30.0, trench);
+  // From the D415 0.5 m up at 6 deg they are 2.4-2.8 m away at a grazing view: rays sample the floor there a little
+  // more sparsely than the drop test's limit, and the far walls show only their top few cm. The long empty run along
+  // the rays, ending lower, finds the edges; what remains reachable lies within the noise of the walls (sigma_z 13 mm
+  // there): the corner of the narrow one, where neither wall shows below the noise. Measured: none of the wide one;
+  // 5, 5 and 12 cells of the narrow one, the deepest 3.2 cm inside (0.96 of 3 sigma_z). Before: 8, 4, 4 and 21, 16,
+  // 19 cells, up to 7 cm inside.
+  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[0]);
+  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[1], true);
 }
 
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)

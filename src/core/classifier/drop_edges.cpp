@@ -58,9 +58,20 @@ struct ViewBounds
 };
 }  // namespace
 
+/// What the pixels beyond a gap show first: level floor, something off its level (lower: a wall going down), or no
+/// return at all.
+enum class ImageFloor
+{
+  kLevel,
+  kOffLevel,
+  kNone
+};
+
 /// A frontier cell whose rays sample level floor up to this much more sparsely than drop_min_sampling allows
 /// is a drop edge only where an edge found with dense rays leads into it.
 constexpr double kWeakSamplingFactor = 1.5;
+/// The longest empty run along a ray that counts as evidence for sparser sampling [m].
+constexpr double kMaxRayGapM = 0.5;
 
 void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel& view, const Eigen::MatrixXf& filled_m,
                    const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& sigma_m, double highest_m,
@@ -296,10 +307,12 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // there dropped. A drop shows lower floor beyond, or nothing.
   const PixelNoise pixel_noise = resolvePixelNoise(params.noise, k.fx);
   const double hole_max = pixel_noise.texture_hole_max_m;
-  // Where the ray leaves the grid (its side) within that, the image goes on: the pixels that level floor beyond the
-  // gap would show, read from the depth image or the cloud. The first of them with a return must be level floor (its
-  // height within level_tolerance_m and 3 of one pixel's sigmas), and 2 such: one pixel may be a stray. Outside the
-  // image, or none: not a hole.
+  // The pixels that level floor beyond the gap would show, read from the depth image or the cloud, must agree: the
+  // first returns among them are level floor (their height within 3 sigmas of the pixel's and the floor's noise, higher
+  // by level_tolerance_m more), 2 of them before 2 are not (one pixel may be a stray). Where the ray leaves the grid
+  // (its side) within texture_hole_max_m, the pixels alone decide: level floor is a hole, nothing is not. Where the
+  // cells beyond were level, pixels off that level refuse the hole (a trench's far wall), none leave it a hole (a
+  // hole stretched along the pixels' column).
   const int image_width = pixels && pixels->depth   ? pixels->depth->width
                           : pixels && pixels->cloud ? pixels->cloud->width
                                                     : 0;
@@ -322,29 +335,41 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     return optical.allFinite() && optical.z() > 0.0 ? (view.base_from_camera * optical).z()
                                                     : std::numeric_limits<double>::quiet_NaN();
   };
-  auto floor_in_image = [&](const Ray& ray, double from_m, double end_m, double floor_m, double eye_height)
+  auto floor_in_image =
+      [&](const Ray& ray, double from_m, double end_m, double floor_m, double floor_sigma_m, double eye_height)
   {
-    int level = 0;
+    int level = 0, off_level = 0;
+    long last_u = -1, last_v = -1;
     for (double s_m = from_m; s_m <= end_m; s_m += 0.5 * resolution)
     {
       const Eigen::Vector2d ground = ray.from + s_m * ray.unit;
       const Eigen::Vector3d q = camera_from_base * Eigen::Vector3d(ground.x(), ground.y(), floor_m);
       if (!(q.z() > 0.0))
-        return false;
+        return ImageFloor::kNone;
       const long u = std::lround(k.fx * q.x() / q.z() + k.cx), v = std::lround(k.fy * q.y() / q.z() + k.cy);
       if (u < 0 || v < 0 || u >= image_width || v >= image_height)
-        return false;
+        return ImageFloor::kNone;
+      if (u == last_u && v == last_v)  // near pixels are finer than the steps: each counts once
+        continue;
+      last_u = u;
+      last_v = v;
       const double height_m = pixel_height(static_cast<int>(u), static_cast<int>(v));
       if (!std::isfinite(height_m))
         continue;
-      // Depth noise along the optical axis moves a point vertically by sigma_z H / z.
+      // Depth noise along the optical axis moves a point vertically by sigma_z H / z. Higher by level_tolerance_m
+      // is level (a rise beyond the hole is judged in its own cells); lower only by the noise: at a grazing view a
+      // drop's far wall, seen d beyond its near edge along the ray, lies only d H / range below it.
       const double pixel_sigma = pixel_noise.sigmaM(q.z()) * eye_height / std::max(q.z(), 0.1);
-      if (!(std::fabs(height_m - floor_m) <= params.regions.level_tolerance_m + 3.0 * pixel_sigma))
-        return false;
-      if (++level >= 2)
-        return true;
+      const double noise = 3.0 * std::sqrt(pixel_sigma * pixel_sigma + floor_sigma_m * floor_sigma_m);
+      if (!(height_m - floor_m <= params.regions.level_tolerance_m + noise && height_m - floor_m >= -noise))
+      {
+        if (++off_level >= 2)
+          return ImageFloor::kOffLevel;
+      }
+      else if (++level >= 2)
+        return ImageFloor::kLevel;
     }
-    return false;
+    return ImageFloor::kNone;
   };
   auto texture_hole = [&](const Ray& ray, double source_z)
   {
@@ -363,16 +388,22 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     if (before < 3)
       return false;
     const double floor_m = before_sum / before;
+    const double floor_sigma = std::sqrt(before_var) / before;
     Pooled pooled;
     bool left_grid = false;
     if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled, &left_grid))
       // From the gap on, not from where the ray left the grid: cells of a lower level it crossed first, too few
       // to pool, show lower in the image too.
       return image_heights && left_grid &&
-             floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m, source_z - floor_m);
+             floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m, floor_sigma,
+                            source_z - floor_m) == ImageFloor::kLevel;
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
-    return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise;
+    // The cells' means may hide a wall going down: the visible top of a trench's far wall, a few cm, pools with the
+    // far lip into a cell within the noise of level. Its pixels are the first returns beyond the gap, and lie lower.
+    return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise &&
+           (!image_heights || floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m,
+                                             floor_sigma, source_z - floor_m) != ImageFloor::kOffLevel);
   };
 
   // A gap the floor point `centre` [m] lies at is no drop: a shadow of something standing up between the eye (or
@@ -387,6 +418,50 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     }
     Ray ray;
     return hole_max > 0.0 && ray_to(centre, camera, ray) && texture_hole(ray, camera.z());
+  };
+
+  // The spacing drop_min_sampling allows for the run of empty cells the camera's ray through `cell` [m] crosses, less 3
+  // of the sensor's sigmas along the ray. The cell with points that ends the run beyond must lie lower than the one
+  // before it by level_tolerance_m and 3 sigmas of both: the top of a trench's far wall, a lower level. Else 0: level
+  // floor beyond is a texture hole or a shadow (judged as before), and a run that reaches the grid's end, max_range_m,
+  // the view's end or kMaxRayGapM has no measured length.
+  const double max_range = params.height_map.max_range_m;
+  auto ray_gap_limit = [&](const Eigen::Vector2d& cell)
+  {
+    Ray ray;
+    if (!pixel_noise.active() || !ray_to(cell, camera, ray))
+      return 0.0;
+    // The first cell with points from the cell on, toward the camera (direction -1) or away (+1).
+    auto run_end = [&](double direction, double& s_end, int& end_cell)
+    {
+      for (double step = 0.5 * resolution; step < kMaxRayGapM; step += 0.5 * resolution)
+      {
+        const double s_m = ray.distance + direction * step;
+        const Eigen::Vector2d q = ray.from + s_m * ray.unit;
+        const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
+        if (s_m <= 0.0 || j < 0 || std::hypot(s_m, camera_height) > max_range || bounds.place(q) == ViewPlace::kOutside)
+          return false;
+        if (point_count[j] > 0 && std::isfinite(h[j]))
+        {
+          s_end = s_m;
+          end_cell = j;
+          return true;
+        }
+      }
+      return false;
+    };
+    double s_near = 0.0, s_far = 0.0;
+    int near_cell = -1, far_cell = -1;
+    if (!run_end(-1.0, s_near, near_cell) || !run_end(1.0, s_far, far_cell))
+      return 0.0;
+    const double noise = std::sqrt(static_cast<double>(sigma[near_cell]) * sigma[near_cell] +
+                                   static_cast<double>(sigma[far_cell]) * sigma[far_cell]);
+    if (!(h[far_cell] < h[near_cell] - params.regions.level_tolerance_m - 3.0 * noise))
+      return 0.0;
+    const Eigen::Vector3d in_camera = camera_from_base * Eigen::Vector3d(cell.x(), cell.y(), 0.0);
+    const double along_ray_sigma = pixel_noise.sigmaM(in_camera.z()) * in_camera.norm() / std::max(in_camera.z(), 0.1);
+    // The run is measured between the two cells' centres: a cell less at each end.
+    return params.drops.drop_min_sampling * (s_far - s_near - resolution - 3.0 * along_ray_sigma);
   };
 
   for (int k_cell = 0; k_cell < num_frontier; ++k_cell)
@@ -419,9 +494,12 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     // sparse again the evidence is weak on its own: it counts where an edge found with dense rays leads (as in
     // the image's border, below), so an edge does not stop a cell short where the sampling crosses the limit.
     const double spacing = range * range / (focal * camera_height);
-    if (spacing > kWeakSamplingFactor * max_spacing)
+    // A longer gap along the ray is evidence at sparser sampling: the rows the rays come in cannot all have missed
+    // it, once what the noise moves a point along its ray (3 sigmas) is taken off it.
+    const double cell_limit = spacing > max_spacing ? std::max(max_spacing, ray_gap_limit(cell_centre)) : max_spacing;
+    if (spacing > kWeakSamplingFactor * cell_limit)
       continue;
-    const bool weak_sampling = spacing > max_spacing;
+    const bool weak_sampling = spacing > cell_limit;
     if (probe_cells > 1)
     {
       // The gap must go on for the probe's length away from the floor.

@@ -70,6 +70,30 @@ std::vector<Scene> loadSceneLibrary(const std::string& dir)
   return scenes;
 }
 
+std::vector<char> reachableCells(const ClassifiedGrid& grid)
+{
+  const GridGeometry& g = grid.geometry;
+  const int rows = g.rows(), cols = g.cols();
+  // Seeds: the drivable cells just in front of the robot, across its width.
+  std::vector<int> seeds;
+  int near_row = -1;
+  for (int c = 0; c < cols; ++c)
+    if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
+      for (int r = rows - 1; r > near_row; --r)
+        if (drivable(grid.classes(r, c)))
+        {
+          near_row = r;
+          break;
+        }
+  if (near_row >= 0)
+    for (int c = 0; c < cols; ++c)
+      if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
+        for (int r = std::max(0, near_row - 15); r <= near_row; ++r)
+          if (drivable(grid.classes(r, c)))
+            seeds.push_back(r + c * rows);
+  return floodFill(rows, cols, seeds, [&](int j) { return drivable(grid.classes(j % rows, j / rows)); });
+}
+
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
 {
   SceneScore s;
@@ -131,25 +155,7 @@ SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth)
         ++s.bump_predicted_near_hit;
     }
 
-  // Reachable: predicted drivable cells connected to the drivable cells just in front of the robot.
-  std::vector<int> seeds;
-  int near_row = -1;
-  for (int c = 0; c < cols; ++c)
-    if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
-      for (int r = rows - 1; r > near_row; --r)
-        if (drivable(grid.classes(r, c)))
-        {
-          near_row = r;
-          break;
-        }
-  if (near_row >= 0)
-    for (int c = 0; c < cols; ++c)
-      if (std::fabs(g.cellCenter(0, c).y()) <= 0.35)
-        for (int r = std::max(0, near_row - 15); r <= near_row; ++r)
-          if (drivable(grid.classes(r, c)))
-            seeds.push_back(r + c * rows);
-  const std::vector<char> reached =
-      floodFill(rows, cols, seeds, [&](int j) { return drivable(grid.classes(j % rows, j / rows)); });
+  const std::vector<char> reached = reachableCells(grid);
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {

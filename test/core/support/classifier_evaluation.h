@@ -67,6 +67,10 @@ struct SceneScore
 /// (the seeds are taken as given): what a robot could drive to from there.
 std::vector<char> floodFill(int rows, int cols, const std::vector<int>& seeds, const std::function<bool(int)>& pass);
 
+/// The cells of `grid` a robot could drive to (column-major): drivable cells (floor, ramp, bump) connected to the
+/// drivable cells just in front of it, across its width.
+std::vector<char> reachableCells(const ClassifiedGrid& grid);
+
 /// Scores `grid` against `truth` (same geometry). `truth` classes are GroundTruthGrid::classes.
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth);
 /// Adds the scores of another frame to `total` (counts summed; the worst frame's reachable core and the slowest
