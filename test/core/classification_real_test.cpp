@@ -349,21 +349,21 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   const LabelScore s = scoreGmrpd(d4xx, "realsense_d4xx");
   ASSERT_GT(s.floor, 100000);
   ASSERT_GT(s.obstacle, 1000);
-  // The D4xx preset predicts less noise than this frame has: floor 0.79 (0.18 bump), obstacle 0.023. What holds is
+  // The D4xx preset predicts less noise than this frame has: floor 0.79 (0.18 bump), obstacle 0.018. What holds is
   // asserted: the profile does better than the Kinect's and the labelled obstacles are found.
   EXPECT_GE(s.floorFraction(), 0.78);
   EXPECT_GT(s.floorFraction(), before.floorFraction() + 0.02);
-  EXPECT_LE(s.floorObstacleFraction(), 0.024);
+  EXPECT_LE(s.floorObstacleFraction(), 0.02);
   EXPECT_GE(s.obstacleFraction(), 0.9);
 
   // Issue 14's targets with the noise the calibration measures on the frame: 2.7 mm + 3.8e-3 z^2 (more than twice the
   // D4xx preset's b at 920 px), correlated between neighbouring pixels by rho > 0.96 (a smoothed depth image: blobs of
   // 20-30 px), so neighbouring cells share most of it and their differences do not. Floor >= 0.9 of the labelled floor
-  // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.920 and 0.916), the
-  // labelled obstacles found (0.978, 0.980). The obstacle target (<= 0.02 of the labelled floor) is NOT met: 0.029
-  // and 0.021. On the own calibration all of it lies within 2 cells of a pixel labelled other than floor (cells
-  // that straddle the label's border with the kerb and the drain, 4 cm above the bricks); on the reference plane
-  // 0.008 lies elsewhere, drop edges where the bricks end at the grass, which returns nothing.
+  // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.924 and 0.920), the
+  // labelled obstacles found (0.976, 0.968), and obstacle <= 0.02 of the labelled floor on the own calibration
+  // (0.015, all of it within 2 cells of a pixel labelled other than floor: cells that hold the kerb's and the drain's
+  // edge, 4 cm above the bricks; their feet are floor). On the reference plane it is NOT met: 0.022, of which 0.008
+  // lies elsewhere: drop edges where the bricks end at the grass, which returns nothing (the conservative call).
   OrganizedCloud cloud;
   depthToCloud(gmrpdFrame().depth.view(), gmrpdFrame().k, cloud);
   const CalibrationResult calibration = calibrate(cloud);
@@ -381,10 +381,11 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   for (const LabelScore* score : { &m, &o })
   {
     EXPECT_GE(score->floorFraction(), 0.9);
-    EXPECT_LE(score->floorObstacleFraction(), 0.03);
     EXPECT_LE(score->floorObstacleAwayFromBorderFraction(), 0.01);
     EXPECT_GE(score->obstacleFraction(), 0.9);
   }
+  EXPECT_LE(o.floorObstacleFraction(), 0.02);
+  EXPECT_LE(m.floorObstacleFraction(), 0.025);
   // Without the measured correlation (a file of an older version: the parameter's patch of 1 px) the same model
   // turns the far floor unknown and its speckle into bumps.
   measured.noise.measured_noise.correlation_px = 0.0;

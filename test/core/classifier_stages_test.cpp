@@ -190,12 +190,12 @@ TEST(ClassifierCellNoise, CorrelatedNoiseLeavesLessInTheGradientThanInTheCell)
             correlated.gradient_sigma_m(near, c) / correlated.sigma_m(near, c));
 }
 
-TEST(ClassifierShortRange, StepIsObstacleSmallStepBumpLevelFloorAndNoDataUnknown)
+TEST(ClassifierShortRange, StepTopIsObstacleItsFootFloorSmallStepBumpNoDataUnknown)
 {
   const ClassifierParams params = smallGrid(12, 12);
   const GridShape g = shapeOf(params);
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
-  h.block(0, 8, 12, 4).setConstant(0.10f);  // a 10 cm step: obstacle edge
+  h.block(0, 8, 12, 4).setConstant(0.10f);  // a 10 cm step up: its top is the obstacle edge
   h.block(4, 2, 2, 2).setConstant(0.015f);  // a 15 mm box: bump
   h(10, 1) = std::numeric_limits<float>::quiet_NaN();
   Eigen::MatrixXf gradient(g.rows, g.cols);
@@ -205,12 +205,32 @@ TEST(ClassifierShortRange, StepIsObstacleSmallStepBumpLevelFloorAndNoDataUnknown
   ClassMatrix classes(g.rows, g.cols);
   Eigen::MatrixXf hazard = Eigen::MatrixXf::Constant(g.rows, g.cols, 7.0f);
   classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread, classes, hazard);
-  EXPECT_EQ(classes(6, 7), kObstacleId);
+  EXPECT_EQ(classes(6, 7), kFloorId);  // the step's foot: level floor, the gradient only its neighbour's
   EXPECT_EQ(classes(6, 8), kObstacleId);
   EXPECT_EQ(classes(4, 2), kBumpId);
   EXPECT_EQ(classes(9, 5), kFloorId);
   EXPECT_EQ(classes(10, 1), kUnknownId);
   EXPECT_TRUE((hazard.array() == 0.0f).all());  // reset; no thin object here
+
+  // The foot stays an obstacle where it may hold a sliver of the step: its points spread, it stands over a
+  // neighbour by its bump threshold, or a neighbour is unseen.
+  std::vector<std::uint8_t> spread_at_foot = spread;
+  spread_at_foot[6 + 7 * g.rows] = 1;
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread_at_foot, classes,
+                     hazard);
+  EXPECT_EQ(classes(6, 7), kObstacleId);
+  EXPECT_EQ(classes(5, 7), kFloorId);
+  Eigen::MatrixXf sliver = h;
+  sliver(6, 7) = 0.012f;
+  classification::shortRangeGradient(sliver, gradient);
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, sliver, gradient, threshold, spread, classes, hazard);
+  EXPECT_EQ(classes(6, 7), kObstacleId);
+  Eigen::MatrixXf unseen = h;
+  unseen(5, 7) = std::numeric_limits<float>::quiet_NaN();
+  classification::shortRangeGradient(unseen, gradient);
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, unseen, gradient, threshold, spread, classes, hazard);
+  EXPECT_EQ(classes(6, 7), kObstacleId);
+  EXPECT_EQ(classes(7, 7), kFloorId);
 }
 
 /// Level floor of cell noise `sigma_m` with one sparse cell of noise `sparse_sigma_m` at `height_m`, through the

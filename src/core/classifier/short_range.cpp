@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace floor_features
 {
@@ -32,9 +33,9 @@ float axisTerm(float ramp_part, float centre, float before, float after)
 }
 
 /// The squared gradient the bump threshold is held against at (r, c), with cell `replaced` (if >= 0) read as
-/// `replaced_m` [m^2].
+/// `replaced_m` [m^2], and neighbours higher than `above_m` [m] left out.
 float bumpGradient2(GridShape g, const float* h, int r, int c, float ramp_part, int replaced = -1,
-                    float replaced_m = 0.0f)
+                    float replaced_m = 0.0f, float above_m = std::numeric_limits<float>::infinity())
 {
   const int rows = g.rows;
   auto at = [&](int rr, int cc)
@@ -42,7 +43,8 @@ float bumpGradient2(GridShape g, const float* h, int r, int c, float ramp_part, 
     if (rr < 0 || cc < 0 || rr >= rows || cc >= g.cols)
       return kNaN;
     const int j = rr + cc * rows;
-    return j == replaced ? replaced_m : h[j];
+    const float value = j == replaced ? replaced_m : h[j];
+    return value > above_m ? kNaN : value;
   };
   const float centre = at(r, c);
   const float tx = axisTerm(ramp_part, centre, at(r - 1, c), at(r + 1, c));
@@ -79,7 +81,30 @@ void classifyShortRange(GridShape shape, const GridGeometry& grid, const ThesisP
       const float g = gradient[i];
       if (g > obstacle && localStepAt(shape, h, r, c) > obstacle)
       {
-        cls[i] = kObstacleId;
+        // The foot of a step up (a kerb, a box, a wall) is floor: the gradient sums both sides of an edge, but only
+        // the cell on its top is the obstacle. A foot holds level floor: no neighbour lower by its bump threshold, one
+        // level with it, its points not spread, and without the higher neighbours its gradient is a floor cell's. A
+        // foot that would be a bump stays an obstacle (a bump there would join the object's bump cells and lower the
+        // height their blob is judged by). The top of a drop has its lower neighbour, and stays an obstacle.
+        const float level_m = threshold[i];
+        bool lower = false, level = false, step = false, unseen = false;
+        for (int j : shape.neighbours4(i, r, c))
+        {
+          unseen = unseen || (j >= 0 && !std::isfinite(h[j]));
+          if (j >= 0 && std::isfinite(h[j]))
+          {
+            lower = lower || h[j] < h[i] - level_m;
+            level = level || std::fabs(h[j] - h[i]) <= level_m;
+            step = step || h[j] - h[i] > obstacle;
+          }
+        }
+        if (lower || unseen || !level || !step || spread[i])
+        {
+          cls[i] = kObstacleId;
+          continue;
+        }
+        const bool floor = bumpGradient2(shape, h, r, c, ramp_part, -1, 0.0f, h[i] + level_m) <= level_m * level_m;
+        cls[i] = floor ? kFloorId : kObstacleId;
         continue;
       }
       if (bumpGradient2(shape, h, r, c, ramp_part) > threshold[i] * threshold[i] || spread[i])
