@@ -2,7 +2,10 @@
 // splits floor/ramp candidates, bumps and obstacles. Beyond the thesis: an obstacle needs its local step (not
 // only the gradient, which sums both sides) past obstacle_gradient_m, so a thin object below obstacle height is a
 // bump (hazard kThinObject, informative); the part of the gradient a drivable ramp explains is taken off; the
-// bump threshold is each cell's own (cell_noise.h), and a cell whose points spread like a cord's is a bump.
+// bump threshold is each cell's own (cell_noise.h), and a cell whose points spread like a cord's is a bump. The
+// foot of a step up (a neighbour higher by obstacle_gradient_m) is floor where it holds level floor: no neighbour
+// lower by its bump threshold, one level with it, every neighbour seen, not spread, and a floor cell's gradient
+// without the higher neighbours; else it stays an obstacle, as the top of every step does.
 #pragma once
 
 #include "floor_features/core/classifier/frame.h"
