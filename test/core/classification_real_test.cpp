@@ -360,7 +360,7 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   // D4xx preset's b at 920 px), correlated between neighbouring pixels by rho > 0.96 (a smoothed depth image: blobs of
   // 20-30 px), so neighbouring cells share most of it and their differences do not. Floor >= 0.9 of the labelled floor
   // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.924 and 0.920), the
-  // labelled obstacles found (0.976, 0.968), and obstacle <= 0.02 of the labelled floor on the own calibration
+  // labelled obstacles found (0.976, 0.975), and obstacle <= 0.02 of the labelled floor on the own calibration
   // (0.015, all of it within 2 cells of a pixel labelled other than floor: cells that hold the kerb's and the drain's
   // edge, 4 cm above the bricks; their feet are floor). On the reference plane it is NOT met: 0.022, of which 0.008
   // lies elsewhere: drop edges where the bricks end at the grass, which returns nothing (the conservative call).

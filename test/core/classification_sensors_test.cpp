@@ -92,8 +92,8 @@ void expectFewFalseCells(const Mount& m)
 
 /// How far inside a drop the reachable cells of `g` lie, in units of the sensor's depth noise there: the largest
 /// distance from such a cell's centre to the nearest floor of the scene (a surface within 1 cm of the robot's floor,
-/// found with vertical rays around the centre), over 3 sigma_z at the cell's depth. Above 1, the robot could drive
-/// into the drop farther than the noise blurs its edge.
+/// found with vertical rays around the centre, up to 0.3 m), over 3 sigma_z at the cell's depth. Above 1, the robot
+/// could drive into the drop farther than the noise blurs its edge.
 double deepestReachableInNoise(const Scene& scene, const ClassifiedGrid& g, const GroundTruthGrid& truth,
                                const SimulatedFrame& frame, const PixelNoise& noise)
 {
@@ -114,7 +114,7 @@ double deepestReachableInNoise(const Scene& scene, const ClassifiedGrid& g, cons
       if (!reached[r + c * rows] || truth.classes(r, c) != static_cast<std::uint8_t>(FloorClass::kObstacle))
         continue;
       const Eigen::Vector2d centre = g.geometry.cellCenter(r, c);
-      double inside_m = 0.1;
+      double inside_m = 0.3;
       for (double d = 0.0; d < inside_m; d += 0.002)
         for (int k = 0; k < 16 && d < inside_m; ++k)
           if (on_floor(centre + d * Eigen::Vector2d(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8))))
@@ -153,7 +153,10 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
     std::printf("[ figures  ] %s %.1f m %.0f deg, %s, frame %d: reachable core cells %d, deepest %.2f of 3 sigma_z\n",
                 camera, height_m, pitch_deg, drop, f, score.reachable_obstacle_core, deepest);
     if (within_noise)
+    {
       EXPECT_LE(deepest, 1.0) << drop << ", frame " << f;
+      EXPECT_LE(score.reachable_obstacle_core, 12) << drop << ", frame " << f;
+    }
     else
       EXPECT_EQ(score.reachable_obstacle_core, 0) << drop << ", frame " << f;
     int edge_cells = 0;

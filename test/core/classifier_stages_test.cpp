@@ -231,6 +231,38 @@ TEST(ClassifierShortRange, StepTopIsObstacleItsFootFloorSmallStepBumpNoDataUnkno
   classifyShortRange(g, params.grid, params.thesis, params.ramps, unseen, gradient, threshold, spread, classes, hazard);
   EXPECT_EQ(classes(6, 7), kObstacleId);
   EXPECT_EQ(classes(7, 7), kFloorId);
+  // A foot whose gradient without the step is a bump's (a 15 mm rise on its other side) stays an obstacle.
+  Eigen::MatrixXf rise = h;
+  rise(6, 6) = 0.015f;
+  classification::shortRangeGradient(rise, gradient);
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, rise, gradient, threshold, spread, classes, hazard);
+  EXPECT_EQ(classes(6, 7), kObstacleId);
+  // No threshold (NaN): no foot.
+  classification::shortRangeGradient(h, gradient);
+  Eigen::MatrixXf no_threshold = threshold;
+  no_threshold(6, 7) = std::numeric_limits<float>::quiet_NaN();
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, no_threshold, spread, classes, hazard);
+  EXPECT_EQ(classes(6, 7), kObstacleId);
+}
+
+TEST(ClassifierShortRange, ANoisyCellAtTheTopOfADropBelowAWallStaysAnObstacle)
+{
+  // Far, noisy cells: a bump threshold of 6 cm, above obstacle_gradient_m. The cell at the top of a 45 mm drop with a
+  // wall beside it has a neighbour 10 cm higher and one level: its lower neighbour must still keep it an obstacle.
+  const ClassifierParams params = smallGrid(12, 12);
+  const GridShape g = shapeOf(params);
+  Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  h.block(0, 8, 12, 4).setConstant(0.10f);   // the wall
+  h.block(7, 0, 5, 8).setConstant(-0.045f);  // the drop, below row 6
+  Eigen::MatrixXf gradient(g.rows, g.cols);
+  classification::shortRangeGradient(h, gradient);
+  const Eigen::MatrixXf threshold = Eigen::MatrixXf::Constant(g.rows, g.cols, 0.06f);
+  const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
+  ClassMatrix classes(g.rows, g.cols);
+  Eigen::MatrixXf hazard(g.rows, g.cols);
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread, classes, hazard);
+  EXPECT_EQ(classes(6, 7), kObstacleId);  // the drop's top, beside the wall
+  EXPECT_EQ(classes(3, 7), kFloorId);     // the wall's foot, away from the drop
 }
 
 /// Level floor of cell noise `sigma_m` with one sparse cell of noise `sparse_sigma_m` at `height_m`, through the

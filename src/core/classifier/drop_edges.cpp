@@ -58,8 +58,8 @@ struct ViewBounds
 };
 }  // namespace
 
-/// What the pixels beyond a gap show first: level floor, something off its level (lower: a wall going down), or no
-/// return at all.
+/// What the pixels beyond a gap show first: level floor, something off its level (lower: a wall going down; or
+/// higher), or no return at all.
 enum class ImageFloor
 {
   kLevel,
@@ -309,10 +309,10 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   const double hole_max = pixel_noise.texture_hole_max_m;
   // The pixels that level floor beyond the gap would show, read from the depth image or the cloud, must agree: the
   // first returns among them are level floor (their height within 3 sigmas of the pixel's and the floor's noise, higher
-  // by level_tolerance_m more), 2 of them before 2 are not (one pixel may be a stray). Where the ray leaves the grid
-  // (its side) within texture_hole_max_m, the pixels alone decide: level floor is a hole, nothing is not. Where the
-  // cells beyond were level, pixels off that level refuse the hole (a trench's far wall), none leave it a hole (a
-  // hole stretched along the pixels' column).
+  // by level_tolerance_m more), 2 of them. Where the ray leaves the grid (its side) within texture_hole_max_m, the
+  // pixels alone decide: 2 level ones before any other is a hole, nothing is not. Where the cells beyond were level,
+  // pixels off that level (2; one may be a stray) refuse the hole (a trench's far wall), none leave it a hole (a hole
+  // stretched along the pixels' column).
   const int image_width = pixels && pixels->depth   ? pixels->depth->width
                           : pixels && pixels->cloud ? pixels->cloud->width
                                                     : 0;
@@ -335,8 +335,10 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     return optical.allFinite() && optical.z() > 0.0 ? (view.base_from_camera * optical).z()
                                                     : std::numeric_limits<double>::quiet_NaN();
   };
-  auto floor_in_image =
-      [&](const Ray& ray, double from_m, double end_m, double floor_m, double floor_sigma_m, double eye_height)
+  // `strays`: off-level pixels let pass before 2 level ones (one pixel may be a stray where the cells beyond were
+  // level already; none where the pixels alone decide).
+  auto floor_in_image = [&](const Ray& ray, double from_m, double end_m, double floor_m, double floor_sigma_m,
+                            double eye_height, int strays)
   {
     int level = 0, off_level = 0;
     long last_u = -1, last_v = -1;
@@ -357,13 +359,13 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       if (!std::isfinite(height_m))
         continue;
       // Depth noise along the optical axis moves a point vertically by sigma_z H / z. Higher by level_tolerance_m
-      // is level (a rise beyond the hole is judged in its own cells); lower only by the noise: at a grazing view a
-      // drop's far wall, seen d beyond its near edge along the ray, lies only d H / range below it.
+      // is level; lower only by the noise: at a grazing view a drop's far wall, seen d beyond its near edge along the
+      // ray, lies only d H / range below it.
       const double pixel_sigma = pixel_noise.sigmaM(q.z()) * eye_height / std::max(q.z(), 0.1);
       const double noise = 3.0 * std::sqrt(pixel_sigma * pixel_sigma + floor_sigma_m * floor_sigma_m);
       if (!(height_m - floor_m <= params.regions.level_tolerance_m + noise && height_m - floor_m >= -noise))
       {
-        if (++off_level >= 2)
+        if (++off_level > strays)
           return ImageFloor::kOffLevel;
       }
       else if (++level >= 2)
@@ -396,14 +398,14 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       // to pool, show lower in the image too.
       return image_heights && left_grid &&
              floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m, floor_sigma,
-                            source_z - floor_m) == ImageFloor::kLevel;
+                            source_z - floor_m, 0) == ImageFloor::kLevel;
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
     // The cells' means may hide a wall going down: the visible top of a trench's far wall, a few cm, pools with the
     // far lip into a cell within the noise of level. Its pixels are the first returns beyond the gap, and lie lower.
     return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise &&
            (!image_heights || floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m,
-                                             floor_sigma, source_z - floor_m) != ImageFloor::kOffLevel);
+                                             floor_sigma, source_z - floor_m, 1) != ImageFloor::kOffLevel);
   };
 
   // A gap the floor point `centre` [m] lies at is no drop: a shadow of something standing up between the eye (or

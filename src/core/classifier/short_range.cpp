@@ -82,11 +82,18 @@ void classifyShortRange(GridShape shape, const GridGeometry& grid, const ThesisP
       if (g > obstacle && localStepAt(shape, h, r, c) > obstacle)
       {
         // The foot of a step up (a kerb, a box, a wall) is floor: the gradient sums both sides of an edge, but only
-        // the cell on its top is the obstacle. A foot holds level floor: no neighbour lower by its bump threshold, one
-        // level with it, its points not spread, and without the higher neighbours its gradient is a floor cell's. A
-        // foot that would be a bump stays an obstacle (a bump there would join the object's bump cells and lower the
-        // height their blob is judged by). The top of a drop has its lower neighbour, and stays an obstacle.
-        const float level_m = threshold[i];
+        // the cell on its top is the obstacle. A foot holds level floor: no neighbour lower by its bump threshold (at
+        // most half obstacle_gradient_m, so the top of a drop, which has its lower neighbour, stays an obstacle
+        // whatever the noise), one level with it, every neighbour seen, its points not spread, and without the step's
+        // top (the neighbours higher by obstacle_gradient_m) its gradient is a floor cell's. A foot that would be a
+        // bump stays an obstacle (a bump there would join the object's bump cells and lower the height their blob is
+        // judged by).
+        const float level_m = std::min(threshold[i], 0.5f * obstacle);
+        if (!(level_m > 0.0f))  // no threshold (NaN): no judgement
+        {
+          cls[i] = kObstacleId;
+          continue;
+        }
         bool lower = false, level = false, step = false, unseen = false;
         for (int j : shape.neighbours4(i, r, c))
         {
@@ -103,7 +110,8 @@ void classifyShortRange(GridShape shape, const GridGeometry& grid, const ThesisP
           cls[i] = kObstacleId;
           continue;
         }
-        const bool floor = bumpGradient2(shape, h, r, c, ramp_part, -1, 0.0f, h[i] + level_m) <= level_m * level_m;
+        const bool floor =
+            bumpGradient2(shape, h, r, c, ramp_part, -1, 0.0f, h[i] + obstacle) <= threshold[i] * threshold[i];
         cls[i] = floor ? kFloorId : kObstacleId;
         continue;
       }

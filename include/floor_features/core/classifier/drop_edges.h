@@ -5,8 +5,8 @@
 //   (obstacle, kDropEdge) unless something between the eye (or the structured-light projector) and the cell
 //   shadows it: something tall, or a drivable object (a cable, a mat) only where the floor comes back beyond
 //   the gap, level or a bump lower, within the shadow it can cast; or an active-stereo texture hole (level floor
-//   again within texture_hole_max_m, and the first pixels beyond the gap not lower). The drivable cells across the
-//   edge join it for drop_edge_margin_m (round its corners), and as long as they hold fewer points than level floor
+//   again within texture_hole_max_m, and the first pixels beyond the gap not off that level). The drivable cells across
+//   the edge join it for drop_edge_margin_m (round its corners), and as long as they hold fewer points than level floor
 //   would.
 // - guardViewBorder: an obstacle that reaches the ragged border of the image goes on beyond it: floor and ramp
 //   cells beside it within the border join it, two cells along the border.
