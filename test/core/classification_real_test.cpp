@@ -363,7 +363,8 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   // labelled obstacles found (0.976, 0.975), and obstacle <= 0.02 of the labelled floor on the own calibration
   // (0.015, all of it within 2 cells of a pixel labelled other than floor: cells that hold the kerb's and the drain's
   // edge, 4 cm above the bricks; their feet are floor). On the reference plane it is NOT met: 0.022, of which 0.008
-  // lies elsewhere: drop edges where the bricks end at the grass, which returns nothing (the conservative call).
+  // lies elsewhere: drop edges along the view's near border (1.1 m ahead), where small holes in the returns meet the
+  // image's blank bottom rows. That plane puts those cells inside the covered area, the own calibration in its border.
   OrganizedCloud cloud;
   depthToCloud(gmrpdFrame().depth.view(), gmrpdFrame().k, cloud);
   const CalibrationResult calibration = calibrate(cloud);
