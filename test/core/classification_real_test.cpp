@@ -359,12 +359,12 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   // Issue 14's targets with the noise the calibration measures on the frame: 2.7 mm + 3.8e-3 z^2 (more than twice the
   // D4xx preset's b at 920 px), correlated between neighbouring pixels by rho > 0.96 (a smoothed depth image: blobs of
   // 20-30 px), so neighbouring cells share most of it and their differences do not. Floor >= 0.9 of the labelled floor
-  // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.924 and 0.920), the
-  // labelled obstacles found (0.976, 0.975), and obstacle <= 0.02 of the labelled floor on the own calibration
-  // (0.015, all of it within 2 cells of a pixel labelled other than floor: cells that hold the kerb's and the drain's
-  // edge, 4 cm above the bricks; their feet are floor). On the reference plane it is NOT met: 0.022, of which 0.008
-  // lies elsewhere: drop edges along the view's near border (1.1 m ahead), where small holes in the returns meet the
-  // image's blank bottom rows. That plane puts those cells inside the covered area, the own calibration in its border.
+  // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.927 and 0.920), the
+  // labelled obstacles found (0.976, 0.975), and obstacle <= 0.02 of the labelled floor (0.019 and 0.015). On the own
+  // calibration all of it lies within 2 cells of a pixel labelled other than floor (cells that hold the kerb's and the
+  // drain's edge, 4 cm above the bricks; their feet are floor). On the reference plane 0.005 lies elsewhere: drop
+  // edges along the view's near border (1.1 m ahead), where small holes in the returns meet the image's blank bottom
+  // rows. That plane puts those cells inside the covered area, the own calibration in its border.
   OrganizedCloud cloud;
   depthToCloud(gmrpdFrame().depth.view(), gmrpdFrame().k, cloud);
   const CalibrationResult calibration = calibrate(cloud);
@@ -382,11 +382,10 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   for (const LabelScore* score : { &m, &o })
   {
     EXPECT_GE(score->floorFraction(), 0.9);
+    EXPECT_LE(score->floorObstacleFraction(), 0.02);
     EXPECT_LE(score->floorObstacleAwayFromBorderFraction(), 0.01);
     EXPECT_GE(score->obstacleFraction(), 0.9);
   }
-  EXPECT_LE(o.floorObstacleFraction(), 0.02);
-  EXPECT_LE(m.floorObstacleFraction(), 0.025);
   // Without the measured correlation (a file of an older version: the parameter's patch of 1 px) the same model
   // turns the far floor unknown and its speckle into bumps.
   measured.noise.measured_noise.correlation_px = 0.0;

@@ -558,13 +558,24 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   for (int d = 0; d < num_deferred; ++d)
     if (deferred_range[d] < 0.0f && deferred_x[d] > 0.0f)
       markEdge(deferred[d], -deferred_range[d]);
+  // Into the border a step a pass, judged before any is marked, and from the empty cells of an edge only (not the
+  // drivable ones its margin took): 4 steps cross the border's band from an edge found inside; they do not run along
+  // it, as a margin going round each new cell's corners would carry them along the whole band.
+  auto beside_empty_edge = [&](int i)
+  {
+    const int r = i % rows, c = i / rows;
+    const auto edge = static_cast<float>(HazardCode::kDropEdge);
+    return g.anyNeighbour4(i, r, c, [&](int j) { return hazard[j] == edge && !std::isfinite(h[j]); });
+  };
   for (int pass = 0; pass < 4; ++pass)
+  {
     for (int d = 0; d < num_deferred; ++d)
-    {
-      const int i = deferred[d];
-      if (cls[i] == kUnknownId && deferred_range[d] > 0.0f && beside_edge(i))
-        markEdge(i, deferred_range[d]);
-    }
+      if (deferred_range[d] > 0.0f)
+        deferred_x[d] = cls[deferred[d]] == kUnknownId && beside_empty_edge(deferred[d]) ? 1.0f : 0.0f;
+    for (int d = 0; d < num_deferred; ++d)
+      if (deferred_range[d] > 0.0f && deferred_x[d] > 0.0f)
+        markEdge(deferred[d], deferred_range[d]);
+  }
 }
 
 void guardViewBorder(GridShape g, const GridGeometry& grid, const DropParams& drops, const ViewModel& view,
