@@ -190,6 +190,22 @@ TEST(ClassifierCellNoise, CorrelatedNoiseLeavesLessInTheGradientThanInTheCell)
             correlated.gradient_sigma_m(near, c) / correlated.sigma_m(near, c));
 }
 
+/// classifyShortRange on heights `h` (their gradient computed here) with per-cell bump thresholds and spread flags.
+ClassMatrix shortRangeClasses(const ClassifierParams& params, const Eigen::MatrixXf& h,
+                              const Eigen::MatrixXf& threshold, const std::vector<std::uint8_t>& spread,
+                              Eigen::MatrixXf* hazard_out = nullptr)
+{
+  const GridShape g = shapeOf(params);
+  Eigen::MatrixXf gradient(g.rows, g.cols);
+  classification::shortRangeGradient(h, gradient);
+  ClassMatrix classes(g.rows, g.cols);
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Constant(g.rows, g.cols, 7.0f);
+  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread, classes, hazard);
+  if (hazard_out)
+    *hazard_out = hazard;
+  return classes;
+}
+
 TEST(ClassifierShortRange, StepTopIsObstacleItsFootFloorSmallStepBumpNoDataUnknown)
 {
   const ClassifierParams params = smallGrid(12, 12);
@@ -198,13 +214,10 @@ TEST(ClassifierShortRange, StepTopIsObstacleItsFootFloorSmallStepBumpNoDataUnkno
   h.block(0, 8, 12, 4).setConstant(0.10f);  // a 10 cm step up: its top is the obstacle edge
   h.block(4, 2, 2, 2).setConstant(0.015f);  // a 15 mm box: bump
   h(10, 1) = std::numeric_limits<float>::quiet_NaN();
-  Eigen::MatrixXf gradient(g.rows, g.cols);
-  classification::shortRangeGradient(h, gradient);
   const Eigen::MatrixXf threshold = Eigen::MatrixXf::Constant(g.rows, g.cols, params.thesis.bump_gradient_m);
   const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
-  ClassMatrix classes(g.rows, g.cols);
-  Eigen::MatrixXf hazard = Eigen::MatrixXf::Constant(g.rows, g.cols, 7.0f);
-  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread, classes, hazard);
+  Eigen::MatrixXf hazard;
+  ClassMatrix classes = shortRangeClasses(params, h, threshold, spread, &hazard);
   EXPECT_EQ(classes(6, 7), kFloorId);  // the step's foot: level floor, the gradient only its neighbour's
   EXPECT_EQ(classes(6, 8), kObstacleId);
   EXPECT_EQ(classes(4, 2), kBumpId);
@@ -216,33 +229,25 @@ TEST(ClassifierShortRange, StepTopIsObstacleItsFootFloorSmallStepBumpNoDataUnkno
   // neighbour by its bump threshold, or a neighbour is unseen.
   std::vector<std::uint8_t> spread_at_foot = spread;
   spread_at_foot[6 + 7 * g.rows] = 1;
-  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread_at_foot, classes,
-                     hazard);
+  classes = shortRangeClasses(params, h, threshold, spread_at_foot);
   EXPECT_EQ(classes(6, 7), kObstacleId);
   EXPECT_EQ(classes(5, 7), kFloorId);
   Eigen::MatrixXf sliver = h;
   sliver(6, 7) = 0.012f;
-  classification::shortRangeGradient(sliver, gradient);
-  classifyShortRange(g, params.grid, params.thesis, params.ramps, sliver, gradient, threshold, spread, classes, hazard);
-  EXPECT_EQ(classes(6, 7), kObstacleId);
+  EXPECT_EQ(shortRangeClasses(params, sliver, threshold, spread)(6, 7), kObstacleId);
   Eigen::MatrixXf unseen = h;
   unseen(5, 7) = std::numeric_limits<float>::quiet_NaN();
-  classification::shortRangeGradient(unseen, gradient);
-  classifyShortRange(g, params.grid, params.thesis, params.ramps, unseen, gradient, threshold, spread, classes, hazard);
+  classes = shortRangeClasses(params, unseen, threshold, spread);
   EXPECT_EQ(classes(6, 7), kObstacleId);
   EXPECT_EQ(classes(7, 7), kFloorId);
   // A foot whose gradient without the step is a bump's (a 15 mm rise on its other side) stays an obstacle.
   Eigen::MatrixXf rise = h;
   rise(6, 6) = 0.015f;
-  classification::shortRangeGradient(rise, gradient);
-  classifyShortRange(g, params.grid, params.thesis, params.ramps, rise, gradient, threshold, spread, classes, hazard);
-  EXPECT_EQ(classes(6, 7), kObstacleId);
+  EXPECT_EQ(shortRangeClasses(params, rise, threshold, spread)(6, 7), kObstacleId);
   // No threshold (NaN): no foot.
-  classification::shortRangeGradient(h, gradient);
   Eigen::MatrixXf no_threshold = threshold;
   no_threshold(6, 7) = std::numeric_limits<float>::quiet_NaN();
-  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, no_threshold, spread, classes, hazard);
-  EXPECT_EQ(classes(6, 7), kObstacleId);
+  EXPECT_EQ(shortRangeClasses(params, h, no_threshold, spread)(6, 7), kObstacleId);
 }
 
 TEST(ClassifierShortRange, ANoisyCellAtTheTopOfADropBelowAWallStaysAnObstacle)
@@ -254,13 +259,9 @@ TEST(ClassifierShortRange, ANoisyCellAtTheTopOfADropBelowAWallStaysAnObstacle)
   Eigen::MatrixXf h = Eigen::MatrixXf::Zero(g.rows, g.cols);
   h.block(0, 8, 12, 4).setConstant(0.10f);   // the wall
   h.block(7, 0, 5, 8).setConstant(-0.045f);  // the drop, below row 6
-  Eigen::MatrixXf gradient(g.rows, g.cols);
-  classification::shortRangeGradient(h, gradient);
   const Eigen::MatrixXf threshold = Eigen::MatrixXf::Constant(g.rows, g.cols, 0.06f);
   const std::vector<std::uint8_t> spread(static_cast<std::size_t>(g.cells()), 0);
-  ClassMatrix classes(g.rows, g.cols);
-  Eigen::MatrixXf hazard(g.rows, g.cols);
-  classifyShortRange(g, params.grid, params.thesis, params.ramps, h, gradient, threshold, spread, classes, hazard);
+  const ClassMatrix classes = shortRangeClasses(params, h, threshold, spread);
   EXPECT_EQ(classes(6, 7), kObstacleId);  // the drop's top, beside the wall
   EXPECT_EQ(classes(3, 7), kFloorId);     // the wall's foot, away from the drop
 }

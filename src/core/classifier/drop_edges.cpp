@@ -122,7 +122,8 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
 
   int* deferred = scratch.a.data();
   float* deferred_range = reinterpret_cast<float*>(scratch.a.data() + rows * cols);
-  // Weakly sampled cells keep the point their rays were to be followed to, tested only beside an edge.
+  // Weakly sampled cells keep the point their rays were to be followed to, tested only beside an edge; the judging
+  // passes below then keep in deferred_x whether each deferred cell is to be marked.
   float* deferred_x = reinterpret_cast<float*>(scratch.a.data() + 2 * rows * cols);
   float* deferred_y = reinterpret_cast<float*>(scratch.a.data() + 3 * rows * cols);
   int num_deferred = 0;
@@ -391,21 +392,23 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       return false;
     const double floor_m = before_sum / before;
     const double floor_sigma = std::sqrt(before_var) / before;
+    // From the gap on, not from where the ray left the grid: cells of a lower level it crossed first, too few to pool,
+    // show lower in the image too.
+    auto pixels_beyond = [&](int strays)
+    {
+      return floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m, floor_sigma,
+                            source_z - floor_m, strays);
+    };
     Pooled pooled;
     bool left_grid = false;
     if (!pool_beyond(ray, ray.distance + hole_max, source_z - floor_m, 2, pooled, &left_grid))
-      // From the gap on, not from where the ray left the grid: cells of a lower level it crossed first, too few
-      // to pool, show lower in the image too.
-      return image_heights && left_grid &&
-             floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m, floor_sigma,
-                            source_z - floor_m, 0) == ImageFloor::kLevel;
+      return image_heights && left_grid && pixels_beyond(0) == ImageFloor::kLevel;
     const double noise =
         3.0 * std::sqrt(before_var / (before * before) + pooled.var_m2 / (pooled.cells * pooled.cells));
     // The cells' means may hide a wall going down: the visible top of a trench's far wall, a few cm, pools with the
     // far lip into a cell within the noise of level. Its pixels are the first returns beyond the gap, and lie lower.
     return std::fabs(pooled.mean_m - floor_m) <= params.regions.level_tolerance_m + noise &&
-           (!image_heights || floor_in_image(ray, ray.distance + 0.5 * resolution, ray.distance + hole_max, floor_m,
-                                             floor_sigma, source_z - floor_m, 1) != ImageFloor::kOffLevel);
+           (!image_heights || pixels_beyond(1) != ImageFloor::kOffLevel);
   };
 
   // A gap the floor point `centre` [m] lies at is no drop: a shadow of something standing up between the eye (or
@@ -542,36 +545,32 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       deferred_range[num_deferred++] = static_cast<float>(range);
     }
   }
-  auto beside_edge = [&](int i)
+  // A 4-neighbour of cell i is a drop edge (`empty_only`: one of the edge's empty cells, not a drivable cell its margin
+  // took).
+  auto beside_edge = [&](int i, bool empty_only)
   {
-    const int r = i % rows, c = i / rows;
     const auto edge = static_cast<float>(HazardCode::kDropEdge);
-    return (r > 0 && hazard[i - 1] == edge) || (r + 1 < rows && hazard[i + 1] == edge) ||
-           (c > 0 && hazard[i - rows] == edge) || (c + 1 < cols && hazard[i + rows] == edge);
+    return g.anyNeighbour4(i, i % rows, i / rows,
+                           [&](int j) { return hazard[j] == edge && !(empty_only && std::isfinite(h[j])); });
   };
   // The edge goes on into weakly sampled cells beside it, one step; then into the border where it was found inside
   // it.
   // Judged all first, then marked: a weak cell beside one just marked must not follow it (no chain).
   for (int d = 0; d < num_deferred; ++d)
     if (deferred_range[d] < 0.0f)
-      deferred_x[d] = beside_edge(deferred[d]) && !excused(Eigen::Vector2d(deferred_x[d], deferred_y[d])) ? 1.0f : 0.0f;
+      deferred_x[d] =
+          beside_edge(deferred[d], false) && !excused(Eigen::Vector2d(deferred_x[d], deferred_y[d])) ? 1.0f : 0.0f;
   for (int d = 0; d < num_deferred; ++d)
     if (deferred_range[d] < 0.0f && deferred_x[d] > 0.0f)
       markEdge(deferred[d], -deferred_range[d]);
   // Into the border a step a pass, judged before any is marked, and from the empty cells of an edge only (not the
   // drivable ones its margin took): 4 steps cross the border's band from an edge found inside; they do not run along
   // it, as a margin going round each new cell's corners would carry them along the whole band.
-  auto beside_empty_edge = [&](int i)
-  {
-    const int r = i % rows, c = i / rows;
-    const auto edge = static_cast<float>(HazardCode::kDropEdge);
-    return g.anyNeighbour4(i, r, c, [&](int j) { return hazard[j] == edge && !std::isfinite(h[j]); });
-  };
   for (int pass = 0; pass < 4; ++pass)
   {
     for (int d = 0; d < num_deferred; ++d)
       if (deferred_range[d] > 0.0f)
-        deferred_x[d] = cls[deferred[d]] == kUnknownId && beside_empty_edge(deferred[d]) ? 1.0f : 0.0f;
+        deferred_x[d] = cls[deferred[d]] == kUnknownId && beside_edge(deferred[d], true) ? 1.0f : 0.0f;
     for (int d = 0; d < num_deferred; ++d)
       if (deferred_range[d] > 0.0f && deferred_x[d] > 0.0f)
         markEdge(deferred[d], deferred_range[d]);
