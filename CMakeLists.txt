@@ -40,51 +40,45 @@ if(NOT FLOOR_FEATURES_CORE_ONLY)
 endif()
 
 # ---------------------------------------------------------------------------------------------
-# The ROS-free core: Eigen + PCL, plain structs and pure functions.
-file(GLOB FLOOR_FEATURES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classifier/*.cpp)
-add_library(floor_features_core ${FLOOR_FEATURES_CORE_SOURCES})
-target_compile_options(floor_features_core PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_include_directories(floor_features_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(floor_features_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
-target_include_directories(floor_features_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS} ${TIFF_INCLUDE_DIRS})
-target_compile_definitions(floor_features_core PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(floor_features_core PRIVATE ${PCL_COMMON_LIBRARIES} ${FLOOR_FEATURES_PCL_IO_LIBRARY} yaml-cpp
-                      ${PNG_LIBRARIES} ${TIFF_LIBRARIES} Threads::Threads)
-set_target_properties(floor_features_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# The per-frame classifier runs at the camera's rate: -O3 vectorizes its per-cell loops (~8 % at 1 cm cells,
-# floor_benchmarks), and nothing reads errno after sqrt. Only these files, so PCL's headers build as before.
-file(GLOB FLOOR_FEATURES_CLASSIFIER_STAGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classifier/*.cpp)
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification.cpp
-                            ${CMAKE_CURRENT_SOURCE_DIR}/src/core/classification_steps.cpp
-                            ${FLOOR_FEATURES_CLASSIFIER_STAGE_SOURCES}
-                            PROPERTIES COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3;-fno-math-errno>")
+# The ROS-free libraries, one per part of the pipeline (src/<part>, headers in include/floor_features/<part>):
+# common <- imu, calibration, classifier <- mapper <- io <- sim. Eigen and PCL, plain structs, pure functions.
+set(FLOOR_FEATURES_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
+include(cmake/floor_features_library.cmake)
+foreach(part common imu calibration classifier mapper io sim)
+  add_subdirectory(src/${part})
+endforeach()
+set(FLOOR_FEATURES_CORE_LIBRARIES floor_features_common floor_features_imu floor_features_calibration
+    floor_features_classifier floor_features_mapper floor_features_io)
 
-# floor_tool: calibrate / classify / benchmark on files (DESIGN.md, The file tool).
+# floor_tool: calibrate / classify / benchmark / fuse on files (README, The file tool).
 file(GLOB FLOOR_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_tool/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/common/*.cpp)
 add_executable(floor_tool ${FLOOR_TOOL_SOURCES})
 target_compile_options(floor_tool PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_link_libraries(floor_tool PRIVATE floor_features_core)
+target_link_libraries(floor_tool PRIVATE ${FLOOR_FEATURES_CORE_LIBRARIES})
 
-# floor_sim: renders simulator scenes to files (issue 4); the catkin build adds its rosbag command.
+# floor_sim: renders simulator scenes to files; the catkin build adds its rosbag command.
 file(GLOB FLOOR_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_sim/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/common/*.cpp)
 add_executable(floor_sim ${FLOOR_SIM_SOURCES})
 target_compile_options(floor_sim PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_link_libraries(floor_sim PRIVATE floor_features_core)
+target_link_libraries(floor_sim PRIVATE floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES})
 
 # ---------------------------------------------------------------------------------------------
-# Core unit tests: one gtest binary per test/core/*_test.cpp, no ROS master.
+# Unit tests of the ROS-free libraries, no ROS master: one gtest binary per test/<part>/*_test.cpp.
 find_package(GTest REQUIRED)
 set(FLOOR_FEATURES_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
-file(GLOB FLOOR_FEATURES_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/*_test.cpp)
-file(GLOB FLOOR_FEATURES_CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/core/support/*.cpp)
+set(FLOOR_FEATURES_CORE_TESTS "")
+foreach(part common imu calibration classifier mapper io sim tools)
+  file(GLOB part_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${part}/*_test.cpp)
+  list(APPEND FLOOR_FEATURES_CORE_TESTS ${part_tests})
+endforeach()
+file(GLOB FLOOR_FEATURES_CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
 if(FLOOR_FEATURES_CORE_TEST_SUPPORT)
   add_library(floor_features_test_support STATIC ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
   target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
-  target_link_libraries(floor_features_test_support PUBLIC floor_features_core GTest::gtest)
-  target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test/core)
+  target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} GTest::gtest)
+  target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
   set(FLOOR_FEATURES_TEST_SUPPORT_LIB floor_features_test_support)
 endif()
 
@@ -127,7 +121,8 @@ foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
   target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
                              FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(${test_name} floor_features_core ${FLOOR_FEATURES_TEST_SUPPORT_LIB} GTest::gtest GTest::gtest_main)
+  target_link_libraries(${test_name} floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_TEST_SUPPORT_LIB}
+                        GTest::gtest GTest::gtest_main)
 endforeach()
 # floor_tool_test runs the built tool on files.
 if(TARGET floor_tool_test)
@@ -150,7 +145,7 @@ if(benchmark_FOUND AND FLOOR_FEATURES_BENCHMARKS AND NOT FLOOR_FEATURES_SANITIZE
   target_compile_options(floor_benchmarks PRIVATE ${FLOOR_FEATURES_WARNINGS})
   target_compile_definitions(floor_benchmarks PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
                              FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(floor_benchmarks floor_features_core benchmark::benchmark)
+  target_link_libraries(floor_benchmarks floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} benchmark::benchmark)
 endif()
 
 if(NOT FLOOR_FEATURES_CORE_ONLY)

@@ -1,6 +1,6 @@
 // One VGA frame through the whole calibration (target <= 30 ms on one core), on the real Kinect frames.
-#include "floor_features/core/calibration.h"
-#include "floor_features/core/io.h"
+#include "floor_features/calibration/calibration.h"
+#include "floor_features/io/frame_files.h"
 
 #include <benchmark/benchmark.h>
 

@@ -1,9 +1,9 @@
 // One VGA frame to classes (issue 5: <= 5 ms at 2 cm cells, <= 10 ms at 1 cm, one core), with the time of
 // every stage as counters. Run with --benchmark_repetitions=N to get medians of the frame and of each stage.
-#include "floor_features/core/classification.h"
-#include "floor_features/core/io.h"
-#include "floor_features/core/pose.h"
-#include "floor_features/core/simulator.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/io/frame_files.h"
+#include "floor_features/common/plane.h"
+#include "floor_features/sim/simulator.h"
 
 #include <benchmark/benchmark.h>
 
@@ -18,7 +18,7 @@ SimulatedFrame renderLibraryFrame(const std::string& name)
 {
   Scene scene;
   std::string error;
-  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/" + name + ".yaml", scene, &error))
+  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/" + name + ".yaml", scene, &error))
     throw std::runtime_error(error);
   SimulatedFrame frame;
   renderFrame(scene, frame);

@@ -1,8 +1,8 @@
 // Fusing one classified grid into the floor map and moving the map with the robot (issue 15: <= 0.5 ms median at
 // 2 cm cells, one core), and taking the map's snapshot for publishing. Run with --benchmark_repetitions=N.
-#include "floor_features/core/classification.h"
-#include "floor_features/core/floor_map.h"
-#include "floor_features/core/simulator.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/mapper/floor_map.h"
+#include "floor_features/sim/simulator.h"
 
 #include <benchmark/benchmark.h>
 
@@ -20,7 +20,7 @@ void BM_FloorMapFuse(benchmark::State& state, double resolution_m)
 {
   Scene scene;
   std::string error;
-  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/fig55_four_objects.yaml", scene, &error))
+  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/fig55_four_objects.yaml", scene, &error))
     throw std::runtime_error(error);
   SimulatedFrame frame;
   renderFrame(scene, frame);

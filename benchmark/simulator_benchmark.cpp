@@ -1,5 +1,5 @@
 // Time to render a simulated VGA frame (issue 4: the demo pre-renders, so < 1 s is enough) and its truth.
-#include "floor_features/core/simulator.h"
+#include "floor_features/sim/simulator.h"
 
 #include <benchmark/benchmark.h>
 
@@ -14,7 +14,7 @@ Scene libraryScene(const std::string& name)
 {
   Scene scene;
   std::string error;
-  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/" + name + ".yaml", scene, &error))
+  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/" + name + ".yaml", scene, &error))
     throw std::runtime_error(error);
   return scene;
 }

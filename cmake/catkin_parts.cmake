@@ -14,6 +14,7 @@ list(REMOVE_ITEM FLOOR_FEATURES_RUN_DEPENDS message_generation)
 list(APPEND FLOOR_FEATURES_RUN_DEPENDS message_runtime)
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES floor_features_core floor_features_ros
+  LIBRARIES floor_features_common floor_features_imu floor_features_calibration floor_features_classifier
+            floor_features_mapper floor_features_io floor_features_ros
   CATKIN_DEPENDS ${FLOOR_FEATURES_RUN_DEPENDS}
 )

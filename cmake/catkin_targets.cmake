@@ -1,42 +1,20 @@
 # catkin side of the package, part 2: the ROS glue, nodelets, ROS tools, rostests and launch checks.
 
-# Message <-> core conversions and other ROS glue shared by the nodelets and the tools.
-file(GLOB FLOOR_FEATURES_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
-add_library(floor_features_ros ${FLOOR_FEATURES_ROS_SOURCES})
-target_compile_options(floor_features_ros PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_include_directories(floor_features_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
-target_link_libraries(floor_features_ros PUBLIC floor_features_core ${catkin_LIBRARIES})
-add_dependencies(floor_features_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+# Message <-> core conversions and the other ROS glue of the nodelets and the tools (src/ros).
+add_subdirectory(src/ros)
 
 # The OpenNI2 SDK wrapper: knows nothing of ROS.
-find_path(FLOOR_FEATURES_OPENNI2_INCLUDE_DIR OpenNI.h PATH_SUFFIXES openni2 REQUIRED)
-find_library(FLOOR_FEATURES_OPENNI2_LIBRARY NAMES OpenNI2 REQUIRED)
-file(GLOB FLOOR_FEATURES_OPENNI2_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/openni2/*.cpp)
-add_library(floor_features_openni2 ${FLOOR_FEATURES_OPENNI2_SOURCES})
-target_compile_options(floor_features_openni2 PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_include_directories(floor_features_openni2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_include_directories(floor_features_openni2 SYSTEM PRIVATE ${FLOOR_FEATURES_OPENNI2_INCLUDE_DIR})
-target_link_libraries(floor_features_openni2 PRIVATE ${FLOOR_FEATURES_OPENNI2_LIBRARY} Threads::Threads)
+add_subdirectory(src/openni2)
 
-# One nodelet per file, all in one plugin library (nodelets.xml).
-file(GLOB FLOOR_FEATURES_NODELET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/nodelets/*.cpp)
-add_library(floor_features_nodelets ${FLOOR_FEATURES_NODELET_SOURCES})
-target_compile_options(floor_features_nodelets PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_link_libraries(floor_features_nodelets floor_features_ros floor_features_openni2 ${catkin_LIBRARIES})
-add_dependencies(floor_features_nodelets ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+# The nodelets, one per file (src/nodelets, nodelets.xml): the robot's in one plugin library, the simulator's scene
+# player in one of its own, so the robot's nodelets never load the simulator.
+add_subdirectory(src/nodelets)
 
-# Tools that need ROS (e.g. writing bags).
-file(GLOB FLOOR_FEATURES_ROS_TOOL_DIRS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/src/ros_tools/*)
-foreach(tool_dir ${FLOOR_FEATURES_ROS_TOOL_DIRS})
-  if(IS_DIRECTORY ${tool_dir})
-    get_filename_component(tool_name ${tool_dir} NAME)
-    file(GLOB tool_sources CONFIGURE_DEPENDS ${tool_dir}/*.cpp)
-    add_executable(${tool_name} ${tool_sources})
-    target_compile_options(${tool_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
-    target_link_libraries(${tool_name} floor_features_ros ${catkin_LIBRARIES})
-    add_dependencies(${tool_name} ${PROJECT_NAME}_generate_messages_cpp)
-  endif()
-endforeach()
+# floor_demo_report: the demo's report from its bag and outputs (needs rosbag).
+add_executable(floor_demo_report src/tools/floor_demo_report/main.cpp)
+target_compile_options(floor_demo_report PRIVATE ${FLOOR_FEATURES_WARNINGS})
+target_link_libraries(floor_demo_report floor_features_ros ${catkin_LIBRARIES})
+add_dependencies(floor_demo_report ${PROJECT_NAME}_generate_messages_cpp)
 
 # floor_sim's rosbag command needs rosbag and sensor_msgs, so it exists in the catkin build only.
 file(GLOB FLOOR_SIM_BAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_sim_bag/*.cpp)
@@ -46,14 +24,15 @@ if(FLOOR_SIM_BAG_SOURCES)
   target_link_libraries(floor_sim PRIVATE floor_features_ros ${catkin_LIBRARIES})
 endif()
 
-install(TARGETS floor_features_core floor_features_ros floor_features_openni2 floor_features_nodelets
+install(TARGETS ${FLOOR_FEATURES_CORE_LIBRARIES} floor_features_sim floor_features_ros floor_features_openni2
+                floor_features_nodelets floor_features_sim_nodelets
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS floor_tool floor_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch rviz cfg test/scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+install(DIRECTORY launch rviz cfg src/sim/scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -95,11 +74,12 @@ if(CATKIN_ENABLE_TESTING)
       target_compile_options(rostest_${rostest_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
       target_compile_definitions(rostest_${rostest_name} PRIVATE FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                  FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>" FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>")
-      target_link_libraries(rostest_${rostest_name} floor_features_ros ${catkin_LIBRARIES})
-      add_dependencies(rostest_${rostest_name} ${PROJECT_NAME}_generate_messages_cpp floor_features_nodelets floor_tool
+      target_link_libraries(rostest_${rostest_name} floor_features_ros floor_features_sim ${catkin_LIBRARIES})
+      add_dependencies(rostest_${rostest_name} ${PROJECT_NAME}_generate_messages_cpp floor_features_nodelets
+                       floor_features_sim_nodelets floor_tool
                        floor_sim)
     else()
-      add_rostest(test/rostest/${rostest_name}.test DEPENDENCIES floor_features_nodelets)
+      add_rostest(test/rostest/${rostest_name}.test DEPENDENCIES floor_features_nodelets floor_features_sim_nodelets)
     endif()
   endforeach()
 endif()

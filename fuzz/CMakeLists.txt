@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 8): the file readers and the message -> core conversion, built with clang,
+# libFuzzer targets: the file readers and the message -> core conversion, built with clang,
 # -fsanitize=fuzzer,address,undefined. Configured by scripts/fuzz.sh into build/fuzz; a project of its own
 # so the sanitizer and fuzzer flags never reach the catkin or core builds.
 cmake_minimum_required(VERSION 3.16)
@@ -23,15 +23,16 @@ find_package(PNG REQUIRED)
 find_package(TIFF REQUIRED)
 find_package(Threads REQUIRED)
 
-# The ROS-free core, compiled again with the fuzz flags.
-file(GLOB FUZZ_CORE_SOURCES CONFIGURE_DEPENDS ${FLOOR_FEATURES_ROOT}/src/core/*.cpp ${FLOOR_FEATURES_ROOT}/src/core/classifier/*.cpp)
-add_library(fuzz_core STATIC ${FUZZ_CORE_SOURCES})
-target_include_directories(fuzz_core PUBLIC ${FLOOR_FEATURES_ROOT}/include)
-target_include_directories(fuzz_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
-target_include_directories(fuzz_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS} ${TIFF_INCLUDE_DIRS})
-target_compile_definitions(fuzz_core PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(fuzz_core PUBLIC ${PCL_COMMON_LIBRARIES} ${FLOOR_FEATURES_PCL_IO_LIBRARY} yaml-cpp
-                      ${PNG_LIBRARIES} ${TIFF_LIBRARIES} Threads::Threads)
+# The ROS-free libraries the readers and the conversion reach, compiled again with the fuzz flags (static).
+set(FLOOR_FEATURES_FUZZ ON)
+set(FLOOR_FEATURES_INCLUDE_DIR ${FLOOR_FEATURES_ROOT}/include)
+include(${FLOOR_FEATURES_ROOT}/cmake/floor_features_library.cmake)
+foreach(part common imu calibration classifier mapper io)
+  add_subdirectory(${FLOOR_FEATURES_ROOT}/src/${part} ${part})
+endforeach()
+add_library(fuzz_core INTERFACE)
+target_link_libraries(fuzz_core INTERFACE floor_features_io floor_features_calibration floor_features_classifier
+                      floor_features_mapper floor_features_imu floor_features_common Threads::Threads)
 
 foreach(target pcd_reader depth_image_reader calibration_reader)
   add_executable(fuzz_${target} ${CMAKE_CURRENT_SOURCE_DIR}/${target}_fuzzer.cpp)

@@ -1,6 +1,6 @@
 // libFuzzer target: loadCalibrationYaml and loadCalibrationFile (YAML or JSON) on arbitrary bytes.
 // A calibration that loads must be one the classifier can use: a unit normal and a finite height.
-#include "floor_features/core/calibration_io.h"
+#include "floor_features/io/calibration_file.h"
 #include "fuzz_file.h"
 
 #include <cmath>

@@ -1,6 +1,6 @@
 // libFuzzer target: a sensor_msgs/PointCloud2 with fuzzed fields, offsets, steps, sizes and data ->
 // cloudFromPointCloud2 -> the classifier, as the classifier nodelet does with ~input cloud.
-#include "floor_features/core/classification.h"
+#include "floor_features/classifier/classifier.h"
 #include "floor_features/ros/conversions.h"
 #include "fuzz_camera.h"
 

@@ -1,5 +1,5 @@
 // libFuzzer target: readDepthImage (16-bit PNG and TIFF, chosen by content) on arbitrary bytes.
-#include "floor_features/core/io.h"
+#include "floor_features/io/frame_files.h"
 #include "fuzz_file.h"
 
 #include <cstddef>

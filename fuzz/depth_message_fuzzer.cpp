@@ -1,7 +1,7 @@
 // libFuzzer target: a sensor_msgs/Image + camera_info as a driver (or an attacker on the bus) might send
 // them -> depthViewFromImage + intrinsicsFromCameraInfo -> depthToCloud and the classifier, as the
 // classifier nodelet does. Sizes, steps, encodings, endianness, intrinsics and pixels all come from the input.
-#include "floor_features/core/classification.h"
+#include "floor_features/classifier/classifier.h"
 #include "floor_features/ros/conversions.h"
 #include "fuzz_camera.h"
 

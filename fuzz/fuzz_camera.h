@@ -3,8 +3,8 @@
 // must keep: with no valid point in the input, no cell may be anything but unknown.
 #pragma once
 
-#include "floor_features/core/classification.h"
-#include "floor_features/core/pose.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/common/plane.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 // libFuzzer target: readPcdCloud on arbitrary bytes (ascii, binary and binary_compressed bodies).
 // A refusal is fine; a crash, a sanitizer report or a cloud that contradicts itself is a finding.
-#include "floor_features/core/io.h"
+#include "floor_features/io/frame_files.h"
 #include "fuzz_file.h"
 
 #include <cmath>

@@ -3,15 +3,15 @@
      out_dir after `duration` seconds and ends the launch.
      roslaunch floor_features demo.launch [scene:=fig56_stairs_top] [rviz:=true] [scene:=imu/level_floor_imu imu:=true] -->
 <launch>
-  <arg name="scene" default="fig55_four_objects" doc="a scene of test/scenes (name without .yaml)"/>
-  <arg name="scene_file" default="$(find floor_features)/test/scenes/$(arg scene).yaml" doc="or any scene file"/>
+  <arg name="scene" default="fig55_four_objects" doc="a scene of src/sim/scenes (name without .yaml)"/>
+  <arg name="scene_file" default="$(find floor_features)/src/sim/scenes/$(arg scene).yaml" doc="or any scene file"/>
   <arg name="rate" default="30" doc="frames per second the scene is played at [Hz]"/>
   <arg name="duration" default="10" doc="seconds to watch the pipeline after the first map [s]"/>
   <arg name="out_dir" default="$(env PWD)/floor_features_demo" doc="where the report is written"/>
   <arg name="rviz" default="false" doc="start rviz with the classification view"/>
   <arg name="report" default="true" doc="write the report and stop after duration (false: run until stopped)"/>
   <arg name="mapper" default="true" doc="fuse the grids into the floor map in odom (the scene player's odometry)"/>
-  <arg name="imu" default="false" doc="the scene's accelerometer on camera/imu (scenes in test/scenes/imu/)"/>
+  <arg name="imu" default="false" doc="the scene's accelerometer on camera/imu (scenes in src/sim/scenes/imu/)"/>
 
   <group ns="camera">
     <include file="$(find floor_features)/launch/includes/manager.launch.xml">

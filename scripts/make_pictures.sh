@@ -57,7 +57,7 @@ make_fused() {
   local dir="$work/fused" drive="$work/fused/drive" last
   rm -rf "$dir"
   mkdir -p "$dir"
-  "$bin/floor_sim" drive "$FLOOR_FEATURES_ROOT/test/scenes/drives/stairs_down_approach.yaml" --out "$drive" >"$dir/sim.log"
+  "$bin/floor_sim" drive "$FLOOR_FEATURES_ROOT/src/sim/scenes/drives/stairs_down_approach.yaml" --out "$drive" >"$dir/sim.log"
   "$bin/floor_tool" fuse "$drive/SEQUENCE.csv" --calibration "$drive/calibration.json" \
     --intrinsics "$(cat "$drive/intrinsics.txt")" --map "$dir/fused.yaml" >"$dir/fused.json"
   last=$(tail -n 1 "$drive/SEQUENCE.csv" | cut -d, -f1)
@@ -77,7 +77,7 @@ x_r, y_r, yaw = float(last['x']), float(last['y']), float(last['yaw'])
 if abs(yaw) > 1e-6:
     sys.exit('make_pictures: the drive must end heading along odom x (yaw %g)' % yaw)
 BEHIND, AHEAD, SIDE, SCALE = 1.0, 3.5, 1.5, 2  # window around base_footprint [m]; pixels per cell
-UNKNOWN = (0, 0, 110)  # floorClassColour(unknown), src/core/types.cpp
+UNKNOWN = (0, 0, 110)  # floorClassColour(unknown), src/common/types.cpp
 
 
 def window(map_yaml, dx, dy):

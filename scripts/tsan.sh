@@ -39,7 +39,7 @@ cat >"$tsan/storm.launch" <<LAUNCH
     <node pkg="floor_features" type="tsan_manager" name="manager" output="screen"
           launch-prefix="env TSAN_OPTIONS=second_deadlock_stack=1:report_signal_unsafe=0:history_size=4:external_symbolizer_path=$(command -v llvm-symbolizer)"/>
     <node pkg="nodelet" type="nodelet" name="scene_player" args="load floor_features/scene_player manager --no-bond">
-      <param name="scene" value="$FLOOR_FEATURES_ROOT/test/scenes/level_floor.yaml"/>
+      <param name="scene" value="$FLOOR_FEATURES_ROOT/src/sim/scenes/level_floor.yaml"/>
       <param name="rate" value="30"/>
       <param name="frames" value="1"/>
     </node>

@@ -4,10 +4,10 @@
 // With an IMU on `imu` (issue 16): pitch and roll from gravity when the robot is at rest during the calibration's
 // frames, and a knocked camera (the live floor moved while gravity says the robot did not tilt) is a fault on
 // ~plane, which turns the classifier's cells unknown until the camera is recalibrated.
-#include "floor_features/core/calibration.h"
-#include "floor_features/core/calibration_io.h"
-#include "floor_features/core/geometry.h"
-#include "floor_features/core/knock_detector.h"
+#include "floor_features/calibration/calibration.h"
+#include "floor_features/io/calibration_file.h"
+#include "floor_features/common/angles.h"
+#include "floor_features/imu/knock_detector.h"
 #include "floor_features/ros/calibration_diagnostics.h"
 #include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/conversions.h"
@@ -45,7 +45,6 @@ namespace floor_features
 {
 namespace
 {
-constexpr double kRadToDeg = 180.0 / M_PI;
 // A driver's camera_link -> optical frame transform may reach the tf listener after our first frame; publishing
 // base_footprint -> optical frame before it arrives would give the optical frame two parents, and a static
 // transform cannot be taken back. So without a known parent, wait this long after start-up before assuming none.

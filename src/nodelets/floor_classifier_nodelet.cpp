@@ -8,8 +8,8 @@
 // knocked camera) on ~plane: everything unknown until it is redone. An IMU that stops: classified relative to the
 // robot, and said.
 #include "floor_features/FloorPlane.h"
-#include "floor_features/core/classification.h"
-#include "floor_features/core/gravity.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/common/robot_tilt.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/imu_input.h"

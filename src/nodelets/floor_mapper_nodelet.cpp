@@ -1,4 +1,4 @@
-// floor_features/floor_mapper: the classifiers' grids fused into a rolling floor map in odom (core/floor_map.h):
+// floor_features/floor_mapper: the classifiers' grids fused into a rolling floor map in odom (mapper/floor_map.h):
 // ~grid_map (layers class, elevation, variance, age, evidence), ~costmap (nav_msgs/OccupancyGrid in odom) and
 // ~costmap_updates (map_msgs/OccupancyGridUpdate, for costmap_2d's static layer with subscribe_to_updates),
 // ~class_image, diagnostics, a ~clear service, dynamic_reconfigure for its rules (cfg/Mapper.cfg).
@@ -6,7 +6,7 @@
 // each in base_footprint, and tf odom -> base_footprint at each grid's stamp. The inputs are always subscribed:
 // the map must be built while nobody looks, so it knows the hazards when somebody does.
 #include "floor_features/GridMap.h"
-#include "floor_features/core/floor_map.h"
+#include "floor_features/mapper/floor_map.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"

@@ -1,4 +1,4 @@
-// floor_features/scene_player: the demo's and the tests' camera. Renders a simulator scene (test/scenes/*.yaml)
+// floor_features/scene_player: the demo's and the tests' camera. Renders a simulator scene (src/sim/scenes/*.yaml)
 // into a loop of noisy depth frames once, in the background, then publishes depth/image_raw (16UC1, mm) and
 // depth/camera_info at ~rate like a driver would: a new message per frame, shared, never touched after publish.
 // A scene that moves (a trajectory or moving objects, issue 15) is played as a drive: frame i shows the scene at
@@ -8,8 +8,8 @@
 // and pose instead). A static scene publishes no tf, as before; base_footprint -> camera is the calibration's.
 // With ~imu (issue 16), the scene's accelerometer on `imu` at ~imu_rate: a camera-mounted one in the optical frame,
 // a robot-mounted one in base_footprint (the robot's tilt; the simulator's knock is the camera's alone).
-#include "floor_features/core/pose.h"
-#include "floor_features/core/simulator.h"
+#include "floor_features/common/plane.h"
+#include "floor_features/sim/simulator.h"
 #include "floor_features/ros/conversions.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>

@@ -1,6 +1,6 @@
 #include "floor_features/ros/calibration_diagnostics.h"
 
-#include "floor_features/core/geometry.h"
+#include "floor_features/common/angles.h"
 
 #include <diagnostic_msgs/DiagnosticStatus.h>
 
@@ -10,7 +10,6 @@ namespace floor_features
 {
 namespace
 {
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 void summarize(const CalibrationSnapshot& s, diagnostic_updater::DiagnosticStatusWrapper& status)
 {

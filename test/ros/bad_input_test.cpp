@@ -1,8 +1,8 @@
 // Bad input at the message -> core boundary (issue 8): every malformed message is refused with a reason,
 // and frames that are well formed but carry no usable depth (no return, NaN, +-Inf, absurd ranges) give no
 // drivable cell. No master needed; the nodelet's handling of the same messages is test/rostest/bad_input.
-#include "floor_features/core/classification.h"
-#include "floor_features/core/pose.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/common/plane.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
 

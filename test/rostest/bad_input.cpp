@@ -3,8 +3,8 @@
 // each for a while, then checks, for the frames of that case, that every costmap the classifier published
 // has no drivable cell, that the classifier's diagnostics named the reason, and that good frames afterwards
 // are classified again. The manager must survive it all (the last test looks).
-#include "floor_features/core/pose.h"
-#include "floor_features/core/types.h"
+#include "floor_features/common/plane.h"
+#include "floor_features/common/types.h"
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include "support/wait_for.h"

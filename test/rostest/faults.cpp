@@ -202,7 +202,7 @@ TEST(Faults, ManagerShutsDownCleanlyWhileFramesFlow)
     }
   } guard { pid };
   ros::param::set("/shutdown_check/scene_player/scene",
-                  std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/level_floor.yaml");
+                  std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/level_floor.yaml");
   ros::param::set("/shutdown_check/scene_player/frames", 1);
   ASSERT_TRUE(ros::service::waitForService("/shutdown_check/manager/load_nodelet", ros::Duration(30.0)));
   ASSERT_TRUE(load("/shutdown_check/manager", "/shutdown_check/scene_player", "floor_features/scene_player"));

@@ -1,6 +1,6 @@
 // floor_mapper in the running pipeline: this node plays the robot's odometry (tf odom -> base_footprint at 50 Hz).
 #include "floor_features/GridMap.h"
-#include "floor_features/core/types.h"
+#include "floor_features/common/types.h"
 
 #include "support/rostest_main.h"
 #include "support/wait_for.h"

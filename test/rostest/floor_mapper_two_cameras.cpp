@@ -1,7 +1,7 @@
 // Two cameras build one map: the box ahead (seen by the front camera only) and the box behind (the rear camera
 // only) are both in the mapper's map, in odom, with floor around each.
 #include "floor_features/GridMap.h"
-#include "floor_features/core/types.h"
+#include "floor_features/common/types.h"
 
 #include "support/rostest_main.h"
 #include "support/wait_for.h"

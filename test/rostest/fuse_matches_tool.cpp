@@ -1,7 +1,7 @@
 // The floor mapper on a drive against floor_tool fuse on the same drive: cell for cell the same map.
 #include "floor_features/GridMap.h"
-#include "floor_features/core/class_map.h"
-#include "floor_features/core/io.h"
+#include "floor_features/io/class_map.h"
+#include "floor_features/io/frame_files.h"
 
 #include "support/rostest_main.h"
 #include "support/wait_for.h"
@@ -110,7 +110,7 @@ TEST_F(FuseMatchesToolTest, MapperAndToolMakeTheSameMapOfADrive)
   // The same drive on files.
   const std::string dir = "/tmp/fuse_matches_tool_" + std::to_string(::getpid());
   const std::string sim = std::string(FLOOR_SIM_PATH) + " drive " + FLOOR_FEATURES_SOURCE_DIR +
-                          "/test/scenes/drives/stairs_down_approach.yaml --out " + dir + " --rate 10 --no-truth > " +
+                          "/src/sim/scenes/drives/stairs_down_approach.yaml --out " + dir + " --rate 10 --no-truth > " +
                           dir + ".sim.log 2>&1";
   ASSERT_EQ(std::system(sim.c_str()), 0) << readText(dir + ".sim.log");
   const std::string intrinsics = readText(dir + "/intrinsics.txt");
@@ -131,7 +131,7 @@ TEST_F(FuseMatchesToolTest, MapperAndToolMakeTheSameMapOfADrive)
   const int rows = static_cast<int>(std::lround(nodelet_map->info.length_x / nodelet_map->info.resolution));
   const int cols = static_cast<int>(std::lround(nodelet_map->info.length_y / nodelet_map->info.resolution));
   ASSERT_EQ(data.size(), static_cast<std::size_t>(rows * cols));
-  ClassIdMatrix classes(rows, cols);
+  ClassMatrix classes(rows, cols);
   for (int i = 0; i < rows * cols; ++i)
     classes(i) = static_cast<std::uint8_t>(data[static_cast<std::size_t>(i)]);
   int nodelet_width = 0, nodelet_height = 0;

@@ -8,7 +8,7 @@
 // - the robot on a 7 deg cross slope: an error, no knock;
 // - the IMU stops: the classifier says so and classifies on.
 #include "floor_features/FloorPlane.h"
-#include "floor_features/core/geometry.h"
+#include "floor_features/common/angles.h"
 
 #include "support/rostest_main.h"
 #include "support/wait_for.h"
@@ -37,7 +37,6 @@ namespace
 using floor_features::test::waitFor;
 
 constexpr double kG = 9.80665;
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 class ImuFixture : public testing::Test
 {

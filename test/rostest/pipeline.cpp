@@ -2,8 +2,8 @@
 // (cell for cell what the core computes for the same frame and transform), and live reconfiguration.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/GridMap.h"
-#include "floor_features/core/classification.h"
-#include "floor_features/core/simulator.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/sim/simulator.h"
 
 #include <dynamic_reconfigure/Reconfigure.h>
 #include "support/wait_for.h"
@@ -166,7 +166,7 @@ TEST_F(PipelineTest, CalibratesPublishesTheTfAndClassifiesAsTheCore)
   // 4. The core, given the same frame and transform, gives the same classes cell for cell.
   Scene scene;
   std::string error;
-  ASSERT_TRUE(loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/fig54_box_cord.yaml", scene, &error))
+  ASSERT_TRUE(loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/fig54_box_cord.yaml", scene, &error))
       << error;
   SimulatedFrame frame;
   renderFrame(scene, frame, 0);

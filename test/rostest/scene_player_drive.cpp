@@ -1,6 +1,6 @@
 // floor_features/scene_player playing a drive (see scene_player_drive.test): tf odom -> base_footprint at every
 // image's stamp is the scene's odometry at that frame's time, and a still scene publishes no tf.
-#include "floor_features/core/simulator.h"
+#include "floor_features/sim/simulator.h"
 #include "support/wait_for.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ TEST(ScenePlayerDrive, TfFollowsTheTrajectoryWithTheConfiguredDriftAndHoldsTheEn
   floor_features::Scene scene;
   std::string error;
   ASSERT_TRUE(floor_features::loadSceneFile(
-      std::string(FLOOR_FEATURES_SOURCE_DIR) + "/test/scenes/drives/level_floor_drive.yaml", scene, &error))
+      std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/drives/level_floor_drive.yaml", scene, &error))
       << error;
   scene.odometry.drift_per_m = 0.1;  // as the launch file's ~odometry_drift_per_m
   const int frames = static_cast<int>(std::floor(floor_features::trajectoryDuration(scene) * kRateHz + 1e-9)) + 1;

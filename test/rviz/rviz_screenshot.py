@@ -13,7 +13,7 @@ import rospy
 import rostest
 from PIL import Image
 
-# Thesis colours, as floorClassColour() in src/core/types.cpp.
+# Thesis colours, as floorClassColour() in src/common/types.cpp.
 FLOOR = (120, 190, 255)
 OBSTACLE = (140, 0, 0)
 UNKNOWN = (0, 0, 110)

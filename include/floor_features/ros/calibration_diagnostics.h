@@ -3,7 +3,7 @@
 // without a master (test/ros/calibration_diagnostics_test.cpp). The rostests read these messages and keys.
 #pragma once
 
-#include "floor_features/core/calibration.h"
+#include "floor_features/calibration/calibration.h"
 #include "floor_features/ros/imu_input.h"
 
 #include <diagnostic_updater/DiagnosticStatusWrapper.h>

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "floor_features/FloorPlane.h"
-#include "floor_features/core/calibration.h"
+#include "floor_features/calibration/calibration.h"
 
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2_ros/buffer.h>

@@ -2,7 +2,7 @@
 // give a reason instead of a crash or a confident class.
 #pragma once
 
-#include "floor_features/core/types.h"
+#include "floor_features/common/types.h"
 
 #include <ros/time.h>
 #include <sensor_msgs/CameraInfo.h>

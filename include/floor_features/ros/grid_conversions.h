@@ -2,8 +2,8 @@
 #pragma once
 
 #include "floor_features/GridMap.h"
-#include "floor_features/core/classification.h"
-#include "floor_features/core/costmap.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/mapper/costmap.h"
 
 #include <nav_msgs/OccupancyGrid.h>
 #include <sensor_msgs/Image.h>

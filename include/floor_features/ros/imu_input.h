@@ -3,7 +3,7 @@
 // lock (the IMU's callbacks run beside the depth callbacks). Without a publisher on `imu` nothing changes.
 #pragma once
 
-#include "floor_features/core/gravity_estimator.h"
+#include "floor_features/imu/gravity_estimator.h"
 
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>

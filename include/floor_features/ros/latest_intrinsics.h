@@ -1,7 +1,7 @@
 // The intrinsics of the latest camera_info, for a nodelet whose depth callback runs on another thread.
 #pragma once
 
-#include "floor_features/core/types.h"
+#include "floor_features/common/types.h"
 
 #include <sensor_msgs/CameraInfo.h>
 

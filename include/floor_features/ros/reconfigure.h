@@ -4,9 +4,9 @@
 #include "floor_features/CalibrationConfig.h"
 #include "floor_features/ClassifierConfig.h"
 #include "floor_features/MapperConfig.h"
-#include "floor_features/core/calibration.h"
-#include "floor_features/core/classification.h"
-#include "floor_features/core/floor_map.h"
+#include "floor_features/calibration/calibration.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/mapper/floor_map.h"
 
 namespace floor_features
 {

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "../common/command_line.h"
-#include "floor_features/core/simulator.h"
+#include "floor_features/sim/simulator.h"
 
 #include <string>
 #include <vector>

@@ -72,6 +72,6 @@ int main(int argc, char** argv)
   return floor_features::tool_common::runCommandLine(
       "floor_sim", "usage: floor_sim COMMAND SCENE.yaml [ARGS]",
       "common options: --ideal (every sensor effect off), --seed N (noise seed)\n"
-      "scenes: test/scenes/*.yaml, format in test/scenes/README.md",
+      "scenes: src/sim/scenes/*.yaml, format in src/sim/scenes/README.md",
       argc, argv, "bag", "'bag' needs the catkin build of the package (this one is core-only)");
 }

@@ -1,8 +1,8 @@
 // floor_sim render: one frame of a scene and its ground truth, as files.
 #include "commands.h"
 
-#include "floor_features/core/class_map.h"
-#include "floor_features/core/io.h"
+#include "floor_features/io/class_map.h"
+#include "floor_features/io/frame_files.h"
 
 #include <sys/stat.h>
 #include <array>

@@ -3,8 +3,8 @@
 #include "tool_input.h"
 #include "tool_params.h"
 
-#include "floor_features/core/calibration.h"
-#include "floor_features/core/calibration_io.h"
+#include "floor_features/calibration/calibration.h"
+#include "floor_features/io/calibration_file.h"
 
 #include <chrono>
 #include <cstdio>

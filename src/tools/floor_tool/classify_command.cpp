@@ -7,12 +7,13 @@
 #include "tool_input.h"
 #include "tool_params.h"
 
-#include "floor_features/core/calibration_io.h"
-#include "floor_features/core/class_map.h"
-#include "floor_features/core/classification.h"
-#include "floor_features/core/costmap.h"
-#include "floor_features/core/io.h"
-#include "floor_features/core/pose.h"
+#include "floor_features/common/angles.h"
+#include "floor_features/io/calibration_file.h"
+#include "floor_features/io/class_map.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/mapper/costmap.h"
+#include "floor_features/io/frame_files.h"
+#include "floor_features/common/plane.h"
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +29,6 @@ namespace tool
 {
 namespace
 {
-constexpr double kRadToDeg = 57.29577951308232;
 
 int runClassify(const std::vector<std::string>& args)
 {

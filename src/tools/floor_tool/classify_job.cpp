@@ -2,8 +2,8 @@
 #include "classify_job.h"
 #include "tool_params.h"
 
-#include "floor_features/core/calibration_io.h"
-#include "floor_features/core/param_table.h"
+#include "floor_features/io/calibration_file.h"
+#include "floor_features/io/param_table.h"
 
 #include <cstdio>
 #include <cstdlib>

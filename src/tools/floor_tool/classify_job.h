@@ -4,10 +4,10 @@
 
 #include "tool_input.h"
 
-#include "floor_features/core/classification.h"
-#include "floor_features/core/floor_map.h"
-#include "floor_features/core/gravity.h"
-#include "floor_features/core/pose.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/mapper/floor_map.h"
+#include "floor_features/common/robot_tilt.h"
+#include "floor_features/common/plane.h"
 
 #include <string>
 #include <vector>

@@ -6,8 +6,8 @@
 #include "classify_job.h"
 #include "commands.h"
 
-#include "floor_features/core/class_map.h"
-#include "floor_features/core/floor_map.h"
+#include "floor_features/io/class_map.h"
+#include "floor_features/mapper/floor_map.h"
 
 #include <sys/stat.h>
 

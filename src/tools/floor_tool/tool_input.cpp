@@ -1,6 +1,6 @@
 #include "tool_input.h"
 
-#include "floor_features/core/io.h"
+#include "floor_features/io/frame_files.h"
 
 #include <algorithm>
 #include <cctype>

@@ -2,7 +2,7 @@
 // (an organized .pcd in the optical frame, or a 16-bit depth .png/.tif/.tiff with --intrinsics and --depth-scale).
 #pragma once
 
-#include "floor_features/core/types.h"
+#include "floor_features/common/types.h"
 
 #include <Eigen/Core>
 

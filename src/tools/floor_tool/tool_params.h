@@ -1,13 +1,13 @@
 // floor_tool's --params FILE.yaml and --set NAME=VALUE: the nodelets' tunables by their ROS names
-// (core/param_table.h), so a robot tuned live is reproduced on files.
+// (io/param_table.h), so a robot tuned live is reproduced on files.
 #pragma once
 
 #include "tool_input.h"
 
-#include "floor_features/core/calibration.h"
-#include "floor_features/core/classification.h"
-#include "floor_features/core/floor_map.h"
-#include "floor_features/core/param_table.h"
+#include "floor_features/calibration/calibration.h"
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/mapper/floor_map.h"
+#include "floor_features/io/param_table.h"
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 # The calibration of a camera 1 m up, pitched 40 deg down, roll 0 (the mount as measured), for imu.test: the scene
-# it plays (test/scenes/imu/knocked_camera.yaml) has the camera knocked to 43 deg since.
+# it plays (src/sim/scenes/imu/knocked_camera.yaml) has the camera knocked to 43 deg since.
 version: 1
 ok: true
 plane: [0, -0.766044443118978, -0.642787609686539, 1.0]

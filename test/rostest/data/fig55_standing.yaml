@@ -1,6 +1,6 @@
 name: fig55_standing
 description: >
-  The demo's scene (thesis fig. 55, test/scenes/fig55_four_objects.yaml) with the robot standing still for 2 s:
+  The demo's scene (thesis fig. 55, src/sim/scenes/fig55_four_objects.yaml) with the robot standing still for 2 s:
   a drive, so the scene player publishes tf odom -> base_footprint (at the origin) and floor_mapper has its
   odometry; it loops back to the same pose, so there is no odometry jump. For ros_tools.test.
 camera: {height_m: 1.0, pitch_deg: 40}

@@ -1,13 +1,13 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <testsuites tests="2" failures="1" disabled="0" errors="0" time="0.002" timestamp="2026-12-15T15:50:01.120" name="AllTests">
   <testsuite name="GridTypes" tests="2" failures="1" disabled="0" skipped="0" errors="0" time="0.002" timestamp="2026-12-15T15:50:01.120">
-    <testcase name="ClassIds" file="/work/main/test/core/grid_types_test.cpp" line="10" status="run" result="completed" time="0.001" timestamp="2026-12-15T15:50:01.120" classname="GridTypes">
-      <failure message="/work/main/test/core/grid_types_test.cpp:14&#x0A;Expected equality of these values:&#x0A;  classId(Class::Floor)&#x0A;    Which is: 2&#x0A;  1" type=""><![CDATA[/work/main/test/core/grid_types_test.cpp:14
+    <testcase name="ClassIds" file="/work/main/test/common/grid_types_test.cpp" line="10" status="run" result="completed" time="0.001" timestamp="2026-12-15T15:50:01.120" classname="GridTypes">
+      <failure message="/work/main/test/common/grid_types_test.cpp:14&#x0A;Expected equality of these values:&#x0A;  classId(Class::Floor)&#x0A;    Which is: 2&#x0A;  1" type=""><![CDATA[/work/main/test/common/grid_types_test.cpp:14
 Expected equality of these values:
   classId(Class::Floor)
     Which is: 2
   1]]></failure>
     </testcase>
-    <testcase name="CellIndex" file="/work/main/test/core/grid_types_test.cpp" line="20" status="run" result="completed" time="0.001" timestamp="2026-12-15T15:50:01.121" classname="GridTypes" />
+    <testcase name="CellIndex" file="/work/main/test/common/grid_types_test.cpp" line="20" status="run" result="completed" time="0.001" timestamp="2026-12-15T15:50:01.121" classname="GridTypes" />
   </testsuite>
 </testsuites>

@@ -1,0 +1,50 @@
+// Geometry of the robot-centric grid in base_footprint, in grid_map's conventions.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+
+namespace floor_features
+{
+/// A class id (FloorClass) per cell of a grid, in the layers' layout (rows x cols, column-major).
+using ClassMatrix = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
+
+/// A rectangular grid in base_footprint. Index convention as grid_map: cell (0,0) is at the +x,+y corner,
+/// the row index grows toward -x, the column index toward -y. Layers are Eigen column-major matrices
+/// of rows() x cols(), so a layer's data() is already grid_map's Float32MultiArray layout.
+struct GridGeometry
+{
+  double resolution_m = 0.02;              ///< cell edge [m]
+  double length_x_m = 3.5;                 ///< extent along x [m]
+  double length_y_m = 3.0;                 ///< extent along y [m]
+  Eigen::Vector2d center_m { 1.75, 0.0 };  ///< centre of the grid in base_footprint [m]
+
+  /// Empty when usable, else what is wrong.
+  std::string validate() const;
+
+  int rows() const;  ///< cells along x
+  int cols() const;  ///< cells along y
+
+  /// Cell of a point in base_footprint [m]; false when outside the grid.
+  bool cellOf(double x_m, double y_m, int& row, int& col) const
+  {
+    const double from_top_x = (center_m.x() + 0.5 * length_x_m - x_m) / resolution_m;
+    const double from_left_y = (center_m.y() + 0.5 * length_y_m - y_m) / resolution_m;
+    if (!(from_top_x >= 0.0) || !(from_left_y >= 0.0))
+      return false;
+    row = static_cast<int>(from_top_x);
+    col = static_cast<int>(from_left_y);
+    return row < rows() && col < cols();
+  }
+
+  /// Centre of a cell in base_footprint [m].
+  Eigen::Vector2d cellCenter(int row, int col) const
+  {
+    return { center_m.x() + 0.5 * length_x_m - (row + 0.5) * resolution_m,
+             center_m.y() + 0.5 * length_y_m - (col + 0.5) * resolution_m };
+  }
+};
+
+}  // namespace floor_features

@@ -1,0 +1,287 @@
+// Stage 1, the height map: see height_map.h.
+#include "floor_features/classifier/stages/height_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace floor_features
+{
+namespace classifier
+{
+namespace
+{
+template <typename DepthT>
+inline float depthAt(const std::uint8_t* row_ptr, int col, float scale);
+template <>
+inline float depthAt<std::uint16_t>(const std::uint8_t* row_ptr, int col, float scale)
+{
+  std::uint16_t raw;
+  __builtin_memcpy(&raw, row_ptr + static_cast<std::size_t>(col) * 2u, 2u);
+  return raw == 0 ? kNaN : static_cast<float>(raw) * scale;
+}
+template <>
+inline float depthAt<float>(const std::uint8_t* row_ptr, int col, float)
+{
+  float metres;
+  __builtin_memcpy(&metres, row_ptr + static_cast<std::size_t>(col) * 4u, 4u);
+  return (std::isfinite(metres) && metres > 0.0f) ? metres : kNaN;
+}
+
+/// The image's size and the area that returned points: columns [col_begin, col_end), rows [row_begin, row_end).
+void setImageArea(int width, int height, int col_begin, int col_end, int row_begin, int row_end, ViewModel& view)
+{
+  view.intrinsics.width = width;
+  view.intrinsics.height = height;
+  view.valid_col_begin = col_begin;
+  view.valid_col_end = col_end;
+  view.valid_row_begin = row_begin;
+  view.valid_row_end = row_end;
+}
+}  // namespace
+
+void HeightMap::allocate(GridShape shape)
+{
+  shape_ = shape;
+  sums_.assign(static_cast<std::size_t>(shape.cells()), CellSums());
+}
+
+void HeightMap::finish(Eigen::MatrixXf& elevation_layer, Eigen::MatrixXf& point_count_layer)
+{
+  float* elevation = elevation_layer.data();
+  float* point_count = point_count_layer.data();
+  const int n = shape_.cells();
+  float highest = -1.0f;
+  for (int i = 0; i < n; ++i)
+  {
+    const CellSums& sums = sums_[i];
+    elevation[i] = sums.count > 0 ? sums.z / static_cast<float>(sums.count) : kNaN;
+    point_count[i] = static_cast<float>(sums.count);
+    highest = std::max(highest, sums.count > 0 ? elevation[i] : -1.0f);
+  }
+  highest_m_ = highest;
+}
+
+template <typename DepthT>
+void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
+                                const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& base_from_camera,
+                                ViewModel& view)
+{
+  const CellLocator locate(grid, shape_);
+  const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
+  const Eigen::Vector3f translation = base_from_camera.translation().cast<float>();
+  const float inv_fx = static_cast<float>(1.0 / intrinsics.fx);
+  const float inv_fy = static_cast<float>(1.0 / intrinsics.fy);
+  const float cx = static_cast<float>(intrinsics.cx);
+  const float cy = static_cast<float>(intrinsics.cy);
+  const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
+  const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
+  const float max_height = static_cast<float>(params.max_height_m);
+  const float scale = static_cast<float>(depth.depth_scale_m);
+  int col_begin = depth.width, col_end = 0, row_begin = depth.height, row_end = 0;
+  column_rays_.resize(static_cast<std::size_t>(depth.width));  // allocates only when the width changes
+  for (int u = 0; u < depth.width; ++u)
+  {
+    const float xu = (static_cast<float>(u) - cx) * inv_fx;
+    column_rays_[static_cast<std::size_t>(u)] = { rotation.col(0) * xu, xu * xu };
+  }
+  const ColumnRay* columns = column_rays_.data();
+  // A pixel's base point is z * (ray_u + ray_v) + t, with the column and row parts of the rotated ray.
+  struct Row
+  {
+    const std::uint8_t* data;
+    Eigen::Vector3f ray_v;
+    float q_v;
+    std::size_t first_pixel;  // v * width
+    bool any;                 // the sensor covers a pixel of this row, whatever the range
+  };
+  auto row_at = [&](int v)
+  {
+    const float yv = (static_cast<float>(v) - cy) * inv_fy;
+    return Row { depth.data + static_cast<std::size_t>(v) * depth.step_bytes, rotation.col(1) * yv + rotation.col(2),
+                 1.0f + yv * yv, static_cast<std::size_t>(v) * depth.width, false };
+  };
+  // Per pixel its cell (-1: none) and height, for the stages that go back to the pixels (pixel_bumps.h).
+  pixel_cells_.resize(static_cast<std::size_t>(depth.width) * depth.height);  // allocates only on a new size
+  pixel_heights_.resize(pixel_cells_.size());
+  int* pixel_cells = pixel_cells_.data();
+  float* pixel_heights = pixel_heights_.data();
+  auto pixel = [&](Row& row, int u)
+  {
+    int& cell = pixel_cells[row.first_pixel + u];
+    cell = -1;
+    const float z = depthAt<DepthT>(row.data, u, scale);
+    if (!(z > 0.0f))
+      return;
+    row.any = true;
+    col_begin = std::min(col_begin, u);
+    col_end = std::max(col_end, u + 1);
+    const ColumnRay& column = columns[u];
+    const float range2 = z * z * (row.q_v + column.xu2);
+    if (range2 < min_range2 || range2 > max_range2)
+      return;
+    const Eigen::Vector3f p = z * (column.ray_u + row.ray_v) + translation;
+    if (p.z() > max_height)
+      return;
+    const int i = locate.index(p.x(), p.y());
+    if (i >= 0)
+    {
+      addPoint(i, p.z());
+      cell = i;
+      pixel_heights[row.first_pixel + u] = p.z();
+    }
+  };
+  auto finish_row = [&](const Row& row, int v)
+  {
+    if (row.any)
+    {
+      row_begin = std::min(row_begin, v);
+      row_end = std::max(row_end, v + 1);
+    }
+  };
+  // Two rows half an image apart in step: neighbouring pixels of one row mostly fall in the same cell, and
+  // each sum would wait for the previous pixel's store; the other row's pixel, in another cell, fills that wait.
+  const int half = (depth.height + 1) / 2;
+  for (int v = 0; v < half; ++v)
+  {
+    Row upper = row_at(v);
+    const int v_lower = v + half;
+    if (v_lower < depth.height)
+    {
+      Row lower = row_at(v_lower);
+      for (int u = 0; u < depth.width; ++u)
+      {
+        pixel(upper, u);
+        pixel(lower, u);
+      }
+      finish_row(lower, v_lower);
+    }
+    else
+      for (int u = 0; u < depth.width; ++u)
+        pixel(upper, u);
+    finish_row(upper, v);
+  }
+  view.base_from_camera = base_from_camera;
+  view.intrinsics = intrinsics;
+  setImageArea(depth.width, depth.height, col_begin, col_end, row_begin, row_end, view);
+}
+
+bool HeightMap::fromDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
+                          const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& base_from_camera,
+                          Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count, ViewModel& view)
+{
+  std::fill(sums_.begin(), sums_.end(), CellSums());
+  if (depth.encoding == DepthEncoding::kUnsigned16)
+    accumulateDepth<std::uint16_t>(grid, params, depth, intrinsics, base_from_camera, view);
+  else
+    accumulateDepth<float>(grid, params, depth, intrinsics, base_from_camera, view);
+  finish(elevation, point_count);
+  return view.valid_col_end > view.valid_col_begin;
+}
+
+bool HeightMap::fromCloud(const GridGeometry& grid, const HeightMapParams& params, const OrganizedCloud& cloud,
+                          const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation,
+                          Eigen::MatrixXf& point_count, ViewModel& view)
+{
+  std::fill(sums_.begin(), sums_.end(), CellSums());
+  const CellLocator locate(grid, shape_);
+  const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
+  const Eigen::Vector3f translation = base_from_camera.translation().cast<float>();
+  const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
+  const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
+  const float max_height = static_cast<float>(params.max_height_m);
+  // For the ray-based stages an organized cloud gives its pinhole back: column = fx x/z + cx (least
+  // squares on a sparse sample), and the image area that returned points.
+  double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;
+  int samples = 0;
+  int col_begin = cloud.width, col_end = 0, row_begin = cloud.height, row_end = 0;
+  pixel_cells_.assign(cloud.points.size(), -1);  // allocates only on a new size
+  pixel_heights_.resize(cloud.points.size());
+  for (int v = 0; v < cloud.height; ++v)
+  {
+    const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
+    bool any = false;
+    for (int u = 0; u < cloud.width; ++u)
+    {
+      const Eigen::Vector3f& q = row[u];
+      if (!(q.z() > 0.0f) || !std::isfinite(q.x()) || !std::isfinite(q.y()))
+        continue;
+      any = true;
+      col_begin = std::min(col_begin, u);
+      col_end = std::max(col_end, u + 1);
+      const float range2 = q.squaredNorm();
+      if (range2 < min_range2 || range2 > max_range2)
+        continue;
+      if ((u & 7) == 0 && (v & 7) == 0)
+      {
+        const double a = q.x() / q.z();
+        const double b = q.y() / q.z();
+        su += u;
+        sa += a;
+        saa += a * a;
+        sau += a * u;
+        sv += v;
+        sb += b;
+        sbb += b * b;
+        sbv += b * v;
+        ++samples;
+      }
+      const Eigen::Vector3f p = rotation * q + translation;
+      if (p.z() > max_height)
+        continue;
+      const int i = locate.index(p.x(), p.y());
+      if (i < 0)
+        continue;
+      addPoint(i, p.z());
+      const std::size_t k = static_cast<std::size_t>(v) * cloud.width + u;
+      pixel_cells_[k] = i;
+      pixel_heights_[k] = p.z();
+    }
+    if (any)
+    {
+      row_begin = std::min(row_begin, v);
+      row_end = v + 1;
+    }
+  }
+  finish(elevation, point_count);
+
+  if (cloud.isOrganized() && samples >= 20)
+  {
+    const double det_u = samples * saa - sa * sa;
+    const double det_v = samples * sbb - sb * sb;
+    if (det_u > 1e-9 && det_v > 1e-9)
+    {
+      view.base_from_camera = base_from_camera;
+      view.intrinsics.fx = (samples * sau - sa * su) / det_u;
+      view.intrinsics.cx = (su - view.intrinsics.fx * sa) / samples;
+      view.intrinsics.fy = (samples * sbv - sb * sv) / det_v;
+      view.intrinsics.cy = (sv - view.intrinsics.fy * sb) / samples;
+      setImageArea(cloud.width, cloud.height, col_begin, col_end, row_begin, row_end, view);
+      if (view.intrinsics.fx > 1.0 && view.intrinsics.fy > 1.0 && col_end > col_begin)
+        return true;
+    }
+  }
+  return false;
+}
+
+void HeightMap::fromElevation(const Eigen::MatrixXf& elevation_in, Eigen::MatrixXf& elevation,
+                              Eigen::MatrixXf& point_count_layer)
+{
+  pixel_cells_.clear();
+  elevation = elevation_in;
+  float* point_count = point_count_layer.data();
+  const int n = shape_.cells();
+  highest_m_ = -1.0;
+  for (int i = 0; i < n; ++i)
+  {
+    sums_[i] = CellSums();
+    if (std::isfinite(elevation_in.data()[i]))
+    {
+      addPoint(i, elevation_in.data()[i]);  // one sample: no spread to judge
+      highest_m_ = std::max(highest_m_, static_cast<double>(elevation_in.data()[i]));
+    }
+    point_count[i] = static_cast<float>(sums_[i].count);
+  }
+}
+
+}  // namespace classifier
+}  // namespace floor_features

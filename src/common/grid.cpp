@@ -1,0 +1,33 @@
+#include "floor_features/common/grid.h"
+
+#include "floor_features/common/validation.h"
+
+#include <cmath>
+
+namespace floor_features
+{
+std::string GridGeometry::validate() const
+{
+  Reasons why;
+  if (!(std::isfinite(resolution_m) && resolution_m >= 0.002 && resolution_m <= 1.0))
+    why.add() << "resolution must be within 0.002..1 m (" << resolution_m << " m)";
+  if (!(std::isfinite(length_x_m) && length_x_m > 0.0 && length_x_m <= 50.0) ||
+      !(std::isfinite(length_y_m) && length_y_m > 0.0 && length_y_m <= 50.0))
+    why.add() << "lengths must be within 0..50 m (" << length_x_m << " x " << length_y_m << " m)";
+  why.check(center_m.allFinite(), "centre must be finite");
+  if (why.empty())
+    why.check(rows() >= 3 && cols() >= 3, "the grid must be at least 3x3 cells");
+  return why.str();
+}
+
+int GridGeometry::rows() const
+{
+  return static_cast<int>(std::lround(length_x_m / resolution_m));
+}
+
+int GridGeometry::cols() const
+{
+  return static_cast<int>(std::lround(length_y_m / resolution_m));
+}
+
+}  // namespace floor_features

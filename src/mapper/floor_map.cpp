@@ -1,0 +1,563 @@
+#include "floor_features/mapper/floor_map.h"
+
+#include "floor_features/common/validation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace floor_features
+{
+namespace
+{
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kBearingBins = 2048;  // <= 0.25 deg: 1.5 cm at 3.5 m, finer than a cell at the grid's range
+
+/// Bin of the bearing of (x, y) by its "diamond angle" in [0, 4): monotonic in the true angle, no atan2.
+int bearingBin(double x, double y)
+{
+  const double ax = std::abs(x), ay = std::abs(y), sum = ax + ay;
+  if (sum <= 0.0)
+    return 0;
+  const double r = y / sum;  // -1..1
+  const double diamond = x >= 0.0 ? (r < 0.0 ? 4.0 + r : r) : 2.0 - r;
+  return std::min(kBearingBins - 1, static_cast<int>(diamond * (kBearingBins / 4.0)));
+}
+
+double wrapAngle(double a)
+{
+  return std::atan2(std::sin(a), std::cos(a));
+}
+
+bool inRange(double v, double lo, double hi)
+{
+  return std::isfinite(v) && v >= lo && v <= hi;
+}
+
+long floorIndex(double x_m, double resolution_m)
+{
+  return static_cast<long>(std::floor(x_m / resolution_m));
+}
+}  // namespace
+
+std::string FloorMapParams::validate() const
+{
+  Reasons why;
+  if (!inRange(resolution_m, 0.005, 1.0))
+    why.add() << "resolution_m must be within 0.005..1 m (" << resolution_m << ")";
+  if (!inRange(length_m, 0.5, 100.0))
+    why.add() << "length_m must be within 0.5..100 m (" << length_m << ")";
+  else if (inRange(resolution_m, 0.005, 1.0) && length_m / resolution_m > 5000.0)
+    why.add() << "length_m / resolution_m must be at most 5000 cells a side (" << length_m / resolution_m << ")";
+  if (!inRange(min_evidence, 0.0, 100.0))
+    why.add() << "min_evidence must be within 0..100 (" << min_evidence << ")";
+  if (!inRange(evidence_decay, 0.0, 1.0))
+    why.add() << "evidence_decay must be within 0..1 (" << evidence_decay << ")";
+  if (!inRange(hazard_enter_evidence, 0.0, 100.0) || hazard_enter_evidence <= 0.0)
+    why.add() << "hazard_enter_evidence must be within (0, 100] (" << hazard_enter_evidence << ")";
+  if (!inRange(clear_evidence, 0.0, 1000.0) || clear_evidence <= 0.0)
+    why.add() << "clear_evidence must be within (0, 1000] (" << clear_evidence << ")";
+  if (full_confidence_points < 1 || full_confidence_points > 10000)
+    why.add() << "full_confidence_points must be within 1..10000 (" << full_confidence_points << ")";
+  if (!inRange(full_confidence_sigma_m, 1e-5, 1.0))
+    why.add() << "full_confidence_sigma_m must be within 1e-5..1 m (" << full_confidence_sigma_m << ")";
+  if (!inRange(filled_cell_weight, 0.0, 1.0))
+    why.add() << "filled_cell_weight must be within 0..1 (" << filled_cell_weight << ")";
+  if (!inRange(default_height_sigma_m, 1e-5, 1.0))
+    why.add() << "default_height_sigma_m must be within 1e-5..1 m (" << default_height_sigma_m << ")";
+  if (!inRange(occlusion_shadow_m, 0.0, 100.0))
+    why.add() << "occlusion_shadow_m must be within 0..100 m (" << occlusion_shadow_m << ")";
+  if (!inRange(max_height_jump_sigmas, 1.0, 1000.0))
+    why.add() << "max_height_jump_sigmas must be within 1..1000 (" << max_height_jump_sigmas << ")";
+  if (!inRange(memory_s, 0.0, 1e6) || memory_s <= 0.0)
+    why.add() << "memory_s must be within (0, 1e6] s (" << memory_s << ")";
+  if (!inRange(hazard_memory_s, memory_s, 1e6))
+    why.add() << "hazard_memory_s must be within memory_s..1e6 s: hazards last longest (" << hazard_memory_s << ")";
+  if (!inRange(hazard_keep_radius_m, 0.0, 1000.0))
+    why.add() << "hazard_keep_radius_m must be within 0..1000 m (" << hazard_keep_radius_m << ")";
+  if (!inRange(max_speed_m_s, 0.0, 100.0) || max_speed_m_s <= 0.0)
+    why.add() << "max_speed_m_s must be within (0, 100] m/s (" << max_speed_m_s << ")";
+  if (!inRange(max_yaw_rate_rad_s, 0.0, 100.0) || max_yaw_rate_rad_s <= 0.0)
+    why.add() << "max_yaw_rate_rad_s must be within (0, 100] rad/s (" << max_yaw_rate_rad_s << ")";
+  if (!inRange(jump_tolerance_m, 0.0, 100.0))
+    why.add() << "jump_tolerance_m must be within 0..100 m (" << jump_tolerance_m << ")";
+  if (!inRange(jump_tolerance_rad, 0.0, kPi))
+    why.add() << "jump_tolerance_rad must be within 0..pi (" << jump_tolerance_rad << ")";
+  if (!inRange(max_time_backwards_s, 0.0, 1e6))
+    why.add() << "max_time_backwards_s must be within 0..1e6 s (" << max_time_backwards_s << ")";
+  if (!inRange(footprint_front_m, -10.0, 10.0) || !inRange(footprint_rear_m, -10.0, 10.0) ||
+      !inRange(footprint_width_m, 0.0, 10.0))
+    why.add() << "footprint_front_m, footprint_rear_m must be within -10..10 m and footprint_width_m within 0..10 m";
+  return why.str();
+}
+
+std::string GridObservation::validate() const
+{
+  Reasons why;
+  why.include(geometry.validate());
+  why.check(classes != nullptr, "no class layer");
+  return why.str();
+}
+
+GridObservation observationOf(const ClassifiedGrid& grid)
+{
+  GridObservation obs;
+  obs.geometry = grid.geometry;
+  auto layer = [&grid](int index) -> const float*
+  {
+    const std::size_t i = static_cast<std::size_t>(index);
+    return i < grid.layers.size() && grid.layers[i].size() == grid.geometry.rows() * grid.geometry.cols()
+               ? grid.layers[i].data()
+               : nullptr;
+  };
+  obs.classes = layer(layers::kClass);
+  obs.point_count = layer(layers::kPointCount);
+  obs.height_sigma = layer(layers::kHeightSigma);
+  obs.elevation = layer(layers::kElevation);
+  return obs;
+}
+
+namespace map_layers
+{
+const char* name(int index)
+{
+  static const char* const kNames[kCount] = { "class", "elevation", "variance", "age", "evidence" };
+  return index >= 0 && index < kCount ? kNames[index] : "";
+}
+}  // namespace map_layers
+
+FloorMap::FloorMap(const FloorMapParams& params) : nearest_obstacle_m_(kBearingBins, 0.0f)
+{
+  setParams(params);
+}
+
+void FloorMap::setParams(const FloorMapParams& params)
+{
+  const std::string why = params.validate();
+  if (!why.empty())
+    throw std::invalid_argument("FloorMap: " + why);
+  const int side = static_cast<int>(std::lround(params.length_m / params.resolution_m));
+  const bool resized = side != side_ || params.resolution_m != params_.resolution_m;
+  params_ = params;
+  if (resized)
+  {
+    side_ = side;
+    cells_.assign(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_), Cell());
+    has_pose_ = false;
+  }
+}
+
+void FloorMap::clear()
+{
+  std::fill(cells_.begin(), cells_.end(), Cell());
+  has_pose_ = false;
+}
+
+long FloorMap::wrap(long g) const
+{
+  const long n = side_;
+  return ((g % n) + n) % n;
+}
+
+int FloorMap::slotOf(long gx, long gy) const
+{
+  return static_cast<int>(wrap(gx) * side_ + wrap(gy));
+}
+
+std::string FloorMap::checkOdometry(const Pose2D& pose, double stamp_s) const
+{
+  // Only a jump builds a message: a frame without one allocates nothing.
+  const double dt = stamp_s - last_stamp_s_;
+  if (dt < -params_.max_time_backwards_s)
+    return "time went backwards by " + std::to_string(-dt) + " s (a bag loop or a clock reset): map cleared";
+  const double elapsed = std::abs(dt);  // a second camera's frame may be a little older than the newest
+  const double step = std::hypot(pose.x_m - last_pose_.x_m, pose.y_m - last_pose_.y_m);
+  if (step > params_.max_speed_m_s * elapsed + params_.jump_tolerance_m)
+    return "odometry jumped " + std::to_string(step) + " m in " + std::to_string(elapsed) +
+           " s (beyond max_speed_m_s): map cleared";
+  const double turn = std::abs(wrapAngle(pose.yaw_rad - last_pose_.yaw_rad));
+  if (turn > params_.max_yaw_rate_rad_s * elapsed + params_.jump_tolerance_rad)
+    return "odometry turned " + std::to_string(turn) + " rad in " + std::to_string(elapsed) +
+           " s (beyond max_yaw_rate_rad_s): map cleared";
+  return std::string();
+}
+
+void FloorMap::moveTo(const Pose2D& pose)
+{
+  const long new_gx = floorIndex(pose.x_m, params_.resolution_m) - side_ / 2;
+  const long new_gy = floorIndex(pose.y_m, params_.resolution_m) - side_ / 2;
+  const long shift_x = new_gx - origin_gx_;
+  const long shift_y = new_gy - origin_gy_;
+  if (!has_pose_ || std::abs(shift_x) >= side_ || std::abs(shift_y) >= side_)
+  {
+    std::fill(cells_.begin(), cells_.end(), Cell());
+  }
+  else
+  {
+    // The odom rows (gx) that enter the window take the slots of those that leave it: reset them, all of them.
+    const long n = side_;
+    const long x_begin = shift_x > 0 ? origin_gx_ + n : new_gx;
+    const long x_end = shift_x > 0 ? new_gx + n : origin_gx_;
+    for (long gx = x_begin; gx < x_end; ++gx)
+    {
+      const long sx = wrap(gx);
+      std::fill(cells_.begin() + sx * n, cells_.begin() + (sx + 1) * n, Cell());
+    }
+    const long y_begin = shift_y > 0 ? origin_gy_ + n : new_gy;
+    const long y_end = shift_y > 0 ? new_gy + n : origin_gy_;
+    for (long gy = y_begin; gy < y_end; ++gy)
+    {
+      const long sy = wrap(gy);
+      for (long sx = 0; sx < n; ++sx)
+        cells_[static_cast<std::size_t>(sx * n + sy)] = Cell();
+    }
+  }
+  origin_gx_ = new_gx;
+  origin_gy_ = new_gy;
+}
+
+void FloorMap::observe(Cell& cell, FloorClass c, float weight, float elevation_m, float sigma_m, bool in_footprint,
+                       float now_s)
+{
+  // The camera may see the robot's own body (footrest, bumper): never an obstacle of the map.
+  if (c == FloorClass::kObstacle && in_footprint)
+    return;
+  if (cell.last_seen_s >= 0.0f && !cell.hazard && now_s - cell.last_seen_s > params_.memory_s)
+    cell = Cell();  // faded: what it was is no longer evidence
+  cell.last_seen_s = std::max(cell.last_seen_s, now_s);
+
+  if (std::isfinite(elevation_m))
+  {
+    const float var_obs = sigma_m * sigma_m;
+    const float limit = static_cast<float>(params_.max_height_jump_sigmas);
+    if (cell.variance_m2 < 0.0f ||
+        std::abs(elevation_m - cell.elevation_m) > limit * std::sqrt(cell.variance_m2 + var_obs))
+    {
+      cell.elevation_m = elevation_m;  // first height, or the surface changed (something moved): start anew
+      cell.variance_m2 = var_obs;
+    }
+    else
+    {
+      const float k = cell.variance_m2 / (cell.variance_m2 + var_obs);
+      cell.elevation_m += k * (elevation_m - cell.elevation_m);
+      cell.variance_m2 = (1.0f - k) * cell.variance_m2;
+    }
+  }
+
+  const float decay = static_cast<float>(params_.evidence_decay);
+  cell.floor *= decay;
+  cell.ramp *= decay;
+  cell.bump *= decay;
+  cell.obstacle *= decay;
+  switch (c)
+  {
+    case FloorClass::kObstacle:
+      cell.obstacle += weight;
+      cell.drivable_since_hazard = 0.0f;
+      if (cell.obstacle >= params_.hazard_enter_evidence)
+        cell.hazard = 1;
+      return;
+    case FloorClass::kFloor:
+      cell.floor += weight;
+      break;
+    case FloorClass::kRamp:
+      cell.ramp += weight;
+      break;
+    case FloorClass::kBump:
+      cell.bump += weight;
+      break;
+    default:
+      return;
+  }
+  if (cell.hazard)
+  {
+    cell.drivable_since_hazard += weight;
+    if (cell.drivable_since_hazard >= params_.clear_evidence)
+    {
+      cell.hazard = 0;  // seen drivable, enough: it moved away, or it was noise
+      cell.obstacle = 0.0f;
+      cell.drivable_since_hazard = 0.0f;
+    }
+  }
+}
+
+void FloorMap::castShadows(const GridObservation& grid)
+{
+  std::fill(nearest_obstacle_m_.begin(), nearest_obstacle_m_.end(), std::numeric_limits<float>::infinity());
+  if (params_.occlusion_shadow_m <= 0.0)
+    return;
+  const GridGeometry& g = grid.geometry;
+  const int rows = g.rows(), cols = g.cols();
+  const double half_cell = 0.5 * g.resolution_m;
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      if (grid.classes[static_cast<std::size_t>(r) + static_cast<std::size_t>(c) * rows] != 4.0f)
+        continue;
+      const Eigen::Vector2d p = g.cellCenter(r, c) - grid.camera_xy_m;
+      const double distance = p.norm();
+      if (distance < g.resolution_m)
+        continue;
+      // Every bearing the cell covers, seen from the camera's foot: the bins of its corners, and those between
+      int lo = kBearingBins, hi = -1;
+      for (int corner = 0; corner < 4; ++corner)
+      {
+        const int b = bearingBin(p.x() + ((corner & 1) ? half_cell : -half_cell),
+                                 p.y() + ((corner & 2) ? half_cell : -half_cell));
+        lo = std::min(lo, b);
+        hi = std::max(hi, b);
+      }
+      const float d = static_cast<float>(distance);
+      auto mark = [this, d](int bin)
+      {
+        nearest_obstacle_m_[static_cast<std::size_t>(bin)] =
+            std::min(nearest_obstacle_m_[static_cast<std::size_t>(bin)], d);
+      };
+      if (hi - lo <= kBearingBins / 2)
+        for (int bin = lo; bin <= hi; ++bin)
+          mark(bin);
+      else  // the cell lies across bearing 0 (straight ahead of the camera's foot, x > 0, y = 0)
+      {
+        for (int bin = hi; bin < kBearingBins; ++bin)
+          mark(bin);
+        for (int bin = 0; bin <= lo; ++bin)
+          mark(bin);
+      }
+    }
+}
+
+bool FloorMap::inShadow(double dx_m, double dy_m) const
+{
+  const double nearest = nearest_obstacle_m_[static_cast<std::size_t>(bearingBin(dx_m, dy_m))];
+  if (!std::isfinite(nearest))
+    return false;  // no obstacle on this bearing (most of them): no square root
+  const double distance = std::hypot(dx_m, dy_m);
+  return distance > nearest + params_.resolution_m && distance <= nearest + params_.occlusion_shadow_m;
+}
+
+FloorClass FloorMap::classOf(const Cell& cell, long gx, long gy, float now_s, float* evidence) const
+{
+  *evidence = 0.0f;
+  if (cell.last_seen_s < 0.0f)
+    return FloorClass::kUnknown;
+  const double age = now_s - cell.last_seen_s;
+  if (cell.hazard)
+  {
+    const double res = params_.resolution_m;
+    const double dx = (gx + 0.5) * res - last_pose_.x_m;
+    const double dy = (gy + 0.5) * res - last_pose_.y_m;
+    if (age > params_.hazard_memory_s && std::hypot(dx, dy) > params_.hazard_keep_radius_m)
+      return FloorClass::kUnknown;
+    *evidence = std::max(cell.obstacle, static_cast<float>(params_.hazard_enter_evidence));
+    return FloorClass::kObstacle;
+  }
+  if (age > params_.memory_s)
+    return FloorClass::kUnknown;
+  // Ties go to the more careful class.
+  FloorClass best = FloorClass::kBump;
+  float best_evidence = cell.bump;
+  if (cell.ramp > best_evidence)
+  {
+    best = FloorClass::kRamp;
+    best_evidence = cell.ramp;
+  }
+  if (cell.floor > best_evidence)
+  {
+    best = FloorClass::kFloor;
+    best_evidence = cell.floor;
+  }
+  if (best_evidence < params_.min_evidence)
+    return FloorClass::kUnknown;
+  *evidence = best_evidence;
+  return best;
+}
+
+FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_base, double stamp_s)
+{
+  const auto start = std::chrono::steady_clock::now();
+  FuseResult result;
+  const std::string why = grid.validate();
+  if (!why.empty())
+    throw std::invalid_argument("FloorMap::fuse: " + why);
+  if (!std::isfinite(odom_from_base.x_m) || !std::isfinite(odom_from_base.y_m) ||
+      !std::isfinite(odom_from_base.yaw_rad) || !std::isfinite(stamp_s))
+    throw std::invalid_argument("FloorMap::fuse: pose and stamp must be finite");
+
+  if (has_pose_)
+  {
+    result.clear_reason = checkOdometry(odom_from_base, stamp_s);
+    if (!result.clear_reason.empty())
+    {
+      clear();
+      result.cleared = true;
+    }
+  }
+  if (!has_pose_)
+  {
+    epoch_s_ = stamp_s;
+    last_stamp_s_ = stamp_s;
+  }
+  const bool newest = !has_pose_ || stamp_s >= last_stamp_s_;
+  if (newest)
+  {
+    moveTo(odom_from_base);
+    last_pose_ = odom_from_base;
+    last_stamp_s_ = stamp_s;
+  }
+  has_pose_ = true;
+  const float now_s = static_cast<float>(stamp_s - epoch_s_);
+
+  // Every map cell whose centre falls in the grid takes the class of the grid cell there (nearest cell): each
+  // map cell is observed once, at any yaw, with no holes between rotated cells.
+  const GridGeometry& g = grid.geometry;
+  const int rows = g.rows();
+  const double res = params_.resolution_m;
+  const double c = std::cos(odom_from_base.yaw_rad), s = std::sin(odom_from_base.yaw_rad);
+  double min_x = std::numeric_limits<double>::infinity(), max_x = -min_x, min_y = min_x, max_y = -min_x;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    const double bx = g.center_m.x() + ((corner & 1) ? 0.5 : -0.5) * g.length_x_m;
+    const double by = g.center_m.y() + ((corner & 2) ? 0.5 : -0.5) * g.length_y_m;
+    const double x = odom_from_base.x_m + c * bx - s * by;
+    const double y = odom_from_base.y_m + s * bx + c * by;
+    min_x = std::min(min_x, x);
+    max_x = std::max(max_x, x);
+    min_y = std::min(min_y, y);
+    max_y = std::max(max_y, y);
+  }
+  const long gx_begin = std::max(origin_gx_, floorIndex(min_x, res));
+  const long gx_end = std::min(origin_gx_ + side_, floorIndex(max_x, res) + 1);
+  const long gy_begin = std::max(origin_gy_, floorIndex(min_y, res));
+  const long gy_end = std::min(origin_gy_ + side_, floorIndex(max_y, res) + 1);
+  const float full_points = static_cast<float>(params_.full_confidence_points);
+  const float full_sigma = static_cast<float>(params_.full_confidence_sigma_m);
+  const float default_sigma = static_cast<float>(params_.default_height_sigma_m);
+  const double half_width = 0.5 * params_.footprint_width_m;
+  castShadows(grid);
+  // Grid cell coordinates of a map cell's centre, (top_x - bx) / resolution and (left_y - by) / resolution, are
+  // linear in gx and gy: stepped, not recomputed.
+  const double inv_grid_res = 1.0 / g.resolution_m;
+  const double top_x = g.center_m.x() + 0.5 * g.length_x_m;
+  const double left_y = g.center_m.y() + 0.5 * g.length_y_m;
+  const int cols = g.cols();
+  const double step_ratio = res * inv_grid_res;
+  const long n = side_;
+  for (long gx = gx_begin; gx < gx_end; ++gx)
+  {
+    const double dx = (gx + 0.5) * res - odom_from_base.x_m;
+    const double dy0 = (gy_begin + 0.5) * res - odom_from_base.y_m;
+    double bx = c * dx + s * dy0;  // the map cell's centre in base_footprint
+    double by = -s * dx + c * dy0;
+    double from_top = (top_x - bx) * inv_grid_res;
+    double from_left = (left_y - by) * inv_grid_res;
+    const double bx_step = s * res, by_step = c * res;
+    const double top_step = -s * step_ratio, left_step = -c * step_ratio;
+    Cell* const slot_row = cells_.data() + wrap(gx) * n;
+    long slot_y = wrap(gy_begin);
+    for (long gy = gy_begin; gy < gy_end; ++gy, bx += bx_step, by += by_step, from_top += top_step,
+              from_left += left_step, slot_y = slot_y + 1 == n ? 0 : slot_y + 1)
+    {
+      if (!(from_top >= 0.0) || !(from_left >= 0.0))
+        continue;
+      const int r = static_cast<int>(from_top);
+      const int col = static_cast<int>(from_left);
+      if (r >= rows || col >= cols)
+        continue;
+      Cell& cell = slot_row[slot_y];
+      const std::size_t k =
+          static_cast<std::size_t>(r) + static_cast<std::size_t>(col) * static_cast<std::size_t>(rows);
+      const float class_value = grid.classes[k];
+      if (!(class_value >= 1.0f && class_value <= 4.0f))
+      {
+        // Unknown: no observation, the cell keeps what it knew; unless an obstacle in view hides it now.
+        if (inShadow(bx - grid.camera_xy_m.x(), by - grid.camera_xy_m.y()))
+          cell.floor = cell.ramp = cell.bump = 0.0f;
+        continue;
+      }
+      const FloorClass cls = static_cast<FloorClass>(static_cast<int>(class_value + 0.5f));
+      float weight = 1.0f;
+      float sigma = default_sigma;
+      if (grid.point_count)
+      {
+        const float n = grid.point_count[k];
+        weight = n > 0.0f ? std::min(1.0f, n / full_points) : static_cast<float>(params_.filled_cell_weight);
+      }
+      if (grid.height_sigma && grid.height_sigma[k] > 0.0f)
+        sigma = grid.height_sigma[k];
+      if (sigma > full_sigma)
+        weight *= (full_sigma / sigma) * (full_sigma / sigma);
+      const float elevation = grid.elevation ? grid.elevation[k] : std::numeric_limits<float>::quiet_NaN();
+      const bool in_footprint =
+          bx <= params_.footprint_front_m && bx >= -params_.footprint_rear_m && std::abs(by) <= half_width;
+      observe(cell, cls, weight, elevation, sigma, in_footprint, now_s);
+      ++result.cells_observed;
+    }
+  }
+  result.fuse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void FloorMap::snapshot(double now_s, ClassifiedGrid& out) const
+{
+  const double res = params_.resolution_m;
+  const int n = side_;
+  out.geometry.resolution_m = res;
+  out.geometry.length_x_m = n * res;
+  out.geometry.length_y_m = n * res;
+  out.geometry.center_m = Eigen::Vector2d((origin_gx_ + 0.5 * n) * res, (origin_gy_ + 0.5 * n) * res);
+  if (out.layer_names.size() != static_cast<std::size_t>(map_layers::kCount))
+  {
+    out.layer_names.clear();
+    for (int i = 0; i < map_layers::kCount; ++i)
+      out.layer_names.emplace_back(map_layers::name(i));
+  }
+  out.layers.resize(map_layers::kCount);
+  for (Eigen::MatrixXf& layer : out.layers)
+    if (layer.rows() != n || layer.cols() != n)
+      layer.resize(n, n);
+  if (out.classes.rows() != n || out.classes.cols() != n)
+    out.classes.resize(n, n);
+  out.class_counts.fill(0);
+  out.times = StageTimes();
+
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float now = static_cast<float>(now_s - epoch_s_);
+  for (int col = 0; col < n; ++col)
+  {
+    const long gy = origin_gy_ + n - 1 - col;
+    for (int r = 0; r < n; ++r)
+    {
+      const long gx = origin_gx_ + n - 1 - r;
+      const Cell& cell = cells_[static_cast<std::size_t>(slotOf(gx, gy))];
+      float evidence = 0.0f;
+      const FloorClass cls = has_pose_ ? classOf(cell, gx, gy, now, &evidence) : FloorClass::kUnknown;
+      const bool seen = has_pose_ && cell.last_seen_s >= 0.0f;
+      const bool has_height = seen && cell.variance_m2 >= 0.0f;
+      out.classes(r, col) = static_cast<std::uint8_t>(cls);
+      out.layers[map_layers::kClass](r, col) = static_cast<float>(cls);
+      out.layers[map_layers::kElevation](r, col) = has_height ? cell.elevation_m : nan;
+      out.layers[map_layers::kVariance](r, col) = has_height ? cell.variance_m2 : nan;
+      out.layers[map_layers::kAge](r, col) = seen ? std::max(0.0f, now - cell.last_seen_s) : nan;
+      out.layers[map_layers::kEvidence](r, col) = evidence;
+      ++out.class_counts[static_cast<int>(cls)];
+    }
+  }
+}
+
+FloorClass FloorMap::classAt(double x_m, double y_m, double now_s) const
+{
+  if (!has_pose_)
+    return FloorClass::kUnknown;
+  const long gx = floorIndex(x_m, params_.resolution_m);
+  const long gy = floorIndex(y_m, params_.resolution_m);
+  if (gx < origin_gx_ || gx >= origin_gx_ + side_ || gy < origin_gy_ || gy >= origin_gy_ + side_)
+    return FloorClass::kUnknown;
+  float evidence = 0.0f;
+  return classOf(cells_[static_cast<std::size_t>(slotOf(gx, gy))], gx, gy, static_cast<float>(now_s - epoch_s_),
+                 &evidence);
+}
+
+}  // namespace floor_features

@@ -1,0 +1,272 @@
+// floor_demo_report: watches the running pipeline for ~duration seconds, then writes what it saw and exits:
+// the calibration (JSON), the last class map (map_server YAML + class-id PNG + colour PNG), the last fused map of
+// the floor mapper when it runs (fused_map.yaml, in odom) and a summary (cells per class, map rates, latency from
+// depth stamp to map and to fused map). The demo launch ends when it exits.
+#include "floor_features/FloorPlane.h"
+#include "floor_features/GridMap.h"
+#include "floor_features/io/class_map.h"
+#include "floor_features/common/types.h"
+
+#include <ros/ros.h>
+
+#include <sys/stat.h>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace
+{
+using floor_features::FloorClass;
+
+double percentile(std::vector<double> values, double fraction)
+{
+  if (values.empty())
+    return NAN;
+  std::sort(values.begin(), values.end());
+  const std::size_t index = std::min(values.size() - 1, static_cast<std::size_t>(fraction * (values.size() - 1) + 0.5));
+  return values[index];
+}
+
+// A number for JSON: null where there is none (no map in that phase).
+std::string jsonNumber(double value)
+{
+  if (!std::isfinite(value))
+    return "null";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+/// The class layer of a received grid map written as a map_server map; the cells per class in `counts`.
+bool writeMap(const floor_features::GridMap& map, const std::string& path,
+              std::array<long, floor_features::kNumFloorClasses>& counts)
+{
+  floor_features::GridGeometry geometry;
+  geometry.resolution_m = map.info.resolution;
+  geometry.length_x_m = map.info.length_x;
+  geometry.length_y_m = map.info.length_y;
+  geometry.center_m = Eigen::Vector2d(map.info.pose.position.x, map.info.pose.position.y);
+  const auto layer = std::find(map.layers.begin(), map.layers.end(), "class");
+  if (layer == map.layers.end())
+  {
+    ROS_FATAL("floor_demo_report: the grid map has no 'class' layer");
+    return false;
+  }
+  const std::vector<float>& class_data = map.data[static_cast<std::size_t>(layer - map.layers.begin())].data;
+  floor_features::ClassMatrix classes(geometry.rows(), geometry.cols());
+  counts.fill(0);
+  for (Eigen::Index i = 0; i < classes.size() && static_cast<std::size_t>(i) < class_data.size(); ++i)
+  {
+    const float value = class_data[static_cast<std::size_t>(i)];
+    const int id =
+        std::isfinite(value) && value >= 0.0f && value < floor_features::kNumFloorClasses ? static_cast<int>(value) : 0;
+    classes(i) = static_cast<std::uint8_t>(id);
+    ++counts[id];
+  }
+  std::string error;
+  if (!floor_features::writeClassMap(path, classes, geometry, map.info.header.frame_id, &error))
+  {
+    ROS_FATAL("floor_demo_report: %s", error.c_str());
+    return false;
+  }
+  return true;
+}
+
+std::string latencyJson(const std::vector<double>& latencies_ms)
+{
+  return "{\"median\": " + jsonNumber(percentile(latencies_ms, 0.5)) +
+         ", \"p95\": " + jsonNumber(percentile(latencies_ms, 0.95)) +
+         ", \"p99\": " + jsonNumber(percentile(latencies_ms, 0.99)) +
+         ", \"max\": " + jsonNumber(percentile(latencies_ms, 1.0)) +
+         ", \"maps\": " + std::to_string(latencies_ms.size()) + "}";
+}
+
+std::string cellsJson(const std::array<long, floor_features::kNumFloorClasses>& counts)
+{
+  std::string out = "{";
+  for (int c = 0; c < floor_features::kNumFloorClasses; ++c)
+    out += std::string(c ? ", " : "") + "\"" + floor_features::floorClassName(static_cast<FloorClass>(c)) +
+           "\": " + std::to_string(counts[c]);
+  return out + "}";
+}
+
+/// The maps of one topic: how many, when, their latency from the depth stamp.
+struct MapWatch
+{
+  unsigned long maps = 0;
+  ros::WallTime first, last;
+  std::vector<double> latencies_ms;
+  floor_features::GridMap::ConstPtr last_map;
+
+  void add(const floor_features::GridMap::ConstPtr& msg)
+  {
+    const ros::WallTime now = ros::WallTime::now();
+    if (maps == 0)
+      first = now;
+    last = now;
+    ++maps;
+    last_map = msg;
+    latencies_ms.push_back((ros::Time::now() - msg->info.header.stamp).toSec() * 1000.0);
+  }
+  double rateHz() const
+  {
+    const double span_s = (last - first).toSec();
+    return maps > 1 && span_s > 0.0 ? (maps - 1) / span_s : 0.0;
+  }
+};
+
+bool makeDirectories(const std::string& path)
+{
+  std::string partial;
+  for (std::size_t i = 0; i <= path.size(); ++i)
+  {
+    if (i == path.size() || path[i] == '/')
+    {
+      if (!partial.empty())
+        ::mkdir(partial.c_str(), 0755);
+    }
+    if (i < path.size())
+      partial += path[i];
+  }
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  ros::init(argc, argv, "floor_demo_report");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  std::string out_dir;
+  double duration_s = 10.0;
+  double timeout_s = 120.0;
+  pnh.param<std::string>("out_dir", out_dir, "floor_features_demo");
+  pnh.param("duration", duration_s, 10.0);
+  pnh.param("timeout", timeout_s, 120.0);
+  if (!makeDirectories(out_dir))
+  {
+    ROS_FATAL("floor_demo_report: cannot create the output directory %s", out_dir.c_str());
+    return 1;
+  }
+
+  std::mutex mutex;
+  floor_features::FloorPlane::ConstPtr plane;
+  // The classifier's maps: steady state from the first one after the calibration's plane arrived on, start-up
+  // before it (the calibration runs in the same manager then, and the classifier publishes all-unknown maps).
+  MapWatch all, classified, startup;
+  // The floor mapper's fused maps (when it runs): steady state only.
+  MapWatch fused;
+  ros::Subscriber map_sub = nh.subscribe<floor_features::GridMap>("floor_classifier/grid_map", 5,
+                                                                  [&](const floor_features::GridMap::ConstPtr& msg)
+                                                                  {
+                                                                    std::lock_guard<std::mutex> lock(mutex);
+                                                                    all.add(msg);
+                                                                    (plane ? classified : startup).add(msg);
+                                                                  });
+  ros::Subscriber fused_sub = nh.subscribe<floor_features::GridMap>("floor_mapper/grid_map", 5,
+                                                                    [&](const floor_features::GridMap::ConstPtr& msg)
+                                                                    {
+                                                                      std::lock_guard<std::mutex> lock(mutex);
+                                                                      if (plane)
+                                                                        fused.add(msg);
+                                                                    });
+  ros::Subscriber plane_sub =
+      nh.subscribe<floor_features::FloorPlane>("floor_calibration/plane", 1,
+                                               [&](const floor_features::FloorPlane::ConstPtr& msg)
+                                               {
+                                                 std::lock_guard<std::mutex> lock(mutex);
+                                                 plane = msg;
+                                               });
+
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const ros::WallTime started = ros::WallTime::now();
+  ROS_INFO("floor_demo_report: watching the pipeline for %.0f s after the first map", duration_s);
+  while (ros::ok())
+  {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (all.maps > 0 && (ros::WallTime::now() - all.first).toSec() >= duration_s)
+        break;
+    }
+    if ((ros::WallTime::now() - started).toSec() > timeout_s)
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ROS_FATAL("floor_demo_report: %s within %.0f s", plane ? "no class map" : "no calibration and no class map",
+                timeout_s);
+      return 1;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  spinner.stop();
+  if (!ros::ok())
+    return 1;
+
+  std::lock_guard<std::mutex> lock(mutex);
+  std::array<long, floor_features::kNumFloorClasses> counts {};
+  const std::string map_path = out_dir + "/map.yaml";
+  if (!writeMap(*all.last_map, map_path, counts))
+    return 1;
+  std::array<long, floor_features::kNumFloorClasses> fused_counts {};
+  const std::string fused_path = out_dir + "/fused_map.yaml";
+  if (fused.last_map && !writeMap(*fused.last_map, fused_path, fused_counts))
+    return 1;
+
+  const std::string calibration_path = out_dir + "/calibration.json";
+  if (plane)
+  {
+    std::ofstream json(calibration_path);
+    json.precision(9);
+    json << "{\n  \"plane\": [" << plane->plane[0] << ", " << plane->plane[1] << ", " << plane->plane[2] << ", "
+         << plane->plane[3] << "],\n  \"pitch_deg\": " << plane->pitch * 180.0 / M_PI
+         << ",\n  \"roll_deg\": " << plane->roll * 180.0 / M_PI << ",\n  \"height_m\": " << plane->height
+         << ",\n  \"rms_mm\": " << plane->rms * 1000.0 << ",\n  \"inlier_fraction\": " << plane->inlier_fraction
+         << ",\n  \"frames\": " << plane->frames << ",\n  \"frame_id\": \"" << plane->header.frame_id << "\"\n}\n";
+  }
+
+  const double rate_hz = all.rateHz();
+  const std::string summary_path = out_dir + "/summary.json";
+  {
+    std::ofstream json(summary_path);
+    json.precision(6);
+    json << "{\n  \"maps\": " << all.maps << ",\n  \"map_rate_hz\": " << rate_hz
+         << ",\n  \"latency_ms\": " << latencyJson(classified.latencies_ms)
+         << ",\n  \"startup_latency_ms\": " << latencyJson(startup.latencies_ms)
+         << ",\n  \"cells\": " << cellsJson(counts) << ",\n  \"calibration\": \""
+         << (plane ? calibration_path : std::string("none")) << "\",\n  \"map\": \"" << map_path
+         << "\",\n  \"fused\": ";
+    if (fused.last_map)
+      json << "{\"maps\": " << fused.maps << ", \"map_rate_hz\": " << fused.rateHz()
+           << ", \"latency_ms\": " << latencyJson(fused.latencies_ms) << ", \"cells\": " << cellsJson(fused_counts)
+           << ", \"map\": \"" << fused_path << "\"}";
+    else
+      json << "null";
+    json << "\n}\n";
+  }
+
+  std::printf(
+      "\nfloor_features demo: %lu maps at %.1f Hz, latency (after calibration) median %.1f ms, p95 %.1f ms, "
+      "p99 %.1f ms; %zu start-up maps before it (p99 %.1f ms)\n",
+      all.maps, rate_hz, percentile(classified.latencies_ms, 0.5), percentile(classified.latencies_ms, 0.95),
+      percentile(classified.latencies_ms, 0.99), startup.latencies_ms.size(), percentile(startup.latencies_ms, 0.99));
+  if (plane)
+    std::printf("  calibration: pitch %.2f deg, roll %.2f deg, height %.3f m, rms %.2f mm -> %s\n",
+                plane->pitch * 180.0 / M_PI, plane->roll * 180.0 / M_PI, plane->height, plane->rms * 1000.0,
+                calibration_path.c_str());
+  std::printf("  cells: unknown %ld, floor %ld, ramp %ld, bump %ld, obstacle %ld\n", counts[0], counts[1], counts[2],
+              counts[3], counts[4]);
+  if (fused.last_map)
+    std::printf("  fused map (floor mapper, odom): %lu maps at %.1f Hz, latency median %.1f ms, p99 %.1f ms -> %s\n",
+                fused.maps, fused.rateHz(), percentile(fused.latencies_ms, 0.5), percentile(fused.latencies_ms, 0.99),
+                fused_path.c_str());
+  std::printf("  map: %s (+ map.png class ids, map_colour.png)\n  summary: %s\n\n", map_path.c_str(),
+              summary_path.c_str());
+  std::fflush(stdout);
+  return 0;
+}

@@ -1,0 +1,232 @@
+// Accuracy of the classifier on the simulator's scene library (issue 5): per-class precision and recall over
+// visible cells, the targets, and the safety property. Prints the table the README quotes.
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/sim/simulator.h"
+#include "support/classifier_evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace
+{
+constexpr int kFramesPerScene = 3;
+
+/// Scores of every library scene at one resolution, frames 0..kFramesPerScene-1 summed.
+std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m)
+{
+  std::map<std::string, test::SceneScore> scores;
+  ClassifierParams params;
+  params.grid.resolution_m = resolution_m;
+  FloorClassifier classifier(params);
+  for (Scene& scene : test::loadSceneLibrary(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes"))
+  {
+    // Without an IMU the classifier measures slopes against the floor it stands on (thesis figs. 61, 62).
+    scene.truth.slope_relative_to_robot = true;
+    test::SceneScore total;
+    total.scene = scene.name;
+    SimulatedFrame frame;
+    for (int f = 0; f < kFramesPerScene; ++f)
+    {
+      renderFrame(scene, frame, static_cast<std::uint64_t>(f));
+      const GroundTruthGrid truth = groundTruthGrid(scene, params.grid, frame);
+      const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+      test::addScore(total, test::scoreGrid(grid, truth));
+    }
+    scores[scene.name] = total;
+  }
+  return scores;
+}
+
+void printTable(const char* title, const std::map<std::string, test::SceneScore>& scores)
+{
+  std::printf("\n%s\n%s\n", title, test::scoreTableHeader().c_str());
+  for (const auto& entry : scores)
+    std::printf("%s\n", test::scoreTableRow(entry.second).c_str());
+  std::fflush(stdout);
+}
+
+class SceneLibrary : public ::testing::TestWithParam<double>
+{
+};
+
+TEST_P(SceneLibrary, MeetsTheTargets)
+{
+  const double resolution = GetParam();
+  const auto scores = scoreLibrary(resolution);
+  char title[96];
+  std::snprintf(title, sizeof title, "Scene library, %.0f cm cells, %d frames each (cells summed):", resolution * 100,
+                kFramesPerScene);
+  printTable(title, scores);
+  ASSERT_GE(scores.size(), 18u);
+  const bool coarse = resolution == 0.02;
+  for (const auto& entry : scores)
+  {
+    const test::SceneScore& s = entry.second;
+    const std::string& name = entry.first;
+    std::printf(
+        "%s at %.0f cm: false obstacles %.2f %% of the floor, worst frame's reachable core %d, fringe %d in "
+        "%d frames\n",
+        name.c_str(), resolution * 100, 100.0 * s.falseObstacleRate(), s.worst_frame_reachable_core,
+        s.reachable_obstacle_fringe, kFramesPerScene);
+    // Safety, in every frame: no obstacle, hole or drop interior reachable through drivable cells. Measured: none
+    // in any scene at either resolution, but one cell in one frame at the foot of the 12 deg ramp at 2 cm (where
+    // the truth's edge and ours fall in neighbouring cells). The "fringe", reachable truth-obstacle cells beside
+    // a truth edge (the cell an edge passes through read as floor), is not prevented: README, How it classifies.
+    EXPECT_LE(s.worst_frame_reachable_core, coarse && name == "ramp_too_steep" ? 1 : 0) << name;
+    // Bumps are never obstacles, but for a cable lying within drop_edge_margin_m of a drop (cable_at_drop): the
+    // drop's margin covers it, as it should. At 1 cm a few cable and mat shadows still read as drop edges
+    // (measured: cables_and_bumps 111, mats 40 cells in 3 frames): under 1 % of their bump cells.
+    if (name != "cable_at_drop")
+    {
+      if (coarse)
+        EXPECT_EQ(s.truth_bump_as_obstacle, 0) << name;
+      else
+        EXPECT_LE(s.truth_bump_as_obstacle, 0.01 * s.classes[3].truth) << name;
+    }
+    // False obstacles on floor: on plain floor (no object, edge or slope in view) under 0.5 % of the floor cells
+    // at either resolution; elsewhere the cells beside an edge read obstacle with it. Measured at 2 / 1 cm:
+    // objects, stairs, drops, holes up to 1.8 / 1.2 % (fig56), drivable ramps up to 3.6 / 3.4 % (fig60: the band
+    // at its foot), and before the ramp too steep to take 8.8 / 9.8 % (the blurred band kept as obstacle on
+    // purpose, README Limitations).
+    const bool plain = name == "level_floor" || name == "door_sill_5mm" || name == "fig61_on_ramp_looking_down" ||
+                       name == "fig62_on_ramp_looking_up";
+    const bool ramp = s.classes[2].truth > 1000;
+    EXPECT_LE(s.falseObstacleRate(), plain ? 0.005 : name == "ramp_too_steep" ? 0.12 : ramp ? 0.05 : 0.025) << name;
+  }
+  if (!coarse)
+  {
+    // The bump targets hold for the default cells. At 1 cm far cells hold a point or none, so bump recall is
+    // lower (README: 0.2-0.7; measured fig54 0.71, fig55 0.42, cables_and_bumps 0.21, mats 0.68).
+    for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps", "mats" })
+      EXPECT_GE(scores.at(name).classes[3].recall(), 0.2) << name;
+    // The 20 mm cable before the drop: its pixels were most of the raised ones in the bands beyond 1.5 m (the drop
+    // leaves little floor there), and raised the noise rate they were held against (recall 0.62); measured without
+    // the cells dense with raised pixels: 0.97.
+    EXPECT_GE(scores.at("cable_at_drop").classes[3].recall(), 0.9);
+    return;
+  }
+  for (const auto& entry : scores)
+  {
+    const test::SceneScore& s = entry.second;
+    const std::string& name = entry.first;
+    const bool has_ramp = s.classes[2].truth > 1000;
+    // Floor recall within 3 m. Measured 0.96-1.00 (ramp scenes 0.964-0.987 since peelRampBorders moves the
+    // blurred floor-ramp border back to the foot; 0.89-0.94 before). Before a ramp too steep to take the
+    // blurred band stays obstacle, on the safe side: 0.885 there.
+    EXPECT_GE(s.floorRecall3m(), name == "ramp_too_steep" ? 0.85 : 0.95) << name;
+    if (has_ramp)
+    {
+      EXPECT_GE(s.classes[2].recall(), 0.8) << name;  // 1:12 or steeper (fig59-62: 6 deg)
+    }
+  }
+  // Objects 1-2.5 cm tall are bumps, cell by cell against the truth (which also marks the cells beside their
+  // edges, see src/sim/scenes/README.md; the table also prints the recall with one cell of tolerance). Measured:
+  // the thesis's scenes (a 2 cm box and a 12 mm power cord within 2 m) 0.87-0.99; cables_and_bumps (two
+  // cables and a 2 cm mat at 2.3-2.9 m) 1.00 and mats (15 and 22 mm mats turned against the rays, from a
+  // lower camera) 1.00, since a mat's far edge, in its own shadow, no longer lets its top join the floor.
+  for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps", "mats" })
+  {
+    const test::SceneScore& s = scores.at(name);
+    EXPECT_GE(s.classes[3].recall(), 0.80) << name;
+    EXPECT_GE(s.classes[3].precision(), 0.5) << name;  // measured 0.62-0.91 (the margin around each bump)
+  }
+  // And no bumps where there is nothing: under 1 % of the cells of plain floor and of the 5 mm sill's scene.
+  for (const char* name : { "level_floor", "door_sill_5mm" })
+    EXPECT_LT(scores.at(name).classes[3].predicted, 0.01 * scores.at(name).visible) << name;
+  const test::SceneScore& level = scores.at("level_floor");
+  EXPECT_LE(level.classes[4].predicted, 0.005 * level.visible);  // false obstacles on plain floor
+  const test::SceneScore& sill = scores.at("door_sill_5mm");
+  EXPECT_LE(sill.classes[4].predicted, 0.005 * sill.visible);
+  const test::SceneScore& foot = scores.at("foot_30mm");
+  EXPECT_GE(foot.classes[4].recall(), 0.95);                              // found ...
+  EXPECT_LE(foot.truth_obstacle_as_floor, 0.01 * foot.classes[4].truth);  // ... and (but for a rim cell) never floor
+  EXPECT_GE(scores.at("ramp_too_steep").classes[4].recall(), 0.95);       // a 12 deg ramp is an obstacle
+}
+
+INSTANTIATE_TEST_SUITE_P(Resolutions, SceneLibrary, ::testing::Values(0.02, 0.01));
+
+// The sill itself, cell by cell: 5 mm is floor.
+TEST(SceneLibraryCells, DoorSillStaysFloor)
+{
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/door_sill_5mm.yaml", scene, &error)) << error;
+  FloorClassifier classifier;
+  SimulatedFrame frame;
+  for (int f = 0; f < kFramesPerScene; ++f)
+  {
+    renderFrame(scene, frame, static_cast<std::uint64_t>(f));
+    const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+    int cells = 0, floor = 0;
+    for (double x = 1.54; x <= 1.66; x += 0.02)
+      for (double y = -0.58; y <= 0.58; y += 0.02)
+      {
+        int r = 0, c = 0;
+        ASSERT_TRUE(grid.geometry.cellOf(x, y, r, c));
+        ++cells;
+        floor += grid.classes(r, c) == static_cast<std::uint8_t>(FloorClass::kFloor) ? 1 : 0;
+      }
+    EXPECT_GE(floor, 0.98 * cells) << "frame " << f;
+  }
+}
+
+/// Share of the cells of a box of base_footprint [m] (cell centres inside it) that satisfy `pred`.
+template <typename Pred>
+double shareOfBox(const ClassifiedGrid& grid, double x0, double x1, double y0, double y1, Pred pred)
+{
+  int cells = 0, hits = 0;
+  for (int c = 0; c < grid.geometry.cols(); ++c)
+    for (int r = 0; r < grid.geometry.rows(); ++r)
+    {
+      const Eigen::Vector2d p = grid.geometry.cellCenter(r, c);
+      if (p.x() < x0 || p.x() > x1 || p.y() < y0 || p.y() > y1)
+        continue;
+      ++cells;
+      hits += pred(static_cast<FloorClass>(grid.classes(r, c))) ? 1 : 0;
+    }
+  return cells ? static_cast<double>(hits) / cells : 0.0;
+}
+
+// The hole (50 x 50 cm, near edge at x 1.55 m, y -0.05..0.45): its near rim ends in shadow and is found only by
+// the drop-edge test, in every frame, at both resolutions; with that test off (no drop inferred nearer than
+// sensor_min_range_m) the same check fails, so it checks the edge test and not only the safety flood fill.
+TEST(SceneLibraryCells, HoleRimIsAnObstacleFromTheDropEdgeTest)
+{
+  Scene scene;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/hole.yaml", scene, &error)) << error;
+  auto obstacle = [](FloorClass c) { return c == FloorClass::kObstacle; };
+  auto drivable = [](FloorClass c)
+  { return c == FloorClass::kFloor || c == FloorClass::kRamp || c == FloorClass::kBump; };
+  SimulatedFrame frame;
+  for (double resolution : { 0.02, 0.01 })
+  {
+    ClassifierParams params;
+    params.grid.resolution_m = resolution;
+    FloorClassifier classifier(params);
+    ClassifierParams no_edges = params;
+    no_edges.drops.sensor_min_range_m = 5.0;
+    FloorClassifier without_edge_test(no_edges);
+    for (int f = 0; f < kFramesPerScene; ++f)
+    {
+      renderFrame(scene, frame, static_cast<std::uint64_t>(f));
+      const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+      // The rim: the cell the near edge passes through and the next, away from the hole's corners.
+      EXPECT_GE(shareOfBox(grid, 1.548, 1.572, 0.0, 0.4, obstacle), 0.9) << resolution << " m, frame " << f;
+      EXPECT_EQ(shareOfBox(grid, 1.57, 2.03, -0.03, 0.43, drivable), 0.0) << resolution << " m, frame " << f;
+      const ClassifiedGrid& blind =
+          without_edge_test.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+      EXPECT_LT(shareOfBox(blind, 1.548, 1.572, 0.0, 0.4, obstacle), 0.5) << resolution << " m, frame " << f;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace floor_features

@@ -1,0 +1,88 @@
+// Costmap and image helpers: nav_msgs/OccupancyGrid order and origin, map_server image orientation.
+#include "floor_features/mapper/costmap.h"
+#include "floor_features/io/class_map.h"
+
+#include <gtest/gtest.h>
+
+namespace floor_features
+{
+namespace
+{
+// A 4 x 3 cell grid at 0.5 m (x 0..2, y -0.75..0.75) whose cells hold distinct classes.
+ClassifiedGrid smallGrid()
+{
+  ClassifiedGrid g;
+  g.geometry.resolution_m = 0.5;
+  g.geometry.length_x_m = 2.0;
+  g.geometry.length_y_m = 1.5;
+  g.geometry.center_m = Eigen::Vector2d(1.0, 0.0);
+  g.classes.setConstant(4, 3, static_cast<std::uint8_t>(FloorClass::kFloor));
+  return g;
+}
+
+TEST(Costmap, LayoutAndOrigin)
+{
+  const OccupancyLayout layout = occupancyLayout(smallGrid().geometry);
+  EXPECT_EQ(layout.width, 4);   // along x
+  EXPECT_EQ(layout.height, 3);  // along y
+  EXPECT_DOUBLE_EQ(layout.resolution_m, 0.5);
+  EXPECT_DOUBLE_EQ(layout.origin_x_m, 0.0);
+  EXPECT_DOUBLE_EQ(layout.origin_y_m, -0.75);
+}
+
+TEST(Costmap, OccupancyOrderIsRowMajorFromTheLowerLeftCorner)
+{
+  ClassifiedGrid g = smallGrid();
+  // Grid cell (0,0) is the +x,+y corner: occupancy (ix = 3, iy = 2). The -x,-y corner (3,2) is (0, 0).
+  g.classes(0, 0) = static_cast<std::uint8_t>(FloorClass::kObstacle);
+  g.classes(3, 2) = static_cast<std::uint8_t>(FloorClass::kUnknown);
+  g.classes(3, 0) = static_cast<std::uint8_t>(FloorClass::kBump);  // min x, max y: (0, 2)
+  g.classes(0, 2) = static_cast<std::uint8_t>(FloorClass::kRamp);  // max x, min y: (3, 0)
+  const CostmapValues values;
+  std::vector<std::int8_t> data;
+  toOccupancyGrid(g, values, data);
+  ASSERT_EQ(data.size(), 12u);
+  const int width = 4;
+  EXPECT_EQ(data[2 * width + 3], 100);
+  EXPECT_EQ(data[0], -1);
+  EXPECT_EQ(data[2 * width + 0], values.bump);
+  EXPECT_EQ(data[0 * width + 3], values.ramp);
+  EXPECT_EQ(data[1 * width + 1], 0);
+  // Cross-check against the geometry: the centre of occupancy cell (ix, iy) maps back to the same class.
+  const OccupancyLayout layout = occupancyLayout(g.geometry);
+  for (int iy = 0; iy < layout.height; ++iy)
+    for (int ix = 0; ix < layout.width; ++ix)
+    {
+      int r = 0, c = 0;
+      ASSERT_TRUE(g.geometry.cellOf(layout.origin_x_m + (ix + 0.5) * layout.resolution_m,
+                                    layout.origin_y_m + (iy + 0.5) * layout.resolution_m, r, c));
+      EXPECT_EQ(data[iy * width + ix], values.of(static_cast<FloorClass>(g.classes(r, c))));
+    }
+  EXPECT_LT(values.floor, values.ramp);
+  EXPECT_LT(values.ramp, values.bump);
+  EXPECT_LT(values.bump, values.obstacle);
+}
+
+TEST(Costmap, MapServerImageRowZeroIsTheFarPlusYEdge)
+{
+  ClassifiedGrid g = smallGrid();
+  g.classes(0, 0) = static_cast<std::uint8_t>(FloorClass::kObstacle);  // +x,+y
+  g.classes(3, 2) = static_cast<std::uint8_t>(FloorClass::kUnknown);   // -x,-y
+  std::vector<std::uint8_t> ids;
+  int width = 0, height = 0;
+  classMapImage(g.classes, false, width, height, ids);
+  ASSERT_EQ(width, 4);
+  ASSERT_EQ(height, 3);
+  EXPECT_EQ(ids[0 * width + 3], 4);  // top row (+y), right column (+x)
+  EXPECT_EQ(ids[2 * width + 0], 0);  // bottom row (-y), left column (min x): the lower-left pixel
+  EXPECT_EQ(ids[1 * width + 1], 1);
+  std::vector<std::uint8_t> rgb;
+  classMapImage(g.classes, true, width, height, rgb);
+  const Rgb obstacle = floorClassColour(FloorClass::kObstacle);
+  EXPECT_EQ(rgb[(0 * width + 3) * 3 + 0], obstacle.r);
+  EXPECT_EQ(rgb[(0 * width + 3) * 3 + 1], obstacle.g);
+  EXPECT_EQ(rgb[(0 * width + 3) * 3 + 2], obstacle.b);
+}
+
+}  // namespace
+}  // namespace floor_features

@@ -1,0 +1,1014 @@
+// Tests of the scene simulator against analytic results (issue 4).
+#include "floor_features/sim/simulator.h"
+
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace
+{
+constexpr double kDeg = M_PI / 180.0;
+
+Scene loadOrDie(const std::string& yaml)
+{
+  Scene scene;
+  std::string error;
+  EXPECT_TRUE(loadSceneString(yaml, scene, &error)) << error;
+  return scene;
+}
+
+std::size_t index(const SimulatedFrame& f, int u, int v)
+{
+  return static_cast<std::size_t>(v) * f.intrinsics.width + u;
+}
+
+/// Depth of the floor plane seen through pixel (u, v), from the plane alone: n·(z·r) + d = 0.
+double analyticFloorDepth(const Plane& plane, const CameraIntrinsics& k, int u, int v)
+{
+  const Eigen::Vector3d r((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
+  return -plane.d / plane.normal.dot(r);
+}
+
+const char* kPlainFloor = R"(
+name: plain
+camera: {height_m: 1.0, pitch_deg: 40}
+)";
+
+// A 40 x 40 x 30 cm box 1.6 m ahead (x 1.4..1.8 m), 2 cm box to the left.
+const char* kBoxScene = R"(
+name: box
+camera: {height_m: 1.0, pitch_deg: 40}
+objects:
+  - {type: box, name: big, at_m: [1.6, 0.0], size_m: [0.4, 0.4, 0.3]}
+  - {type: box, name: small, at_m: [1.5, 0.6], size_m: [0.2, 0.2, 0.02]}
+)";
+
+TEST(SimulatorTest, FlatFloorDepthMatchesThePlane)
+{
+  for (const double pitch_deg : { 30.0, 40.0, 50.0 })
+  {
+    for (const double roll_deg : { 0.0, 7.0 })
+    {
+      Scene scene = loadOrDie("name: f\ncamera: {height_m: 0.93, pitch_deg: " + std::to_string(pitch_deg) +
+                              ", roll_deg: " + std::to_string(roll_deg) + "}\n");
+      SimulatedFrame frame;
+      renderFrame(scene, SensorModel::ideal(), frame);
+      // The plane from planeFromPose alone, not from the simulator's world.
+      const Plane plane = planeFromPose(0.93, pitch_deg * kDeg, roll_deg * kDeg);
+      for (const auto& uv :
+           std::vector<std::pair<int, int>> { { 0, 479 }, { 319, 239 }, { 639, 300 }, { 100, 200 }, { 500, 420 } })
+      {
+        const double expected = analyticFloorDepth(plane, frame.intrinsics, uv.first, uv.second);
+        const std::size_t i = index(frame, uv.first, uv.second);
+        ASSERT_GT(expected, 0.0);
+        EXPECT_NEAR(frame.depth_m[i], expected, 1e-4) << "pixel " << uv.first << "," << uv.second;
+        EXPECT_NEAR(frame.true_depth_m[i], expected, 1e-4);
+        EXPECT_EQ(frame.pixel_class[i], static_cast<std::uint8_t>(FloorClass::kFloor));
+        EXPECT_EQ(frame.depth.data[i], static_cast<std::uint16_t>(std::lround(expected * 1000.0)));
+        // The cloud point lies on the plane and on the pixel's ray.
+        const Eigen::Vector3d p = frame.cloud.points[i].cast<double>();
+        EXPECT_NEAR(plane.signedDistance(p), 0.0, 1e-4);
+        EXPECT_NEAR(p.x() / p.z() * frame.intrinsics.fx + frame.intrinsics.cx, uv.first, 1e-3);
+      }
+      // The exact calibration handed out with the frame is that plane.
+      EXPECT_TRUE(frame.floor_plane.normal.isApprox(plane.normal, 1e-12));
+      EXPECT_DOUBLE_EQ(frame.floor_plane.d, 0.93);
+    }
+  }
+}
+
+TEST(SimulatorTest, UpperRowsAboveTheHorizonSeeNothing)
+{
+  Scene scene = loadOrDie("name: f\ncamera: {height_m: 1.0, pitch_deg: 10}\n");
+  SimulatedFrame frame;
+  renderFrame(scene, SensorModel::ideal(), frame);
+  // Rows above the horizon (v < cy - fy·tan(10 deg) ≈ 147) see no floor.
+  EXPECT_EQ(frame.loss[index(frame, 320, 100)], static_cast<std::uint8_t>(PixelLoss::kNoSurface));
+  EXPECT_TRUE(std::isnan(frame.depth_m[index(frame, 320, 100)]));
+  EXPECT_EQ(frame.depth.data[index(frame, 320, 100)], 0);
+  EXPECT_EQ(frame.loss[index(frame, 320, 200)], static_cast<std::uint8_t>(PixelLoss::kNone));
+}
+
+/// A wall square to the optical axis at distance z, seen by a level camera: every pixel has the same depth.
+Scene wallAt(double z_m)
+{
+  return loadOrDie(
+      "name: wall\ncamera: {height_m: 1.0, pitch_deg: 0}\nobjects:\n"
+      "  - {type: wall, from_m: [" +
+      std::to_string(z_m + 0.05) + ", -10], to_m: [" + std::to_string(z_m + 0.05) +
+      ", 10], thickness_m: 0.1, height_m: 3}\n");
+}
+
+double measuredSigma(const Scene& scene, const SensorModel& sensor, double z_m)
+{
+  SimulatedFrame frame;
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0;
+  for (std::uint64_t f = 0; f < 3; ++f)
+  {
+    renderFrame(scene, sensor, frame, f);
+    for (std::size_t i = 0; i < frame.depth_m.size(); ++i)
+    {
+      if (std::isnan(frame.depth_m[i]) || frame.object[i] != 0)  // the wall only, not the floor below it
+        continue;
+      const double e = frame.depth_m[i] - z_m;
+      sum += e;
+      sum2 += e * e;
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 200000);
+  const double mean = sum / n;
+  return std::sqrt(sum2 / n - mean * mean);
+}
+
+TEST(SimulatorTest, NoiseStatisticsFollowTheModel)
+{
+  SensorModel sensor = SensorModel::ideal();
+  sensor.noise = true;
+  for (const double z : { 1.0, 2.0, 3.0 })
+  {
+    const Scene scene = wallAt(z);
+    const double model = sensor.depthSigmaM(z);
+    EXPECT_NEAR(model, 1.61e-3 * z * z, 0.02e-3 * z * z);  // the constants give the Kinect figure
+    const double sigma = measuredSigma(scene, sensor, z);
+    std::printf("sigma_z at %.0f m: model %.2f mm, measured %.2f mm (noise only)\n", z, 1e3 * model, 1e3 * sigma);
+    EXPECT_NEAR(sigma, model, 0.2 * model) << "z = " << z;
+    // With quantisation as well (the full depth path) the spread grows by the step's sqrt(1/12) only.
+    SensorModel full = sensor;
+    full.quantise = true;
+    const double sigma_q = measuredSigma(scene, full, z);
+    std::printf("sigma_z at %.0f m: measured %.2f mm (noise + quantisation)\n", z, 1e3 * sigma_q);
+    EXPECT_NEAR(sigma_q, model, 0.2 * model) << "z = " << z << " quantised";
+  }
+}
+
+TEST(SimulatorTest, NoiseIsDeterministicAndReseededPerFrame)
+{
+  const Scene scene = loadOrDie(kPlainFloor);
+  SimulatedFrame a, b, c;
+  renderFrame(scene, a, 7);
+  renderFrame(scene, b, 7);
+  renderFrame(scene, c, 8);
+  EXPECT_EQ(a.depth.data, b.depth.data);
+  EXPECT_NE(a.depth.data, c.depth.data);
+}
+
+TEST(SimulatorTest, DepthIsQuantisedInDisparitySteps)
+{
+  const Scene scene = loadOrDie(kPlainFloor);
+  SensorModel sensor = SensorModel::ideal();
+  sensor.quantise = true;
+  SimulatedFrame frame;
+  renderFrame(scene, sensor, frame);
+  const double fb = sensor.disparity_focal_px * sensor.baseline_m;
+  std::set<float> levels;
+  for (std::size_t i = 0; i < frame.depth_m.size(); ++i)
+  {
+    if (std::isnan(frame.depth_m[i]))
+      continue;
+    // Every depth is f·b over a whole number of 1/8 px.
+    const double steps = fb / frame.depth_m[i] / sensor.disparity_step_px;
+    ASSERT_NEAR(steps, std::round(steps), 1e-3) << "pixel " << i;
+    // Within half a step of the truth.
+    const double z = frame.true_depth_m[i];
+    ASSERT_LE(std::abs(frame.depth_m[i] - z), 0.5 * sensor.depthStepM(z) * 1.05 + 1e-6);
+    levels.insert(frame.depth_m[i]);
+  }
+  // Adjacent levels near 1.2, 2, 3 m differ by the model's step z²·(1/8)/(f·b): 4.1, 11.5, 25.9 mm.
+  for (const double z : { 1.2, 2.0, 3.0 })
+  {
+    const auto above = levels.lower_bound(static_cast<float>(z));
+    ASSERT_NE(above, levels.end());
+    ASSERT_NE(above, levels.begin());
+    const double step = *above - *std::prev(above);
+    EXPECT_NEAR(step, sensor.depthStepM(z), 0.05 * sensor.depthStepM(z)) << "z = " << z;
+  }
+}
+
+TEST(SimulatorTest, RangeAndGrazingLosses)
+{
+  const Scene scene = loadOrDie("name: f\ncamera: {height_m: 1.0, pitch_deg: 20}\n");
+  SensorModel sensor = SensorModel::ideal();
+  sensor.limit_range = true;
+  SimulatedFrame frame;
+  renderFrame(scene, sensor, frame);
+  const Plane plane = scene.floorPlane();
+  int checked = 0;
+  for (int v = 0; v < 480; v += 7)
+  {
+    const double z = analyticFloorDepth(plane, frame.intrinsics, 320, v);
+    const std::uint8_t loss = frame.loss[index(frame, 320, v)];
+    if (z <= 0.0)
+      continue;
+    const bool in_range = z >= 0.5 && z <= 4.5;
+    EXPECT_EQ(loss == static_cast<std::uint8_t>(PixelLoss::kNone), in_range) << "row " << v << " z " << z;
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+
+  // Incidence on the floor beyond 80 deg: rays less than 10 deg below the horizon.
+  sensor = SensorModel::ideal();
+  sensor.grazing_loss = true;
+  renderFrame(scene, sensor, frame);
+  for (int v = 150; v < 480; v += 5)
+  {
+    const double below_horizon = 20.0 * kDeg + std::atan((v - 239.5) / 525.0);
+    if (below_horizon <= 0.0 || std::abs(below_horizon - 10.0 * kDeg) < 0.2 * kDeg)
+      continue;
+    EXPECT_EQ(frame.loss[index(frame, 320, v)] == static_cast<std::uint8_t>(PixelLoss::kGrazing),
+              below_horizon < 10.0 * kDeg)
+        << "row " << v;
+  }
+}
+
+TEST(SimulatorTest, DropoutRate)
+{
+  const Scene scene = loadOrDie(kPlainFloor);
+  SensorModel sensor = SensorModel::ideal();
+  sensor.dropouts = true;
+  sensor.dropout_probability = 0.05;
+  SimulatedFrame frame;
+  renderFrame(scene, sensor, frame);
+  const double n = static_cast<double>(frame.loss.size());
+  const double dropped =
+      std::count(frame.loss.begin(), frame.loss.end(), static_cast<std::uint8_t>(PixelLoss::kDropout));
+  EXPECT_NEAR(dropped / n, 0.05, 0.003);
+}
+
+TEST(SimulatorTest, BoxOccludesTheFloorBehindIt)
+{
+  const Scene scene = loadOrDie(kBoxScene);
+  SimulatedFrame frame;
+  renderFrame(scene, SensorModel::ideal(), frame);
+  // The pixel that sees the floor point just behind the box (x = 1.85 m, y = 0) sees the box instead.
+  const Eigen::Vector3d behind = scene.world_from_camera.inverse() * Eigen::Vector3d(1.85, 0.0, 0.0);
+  const int u = static_cast<int>(std::lround(frame.intrinsics.fx * behind.x() / behind.z() + frame.intrinsics.cx));
+  const int v = static_cast<int>(std::lround(frame.intrinsics.fy * behind.y() / behind.z() + frame.intrinsics.cy));
+  const std::size_t i = index(frame, u, v);
+  EXPECT_LT(frame.true_depth_m[i], behind.z() - 0.05);
+  EXPECT_EQ(scene.object_names[frame.object[i]], "big");
+  EXPECT_EQ(frame.pixel_class[i], static_cast<std::uint8_t>(FloorClass::kObstacle));
+  // The floor in front of the box is seen.
+  const Eigen::Vector3d front = scene.world_from_camera.inverse() * Eigen::Vector3d(1.2, 0.0, 0.0);
+  const int v_front = static_cast<int>(std::lround(frame.intrinsics.fy * front.y() / front.z() + frame.intrinsics.cy));
+  EXPECT_NEAR(frame.true_depth_m[index(frame, u, v_front)],
+              analyticFloorDepth(scene.floorPlane(), frame.intrinsics, u, v_front), 1e-4);
+  EXPECT_EQ(frame.object[index(frame, u, v_front)], -1);
+}
+
+TEST(SimulatorTest, ProjectorShadowBesideTheBoxHasTheDisparityWidth)
+{
+  const Scene scene = loadOrDie(kBoxScene);
+  SensorModel sensor = SensorModel::ideal();
+  sensor.projector_shadow = true;
+  SimulatedFrame frame;
+  renderFrame(scene, sensor, frame);
+  const double fx = frame.intrinsics.fx;
+  const int big = 0;
+  int rows_checked = 0;
+  for (int v = 0; v < 480; ++v)
+  {
+    // The box's leftmost pixel in this row.
+    int edge = -1;
+    for (int u = 0; u < 640 && edge < 0; ++u)
+      if (frame.object[index(frame, u, v)] == big)
+        edge = u;
+    if (edge < 5)
+      continue;
+    // The emitter is 7.5 cm to the right (+x) of the camera, so the shadow falls on the floor left of the box.
+    int shadow = 0;
+    for (int u = edge - 1; u >= 0 && frame.loss[index(frame, u, v)] == static_cast<std::uint8_t>(PixelLoss::kShadow);
+         --u)
+      ++shadow;
+    for (int u = edge; u < 640; ++u)
+      ASSERT_NE(frame.loss[index(frame, u, v)], static_cast<std::uint8_t>(PixelLoss::kShadow)) << "row " << v;
+    const std::size_t left = index(frame, std::max(0, edge - shadow - 1), v);
+    if (frame.object[left] != -1)
+      continue;  // the shadow reaches something else
+    // Epipolar geometry: the shadow on the floor spans f·b·(1/z_edge - 1/z_floor) pixels of the row.
+    const double z_edge = frame.true_depth_m[index(frame, edge, v)];
+    const double z_floor = frame.true_depth_m[left];
+    const double expected = fx * sensor.baseline_m * (1.0 / z_edge - 1.0 / z_floor);
+    EXPECT_NEAR(shadow, expected, 1.5) << "row " << v;
+    // Shadowed pixels are floor, with their true depth kept.
+    EXPECT_EQ(frame.pixel_class[index(frame, edge - 1, v)], static_cast<std::uint8_t>(FloorClass::kFloor));
+    ++rows_checked;
+  }
+  EXPECT_GT(rows_checked, 20);
+  // Without the effect there is no shadow.
+  renderFrame(scene, SensorModel::ideal(), frame);
+  EXPECT_EQ(std::count(frame.loss.begin(), frame.loss.end(), static_cast<std::uint8_t>(PixelLoss::kShadow)), 0);
+}
+
+std::uint8_t cellClass(const GroundTruthGrid& truth, const ClassMatrix& m, double x, double y)
+{
+  int r = 0, c = 0;
+  if (!truth.geometry.cellOf(x, y, r, c))
+  {
+    ADD_FAILURE() << "(" << x << ", " << y << ") is outside the grid";
+    return 255;
+  }
+  return m(r, c);
+}
+
+TEST(SimulatorTest, TruthOfABoxTopSidesAndFloor)
+{
+  const Scene scene = loadOrDie(kBoxScene);
+  SimulatedFrame frame;
+  renderFrame(scene, SensorModel::ideal(), frame);
+  GridGeometry grid;
+  const GroundTruthGrid truth = groundTruthGrid(scene, grid, frame);
+  ASSERT_EQ(truth.classes.rows(), grid.rows());
+  ASSERT_EQ(truth.classes.cols(), grid.cols());
+  const auto id = [](FloorClass c) { return static_cast<std::uint8_t>(c); };
+  // Big box: top, front and side edges obstacle; the floor around it floor.
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.6, 0.0), id(FloorClass::kObstacle));    // top
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.401, 0.0), id(FloorClass::kObstacle));  // front face
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.6, 0.199), id(FloorClass::kObstacle));  // left face
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.3, 0.0), id(FloorClass::kFloor));       // in front
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.6, -0.3), id(FloorClass::kFloor));      // beside
+  EXPECT_NEAR(truth.max_height_m(0, 0), 0.0, 1e-6);
+  int r, c;
+  ASSERT_TRUE(grid.cellOf(1.6, 0.0, r, c));
+  EXPECT_NEAR(truth.max_height_m(r, c), 0.3, 1e-6);
+  // Small box (2 cm): a bump, edges included.
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.5, 0.6), id(FloorClass::kBump));
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.401, 0.6), id(FloorClass::kBump));
+  // Pixel truth agrees: the box top, its front face, the floor.
+  const auto pixelAt = [&](const Eigen::Vector3d& world)
+  {
+    const Eigen::Vector3d p = scene.world_from_camera.inverse() * world;
+    const int u = static_cast<int>(std::lround(frame.intrinsics.fx * p.x() / p.z() + frame.intrinsics.cx));
+    const int v = static_cast<int>(std::lround(frame.intrinsics.fy * p.y() / p.z() + frame.intrinsics.cy));
+    return index(frame, u, v);
+  };
+  EXPECT_EQ(frame.pixel_class[pixelAt({ 1.6, 0.0, 0.3 })], id(FloorClass::kObstacle));
+  EXPECT_EQ(frame.object[pixelAt({ 1.6, 0.0, 0.3 })], 0);
+  EXPECT_EQ(frame.object[pixelAt({ 1.4, 0.0, 0.15 })], 0);
+  EXPECT_EQ(frame.pixel_class[pixelAt({ 1.5, 0.6, 0.02 })], id(FloorClass::kBump));
+  EXPECT_EQ(frame.pixel_class[pixelAt({ 1.1, -0.4, 0.0 })], id(FloorClass::kFloor));
+  // Visibility: the floor right behind the tall box is hidden, the floor in front and the top are seen.
+  EXPECT_EQ(cellClass(truth, truth.visible, 1.9, 0.0), 0);
+  EXPECT_EQ(cellClass(truth, truth.visible_classes, 1.9, 0.0), id(FloorClass::kUnknown));
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.9, 0.0), id(FloorClass::kFloor));
+  EXPECT_EQ(cellClass(truth, truth.visible, 1.2, 0.0), 1);
+  EXPECT_EQ(cellClass(truth, truth.visible_classes, 1.6, 0.0), id(FloorClass::kObstacle));
+  // Cells under the camera are not in view.
+  EXPECT_EQ(cellClass(truth, truth.visible, 0.1, 0.0), 0);
+  // Far away (> 3 m) a pixel covers more than a 2 cm cell: single-cell gaps between seen cells count as seen,
+  // unless that is switched off.
+  int filled = 0;
+  for (int c = 0; c < truth.visible.cols(); ++c)
+    for (int r = 0; r < truth.visible.rows(); ++r)
+    {
+      EXPECT_TRUE(truth.point_counts(r, c) == 0 || truth.visible(r, c));
+      filled += truth.visible(r, c) && truth.point_counts(r, c) == 0;
+    }
+  EXPECT_GT(filled, 0);
+  Scene strict = scene;
+  strict.truth.fill_single_cell_gaps = false;
+  const GroundTruthGrid strict_truth = groundTruthGrid(strict, grid, frame);
+  EXPECT_EQ(strict_truth.visible.cast<int>().sum() + filled, truth.visible.cast<int>().sum());
+}
+
+TEST(SimulatorTest, HoleEdgeIsAnObstacleAndTheFloorBeforeItIsSeen)
+{
+  const Scene scene = loadOrDie(R"(
+name: hole
+objects:
+  - {type: hole, at_m: [2.0, 0.0], size_m: [0.6, 0.6], depth_m: 0.5}
+)");
+  SimulatedFrame frame;
+  renderFrame(scene, SensorModel::ideal(), frame);
+  const GroundTruthGrid truth = groundTruthGrid(scene, GridGeometry(), frame);
+  EXPECT_EQ(cellClass(truth, truth.visible_classes, 1.695, 0.0), static_cast<std::uint8_t>(FloorClass::kObstacle));
+  EXPECT_EQ(cellClass(truth, truth.visible_classes, 1.6, 0.0), static_cast<std::uint8_t>(FloorClass::kFloor));
+  EXPECT_EQ(cellClass(truth, truth.classes, 2.0, 0.0), static_cast<std::uint8_t>(FloorClass::kObstacle));
+  int r, c;
+  ASSERT_TRUE(truth.geometry.cellOf(2.0, 0.0, r, c));
+  EXPECT_NEAR(truth.max_height_m(r, c), -0.5, 1e-6);
+}
+
+TEST(SimulatorTest, RampClassesBySlope)
+{
+  const std::string base =
+      "name: r\nobjects:\n  - {type: ramp, at_m: [1.5, 0], yaw_deg: 0, length_m: 1.0, width_m: 2, slope_deg: ";
+  const auto classAt = [&](double slope_deg, double x)
+  {
+    const Scene scene = loadOrDie(base + std::to_string(slope_deg) + "}\n");
+    SimulatedFrame frame;
+    renderFrame(scene, SensorModel::ideal(), frame);
+    const GroundTruthGrid truth = groundTruthGrid(scene, GridGeometry(), frame);
+    return cellClass(truth, truth.classes, x, 0.0);
+  };
+  EXPECT_EQ(classAt(4.8, 2.0), static_cast<std::uint8_t>(FloorClass::kRamp));       // 1:12
+  EXPECT_EQ(classAt(4.8, 2.7), static_cast<std::uint8_t>(FloorClass::kFloor));      // its landing
+  EXPECT_EQ(classAt(12.0, 2.0), static_cast<std::uint8_t>(FloorClass::kObstacle));  // too steep
+  EXPECT_EQ(classAt(1.5, 2.0), static_cast<std::uint8_t>(FloorClass::kFloor));      // too gentle to matter
+}
+
+TEST(SimulatorTest, RobotOnARampIsTilted)
+{
+  // A 6 deg ramp rising toward -x; the robot stands on it facing +x (downhill), the floor below from x = 1.5 m.
+  const Scene scene = loadOrDie(R"(
+name: on_ramp
+objects:
+  - {type: ramp, at_m: [1.5, 0], yaw_deg: 180, length_m: 4, width_m: 4, slope_deg: 6}
+robot: {x_m: 0, y_m: 0}
+)");
+  const Eigen::Vector3d up = scene.world_from_base.linear().col(2);
+  EXPECT_NEAR(std::acos(up.z()), 6.0 * kDeg, 1e-9);
+  EXPECT_NEAR(scene.world_from_base.translation().z(), 1.5 * std::tan(6.0 * kDeg), 1e-9);
+  // World floor seen 6 deg steeper than the robot's own floor plane.
+  EXPECT_NEAR(pitchFromPlane(scene.worldFloorPlane()) - pitchFromPlane(scene.floorPlane()), 6.0 * kDeg, 1e-9);
+  SimulatedFrame frame;
+  renderFrame(scene, SensorModel::ideal(), frame);
+  const GroundTruthGrid truth = groundTruthGrid(scene, GridGeometry(), frame);
+  EXPECT_EQ(cellClass(truth, truth.classes, 0.8, 0.0), static_cast<std::uint8_t>(FloorClass::kRamp));
+  EXPECT_EQ(cellClass(truth, truth.classes, 2.5, 0.0), static_cast<std::uint8_t>(FloorClass::kFloor));
+  // Relative to the robot, as a classifier without an IMU sees it (thesis fig. 61): the other way round.
+  Scene relative = scene;
+  relative.truth.slope_relative_to_robot = true;
+  const GroundTruthGrid rel = groundTruthGrid(relative, GridGeometry(), frame);
+  EXPECT_EQ(cellClass(rel, rel.classes, 0.8, 0.0), static_cast<std::uint8_t>(FloorClass::kFloor));
+  EXPECT_EQ(cellClass(rel, rel.classes, 2.5, 0.0), static_cast<std::uint8_t>(FloorClass::kRamp));
+}
+
+TEST(SimulatorTest, PixelTruthNeverExceedsItsCellTruth)
+{
+  // A cell is the most severe thing in it, so every returned pixel's class is at most its cell's class, and
+  // every cell a return falls in is visible. (Ramps are left out: a ramp's low side faces are obstacle pixels
+  // in ramp cells.)
+  for (const char* name : { "fig54_box_cord", "fig55_four_objects", "fig56_stairs_top", "fig57_stairs_bottom",
+                            "fig58_hallway_stairs_top", "hole", "drop_off", "foot_30mm", "cables_and_bumps" })
+  {
+    Scene scene;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/" + name + ".yaml", scene, &error))
+        << error;
+    SimulatedFrame frame;
+    renderFrame(scene, frame);
+    const GridGeometry grid;
+    const GroundTruthGrid truth = groundTruthGrid(scene, grid, frame);
+    int checked = 0, exceeded = 0;
+    for (int v = 0; v < frame.intrinsics.height; ++v)
+    {
+      for (int u = 0; u < frame.intrinsics.width; ++u)
+      {
+        const std::size_t i = index(frame, u, v);
+        if (frame.loss[i] != static_cast<std::uint8_t>(PixelLoss::kNone))
+          continue;
+        const double z = frame.true_depth_m[i];
+        const Eigen::Vector3d p =
+            frame.base_from_camera * Eigen::Vector3d((u - frame.intrinsics.cx) / frame.intrinsics.fx * z,
+                                                     (v - frame.intrinsics.cy) / frame.intrinsics.fy * z, z);
+        int r, c;
+        if (p.z() > scene.truth.max_visible_height_m || !grid.cellOf(p.x(), p.y(), r, c))
+          continue;
+        ++checked;
+        EXPECT_EQ(truth.visible(r, c), 1);
+        if (frame.pixel_class[i] > truth.classes(r, c))
+          ++exceeded;
+      }
+    }
+    EXPECT_GT(checked, 100000) << name;
+    EXPECT_EQ(exceeded, 0) << name;
+  }
+}
+
+TEST(SimulatorTest, RobotYawTurnsTheWorldNotTheTruth)
+{
+  // The same box 1.6 m ahead, once straight ahead with yaw 0, once to the world's +y with the robot turned
+  // 90 deg: the frames and the truth in base_footprint are the same.
+  const Scene ahead = loadOrDie(kBoxScene);
+  const Scene turned = loadOrDie(R"(
+name: turned
+robot: {x_m: 0.5, y_m: -0.2, yaw_deg: 90}
+objects:
+  - {type: box, name: big, at_m: [0.5, 1.4], size_m: [0.4, 0.4, 0.3]}
+  - {type: box, name: small, at_m: [-0.1, 1.3], size_m: [0.2, 0.2, 0.02]}
+)");
+  SimulatedFrame a, b;
+  renderFrame(ahead, SensorModel::ideal(), a);
+  renderFrame(turned, SensorModel::ideal(), b);
+  int differ = 0;
+  for (std::size_t i = 0; i < a.true_depth_m.size(); ++i)
+    differ += std::abs(a.true_depth_m[i] - b.true_depth_m[i]) > 1e-4f || a.pixel_class[i] != b.pixel_class[i];
+  EXPECT_EQ(differ, 0);
+  EXPECT_TRUE(a.base_from_camera.isApprox(b.base_from_camera, 1e-12));
+  const GroundTruthGrid ta = groundTruthGrid(ahead, GridGeometry(), a);
+  const GroundTruthGrid tb = groundTruthGrid(turned, GridGeometry(), b);
+  EXPECT_EQ((ta.visible_classes.array() != tb.visible_classes.array()).count(), 0);
+}
+
+TEST(SimulatorTest, StairsTruth)
+{
+  const std::string stairs =
+      "name: s\nobjects:\n  - {type: stairs, direction: up, at_m: [1.4, 0], rise_m: 0.17, tread_m: 0.28, count: 4, "
+      "width_m: 1.6, landing_m: 1.0";
+  const Scene scene = loadOrDie(stairs + "}\n");
+  const Scene thesis = loadOrDie(stairs + ", tread_class: floor}\n");
+  SimulatedFrame frame;
+  renderFrame(scene, SensorModel::ideal(), frame);
+  const GroundTruthGrid truth = groundTruthGrid(scene, GridGeometry(), frame);
+  const GroundTruthGrid thesis_truth = groundTruthGrid(thesis, GridGeometry(), frame);
+  const auto id = [](FloorClass c) { return static_cast<std::uint8_t>(c); };
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.3, 0.0), id(FloorClass::kFloor));
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.4, 0.0), id(FloorClass::kObstacle));   // first riser
+  EXPECT_EQ(cellClass(truth, truth.classes, 1.54, 0.0), id(FloorClass::kObstacle));  // first tread
+  // Scored like the thesis (fig. 57): treads floor, edges obstacle.
+  EXPECT_EQ(cellClass(thesis_truth, thesis_truth.classes, 1.54, 0.0), id(FloorClass::kFloor));
+  EXPECT_EQ(cellClass(thesis_truth, thesis_truth.classes, 1.681, 0.0), id(FloorClass::kObstacle));
+  int r, c;
+  ASSERT_TRUE(truth.geometry.cellOf(1.54, 0.0, r, c));
+  EXPECT_NEAR(truth.max_height_m(r, c), 0.17, 1e-6);
+  ASSERT_TRUE(truth.geometry.cellOf(2.5, 0.0, r, c));
+  EXPECT_NEAR(truth.max_height_m(r, c), 0.68, 1e-6);  // the landing
+}
+
+TEST(SimulatorTest, BadScenesAreRefusedWithAReason)
+{
+  Scene scene;
+  std::string error;
+  EXPECT_FALSE(loadSceneString("camera: {height_m: 1}", scene, &error));
+  EXPECT_NE(error.find("name"), std::string::npos) << error;
+  EXPECT_FALSE(loadSceneString("name: x\nobjects:\n  - {type: box, at_m: [1, 0], size_m: [1, 1, -1]}", scene, &error));
+  EXPECT_NE(error.find("size_m"), std::string::npos) << error;
+  EXPECT_FALSE(loadSceneString("name: x\nobjects:\n  - {type: box, at_m: [1, 0], size_m: [1, 1, 1], hieght_m: 2}",
+                               scene, &error));
+  EXPECT_NE(error.find("hieght_m"), std::string::npos) << error;
+  EXPECT_FALSE(loadSceneString("name: x\nobjects:\n  - {type: teapot}", scene, &error));
+  EXPECT_FALSE(loadSceneString("name: x\ncamera: {pitch_deg: [1]}", scene, &error));
+  EXPECT_FALSE(loadSceneString("name: x\n  bad: [", scene, &error));
+  EXPECT_FALSE(loadSceneFile("/nonexistent/scene.yaml", scene, &error));
+}
+
+TEST(SimulatorTest, EveryLibrarySceneLoadsRendersAndShowsItsClasses)
+{
+  // src/sim/scenes (Kinect v1, also scored by classification_scenes_test), src/sim/scenes/sensors (other sensors
+  // and mounts, which the classifier is not tuned for yet) and src/sim/scenes/imu (the calibration with gravity).
+  std::vector<std::string> files;
+  for (const std::string folder : { "/src/sim/scenes", "/src/sim/scenes/sensors", "/src/sim/scenes/imu" })
+  {
+    const std::string dir = std::string(FLOOR_FEATURES_SOURCE_DIR) + folder;
+    if (DIR* d = opendir(dir.c_str()))
+    {
+      while (dirent* e = readdir(d))
+      {
+        const std::string name = e->d_name;
+        if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml")
+          files.push_back(dir + "/" + name);
+      }
+      closedir(d);
+    }
+  }
+  std::sort(files.begin(), files.end());
+  EXPECT_GE(files.size(), 16u);
+  std::set<std::string> names;
+  for (const std::string& path : files)
+  {
+    Scene scene;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(path, scene, &error)) << error;
+    EXPECT_TRUE(names.insert(scene.name).second) << "duplicate scene name " << scene.name;
+    EXPECT_FALSE(scene.description.empty()) << path;
+    SimulatedFrame frame;
+    renderFrame(scene, frame);
+    EXPECT_GT(frame.validCount(), frame.loss.size() / 3) << path;
+    const GroundTruthGrid truth = groundTruthGrid(scene, GridGeometry(), frame);
+    std::array<int, kNumFloorClasses> counts {};
+    for (int c = 0; c < truth.visible_classes.cols(); ++c)
+      for (int r = 0; r < truth.visible_classes.rows(); ++r)
+        ++counts[truth.visible_classes(r, c)];
+    EXPECT_FALSE(scene.expected_classes.empty()) << path << " has no 'expect'";
+    for (FloorClass expected : scene.expected_classes)
+      EXPECT_GT(counts[static_cast<int>(expected)], 0) << path << ": no visible " << floorClassName(expected);
+    for (FloorClass forbidden : scene.forbidden_classes)
+      EXPECT_EQ(counts[static_cast<int>(forbidden)], 0) << path << ": visible " << floorClassName(forbidden);
+  }
+}
+
+// ---- Sensor models beyond Kinect v1 (issue 13) ----------------------------------------------------------
+
+struct ModelCase
+{
+  const char* name;
+  const char* camera_model;
+  SensorModel sensor;
+};
+
+/// Each preset with the camera it comes with (the D4xx's disparity focal length is that camera's fx).
+std::vector<ModelCase> modelCases()
+{
+  return { { "kinect_v1", "kinect_v1_640x480", SensorModel::kinectV1() },
+           { "realsense_d4xx", "d415_1280x720", SensorModel::realsenseD4xx(920.0) },
+           { "time_of_flight", "kinect_v2_512x424", SensorModel::timeOfFlight() } };
+}
+
+Scene presetScene(const char* camera_model, const std::string& camera_extra, const std::string& rest = "")
+{
+  return loadOrDie(std::string("name: s\ncamera: {model: ") + camera_model + ", " + camera_extra + "}\n" + rest);
+}
+
+TEST(SimulatorSensorTest, PresetsPredictTheirNoise)
+{
+  const SensorModel kinect = SensorModel::kinectV1();
+  const SensorModel stereo = SensorModel::realsenseD4xx(920.0);
+  const SensorModel tof = SensorModel::timeOfFlight();
+  for (const double z : { 1.0, 2.5, 4.0 })
+  {
+    EXPECT_NEAR(kinect.depthSigmaM(z), 1.61e-3 * z * z, 0.02e-3 * z * z);
+    EXPECT_NEAR(stereo.depthSigmaM(z), z * z * 0.08 / (920.0 * 0.055), 1e-12);
+    EXPECT_NEAR(tof.depthSigmaM(z), 0.0015 + 0.0015 * z, 1e-12);
+    EXPECT_NEAR(kinect.depthStepM(z), z * z * 0.125 / (580.0 * 0.075), 1e-12);
+    EXPECT_NEAR(stereo.depthStepM(z), z * z / 32.0 / (920.0 * 0.055), 1e-12);
+    EXPECT_EQ(tof.depthStepM(z), 0.0);  // no quantisation
+    EXPECT_EQ(SensorModel::ideal().depthSigmaM(z), 0.0);
+  }
+  EXPECT_EQ(kinect.type, SensorModel::Type::kStructuredLight);
+  EXPECT_EQ(SensorModel().type, SensorModel::Type::kStructuredLight);  // the default stays Kinect v1
+  EXPECT_EQ(stereo.type, SensorModel::Type::kActiveStereo);
+  EXPECT_EQ(tof.type, SensorModel::Type::kTimeOfFlight);
+  EXPECT_DOUBLE_EQ(stereo.min_range_m, 0.3);
+  EXPECT_DOUBLE_EQ(stereo.max_range_m, 6.0);
+  EXPECT_DOUBLE_EQ(tof.min_range_m, 0.5);
+  EXPECT_DOUBLE_EQ(tof.max_range_m, 5.0);
+  for (const SensorModel& s : { kinect, stereo, tof })
+    EXPECT_EQ(s.validate(), "");
+}
+
+TEST(SimulatorSensorTest, MeasuredFloorNoiseFollowsEachModel)
+{
+  // A level floor 1 m below, 30 deg down: floor at 1.5, 2.5, 3.5 m in every preset's view. The depth error of
+  // the pixels within 3 % of each range, over 3 frames, against depthSigmaM there.
+  for (const ModelCase& m : modelCases())
+  {
+    const Scene scene = presetScene(m.camera_model, "height_m: 1.0, pitch_deg: 30");
+    for (const double z : { 1.5, 2.5, 3.5 })
+    {
+      double sum = 0.0, sum2 = 0.0;
+      int count = 0;
+      SimulatedFrame frame;
+      for (std::uint64_t f = 0; f < 3; ++f)
+      {
+        renderFrame(scene, m.sensor, frame, f);
+        for (std::size_t i = 0; i < frame.depth_m.size(); ++i)
+        {
+          if (std::isnan(frame.depth_m[i]) || std::abs(frame.true_depth_m[i] - z) > 0.03 * z)
+            continue;
+          const double e = frame.depth_m[i] - frame.true_depth_m[i];
+          sum += e;
+          sum2 += e * e;
+          ++count;
+        }
+      }
+      ASSERT_GT(count, 2000) << m.name << " z " << z;
+      const double mean = sum / count;
+      const double sigma = std::sqrt(sum2 / count - mean * mean);
+      const double model = m.sensor.depthSigmaM(z);
+      std::printf("%-15s sigma_z at %.1f m: model %5.2f mm, measured %5.2f mm (%d px)\n", m.name, z, 1e3 * model,
+                  1e3 * sigma, count);
+      EXPECT_NEAR(sigma, model, 0.2 * model) << m.name << " z " << z;
+      EXPECT_LT(std::abs(mean), 0.2 * model) << m.name << " z " << z;  // unbiased
+    }
+  }
+}
+
+/// Pixels whose measured depth is off the truth by more than the noise and the quantisation explain, and
+/// whether each of them sits at an object's edge (a 3x3 neighbour on another object, more than 5 cm nearer or
+/// farther) and between the two surfaces.
+struct FlyingCount
+{
+  int off = 0;
+  int off_at_edge_between = 0;
+  int edge_pixels = 0;
+};
+
+FlyingCount countFlyingPixels(const SimulatedFrame& frame, const SensorModel& sensor)
+{
+  FlyingCount c;
+  const int w = frame.intrinsics.width;
+  const int h = frame.intrinsics.height;
+  for (int v = 1; v + 1 < h; ++v)
+    for (int u = 1; u + 1 < w; ++u)
+    {
+      const std::size_t i = index(frame, u, v);
+      const double z_true = frame.true_depth_m[i];
+      double lo = z_true, hi = z_true;
+      for (int dv = -1; dv <= 1; ++dv)
+        for (int du = -1; du <= 1; ++du)
+        {
+          const std::size_t j = index(frame, u + du, v + dv);
+          const double zn = frame.true_depth_m[j];
+          if (std::isfinite(zn) && frame.object[j] != frame.object[i])
+          {
+            lo = std::min(lo, zn);
+            hi = std::max(hi, zn);
+          }
+        }
+      const bool edge = hi - lo > sensor.flying_pixel_min_jump_m;
+      if (std::isnan(frame.depth_m[i]))
+        continue;
+      c.edge_pixels += edge;
+      const double z = frame.depth_m[i];
+      if (std::abs(z - z_true) <= 5.0 * sensor.depthSigmaM(z_true) + sensor.depthStepM(z_true) + 0.01)
+        continue;
+      ++c.off;
+      c.off_at_edge_between += edge && z >= lo - 0.02 && z <= hi + 0.02;
+    }
+  return c;
+}
+
+TEST(SimulatorSensorTest, FlyingPixelsAtABoxEdgeOnlyWithTimeOfFlight)
+{
+  for (const ModelCase& m : modelCases())
+  {
+    const Scene scene = presetScene(m.camera_model, "height_m: 1.0, pitch_deg: 40",
+                                    "objects:\n  - {type: box, at_m: [1.6, 0.0], size_m: [0.4, 0.4, 0.3]}\n");
+    SimulatedFrame frame;
+    renderFrame(scene, m.sensor, frame);
+    const FlyingCount c = countFlyingPixels(frame, m.sensor);
+    std::printf("%-15s box edges: %d edge pixels with a return, %d off the truth (%d of them between the surfaces)\n",
+                m.name, c.edge_pixels, c.off, c.off_at_edge_between);
+    ASSERT_GT(c.edge_pixels, 200) << m.name;
+    if (m.sensor.type == SensorModel::Type::kTimeOfFlight)
+    {
+      // Half the edge pixels fly (flying_pixel_probability); one of those lands uniformly between the
+      // surfaces, mostly farther from its own than the noise.
+      EXPECT_GT(c.off, 0.2 * c.edge_pixels) << m.name;
+      EXPECT_LT(c.off, 0.6 * c.edge_pixels) << m.name;
+      EXPECT_EQ(c.off_at_edge_between, c.off) << m.name;  // every one at an edge, between its two surfaces
+    }
+    else
+    {
+      EXPECT_EQ(c.off, 0) << m.name;
+    }
+  }
+  // Switched off, the time-of-flight camera has none either.
+  SensorModel tof = SensorModel::timeOfFlight();
+  tof.flying_pixels = false;
+  const Scene scene = presetScene("kinect_v2_512x424", "height_m: 1.0, pitch_deg: 40",
+                                  "objects:\n  - {type: box, at_m: [1.6, 0.0], size_m: [0.4, 0.4, 0.3]}\n");
+  SimulatedFrame frame;
+  renderFrame(scene, tof, frame);
+  EXPECT_EQ(countFlyingPixels(frame, tof).off, 0);
+}
+
+TEST(SimulatorSensorTest, StereoFloorHolesAreBlobsOfTheConfiguredFraction)
+{
+  const Scene scene = presetScene("d415_1280x720", "height_m: 1.0, pitch_deg: 40");
+  for (const double fraction : { 0.03, 0.08 })
+  {
+    SensorModel stereo = SensorModel::realsenseD4xx(scene.camera.intrinsics.fx);
+    stereo.hole_fraction = fraction;
+    SimulatedFrame frame;
+    renderFrame(scene, stereo, frame, 3);
+    const std::uint8_t hole = static_cast<std::uint8_t>(PixelLoss::kNoTexture);
+    const std::uint8_t none = static_cast<std::uint8_t>(PixelLoss::kNone);
+    const int w = frame.intrinsics.width;
+    long candidates = 0, holes = 0, hole_neighbours = 0, neighbours = 0;
+    for (int v = 1; v + 1 < frame.intrinsics.height; ++v)
+      for (int u = 1; u + 1 < w; ++u)
+      {
+        const std::size_t i = index(frame, u, v);
+        if (frame.loss[i] != hole && frame.loss[i] != none)
+          continue;
+        ++candidates;  // all of them floor here
+        if (frame.loss[i] != hole)
+          continue;
+        ++holes;
+        EXPECT_TRUE(std::isnan(frame.depth_m[i]) && frame.depth.data[i] == 0);
+        for (const std::size_t j : { i - 1, i + 1, i - w, i + w })
+        {
+          if (frame.loss[j] != hole && frame.loss[j] != none)
+            continue;
+          ++neighbours;
+          hole_neighbours += frame.loss[j] == hole;
+        }
+      }
+    const double measured = static_cast<double>(holes) / candidates;
+    const double clustering = static_cast<double>(hole_neighbours) / neighbours;
+    std::printf(
+        "D4xx floor holes: %.2f %% of the floor (configured %.0f %%); a hole's neighbour is a hole %.0f %% "
+        "of the time\n",
+        100 * measured, 100 * fraction, 100 * clustering);
+    EXPECT_NEAR(measured, fraction, 0.35 * fraction);
+    EXPECT_GT(clustering, 0.7);  // blobs, not salt (independent holes: `fraction`)
+  }
+  // Kinect v1 has none, and the field does not move with the scene: holes only where it is floor.
+  SimulatedFrame kinect;
+  renderFrame(scene, SensorModel::kinectV1(), kinect);
+  EXPECT_EQ(std::count(kinect.loss.begin(), kinect.loss.end(), static_cast<std::uint8_t>(PixelLoss::kNoTexture)), 0);
+  EXPECT_EQ(std::count(kinect.loss.begin(), kinect.loss.end(), static_cast<std::uint8_t>(PixelLoss::kOutOfView)), 0);
+}
+
+TEST(SimulatorSensorTest, StereoLeftBandIsBaselineTimesFocalOverDepthWide)
+{
+  const Scene scene = presetScene("d415_1280x720", "height_m: 1.0, pitch_deg: 40");
+  SensorModel stereo = SensorModel::ideal();
+  stereo = SensorModel::realsenseD4xx(scene.camera.intrinsics.fx);
+  stereo.floor_holes = false;
+  stereo.dropouts = false;
+  SimulatedFrame frame;
+  renderFrame(scene, stereo, frame);
+  const double fb = stereo.disparity_focal_px * stereo.baseline_m;
+  int rows = 0;
+  for (int v = 400; v < 720; v += 40)
+  {
+    int band = 0;
+    while (frame.loss[index(frame, band, v)] == static_cast<std::uint8_t>(PixelLoss::kOutOfView))
+      ++band;
+    const double expected = fb / frame.true_depth_m[index(frame, band, v)];  // 50 px at 1 m
+    EXPECT_NEAR(band, expected, 1.0) << "row " << v;
+    EXPECT_GT(band, 15);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 8);
+  stereo.invalid_left_band = false;
+  renderFrame(scene, stereo, frame);
+  EXPECT_EQ(std::count(frame.loss.begin(), frame.loss.end(), static_cast<std::uint8_t>(PixelLoss::kOutOfView)), 0);
+}
+
+TEST(SimulatorSensorTest, EveryModelIsDeterministicInSeedAndFrame)
+{
+  for (const ModelCase& m : modelCases())
+  {
+    const Scene scene = presetScene(m.camera_model, "height_m: 1.0, pitch_deg: 40",
+                                    "objects:\n  - {type: box, at_m: [1.6, 0.0], size_m: [0.4, 0.4, 0.3]}\n");
+    SimulatedFrame a, b, c, d;
+    renderFrame(scene, m.sensor, a, 5);
+    renderFrame(scene, m.sensor, b, 5);
+    renderFrame(scene, m.sensor, c, 6);
+    SensorModel reseeded = m.sensor;
+    reseeded.seed = 2;
+    renderFrame(scene, reseeded, d, 5);
+    EXPECT_EQ(a.depth.data, b.depth.data) << m.name;
+    EXPECT_EQ(a.loss, b.loss) << m.name;
+    EXPECT_NE(a.depth.data, c.depth.data) << m.name;
+    EXPECT_NE(a.depth.data, d.depth.data) << m.name;
+  }
+}
+
+TEST(SimulatorSensorTest, CameraPresets)
+{
+  struct Expected
+  {
+    const char* name;
+    int width, height;
+    double fx, cx, cy;
+  };
+  for (const Expected& e : { Expected { "kinect_v1_640x480", 640, 480, 525.0, 319.5, 239.5 },
+                             Expected { "qvga_320x240", 320, 240, 262.5, 159.5, 119.5 },
+                             Expected { "d415_1280x720", 1280, 720, 920.0, 640.0, 360.0 },
+                             Expected { "d435_848x480", 848, 480, 420.0, 423.5, 239.5 },
+                             Expected { "d4xx_424x240", 424, 240, 307.8534, 204.4733, 121.6578 },
+                             Expected { "kinect_v2_512x424", 512, 424, 365.0, 256.0, 212.0 } })
+  {
+    CameraIntrinsics k;
+    ASSERT_TRUE(cameraPreset(e.name, k)) << e.name;
+    EXPECT_EQ(k.width, e.width) << e.name;
+    EXPECT_EQ(k.height, e.height) << e.name;
+    EXPECT_NEAR(k.fx, e.fx, 1e-9) << e.name;
+    EXPECT_NEAR(k.fy, e.fx, 0.02) << e.name;
+    EXPECT_NEAR(k.cx, e.cx, 1e-9) << e.name;
+    EXPECT_NEAR(k.cy, e.cy, 1e-9) << e.name;
+    // The same through a scene.
+    const Scene scene = loadOrDie(std::string("name: c\ncamera: {model: ") + e.name + "}\n");
+    EXPECT_EQ(scene.camera.intrinsics.width, e.width);
+    EXPECT_NEAR(scene.camera.intrinsics.fx, e.fx, 1e-9);
+    EXPECT_NEAR(scene.camera.intrinsics.cy, e.cy, 1e-9);
+  }
+  CameraIntrinsics k;
+  EXPECT_FALSE(cameraPreset("kinect_v3", k));
+  // The default camera is the Kinect v1 preset.
+  ASSERT_TRUE(cameraPreset("kinect_v1_640x480", k));
+  const Scene plain = loadOrDie(kPlainFloor);
+  EXPECT_EQ(plain.camera.intrinsics.fx, k.fx);
+  EXPECT_EQ(plain.camera.intrinsics.cx, k.cx);
+  // A preset at another resolution keeps its field of view; explicit keys win.
+  const Scene half = loadOrDie("name: h\ncamera: {model: d415_1280x720, image_width: 640, image_height: 360}\n");
+  EXPECT_NEAR(half.camera.intrinsics.fx, 460.0, 1e-9);
+  EXPECT_NEAR(half.camera.intrinsics.cx, 319.5, 1e-9);
+  const Scene fx = loadOrDie("name: f\ncamera: {model: d415_1280x720, fx: 930}\n");
+  EXPECT_NEAR(fx.camera.intrinsics.fx, 930.0, 1e-9);
+  EXPECT_NEAR(fx.camera.intrinsics.fy, 920.0, 1e-9);
+  Scene scene;
+  std::string error;
+  EXPECT_FALSE(loadSceneString("name: x\ncamera: {model: kinect_v3}\n", scene, &error));
+  EXPECT_NE(error.find("d415_1280x720"), std::string::npos) << error;  // names the presets
+}
+
+TEST(SimulatorSensorTest, SensorYamlKeys)
+{
+  // No sensor block and `type: structured_light` are both Kinect v1.
+  const Scene plain = loadOrDie(kPlainFloor);
+  const Scene sl = loadOrDie("name: s\nsensor: {type: structured_light}\n");
+  for (const Scene* s : { &plain, &sl })
+  {
+    EXPECT_EQ(s->sensor.type, SensorModel::Type::kStructuredLight);
+    EXPECT_EQ(s->sensor.disparity_focal_px, 580.0);
+    EXPECT_EQ(s->sensor.baseline_m, 0.075);
+    EXPECT_FALSE(s->sensor.floor_holes || s->sensor.invalid_left_band || s->sensor.flying_pixels);
+  }
+  // Active stereo takes its disparity focal length from the scene's camera, unless given.
+  const Scene d435 =
+      loadOrDie("name: s\ncamera: {model: d435_848x480}\nsensor: {type: active_stereo, baseline_m: 0.05}\n");
+  EXPECT_EQ(d435.sensor.type, SensorModel::Type::kActiveStereo);
+  EXPECT_EQ(d435.sensor.disparity_focal_px, 420.0);
+  EXPECT_EQ(d435.sensor.baseline_m, 0.05);
+  EXPECT_EQ(d435.sensor.projector_offset_m.x(), 0.05);  // the right imager moves with the baseline
+  EXPECT_EQ(d435.sensor.disparity_step_px, 1.0 / 32.0);
+  EXPECT_TRUE(d435.sensor.floor_holes && d435.sensor.invalid_left_band);
+  const Scene tuned = loadOrDie(
+      "name: s\nsensor: {type: active_stereo, disparity_focal_px: 600, hole_fraction: 0.05, hole_scale_px: 12, "
+      "invalid_left_band: false, min_range_m: 0.4, max_range_m: 8}\n");
+  EXPECT_EQ(tuned.sensor.disparity_focal_px, 600.0);
+  EXPECT_EQ(tuned.sensor.hole_fraction, 0.05);
+  EXPECT_EQ(tuned.sensor.hole_scale_px, 12.0);
+  EXPECT_FALSE(tuned.sensor.invalid_left_band);
+  EXPECT_EQ(tuned.sensor.max_range_m, 8.0);
+  const Scene tof = loadOrDie(
+      "name: s\nsensor: {type: time_of_flight, tof_sigma_a_m: 0.002, tof_sigma_b: 0.001, flying_pixel_probability: "
+      "0.3, flying_pixel_min_jump_m: 0.1}\n");
+  EXPECT_EQ(tof.sensor.type, SensorModel::Type::kTimeOfFlight);
+  EXPECT_NEAR(tof.sensor.depthSigmaM(2.0), 0.004, 1e-12);
+  EXPECT_EQ(tof.sensor.flying_pixel_probability, 0.3);
+  EXPECT_EQ(tof.sensor.flying_pixel_min_jump_m, 0.1);
+  // `ideal` keeps the type and switches its effects off.
+  const Scene ideal = loadOrDie("name: s\nsensor: {type: time_of_flight, ideal: true}\n");
+  EXPECT_EQ(ideal.sensor.type, SensorModel::Type::kTimeOfFlight);
+  EXPECT_FALSE(ideal.sensor.noise || ideal.sensor.flying_pixels || ideal.sensor.limit_range);
+
+  Scene scene;
+  std::string error;
+  const auto refused = [&](const std::string& sensor, const std::string& word)
+  {
+    EXPECT_FALSE(loadSceneString("name: x\nsensor: " + sensor + "\n", scene, &error)) << sensor;
+    EXPECT_NE(error.find(word), std::string::npos) << error;
+  };
+  refused("{type: lidar}", "lidar");
+  refused("{type: active_stereo, hole_fracton: 0.1}", "hole_fracton");  // unknown keys are still refused
+  refused("{hole_fracton: 0.1}", "hole_fracton");
+  refused("{type: structured_light, tof_sigma_b: 0.001}", "tof_sigma_b");  // the other kind's noise
+  refused("{type: time_of_flight, disparity_sigma_px: 0.1}", "disparity_sigma_px");
+  refused("{type: active_stereo, hole_fraction: 1.5}", "hole fraction");
+  refused("{type: time_of_flight, flying_pixel_probability: -1}", "flying-pixel");
+}
+
+TEST(SimulatorSensorTest, LowAndLevelMountsSeeTheFloorUpToTheHorizon)
+{
+  // Pitch 0-15 deg, height 0.3-1.3 m: exact floor depths below the horizon, nothing above it; with each
+  // sensor the far floor ends in range or grazing losses, never in a return beyond the range.
+  for (const double pitch_deg : { 0.0, 6.0, 15.0 })
+  {
+    for (const double height : { 0.3, 0.8, 1.3 })
+    {
+      const Scene scene = presetScene(
+          "d415_1280x720", "height_m: " + std::to_string(height) + ", pitch_deg: " + std::to_string(pitch_deg));
+      SimulatedFrame frame;
+      renderFrame(scene, SensorModel::ideal(), frame);
+      const CameraIntrinsics& k = frame.intrinsics;
+      const double horizon_v = k.cy - k.fy * std::tan(pitch_deg * kDeg);
+      const Plane plane = planeFromPose(height, pitch_deg * kDeg, 0.0);
+      for (int v = 0; v < k.height; v += 9)
+      {
+        const std::size_t i = index(frame, 640, v);
+        if (v < horizon_v - 0.5)
+        {
+          EXPECT_EQ(frame.loss[i], static_cast<std::uint8_t>(PixelLoss::kNoSurface)) << "row " << v;
+        }
+        else if (v > horizon_v + 0.5)
+        {
+          const double expected = analyticFloorDepth(plane, k, 640, v);
+          EXPECT_NEAR(frame.true_depth_m[i], expected, 1e-5 * expected) << "row " << v;
+        }
+      }
+      for (const ModelCase& m : modelCases())
+      {
+        renderFrame(scene, m.sensor, frame);
+        int returns = 0;
+        for (std::size_t i = 0; i < frame.depth_m.size(); ++i)
+        {
+          if (std::isnan(frame.depth_m[i]))
+            continue;
+          ++returns;
+          ASSERT_LE(frame.depth_m[i], m.sensor.max_range_m) << m.name;
+          ASSERT_GE(frame.depth_m[i], m.sensor.min_range_m) << m.name;
+        }
+        EXPECT_GT(returns, 0.05 * frame.depth_m.size()) << m.name << " pitch " << pitch_deg << " h " << height;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace floor_features
