@@ -1,7 +1,7 @@
 # The two commands of the README, and their parts.
 #   make demo   install what is missing, build, run the main job on its embedded input
 #   make test   install what is missing, build, run every test; prints "N passed, N failed"
-#   make diagrams  regenerate the architecture diagram (doc/architecture.md)
+#   make diagrams  regenerate the architecture diagrams (doc/architecture.md)
 
 .PHONY: all demo test build deps format clean diagrams
 
@@ -22,8 +22,11 @@ test:
 format:
 	git ls-files '*.cpp' '*.h' | xargs clang-format -i
 
-# doc/architecture.md's diagram from its source, doc/architecture_table.py (needs Graphviz's dot; the build does not).
+# doc/architecture.md's diagrams from their sources, doc/pipeline.dot and doc/architecture_table.py (needs
+# Graphviz's dot; the build does not).
 diagrams:
+	dot -Tsvg doc/pipeline.dot -o doc/images/pipeline.svg
+	dot -Tpng doc/pipeline.dot -o doc/images/pipeline.png
 	python3 doc/architecture_table.py
 	dot -Tsvg doc/architecture.dot -o doc/images/architecture.svg
 	dot -Tpng doc/architecture.dot -o doc/images/architecture.png

@@ -63,6 +63,9 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(${test_name} ${PROJECT_NAME}_generate_messages_cpp)
   endforeach()
+  # libraries_test reads the built libraries' ELF entries (readelf, nm): the pipeline's direction as linked.
+  target_compile_definitions(libraries_test PRIVATE FLOOR_FEATURES_LIBRARY_DIR="$<TARGET_FILE_DIR:floor_features_nodelets>")
+  add_dependencies(libraries_test floor_features_nodelets floor_features_sim_nodelets floor_features_sim)
 
   # test/rostest/<name>.test runs with test/rostest/<name>.cpp as its gtest node when that file exists.
   file(GLOB FLOOR_FEATURES_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/*.test)

@@ -3,7 +3,7 @@
 // of test/data/real, at 2 cm and 1 cm cells. Per frame the table holds a hash of the class matrix, one of the
 // hazard and unknown_reason layers (as integers) and the class counts, so one changed cell fails the test.
 // A change that means to change classes regenerates the table (and says so in its commit):
-//   FLOOR_FEATURES_REGENERATE_GOLDEN=1 build/core_tests/classification_golden_test
+//   FLOOR_FEATURES_REGENERATE_GOLDEN=1 build/catkin/devel/lib/floor_features/classification_golden_test
 // writes the table into the source tree instead of comparing with it.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
