@@ -20,15 +20,7 @@ if(FLOOR_FEATURES_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Eigen3 REQUIRED)
-# PCL's own io component drags in VTK (and on Debian a broken VTK::mpi target); the core only needs
-# pcl_common's headers and pcl_io's PCD reader, so it takes those two libraries directly.
-find_package(PCL REQUIRED COMPONENTS common)
-find_library(FLOOR_FEATURES_PCL_IO_LIBRARY NAMES pcl_io REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(PNG REQUIRED)
-find_package(TIFF REQUIRED)
-find_package(Threads REQUIRED)
+include(cmake/floor_features_dependencies.cmake)
 
 if(NOT FLOOR_FEATURES_CORE_ONLY)
   set(FLOOR_FEATURES_CATKIN_COMPONENTS

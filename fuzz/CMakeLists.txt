@@ -15,13 +15,7 @@ set(FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
 add_compile_options(${FUZZ_SANITIZERS} -fsanitize=fuzzer-no-link)
 add_link_options(${FUZZ_SANITIZERS})
 
-find_package(Eigen3 REQUIRED)
-find_package(PCL REQUIRED COMPONENTS common)
-find_library(FLOOR_FEATURES_PCL_IO_LIBRARY NAMES pcl_io REQUIRED)
-find_package(yaml-cpp REQUIRED)
-find_package(PNG REQUIRED)
-find_package(TIFF REQUIRED)
-find_package(Threads REQUIRED)
+include(${FLOOR_FEATURES_ROOT}/cmake/floor_features_dependencies.cmake)
 
 # The ROS-free libraries the readers and the conversion reach, compiled again with the fuzz flags (static).
 set(FLOOR_FEATURES_FUZZ ON)

@@ -40,15 +40,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   msg.is_bigendian = in.ConsumeIntegral<std::uint8_t>() < 16;
   msg.point_step = in.ConsumeBool() ? 12u + in.ConsumeIntegralInRange<std::uint32_t>(0, 8) : consumeSize(in, 64);
   msg.row_step = in.ConsumeBool() ? msg.width * msg.point_step : in.ConsumeIntegral<std::uint32_t>();
-  const std::vector<std::uint8_t> bytes = in.ConsumeRemainingBytes<std::uint8_t>();
-  msg.data = bytes;
-  const std::size_t claimed = static_cast<std::size_t>(msg.row_step) * msg.height;
-  if (claimed <= (1u << 20) && bytes.size() >= 4 && bytes.size() < claimed)
-  {
-    msg.data.resize(claimed);
-    for (std::size_t i = bytes.size(); i < claimed; ++i)
-      msg.data[i] = bytes[i % bytes.size()];
-  }
+  msg.data = fuzz::claimedData(in.ConsumeRemainingBytes<std::uint8_t>(),
+                               static_cast<std::size_t>(msg.row_step) * msg.height, 4);
 
   OrganizedCloud cloud;
   std::string why;

@@ -61,16 +61,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (double& k : info.K)
       k = in.ConsumeFloatingPoint<double>();  // NaN, Inf, zeros, negatives
   }
-  const std::vector<std::uint8_t> pixels = in.ConsumeRemainingBytes<std::uint8_t>();
-  // The data length is often what the header claims, so the pixel values get fuzzed too.
-  image.data = pixels;
-  const std::size_t claimed = static_cast<std::size_t>(image.step) * image.height;
-  if (claimed <= (1u << 20) && pixels.size() >= 2 && pixels.size() < claimed)
-  {
-    image.data.resize(claimed);
-    for (std::size_t i = pixels.size(); i < claimed; ++i)
-      image.data[i] = pixels[i % pixels.size()];
-  }
+  image.data = fuzz::claimedData(in.ConsumeRemainingBytes<std::uint8_t>(),
+                                 static_cast<std::size_t>(image.step) * image.height, 2);
 
   DepthImageView view;
   CameraIntrinsics intrinsics;

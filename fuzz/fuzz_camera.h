@@ -7,6 +7,9 @@
 #include "floor_features/common/plane.h"
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
 
 namespace floor_features
 {
@@ -27,6 +30,21 @@ inline ClassifierParams fuzzParams()
   ClassifierParams params;
   params.grid.resolution_m = 0.05;
   return params;
+}
+
+/// The message's data: the fuzzer's bytes, repeated up to the length its header claims when that is at most 1 MiB
+/// and at least `min_bytes` came (the header's claim is then often met, so the values get fuzzed too).
+inline std::vector<std::uint8_t> claimedData(const std::vector<std::uint8_t>& bytes, std::size_t claimed,
+                                             std::size_t min_bytes)
+{
+  std::vector<std::uint8_t> data = bytes;
+  if (claimed <= (1u << 20) && bytes.size() >= min_bytes && bytes.size() < claimed)
+  {
+    data.resize(claimed);
+    for (std::size_t i = bytes.size(); i < claimed; ++i)
+      data[i] = bytes[i % bytes.size()];
+  }
+  return data;
 }
 
 inline void checkGrid(const ClassifiedGrid& grid, bool any_valid_point)
