@@ -1,4 +1,4 @@
-// One VGA frame to classes (issue 5: <= 5 ms at 2 cm cells, <= 10 ms at 1 cm, one core), with the time of
+// One VGA frame to classes (the target: <= 5 ms at 2 cm cells, <= 10 ms at 1 cm, one core), with the time of
 // every stage as counters. Run with --benchmark_repetitions=N to get medians of the frame and of each stage.
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/io/frame_files.h"
@@ -89,7 +89,7 @@ BENCHMARK_CAPTURE(BM_ClassifyDepthVga, fig55_cloud_2cm, std::string("fig55_four_
     ->Unit(benchmark::kMillisecond);
 
 /// The real RealSense D415 frame (1280 x 720, test/data/real/MANIFEST.md: gmrpd sample 2) with its reference
-/// calibration and the realsense_d4xx profile: the issue's 1280 x 720 figure.
+/// calibration and the realsense_d4xx profile: the README's 1280 x 720 figure.
 void BM_ClassifyDepthD415(benchmark::State& state, double resolution_m)
 {
   DepthImage16 depth;

@@ -1,4 +1,4 @@
-// Time to render a simulated VGA frame (issue 4: the demo pre-renders, so < 1 s is enough) and its truth.
+// Time to render a simulated VGA frame (the demo pre-renders, so < 1 s is enough) and its truth.
 #include "floor_features/sim/simulator.h"
 
 #include <benchmark/benchmark.h>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# libFuzzer targets of fuzz/ (issue 8), built with clang++ -fsanitize=fuzzer,address,undefined in build/fuzz.
+# libFuzzer targets of fuzz/, built with clang++ -fsanitize=fuzzer,address,undefined in build/fuzz.
 #   scripts/fuzz.sh build            configure + build the targets
 #   scripts/fuzz.sh run [SECONDS]    build, then fuzz each target for SECONDS (default 20) from the seed
 #                                    corpus; writes build/fuzz/test_results/fuzz.xml (JUnit, one case per

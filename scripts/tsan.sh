@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# ThreadSanitizer run of the nodelets (issue 8; a manual step, too slow for the test command): builds the
+# ThreadSanitizer run of the nodelets (a manual step, too slow for the test command): builds the
 # nodelet library with -fsanitize=thread into build/tsan, and a manager of our own with it (test/tsan/manager.cpp:
 # Debian's nodelet binary exports uninstrumented shared_ptr counting, which hid every message's release from
 # TSan), starts the scene-player pipeline in it, drives the reconfigure storm and the unload/reload rounds

@@ -1,4 +1,4 @@
-// Calibration with gravity (issue 16): pitch and roll from an accelerometer at rest, the height from the floor, the
+// Calibration with gravity: pitch and roll from an accelerometer at rest, the height from the floor, the
 // two cross-checked.
 #include "floor_features/common/angles.h"
 

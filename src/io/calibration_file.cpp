@@ -132,7 +132,8 @@ bool fromNode(const YAML::Node& root, CalibrationResult& result, std::string* er
                                                            : optional("angle_estimate_deg", 0.0) * kDegToRad;
     loaded.height_estimate_m = optional("height_estimate_m", 0.0);
     loaded.stamp_s = optional("stamp_s", 0.0);
-    // With gravity (issue 16; files before it have neither key): the angle between the floor fit and gravity.
+    // With gravity (a calibration without it, or a file from before the keys, has neither): the angle between the
+    // floor fit and gravity.
     if (root["gravity_angle_rad"] || root["gravity_angle_deg"])
     {
       loaded.gravity_used = true;

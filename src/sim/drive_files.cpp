@@ -1,4 +1,4 @@
-// A drive written to files for floor_tool fuse (issue 15; DESIGN.md, The file tool): SEQUENCE.csv, one 16-bit
+// A drive written to files for floor_tool fuse (README, Files, without ROS): SEQUENCE.csv, one 16-bit
 // depth PNG per frame, the exact calibration and intrinsics, and the ground truth to score a fused map against.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/io/calibration_file.h"

@@ -1,4 +1,4 @@
-// The simulator's accelerometer (issue 16): "up" in the camera's optical frame from the camera's pose in the world,
+// The simulator's accelerometer: "up" in the camera's optical frame from the camera's pose in the world,
 // with a mount, a bias and noise.
 #include "floor_features/sim/simulator.h"
 

@@ -1,4 +1,4 @@
-// Drives (issue 15): the robot along a scene's trajectory, moving objects, and the odometry it reports.
+// Drives: the robot along a scene's trajectory, moving objects, and the odometry it reports.
 #include "floor_features/sim/simulator.h"
 #include "floor_features/common/validation.h"
 #include "random.h"

@@ -1,4 +1,4 @@
-// Calibration with gravity (issue 16): pitch and roll from an accelerometer at rest, the height from the floor, the
+// Calibration with gravity: pitch and roll from an accelerometer at rest, the height from the floor, the
 // floor plane and gravity cross-checked; the simulator's IMU; the real stairs frame with its IMU reading.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/io/calibration_file.h"

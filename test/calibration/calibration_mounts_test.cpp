@@ -1,4 +1,4 @@
-// Calibration on every mount and scene the simulator renders (issue 13): right, or refused with a reason, never
+// Calibration on every mount and scene the simulator renders: right, or refused with a reason, never
 // silently wrong. Each case also runs the thesis's literal method (appendix B: the fullest height bin) on the same
 // frame, and the figures go to the log as a table ("[ table ]" lines) for the report.
 #include "floor_features/calibration/calibration.h"

@@ -412,7 +412,7 @@ TEST(RealFrameTest, BasementSequenceAgreesWithItself)
   const double angle = std::acos(std::min(1.0, (r2 * results[0].plane.normal).dot(r3 * results[1].plane.normal)));
   std::printf("[ figures  ] basement frames 2-3: floor normals %.2f deg apart after the odometry's rotation\n",
               angle / kDeg);
-  // Issue 13 asks 0.5 deg; measured 1.08 deg (the odometry is reconstructed, not ground truth).
+  // The aim is 0.5 deg; measured 1.08 deg (the odometry is reconstructed, not ground truth).
   EXPECT_LE(angle, 1.5 * kDeg);
 }
 

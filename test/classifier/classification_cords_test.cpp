@@ -1,4 +1,4 @@
-// Issue 14: the cord sweep. Cords of 8, 12 and 20 mm lying on level floor at 0, 10, 30, 45 and 90 deg to the
+// The cord sweep. Cords of 8, 12 and 20 mm lying on level floor at 0, 10, 30, 45 and 90 deg to the
 // robot's x axis, 1.0-2.5 m ahead, each shifted by 0, 1/4, 1/2 and 3/4 of a cell; the default Kinect v1 scene
 // camera (1 m up, 40 deg down, 640x480), 2 cm cells, kinect_v1 profile. Bump recall over the cord's visible
 // bump cells (the simulator's truth), and obstacles anywhere on them.
@@ -121,7 +121,7 @@ TEST(CordSweep, TwoCentimetreCells)
       "obstacle cells on all cords: %d\n",
       worst_12, worst_20, sum_12 / cases_12, reached_12, cases_12, obstacles);
   EXPECT_EQ(obstacles, 0);  // a cord is drivable: never an obstacle
-  // Issue 14's target, recall >= 0.8 for every cord of 12 mm and more at every angle and offset: the pixels' own
+  // The target, recall >= 0.8 for every cord of 12 mm and more at every angle and offset: the pixels' own
   // evidence (classifier/pixel_bumps.h) brings the 12 mm cords from 0.15-0.75 (mean 0.39) to 0.81-0.99 (mean
   // 0.91). Steps on the way: lines of 5 cells left the 45 deg cords at 0.80 and the far end of the one at 30 deg,
   // 3/4 of a cell off, at 0.77 (lines of 7: 0.81 and 0.86); the cord lying across on a cell border went from 0.76
@@ -157,7 +157,7 @@ TEST(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
     obstacles += r.obstacle;
   }
   std::printf("\n");
-  EXPECT_GE(worst, 0.8);    // the issue's target for the sweep
+  EXPECT_GE(worst, 0.8);    // the sweep's target
   EXPECT_EQ(obstacles, 0);  // a 2 cm box is drivable
 }
 

@@ -1,4 +1,4 @@
-// Classification against gravity (issue 16): robotTilt's conventions, then the robot standing on a ramp (thesis
+// Classification against gravity: robotTilt's conventions, then the robot standing on a ramp (thesis
 // figs. 61, 62) and on cross slopes, calibrated on level floor first as a robot would be, classified with the IMU
 // (slopes against gravity, the grid in base_footprint) and without it. Prints the class tables and the slope errors the
 // report quotes: build/catkin/devel/lib/floor_features/classification_gravity_test --gtest_filter='OnRamp*:CrossSlope*'.

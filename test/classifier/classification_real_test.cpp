@@ -338,8 +338,8 @@ LabelScore scoreGmrpd(const ClassifierParams& params, const char* what, const Ei
   return s;
 }
 
-// Issue 14: the D415 sidewalk with its reference calibration (MANIFEST.md). The Kinect v1 profile, the default,
-// is printed for comparison (the issue's before).
+// The D415 sidewalk with its reference calibration (MANIFEST.md). The Kinect v1 profile, the default, is printed
+// for comparison (`before`).
 TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
 {
   ClassifierParams kinect;
@@ -356,7 +356,7 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   EXPECT_LE(s.floorObstacleFraction(), 0.02);
   EXPECT_GE(s.obstacleFraction(), 0.9);
 
-  // Issue 14's targets with the noise the calibration measures on the frame: 2.7 mm + 3.8e-3 z^2 (more than twice the
+  // The targets with the noise the calibration measures on the frame: 2.7 mm + 3.8e-3 z^2 (more than twice the
   // D4xx preset's b at 920 px), correlated between neighbouring pixels by rho > 0.96 (a smoothed depth image: blobs of
   // 20-30 px), so neighbouring cells share most of it and their differences do not. Floor >= 0.9 of the labelled floor
   // within 3.5 m, on the reference plane and on the project's own calibration (measured 0.927 and 0.920), the

@@ -1,4 +1,4 @@
-// Accuracy of the classifier on the simulator's scene library (issue 5): per-class precision and recall over
+// Accuracy of the classifier on the simulator's scene library: per-class precision and recall over
 // visible cells, the targets, and the safety property. Prints the table the README quotes.
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"

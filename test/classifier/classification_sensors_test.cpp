@@ -1,4 +1,4 @@
-// Issue 14: plain level floor through the simulator's sensor models (D4xx active stereo, time of flight) at
+// Plain level floor through the simulator's sensor models (D4xx active stereo, time of flight) at
 // mounts from 6 to 50 deg down, classified with the matching sensor_profile and the exact pose: false bump and
 // obstacle cells per frame, as fractions of the floor cells with points, by range band.
 #include "floor_features/classifier/classifier.h"
@@ -82,7 +82,7 @@ void expectFewFalseCells(const Mount& m)
                 100.0 * b.obstacle / std::max(1L, b.floor_cells), 100.0 * b.unknown / std::max(1L, b.floor_cells));
   std::printf("  worst frame: bump %.3f %%, obstacle %.3f %%\n", 100.0 * worst_bump, 100.0 * worst_obstacle);
   ASSERT_GT(floor_cells, 1000L * frames) << m.camera;
-  // Issue 14's targets, in every frame: false bumps at most 0.05 % and false obstacles 0.01 % of the floor cells.
+  // The targets, in every frame: false bumps at most 0.05 % and false obstacles 0.01 % of the floor cells.
   // Measured: none in any frame. Before, the time of flight at 50 deg had 0.065 % bumps in one frame (one far cell of
   // a point lifting the gradients of the cells around it: dismissOneCellNoise), the D435 at 30 deg 0.050 % obstacles
   // (a texture hole running into the grid's side: the floor beyond it is read from the image now).

@@ -292,7 +292,7 @@ ClassMatrix oneCellThroughShortRange(const ClassifierParams& params, float heigh
   return classes;
 }
 
-// The time of flight's far floor (issue 14): a sparse cell a few of its sigmas low lifts the gradient of its
+// The time of flight's far floor: a sparse cell a few of its sigmas low lifts the gradient of its
 // neighbours above their bump threshold too, a blob of 5 the small-blob suppression keeps. Its own noise explains
 // it; a cell standing out far beyond its noise (a pebble) stays a bump, and so does the same dip without a noise
 // model.

@@ -1,4 +1,4 @@
-// Plane <-> pose: the chapter-4 rotation (yaw 0) in REP 103 axes, and the plane convention of DESIGN.md.
+// Plane <-> pose: the chapter-4 rotation (yaw 0) in REP 103 axes, and the plane convention of common/plane.h.
 #include "floor_features/common/plane.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// GravityEstimator: "up" from IMU samples, rest, a lost IMU (issue 16).
+// GravityEstimator: "up" from IMU samples, rest, a lost IMU.
 #include "floor_features/imu/gravity_estimator.h"
 #include "floor_features/common/angles.h"
 

@@ -1,4 +1,4 @@
-// KnockDetector: a knocked camera told from a robot on a ramp (issue 16).
+// KnockDetector: a knocked camera told from a robot on a ramp.
 #include "floor_features/imu/knock_detector.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Calibration files: YAML round trip, versions, refusals of bad files, JSON fields of DESIGN.md.
+// Calibration files: YAML round trip, versions, refusals of bad files, the JSON fields of README, Files, without ROS.
 #include "floor_features/io/calibration_file.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The ROS-name parameter table (io/param_table.h, issue 13): every cfg parameter is in it with the cfg's type,
+// The ROS-name parameter table (io/param_table.h): every cfg parameter is in it with the cfg's type,
 // range and default; --params files of every shape rosparam/dynparam write; refusals with a message.
 #include "floor_features/io/param_table.h"
 

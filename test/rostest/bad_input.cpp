@@ -1,4 +1,4 @@
-// Bad input against the running nodelets (issue 8). The test node is the camera: it sends a level floor
+// Bad input against the running nodelets. The test node is the camera: it sends a level floor
 // (so the oracle "no drivable cell" can fail: good frames give drivable cells) and every kind of bad frame,
 // each for a while, then checks, for the frames of that case, that every costmap the classifier published
 // has no drivable cell, that the classifier's diagnostics named the reason, and that good frames afterwards

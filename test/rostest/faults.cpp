@@ -1,4 +1,4 @@
-// Faults (issue 8): reconfigure storms while frames flow, nodelets unloaded and reloaded in a running
+// Faults: reconfigure storms while frames flow, nodelets unloaded and reloaded in a running
 // manager, and a manager shut down with SIGINT while frames flow (exit 0, no 'terminate called', no
 // boost::lock_error, no sanitizer or segfault report in its output).
 #include <dynamic_reconfigure/Reconfigure.h>

@@ -1,4 +1,4 @@
-// The IMU through the nodelets (issue 16), on a camera knocked from 40 deg (the saved calibration) to 43 deg:
+// The IMU through the nodelets, on a camera knocked from 40 deg (the saved calibration) to 43 deg:
 // - without an IMU the drift is only a warning;
 // - a level IMU on the robot reveals the knock: ~plane carries the fault and the classifier's cells are all unknown
 //   within 1 s of the IMU's first sample;

@@ -2,7 +2,7 @@
 """The ROS command-line tools a user reaches for, run as from a shell (Debian's /usr/bin first on PATH) on the
 running demo pipeline (ros_tools.test): rostopic hz and rostopic echo on every topic the package publishes,
 rosservice call on its services, dynparam get/set on the three reconfigurable nodelets with a change that shows
-in their output, dynparam dump read back by floor_tool --params, and roswtf. Issue 19.
+in their output, dynparam dump read back by floor_tool --params, and roswtf.
 
 Each tool's output is checked for what a user would look for; the effects are watched with rospy subscribers.
 """

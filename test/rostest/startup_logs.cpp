@@ -1,4 +1,4 @@
-// A normal demo start-up logs no ERROR (startup_logs.test, issue 18). The test node may start after the nodelets
+// A normal demo start-up logs no ERROR (startup_logs.test). The test node may start after the nodelets
 // have logged their first lines, so it reads them from the rosout log of this run (rosout writes every node's
 // line there), and listens on /rosout as well for what comes after it started.
 #include "floor_features/GridMap.h"

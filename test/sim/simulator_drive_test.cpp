@@ -1,4 +1,4 @@
-// Tests of the simulator's drives (issue 15): trajectories, moving objects, odometry errors, the drive scenes and
+// Tests of the simulator's drives: trajectories, moving objects, odometry errors, the drive scenes and
 // the SEQUENCE.csv writer.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/io/calibration_file.h"

@@ -37,7 +37,7 @@ public:
   const ClassifierParams& params() const;
 
   /// Points in the optical frame, `base_from_camera` from the calibration.
-  /// Against gravity (issue 16): `tilt` = robotTilt(base_from_camera, the IMU's "up" now, its reference) measures the
+  /// Against gravity: `tilt` = robotTilt(base_from_camera, the IMU's "up" now, its reference) measures the
   /// slopes, the ramps (slope and direction layers) and the cross slopes against gravity, in the gravity-level frame
   /// (x the heading); the grid, its heights and every other test stay in base_footprint, relative to the floor the
   /// robot stands on. Null, or a tilt whose angle is NaN (no valid reading): relative to that floor, as without an IMU.

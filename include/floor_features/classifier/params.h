@@ -100,8 +100,8 @@ struct NoiseParams
   /// Confidence: a cell where this many predicted cell sigmas (layer height_sigma) exceed obstacle_gradient_m
   /// cannot tell level floor from an obstacle: pure noise passes both obstacle tests, the thesis gradient and the
   /// local step (range of the cell and its 4 neighbours), at 5 sigmas in 3e-3 of cells, at 6 in 1.6e-4, at 6.5
-  /// in 3e-5 (cells below the limit have less noise, so fewer). 6 keeps the Kinect v1 scene library's targets
-  /// (6.5 takes fig62's far ramp to 0.79 recall). It is unknown (layer unknown_reason =
+  /// in 3e-5 (cells below the limit have less noise, so fewer). More sigmas make far cells that can still be judged
+  /// unknown: 6 keeps the Kinect v1 scene library's targets. It is unknown (layer unknown_reason =
   /// UnknownReason::kUnjudgeable), unless it is an obstacle whose gradient and local step both exceed this many sigmas
   /// (a real edge, far above the noise) or one of a hazard test of its own (drop, hole, steep ramp, raised region). 0
   /// disables the test.
@@ -214,7 +214,8 @@ struct DropParams
   std::string validate() const;
 };
 
-/// Every threshold is a physical quantity (DESIGN.md, Classification). Defaults are justified in the README.
+/// Every threshold is a physical quantity (README, How it classifies; Parameters). Defaults are justified in the
+/// README (Why these defaults).
 struct ClassifierParams
 {
   GridGeometry grid;

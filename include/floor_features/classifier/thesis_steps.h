@@ -69,7 +69,7 @@ void longRangeSlope(const Eigen::MatrixXf& smooth, double resolution_m, Eigen::M
 float uphillAt(const Eigen::MatrixXf& smooth, int r, int c);
 /// longRangeSlope()'s slope across the grid's x for one cell, at most its slope: atan(|dy| / resolution) [rad].
 float crossSlopeAt(const Eigen::MatrixXf& smooth, double resolution_m, int r, int c);
-/// Step 5 against gravity (issue 16): the slope, the slope across the heading and the uphill direction in the
+/// Step 5 against gravity: the slope, the slope across the heading and the uphill direction in the
 /// gravity-level frame (level_from_grid: RobotTilt::level_from_base's rotation; its x is the heading), from the
 /// normals (-dx, -dy, resolution) of a smoothed map turned into that frame. Two maps: the floor-only mean of the
 /// heights in the grid (`robot_smooth`) and of the heights above a gravity-level plane, put back in the grid

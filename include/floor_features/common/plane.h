@@ -1,4 +1,4 @@
-// The floor plane and the camera pose it implies (DESIGN.md, section Frames).
+// The floor plane and the camera pose it implies (README, Frames).
 #pragma once
 
 #include <Eigen/Core>

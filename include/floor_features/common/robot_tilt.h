@@ -1,4 +1,4 @@
-// The robot's tilt from gravity (issue 16): an accelerometer's "up" now against "up" at calibration time gives the
+// The robot's tilt from gravity: an accelerometer's "up" now against "up" at calibration time gives the
 // rotation from base_footprint to a gravity-level frame, so the classifier can measure slopes against gravity (a ramp
 // under the robot is a ramp) and cross slopes across the robot's heading. ROS-free: the nodelets and floor_tool use
 // it alike.

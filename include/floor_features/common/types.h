@@ -112,7 +112,7 @@ struct DepthImage16
 /// Pixels without a return become NaN points. Reuses `cloud`'s storage.
 void depthToCloud(const DepthImageView& depth, const CameraIntrinsics& intrinsics, OrganizedCloud& cloud);
 
-/// Class ids, everywhere a class is a number (DESIGN.md).
+/// Class ids, everywhere a class is a number (README, Outputs).
 enum class FloorClass : std::uint8_t
 {
   kUnknown = 0,

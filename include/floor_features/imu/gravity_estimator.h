@@ -1,4 +1,4 @@
-// Gravity from an IMU's samples (issue 16): "up" in the camera's optical frame, smoothed, with whether the robot
+// Gravity from an IMU's samples: "up" in the camera's optical frame, smoothed, with whether the robot
 // is at rest and whether the IMU still speaks.
 //
 // Why: an accelerometer reads the reaction to gravity plus every acceleration of the robot. Only at rest is the

@@ -1,4 +1,4 @@
-// A knocked camera (issue 16): the live floor moved against the calibration while gravity says the robot did not.
+// A knocked camera: the live floor moved against the calibration while gravity says the robot did not.
 //
 // Why: the drift check alone cannot tell a knocked camera from a robot that rolled onto a ramp: both move the
 // floor in the camera's view. Gravity tells them apart. A robot on a ramp tilts with the floor under it (gravity

@@ -14,7 +14,8 @@ bool saveCalibrationYaml(const std::string& path, const CalibrationResult& resul
 /// Reads a file written by saveCalibrationYaml; refuses another version, a missing field or a bad plane.
 bool loadCalibrationYaml(const std::string& path, CalibrationResult& result, std::string* error);
 
-/// JSON with at least plane [a,b,c,d], pitch_deg, roll_deg, height_m, rms_mm, inlier_fraction (DESIGN.md).
+/// JSON with at least plane [a,b,c,d], pitch_deg, roll_deg, height_m, rms_mm, inlier_fraction (README, Files,
+/// without ROS).
 std::string calibrationToJson(const CalibrationResult& result);
 /// Reads a calibration JSON (as written above) or YAML, chosen by content. False and why on failure.
 bool loadCalibrationFile(const std::string& path, CalibrationResult& result, std::string* error);

@@ -1,4 +1,4 @@
-// A class grid as a map_server map (DESIGN.md, The file tool): OUT.yaml + an 8-bit PNG of class ids +
+// A class grid as a map_server map (README, Files, without ROS): OUT.yaml + an 8-bit PNG of class ids +
 // a colour PNG in the thesis's colours for people.
 #pragma once
 

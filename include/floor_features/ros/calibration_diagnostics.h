@@ -28,7 +28,7 @@ struct CalibrationSnapshot
   double now_s = 0.0;  ///< ROS time, for the calibration's age
   bool transform_published = false;
   unsigned long frames_rejected = 0;
-  // The IMU (issue 16).
+  // The IMU.
   ImuInput::State imu;
   std::string imu_topic;
   std::string gravity_note;  ///< what the calibration in use made of gravity (empty: loaded, none read)

@@ -1,5 +1,5 @@
 // What the calibration nodelet publishes, apart from the nodelet: the static transform that puts the camera on the
-// robot (DESIGN.md, Frames), the ~plane message, and where an IMU's frame hangs in tf. Plain functions of tf and
+// robot (README, Frames), the ~plane message, and where an IMU's frame hangs in tf. Plain functions of tf and
 // the calibration, tested without a master (test/ros/conversions_test.cpp).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The optional IMU of a nodelet (issue 16): subscribes `imu` (sensor_msgs/Imu, in any frame with tf to the
+// The optional IMU of a nodelet: subscribes `imu` (sensor_msgs/Imu, in any frame with tf to the
 // camera's optical frame), rotates each sample into the optical frame and feeds a GravityEstimator, under its own
 // lock (the IMU's callbacks run beside the depth callbacks). Without a publisher on `imu` nothing changes.
 #pragma once

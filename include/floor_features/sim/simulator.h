@@ -1,11 +1,11 @@
-// A depth-camera scene simulator with ground truth (issue 4): analytic scenes (floor, ramps, stairs, boxes,
+// A depth-camera scene simulator with ground truth: analytic scenes (floor, ramps, stairs, boxes,
 // cables, holes, drop-offs, walls) described in YAML, rendered by ray casting with a depth-sensor model
 // (Kinect v1 structured light by default, RealSense D4xx active stereo, time of flight),
 // and the right class for every pixel and every grid cell in base_footprint. No ROS, no PCL.
 //
 // Frames: the scene is built in a world frame W (z up, the level floor is z = 0). The robot's base_footprint B
 // stands on a surface of the scene (level floor, or a ramp: thesis figs. 61, 62); the camera sits in B as
-// floor_features::baseFromCamera(planeFromPose(height, pitch, roll)) prescribes (DESIGN.md, Frames), so the
+// floor_features::baseFromCamera(planeFromPose(height, pitch, roll)) prescribes (README, Frames), so the
 // true calibration of a simulated frame is known exactly.
 //
 // Typical use (a classifier test):
@@ -138,7 +138,7 @@ bool cameraPreset(const std::string& name, CameraIntrinsics& intrinsics);
 /// The preset names, for messages.
 std::string cameraPresetNames();
 
-/// How scene surfaces become classes (the thesis's classes, DESIGN.md thresholds).
+/// How scene surfaces become classes (the thesis's classes; the thresholds of the README's Why these defaults).
 struct TruthParams
 {
   double floor_max_height_m = 0.008;  ///< objects up to this height are floor (a 5 mm door sill) [m]
@@ -196,7 +196,7 @@ struct Primitive
   int object = -1;        ///< index into Scene::object_names
 };
 
-/// Camera of a scene: intrinsics and its pose on the robot (DESIGN.md: pitch below the horizontal, roll about
+/// Camera of a scene: intrinsics and its pose on the robot (README, Frames: pitch below the horizontal, roll about
 /// the optical axis; the optical centre straight above base_footprint's origin).
 struct SimCamera
 {
@@ -274,7 +274,7 @@ struct OdometryModel
   std::string validate() const;
 };
 
-/// The scene's accelerometer (YAML `imu:`, issue 16): it reads "up" (the reaction to gravity) at rest, and gives it
+/// The scene's accelerometer (YAML `imu:`): it reads "up" (the reaction to gravity) at rest, and gives it
 /// in the camera's optical frame as the calibration takes it (FloorCalibrator::setGravity). On a ramp it reads the
 /// robot's tilt, which the floor under the robot does not show.
 struct ImuModel
@@ -313,7 +313,7 @@ struct Scene
   std::vector<std::string> object_names;      ///< per YAML object: its name (or type and index)
   std::vector<FloorClass> expected_classes;   ///< classes the scene's visible truth must contain (YAML `expect`)
   std::vector<FloorClass> forbidden_classes;  ///< classes it must not contain (YAML `forbid`)
-  /// A drive (issue 15): the robot's path from `robot`, the objects that move, the odometry's errors. All empty
+  /// A drive: the robot's path from `robot`, the objects that move, the odometry's errors. All empty
   /// (exact) in a static scene; sceneAt() freezes a drive at a time.
   std::vector<TrajectorySegment> trajectory;
   std::vector<ObjectMotion> motions;
@@ -332,13 +332,13 @@ struct Scene
   /// camera, robot or primitives; the loaders call it. False and why when the robot finds no surface.
   bool finalize(std::string* error = nullptr);
 
-  /// The floor plane the robot stands on, in the optical frame (DESIGN.md convention): the exact calibration.
+  /// The floor plane the robot stands on, in the optical frame (Plane's convention): the exact calibration.
   Plane floorPlane() const { return planeFromPose(camera.height_m, camera.pitch_rad, camera.roll_rad); }
   /// The world's level floor (z = 0) in the optical frame; differs from floorPlane() when the robot is on a ramp.
   Plane worldFloorPlane() const;
 };
 
-// ---- Drives (issue 15): a scene over time ---------------------------------------------------------------
+// ---- Drives: a scene over time --------------------------------------------------------------------------
 //
 // Frames of a drive: the odometry frame `odom` is the world frame at the robot's start pose, in the plane: its
 // origin is the start pose's (x, y) on the level floor (z = 0 of the world), its x axis the start heading, z up.
@@ -383,7 +383,7 @@ struct DriveRecordingOptions
   std::string validate() const;
 };
 
-/// Writes a drive into `dir`, created when missing (DESIGN.md, The file tool; floor_tool fuse reads it):
+/// Writes a drive into `dir`, created when missing (floor_tool fuse reads it: README, Files, without ROS):
 ///   SEQUENCE.csv           `file,stamp,x,y,yaw`: frame_NNNN_depth.png, t [s], reportedOdometry(t) [m, m, rad]
 ///   frame_NNNN_depth.png   16-bit depth [mm], 0 = no return
 ///   calibration.json       the exact calibration (floor_tool classify/fuse --calibration)

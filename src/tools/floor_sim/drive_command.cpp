@@ -1,4 +1,4 @@
-// floor_sim drive: a scene's trajectory as a SEQUENCE.csv of depth PNGs with poses, for floor_tool fuse (issue 15).
+// floor_sim drive: a scene's trajectory as a SEQUENCE.csv of depth PNGs with poses, for floor_tool fuse.
 #include "commands.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // floor_sim: renders simulator scenes to files (and, in the catkin build, to rosbags) for tests, benchmarks
-// and the demo (issue 4).
+// and the demo.
 #include "commands.h"
 
 #include <algorithm>

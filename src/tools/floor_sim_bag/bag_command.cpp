@@ -1,5 +1,5 @@
 // floor_sim bag: a scene as a rosbag of depth/image_raw (16UC1 mm) + depth/camera_info at 30 Hz, noise
-// re-seeded per frame, for replay and the demo. A scene that moves (issue 15) is written as a drive: frame i
+// re-seeded per frame, for replay and the demo. A scene that moves is written as a drive: frame i
 // shows the scene at t = i / rate, and /tf carries odom -> base_footprint (the scene's odometry) at each stamp. Linked
 // into floor_sim only in the catkin build (librosbag and sensor_msgs come from catkin); the core-only floor_sim answers
 // 'bag' with that explanation.

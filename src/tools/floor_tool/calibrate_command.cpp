@@ -1,4 +1,5 @@
-// floor_tool calibrate: the floor plane, pitch, roll and height of a camera from one or more frames (DESIGN.md).
+// floor_tool calibrate: the floor plane, pitch, roll and height of a camera from one or more frames (README, Files,
+// without ROS).
 #include "commands.h"
 #include "tool_input.h"
 #include "tool_params.h"

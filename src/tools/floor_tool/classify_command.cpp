@@ -1,4 +1,4 @@
-// floor_tool classify / benchmark: a frame to the classified grid (DESIGN.md, The file tool).
+// floor_tool classify / benchmark: a frame to the classified grid (README, Files, without ROS).
 //   classify INPUT --calibration CALIB.json --map OUT.yaml  -> map_server map (class-id PNG + YAML), a colour
 //                                                           PNG for people, a JSON summary on stdout
 //   benchmark INPUT --calibration CALIB.json [--repeat N]   -> median and p95 time per frame and per stage

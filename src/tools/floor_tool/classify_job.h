@@ -1,5 +1,5 @@
 // What floor_tool's classify, benchmark and fuse share: the calibration, the classifier's parameters and the
-// frame (DESIGN.md, The file tool).
+// frame (README, Files, without ROS).
 #pragma once
 
 #include "tool_input.h"

@@ -1,4 +1,4 @@
-// floor_tool: the package's work on files, for people, benchmarks and tests (DESIGN.md, The file tool).
+// floor_tool: the package's work on files, for people, benchmarks and tests (README, Files, without ROS).
 #include "commands.h"
 
 int main(int argc, char** argv)

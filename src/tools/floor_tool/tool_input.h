@@ -1,4 +1,4 @@
-// Shared by floor_tool's commands: a small command-line parser and the INPUT loader of DESIGN.md
+// Shared by floor_tool's commands: a small command-line parser and the INPUT loader (README, Files, without ROS)
 // (an organized .pcd in the optical frame, or a 16-bit depth .png/.tif/.tiff with --intrinsics and --depth-scale).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Bump evidence at the sensor's own resolution (issue 14). A cord thinner than a cell lifts the cell's mean by
+// Bump evidence at the sensor's own resolution. A cord thinner than a cell lifts the cell's mean by
 // the part of the cell it covers only (a 12 mm cord on a 2 cm cell border: ~3 mm each side), below every cell
 // test; but its pixels stand above the floor by nearly its height. So a pixel is raised when it stands above the
 // floor under it (the floor-only mean of its cell) by pixel_bump_min_height_m (a 5 mm sill's pixels reach 10 mm
@@ -76,9 +76,8 @@ constexpr int kRangeBands = 16;
 /// A band's clumping of raised pixels is measured where they touch at least this many cells (else 1).
 constexpr int kMinClumpCells = 20;
 /// The line windows: this many cells long, at this many angles over 180 deg. A cord's evidence grows with the line's
-/// length faster than the noise's (its count by the length, the noise's scatter by its root): with lines of 5 the far
-/// ends of 12 mm cords at 30-45 deg stayed floor (recall 0.77-0.80), with 7 they are 0.81 or more, with no new false
-/// bumps on the scene library's plain floor and sill or on the sensor models' level floor.
+/// length faster than the noise's (its count by the length, the noise's scatter by its root): 7 cells, not 5, reach
+/// the far ends of 12 mm cords lying at 30-45 deg to the grid, and still raise no false bumps on plain floor or a sill.
 constexpr int kLineCells = 7;
 constexpr int kLineAngles = 16;
 

@@ -4,7 +4,7 @@
 // filter's artefacts along one row or column at an edge); the floor-only mean blurs a ramp's foot by half a
 // window, so a candidate flatter than half its region's median slope, joined to the level floor, goes back to
 // floor; and a ramp enough of which is steeper than ramp_slope_max_rad is an obstacle, all of it (kSteepRamp).
-// Cross slopes (issue 16): a wheelchair tips sideways where the ground falls across its heading, so floor and ramp
+// Cross slopes: a wheelchair tips sideways where the ground falls across its heading, so floor and ramp
 // whose smoothed surface slopes across the grid's x axis (the y component of the long-range slope) by more than
 // max_cross_slope_rad are obstacles, a ramp surface enough of which does so all of it (kCrossSlope). Against
 // gravity (the normals turned into the gravity-level frame of gravity.h: x the robot's heading, z up) that is the
