@@ -19,7 +19,7 @@ float64 noise_b           # [1/m]
 float64 noise_quantisation  # depth step = q * z^2 where visible, else 0 [1/m]
 float64 noise_correlation_px  # patch of pixels whose depth errors are correlated, 0: not measured [px]
 string source             # "live" or the file it was loaded from
-# Gravity (an IMU on the `imu` topic, issue 16). gravity_up: "up" as the IMU read it at rest while the calibration's
+# Gravity (an IMU on the `imu` topic). gravity_up: "up" as the IMU read it at rest while the calibration's
 # frames came in, unit, optical frame; zeros when no IMU was at rest then (or the calibration was loaded). With
 # gravity_used, pitch and roll came from it and gravity_angle is the fitted floor's angle to it [rad].
 float64[3] gravity_up

@@ -1,4 +1,4 @@
-// Thesis chapter 5, steps 2-5 (see classification_steps.h for the definitions).
+// Thesis chapter 5, steps 2-5 (see thesis_steps.h for the definitions).
 #include "floor_features/classifier/thesis_steps.h"
 
 #include "floor_features/common/types.h"

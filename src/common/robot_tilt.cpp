@@ -1,4 +1,4 @@
-// The robot's tilt from gravity: see gravity.h.
+// The robot's tilt from gravity: see common/robot_tilt.h.
 #include "floor_features/common/robot_tilt.h"
 
 #include "floor_features/common/angles.h"

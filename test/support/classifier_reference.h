@@ -1,5 +1,5 @@
 // Literal, slow implementations of the thesis's steps 2-4, written straight from the text, as oracles
-// for the fast ones in classification_steps.h.
+// for the fast ones in classifier/thesis_steps.h.
 #pragma once
 
 #include "floor_features/classifier/thesis_steps.h"

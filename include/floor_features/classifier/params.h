@@ -164,7 +164,7 @@ struct RampParams
   /// [rad]. 5 deg (1:11.4): ISO 7176-2 tests a powered chair's dynamic stability on 3, 6 and 10 deg slopes, and a
   /// chair declared for 6 deg tips sideways first (turning, one wheel on a kerb), so stay below 6; built ground
   /// stays far under it (ADA: cross slope of ramps and accessible routes 1:48 = 1.2 deg, 1:20 = 2.9 deg on trails).
-  /// Against gravity (gravity.h) it is the true cross slope; without, relative to the floor under the robot.
+  /// Against gravity (common/robot_tilt.h) it is the true cross slope; without, relative to the floor under the robot.
   double max_cross_slope_rad = 0.0873;
 
   /// Empty when usable, else what is wrong.

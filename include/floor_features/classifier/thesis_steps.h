@@ -1,5 +1,5 @@
 // The thesis's chapter-5 steps 2-5 as free functions on height maps, so each can be tested on its own.
-// FloorClassifier chains them (classification.h). Maps are Eigen column-major rows x cols in the grid's
+// FloorClassifier chains them (classifier.h). Maps are Eigen column-major rows x cols in the grid's
 // index convention (row toward -x, column toward -y); NaN = no data. No allocation once the scratch
 // vectors have grown to the grid's size.
 #pragma once

@@ -1,6 +1,6 @@
 name: level_floor_drive
 description: >
-  Issue 15: plain level floor, driven over straight ahead for 3 s at 0.5 m/s (1.5 m): every class but floor
+  Plain level floor, driven over straight ahead for 3 s at 0.5 m/s (1.5 m): every class but floor
   in a fused map is false.
 camera: {height_m: 1.0, pitch_deg: 40}
 trajectory:

@@ -1,6 +1,6 @@
 name: person_crossing
 description: >
-  Issue 15: a person-sized box (0.5 x 0.4 x 1.7 m) walks across the path at 1 m/s, 2.0 m ahead of the start,
+  A person-sized box (0.5 x 0.4 x 1.7 m) walks across the path at 1 m/s, 2.0 m ahead of the start,
   from the left (y = 2 m, out of view) to the right, and stops beside the path (its centre 0.9 m right of it),
   while the robot creeps forward 0.5 m at 0.2 m/s, so the crossing is 1.5-1.9 m ahead of it.
 camera: {height_m: 1.0, pitch_deg: 40}

@@ -1,6 +1,6 @@
 name: stairs_down_approach
 description: >
-  Issue 15: the robot drives at 0.5 m/s toward a flight of stairs going down (12 steps of 18 x 28 cm, 1.4 m wide,
+  The robot drives at 0.5 m/s toward a flight of stairs going down (12 steps of 18 x 28 cm, 1.4 m wide,
   as fig56_stairs_top) and stops with the top edge 0.35 m ahead of base_footprint's origin, inside the Kinect's
   blind zone (1 m up at 40 deg: the nearest floor it sees is about 0.5 m ahead of the camera).
 camera: {height_m: 1.0, pitch_deg: 40}

@@ -1,6 +1,6 @@
 name: turn_in_place
 description: >
-  Issue 15: the robot turns 90 deg left in place at 30 deg/s among obstacles: a box ahead, a barrel ahead-left,
+  The robot turns 90 deg left in place at 30 deg/s among obstacles: a box ahead, a barrel ahead-left,
   a box on the left, a wall behind-left and a 2 cm mat on the right, each coming into view or leaving it.
 camera: {height_m: 1.0, pitch_deg: 40}
 objects:

@@ -1,6 +1,6 @@
 name: cluttered_boxes_front
 description: >
-  A basement with storage boxes (as the polylidar frames, issue 13): RealSense D435-like active stereo at
+  A basement with storage boxes (as the polylidar frames): RealSense D435-like active stereo at
   848x480, 0.8 m up and 5 deg down, looking at box fronts, an upright panel and a wall, vertical faces facing
   the camera over about half of the view; floor only in the bottom rows (1.15-1.5 m ahead) and between boxes.
 camera: {model: d435_848x480, height_m: 0.8, pitch_deg: 5}
