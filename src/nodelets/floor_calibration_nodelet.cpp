@@ -1,15 +1,15 @@
 // floor_features/floor_calibration: finds the floor in depth frames (thesis appendix B, hardened in the core),
 // publishes base_footprint -> camera as a tf2 static transform, ~plane, and diagnostics. Runs whether or not
 // anyone listens: calibration is asked for (~calibrate) or runs at start-up when no saved one exists.
-// With an IMU on `imu` (issue 16): pitch and roll from gravity when the robot is at rest during the calibration's
+// With an IMU on `imu`: pitch and roll from gravity when the robot is at rest during the calibration's
 // frames, and a knocked camera (the live floor moved while gravity says the robot did not tilt) is a fault on
 // ~plane, which turns the classifier's cells unknown until the camera is recalibrated.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/io/calibration_file.h"
 #include "floor_features/common/angles.h"
-#include "floor_features/imu/knock_detector.h"
 #include "floor_features/ros/calibration_diagnostics.h"
 #include "floor_features/ros/calibration_outputs.h"
+#include "floor_features/ros/calibration_state.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
@@ -38,7 +38,6 @@
 #include <cstdlib>
 #include <memory>
 #include <mutex>
-#include <sstream>
 #include <string>
 
 namespace floor_features
@@ -49,21 +48,6 @@ namespace
 // base_footprint -> optical frame before it arrives would give the optical frame two parents, and a static
 // transform cannot be taken back. So without a known parent, wait this long after start-up before assuming none.
 constexpr double kParentFrameWaitS = 1.5;
-// With an IMU, the live floor is compared with the calibration this often [s]: with KnockDetector's two checks in
-// a row, a knocked camera is found within 0.2 s and two frames (the issue asks for 1 s); the check costs a plane
-// refinement near the calibrated floor, a few ms, ten times a second.
-constexpr double kKnockCheckS = 0.1;
-
-std::string describe(const CalibrationResult& r)
-{
-  std::ostringstream text;
-  text.precision(4);
-  text << "pitch " << r.pitch_rad * kRadToDeg << " deg, roll " << r.roll_rad * kRadToDeg << " deg, height "
-       << r.height_m << " m, rms " << r.rms_m * 1000.0 << " mm, inliers " << r.inlier_fraction * 100.0 << " %, "
-       << r.frames << " frames";
-  return text.str();
-}
-
 bool fileExists(const std::string& path)
 {
   struct stat info;
@@ -97,19 +81,14 @@ public:
   }
 
 private:
-  enum class State
-  {
-    kIdle,        // a calibration is in use (or none, and nobody asked)
-    kCollecting,  // accumulating frames for a calibration
-  };
-
   void onInit() override
   {
     ros::NodeHandle& nh = getMTNodeHandle();
     ros::NodeHandle& pnh = getMTPrivateNodeHandle();
     pnh.param<std::string>("input", input_, "depth");
     pnh.param<std::string>("calibration_file", calibration_file_, defaultCalibrationFile());
-    pnh.param("auto_calibrate", auto_calibrate_, true);
+    CalibrationState::Policy policy;
+    pnh.param("auto_calibrate", policy.auto_calibrate, true);
     bool ignore_saved = false;
     pnh.param("ignore_saved", ignore_saved, false);
     pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
@@ -118,9 +97,9 @@ private:
     pnh.param("camera_x", offsets_.camera_x_m, 0.0);
     pnh.param("camera_y", offsets_.camera_y_m, 0.0);
     pnh.param("camera_yaw", offsets_.camera_yaw_rad, 0.0);
-    pnh.param("drift_check_period", drift_check_period_s_, 5.0);
+    pnh.param("drift_check_period", policy.drift_check_period_s, 5.0);
     pnh.param("calibration_timeout", calibration_timeout_s_, 15.0);
-    pnh.param("auto_recalibrate", auto_recalibrate_, false);
+    pnh.param("auto_recalibrate", policy.auto_recalibrate, false);
     pnh.param("save_calibration", save_calibration_, true);
     if (input_ != "depth" && input_ != "cloud")
     {
@@ -147,26 +126,28 @@ private:
 
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      calibration_.setPolicy(policy);
       if (!ignore_saved && fileExists(calibration_file_))
       {
         CalibrationResult loaded;
         std::string error;
         if (loadCalibrationYaml(calibration_file_, loaded, &error))
         {
-          NODELET_INFO("calibration loaded from %s: %s", calibration_file_.c_str(), describe(loaded).c_str());
+          NODELET_INFO("calibration loaded from %s: %s", calibration_file_.c_str(),
+                       describeCalibration(loaded).c_str());
           useLocked(loaded, calibration_file_);
         }
         else
         {
           NODELET_ERROR("cannot use the calibration file %s: %s", calibration_file_.c_str(), error.c_str());
-          last_refusal_ = "calibration file: " + error;
+          calibration_.fileRefused(error);
         }
       }
-      if (!calibrated_ && (auto_calibrate_ || ignore_saved))
+      if (calibration_.calibrateAtStart(ignore_saved))
       {
         NODELET_INFO("no saved calibration%s: calibrating from the first frames",
                      calibration_file_.empty() ? "" : (" at " + calibration_file_).c_str());
-        startCollectingLocked();
+        calibration_.startCollecting();
       }
     }
 
@@ -199,14 +180,7 @@ private:
       NODELET_ERROR("reconfigure refused, keeping the previous parameters: %s", why.c_str());
       return;
     }
-    params_ = params;
-    frames_wanted_ = config.frames;
-    drift_warn_angle_rad_ = config.drift_warn_angle;
-    KnockDetectorParams knock;
-    knock.min_floor_drift_rad = drift_warn_angle_rad_;
-    if (knock.validate().empty())
-      knock_.setParams(knock);
-    drift_warn_height_m_ = config.drift_warn_height;
+    calibration_.setParams(params, config.frames, config.drift_warn_angle, config.drift_warn_height);
   }
 
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& info) { intrinsics_.update(*info); }
@@ -259,55 +233,39 @@ private:
     else if (log_throttle_.pass("input", 5.0))
       NODELET_ERROR("%s", why.c_str());
     std::lock_guard<std::mutex> lock(mutex_);
-    last_input_error_ = why;
-    ++frames_rejected_;
+    calibration_.inputRefused(why);
   }
 
   void handleCloud(const OrganizedCloud& cloud, const std_msgs::Header& header)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    last_input_error_.clear();
+    calibration_.inputGood();
     if (camera_frame_.empty())
       camera_frame_ = header.frame_id;
     imu_.setCameraFrame(camera_frame_);
-    if (calibrated_ && !transform_published_)
+    if (calibration_.needsTransform())
       publishLocked();
     const ImuInput::State imu = imu_.state(header.stamp);
-    if (state_ == State::kCollecting)
+    if (calibration_.collecting())
     {
-      // The frames are in but the IMU has only just begun (its rest window is not full): wait for it to tell
-      // rest, half a second at most, rather than calibrate without gravity.
-      const bool waiting_for_imu = gravity_collector_.waiting();
-      if (calibrator_->frames() < frames_wanted_)
-      {
-        std::string why;
-        if (!calibrator_->addFrame(cloud, &why))
-        {
-          if (log_throttle_.pass("frame", 5.0))
-            NODELET_WARN("frame not usable for calibration: %s", why.c_str());
-          ++frames_rejected_;
-        }
-      }
-      collectGravityLocked(imu);
-      if (calibrator_->frames() >= frames_wanted_ && !waiting_for_imu)
+      const CalibrationState::Collected collected = calibration_.collect(cloud, gravityFrameLocked(imu));
+      if (collected.unusable && log_throttle_.pass("frame", 5.0))
+        NODELET_WARN("frame not usable for calibration: %s", collected.why.c_str());
+      if (collected.ready)
         finishCollectingLocked(header.stamp);
       return;
     }
-    if (!calibrated_)
-      return;
-    // With a fresh IMU the drift check is the knock check, and runs often; without one, every few seconds.
-    const double period_s = imu.fresh ? kKnockCheckS : drift_check_period_s_;
-    if (last_drift_check_.isZero() || (header.stamp - last_drift_check_).toSec() >= period_s)
+    if (calibration_.checkLiveFloor(cloud, header.stamp, imu))
     {
-      last_drift_check_ = header.stamp;
-      drift_ = checkDrift(current_.plane, cloud, params_);
-      if (imu.fresh)
-        checkKnockLocked(imu);
+      // A knocked camera: a fault on ~plane, and with auto_recalibrate a new calibration (begun).
+      NODELET_ERROR("%s%s", calibration_.fault().c_str(),
+                    calibration_.policy().auto_recalibrate ? "; recalibrating when the view is clean floor" : "");
+      publishPlaneLocked();
     }
   }
 
   /// While collecting: the IMU's state at this frame, for GravityCollector's rule.
-  void collectGravityLocked(const ImuInput::State& imu)
+  GravityCollector::Frame gravityFrameLocked(const ImuInput::State& imu) const
   {
     GravityCollector::Frame frame;
     frame.received = imu.received;
@@ -317,118 +275,46 @@ private:
     frame.rest_up = imu.rest_up;
     frame.not_at_rest = imu.not_at_rest;
     frame.frame_id = imu.frame_id;
-    gravity_collector_.add(frame);
-  }
-
-  /// A knocked camera (KnockDetector): the floor against the calibration, gravity against its reading then (the
-  /// calibration's plane normal when it had none). A fault on ~plane, and with auto_recalibrate a new calibration.
-  void checkKnockLocked(const ImuInput::State& imu)
-  {
-    if (!drift_.ok || imu.up.isZero() || knock_.knocked())
-      return;
-    const double gravity_move_rad = angleBetweenVectors(imu.up, gravityReferenceLocked());
-    if (!knock_.check(drift_.angle_rad, gravity_move_rad))
-      return;
-    fault_ = knock_.reason() + "; recalibrate (~calibrate)";
-    NODELET_ERROR("%s%s", fault_.c_str(), auto_recalibrate_ ? "; recalibrating when the view is clean floor" : "");
-    publishPlaneLocked();
-    if (auto_recalibrate_)
-      startCollectingLocked();
-  }
-
-  Eigen::Vector3d gravityReferenceLocked() const
-  {
-    return gravity_up_cal_.isZero() ? current_.plane.normal : gravity_up_cal_;
-  }
-
-  void startCollectingLocked()
-  {
-    // A floor far from the calibration in use (saved or live) is refused, saying so: the camera was moved (start
-    // with ignore_saved, or raise max_height_change), or what it sees is not the floor.
-    CalibrationParams params = params_;
-    if (calibrated_)
-      params.expected_height_m = current_.height_m;
-    calibrator_.reset(new FloorCalibrator(params));
-    gravity_collector_.reset();
-    state_ = State::kCollecting;
-    ++attempt_;
+    return frame;
   }
 
   void finishCollectingLocked(const ros::Time& stamp)
   {
-    // Gravity from the IMU, when the robot stood still through the frames.
-    const Eigen::Vector3d collected_up = gravity_collector_.up();
-    if (!collected_up.isZero())
-      calibrator_->setGravity(collected_up);
-    gravity_note_ = gravity_collector_.note();
-    CalibrationResult result = calibrator_->solve();
-    result.stamp_s = stamp.toSec();
-    state_ = State::kIdle;
+    const CalibrationResult& result = calibration_.finish(stamp.toSec());
     if (result.ok)
     {
       NODELET_INFO(
-          "calibrated: %s%s", describe(result).c_str(),
+          "calibrated: %s%s", describeCalibration(result).c_str(),
           result.gravity_used
               ? (", gravity " + std::to_string(result.gravity_angle_rad * kRadToDeg) + " deg off the floor").c_str()
               : "");
-      gravity_up_cal_ = collected_up;
-      last_refusal_.clear();
-      useLocked(result, "live");
+      if (!camera_frame_.empty())
+        publishLocked();
       std::string error;
       if (save_calibration_ && !calibration_file_.empty() && !saveCalibrationYaml(calibration_file_, result, &error))
         NODELET_ERROR("calibration not saved to %s: %s", calibration_file_.c_str(), error.c_str());
     }
-    else
-    {
-      last_refusal_ = result.reason;
-      if (log_throttle_.pass("refused", 5.0))
-        NODELET_ERROR("calibration refused (%s); %s", result.reason.c_str(),
-                      calibrated_ ? "keeping the previous one" : "no calibration yet");
-      // At start-up without any calibration, keep trying: the floor may come into view. So after a knock with
-      // auto_recalibrate, until the view is clean floor again.
-      if (((!calibrated_ && auto_calibrate_) || (!fault_.empty() && auto_recalibrate_)) && !service_waiting_)
-        startCollectingLocked();
-    }
-    last_result_ = result;
-    ++completed_;
+    else if (log_throttle_.pass("refused", 5.0))
+      NODELET_ERROR("calibration refused (%s); %s", result.reason.c_str(),
+                    calibration_.calibrated() ? "keeping the previous one" : "no calibration yet");
     done_.notify_all();
   }
 
   bool onCalibrate(std_srvs::Trigger::Request& /*request*/, std_srvs::Trigger::Response& response)
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    startCollectingLocked();
-    service_waiting_ = true;
-    const int completed_before = completed_;
-    const int frames = frames_wanted_;
+    const CalibrationState::Request request = calibration_.beginRequest();
     const bool finished = done_.wait_for(lock, std::chrono::duration<double>(calibration_timeout_s_),
-                                         [&] { return completed_ != completed_before || shutting_down_; });
-    service_waiting_ = false;
-    if (!finished || completed_ == completed_before)
-    {
-      state_ = State::kIdle;
-      response.success = false;
-      response.message = "no calibration: " + std::to_string(calibrator_->frames()) + " of " + std::to_string(frames) +
-                         " frames arrived within " + std::to_string(calibration_timeout_s_) + " s" +
-                         (last_input_error_.empty() ? std::string() : " (" + last_input_error_ + ")");
-      return true;
-    }
-    response.success = last_result_.ok;
-    response.message = last_result_.ok ? describe(last_result_) : "refused: " + last_result_.reason;
+                                         [&] { return calibration_.answered(request) || shutting_down_; });
+    const CalibrationState::Answer answer = calibration_.answer(request, finished, calibration_timeout_s_);
+    response.success = answer.success;
+    response.message = answer.message;
     return true;
   }
 
   void useLocked(const CalibrationResult& result, const std::string& source)
   {
-    current_ = result;
-    source_ = source;
-    calibrated_ = true;
-    transform_published_ = false;
-    drift_ = DriftReport();
-    fault_.clear();
-    knock_.reset();
-    if (source != "live")
-      gravity_up_cal_.setZero();  // a loaded calibration carries no IMU reading: the floor's normal stands in
+    calibration_.use(result, source);
     if (!camera_frame_.empty())
       publishLocked();
   }
@@ -439,10 +325,10 @@ private:
     geometry_msgs::TransformStamped transform;
     std::string why;
     const MountTransform made =
-        mountTransform(*tf_buffer_, current_.baseFromCamera(offsets_), base_frame_, camera_frame_, camera_parent_frame_,
-                       ros::WallTime::now() < parent_wait_until_, transform, &why);
+        mountTransform(*tf_buffer_, calibration_.current().baseFromCamera(offsets_), base_frame_, camera_frame_,
+                       camera_parent_frame_, ros::WallTime::now() < parent_wait_until_, transform, &why);
     if (made == MountTransform::kWait)
-      return;  // the next frame tries again (transform_published_ stays false)
+      return;  // the next frame tries again (the transform stays needed)
     if (made == MountTransform::kError)
     {
       if (log_throttle_.pass("parent", 5.0))
@@ -452,12 +338,13 @@ private:
     transform.header.stamp = ros::Time::now();
     tf_broadcaster_.sendTransform(transform);
     publishPlaneLocked();
-    transform_published_ = true;
+    calibration_.transformPublished();
   }
 
   void publishPlaneLocked()
   {
-    plane_pub_.publish(floorPlaneMessage(current_, source_, gravity_up_cal_, fault_, camera_frame_, ros::Time::now()));
+    plane_pub_.publish(floorPlaneMessage(calibration_.current(), calibration_.source(), calibration_.gravityUp(),
+                                         calibration_.fault(), camera_frame_, ros::Time::now()));
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
@@ -469,20 +356,7 @@ private:
     snapshot.imu_topic = imu_.topic();
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      snapshot.calibrated = calibrated_;
-      snapshot.collecting = state_ == State::kCollecting;
-      snapshot.last_refusal = last_refusal_;
-      snapshot.fault = fault_;
-      snapshot.last_input_error = last_input_error_;
-      snapshot.drift = drift_;
-      snapshot.drift_warn_angle_rad = drift_warn_angle_rad_;
-      snapshot.drift_warn_height_m = drift_warn_height_m_;
-      snapshot.current = current_;
-      snapshot.source = source_;
-      snapshot.transform_published = transform_published_;
-      snapshot.frames_rejected = frames_rejected_;
-      snapshot.gravity_note = gravity_note_;
-      snapshot.gravity_reference = gravityReferenceLocked();
+      calibration_.fill(snapshot);
     }
     diagnoseCalibration(snapshot, status);  // outside the lock: the frames need not wait for the text
   }
@@ -490,46 +364,19 @@ private:
   // Parameters.
   std::string input_;
   std::string calibration_file_;
-  bool auto_calibrate_ = true;
   std::string base_frame_;
   std::string camera_frame_;
   std::string camera_parent_frame_;
   MountOffsets offsets_;
-  double drift_check_period_s_ = 5.0;
   double calibration_timeout_s_ = 15.0;
-  bool auto_recalibrate_ = false;
   bool save_calibration_ = true;
 
   // State, all under mutex_.
   std::mutex mutex_;
   std::condition_variable done_;
-  CalibrationParams params_;
-  int frames_wanted_ = 10;
-  double drift_warn_angle_rad_ = 0.035;
-  double drift_warn_height_m_ = 0.02;
-  State state_ = State::kIdle;
-  std::unique_ptr<FloorCalibrator> calibrator_;
-  bool calibrated_ = false;
-  bool transform_published_ = false;
-  bool service_waiting_ = false;
+  CalibrationState calibration_;  // collecting, solving, the calibration in use, drift and knock
   bool shutting_down_ = false;
-  int attempt_ = 0;
-  int completed_ = 0;
-  CalibrationResult current_;
-  CalibrationResult last_result_;
-  std::string source_;
-  std::string last_refusal_;
-  std::string last_input_error_;
-  unsigned long frames_rejected_ = 0;
-  DriftReport drift_;
-  ros::Time last_drift_check_;
-  // Gravity (issue 16).
-  ImuInput imu_;                                              // its own lock
-  GravityCollector gravity_collector_;                        // the calibration being collected
-  Eigen::Vector3d gravity_up_cal_ = Eigen::Vector3d::Zero();  // "up" at the calibration in use (zero: none)
-  std::string gravity_note_;
-  std::string fault_;  // a knocked camera; cleared by a new calibration
-  KnockDetector knock_;
+  ImuInput imu_;  // its own lock
   ros::WallTime parent_wait_until_;
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock

@@ -2,7 +2,7 @@
 // grid in base_footprint: ~grid_map (grid_map-compatible), ~costmap, ~class_image, ~cloud. Each output is
 // computed only while someone subscribes; without subscribers the inputs are not even subscribed.
 // No fresh frame for ~stale_timeout: everything unknown.
-// With an IMU on `imu` (issue 16): slopes, ramps and cross slopes are measured against gravity (the robot's tilt
+// With an IMU on `imu`: slopes, ramps and cross slopes are measured against gravity (the robot's tilt
 // now against gravity at the calibration), so a ramp under the robot is a ramp; the grid stays in base_footprint.
 // The robot standing on a cross slope beyond max_cross_slope is an error in diagnostics. A calibration with a fault (a
 // knocked camera) on ~plane: everything unknown until it is redone. An IMU that stops: classified relative to the
@@ -10,6 +10,7 @@
 #include "floor_features/FloorPlane.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/common/robot_tilt.h"
+#include "floor_features/ros/classifier_input_state.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/imu_input.h"
@@ -32,7 +33,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <iomanip>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -206,7 +206,7 @@ private:
     else if (!intrinsics_.get(intrinsics, &why))
     {
       // why says which: none received (the normal start-up), or the latest refused (a fault)
-      waiting_for_camera_info_ = !intrinsics_.received();
+      input_state_.cameraInfoMissing(!intrinsics_.received());
     }
     else if (!depthViewFromImage(*image, view, &why))
       why = "bad depth frame: " + why;
@@ -270,8 +270,9 @@ private:
     }
     // A frame whose every pixel is no return, out of range or outside the grid is no error of the input's
     // format, but the user must hear that the map is blind.
-    no_known_cell_ = grid->class_counts[static_cast<int>(FloorClass::kUnknown)] == grid->classes.size();
-    if (no_known_cell_)
+    const bool no_known_cell = grid->class_counts[static_cast<int>(FloorClass::kUnknown)] == grid->classes.size();
+    input_state_.classified(no_known_cell);
+    if (no_known_cell)
       if (log_throttle_.pass("empty", 5.0))
         NODELET_WARN("no cell of the frame has data (no return, out of range or off the grid): all cells unknown");
     publishLocked(*grid, stamp);
@@ -311,14 +312,13 @@ private:
       // The calibration is a static transform: the latest is the one.
       base_from_camera = tf2::transformToEigen(
           tf_buffer_->lookupTransform(base_frame_, header.frame_id, ros::Time(0), ros::Duration(tf_timeout_s_)));
-      had_transform_ = true;
+      input_state_.transformFound();
       return true;
     }
     catch (const tf2::TransformException& e)
     {
       why = "no transform " + base_frame_ + " <- " + header.frame_id + " (is the camera calibrated?): " + e.what();
-      if (!had_transform_)
-        waiting_for_calibration_ = true;  // expected at start-up: said apart, not as an error (publishUnknownLocked)
+      input_state_.transformMissing();  // before the first: expected at start-up, said apart (publishUnknownLocked)
       return false;
     }
   }
@@ -333,43 +333,18 @@ private:
     }
   }
 
-  // Counts the frame and checks its time stamp; empty when the stamp is usable, else why the frame is refused.
-  // A frame is evidence of the floor *now* only if its stamp says so: an old frame (a stuck driver, a slow
-  // link), one from the future (clock skew) or one older than its predecessor (a reordered or replayed
-  // stream, a clock reset) is refused. After a backward jump the next frame counts again, so a looping bag or
-  // a reset clock costs one frame, not the stream.
+  // Counts the frame; empty when its stamp is usable, else why it is refused (ClassifierInputState::countFrame).
   std::string countFrameLocked(const std_msgs::Header& header)
   {
-    if (frames_received_ > 0 && header.seq > last_seq_ + 1)
-      frames_dropped_ += header.seq - last_seq_ - 1;
-    const bool backwards = frames_received_ > 0 && header.stamp < last_stamp_;
-    const ros::Time previous = last_stamp_;
-    last_seq_ = header.seq;
-    last_stamp_ = header.stamp;
-    last_frame_wall_ = ros::WallTime::now();
-    ++frames_received_;
-    stale_ = false;
-    const double max_age_s = stale_timeout_s_;
-    const double age_s = (ros::Time::now() - header.stamp).toSec();
-    std::ostringstream why;
-    why << std::fixed << std::setprecision(3);
-    if (header.stamp.isZero())
-      why << "the frame has no time stamp";
-    else if (backwards)
-      why << "time went backwards on the input (stamp " << header.stamp.toSec() << " s after " << previous.toSec()
-          << " s)";
-    else if (age_s > max_age_s)
-      why << "the frame is " << age_s << " s old, more than ~stale_timeout " << max_age_s << " s";
-    else if (age_s < -max_age_s)
-      why << "the frame is stamped " << -age_s << " s in the future (clock skew?)";
-    return why.str();
+    return input_state_.countFrame(header, ros::Time::now(), ros::WallTime::now(), stale_timeout_s_);
   }
 
   void publishUnknownLocked(const ros::Time& stamp, const std::string& why)
   {
-    StartupWait* wait = waiting_for_camera_info_                        ? &camera_info_wait_
-                        : (waiting_for_calibration_ && !had_transform_) ? &calibration_wait_
-                                                                        : nullptr;
+    const ClassifierInputState::Wait waiting = input_state_.refuse(why);
+    StartupWait* wait = waiting == ClassifierInputState::Wait::kCameraInfo    ? &camera_info_wait_
+                        : waiting == ClassifierInputState::Wait::kCalibration ? &calibration_wait_
+                                                                              : nullptr;
     if (wait)
     {
       // The normal start: the first camera_info or the calibration's first result is not in yet. Said once, and
@@ -384,10 +359,6 @@ private:
     }
     else if (log_throttle_.pass("refused", 5.0))
       NODELET_ERROR("%s; publishing all cells unknown", why.c_str());
-    waiting_for_camera_info_ = false;
-    waiting_for_calibration_ = false;
-    last_error_ = why;
-    ++frames_refused_;
     publishUnknownGridLocked(stamp);
   }
 
@@ -410,8 +381,6 @@ private:
   {
     if (good)
     {
-      last_error_.clear();
-      ++frames_classified_;
       last_times_ = grid.times;
       last_counts_ = grid.class_counts;
     }
@@ -438,13 +407,9 @@ private:
   void checkStale(const ros::WallTimerEvent&)
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
-    if (frames_received_ == 0 || stale_ || !anySubscriber())
+    double since_s = 0.0;
+    if (!input_state_.becameStale(ros::WallTime::now(), stale_timeout_s_, anySubscriber(), since_s))
       return;
-    const double since_s = (ros::WallTime::now() - last_frame_wall_).toSec();
-    if (since_s < stale_timeout_s_)
-      return;
-    stale_ = true;
-    ++stale_events_;
     NODELET_WARN("no frame for %.2f s: publishing all cells unknown", since_s);
     publishUnknownGridLocked(ros::Time::now());
   }
@@ -452,25 +417,10 @@ private:
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
   {
     std::lock_guard<std::mutex> lock(frame_mutex_);
-    using diagnostic_msgs::DiagnosticStatus;
     const double max_cross_slope_rad = std::atomic_load(&params_)->ramps.max_cross_slope_rad;
-    const bool on_cross_slope = imu_in_use_ && std::abs(tilt_.roll_rad) > max_cross_slope_rad;
-    if (!last_error_.empty())
-      status.summary(DiagnosticStatus::ERROR, last_error_);
-    else if (on_cross_slope)
-      status.summary(DiagnosticStatus::ERROR,
-                     "the robot stands on a cross slope of " + std::to_string(std::abs(tilt_.roll_rad) * 180.0 / M_PI) +
-                         " deg, beyond max_cross_slope " + std::to_string(max_cross_slope_rad * 180.0 / M_PI) + " deg");
-    else if (stale_)
-      status.summary(DiagnosticStatus::ERROR, "stale input: all cells unknown");
-    else if (no_known_cell_)
-      status.summary(DiagnosticStatus::WARN, "no cell of the last frame has data: all cells unknown");
-    else if (imu_lost_)
-      status.summary(DiagnosticStatus::WARN, "IMU lost: classifying relative to the robot, not to gravity");
-    else if (frames_received_ == 0)
-      status.summary(DiagnosticStatus::OK, anySubscriber() ? "waiting for frames" : "idle (no subscribers)");
-    else
-      status.summary(DiagnosticStatus::OK, "classifying");
+    const ClassifierInputState::Summary summary =
+        input_state_.summary(tiltLocked(), max_cross_slope_rad, imu_lost_, anySubscriber());
+    status.summary(summary.level, summary.message);
     {
       const std::shared_ptr<const ClassifierParams> params = std::atomic_load(&params_);
       const PixelNoise noise = resolvePixelNoise(params->noise, last_fx_px_);
@@ -490,13 +440,13 @@ private:
     }
     else
       status.add("gravity", imu_lost_ ? "IMU lost" : "no IMU on " + imu_.topic());
-    status.add("frames received", frames_received_);
-    status.add("frames classified", frames_classified_);
-    status.add("frames refused", frames_refused_);
-    status.add("frames dropped (sequence gaps)", frames_dropped_);
-    status.add("stale events", stale_events_);
-    status.add("rate [Hz]", static_cast<double>(frames_classified_ - classified_at_last_diagnosis_));
-    classified_at_last_diagnosis_ = frames_classified_;
+    const ClassifierInputState::Counts& counts = input_state_.counts();
+    status.add("frames received", counts.received);
+    status.add("frames classified", counts.classified);
+    status.add("frames refused", counts.refused);
+    status.add("frames dropped (sequence gaps)", counts.dropped);
+    status.add("stale events", counts.stale_events);
+    status.add("rate [Hz]", static_cast<double>(input_state_.classifiedSinceLastCall()));
     if (!latencies_ms_.empty())
     {
       std::vector<double> sorted = latencies_ms_;
@@ -523,28 +473,12 @@ private:
 
   std::mutex frame_mutex_;  // the classifier and the statistics
   std::unique_ptr<FloorClassifier> classifier_;
-  LatestIntrinsics intrinsics_;  // its own lock
-  LogThrottle log_throttle_;     // its own lock
-  // Start-up (frame_mutex_): no camera_info yet, no calibration yet (once a transform was seen, losing it is a
-  // fault: ERROR).
+  LatestIntrinsics intrinsics_;       // its own lock
+  LogThrottle log_throttle_;          // its own lock
+  ClassifierInputState input_state_;  // (frame_mutex_) frames counted or refused, start-up waits, staleness
   StartupWait camera_info_wait_, calibration_wait_;
-  bool had_transform_ = false;
-  bool waiting_for_calibration_ = false;
-  bool waiting_for_camera_info_ = false;
   OrganizedCloud cloud_;
-  std::string last_error_;
-  unsigned long frames_received_ = 0;
-  unsigned long frames_classified_ = 0;
-  unsigned long classified_at_last_diagnosis_ = 0;
-  unsigned long frames_refused_ = 0;
-  unsigned long frames_dropped_ = 0;
-  unsigned long stale_events_ = 0;
-  std::uint32_t last_seq_ = 0;
   std::uintptr_t last_input_address_ = 0;
-  ros::Time last_stamp_;
-  ros::WallTime last_frame_wall_;
-  bool stale_ = false;
-  bool no_known_cell_ = false;  // the last classified frame gave all cells unknown
   StageTimes last_times_;
   double last_fx_px_ = 0.0;  // of the last depth frame (the D4xx profile's b depends on it)
   std::array<int, kNumFloorClasses> last_counts_ {};
