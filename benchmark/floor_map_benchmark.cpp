@@ -1,4 +1,4 @@
-// Fusing one classified grid into the floor map and moving the map with the robot (issue 15: <= 0.5 ms median at
+// Fusing one classified grid into the floor map and moving the map with the robot (<= 0.5 ms median at
 // 2 cm cells, one core), and taking the map's snapshot for publishing. Run with --benchmark_repetitions=N.
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/mapper/floor_map.h"
@@ -51,7 +51,7 @@ BENCHMARK_CAPTURE(BM_FloorMapFuse, 1cm, 0.01)->Unit(benchmark::kMillisecond);
 void BM_FloorMapSnapshot(benchmark::State& state)
 {
   FloorMap map;
-  ClassifiedGrid grid;
+  FusedGrid grid;
   for (auto _ : state)
   {
     map.snapshot(0.0, grid);

@@ -197,14 +197,6 @@ std::string ClassifierParams::validate() const
   return why.str();
 }
 
-const Eigen::MatrixXf& ClassifiedGrid::layer(const std::string& name) const
-{
-  for (std::size_t i = 0; i < layer_names.size(); ++i)
-    if (layer_names[i] == name)
-      return layers[i];
-  throw std::out_of_range("no layer '" + name + "'");
-}
-
 /// The stages' own buffers; the layers are grid_'s.
 struct FloorClassifier::Stages
 {

@@ -3,6 +3,7 @@
 #include "floor_features/common/validation.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace floor_features
 {
@@ -28,6 +29,14 @@ int GridGeometry::rows() const
 int GridGeometry::cols() const
 {
   return static_cast<int>(std::lround(length_y_m / resolution_m));
+}
+
+const Eigen::MatrixXf& LayeredGrid::layer(const std::string& name) const
+{
+  for (std::size_t i = 0; i < layer_names.size(); ++i)
+    if (layer_names[i] == name)
+      return layers[i];
+  throw std::out_of_range("no layer '" + name + "'");
 }
 
 }  // namespace floor_features

@@ -500,7 +500,7 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   return result;
 }
 
-void FloorMap::snapshot(double now_s, ClassifiedGrid& out) const
+void FloorMap::snapshot(double now_s, FusedGrid& out) const
 {
   const double res = params_.resolution_m;
   const int n = side_;
@@ -521,7 +521,6 @@ void FloorMap::snapshot(double now_s, ClassifiedGrid& out) const
   if (out.classes.rows() != n || out.classes.cols() != n)
     out.classes.resize(n, n);
   out.class_counts.fill(0);
-  out.times = StageTimes();
 
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float now = static_cast<float>(now_s - epoch_s_);

@@ -35,16 +35,6 @@ namespace floor_features
 {
 namespace
 {
-/// The layer of that name in a received grid, checked against the grid's size; null when absent or malformed.
-const float* layerOf(const GridMap& msg, const std::string& name, std::size_t cells)
-{
-  for (std::size_t i = 0; i < msg.layers.size() && i < msg.data.size(); ++i)
-    if (msg.layers[i] == name)
-      return msg.data[i].data.size() == cells && msg.data[i].layout.data_offset == 0 ? msg.data[i].data.data()
-                                                                                     : nullptr;
-  return nullptr;
-}
-
 double yawOf(const geometry_msgs::Quaternion& q)
 {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -81,7 +71,7 @@ private:
     if (grids.empty())
       grids = { "floor_classifier/grid_map" };
     // Where each camera stands on the robot, for occlusion: the optical frame of each grid's camera (optional,
-    // parallel to ~grids); without it the camera's foot is base_footprint's origin (DESIGN.md, Frames).
+    // parallel to ~grids); without it the camera's foot is base_footprint's origin.
     pnh.param("camera_frames", camera_frames_, std::vector<std::string>());
     camera_frames_.resize(grids.size());
 
@@ -156,7 +146,7 @@ private:
     ++grids_received_;
     last_input_address_ = reinterpret_cast<std::uintptr_t>(msg.get());
     GridObservation obs;
-    std::string why = observationFrom(*msg, obs);
+    std::string why = fromGridMapMessage(*msg, base_frame_, obs);
     Pose2D pose;
     const std::string odom_frame = odomFrame();
     bool no_odometry = false;
@@ -221,30 +211,6 @@ private:
       return;
     }
     publishLocked(msg->info.header.stamp, odom_frame);
-  }
-
-  std::string observationFrom(const GridMap& msg, GridObservation& obs) const
-  {
-    obs.geometry.resolution_m = msg.info.resolution;
-    obs.geometry.length_x_m = msg.info.length_x;
-    obs.geometry.length_y_m = msg.info.length_y;
-    obs.geometry.center_m = Eigen::Vector2d(msg.info.pose.position.x, msg.info.pose.position.y);
-    std::string why = obs.geometry.validate();
-    if (!why.empty())
-      return "bad grid geometry: " + why;
-    if (msg.outer_start_index != 0 || msg.inner_start_index != 0)
-      return "grids with a circular-buffer start index are not supported (the classifier's start at 0)";
-    if (msg.info.header.frame_id != base_frame_)
-      return "the grid is in '" + msg.info.header.frame_id + "', not in ~base_frame '" + base_frame_ + "'";
-    const std::size_t cells =
-        static_cast<std::size_t>(obs.geometry.rows()) * static_cast<std::size_t>(obs.geometry.cols());
-    obs.classes = layerOf(msg, "class", cells);
-    if (!obs.classes)
-      return "the grid has no 'class' layer of " + std::to_string(cells) + " cells";
-    obs.point_count = layerOf(msg, "point_count", cells);
-    obs.height_sigma = layerOf(msg, "height_sigma", cells);
-    obs.elevation = layerOf(msg, "elevation", cells);
-    return std::string();
   }
 
   std::string lookupPose(const std::string& odom_frame, const std_msgs::Header& header, Pose2D& pose)
@@ -312,30 +278,17 @@ private:
                              last_costmap_->info.origin.position.y == full->info.origin.position.y;
     if (same_origin && updates_pub_.getNumSubscribers() > 0)
     {
-      const int w = static_cast<int>(full->info.width), h = static_cast<int>(full->info.height);
-      int x0 = w, y0 = h, x1 = -1, y1 = -1;
-      for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-          if (full->data[static_cast<std::size_t>(y) * w + x] !=
-              last_costmap_->data[static_cast<std::size_t>(y) * w + x])
-          {
-            x0 = std::min(x0, x);
-            x1 = std::max(x1, x);
-            y0 = std::min(y0, y);
-            y1 = std::max(y1, y);
-          }
-      if (x1 >= 0)
+      const int w = static_cast<int>(full->info.width);
+      const CellBox box = changedCells(last_costmap_->data, full->data, w, static_cast<int>(full->info.height));
+      if (!box.empty())
       {
         map_msgs::OccupancyGridUpdatePtr update(new map_msgs::OccupancyGridUpdate);
         update->header = header;
-        update->x = x0;
-        update->y = y0;
-        update->width = static_cast<std::uint32_t>(x1 - x0 + 1);
-        update->height = static_cast<std::uint32_t>(y1 - y0 + 1);
-        update->data.reserve(static_cast<std::size_t>(update->width) * update->height);
-        for (int y = y0; y <= y1; ++y)
-          update->data.insert(update->data.end(), full->data.begin() + static_cast<std::size_t>(y) * w + x0,
-                              full->data.begin() + static_cast<std::size_t>(y) * w + x1 + 1);
+        update->x = box.x;
+        update->y = box.y;
+        update->width = static_cast<std::uint32_t>(box.width);
+        update->height = static_cast<std::uint32_t>(box.height);
+        cellsOf(full->data, w, box, update->data);
         updates_pub_.publish(update);
       }
     }
@@ -395,7 +348,7 @@ private:
   std::mutex map_mutex_;  // everything below
   FloorMapParams params_;
   std::unique_ptr<FloorMap> map_;  // made with the first grid's resolution
-  ClassifiedGrid snapshot_;
+  FusedGrid snapshot_;
   nav_msgs::OccupancyGridConstPtr last_costmap_;
   LogThrottle log_throttle_;
   std::string last_error_;

@@ -5,10 +5,24 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 namespace floor_features
 {
-GridMapPtr toGridMapMessage(const ClassifiedGrid& grid, const std_msgs::Header& header)
+namespace
+{
+/// The layer of that name in a received grid, checked against the grid's size; null when absent or malformed.
+const float* layerOf(const GridMap& msg, const std::string& name, std::size_t cells)
+{
+  for (std::size_t i = 0; i < msg.layers.size() && i < msg.data.size(); ++i)
+    if (msg.layers[i] == name)
+      return msg.data[i].data.size() == cells && msg.data[i].layout.data_offset == 0 ? msg.data[i].data.data()
+                                                                                     : nullptr;
+  return nullptr;
+}
+}  // namespace
+
+GridMapPtr toGridMapMessage(const LayeredGrid& grid, const std_msgs::Header& header)
 {
   GridMapPtr msg(new GridMap);
   const GridGeometry& geometry = grid.geometry;
@@ -44,7 +58,31 @@ GridMapPtr toGridMapMessage(const ClassifiedGrid& grid, const std_msgs::Header& 
   return msg;
 }
 
-nav_msgs::OccupancyGridPtr toOccupancyGrid(const ClassifiedGrid& grid, const std_msgs::Header& header,
+std::string fromGridMapMessage(const GridMap& msg, const std::string& frame_id, GridObservation& obs)
+{
+  obs.geometry.resolution_m = msg.info.resolution;
+  obs.geometry.length_x_m = msg.info.length_x;
+  obs.geometry.length_y_m = msg.info.length_y;
+  obs.geometry.center_m = Eigen::Vector2d(msg.info.pose.position.x, msg.info.pose.position.y);
+  std::string why = obs.geometry.validate();
+  if (!why.empty())
+    return "bad grid geometry: " + why;
+  if (msg.outer_start_index != 0 || msg.inner_start_index != 0)
+    return "grids with a circular-buffer start index are not supported (the classifier's start at 0)";
+  if (msg.info.header.frame_id != frame_id)
+    return "the grid is in '" + msg.info.header.frame_id + "', not in ~base_frame '" + frame_id + "'";
+  const std::size_t cells =
+      static_cast<std::size_t>(obs.geometry.rows()) * static_cast<std::size_t>(obs.geometry.cols());
+  obs.classes = layerOf(msg, "class", cells);
+  if (!obs.classes)
+    return "the grid has no 'class' layer of " + std::to_string(cells) + " cells";
+  obs.point_count = layerOf(msg, "point_count", cells);
+  obs.height_sigma = layerOf(msg, "height_sigma", cells);
+  obs.elevation = layerOf(msg, "elevation", cells);
+  return std::string();
+}
+
+nav_msgs::OccupancyGridPtr toOccupancyGrid(const LayeredGrid& grid, const std_msgs::Header& header,
                                            const CostmapValues& costs)
 {
   nav_msgs::OccupancyGridPtr map(new nav_msgs::OccupancyGrid);
@@ -61,7 +99,7 @@ nav_msgs::OccupancyGridPtr toOccupancyGrid(const ClassifiedGrid& grid, const std
   return map;
 }
 
-sensor_msgs::ImagePtr toClassImage(const ClassifiedGrid& grid, const std_msgs::Header& header)
+sensor_msgs::ImagePtr toClassImage(const LayeredGrid& grid, const std_msgs::Header& header)
 {
   sensor_msgs::ImagePtr image(new sensor_msgs::Image);
   image->header = header;
@@ -85,7 +123,7 @@ sensor_msgs::ImagePtr toClassImage(const ClassifiedGrid& grid, const std_msgs::H
   return image;
 }
 
-sensor_msgs::PointCloud2Ptr toClassCloud(const ClassifiedGrid& grid, const std_msgs::Header& header)
+sensor_msgs::PointCloud2Ptr toClassCloud(const LayeredGrid& grid, const std_msgs::Header& header)
 {
   sensor_msgs::PointCloud2Ptr cloud(new sensor_msgs::PointCloud2);
   cloud->header = header;

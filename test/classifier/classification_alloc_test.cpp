@@ -1,4 +1,4 @@
-// No heap allocation per frame after warm-up (issue 5), in its own binary. Every heap allocation is counted:
+// No heap allocation per frame after warm-up, in its own binary. Every heap allocation is counted:
 // the binary defines glibc's allocator entry points (malloc, calloc, realloc, posix_memalign, aligned_alloc,
 // memalign, valloc, pvalloc) and forwards them to glibc's own (__libc_malloc ...). glibc is built to be
 // interposed this way: the shared libraries (libstdc++'s every operator new, Eigen's aligned_malloc, PCL,
@@ -160,7 +160,7 @@ TEST(ClassifierAllocation, NoneAfterWarmUp)
   EXPECT_GT(allocationsOf([] { FloorClassifier another; }), 0);
 }
 
-// Against gravity (issue 16): the second mean and the level slopes use buffers of their own, sized with the rest.
+// Against gravity: the second mean and the level slopes use buffers of their own, sized with the rest.
 TEST(ClassifierAllocation, NoneAgainstGravityAfterWarmUp)
 {
   const SimulatedFrame frames[] = { frame("imu/on_ramp_up_imu.yaml", 0), frame("imu/cross_slope_7deg.yaml", 0) };
@@ -186,7 +186,7 @@ TEST(FloorMapAllocation, NoneAfterWarmUp)
   FloorClassifier classifier;
   const ClassifiedGrid& grid = classifier.classify(f.depth.view(), f.intrinsics, f.base_from_camera);
   FloorMap map;
-  ClassifiedGrid snapshot;
+  FusedGrid snapshot;
   Pose2D pose;
   map.fuse(grid, pose, 0.0);  // warm-up
   map.snapshot(0.0, snapshot);

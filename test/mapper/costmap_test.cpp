@@ -1,17 +1,20 @@
-// Costmap and image helpers: nav_msgs/OccupancyGrid order and origin, map_server image orientation.
+// Costmap and image helpers: nav_msgs/OccupancyGrid order and origin, the changed cells of an update, map_server
+// image orientation.
 #include "floor_features/mapper/costmap.h"
 #include "floor_features/io/class_map.h"
 
 #include <gtest/gtest.h>
+
+#include <stdexcept>
 
 namespace floor_features
 {
 namespace
 {
 // A 4 x 3 cell grid at 0.5 m (x 0..2, y -0.75..0.75) whose cells hold distinct classes.
-ClassifiedGrid smallGrid()
+LayeredGrid smallGrid()
 {
-  ClassifiedGrid g;
+  LayeredGrid g;
   g.geometry.resolution_m = 0.5;
   g.geometry.length_x_m = 2.0;
   g.geometry.length_y_m = 1.5;
@@ -32,7 +35,7 @@ TEST(Costmap, LayoutAndOrigin)
 
 TEST(Costmap, OccupancyOrderIsRowMajorFromTheLowerLeftCorner)
 {
-  ClassifiedGrid g = smallGrid();
+  LayeredGrid g = smallGrid();
   // Grid cell (0,0) is the +x,+y corner: occupancy (ix = 3, iy = 2). The -x,-y corner (3,2) is (0, 0).
   g.classes(0, 0) = static_cast<std::uint8_t>(FloorClass::kObstacle);
   g.classes(3, 2) = static_cast<std::uint8_t>(FloorClass::kUnknown);
@@ -65,7 +68,7 @@ TEST(Costmap, OccupancyOrderIsRowMajorFromTheLowerLeftCorner)
 
 TEST(Costmap, MapServerImageRowZeroIsTheFarPlusYEdge)
 {
-  ClassifiedGrid g = smallGrid();
+  LayeredGrid g = smallGrid();
   g.classes(0, 0) = static_cast<std::uint8_t>(FloorClass::kObstacle);  // +x,+y
   g.classes(3, 2) = static_cast<std::uint8_t>(FloorClass::kUnknown);   // -x,-y
   std::vector<std::uint8_t> ids;
@@ -82,6 +85,86 @@ TEST(Costmap, MapServerImageRowZeroIsTheFarPlusYEdge)
   EXPECT_EQ(rgb[(0 * width + 3) * 3 + 0], obstacle.r);
   EXPECT_EQ(rgb[(0 * width + 3) * 3 + 1], obstacle.g);
   EXPECT_EQ(rgb[(0 * width + 3) * 3 + 2], obstacle.b);
+}
+
+TEST(Costmap, NoChangedCellsInEqualPayloads)
+{
+  const std::vector<std::int8_t> costs(12, 0);
+  const CellBox box = changedCells(costs, costs, 4, 3);
+  EXPECT_TRUE(box.empty());
+  EXPECT_EQ(box.width, 0);
+  EXPECT_EQ(box.height, 0);
+  std::vector<std::int8_t> data { 1, 2, 3 };
+  cellsOf(costs, 4, box, data);
+  EXPECT_TRUE(data.empty());
+}
+
+TEST(Costmap, OneChangedCellIsABoxOfOne)
+{
+  const std::vector<std::int8_t> previous(12, 0);
+  std::vector<std::int8_t> current = previous;
+  current[2 * 4 + 1] = 100;  // x 1, y 2 of a 4 x 3 payload
+  const CellBox box = changedCells(previous, current, 4, 3);
+  EXPECT_EQ(box.x, 1);
+  EXPECT_EQ(box.y, 2);
+  EXPECT_EQ(box.width, 1);
+  EXPECT_EQ(box.height, 1);
+  std::vector<std::int8_t> data;
+  cellsOf(current, 4, box, data);
+  EXPECT_EQ(data, std::vector<std::int8_t> { 100 });
+}
+
+TEST(Costmap, ChangedCellsSpanTheirBoundingBoxAndUpdateThePrevious)
+{
+  // A 5 x 4 payload; cells (x 3, y 0), (x 1, y 2) and (x 2, y 1) change, to and from unknown too.
+  const int width = 5, height = 4;
+  std::vector<std::int8_t> previous(static_cast<std::size_t>(width * height));
+  for (std::size_t i = 0; i < previous.size(); ++i)
+    previous[i] = static_cast<std::int8_t>(i);
+  std::vector<std::int8_t> current = previous;
+  current[0 * width + 3] = -1;
+  current[2 * width + 1] = 100;
+  current[1 * width + 2] = 60;
+  const CellBox box = changedCells(previous, current, width, height);
+  EXPECT_EQ(box.x, 1);
+  EXPECT_EQ(box.y, 0);
+  EXPECT_EQ(box.width, 3);   // x 1..3
+  EXPECT_EQ(box.height, 3);  // y 0..2
+  std::vector<std::int8_t> data;
+  cellsOf(current, width, box, data);
+  ASSERT_EQ(data.size(), 9u);
+  EXPECT_EQ(data[0 * 3 + 2], -1);  // row by row from (box.x, box.y)
+  EXPECT_EQ(data[2 * 3 + 0], 100);
+  EXPECT_EQ(data[1 * 3 + 1], 60);
+  // The update written over the previous payload gives the current one: costmap_2d's static layer's view.
+  std::vector<std::int8_t> updated = previous;
+  for (int y = 0; y < box.height; ++y)
+    for (int x = 0; x < box.width; ++x)
+      updated[static_cast<std::size_t>((box.y + y) * width + box.x + x)] =
+          data[static_cast<std::size_t>(y * box.width + x)];
+  EXPECT_EQ(updated, current);
+}
+
+TEST(Costmap, ChangedCellsAtTheCornersSpanTheWholeGrid)
+{
+  const std::vector<std::int8_t> previous(12, -1);
+  std::vector<std::int8_t> current = previous;
+  current.front() = 0;
+  current.back() = 0;
+  const CellBox box = changedCells(previous, current, 4, 3);
+  EXPECT_EQ(box.x, 0);
+  EXPECT_EQ(box.y, 0);
+  EXPECT_EQ(box.width, 4);
+  EXPECT_EQ(box.height, 3);
+}
+
+TEST(Costmap, ChangedCellsRefusePayloadsOfAnotherSize)
+{
+  const std::vector<std::int8_t> twelve(12, 0), eleven(11, 0);
+  EXPECT_THROW(changedCells(twelve, eleven, 4, 3), std::invalid_argument);
+  EXPECT_THROW(changedCells(eleven, twelve, 4, 3), std::invalid_argument);
+  EXPECT_THROW(changedCells(twelve, twelve, 4, 4), std::invalid_argument);
+  EXPECT_TRUE(changedCells({}, {}, 0, 0).empty());
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Floor memory on simulated drives (issue 15): the classifier's grids of a moving robot fused into the map in odom
+// Floor memory on simulated drives: the classifier's grids of a moving robot fused into the map in odom
 // (here the world frame), scored against the scene's truth at every frame.
 #include "floor_features/mapper/floor_map.h"
 #include "floor_features/sim/simulator.h"
@@ -300,7 +300,7 @@ TEST(FloorMapDrive, LevelFloorNoiseDoesNotPileUp)
   const GroundTruthGrid truth = worldTruth(base, region(0.0, 5.5, -1.6, 1.6));
   const DriveStats stats = drive(scene_at, 3.0, truth, false, [](const FloorMap&, const Pose2D&, double) {});
   report("level_floor_drive", stats);
-  ClassifiedGrid fused;
+  FusedGrid fused;
   stats.map.snapshot((stats.frames - 1) / kRate, fused);
   const int fused_false = fused.class_counts[static_cast<int>(FloorClass::kBump)] +
                           fused.class_counts[static_cast<int>(FloorClass::kObstacle)];

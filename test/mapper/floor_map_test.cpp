@@ -67,7 +67,7 @@ TEST(FloorMap, EmptyMapIsUnknownEverywhere)
   FloorMap map;
   EXPECT_TRUE(map.empty());
   EXPECT_EQ(map.classAt(0.5, 0.0, 0.0), FloorClass::kUnknown);
-  ClassifiedGrid out;
+  FusedGrid out;
   map.snapshot(0.0, out);
   EXPECT_EQ(out.class_counts[0], map.cellsPerSide() * map.cellsPerSide());
 }
@@ -223,7 +223,7 @@ TEST(FloorMap, RotatedGridLandsRotatedWithoutHoles)
   EXPECT_EQ(map.classAt(pose.x_m + c * kX - s * kY, pose.y_m + s * kX + c * kY, 0.0), FloorClass::kObstacle);
   // Every map cell whose centre lies in the rotated 1 m x 1 m grid took a class: ~2500 cells.
   EXPECT_NEAR(result.cells_observed, 2500, 100);
-  ClassifiedGrid out;
+  FusedGrid out;
   map.fuse(g.grid, pose, 0.1);  // floor is shown from the second frame on (min_evidence 1.5)
   map.snapshot(0.1, out);
   EXPECT_EQ(out.class_counts[static_cast<int>(FloorClass::kFloor)] +
@@ -241,7 +241,7 @@ TEST(FloorMap, SnapshotIsAGridInOdomCentredOnTheRobot)
   pose.x_m = 10.0;
   pose.y_m = -3.0;
   map.fuse(g.grid, pose, 100.0);
-  ClassifiedGrid out;
+  FusedGrid out;
   map.snapshot(100.5, out);
   EXPECT_EQ(out.geometry.rows(), 400);
   EXPECT_EQ(out.geometry.cols(), 400);
@@ -271,7 +271,7 @@ TEST(FloorMap, HeightIsVarianceWeightedAndRestartsWhenTheSurfaceMoves)
   g.grid.layers[layers::kElevation].setConstant(0.014f);
   g.grid.layers[layers::kHeightSigma].setConstant(0.004f);
   map.fuse(g.grid, Pose2D(), 0.1);
-  ClassifiedGrid out;
+  FusedGrid out;
   map.snapshot(0.1, out);
   int r = 0, c = 0;
   ASSERT_TRUE(out.geometry.cellOf(kX, kY, r, c));

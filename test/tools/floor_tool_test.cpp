@@ -1,6 +1,6 @@
-// floor_tool on files, end to end (issue 5, DESIGN.md "The file tool"): the built binary is run on a real
-// Kinect v1 depth frame, as a user would, and its outputs are read back: calibrate's JSON and its refusal,
-// classify's map_server YAML, class-id and colour PNGs and JSON summary, benchmark's timing table.
+// floor_tool on files, end to end: the built binary is run on a real Kinect v1 depth frame, as a user would, and
+// its outputs are read back: calibrate's JSON and its refusal, classify's map_server YAML, class-id and colour PNGs
+// and JSON summary, benchmark's timing table.
 #include "floor_features/io/calibration_file.h"
 #include "floor_features/io/class_map.h"
 #include "floor_features/classifier/classifier.h"
@@ -288,7 +288,7 @@ TEST_F(FloorToolTest, BenchmarkPrintsMedianAndP95)
       run("benchmark " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --repeat 0").exit_code, 0);
 }
 
-// --params FILE.yaml and --set NAME=VALUE (issue 13): the nodelets' parameter names change what the tool does.
+// --params FILE.yaml and --set NAME=VALUE: the nodelets' parameter names change what the tool does.
 TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
 {
   const fs::path calib = dir_ / "calib.json";
@@ -383,7 +383,7 @@ TEST_F(FloorToolTest, ParamsRefusedWithAMessage)
   }
 }
 
-// classify --gravity (issue 16): calibrated with gravity on level floor, the robot then on fig. 62's ramp. The map is
+// classify --gravity: calibrated with gravity on level floor, the robot then on fig. 62's ramp. The map is
 // the core's classification against gravity cell for cell (robotTilt with the calibration's plane normal as the
 // reference), still in base_footprint; the JSON gives the tilt; without --gravity the ramp under the robot is floor.
 TEST_F(FloorToolTest, ClassifyAgainstGravity)
@@ -462,7 +462,7 @@ TEST_F(FloorToolTest, ClassifyAgainstGravity)
 
 // fuse: a drive written as SEQUENCE.csv + depth PNGs gives, cell for cell, the map FloorClassifier + FloorMap
 // build from the same frames in order; the map is in odom, at the last pose.
-// --gravity (issue 16): a simulated level floor with its IMU is accepted with gravity_angle_deg ~ 0, the robot on a
+// --gravity: a simulated level floor with its IMU is accepted with gravity_angle_deg ~ 0, the robot on a
 // ramp refused; the real stairs frame with its IMU's pitch and roll is refused for its 2.6 deg (see
 // calibration_gravity_test) and accepted when the limit is raised.
 TEST_F(FloorToolTest, CalibrateWithGravity)
@@ -555,7 +555,7 @@ TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
     map.fuse(obs, pose, 100.0 + 0.1 * i);
   }
   csv.close();
-  ClassifiedGrid expected;
+  FusedGrid expected;
   map.snapshot(100.0 + 0.1 * (frames - 1), expected);
 
   char intrinsics[120];

@@ -88,22 +88,14 @@ struct StageTimes
   double outputs_ms = 0.0;  ///< class layers, class counts
 };
 
-/// The classified grid, with grid_map-style named float layers (NaN = no data). Every layer is
-/// rows() x cols() of `geometry`, column-major, cell (0,0) at the +x,+y corner.
-struct ClassifiedGrid
+/// The classified grid: its layers are layers::Index's, in that order ("elevation", "elevation_filled",
+/// "gradient", "elevation_smooth", "slope", "class", ...).
+struct ClassifiedGrid : LayeredGrid
 {
-  GridGeometry geometry;
-  std::vector<std::string>
-      layer_names;  ///< "elevation", "elevation_filled", "gradient", "elevation_smooth", "slope", "class", ...
-  std::vector<Eigen::MatrixXf> layers;                                  ///< parallel to layer_names
-  ClassMatrix classes;  ///< FloorClass ids
   std::array<int, kNumFloorClasses> class_counts {};
   StageTimes times;
   /// Slopes, ramps and cross slopes measured against gravity (a tilt was given), not against the robot's floor.
   bool against_gravity = false;
-
-  /// The layer of that name; throws std::out_of_range when there is none.
-  const Eigen::MatrixXf& layer(const std::string& name) const;
 };
 
 }  // namespace floor_features

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace floor_features
 {
@@ -45,6 +46,21 @@ struct GridGeometry
     return { center_m.x() + 0.5 * length_x_m - (row + 0.5) * resolution_m,
              center_m.y() + 0.5 * length_y_m - (col + 0.5) * resolution_m };
   }
+};
+
+/// A grid with grid_map-style named float layers (NaN = no data) and a class per cell. Every layer is
+/// rows() x cols() of `geometry`, column-major, cell (0,0) at the +x,+y corner. What the layers are and in which
+/// order is the derived type's: ClassifiedGrid (classifier/layers.h, layers::Index), FusedGrid
+/// (mapper/floor_map.h, map_layers::Index).
+struct LayeredGrid
+{
+  GridGeometry geometry;
+  std::vector<std::string> layer_names;
+  std::vector<Eigen::MatrixXf> layers;  ///< parallel to layer_names
+  ClassMatrix classes;                  ///< FloorClass ids
+
+  /// The layer of that name; throws std::out_of_range when there is none.
+  const Eigen::MatrixXf& layer(const std::string& name) const;
 };
 
 }  // namespace floor_features

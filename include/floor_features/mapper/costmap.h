@@ -1,7 +1,9 @@
-// The classified grid as a nav_msgs/OccupancyGrid payload, ROS-free (images and map files: class_map.h).
+// A grid's classes as a nav_msgs/OccupancyGrid payload, and the cells that changed between two of them (a
+// map_msgs/OccupancyGridUpdate), ROS-free (images and map files: class_map.h).
 #pragma once
 
-#include "floor_features/classifier/layers.h"
+#include "floor_features/common/grid.h"
+#include "floor_features/common/types.h"
 
 #include <cstdint>
 #include <vector>
@@ -35,6 +37,28 @@ OccupancyLayout occupancyLayout(const GridGeometry& geometry);
 
 /// Class ids -> occupancy values in OccupancyGrid order: data[iy * width + ix], ix along +x from min x,
 /// iy along +y from min y. Reuses `data`'s storage.
-void toOccupancyGrid(const ClassifiedGrid& grid, const CostmapValues& values, std::vector<std::int8_t>& data);
+void toOccupancyGrid(const LayeredGrid& grid, const CostmapValues& values, std::vector<std::int8_t>& data);
+
+/// A rectangle of cells in OccupancyGrid order: columns x..x+width-1, rows y..y+height-1 (map_msgs/
+/// OccupancyGridUpdate's x, y, width, height).
+struct CellBox
+{
+  int x = 0;
+  int y = 0;
+  int width = 0;  ///< 0: no cell
+  int height = 0;
+
+  bool empty() const { return width <= 0 || height <= 0; }
+};
+
+/// The smallest box holding every cell whose value differs between `previous` and `current`, two occupancy
+/// payloads of the same width x height layout (row-major: data[y * width + x]); empty when none differs. Throws
+/// std::invalid_argument when either does not hold width * height cells.
+CellBox changedCells(const std::vector<std::int8_t>& previous, const std::vector<std::int8_t>& current, int width,
+                     int height);
+
+/// The cells of `box` in `data` (width cells a row), row by row: an OccupancyGridUpdate's data. Reuses `out`'s
+/// storage.
+void cellsOf(const std::vector<std::int8_t>& data, int width, const CellBox& box, std::vector<std::int8_t>& out);
 
 }  // namespace floor_features

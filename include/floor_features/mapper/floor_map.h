@@ -30,6 +30,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -87,7 +88,7 @@ struct FloorMapParams
 
 /// One classified grid as the map reads it: geometry in base_footprint and layers column-major rows x cols
 /// (ClassifiedGrid's and grid_map's layout), not owned. From a ClassifiedGrid (observationOf) or straight from a
-/// received GridMap message's layers, without a copy.
+/// received GridMap message's layers, without a copy (fromGridMapMessage, ros/grid_conversions.h).
 struct GridObservation
 {
   GridGeometry geometry;
@@ -126,6 +127,13 @@ enum Index : int
 const char* name(int index);
 }  // namespace map_layers
 
+/// The fused map (FloorMap::snapshot): a grid in odom whose layers are map_layers::Index's, in that order (not the
+/// classifier's layers::Index: a FusedGrid is no ClassifiedGrid, and FloorMap::fuse does not take one).
+struct FusedGrid : LayeredGrid
+{
+  std::array<int, kNumFloorClasses> class_counts {};  ///< cells per FloorClass
+};
+
 class FloorMap
 {
 public:
@@ -146,9 +154,9 @@ public:
   /// Forgets everything (the ~clear service; an odometry reset).
   void clear();
 
-  /// The map as a grid in odom at `now_s`: geometry (centre in odom), classes and the map_layers, ordered as
-  /// ClassifiedGrid's (cell (0,0) at the +x,+y corner). Reuses `out`'s storage.
-  void snapshot(double now_s, ClassifiedGrid& out) const;
+  /// The map as a grid in odom at `now_s`: geometry (centre in odom), classes and the map_layers, cells ordered as
+  /// any LayeredGrid's (cell (0,0) at the +x,+y corner). Reuses `out`'s storage.
+  void snapshot(double now_s, FusedGrid& out) const;
 
   /// The class a point of odom has now (unknown outside the map).
   FloorClass classAt(double x_m, double y_m, double now_s) const;

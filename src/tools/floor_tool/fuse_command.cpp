@@ -1,4 +1,4 @@
-// floor_tool fuse: a drive's frames fused into the floor map in odom (DESIGN.md, The file tool; issue 15).
+// floor_tool fuse: a drive's frames fused into the floor map in odom.
 //   fuse SEQUENCE.csv --calibration CALIB.json --map OUT.yaml [--snapshots DIR]
 // SEQUENCE.csv: a header line "file,stamp,x,y,yaw", then one frame a line: an INPUT as classify reads it (path
 // relative to the CSV), its stamp [s] and the pose of base_footprint in odom [m, m, rad]. The map at the last
@@ -168,7 +168,7 @@ int runFuse(const std::vector<std::string>& args)
   FloorClassifier classifier(job.params);
   FloorMap map(job.map_params);
   const Eigen::Isometry3d base_from_camera = baseFromCamera(job.plane);
-  ClassifiedGrid fused;
+  FusedGrid fused;
   std::vector<double> fuse_ms;
   int clears = 0;
   for (std::size_t i = 0; i < rows.size(); ++i)
