@@ -79,8 +79,9 @@ if(FLOOR_FEATURES_CORE_ONLY)
 elseif(NOT CATKIN_ENABLE_TESTING)
   set(FLOOR_FEATURES_CORE_TESTS "")  # catkin_add_gtest needs catkin's testing
 endif()
-set(FLOOR_FEATURES_LONG_TESTS simulator_test classification_gravity_test simulator_drive_test calibration_mounts_test
-    floor_map_drive_test calibration_test classification_scenes_test classification_cords_test calibration_gravity_test)
+set(FLOOR_FEATURES_LONG_TESTS simulator_test simulator_sensors_test classification_gravity_test simulator_drive_test
+    calibration_mounts_test floor_map_drive_test calibration_test classification_scenes_test classification_cords_test
+    calibration_gravity_test)
 foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
@@ -101,7 +102,8 @@ foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
     catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
   # ctest -j2 (scripts/run_tests.sh) starts the long tests first, so they run beside the short ones instead of
-  # alone at the end (under ASan: simulator_test 165 s, classification_gravity_test 135 s, 20 s or less for most).
+  # alone at the end (under ASan: simulator_test and simulator_sensors_test 165 s together, classification_gravity_test
+  # 135 s, 20 s or less for most).
   list(FIND FLOOR_FEATURES_LONG_TESTS ${test_name} long_test_index)
   if(long_test_index GREATER -1)
     if(FLOOR_FEATURES_CORE_ONLY)

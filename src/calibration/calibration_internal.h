@@ -1,5 +1,6 @@
-// Shared by calibration.cpp (the thesis's steps, accumulation, refusals) and calibration_search.cpp (the floor
-// search for any camera and mount). Not installed: the core's own plumbing.
+// Shared by calibration.cpp (the thesis's steps, accumulation, refusals), calibration_fits.cpp (the plane fits and
+// the noise measurement) and calibration_search.cpp (the floor search for any camera and mount). Not installed: the
+// core's own plumbing.
 #pragma once
 
 #include "floor_features/calibration/calibration.h"
