@@ -67,14 +67,18 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(libraries_test PRIVATE FLOOR_FEATURES_LIBRARY_DIR="$<TARGET_FILE_DIR:floor_features_nodelets>")
   add_dependencies(libraries_test floor_features_nodelets floor_features_sim_nodelets floor_features_sim)
 
-  # test/rostest/<name>.test runs with test/rostest/<name>.cpp as its gtest node when that file exists.
-  file(GLOB FLOOR_FEATURES_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/*.test)
+  # test/rostest/<part>/<name>.test runs with <name>.cpp beside it as its gtest node when that file exists; the
+  # nodes share test/rostest/support.
+  file(GLOB_RECURSE FLOOR_FEATURES_ROSTESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/*.test)
   foreach(rostest_file ${FLOOR_FEATURES_ROSTESTS})
     get_filename_component(rostest_name ${rostest_file} NAME_WE)
-    set(rostest_source ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/${rostest_name}.cpp)
+    get_filename_component(rostest_dir ${rostest_file} DIRECTORY)
+    file(RELATIVE_PATH rostest_path ${CMAKE_CURRENT_SOURCE_DIR} ${rostest_file})
+    set(rostest_source ${rostest_dir}/${rostest_name}.cpp)
     if(EXISTS ${rostest_source})
-      add_rostest_gtest(rostest_${rostest_name} test/rostest/${rostest_name}.test ${rostest_source})
+      add_rostest_gtest(rostest_${rostest_name} ${rostest_path} ${rostest_source})
       target_compile_options(rostest_${rostest_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
+      target_include_directories(rostest_${rostest_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest)
       target_compile_definitions(rostest_${rostest_name} PRIVATE FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
                                  FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>" FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>")
       target_link_libraries(rostest_${rostest_name} floor_features_ros floor_features_sim ${catkin_LIBRARIES})
@@ -82,7 +86,7 @@ if(CATKIN_ENABLE_TESTING)
                        floor_features_sim_nodelets floor_tool
                        floor_sim)
     else()
-      add_rostest(test/rostest/${rostest_name}.test DEPENDENCIES floor_features_nodelets floor_features_sim_nodelets)
+      add_rostest(${rostest_path} DEPENDENCIES floor_features_nodelets floor_features_sim_nodelets)
     endif()
   endforeach()
 endif()

@@ -3,7 +3,7 @@
 # nodelet library with -fsanitize=thread into build/tsan, and a manager of our own with it (test/tsan/manager.cpp:
 # Debian's nodelet binary exports uninstrumented shared_ptr counting, which hid every message's release from
 # TSan), starts the scene-player pipeline in it, drives the reconfigure storm and the unload/reload rounds
-# of test/rostest/faults.cpp at it, stops the manager with SIGINT and prints the ThreadSanitizer reports
+# of test/rostest/pipeline/faults.cpp at it, stops the manager with SIGINT and prints the ThreadSanitizer reports
 # that name this package's code. Needs the test binaries of a normal catkin build:
 #   bash scripts/build.sh all tests && bash scripts/tsan.sh   (FLOOR_FEATURES_BUILD picks another build)
 # Exits non-zero when a report names floor_features code or the manager does not exit cleanly.

@@ -105,9 +105,9 @@ std::string HeightMapParams::validate() const
 std::string NoiseParams::validate() const
 {
   Reasons why;
-  why.check(std::isfinite(depth_noise_patch_px) && depth_noise_patch_px >= 1.0,
+  why.check(std::isfinite(custom.correlation_px) && custom.correlation_px >= 1.0,
             "depth_noise_patch_px must be at least 1");
-  why.notNegative(texture_hole_max_m, "texture_hole_max_m");
+  why.notNegative(custom.texture_hole_max_m, "texture_hole_max_m");
   if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
     why.add() << "sensor_profile must be 0 .. " << kSensorProfileCount - 1
               << " (kinect_v1, realsense_d4xx, tof, measured, custom)";
@@ -190,8 +190,8 @@ std::string ClassifierParams::validate() const
   if (grid_why.empty() && thesis_why.empty())
     why.check(thesis.smoothing_window_m >= 3.0 * grid.resolution_m, "smoothing_window_m must span at least 3 cells");
   auto non_negative = [](double value) { return std::isfinite(value) && value >= 0.0; };
-  why.check(non_negative(noise.depth_noise_per_m) && non_negative(noise.depth_noise_a_m) &&
-                non_negative(noise.depth_step_per_m) && non_negative(bumps.bump_noise_sigmas) &&
+  why.check(non_negative(noise.custom.b_per_m) && non_negative(noise.custom.a_m) &&
+                non_negative(noise.custom.quantisation_per_m) && non_negative(bumps.bump_noise_sigmas) &&
                 non_negative(noise.unjudgeable_sigmas),
             "depth_noise_a_m, depth_noise_per_m, bump_noise_sigmas and unjudgeable_sigmas must not be negative");
   return why.str();

@@ -10,8 +10,7 @@ namespace floor_features
 std::string GridGeometry::validate() const
 {
   Reasons why;
-  if (!(std::isfinite(resolution_m) && resolution_m >= 0.002 && resolution_m <= 1.0))
-    why.add() << "resolution must be within 0.002..1 m (" << resolution_m << " m)";
+  why.within(resolution_m, kMinCellM, kMaxCellM, "resolution", "m");
   if (!(std::isfinite(length_x_m) && length_x_m > 0.0 && length_x_m <= 50.0) ||
       !(std::isfinite(length_y_m) && length_y_m > 0.0 && length_y_m <= 50.0))
     why.add() << "lengths must be within 0..50 m (" << length_x_m << " x " << length_y_m << " m)";

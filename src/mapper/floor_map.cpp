@@ -1,5 +1,6 @@
 #include "floor_features/mapper/floor_map.h"
 
+#include "floor_features/common/angles.h"
 #include "floor_features/common/validation.h"
 
 #include <algorithm>
@@ -13,7 +14,6 @@ namespace floor_features
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kBearingBins = 2048;  // <= 0.25 deg: 1.5 cm at 3.5 m, finer than a cell at the grid's range
 
 /// Bin of the bearing of (x, y) by its "diamond angle" in [0, 4): monotonic in the true angle, no atan2.
@@ -25,11 +25,6 @@ int bearingBin(double x, double y)
   const double r = y / sum;  // -1..1
   const double diamond = x >= 0.0 ? (r < 0.0 ? 4.0 + r : r) : 2.0 - r;
   return std::min(kBearingBins - 1, static_cast<int>(diamond * (kBearingBins / 4.0)));
-}
-
-double wrapAngle(double a)
-{
-  return std::atan2(std::sin(a), std::cos(a));
 }
 
 bool inRange(double v, double lo, double hi)
@@ -46,48 +41,35 @@ long floorIndex(double x_m, double resolution_m)
 std::string FloorMapParams::validate() const
 {
   Reasons why;
-  if (!inRange(resolution_m, 0.005, 1.0))
-    why.add() << "resolution_m must be within 0.005..1 m (" << resolution_m << ")";
-  if (!inRange(length_m, 0.5, 100.0))
-    why.add() << "length_m must be within 0.5..100 m (" << length_m << ")";
-  else if (inRange(resolution_m, 0.005, 1.0) && length_m / resolution_m > 5000.0)
+  why.within(resolution_m, kMinCellM, kMaxCellM, "resolution_m", "m");
+  why.within(length_m, 0.5, 100.0, "length_m", "m");
+  if (inRange(length_m, 0.5, 100.0) && inRange(resolution_m, kMinCellM, kMaxCellM) && length_m / resolution_m > 5000.0)
     why.add() << "length_m / resolution_m must be at most 5000 cells a side (" << length_m / resolution_m << ")";
-  if (!inRange(min_evidence, 0.0, 100.0))
-    why.add() << "min_evidence must be within 0..100 (" << min_evidence << ")";
-  if (!inRange(evidence_decay, 0.0, 1.0))
-    why.add() << "evidence_decay must be within 0..1 (" << evidence_decay << ")";
+  why.within(min_evidence, 0.0, 100.0, "min_evidence");
+  why.within(evidence_decay, 0.0, 1.0, "evidence_decay");
   if (!inRange(hazard_enter_evidence, 0.0, 100.0) || hazard_enter_evidence <= 0.0)
     why.add() << "hazard_enter_evidence must be within (0, 100] (" << hazard_enter_evidence << ")";
   if (!inRange(clear_evidence, 0.0, 1000.0) || clear_evidence <= 0.0)
     why.add() << "clear_evidence must be within (0, 1000] (" << clear_evidence << ")";
   if (full_confidence_points < 1 || full_confidence_points > 10000)
     why.add() << "full_confidence_points must be within 1..10000 (" << full_confidence_points << ")";
-  if (!inRange(full_confidence_sigma_m, 1e-5, 1.0))
-    why.add() << "full_confidence_sigma_m must be within 1e-5..1 m (" << full_confidence_sigma_m << ")";
-  if (!inRange(filled_cell_weight, 0.0, 1.0))
-    why.add() << "filled_cell_weight must be within 0..1 (" << filled_cell_weight << ")";
-  if (!inRange(default_height_sigma_m, 1e-5, 1.0))
-    why.add() << "default_height_sigma_m must be within 1e-5..1 m (" << default_height_sigma_m << ")";
-  if (!inRange(occlusion_shadow_m, 0.0, 100.0))
-    why.add() << "occlusion_shadow_m must be within 0..100 m (" << occlusion_shadow_m << ")";
-  if (!inRange(max_height_jump_sigmas, 1.0, 1000.0))
-    why.add() << "max_height_jump_sigmas must be within 1..1000 (" << max_height_jump_sigmas << ")";
+  why.within(full_confidence_sigma_m, 1e-5, 1.0, "full_confidence_sigma_m", "m");
+  why.within(filled_cell_weight, 0.0, 1.0, "filled_cell_weight");
+  why.within(default_height_sigma_m, 1e-5, 1.0, "default_height_sigma_m", "m");
+  why.within(occlusion_shadow_m, 0.0, 100.0, "occlusion_shadow_m", "m");
+  why.within(max_height_jump_sigmas, 1.0, 1000.0, "max_height_jump_sigmas");
   if (!inRange(memory_s, 0.0, 1e6) || memory_s <= 0.0)
     why.add() << "memory_s must be within (0, 1e6] s (" << memory_s << ")";
   if (!inRange(hazard_memory_s, memory_s, 1e6))
     why.add() << "hazard_memory_s must be within memory_s..1e6 s: hazards last longest (" << hazard_memory_s << ")";
-  if (!inRange(hazard_keep_radius_m, 0.0, 1000.0))
-    why.add() << "hazard_keep_radius_m must be within 0..1000 m (" << hazard_keep_radius_m << ")";
+  why.within(hazard_keep_radius_m, 0.0, 1000.0, "hazard_keep_radius_m", "m");
   if (!inRange(max_speed_m_s, 0.0, 100.0) || max_speed_m_s <= 0.0)
     why.add() << "max_speed_m_s must be within (0, 100] m/s (" << max_speed_m_s << ")";
   if (!inRange(max_yaw_rate_rad_s, 0.0, 100.0) || max_yaw_rate_rad_s <= 0.0)
     why.add() << "max_yaw_rate_rad_s must be within (0, 100] rad/s (" << max_yaw_rate_rad_s << ")";
-  if (!inRange(jump_tolerance_m, 0.0, 100.0))
-    why.add() << "jump_tolerance_m must be within 0..100 m (" << jump_tolerance_m << ")";
-  if (!inRange(jump_tolerance_rad, 0.0, kPi))
-    why.add() << "jump_tolerance_rad must be within 0..pi (" << jump_tolerance_rad << ")";
-  if (!inRange(max_time_backwards_s, 0.0, 1e6))
-    why.add() << "max_time_backwards_s must be within 0..1e6 s (" << max_time_backwards_s << ")";
+  why.within(jump_tolerance_m, 0.0, 100.0, "jump_tolerance_m", "m");
+  why.within(jump_tolerance_rad, 0.0, kPi, "jump_tolerance_rad");
+  why.within(max_time_backwards_s, 0.0, 1e6, "max_time_backwards_s", "s");
   if (!inRange(footprint_front_m, -10.0, 10.0) || !inRange(footprint_rear_m, -10.0, 10.0) ||
       !inRange(footprint_width_m, 0.0, 10.0))
     why.add() << "footprint_front_m, footprint_rear_m must be within -10..10 m and footprint_width_m within 0..10 m";

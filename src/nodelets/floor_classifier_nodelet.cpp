@@ -10,6 +10,7 @@
 #include "floor_features/FloorPlane.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/common/robot_tilt.h"
+#include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/classifier_input_state.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/grid_conversions.h"
@@ -173,12 +174,7 @@ private:
       NODELET_ERROR("the calibration has a fault, all cells unknown until it is redone: %s", plane->fault.c_str());
     boost::recursive_mutex::scoped_lock lock(reconfigure_mutex_);
     ClassifierParams params = *std::atomic_load(&params_);
-    params.noise.measured_noise = DepthNoiseModel();
-    params.noise.measured_noise.measured = plane->noise_measured;
-    params.noise.measured_noise.a_m = plane->noise_a;
-    params.noise.measured_noise.b_per_m = plane->noise_b;
-    params.noise.measured_noise.quantisation_per_m = plane->noise_quantisation;
-    params.noise.measured_noise.correlation_px = plane->noise_correlation_px;
+    params.noise.measured_noise = noiseFromMessage(*plane);
     const std::string why = params.validate();
     if (!why.empty())
     {
@@ -423,10 +419,10 @@ private:
     status.summary(summary.level, summary.message);
     {
       const std::shared_ptr<const ClassifierParams> params = std::atomic_load(&params_);
-      const PixelNoise noise = resolvePixelNoise(params->noise, last_fx_px_);
+      const DepthNoiseModel noise = resolvePixelNoise(params->noise, last_fx_px_);
       std::ostringstream model;
       model << sensorProfileName(params->noise.sensor_profile) << ": sigma_z = " << noise.a_m * 1000.0 << " mm + "
-            << noise.b_per_m << " z^2, patch " << noise.patch_px << " px"
+            << noise.b_per_m << " z^2, patch " << noise.correlation_px << " px"
             << (params->noise.sensor_profile == kSensorMeasured && !params->noise.measured_noise.measured
                     ? " (no measured model yet: the custom fields)"
                     : "");

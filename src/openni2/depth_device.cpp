@@ -1,5 +1,7 @@
 #include "floor_features/openni2/depth_device.h"
 
+#include "floor_features/common/validation.h"
+
 #include <OpenNI.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
-#include <sstream>
 #include <thread>
 
 namespace floor_features
@@ -59,11 +60,11 @@ bool endsWith(const std::string& text, const std::string& suffix)
 
 std::string DepthMode::validate() const
 {
-  std::ostringstream why;
+  Reasons why;
   if (width <= 0 || height <= 0 || width > 4096 || height > 4096)
-    why << "resolution must be within 1..4096 px (" << width << "x" << height << "); ";
+    why.add() << "resolution must be within 1..4096 px (" << width << "x" << height << ")";
   if (fps <= 0 || fps > 300)
-    why << "frame rate must be within 1..300 Hz (" << fps << "); ";
+    why.add() << "frame rate must be within 1..300 Hz (" << fps << ")";
   return why.str();
 }
 

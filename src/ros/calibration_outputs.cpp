@@ -3,6 +3,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <algorithm>
+#include <tuple>
 
 namespace floor_features
 {
@@ -100,16 +101,40 @@ FloorPlanePtr floorPlaneMessage(const CalibrationResult& calibration, const std:
   plane->frames = calibration.frames;
   plane->calibrated = ros::Time(std::max(0.0, calibration.stamp_s));
   plane->source = source;
-  plane->noise_measured = calibration.noise.measured;
-  plane->noise_a = calibration.noise.a_m;
-  plane->noise_b = calibration.noise.b_per_m;
-  plane->noise_quantisation = calibration.noise.quantisation_per_m;
-  plane->noise_correlation_px = calibration.noise.correlation_px;
+  noiseToMessage(calibration.noise, *plane);
   plane->gravity_up = { gravity_up.x(), gravity_up.y(), gravity_up.z() };
   plane->gravity_used = calibration.gravity_used;
   plane->gravity_angle = calibration.gravity_angle_rad;
   plane->fault = fault;
   return plane;
+}
+
+namespace
+{
+// The fields ~plane carries of a noise model, in one order on both sides (const or not).
+template <class Plane>
+auto planeNoiseFields(Plane& plane)
+{
+  return std::tie(plane.noise_measured, plane.noise_a, plane.noise_b, plane.noise_quantisation,
+                  plane.noise_correlation_px);
+}
+template <class Noise>
+auto modelNoiseFields(Noise& noise)
+{
+  return std::tie(noise.measured, noise.a_m, noise.b_per_m, noise.quantisation_per_m, noise.correlation_px);
+}
+}  // namespace
+
+void noiseToMessage(const DepthNoiseModel& noise, FloorPlane& plane)
+{
+  planeNoiseFields(plane) = modelNoiseFields(noise);
+}
+
+DepthNoiseModel noiseFromMessage(const FloorPlane& plane)
+{
+  DepthNoiseModel noise;
+  modelNoiseFields(noise) = planeNoiseFields(plane);
+  return noise;
 }
 
 }  // namespace floor_features

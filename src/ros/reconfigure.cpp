@@ -23,7 +23,7 @@ double configValue(const boost::any& value, const std::string& name)
   throw std::logic_error("cfg parameter '" + name + "' is not a number or a bool");
 }
 
-/// Every parameter of the config through the one table (io/param_table.cpp) by its name; the nodelet-only
+/// Every parameter of the config through the one table (io/param_rows.cpp) by its name; the nodelet-only
 /// ones (frames, drift_warn_*, stale_timeout) are the nodelets' to read. dynamic_reconfigure has clamped the
 /// values to the cfg's ranges, which param_table_test keeps equal to the table's: nothing here can be refused.
 template <class Config, class Params>
@@ -37,7 +37,7 @@ Params paramsFromConfig(const Config& config, Params params, ParamNode node)
     description->getValue(config, value);
     std::string error;
     if (!setParam(params, description->name, configValue(value, description->name), &error))
-      throw std::logic_error("cfg/*.cfg and io/param_table.cpp disagree: " + error);
+      throw std::logic_error("cfg/*.cfg and io/param_rows.cpp disagree: " + error);
   }
   return params;
 }

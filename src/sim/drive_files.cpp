@@ -85,8 +85,7 @@ std::string DriveRecordingOptions::validate() const
     why.add() << "rate must be within 0..1000 Hz";
   if (!(seconds < 0.0 || seconds <= 3600.0))
     why.add() << "seconds must be at most an hour";
-  if (!(odom_truth_resolution_m >= 0.005 && odom_truth_resolution_m <= 1.0))
-    why.add() << "the odom truth's resolution must be within 0.005..1 m";
+  why.within(odom_truth_resolution_m, kMinCellM, kMaxCellM, "the odom truth's resolution", "m");
   if (!(odom_truth_margin_m >= 0.0 && odom_truth_margin_m <= 20.0))
     why.add() << "the odom truth's margin must be within 0..20 m";
   const std::string grid = frame_truth_grid.validate();

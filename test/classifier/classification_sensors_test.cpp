@@ -95,7 +95,7 @@ void expectFewFalseCells(const Mount& m)
 /// found with vertical rays around the centre, up to 0.3 m), over 3 sigma_z at the cell's depth. Above 1, the robot
 /// could drive into the drop farther than the noise blurs its edge.
 double deepestReachableInNoise(const Scene& scene, const ClassifiedGrid& g, const GroundTruthGrid& truth,
-                               const SimulatedFrame& frame, const PixelNoise& noise)
+                               const SimulatedFrame& frame, const DepthNoiseModel& noise)
 {
   const int rows = g.geometry.rows(), cols = g.geometry.cols();
   const std::vector<char> reached = test::reachableCells(g);

@@ -452,16 +452,16 @@ TEST(ClassifierFrames, NoisyFloorHasFewFalseObstaclesAndHighRecall)
 TEST(ClassifierNoise, ProfilesResolveToTheirDocumentedModels)
 {
   ClassifierParams p;
-  const PixelNoise kinect = resolvePixelNoise(p.noise, 525.0);
+  const DepthNoiseModel kinect = resolvePixelNoise(p.noise, 525.0);
   EXPECT_DOUBLE_EQ(kinect.a_m, 0.0);
   EXPECT_DOUBLE_EQ(kinect.b_per_m, 1.6e-3);
-  EXPECT_DOUBLE_EQ(kinect.step_per_m, 2.9e-3);
+  EXPECT_DOUBLE_EQ(kinect.quantisation_per_m, 2.9e-3);
   p.noise.sensor_profile = kSensorRealSenseD4xx;
   EXPECT_NEAR(resolvePixelNoise(p.noise, 420.0).b_per_m, 3.8e-3, 0.1e-3);    // D435 at 848x480
   EXPECT_NEAR(resolvePixelNoise(p.noise, 920.0).b_per_m, 1.74e-3, 0.01e-3);  // D415 at 1280x720
   EXPECT_DOUBLE_EQ(resolvePixelNoise(p.noise, 920.0).a_m, 1e-3);
   p.noise.sensor_profile = kSensorTimeOfFlight;
-  const PixelNoise tof = resolvePixelNoise(p.noise, 365.0);
+  const DepthNoiseModel tof = resolvePixelNoise(p.noise, 365.0);
   for (double z = 0.5; z <= 4.5; z += 0.1)  // the envelope of 1.5 mm + 0.15 % of z
     EXPECT_GE(tof.sigmaM(z), 0.99 * (0.0015 + 0.0015 * z)) << z;
   // measured: the calibration's model when it measured one, else the custom fields (Kinect v1 by default).
@@ -496,8 +496,8 @@ TEST(ClassifierNoise, TooNoisyCellsAreUnknownButAFarTallStepStaysObstacle)
   { return x > 3.0 && x < 3.5 && std::fabs(y) < 0.4 ? 0.10 : 0.0; };
   ClassifierParams params = defaultParams();
   params.noise.sensor_profile = kSensorCustom;
-  params.noise.depth_noise_per_m = 3.5e-3;
-  params.noise.depth_step_per_m = 0.0;
+  params.noise.custom.b_per_m = 3.5e-3;
+  params.noise.custom.quantisation_per_m = 0.0;
   const DepthImage16 depth = test::renderDepth(camera, scene, 0.11, 3.5e-3, 5);
   FloorClassifier classifier(params);
   const ClassifiedGrid& out = classifier.classify(depth.view(), camera.intrinsics, camera.baseFromCamera());

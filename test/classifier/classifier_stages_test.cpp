@@ -1,6 +1,7 @@
 // The classifier's stages (include/floor_features/classifier/stages/) one by one on small hand-made grids: each
 // with the layers its signature names, no FloorClassifier. The stages together are held cell for cell by
 // classification_golden_test.
+#include "floor_features/common/angles.h"
 #include "floor_features/classifier/stages/bump_tests.h"
 #include "floor_features/classifier/stages/cell_noise.h"
 #include "floor_features/classifier/stages/confidence.h"
@@ -28,7 +29,6 @@ namespace classifier
 {
 namespace
 {
-constexpr double kPi = 3.14159265358979323846;
 /// A small grid of 2 cm cells: rows x cols, cell (0, 0) at the +x, +y corner.
 ClassifierParams smallGrid(int rows, int cols)
 {
@@ -158,8 +158,8 @@ TEST(ClassifierCellNoise, CorrelatedNoiseLeavesLessInTheGradientThanInTheCell)
   params.grid.length_y_m = 0.2;
   params.grid.center_m = Eigen::Vector2d(0.5 + 1.5, 0.0);  // 0.5 - 3.5 m ahead
   params.noise.sensor_profile = kSensorCustom;
-  params.noise.depth_noise_a_m = 0.0;
-  params.noise.depth_noise_per_m = 2e-3;
+  params.noise.custom.a_m = 0.0;
+  params.noise.custom.b_per_m = 2e-3;
   const GridShape g = shapeOf(params);
   ViewModel view;
   view.base_from_camera = baseFromCamera(planeFromPose(1.0, 40.0 * kPi / 180.0, 0.0));
@@ -178,7 +178,7 @@ TEST(ClassifierCellNoise, CorrelatedNoiseLeavesLessInTheGradientThanInTheCell)
   correlated.allocate(g, params.thesis);
   predictCellNoise(g, params, &view, sums, flat, independent, spread);
   EXPECT_TRUE(independent.gradient_sigma_m.isApprox(independent.sigma_m));
-  params.noise.depth_noise_patch_px = 16.0;
+  params.noise.custom.correlation_px = 16.0;
   predictCellNoise(g, params, &view, sums, flat, correlated, spread);
   const int c = g.cols / 2, near = g.rows - 1, far = 0;  // row 0 is the far end (+x)
   for (int r : { near, far })
@@ -551,7 +551,7 @@ TEST(ClassifierPixelBumps, AThinLineOfRaisedPixelsIsABumpWhereverItLies)
   // Without a noise model, or with the test off, nothing is counted.
   ClassifierParams quiet = params;
   quiet.noise.sensor_profile = kSensorCustom;
-  quiet.noise.depth_noise_a_m = quiet.noise.depth_noise_per_m = 0.0;
+  quiet.noise.custom.a_m = quiet.noise.custom.b_per_m = 0.0;
   EXPECT_EQ(countOf(markPixelBumps(g, quiet, frame, classes), kBumpId), 0);
   ClassifierParams off = params;
   off.bumps.pixel_bump_sigmas = 0.0;

@@ -72,7 +72,7 @@ void expectTableMatchesCfg(ParamNode node, const std::string& file, int expected
   for (const auto& [name, p] : cfg)
   {
     const auto it = by_name.find(name);
-    ASSERT_NE(it, by_name.end()) << file << ": '" << name << "' is not in io/param_table.cpp";
+    ASSERT_NE(it, by_name.end()) << file << ": '" << name << "' is not in io/param_rows.cpp";
     if (!it->second.core)
     {
       EXPECT_TRUE(isNodeletOnlyParam(node, name));

@@ -1,6 +1,6 @@
 // Bad input at the message -> core boundary: every malformed message is refused with a reason,
 // and frames that are well formed but carry no usable depth (no return, NaN, +-Inf, absurd ranges) give no
-// drivable cell. No master needed; the nodelet's handling of the same messages is test/rostest/bad_input.
+// drivable cell. No master needed; the nodelet's handling of the same messages is test/rostest/pipeline/bad_input.
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/common/plane.h"
 #include "floor_features/ros/conversions.h"

@@ -120,5 +120,26 @@ TEST(FloorPlaneMessage, CarriesTheCalibrationGravityAndFault)
   EXPECT_EQ(plane->source, "live");
 }
 
+TEST(CalibrationOutputs, NoiseModelRoundTripsThroughThePlaneMessage)
+{
+  DepthNoiseModel noise;
+  noise.measured = true;
+  noise.a_m = 0.0012;
+  noise.b_per_m = 2.3e-3;
+  noise.quantisation_per_m = 1.1e-3;
+  noise.correlation_px = 7.5;
+  FloorPlane plane;
+  noiseToMessage(noise, plane);
+  const DepthNoiseModel back = noiseFromMessage(plane);
+  EXPECT_TRUE(back.measured);
+  EXPECT_DOUBLE_EQ(back.a_m, noise.a_m);
+  EXPECT_DOUBLE_EQ(back.b_per_m, noise.b_per_m);
+  EXPECT_DOUBLE_EQ(back.quantisation_per_m, noise.quantisation_per_m);
+  EXPECT_DOUBLE_EQ(back.correlation_px, noise.correlation_px);
+  // What the message does not carry is the model's default: the range and samples of the fit, the texture holes.
+  EXPECT_EQ(back.samples, 0u);
+  EXPECT_DOUBLE_EQ(back.texture_hole_max_m, 0.0);
+}
+
 }  // namespace
 }  // namespace floor_features

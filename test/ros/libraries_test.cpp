@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -17,13 +18,13 @@ std::string libraryPath(const std::string& name)
   return std::string(FLOOR_FEATURES_LIBRARY_DIR) + "/lib" + name + ".so";
 }
 
-/// What a command prints on stdout; fails the test when it cannot run or exits non-zero.
-std::string output(const std::string& command)
+/// The lines a command prints on stdout; fails the test when it cannot run or exits non-zero.
+std::vector<std::string> outputLines(const std::string& command)
 {
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   EXPECT_TRUE(pipe) << command;
   if (!pipe)
-    return "";
+    return {};
   std::string text;
   std::array<char, 4096> buffer;
   std::size_t n;
@@ -31,16 +32,18 @@ std::string output(const std::string& command)
     text.append(buffer.data(), n);
   const int status = pclose(pipe.release());
   EXPECT_EQ(status, 0) << command;
-  return text;
+  std::vector<std::string> lines;
+  std::istringstream stream(text);
+  for (std::string line; std::getline(stream, line);)
+    lines.push_back(line);
+  return lines;
 }
 
 /// The shared libraries a library names as NEEDED, by file name.
 std::set<std::string> needed(const std::string& name)
 {
   std::set<std::string> libraries;
-  std::istringstream lines(output("readelf -d '" + libraryPath(name) + "'"));
-  std::string line;
-  while (std::getline(lines, line))
+  for (const std::string& line : outputLines("readelf -d '" + libraryPath(name) + "'"))
   {
     const auto open = line.find("(NEEDED)");
     const auto begin = line.find('[');
@@ -55,9 +58,7 @@ std::set<std::string> needed(const std::string& name)
 std::set<std::string> definedSymbols(const std::string& name)
 {
   std::set<std::string> symbols;
-  std::istringstream lines(output("nm -DC --defined-only '" + libraryPath(name) + "'"));
-  std::string line;
-  while (std::getline(lines, line))
+  for (const std::string& line : outputLines("nm -DC --defined-only '" + libraryPath(name) + "'"))
   {
     // "<address> <type> <name>"; only text (T/t) and data (D/d/B/b/R/r) count: weak (W/V) template instances are
     // shared by every library that uses the template.

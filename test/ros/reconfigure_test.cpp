@@ -29,7 +29,7 @@ TEST(Reconfigure, ClassifierDefaultsAreTheCoreDefaults)
   EXPECT_DOUBLE_EQ(from_config.height_map.max_height_m, core.height_map.max_height_m);
   EXPECT_DOUBLE_EQ(from_config.regions.bump_max_height_m, core.regions.bump_max_height_m);
   EXPECT_DOUBLE_EQ(from_config.bumps.bump_min_height_m, core.bumps.bump_min_height_m);
-  EXPECT_DOUBLE_EQ(from_config.noise.depth_noise_per_m, core.noise.depth_noise_per_m);
+  EXPECT_DOUBLE_EQ(from_config.noise.custom.b_per_m, core.noise.custom.b_per_m);
   EXPECT_DOUBLE_EQ(from_config.bumps.bump_noise_sigmas, core.bumps.bump_noise_sigmas);
   EXPECT_DOUBLE_EQ(from_config.bumps.residual_noise_sigmas, core.bumps.residual_noise_sigmas);
   EXPECT_DOUBLE_EQ(from_config.bumps.spread_noise_sigmas, core.bumps.spread_noise_sigmas);

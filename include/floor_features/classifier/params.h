@@ -18,26 +18,12 @@ enum SensorProfile : int
   kSensorRealSenseD4xx = 1,  ///< active stereo: a 1 mm, b = 0.08 px / (fx 50 mm), q 0, c 3, texture holes 0.6 m
   kSensorTimeOfFlight = 2,   ///< Kinect v2 / Azure Kinect: a 3.2 mm, b 0.33e-3 /m, q 0, c 1
   kSensorMeasured = 3,       ///< the calibration's measured model (measured_noise); without one, the custom fields
-  kSensorCustom = 4,         ///< depth_noise_a_m, depth_noise_per_m, depth_step_per_m, depth_noise_patch_px
+  kSensorCustom = 4,         ///< NoiseParams::custom (depth_noise_a_m, depth_noise_per_m, depth_step_per_m, ...)
   kSensorProfileCount
 };
 const char* sensorProfileName(int profile);  ///< "kinect_v1", "realsense_d4xx", "tof", "measured", "custom"
 /// The profile of that name (or its number as text); false when there is none.
 bool parseSensorProfile(const std::string& name, int& profile);
-
-/// The per-pixel depth noise the classifier predicts with, resolved from the profile for one frame.
-struct PixelNoise
-{
-  double a_m = 0.0;         ///< [m]
-  double b_per_m = 0.0;     ///< [1/m]
-  double step_per_m = 0.0;  ///< quantisation q [1/m]
-  double patch_px = 1.0;    ///< noise correlation patch edge c [px]
-  /// Active stereo loses floor where it lacks texture, in blobs: an empty gap up to this long along a ray with
-  /// level floor beyond it is such a hole (unknown), not a drop edge [m]; 0: every such gap may be a drop.
-  double texture_hole_max_m = 0.0;
-  bool active() const { return a_m > 0.0 || b_per_m > 0.0; }
-  double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
-};
 
 /// Thesis steps 2-5 (hole fill, gradient thresholds, small bump blobs, floor-only mean): read by most stages.
 struct ThesisParams
@@ -82,18 +68,12 @@ struct NoiseParams
   /// cell, so far, sparse cells need a larger gradient to be a bump, and cells whose noise cannot tell level
   /// floor from obstacle_gradient_m are unknown (unjudgeable_sigmas).
   int sensor_profile = kSensorKinectV1;
-  /// The custom model (sensor_profile custom, and measured before a measured model arrives). Depth noise of
-  /// the sensor sigma_z = a + b z^2 per pixel (Kinect v1: a 0, b 1.6e-3 /m). b 0 and a 0 disable the adaptation.
-  double depth_noise_a_m = 0.0;
-  double depth_noise_per_m = 1.6e-3;  ///< b [1/m]
-  /// Depth quantisation of the sensor, steps of k * z^2 (Kinect v1: 1/8 px of disparity at f b = 580 px x
-  /// 7.5 cm: 2.9e-3 /m); neighbouring pixels share a step, so a cell's mean keeps step / sqrt(12) of it.
-  double depth_step_per_m = 2.9e-3;
-  /// Edge of the image patch over which the pixels' noise is correlated (stereo matching windows) [px]: a cell
-  /// of n points averages n / patch^2 independent samples (at least 1).
-  double depth_noise_patch_px = 1.0;
-  /// custom and measured: PixelNoise::texture_hole_max_m (realsense_d4xx: 0.6 m; others 0) [m].
-  double texture_hole_max_m = 0.0;
+  /// The custom model (sensor_profile custom, and measured before a measured model arrives), the Kinect v1's by
+  /// default; ROS names depth_noise_a_m (a), depth_noise_per_m (b), depth_step_per_m (q), depth_noise_patch_px (c)
+  /// and texture_hole_max (also the measured profile's: the calibration does not measure it). A cell of n points
+  /// averages n / c^2 independent samples (at least 1), and neighbouring pixels share a depth step, so its mean keeps
+  /// step / sqrt(12) of it. a = b = 0 disables the adaptation.
+  DepthNoiseModel custom = DepthNoiseModel::kinectV1();
   /// sensor_profile measured: the calibration's model (CalibrationResult::noise, ~plane's noise fields), set by
   /// the nodelet and floor_tool; used when its `measured` is true. Not a ROS parameter.
   DepthNoiseModel measured_noise;
@@ -233,6 +213,6 @@ struct ClassifierParams
 
 /// The pixel noise model of params.sensor_profile for a depth image of focal length fx_px (the D4xx's b depends
 /// on it: b = sigma_d / (f B)).
-PixelNoise resolvePixelNoise(const NoiseParams& params, double fx_px);
+DepthNoiseModel resolvePixelNoise(const NoiseParams& params, double fx_px);
 
 }  // namespace floor_features

@@ -6,8 +6,12 @@
 
 namespace floor_features
 {
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / kPi;
+constexpr double kDegToRad = kPi / 180.0;
+
+/// The same angle in (-pi, pi] [rad].
+double wrapAngle(double angle_rad);
 
 /// The angle between two nonzero vectors [rad], in [0, pi], whatever their lengths. atan2 of the cross and dot
 /// products: accurate at small angles, where acos of the dot product is not (near 1, acos loses half the digits:

@@ -1,13 +1,15 @@
-// The depth noise model every part shares: the calibration measures it, the classifier predicts with it, the
-// ~plane message and the calibration file carry it, the simulator renders with one.
+// The one depth noise model: the calibration measures it on the floor, the calibration file and ~plane carry it,
+// the classifier predicts every cell's noise with it (a sensor profile's, the measured one or the custom one).
 #pragma once
 
 #include <cstddef>
 
 namespace floor_features
 {
-/// A depth camera's noise along the optical axis, measured from the floor's residuals during calibration:
-/// sigma_z(z) = a + b·z² [m] (structured light and active stereo: b dominates; time of flight: a dominates).
+/// A depth camera's noise along the optical axis, per pixel: sigma_z(z) = a + b·z² [m] (structured light and
+/// active stereo: b dominates; time of flight: a dominates), depth steps of q·z², errors shared over patches of
+/// c x c pixels, and an active-stereo camera's texture holes. Measured from the floor's residuals during calibration
+/// (`measured`), or a sensor profile's.
 struct DepthNoiseModel
 {
   double a_m = 0.0;                 ///< range-independent part [m]
@@ -23,6 +25,10 @@ struct DepthNoiseModel
   /// (files without it). The classifier's `measured` profile reads it as its noise patch.
   double correlation_px = 0.0;
   static constexpr double kMaxCorrelationPx = 32.0;
+  /// Active stereo loses floor where it lacks texture, in blobs: an empty gap up to this long along a ray with
+  /// level floor beyond it is such a hole (unknown), not a drop edge [m]; 0: every such gap may be a drop. A
+  /// sensor's property the calibration does not measure.
+  double texture_hole_max_m = 0.0;
   /// correlation_px is 0 (not measured) or within 1 .. kMaxCorrelationPx (what the calibration gives).
   bool correlationValid() const
   {
@@ -30,6 +36,19 @@ struct DepthNoiseModel
   }
 
   double sigmaM(double z_m) const { return a_m + b_per_m * z_m * z_m; }
+  /// Whether it predicts any noise at all (a = b = 0 turns the classifier's noise tests off).
+  bool active() const { return a_m > 0.0 || b_per_m > 0.0; }
+
+  /// Kinect v1 (the thesis's sensor): a 0, b 1.6e-3 /m, q 2.9e-3 /m (1/8 px of disparity at f b = 580 px x
+  /// 7.5 cm), independent pixels (c 1), no texture holes. Not `measured`.
+  static DepthNoiseModel kinectV1()
+  {
+    DepthNoiseModel model;
+    model.b_per_m = 1.6e-3;
+    model.quantisation_per_m = 2.9e-3;
+    model.correlation_px = 1.0;
+    return model;
+  }
 };
 
 }  // namespace floor_features

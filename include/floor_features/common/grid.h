@@ -12,6 +12,11 @@ namespace floor_features
 /// A class id (FloorClass) per cell of a grid, in the layers' layout (rows x cols, column-major).
 using ClassMatrix = Eigen::Matrix<std::uint8_t, Eigen::Dynamic, Eigen::Dynamic>;
 
+/// Physical sanity of a cell edge [m], for every grid (the classifier's, the floor map's, the simulator's truth): no
+/// depth camera resolves a floor finer than 2 mm, and a cell over 1 m is no map of where a wheel can go.
+constexpr double kMinCellM = 0.002;
+constexpr double kMaxCellM = 1.0;
+
 /// A rectangular grid in base_footprint. Index convention as grid_map: cell (0,0) is at the +x,+y corner,
 /// the row index grows toward -x, the column index toward -y. Layers are Eigen column-major matrices
 /// of rows() x cols(), so a layer's data() is already grid_map's Float32MultiArray layout.

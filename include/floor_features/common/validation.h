@@ -30,6 +30,12 @@ public:
     if (!(std::isfinite(value) && value >= 0.0))
       add() << name << " must not be negative";
   }
+  /// "`name` must be within lo..hi `unit` (`value`)" unless it is (finite, lo <= value <= hi).
+  void within(double value, double lo, double hi, const char* name, const char* unit = "")
+  {
+    if (!(std::isfinite(value) && value >= lo && value <= hi))
+      add() << name << " must be within " << lo << ".." << hi << (*unit ? " " : "") << unit << " (" << value << ")";
+  }
   /// Adds the reasons of another validate() (a part's: already joined), if any.
   void include(const std::string& reasons)
   {

@@ -42,4 +42,8 @@ FloorPlanePtr floorPlaneMessage(const CalibrationResult& calibration, const std:
                                 const Eigen::Vector3d& gravity_up, const std::string& fault,
                                 const std::string& camera_frame, const ros::Time& stamp);
 
+/// The depth noise model ~plane carries, in both directions (the classifier reads what the calibration wrote).
+void noiseToMessage(const DepthNoiseModel& noise, FloorPlane& plane);
+DepthNoiseModel noiseFromMessage(const FloorPlane& plane);
+
 }  // namespace floor_features

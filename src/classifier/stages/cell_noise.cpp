@@ -46,25 +46,20 @@ bool parseSensorProfile(const std::string& name, int& profile)
   return false;
 }
 
-PixelNoise resolvePixelNoise(const NoiseParams& params, double fx_px)
+DepthNoiseModel resolvePixelNoise(const NoiseParams& params, double fx_px)
 {
-  PixelNoise custom;
-  custom.a_m = params.depth_noise_a_m;
-  custom.b_per_m = params.depth_noise_per_m;
-  custom.step_per_m = params.depth_step_per_m;
-  custom.patch_px = params.depth_noise_patch_px;
-  custom.texture_hole_max_m = params.texture_hole_max_m;
-  PixelNoise noise;
+  // A profile's model: no noise but what it names, independent pixels.
+  DepthNoiseModel noise;
+  noise.b_per_m = 0.0;
+  noise.correlation_px = 1.0;
   switch (params.sensor_profile)
   {
     case kSensorKinectV1:
-      noise.b_per_m = 1.6e-3;
-      noise.step_per_m = 2.9e-3;
-      return noise;
+      return DepthNoiseModel::kinectV1();
     case kSensorRealSenseD4xx:
       noise.a_m = kD4xxA;
       noise.b_per_m = kD4xxSubpixelPx / (std::max(1.0, std::isfinite(fx_px) ? fx_px : 1.0) * kD4xxBaselineM);
-      noise.patch_px = kD4xxPatchPx;
+      noise.correlation_px = kD4xxPatchPx;
       noise.texture_hole_max_m = kD4xxHoleMaxM;
       return noise;
     case kSensorTimeOfFlight:
@@ -73,17 +68,16 @@ PixelNoise resolvePixelNoise(const NoiseParams& params, double fx_px)
       return noise;
     case kSensorMeasured:
       if (!params.measured_noise.measured)
-        return custom;
-      noise.a_m = params.measured_noise.a_m;
-      noise.b_per_m = params.measured_noise.b_per_m;
-      noise.step_per_m = params.measured_noise.quantisation_per_m;
-      // The patch the calibration measured; a model without one (an older file) takes the parameter's.
-      noise.patch_px = params.measured_noise.correlation_px >= 1.0 ? params.measured_noise.correlation_px
-                                                                   : params.depth_noise_patch_px;
-      noise.texture_hole_max_m = params.texture_hole_max_m;
+        return params.custom;
+      noise = params.measured_noise;
+      // The patch the calibration measured; a model without one (an older file) takes the custom one's. The
+      // calibration does not measure texture holes: the custom model's.
+      noise.correlation_px = params.measured_noise.correlation_px >= 1.0 ? params.measured_noise.correlation_px
+                                                                         : params.custom.correlation_px;
+      noise.texture_hole_max_m = params.custom.texture_hole_max_m;
       return noise;
     default:
-      return custom;
+      return params.custom;
   }
 }
 
@@ -108,16 +102,16 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
   // sigma_z(r) H / r = (a / r^2 + b) r H; a cell of n points averages that down by sqrt(n / c^2) (c: the
   // sensor's noise correlation patch).
   float* threshold = noise.bump_threshold_m.data();
-  const PixelNoise pixel_noise = resolvePixelNoise(params.noise, view ? view->intrinsics.fx : 0.0);
+  const DepthNoiseModel pixel_noise = resolvePixelNoise(params.noise, view ? view->intrinsics.fx : 0.0);
   const bool noise_model = view != nullptr && pixel_noise.active() && params.bumps.bump_noise_sigmas > 0.0;
   const Eigen::Vector3d camera = view ? Eigen::Vector3d(view->base_from_camera.translation()) : Eigen::Vector3d::Zero();
   const float k_noise = static_cast<float>(pixel_noise.b_per_m);
   const float k_noise2 = static_cast<float>(pixel_noise.b_per_m * pixel_noise.b_per_m);
   const float a_noise = static_cast<float>(pixel_noise.a_m);
   const bool has_a = pixel_noise.a_m > 0.0;
-  const float k_step2 = static_cast<float>(pixel_noise.step_per_m * pixel_noise.step_per_m / 12.0);
-  const float inv_patch_area = static_cast<float>(1.0 / (pixel_noise.patch_px * pixel_noise.patch_px));
-  const bool correlated = pixel_noise.patch_px > 1.0;
+  const float k_step2 = static_cast<float>(pixel_noise.quantisation_per_m * pixel_noise.quantisation_per_m / 12.0);
+  const float inv_patch_area = static_cast<float>(1.0 / (pixel_noise.correlation_px * pixel_noise.correlation_px));
+  const bool correlated = pixel_noise.correlation_px > 1.0;
   const float sigmas = static_cast<float>(params.bumps.bump_noise_sigmas);
   // Spread of the points inside a cell (second moment): a cord covering part of a cell hides in the cell's
   // mean (a 12 mm cord leaves at most 5.6 mm in a 2 cm cell) but spreads its points by ~5 mm around it. A
@@ -125,7 +119,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
   // object no sill can be; it must also stand out of what the sensor's noise spreads a floor cell by.
   const bool spread_test = noise_model && params.bumps.spread_noise_sigmas > 0.0;
   const double min_excess_var = 0.25 * params.bumps.bump_min_height_m * params.bumps.bump_min_height_m;
-  const double step_var_per_m4 = pixel_noise.step_per_m * pixel_noise.step_per_m / 12.0;
+  const double step_var_per_m4 = pixel_noise.quantisation_per_m * pixel_noise.quantisation_per_m / 12.0;
   const double b_var_per_m4 = pixel_noise.b_per_m * pixel_noise.b_per_m;
   std::uint8_t* spread = spread_flags.data();
   const float top_x = static_cast<float>(params.grid.center_m.x() + 0.5 * params.grid.length_x_m);
@@ -140,7 +134,7 @@ void predictCellNoise(GridShape g, const ClassifierParams& params, const ViewMod
       view ? Eigen::Isometry3f(view->base_from_camera.inverse().cast<float>()) : Eigen::Isometry3f::Identity();
   const float fx = view ? static_cast<float>(view->intrinsics.fx) : 0.0f;
   const float fy = view ? static_cast<float>(view->intrinsics.fy) : 0.0f;
-  const float inv_patch = static_cast<float>(1.0 / pixel_noise.patch_px);
+  const float inv_patch = static_cast<float>(1.0 / pixel_noise.correlation_px);
   const Eigen::Vector3f step_x = camera_from_base.linear() * Eigen::Vector3f(res, 0.0f, 0.0f);
   const Eigen::Vector3f step_y = camera_from_base.linear() * Eigen::Vector3f(0.0f, res, 0.0f);
   const Eigen::Vector3f up = camera_from_base.linear() * Eigen::Vector3f::UnitZ();

@@ -306,7 +306,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // Active stereo: a texture hole. The floor before the gap and the floor the camera's ray finds again beyond
   // it, within texture_hole_max_m, are one level (level_tolerance_m and 3 sigmas of their noise): nothing
   // there dropped. A drop shows lower floor beyond, or nothing.
-  const PixelNoise pixel_noise = resolvePixelNoise(params.noise, k.fx);
+  const DepthNoiseModel pixel_noise = resolvePixelNoise(params.noise, k.fx);
   const double hole_max = pixel_noise.texture_hole_max_m;
   // The pixels that level floor beyond the gap would show, read from the depth image or the cloud, must agree: the
   // first returns among them are level floor (their height within 3 sigmas of the pixel's and the floor's noise, higher

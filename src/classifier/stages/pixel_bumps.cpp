@@ -160,7 +160,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
                                                          : static_cast<int>(pixels.cloud->points.size()));
   if (!have_pixels || !(params.bumps.pixel_bump_sigmas > 0.0))
     return;
-  const PixelNoise noise = resolvePixelNoise(params.noise, pixels.fx_px);
+  const DepthNoiseModel noise = resolvePixelNoise(params.noise, pixels.fx_px);
   if (!noise.active())
     return;
   // The least height a pixel must stand above its cell's floor-only mean: pixel_bump_min_height_m; where the mean
@@ -227,7 +227,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   // Each candidate's noise variance, times the sigmas asked for.
   const float sigmas = static_cast<float>(params.bumps.pixel_bump_sigmas);
   const HeightNoise height_noise { static_cast<float>(noise.a_m), static_cast<float>(noise.b_per_m),
-                                   static_cast<float>(noise.step_per_m * noise.step_per_m / 12.0),
+                                   static_cast<float>(noise.quantisation_per_m * noise.quantisation_per_m / 12.0),
                                    static_cast<float>(pixels.base_from_camera.translation().z()) };
   float* limit2 = counts.candidate_limit2_m2.data();
   if (pixels.depth)
@@ -294,7 +294,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   }
   if (any_trimmed)  // else the second count is the first
     count_raised(counts.trimmed_m, raised, nullptr);
-  counts.patch_area_px = static_cast<float>(noise.patch_px * noise.patch_px);
+  counts.patch_area_px = static_cast<float>(noise.correlation_px * noise.correlation_px);
   counts.counted = true;
 }
 
