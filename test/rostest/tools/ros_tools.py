@@ -32,7 +32,7 @@ ENV = dict(os.environ, PATH='/usr/bin:' + os.environ.get('PATH', ''))
 CALIBRATION = '/camera/floor_calibration'
 CLASSIFIER = '/camera/floor_classifier'
 MAPPER = '/camera/floor_mapper'
-PACKAGE_DIR = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PACKAGE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..', '..'))  # test/rostest/tools/
 SCENE = os.path.join(PACKAGE_DIR, 'test', 'rostest', 'data', 'fig55_standing.yaml')
 
 
