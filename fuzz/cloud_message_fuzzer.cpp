@@ -10,15 +10,6 @@
 #include <cstdint>
 #include <string>
 
-namespace
-{
-std::uint32_t consumeSize(FuzzedDataProvider& in, std::uint32_t plausible_max)
-{
-  return in.ConsumeBool() ? in.ConsumeIntegralInRange<std::uint32_t>(0, plausible_max)
-                          : in.ConsumeIntegral<std::uint32_t>();
-}
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace floor_features;
@@ -30,15 +21,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     sensor_msgs::PointField field;
     field.name = in.ConsumeBool() ? std::string(kNames[i % 3]) : std::string(in.PickValueInArray(kNames));
-    field.offset = in.ConsumeBool() ? 4u * static_cast<std::uint32_t>(i % 3) : consumeSize(in, 32);
+    field.offset = in.ConsumeBool() ? 4u * static_cast<std::uint32_t>(i % 3) : fuzz::consumeSize(in, 32);
     field.datatype = in.ConsumeBool() ? sensor_msgs::PointField::FLOAT32 : in.ConsumeIntegral<std::uint8_t>();
     field.count = in.ConsumeBool() ? 1u : in.ConsumeIntegral<std::uint32_t>();
     msg.fields.push_back(field);
   }
-  msg.width = consumeSize(in, 64);
-  msg.height = consumeSize(in, 64);
+  msg.width = fuzz::consumeSize(in, 64);
+  msg.height = fuzz::consumeSize(in, 64);
   msg.is_bigendian = in.ConsumeIntegral<std::uint8_t>() < 16;
-  msg.point_step = in.ConsumeBool() ? 12u + in.ConsumeIntegralInRange<std::uint32_t>(0, 8) : consumeSize(in, 64);
+  msg.point_step = in.ConsumeBool() ? 12u + in.ConsumeIntegralInRange<std::uint32_t>(0, 8) : fuzz::consumeSize(in, 64);
   msg.row_step = in.ConsumeBool() ? msg.width * msg.point_step : in.ConsumeIntegral<std::uint32_t>();
   msg.data = fuzz::claimedData(in.ConsumeRemainingBytes<std::uint8_t>(),
                                static_cast<std::size_t>(msg.row_step) * msg.height, 4);

@@ -12,16 +12,6 @@
 #include <cstdint>
 #include <string>
 
-namespace
-{
-// Mostly plausible values (so the classifier is reached), sometimes anything (so the checks are tried).
-std::uint32_t consumeSize(FuzzedDataProvider& in, std::uint32_t plausible_max)
-{
-  return in.ConsumeBool() ? in.ConsumeIntegralInRange<std::uint32_t>(0, plausible_max)
-                          : in.ConsumeIntegral<std::uint32_t>();
-}
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace floor_features;
@@ -32,8 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                             enc::TYPE_32FC3.c_str(), enc::TYPE_64FC1.c_str(), "" };
   sensor_msgs::Image image;
   image.encoding = in.ConsumeBool() ? std::string(in.PickValueInArray(kEncodings)) : in.ConsumeRandomLengthString(16);
-  image.width = consumeSize(in, 96);
-  image.height = consumeSize(in, 96);
+  image.width = fuzz::consumeSize(in, 96);
+  image.height = fuzz::consumeSize(in, 96);
   image.is_bigendian = in.ConsumeIntegral<std::uint8_t>() < 16 ? 1 : 0;
   const std::uint32_t bytes_per_pixel = image.encoding == enc::TYPE_32FC1 ? 4u : 2u;
   image.step = in.ConsumeBool() ? image.width * bytes_per_pixel + in.ConsumeIntegralInRange<std::uint32_t>(0, 8)
@@ -41,8 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   sensor_msgs::CameraInfo info;
   const bool same_size = in.ConsumeBool();
-  info.width = same_size ? image.width : consumeSize(in, 96);
-  info.height = same_size ? image.height : consumeSize(in, 96);
+  info.width = same_size ? image.width : fuzz::consumeSize(in, 96);
+  info.height = same_size ? image.height : fuzz::consumeSize(in, 96);
   if (in.ConsumeBool())
   {
     // A plausible pinhole for this size, perturbed.

@@ -6,6 +6,8 @@
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/common/plane.h"
 
+#include <fuzzer/FuzzedDataProvider.h>
+
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -30,6 +32,13 @@ inline ClassifierParams fuzzParams()
   ClassifierParams params;
   params.grid.resolution_m = 0.05;
   return params;
+}
+
+/// Mostly plausible sizes (so the classifier is reached), sometimes anything (so the checks are tried).
+inline std::uint32_t consumeSize(FuzzedDataProvider& in, std::uint32_t plausible_max)
+{
+  return in.ConsumeBool() ? in.ConsumeIntegralInRange<std::uint32_t>(0, plausible_max)
+                          : in.ConsumeIntegral<std::uint32_t>();
 }
 
 /// The message's data: the fuzzer's bytes, repeated up to the length its header claims when that is at most 1 MiB
