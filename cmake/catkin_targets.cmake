@@ -53,8 +53,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pyunit" summary_test pyunit-summary_test.xml
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/summary/summary_test.py --gtest_output=xml:${FLOOR_FEATURES_SUMMARY_RESULT}")
 
-  # ROS-side unit tests (conversions), no master: one gtest binary per test/ros/*_test.cpp.
-  file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp)
+  # Unit tests of the ROS glue and the OpenNI2 wrapper, no master: one gtest binary per test/{ros,openni2}/*_test.cpp.
+  file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/test/openni2/*_test.cpp)
   foreach(test_source ${FLOOR_FEATURES_ROS_TESTS})
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
