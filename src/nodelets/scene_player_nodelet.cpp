@@ -1,12 +1,12 @@
 // floor_features/scene_player: the demo's and the tests' camera. Renders a simulator scene (src/sim/scenes/*.yaml)
 // into a loop of noisy depth frames once, in the background, then publishes depth/image_raw (16UC1, mm) and
 // depth/camera_info at ~rate like a driver would: a new message per frame, shared, never touched after publish.
-// A scene that moves (a trajectory or moving objects, issue 15) is played as a drive: frame i shows the scene at
+// A scene that moves (a trajectory or moving objects) is played as a drive: frame i shows the scene at
 // t = i / rate, and tf odom -> base_footprint carries the odometry at the image's stamp (exact, or with the
 // scene's or the ~odometry_* parameters' drift and noise). odom is the world frame at the start pose, so each
 // loop of the drive starts again at (0, 0, 0): a jump back, as a looping bag (~loop: false holds the last frame
 // and pose instead). A static scene publishes no tf, as before; base_footprint -> camera is the calibration's.
-// With ~imu (issue 16), the scene's accelerometer on `imu` at ~imu_rate: a camera-mounted one in the optical frame,
+// With ~imu, the scene's accelerometer on `imu` at ~imu_rate: a camera-mounted one in the optical frame,
 // a robot-mounted one in base_footprint (the robot's tilt; the simulator's knock is the camera's alone).
 #include "floor_features/common/plane.h"
 #include "floor_features/sim/simulator.h"

@@ -1,4 +1,4 @@
-// Load and soak (issue 8): the pipeline at 30 Hz for ~duration s. Samples the manager's resident memory
+// Load and soak: the pipeline at 30 Hz for ~duration s. Samples the manager's resident memory
 // from /proc/<pid>/status (the pid asked of the manager over its XML-RPC API) and reads the nodelets'
 // diagnostics: frames the player published vs. frames the classifier received, refused frames, stale
 // events, latency median/p99. Prints one summary line for reports.
