@@ -44,7 +44,7 @@ const Row<Cal> kCalibrationRows[] = {
   { "max_height", 0.0, 5.0, field<&Cal::max_height_m> },
   { "min_pitch", -0.785, 1.57, field<&Cal::min_pitch_rad> },
   { "max_pitch", 0.0, 1.57, field<&Cal::max_pitch_rad> },
-  { "max_abs_roll", 0.0, 1.57, field<&Cal::max_abs_roll_rad> },
+  { "max_abs_roll", 0.01, 1.57, field<&Cal::max_abs_roll_rad> },
   { "max_below_fraction", 0.0, 1.0, field<&Cal::max_below_fraction> },
   { "max_noise_a", 0.001, 0.2, field<&Cal::max_noise_a_m> },
   { "max_noise_b", 0.0005, 0.2, field<&Cal::max_noise_b_per_m> },

@@ -11,6 +11,7 @@
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -94,6 +95,42 @@ TEST(ParamTable, EveryCfgParameterIsInTheTableWithItsTypeRangeAndDefault)
   expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 21);
   expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 39);
   expectTableMatchesCfg<FloorMapParams>(ParamNode::kMapper, "Mapper.cfg", 24);
+}
+
+/// The parameter ends (name, "min" or "max") that validate() refuses alone, from defaults, and the parameter of the
+/// pair that refuses them: validate() checks physical sanity and the order of pairs, the cfg the tunable range.
+template <class Params>
+std::set<std::string> refusedCfgEnds(ParamNode node)
+{
+  std::set<std::string> refused;
+  for (const ParamInfo& info : paramInfos(node))
+  {
+    if (!info.core)
+      continue;
+    for (const bool at_max : { false, true })
+    {
+      Params params;
+      std::string error;
+      EXPECT_TRUE(setParam(params, info.name, at_max ? info.max : info.min, &error)) << info.name << ": " << error;
+      if (!params.validate().empty())
+        refused.insert(info.name + (at_max ? "=max" : "=min"));
+    }
+  }
+  return refused;
+}
+
+// A tunable's whole cfg range is physically sane: alone, from the defaults, only the end that crosses its pair's
+// default is refused (min below max, bump below obstacle, a smoothing window of 3 cells, hazards kept longest).
+TEST(ParamTable, ValidateRefusesOnlyTheCfgEndsThatCrossTheirPair)
+{
+  const std::set<std::string> calibration = { "min_height=max", "max_height=min", "min_pitch=max" };
+  EXPECT_EQ(refusedCfgEnds<CalibrationParams>(ParamNode::kCalibration), calibration);
+  const std::set<std::string> classifier = { "resolution=max",        "bump_gradient=max",  "obstacle_gradient=min",
+                                             "smoothing_window=min",  "ramp_slope_min=max", "ramp_slope_max=min",
+                                             "min_range=max" };
+  EXPECT_EQ(refusedCfgEnds<ClassifierParams>(ParamNode::kClassifier), classifier);
+  const std::set<std::string> mapper = { "memory_time=max", "hazard_memory_time=min" };
+  EXPECT_EQ(refusedCfgEnds<FloorMapParams>(ParamNode::kMapper), mapper);
 }
 
 TEST(ParamTable, MapperParametersByTheirRosNames)
