@@ -1,8 +1,8 @@
 // One VGA frame to classes (the target: <= 5 ms at 2 cm cells, <= 10 ms at 1 cm, one core), with the time of
 // every stage as counters. Run with --benchmark_repetitions=N to get medians of the frame and of each stage.
 #include "floor_features/classifier/classifier.h"
-#include "floor_features/io/frame_files.h"
 #include "floor_features/common/plane.h"
+#include "floor_features/io/frame_files.h"
 #include "floor_features/sim/simulator.h"
 
 #include <benchmark/benchmark.h>

@@ -4,7 +4,6 @@
 // into the buffers.
 #include "floor_features/classifier/classifier.h"
 
-#include "floor_features/classifier/thesis_steps.h"
 #include "floor_features/classifier/stages/bump_tests.h"
 #include "floor_features/classifier/stages/cell_noise.h"
 #include "floor_features/classifier/stages/confidence.h"
@@ -17,6 +16,7 @@
 #include "floor_features/classifier/stages/regions.h"
 #include "floor_features/classifier/stages/shadows.h"
 #include "floor_features/classifier/stages/short_range.h"
+#include "floor_features/classifier/thesis_steps.h"
 #include "floor_features/common/validation.h"
 
 #include <algorithm>

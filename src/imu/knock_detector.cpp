@@ -1,5 +1,5 @@
-#include "floor_features/common/angles.h"
 #include "floor_features/imu/knock_detector.h"
+#include "floor_features/common/angles.h"
 
 #include "floor_features/common/validation.h"
 

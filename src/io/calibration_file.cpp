@@ -1,6 +1,6 @@
 // Calibration files: versioned YAML (yaml-cpp) for the nodelet, JSON for floor_tool and people.
-#include "floor_features/common/angles.h"
 #include "floor_features/io/calibration_file.h"
+#include "floor_features/common/angles.h"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,8 +1,8 @@
 #include "floor_features/io/class_map.h"
 
-#include "floor_features/mapper/costmap.h"
-#include "floor_features/io/frame_files.h"
 #include "floor_features/common/types.h"
+#include "floor_features/io/frame_files.h"
+#include "floor_features/mapper/costmap.h"
 
 #include <filesystem>
 #include <fstream>

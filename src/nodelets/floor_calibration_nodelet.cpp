@@ -5,8 +5,8 @@
 // frames, and a knocked camera (the live floor moved while gravity says the robot did not tilt) is a fault on
 // ~plane, which turns the classifier's cells unknown until the camera is recalibrated.
 #include "floor_features/calibration/calibration.h"
-#include "floor_features/io/calibration_file.h"
 #include "floor_features/common/angles.h"
+#include "floor_features/io/calibration_file.h"
 #include "floor_features/ros/calibration_diagnostics.h"
 #include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/calibration_state.h"

@@ -9,8 +9,8 @@
 // With ~imu, the scene's accelerometer on `imu` at ~imu_rate: a camera-mounted one in the optical frame,
 // a robot-mounted one in base_footprint (the robot's tilt; the simulator's knock is the camera's alone).
 #include "floor_features/common/plane.h"
-#include "floor_features/sim/simulator.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/sim/simulator.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/TransformStamped.h>

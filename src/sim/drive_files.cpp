@@ -1,11 +1,11 @@
 // A drive written to files for floor_tool fuse (README, Files, without ROS): SEQUENCE.csv, one 16-bit
 // depth PNG per frame, the exact calibration and intrinsics, and the ground truth to score a fused map against.
 #include "floor_features/calibration/calibration.h"
+#include "floor_features/common/validation.h"
 #include "floor_features/io/calibration_file.h"
 #include "floor_features/io/class_map.h"
 #include "floor_features/io/frame_files.h"
 #include "floor_features/sim/simulator.h"
-#include "floor_features/common/validation.h"
 
 #include <algorithm>
 #include <cinttypes>

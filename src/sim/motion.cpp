@@ -1,6 +1,6 @@
 // Drives: the robot along a scene's trajectory, moving objects, and the odometry it reports.
-#include "floor_features/sim/simulator.h"
 #include "floor_features/common/validation.h"
+#include "floor_features/sim/simulator.h"
 #include "random.h"
 
 #include <algorithm>

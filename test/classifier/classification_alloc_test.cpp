@@ -5,8 +5,8 @@
 // yaml-cpp) and glibc's own functions (strdup, fopen ...) call these. Not under the sanitizers, whose
 // allocator owns these symbols (CMakeLists.txt).
 #include "floor_features/classifier/classifier.h"
-#include "floor_features/mapper/floor_map.h"
 #include "floor_features/common/robot_tilt.h"
+#include "floor_features/mapper/floor_map.h"
 #include "floor_features/sim/simulator.h"
 
 #include <gtest/gtest.h>

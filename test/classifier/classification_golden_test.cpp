@@ -7,8 +7,8 @@
 // writes the table into the source tree instead of comparing with it.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
-#include "floor_features/io/frame_files.h"
 #include "floor_features/common/plane.h"
+#include "floor_features/io/frame_files.h"
 #include "floor_features/sim/simulator.h"
 #include "support/classifier_evaluation.h"
 

@@ -1,7 +1,8 @@
 // Classification against gravity: robotTilt's conventions, then the robot standing on a ramp (thesis
 // figs. 61, 62) and on cross slopes, calibrated on level floor first as a robot would be, classified with the IMU
 // (slopes against gravity, the grid in base_footprint) and without it. Prints the class tables and the slope errors the
-// report quotes: build/catkin/devel/lib/floor_features/classification_gravity_test --gtest_filter='OnRamp*:CrossSlope*'.
+// report quotes: build/catkin/devel/lib/floor_features/classification_gravity_test
+// --gtest_filter='OnRamp*:CrossSlope*'.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/common/robot_tilt.h"

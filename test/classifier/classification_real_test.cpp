@@ -2,8 +2,8 @@
 // calibration for the two PCL frames, the package's own calibration for the staircase (Kinect v2 depth).
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
-#include "floor_features/io/frame_files.h"
 #include "floor_features/common/plane.h"
+#include "floor_features/io/frame_files.h"
 
 #include <gtest/gtest.h>
 

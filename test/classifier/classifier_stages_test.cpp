@@ -1,7 +1,6 @@
 // The classifier's stages (include/floor_features/classifier/stages/) one by one on small hand-made grids: each
 // with the layers its signature names, no FloorClassifier. The stages together are held cell for cell by
 // classification_golden_test.
-#include "floor_features/common/angles.h"
 #include "floor_features/classifier/stages/bump_tests.h"
 #include "floor_features/classifier/stages/cell_noise.h"
 #include "floor_features/classifier/stages/confidence.h"
@@ -14,6 +13,7 @@
 #include "floor_features/classifier/stages/regions.h"
 #include "floor_features/classifier/stages/shadows.h"
 #include "floor_features/classifier/stages/short_range.h"
+#include "floor_features/common/angles.h"
 #include "floor_features/common/plane.h"
 
 #include <gtest/gtest.h>

@@ -125,8 +125,8 @@ TEST(ParamTable, ValidateRefusesOnlyTheCfgEndsThatCrossTheirPair)
 {
   const std::set<std::string> calibration = { "min_height=max", "max_height=min", "min_pitch=max" };
   EXPECT_EQ(refusedCfgEnds<CalibrationParams>(ParamNode::kCalibration), calibration);
-  const std::set<std::string> classifier = { "resolution=max",        "bump_gradient=max",  "obstacle_gradient=min",
-                                             "smoothing_window=min",  "ramp_slope_min=max", "ramp_slope_max=min",
+  const std::set<std::string> classifier = { "resolution=max",       "bump_gradient=max",  "obstacle_gradient=min",
+                                             "smoothing_window=min", "ramp_slope_min=max", "ramp_slope_max=min",
                                              "min_range=max" };
   EXPECT_EQ(refusedCfgEnds<ClassifierParams>(ParamNode::kClassifier), classifier);
   const std::set<std::string> mapper = { "memory_time=max", "hazard_memory_time=min" };

@@ -325,7 +325,8 @@ TEST(FloorMapDrive, TurnInPlaceKeepsWhatEachHeadingSaw)
 {
   Scene base;
   std::string error;
-  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/drives/turn_in_place.yaml", base, &error)) << error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/drives/turn_in_place.yaml", base, &error))
+      << error;
   auto scene_at = [&](double t)
   {
     Scene at;

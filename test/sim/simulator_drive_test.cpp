@@ -493,8 +493,8 @@ TEST(SimulatorDrive, FloorSimDriveWritesASequence)
                             .c_str()),
             0);
   EXPECT_EQ(readCsv(dir + "/SEQUENCE.csv").size(), 4u);
-  EXPECT_NE(std::system((tool + " drive " + FLOOR_FEATURES_SOURCE_DIR + "/src/sim/scenes/level_floor.yaml --out " + dir +
-                         " > " + log + " 2>&1")
+  EXPECT_NE(std::system((tool + " drive " + FLOOR_FEATURES_SOURCE_DIR + "/src/sim/scenes/level_floor.yaml --out " +
+                         dir + " > " + log + " 2>&1")
                             .c_str()),
             0);
   std::ifstream why(log);

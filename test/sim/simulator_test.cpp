@@ -430,7 +430,8 @@ TEST(SimulatorTest, PixelTruthNeverExceedsItsCellTruth)
   {
     Scene scene;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/" + name + ".yaml", scene, &error))
+    ASSERT_TRUE(
+        loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/" + name + ".yaml", scene, &error))
         << error;
     SimulatedFrame frame;
     renderFrame(scene, frame);

@@ -68,8 +68,8 @@ Eigen::MatrixXf referenceGradient(const Eigen::MatrixXf& height)
   return g;
 }
 
-Eigen::MatrixXf referenceFloorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes,
-                                       int half_window_cells, MaskRule rule, bool bumps_cut)
+Eigen::MatrixXf referenceFloorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells,
+                                       MaskRule rule, bool bumps_cut)
 {
   const int rows = static_cast<int>(height.rows());
   const int cols = static_cast<int>(height.cols());

@@ -23,8 +23,8 @@ enum class MaskRule
   kTwoLegPaths,
   kWindowFloodFill
 };
-Eigen::MatrixXf referenceFloorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes,
-                                       int half_window_cells, MaskRule rule, bool bumps_cut = false);
+Eigen::MatrixXf referenceFloorOnlyMean(const Eigen::MatrixXf& height, const ClassMatrix& classes, int half_window_cells,
+                                       MaskRule rule, bool bumps_cut = false);
 
 }  // namespace test
 }  // namespace floor_features

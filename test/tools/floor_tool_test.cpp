@@ -1,15 +1,15 @@
 // floor_tool on files, end to end: the built binary is run on a real Kinect v1 depth frame, as a user would, and
 // its outputs are read back: calibrate's JSON and its refusal, classify's map_server YAML, class-id and colour PNGs
 // and JSON summary, benchmark's timing table.
+#include "floor_features/classifier/classifier.h"
+#include "floor_features/common/plane.h"
+#include "floor_features/common/robot_tilt.h"
+#include "floor_features/common/types.h"
 #include "floor_features/io/calibration_file.h"
 #include "floor_features/io/class_map.h"
-#include "floor_features/classifier/classifier.h"
-#include "floor_features/mapper/floor_map.h"
-#include "floor_features/common/robot_tilt.h"
 #include "floor_features/io/frame_files.h"
-#include "floor_features/common/plane.h"
+#include "floor_features/mapper/floor_map.h"
 #include "floor_features/sim/simulator.h"
-#include "floor_features/common/types.h"
 
 #include <gtest/gtest.h>
 
@@ -472,7 +472,8 @@ TEST_F(FloorToolTest, CalibrateWithGravity)
   {
     Scene scene;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/" + std::string(name) + ".yaml", scene, &error))
+    ASSERT_TRUE(
+        loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/" + std::string(name) + ".yaml", scene, &error))
         << error;
     SimulatedFrame frame;
     renderFrame(scene, frame);
@@ -519,7 +520,8 @@ TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
 {
   Scene scene;
   std::string error;
-  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/fig55_four_objects.yaml", scene, &error)) << error;
+  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/fig55_four_objects.yaml", scene, &error))
+      << error;
   const Plane plane = scene.floorPlane();
   char plane_text[160];
   std::snprintf(plane_text, sizeof(plane_text), "%.17g,%.17g,%.17g,%.17g", plane.normal.x(), plane.normal.y(),

@@ -9,8 +9,6 @@
 #include <Eigen/Geometry>
 
 #include <array>
-#include <string>
-#include <vector>
 
 namespace floor_features
 {

@@ -4,8 +4,8 @@
 // depth stamp to map and to fused map). The demo launch ends when it exits.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/GridMap.h"
-#include "floor_features/io/class_map.h"
 #include "floor_features/common/types.h"
+#include "floor_features/io/class_map.h"
 
 #include <ros/ros.h>
 

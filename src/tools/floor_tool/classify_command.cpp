@@ -7,13 +7,13 @@
 #include "tool_input.h"
 #include "tool_params.h"
 
+#include "floor_features/classifier/classifier.h"
 #include "floor_features/common/angles.h"
+#include "floor_features/common/plane.h"
 #include "floor_features/io/calibration_file.h"
 #include "floor_features/io/class_map.h"
-#include "floor_features/classifier/classifier.h"
-#include "floor_features/mapper/costmap.h"
 #include "floor_features/io/frame_files.h"
-#include "floor_features/common/plane.h"
+#include "floor_features/mapper/costmap.h"
 
 #include <algorithm>
 #include <cmath>

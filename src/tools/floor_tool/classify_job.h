@@ -5,9 +5,9 @@
 #include "tool_input.h"
 
 #include "floor_features/classifier/classifier.h"
-#include "floor_features/mapper/floor_map.h"
-#include "floor_features/common/robot_tilt.h"
 #include "floor_features/common/plane.h"
+#include "floor_features/common/robot_tilt.h"
+#include "floor_features/mapper/floor_map.h"
 
 #include <string>
 #include <vector>

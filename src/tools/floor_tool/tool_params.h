@@ -6,8 +6,8 @@
 
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
-#include "floor_features/mapper/floor_map.h"
 #include "floor_features/io/param_table.h"
+#include "floor_features/mapper/floor_map.h"
 
 #include <string>
 #include <vector>

@@ -166,7 +166,8 @@ TEST_F(PipelineTest, CalibratesPublishesTheTfAndClassifiesAsTheCore)
   // 4. The core, given the same frame and transform, gives the same classes cell for cell.
   Scene scene;
   std::string error;
-  ASSERT_TRUE(loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/fig54_box_cord.yaml", scene, &error))
+  ASSERT_TRUE(
+      loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/fig54_box_cord.yaml", scene, &error))
       << error;
   SimulatedFrame frame;
   renderFrame(scene, frame, 0);

@@ -7,8 +7,8 @@
 // Cross slopes: a wheelchair tips sideways where the ground falls across its heading, so floor and ramp
 // whose smoothed surface slopes across the grid's x axis (the y component of the long-range slope) by more than
 // max_cross_slope_rad are obstacles, a ramp surface enough of which does so all of it (kCrossSlope). Against
-// gravity (the normals turned into the gravity-level frame of common/robot_tilt.h: x the robot's heading, z up) that is the
-// cross slope the robot would stand on driving straight ahead; without, the slope across the robot's own floor.
+// gravity (the normals turned into the gravity-level frame of common/robot_tilt.h: x the robot's heading, z up) that is
+// the cross slope the robot would stand on driving straight ahead; without, the slope across the robot's own floor.
 #pragma once
 
 #include "floor_features/classifier/stages/frame.h"
