@@ -95,6 +95,24 @@ bool getValue(const P& params, const std::string& name, double& value)
   return true;
 }
 
+template <class Q>
+struct NodeOf
+{
+  using Params = Q;
+};
+
+/// The first node other than P's (calibration, classifier, mapper) for which has(NodeOf<Q>) holds; nullptr: none.
+template <class P, class Has>
+const char* firstOtherNode(Has has)
+{
+  if (!std::is_same<P, Cal>::value && has(NodeOf<Cal>()))
+    return paramNodeName(ParamNode::kCalibration);
+  if (!std::is_same<P, Cls>::value && has(NodeOf<Cls>()))
+    return paramNodeName(ParamNode::kClassifier);
+  if (!std::is_same<P, Map>::value && has(NodeOf<Map>()))
+    return paramNodeName(ParamNode::kMapper);
+  return nullptr;
+}
 }  // namespace
 
 template <class P>
@@ -115,13 +133,8 @@ bool Lookup<P>::isNodeletOnly(const std::string& name)
 template <class P>
 const char* Lookup<P>::otherOwner(const std::string& name)
 {
-  if (!std::is_same<P, Cal>::value && Lookup<Cal>::findRow(name))
-    return paramNodeName(ParamNode::kCalibration);
-  if (!std::is_same<P, Cls>::value && Lookup<Cls>::findRow(name))
-    return paramNodeName(ParamNode::kClassifier);
-  if (!std::is_same<P, Map>::value && Lookup<Map>::findRow(name))
-    return paramNodeName(ParamNode::kMapper);
-  return nullptr;
+  return firstOtherNode<P>([&name](auto node)
+                           { return Lookup<typename decltype(node)::Params>::findRow(name) != nullptr; });
 }
 
 template <class P>
@@ -129,13 +142,7 @@ const char* Lookup<P>::otherKnower(const std::string& name)
 {
   if (const char* owner = Lookup<P>::otherOwner(name))
     return owner;
-  if (!std::is_same<P, Cal>::value && Lookup<Cal>::isNodeletOnly(name))
-    return paramNodeName(ParamNode::kCalibration);
-  if (!std::is_same<P, Cls>::value && Lookup<Cls>::isNodeletOnly(name))
-    return paramNodeName(ParamNode::kClassifier);
-  if (!std::is_same<P, Map>::value && Lookup<Map>::isNodeletOnly(name))
-    return paramNodeName(ParamNode::kMapper);
-  return nullptr;
+  return firstOtherNode<P>([&name](auto node) { return Lookup<typename decltype(node)::Params>::isNodeletOnly(name); });
 }
 
 template <class P>

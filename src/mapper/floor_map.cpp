@@ -27,11 +27,6 @@ int bearingBin(double x, double y)
   return std::min(kBearingBins - 1, static_cast<int>(diamond * (kBearingBins / 4.0)));
 }
 
-bool inRange(double v, double lo, double hi)
-{
-  return std::isfinite(v) && v >= lo && v <= hi;
-}
-
 long floorIndex(double x_m, double resolution_m)
 {
   return static_cast<long>(std::floor(x_m / resolution_m));
@@ -43,13 +38,14 @@ std::string FloorMapParams::validate() const
   Reasons why;
   why.within(resolution_m, kMinCellM, kMaxCellM, "resolution_m", "m");
   why.within(length_m, 0.5, 100.0, "length_m", "m");
-  if (inRange(length_m, 0.5, 100.0) && inRange(resolution_m, kMinCellM, kMaxCellM) && length_m / resolution_m > 5000.0)
+  if (isWithin(length_m, 0.5, 100.0) && isWithin(resolution_m, kMinCellM, kMaxCellM) &&
+      length_m / resolution_m > 5000.0)
     why.add() << "length_m / resolution_m must be at most 5000 cells a side (" << length_m / resolution_m << ")";
   why.within(min_evidence, 0.0, 100.0, "min_evidence");
   why.within(evidence_decay, 0.0, 1.0, "evidence_decay");
-  if (!inRange(hazard_enter_evidence, 0.0, 100.0) || hazard_enter_evidence <= 0.0)
+  if (!isWithin(hazard_enter_evidence, 0.0, 100.0) || hazard_enter_evidence <= 0.0)
     why.add() << "hazard_enter_evidence must be within (0, 100] (" << hazard_enter_evidence << ")";
-  if (!inRange(clear_evidence, 0.0, 1000.0) || clear_evidence <= 0.0)
+  if (!isWithin(clear_evidence, 0.0, 1000.0) || clear_evidence <= 0.0)
     why.add() << "clear_evidence must be within (0, 1000] (" << clear_evidence << ")";
   if (full_confidence_points < 1 || full_confidence_points > 10000)
     why.add() << "full_confidence_points must be within 1..10000 (" << full_confidence_points << ")";
@@ -58,20 +54,20 @@ std::string FloorMapParams::validate() const
   why.within(default_height_sigma_m, 1e-5, 1.0, "default_height_sigma_m", "m");
   why.within(occlusion_shadow_m, 0.0, 100.0, "occlusion_shadow_m", "m");
   why.within(max_height_jump_sigmas, 1.0, 1000.0, "max_height_jump_sigmas");
-  if (!inRange(memory_s, 0.0, 1e6) || memory_s <= 0.0)
+  if (!isWithin(memory_s, 0.0, 1e6) || memory_s <= 0.0)
     why.add() << "memory_s must be within (0, 1e6] s (" << memory_s << ")";
-  if (!inRange(hazard_memory_s, memory_s, 1e6))
+  if (!isWithin(hazard_memory_s, memory_s, 1e6))
     why.add() << "hazard_memory_s must be within memory_s..1e6 s: hazards last longest (" << hazard_memory_s << ")";
   why.within(hazard_keep_radius_m, 0.0, 1000.0, "hazard_keep_radius_m", "m");
-  if (!inRange(max_speed_m_s, 0.0, 100.0) || max_speed_m_s <= 0.0)
+  if (!isWithin(max_speed_m_s, 0.0, 100.0) || max_speed_m_s <= 0.0)
     why.add() << "max_speed_m_s must be within (0, 100] m/s (" << max_speed_m_s << ")";
-  if (!inRange(max_yaw_rate_rad_s, 0.0, 100.0) || max_yaw_rate_rad_s <= 0.0)
+  if (!isWithin(max_yaw_rate_rad_s, 0.0, 100.0) || max_yaw_rate_rad_s <= 0.0)
     why.add() << "max_yaw_rate_rad_s must be within (0, 100] rad/s (" << max_yaw_rate_rad_s << ")";
   why.within(jump_tolerance_m, 0.0, 100.0, "jump_tolerance_m", "m");
   why.within(jump_tolerance_rad, 0.0, kPi, "jump_tolerance_rad");
   why.within(max_time_backwards_s, 0.0, 1e6, "max_time_backwards_s", "s");
-  if (!inRange(footprint_front_m, -10.0, 10.0) || !inRange(footprint_rear_m, -10.0, 10.0) ||
-      !inRange(footprint_width_m, 0.0, 10.0))
+  if (!isWithin(footprint_front_m, -10.0, 10.0) || !isWithin(footprint_rear_m, -10.0, 10.0) ||
+      !isWithin(footprint_width_m, 0.0, 10.0))
     why.add() << "footprint_front_m, footprint_rear_m must be within -10..10 m and footprint_width_m within 0..10 m";
   return why.str();
 }

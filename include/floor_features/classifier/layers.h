@@ -90,7 +90,6 @@ struct StageTimes
 /// "gradient", "elevation_smooth", "slope", "class", ...).
 struct ClassifiedGrid : LayeredGrid
 {
-  std::array<int, kNumFloorClasses> class_counts {};
   StageTimes times;
   /// Slopes, ramps and cross slopes measured against gravity (a tilt was given), not against the robot's floor.
   bool against_gravity = false;

@@ -1,8 +1,11 @@
 // Geometry of the robot-centric grid in base_footprint, in grid_map's conventions.
 #pragma once
 
+#include "floor_features/common/types.h"
+
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -61,8 +64,9 @@ struct LayeredGrid
 {
   GridGeometry geometry;
   std::vector<std::string> layer_names;
-  std::vector<Eigen::MatrixXf> layers;  ///< parallel to layer_names
-  ClassMatrix classes;                  ///< FloorClass ids
+  std::vector<Eigen::MatrixXf> layers;                ///< parallel to layer_names
+  ClassMatrix classes;                                ///< FloorClass ids
+  std::array<int, kNumFloorClasses> class_counts {};  ///< cells per FloorClass
 
   /// The layer of that name; throws std::out_of_range when there is none.
   const Eigen::MatrixXf& layer(const std::string& name) const;

@@ -9,6 +9,12 @@
 
 namespace floor_features
 {
+/// Finite and within lo..hi (NaN is not).
+inline bool isWithin(double value, double lo, double hi)
+{
+  return std::isfinite(value) && value >= lo && value <= hi;
+}
+
 class Reasons
 {
 public:
@@ -33,7 +39,7 @@ public:
   /// "`name` must be within lo..hi `unit` (`value`)" unless it is (finite, lo <= value <= hi).
   void within(double value, double lo, double hi, const char* name, const char* unit = "")
   {
-    if (!(std::isfinite(value) && value >= lo && value <= hi))
+    if (!isWithin(value, lo, hi))
       add() << name << " must be within " << lo << ".." << hi << (*unit ? " " : "") << unit << " (" << value << ")";
   }
   /// Adds the reasons of another validate() (a part's: already joined), if any.

@@ -131,7 +131,6 @@ const char* name(int index);
 /// classifier's layers::Index: a FusedGrid is no ClassifiedGrid, and FloorMap::fuse does not take one).
 struct FusedGrid : LayeredGrid
 {
-  std::array<int, kNumFloorClasses> class_counts {};  ///< cells per FloorClass
 };
 
 class FloorMap
