@@ -137,12 +137,13 @@ private:
 
   std::string name_;
   bool loaded_ = false;
-  ros::Subscriber plane_sub_;
-  ros::Subscriber diagnostics_sub_;
-  ros::Subscriber log_sub_;
   std::vector<floor_features::FloorPlane::ConstPtr> planes_;
   std::unique_ptr<diagnostic_msgs::DiagnosticStatus> status_;
   std::vector<std::string> log_;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber plane_sub_;
+  ros::Subscriber diagnostics_sub_;
+  ros::Subscriber log_sub_;
 };
 
 std::map<std::string, std::string> valuesOf(const diagnostic_msgs::DiagnosticStatus& status)

@@ -160,7 +160,6 @@ protected:
 
   ros::NodeHandle nh_;
   std::mutex mutex_;
-  ros::Subscriber costmap_sub_, plane_sub_, diagnostics_sub_;
   ros::Publisher imu_pub_;
   std::thread imu_thread_;
   std::atomic<bool> imu_running_ { false };
@@ -171,6 +170,8 @@ protected:
   ros::Time fault_at_;
   FloorPlane::ConstPtr plane_;
   std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics_;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber costmap_sub_, plane_sub_, diagnostics_sub_;
 };
 
 // imu.test.

@@ -53,8 +53,9 @@ private:
         message_ = std::to_string(status.level) + " " + status.message;
     }
   }
-  ros::Subscriber sub_;
   std::string message_;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber sub_;
 };
 
 std::uint16_t pixel(const sensor_msgs::Image& image, int u, int v)

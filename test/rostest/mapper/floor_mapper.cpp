@@ -133,7 +133,6 @@ protected:
   }
 
   ros::NodeHandle nh_;
-  ros::Subscriber map_sub_, costmap_sub_, updates_sub_, diagnostics_sub_;
   std::mutex mutex_;
   GridMap::ConstPtr map_;
   nav_msgs::OccupancyGrid::ConstPtr costmap_;
@@ -144,6 +143,8 @@ protected:
   std::atomic<bool> stop_ { false };
   std::atomic<bool> publish_odometry_ { true };
   std::atomic<double> odom_x_ { 0.0 };
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber map_sub_, costmap_sub_, updates_sub_, diagnostics_sub_;
 };
 
 TEST_F(FloorMapperTest, MapInOdomRemembersClearsAndHolds)

@@ -64,9 +64,10 @@ protected:
   }
 
   ros::NodeHandle nh_;
-  ros::Subscriber sub_;
   std::mutex mutex_;
   GridMap::ConstPtr map_;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber sub_;
 };
 
 TEST_F(TwoCamerasTest, FrontAndRearGridsBuildOneMap)

@@ -89,11 +89,12 @@ protected:
   }
 
   ros::NodeHandle nh_;
-  ros::Subscriber depth_sub_, map_sub_, diagnostics_sub_;
   std::mutex mutex_;
   std::vector<ros::Time> stamps_;
   std::map<ros::Time, GridMap::ConstPtr> maps_;
   std::map<std::string, std::string> values_;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber depth_sub_, map_sub_, diagnostics_sub_;
 };
 
 TEST_F(FuseMatchesToolTest, MapperAndToolMakeTheSameMapOfADrive)

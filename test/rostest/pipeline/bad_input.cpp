@@ -318,12 +318,13 @@ private:
 
   ros::NodeHandle nh_;
   ros::Publisher image_pub_, info_pub_, cloud_pub_;
-  ros::Subscriber costmap_sub_, cloud_costmap_sub_, diagnostics_sub_, rosout_sub_;
   tf2_ros::StaticTransformBroadcaster broadcaster_;
   std::mutex mutex_;
   Maps maps_, cloud_maps_;
   std::vector<diagnostic_msgs::DiagnosticStatus> statuses_;
   int unknown_errors_logged_ = 0;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber costmap_sub_, cloud_costmap_sub_, diagnostics_sub_, rosout_sub_;
 };
 
 Rig* rig = nullptr;

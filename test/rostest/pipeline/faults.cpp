@@ -73,12 +73,13 @@ public:
 
 private:
   ros::NodeHandle nh_;
-  ros::Subscriber sub_;
   std::mutex mutex_;
   nav_msgs::OccupancyGrid::ConstPtr last_;
   int drivable_ = 0;
   int count_ = 0;
   ros::WallTime last_wall_;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber sub_;
 };
 
 bool reconfigure(const std::string& node, const std::string& name, double value)

@@ -77,14 +77,15 @@ protected:
   }
 
   ros::NodeHandle nh_;
-  ros::Subscriber plane_sub_;
-  ros::Subscriber map_sub_;
   std::mutex mutex_;
   FloorPlane::ConstPtr plane_;
   GridMap::ConstPtr map_;
   int maps_ = 0;
   std::vector<ros::WallTime> classified_times_;  // arrival of each map with a known cell
   int unknown_after_classified_ = 0;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber plane_sub_;
+  ros::Subscriber map_sub_;
 };
 
 // The classified maps come at the camera's 30 Hz (25-35 Hz over 10 s, as hztest would judge it); the

@@ -120,11 +120,12 @@ private:
     }
   }
   ros::NodeHandle nh_;
-  ros::Subscriber sub_;
   std::mutex mutex_;
   std::map<std::string, double> values_;
   std::map<std::string, std::string> messages_;
   std::vector<double> medians_, p99_;
+  // Declared last, so destroyed first: no callback runs on members already destroyed.
+  ros::Subscriber sub_;
 };
 
 TEST(Soak, SteadyAt30Hz)
