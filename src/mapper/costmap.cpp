@@ -1,6 +1,7 @@
 #include "floor_features/mapper/costmap.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -39,19 +40,73 @@ OccupancyLayout occupancyLayout(const GridGeometry& geometry)
 
 void toOccupancyGrid(const LayeredGrid& grid, const CostmapValues& values, std::vector<std::int8_t>& data)
 {
-  const int rows = static_cast<int>(grid.classes.rows());
-  const int cols = static_cast<int>(grid.classes.cols());
-  data.resize(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
+  toOccupancyGrid(grid, occupancyLayout(grid.geometry), values, data);
+}
+
+void toOccupancyGrid(const LayeredGrid& grid, const OccupancyLayout& window, const CostmapValues& values,
+                     std::vector<std::int8_t>& data)
+{
+  const OccupancyLayout own = occupancyLayout(grid.geometry);
+  if (std::abs(window.resolution_m - own.resolution_m) > 1e-9 * own.resolution_m)
+    throw std::invalid_argument("toOccupancyGrid: the window's resolution " + std::to_string(window.resolution_m) +
+                                " m is not the grid's " + std::to_string(own.resolution_m) + " m");
+  const int width = std::max(0, window.width), height = std::max(0, window.height);
+  data.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), values.unknown);
   std::int8_t lookup[256];
   for (int k = 0; k < 256; ++k)
     lookup[k] = values.of(k < kNumFloorClasses ? static_cast<FloorClass>(k) : FloorClass::kUnknown);
-  // Grid cell (r, c): ix = rows-1-r (row grows toward -x), iy = cols-1-c (column grows toward -y).
-  for (int c = 0; c < cols; ++c)
+  // Window cell (ix, iy) is the grid's occupancy cell (ix + shift_x, iy + shift_y), i.e. grid cell
+  // (rows-1-(ix+shift_x), cols-1-(iy+shift_y)).
+  const long shift_x = std::lround((window.origin_x_m - own.origin_x_m) / own.resolution_m);
+  const long shift_y = std::lround((window.origin_y_m - own.origin_y_m) / own.resolution_m);
+  const long rows = grid.classes.rows(), cols = grid.classes.cols();
+  const long ix_begin = std::max(0L, -shift_x), ix_end = std::min<long>(width, rows - shift_x);
+  const long iy_begin = std::max(0L, -shift_y), iy_end = std::min<long>(height, cols - shift_y);
+  for (long iy = iy_begin; iy < iy_end; ++iy)
   {
-    std::int8_t* out_row = data.data() + static_cast<std::size_t>(cols - 1 - c) * rows;
-    for (int r = 0; r < rows; ++r)
-      out_row[rows - 1 - r] = lookup[grid.classes(r, c)];
+    std::int8_t* out_row = data.data() + static_cast<std::size_t>(iy) * static_cast<std::size_t>(width);
+    const long c = cols - 1 - (iy + shift_y);
+    for (long ix = ix_begin; ix < ix_end; ++ix)
+      out_row[ix] = lookup[grid.classes(rows - 1 - (ix + shift_x), c)];
   }
+}
+
+OccupancyLayout costmapWindow(const OccupancyLayout& map, const OccupancyLayout& previous, double step_m)
+{
+  if (previous.width != map.width || previous.height != map.height || previous.width <= 0 ||
+      std::abs(previous.resolution_m - map.resolution_m) > 1e-9 * map.resolution_m)
+    return map;
+  // Same size: the centres differ as the corners do.
+  if (std::abs(map.origin_x_m - previous.origin_x_m) > step_m ||
+      std::abs(map.origin_y_m - previous.origin_y_m) > step_m)
+    return map;
+  return previous;
+}
+
+CostmapStream::Message CostmapStream::next(const OccupancyLayout& layout, const std::vector<std::int8_t>& data,
+                                           double now_s)
+{
+  Message message;
+  const bool same_layout = has_sent_ && layout.width == layout_.width && layout.height == layout_.height &&
+                           layout.resolution_m == layout_.resolution_m && layout.origin_x_m == layout_.origin_x_m &&
+                           layout.origin_y_m == layout_.origin_y_m && sent_.size() == data.size();
+  const bool full_due = full_period_s_ <= 0.0 || now_s < last_full_s_ || now_s - last_full_s_ >= full_period_s_;
+  if (!same_layout || full_due)
+  {
+    message.send = Send::kFull;
+    layout_ = layout;
+    last_full_s_ = now_s;
+    has_sent_ = true;
+  }
+  else
+  {
+    message.box = changedCells(sent_, data, layout.width, layout.height);
+    if (message.box.empty())
+      return message;
+    message.send = Send::kUpdate;
+  }
+  sent_ = data;
+  return message;
 }
 
 CellBox changedCells(const std::vector<std::int8_t>& previous, const std::vector<std::int8_t>& current, int width,

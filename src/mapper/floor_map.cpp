@@ -474,8 +474,42 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
       ++result.cells_observed;
     }
   }
+  if (newest)
+    standOn(odom_from_base, now_s);
   result.fuse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+void FloorMap::standOn(const Pose2D& pose, float now_s)
+{
+  const double half_width = 0.5 * params_.footprint_width_m;
+  if (!(params_.footprint_front_m + params_.footprint_rear_m > 0.0) || !(half_width > 0.0))
+    return;
+  const double res = params_.resolution_m;
+  const double c = std::cos(pose.yaw_rad), s = std::sin(pose.yaw_rad);
+  const double reach =
+      std::hypot(std::max(std::abs(params_.footprint_front_m), std::abs(params_.footprint_rear_m)), half_width);
+  const long gx_begin = std::max(origin_gx_, floorIndex(pose.x_m - reach, res));
+  const long gx_end = std::min(origin_gx_ + side_, floorIndex(pose.x_m + reach, res) + 1);
+  const long gy_begin = std::max(origin_gy_, floorIndex(pose.y_m - reach, res));
+  const long gy_end = std::min(origin_gy_ + side_, floorIndex(pose.y_m + reach, res) + 1);
+  const float floor_evidence = static_cast<float>(params_.min_evidence);
+  for (long gx = gx_begin; gx < gx_end; ++gx)
+    for (long gy = gy_begin; gy < gy_end; ++gy)
+    {
+      const double dx = (gx + 0.5) * res - pose.x_m, dy = (gy + 0.5) * res - pose.y_m;
+      const double bx = c * dx + s * dy, by = -s * dx + c * dy;  // the cell's centre in base_footprint
+      if (bx > params_.footprint_front_m || bx < -params_.footprint_rear_m || std::abs(by) > half_width)
+        continue;
+      Cell& cell = cells_[static_cast<std::size_t>(slotOf(gx, gy))];
+      // A remembered hazard stays: odometry drift can put a real edge under the footprint's border.
+      if (cell.hazard)
+        continue;
+      if (cell.last_seen_s >= 0.0f && now_s - cell.last_seen_s > params_.memory_s)
+        cell = Cell();
+      cell.last_seen_s = std::max(cell.last_seen_s, now_s);
+      cell.floor = std::max(cell.floor, floor_evidence);  // a ramp or bump seen here keeps its own evidence
+    }
 }
 
 void FloorMap::snapshot(double now_s, FusedGrid& out) const

@@ -125,6 +125,8 @@ private:
         map_->clear();  // the map's cells are in the old frame
     }
     publish_period_s_ = config.publish_rate > 0.0 ? 1.0 / config.publish_rate : 0.0;
+    full_period_s_ = config.full_rate > 0.0 ? 1.0 / config.full_rate : 0.0;
+    window_step_m_ = config.window_step;
   }
 
   bool onClear(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& response)
@@ -267,33 +269,32 @@ private:
       latencies_ms_.erase(latencies_ms_.begin(), latencies_ms_.begin() + 150);
   }
 
-  // The full costmap every time, and the cells that changed since the last one as an update while the map has
-  // not moved (costmap_2d's static layer takes a new full map when the origin moves).
+  // costmap_2d's static layer (subscribe_to_updates) takes ~costmap whenever one comes and applies
+  // ~costmap_updates to it: the full map only when the window moves and at full_rate, the changed cells between.
+  // Without an updates subscriber every costmap is full.
   void publishCostmapLocked(const std_msgs::Header& header)
   {
-    nav_msgs::OccupancyGridPtr full = toOccupancyGrid(snapshot_, header);
-    const bool same_origin = last_costmap_ && last_costmap_->info.width == full->info.width &&
-                             last_costmap_->info.height == full->info.height &&
-                             last_costmap_->info.origin.position.x == full->info.origin.position.x &&
-                             last_costmap_->info.origin.position.y == full->info.origin.position.y;
-    if (same_origin && updates_pub_.getNumSubscribers() > 0)
+    costmap_window_ = costmapWindow(occupancyLayout(snapshot_.geometry), costmap_window_, window_step_m_);
+    floor_features::toOccupancyGrid(snapshot_, costmap_window_, CostmapValues(), costmap_cells_);
+    costmap_stream_.setFullPeriod(updates_pub_.getNumSubscribers() > 0 ? full_period_s_.load() : 0.0);
+    const CostmapStream::Message message = costmap_stream_.next(costmap_window_, costmap_cells_, header.stamp.toSec());
+    if (message.send == CostmapStream::Send::kFull)
     {
-      const int w = static_cast<int>(full->info.width);
-      const CellBox box = changedCells(last_costmap_->data, full->data, w, static_cast<int>(full->info.height));
-      if (!box.empty())
-      {
-        map_msgs::OccupancyGridUpdatePtr update(new map_msgs::OccupancyGridUpdate);
-        update->header = header;
-        update->x = box.x;
-        update->y = box.y;
-        update->width = static_cast<std::uint32_t>(box.width);
-        update->height = static_cast<std::uint32_t>(box.height);
-        cellsOf(full->data, w, box, update->data);
-        updates_pub_.publish(update);
-      }
+      costmap_pub_.publish(occupancyGridOf(costmap_window_, header, costmap_cells_));
+      ++costmaps_full_;
     }
-    costmap_pub_.publish(full);
-    last_costmap_ = full;
+    else if (message.send == CostmapStream::Send::kUpdate)
+    {
+      map_msgs::OccupancyGridUpdatePtr update(new map_msgs::OccupancyGridUpdate);
+      update->header = header;
+      update->x = message.box.x;
+      update->y = message.box.y;
+      update->width = static_cast<std::uint32_t>(message.box.width);
+      update->height = static_cast<std::uint32_t>(message.box.height);
+      cellsOf(costmap_cells_, costmap_window_.width, message.box, update->data);
+      updates_pub_.publish(update);
+      ++costmap_updates_;
+    }
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
@@ -318,6 +319,8 @@ private:
     status.add("rate [Hz]", static_cast<double>(grids_fused_ - fused_at_last_diagnosis_));
     fused_at_last_diagnosis_ = grids_fused_;
     status.add("map clears", clears_);
+    status.add("costmaps sent in full", costmaps_full_);
+    status.add("costmap updates sent", costmap_updates_);
     status.add("odometry", last_event_.empty() ? std::string("no jump seen") : "last clear: " + last_event_);
     status.add("map age [s]", since_s);
     status.add("fuse time [ms]", last_fuse_ms_);
@@ -342,6 +345,8 @@ private:
   std::mutex config_mutex_;  // odom_frame_
   std::string odom_frame_ = "odom";
   std::atomic<double> publish_period_s_ { 0.0 };
+  std::atomic<double> full_period_s_ { 1.0 };
+  std::atomic<double> window_step_m_ { 0.5 };
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<MapperConfig>> reconfigure_;
 
@@ -349,7 +354,10 @@ private:
   FloorMapParams params_;
   std::unique_ptr<FloorMap> map_;  // made with the first grid's resolution
   FusedGrid snapshot_;
-  nav_msgs::OccupancyGridConstPtr last_costmap_;
+  OccupancyLayout costmap_window_;  // where ~costmap is; width 0: none yet
+  std::vector<std::int8_t> costmap_cells_;
+  CostmapStream costmap_stream_;
+  unsigned long costmaps_full_ = 0, costmap_updates_ = 0;
   LogThrottle log_throttle_;
   std::string last_error_;
   std::string last_event_;

@@ -85,8 +85,21 @@ std::string fromGridMapMessage(const GridMap& msg, const std::string& frame_id, 
 nav_msgs::OccupancyGridPtr toOccupancyGrid(const LayeredGrid& grid, const std_msgs::Header& header,
                                            const CostmapValues& costs)
 {
+  return toOccupancyGrid(grid, occupancyLayout(grid.geometry), header, costs);
+}
+
+nav_msgs::OccupancyGridPtr toOccupancyGrid(const LayeredGrid& grid, const OccupancyLayout& layout,
+                                           const std_msgs::Header& header, const CostmapValues& costs)
+{
+  nav_msgs::OccupancyGridPtr map = occupancyGridOf(layout, header, {});
+  floor_features::toOccupancyGrid(grid, layout, costs, map->data);
+  return map;
+}
+
+nav_msgs::OccupancyGridPtr occupancyGridOf(const OccupancyLayout& layout, const std_msgs::Header& header,
+                                           const std::vector<std::int8_t>& data)
+{
   nav_msgs::OccupancyGridPtr map(new nav_msgs::OccupancyGrid);
-  const OccupancyLayout layout = occupancyLayout(grid.geometry);
   map->header = header;
   map->info.map_load_time = header.stamp;
   map->info.resolution = static_cast<float>(layout.resolution_m);
@@ -95,7 +108,7 @@ nav_msgs::OccupancyGridPtr toOccupancyGrid(const LayeredGrid& grid, const std_ms
   map->info.origin.position.x = layout.origin_x_m;
   map->info.origin.position.y = layout.origin_y_m;
   map->info.origin.orientation.w = 1.0;
-  floor_features::toOccupancyGrid(grid, costs, map->data);
+  map->data = data;
   return map;
 }
 

@@ -167,5 +167,90 @@ TEST(Costmap, ChangedCellsRefusePayloadsOfAnotherSize)
   EXPECT_TRUE(changedCells({}, {}, 0, 0).empty());
 }
 
+TEST(Costmap, AWindowShiftedOnTheGridsCellsReadsTheSameCellsAndUnknownOutside)
+{
+  LayeredGrid g = smallGrid();
+  g.classes(3, 2) = static_cast<std::uint8_t>(FloorClass::kObstacle);  // occupancy (0, 0)
+  g.classes(2, 2) = static_cast<std::uint8_t>(FloorClass::kBump);      // occupancy (1, 0)
+  OccupancyLayout window = occupancyLayout(g.geometry);
+  window.origin_x_m += 0.5;  // one cell along +x
+  window.origin_y_m -= 0.5;  // one cell along -y
+  const CostmapValues values;
+  std::vector<std::int8_t> data;
+  toOccupancyGrid(g, window, values, data);
+  ASSERT_EQ(data.size(), 12u);
+  const int width = 4;
+  EXPECT_EQ(data[1 * width + 0], values.bump);  // grid occupancy (1, 0) is window (0, 1)
+  for (int ix = 0; ix < width; ++ix)
+    EXPECT_EQ(data[0 * width + ix], values.unknown) << "row below the grid, ix " << ix;
+  for (int iy = 0; iy < 3; ++iy)
+    EXPECT_EQ(data[iy * width + 3], values.unknown) << "column beyond the grid, iy " << iy;
+  EXPECT_EQ(data[1 * width + 1], values.floor);
+  OccupancyLayout coarse = window;
+  coarse.resolution_m = 0.25;
+  EXPECT_THROW(toOccupancyGrid(g, coarse, values, data), std::invalid_argument);
+}
+
+TEST(Costmap, TheWindowMovesOnlyWhenTheMapHasMovedMoreThanAStep)
+{
+  OccupancyLayout map;
+  map.width = 400;
+  map.height = 400;
+  map.resolution_m = 0.02;
+  map.origin_x_m = -4.0;
+  map.origin_y_m = -4.0;
+  const OccupancyLayout first = costmapWindow(map, OccupancyLayout(), 0.5);
+  EXPECT_EQ(first.origin_x_m, map.origin_x_m);
+  OccupancyLayout moved = map;
+  moved.origin_x_m += 0.48;
+  moved.origin_y_m -= 0.5;
+  EXPECT_EQ(costmapWindow(moved, first, 0.5).origin_x_m, first.origin_x_m) << "within a step: it stays";
+  moved.origin_x_m += 0.04;
+  const OccupancyLayout next = costmapWindow(moved, first, 0.5);
+  EXPECT_EQ(next.origin_x_m, moved.origin_x_m) << "beyond a step: it joins the map";
+  EXPECT_EQ(next.origin_y_m, moved.origin_y_m);
+  EXPECT_EQ(costmapWindow(moved, first, 0.0).origin_x_m, moved.origin_x_m) << "step 0: it follows every move";
+  OccupancyLayout bigger = map;
+  bigger.width = 500;
+  EXPECT_EQ(costmapWindow(bigger, first, 0.5).width, 500) << "a new size is a new window";
+}
+
+TEST(Costmap, TheStreamSendsTheFullMapThenTheChangedCellsAndTheFullMapAgainWhenDue)
+{
+  OccupancyLayout layout;
+  layout.width = 4;
+  layout.height = 3;
+  layout.resolution_m = 0.5;
+  std::vector<std::int8_t> data(12, 0);
+  CostmapStream stream(1.0);
+  EXPECT_EQ(stream.next(layout, data, 0.0).send, CostmapStream::Send::kFull);
+  std::vector<std::int8_t> copy = data;  // the subscriber's copy
+  EXPECT_EQ(stream.next(layout, data, 0.1).send, CostmapStream::Send::kNothing);
+  data[1 * 4 + 2] = 100;
+  data[2 * 4 + 3] = -1;
+  const CostmapStream::Message update = stream.next(layout, data, 0.2);
+  ASSERT_EQ(update.send, CostmapStream::Send::kUpdate);
+  std::vector<std::int8_t> cells;
+  cellsOf(data, 4, update.box, cells);
+  // Applied as costmap_2d's static layer does: row by row from (x, y).
+  std::size_t k = 0;
+  for (int y = update.box.y; y < update.box.y + update.box.height; ++y)
+    for (int x = update.box.x; x < update.box.x + update.box.width; ++x)
+      copy[static_cast<std::size_t>(y * 4 + x)] = cells[k++];
+  EXPECT_EQ(copy, data);
+  data[0] = 60;
+  EXPECT_EQ(stream.next(layout, data, 0.3).send, CostmapStream::Send::kUpdate) << "against what was sent last";
+  EXPECT_EQ(stream.next(layout, data, 1.05).send, CostmapStream::Send::kFull) << "a second since the last full";
+  EXPECT_EQ(stream.next(layout, data, 1.1).send, CostmapStream::Send::kNothing);
+  EXPECT_EQ(stream.next(layout, data, 0.5).send, CostmapStream::Send::kFull) << "time went backwards (a bag loop)";
+  OccupancyLayout moved = layout;
+  moved.origin_x_m = 0.5;
+  EXPECT_EQ(stream.next(moved, data, 0.6).send, CostmapStream::Send::kFull) << "the window moved";
+  stream.reset();
+  EXPECT_EQ(stream.next(moved, data, 0.7).send, CostmapStream::Send::kFull);
+  stream.setFullPeriod(0.0);
+  EXPECT_EQ(stream.next(moved, data, 0.8).send, CostmapStream::Send::kFull) << "period 0: always full";
+}
+
 }  // namespace
 }  // namespace floor_features

@@ -50,6 +50,14 @@ struct HandGrid
 // Cell centres of the grid, so lookups never sit on a border.
 constexpr double kX = 1.01, kY = 0.01;
 
+/// A map whose robot has no footprint: the driven-over floor under it aside.
+FloorMapParams withoutFootprint()
+{
+  FloorMapParams params;
+  params.footprint_width_m = 0.0;
+  return params;
+}
+
 TEST(FloorMapParams, DefaultsAreValidAndBadOnesSayWhy)
 {
   EXPECT_EQ(FloorMapParams().validate(), "");
@@ -211,7 +219,7 @@ TEST(FloorMap, MovingRobotKeepsCellsWhereTheyAreInOdom)
 
 TEST(FloorMap, RotatedGridLandsRotatedWithoutHoles)
 {
-  FloorMap map;
+  FloorMap map(withoutFootprint());
   HandGrid g;
   g.set(kX, kY, FloorClass::kObstacle);
   Pose2D pose;
@@ -301,12 +309,51 @@ TEST(FloorMap, ObstaclesInTheFootprintAreTheRobotsOwnBody)
   EXPECT_EQ(map.classAt(0.451, 0.01, 0.1), FloorClass::kObstacle);
 }
 
+TEST(FloorMap, TheCellsUnderTheRobotAreDrivenOverFloor)
+{
+  FloorMap map;  // footprint 0.3 m ahead, 0.8 m behind, 0.7 m wide
+  HandGrid g;    // 0.5..1.5 m ahead: never under the robot
+  map.fuse(g.grid, Pose2D(), 0.0);
+  EXPECT_EQ(map.classAt(0.01, 0.01, 0.0), FloorClass::kFloor) << "under the robot, never seen";
+  EXPECT_EQ(map.classAt(-0.77, 0.33, 0.0), FloorClass::kFloor) << "the footprint's rear left corner";
+  EXPECT_EQ(map.classAt(0.27, -0.33, 0.0), FloorClass::kFloor) << "its front right corner";
+  EXPECT_EQ(map.classAt(-0.85, 0.01, 0.0), FloorClass::kUnknown) << "behind it";
+  EXPECT_EQ(map.classAt(0.01, 0.39, 0.0), FloorClass::kUnknown) << "beside it";
+  EXPECT_EQ(map.classAt(0.41, 0.01, 0.0), FloorClass::kUnknown) << "between it and the view";
+
+  Pose2D turned;
+  turned.yaw_rad = 0.5 * std::acos(-1.0);  // a quarter turn in place, in a second
+  map.fuse(g.grid, turned, 1.0);
+  EXPECT_EQ(map.classAt(0.01, -0.77, 1.0), FloorClass::kFloor) << "the footprint turns with the robot";
+
+  FloorMap without(withoutFootprint());
+  without.fuse(g.grid, Pose2D(), 0.0);
+  EXPECT_EQ(without.classAt(0.01, 0.01, 0.0), FloorClass::kUnknown) << "no footprint: nothing is assumed";
+}
+
+TEST(FloorMap, AHazardUnderTheFootprintStaysAndABumpKeepsItsClass)
+{
+  FloorMap map;
+  HandGrid g;
+  g.set(0.61, 0.01, FloorClass::kObstacle);
+  g.set(0.71, 0.21, FloorClass::kBump);
+  map.fuse(g.grid, Pose2D(), 0.0);
+  map.fuse(g.grid, Pose2D(), 0.1);  // the bump needs two confident frames
+  ASSERT_EQ(map.classAt(0.71, 0.21, 0.1), FloorClass::kBump);
+  Pose2D ahead;
+  ahead.x_m = 0.45;  // both now under the footprint, out of view
+  map.fuse(HandGrid().grid, ahead, 1.0);
+  EXPECT_EQ(map.classAt(0.61, 0.01, 1.0), FloorClass::kObstacle) << "a remembered hazard is never driven over";
+  EXPECT_EQ(map.classAt(0.71, 0.21, 1.0), FloorClass::kBump);
+  EXPECT_EQ(map.classAt(0.51, 0.01, 1.0), FloorClass::kFloor);
+}
+
 TEST(FloorMap, OdometryJumpsAndTimeGoingBackwardsClearTheMapAndSayWhy)
 {
   HandGrid g;
   g.set(kX, kY, FloorClass::kObstacle);
   {
-    FloorMap map;
+    FloorMap map(withoutFootprint());  // the jump lands the robot on the old obstacle's cell
     map.fuse(g.grid, Pose2D(), 0.0);
     Pose2D jumped;
     jumped.x_m = 1.0;  // 1 m in 0.1 s: 10 m/s

@@ -51,6 +51,53 @@ struct CellBox
   bool empty() const { return width <= 0 || height <= 0; }
 };
 
+/// toOccupancyGrid of the cells of `window` (a layout of `grid`'s resolution whose corner lies on `grid`'s cell
+/// lattice): a window cell outside `grid` is unknown. Reuses `data`'s storage. Throws std::invalid_argument on another
+/// resolution.
+void toOccupancyGrid(const LayeredGrid& grid, const OccupancyLayout& window, const CostmapValues& values,
+                     std::vector<std::int8_t>& data);
+
+/// The window a rolling map's costmap covers: `map`'s layout, moved in steps. It stays where `previous` is while
+/// the map's centre is within `step_m` of previous's centre along x and y (and size and resolution agree), so
+/// a subscriber (costmap_2d's static layer) needs a full map only when the window moves; a window cell the map
+/// no longer covers is unknown. `previous` with width 0: the map's layout.
+OccupancyLayout costmapWindow(const OccupancyLayout& map, const OccupancyLayout& previous, double step_m);
+
+/// What goes out of a costmap next: the full map, or the cells that changed since what was last sent (a
+/// map_msgs/OccupancyGridUpdate, as costmap_2d's static layer applies with subscribe_to_updates), or nothing.
+/// A full map goes out first, whenever the layout changes, when time goes backwards and at least every
+/// full_period_s, so a subscriber that came late to the latched map or lost an update catches up.
+class CostmapStream
+{
+public:
+  enum class Send
+  {
+    kNothing,
+    kFull,
+    kUpdate
+  };
+  struct Message
+  {
+    Send send = Send::kNothing;
+    CellBox box;  ///< kUpdate: the changed cells
+  };
+
+  /// full_period_s <= 0: every message is full.
+  explicit CostmapStream(double full_period_s = 1.0) : full_period_s_(full_period_s) {}
+  void setFullPeriod(double full_period_s) { full_period_s_ = full_period_s; }
+  /// The next message for `data` (layout's width x height, OccupancyGrid order) at now_s [s]; it counts as sent.
+  Message next(const OccupancyLayout& layout, const std::vector<std::int8_t>& data, double now_s);
+  /// Forget what was sent: the next message is full.
+  void reset() { has_sent_ = false; }
+
+private:
+  double full_period_s_;
+  bool has_sent_ = false;
+  OccupancyLayout layout_;
+  std::vector<std::int8_t> sent_;  // the subscriber's copy: the last full map with the updates since
+  double last_full_s_ = 0.0;
+};
+
 /// The smallest box holding every cell whose value differs between `previous` and `current`, two occupancy
 /// payloads of the same width x height layout (row-major: data[y * width + x]); empty when none differs. Throws
 /// std::invalid_argument when either does not hold width * height cells.

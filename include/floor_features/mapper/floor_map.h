@@ -20,6 +20,8 @@
 //   the camera's foot) loses its drivable evidence: the obstacle may have moved onto it (a person walking in).
 //   Its hazard, if any, stays. Cells outside the view (the blind zone, behind, beside) are not touched.
 // - The robot's footprint never turns obstacle from an observation: the camera may see the robot's own body.
+// - The cells under the footprint, where the chair stands now, are driven-over floor (the camera never sees them;
+//   a planner refuses a footprint on unknown cells). A ramp or bump seen there keeps its class, a hazard stays.
 //
 // Storage: a square circular buffer, cell (gx, gy) of the infinite odom grid (gx = floor(x / resolution)) in slot
 // (gx mod N, gy mod N): moving the map resets only the rows and columns that enter it, nothing is copied, and
@@ -77,7 +79,8 @@ struct FloorMapParams
   double jump_tolerance_rad = 0.15;   ///< the same for yaw [rad]
   double max_time_backwards_s = 0.5;  ///< frames this much older than the newest clear the map (a bag loop) [s]
 
-  // The robot's footprint in base_footprint, never an obstacle from an observation (0 x 0: none).
+  // The robot's footprint in base_footprint: never an obstacle from an observation, and floor where the robot
+  // stands (0 x 0: none).
   double footprint_front_m = 0.3;  ///< ahead of base_footprint's origin [m]
   double footprint_rear_m = 0.8;   ///< behind it [m]
   double footprint_width_m = 0.7;  ///< across, centred [m]
@@ -183,6 +186,7 @@ private:
   void moveTo(const Pose2D& pose);
   void observe(Cell& cell, FloorClass c, float weight, float elevation_m, float sigma_m, bool in_footprint,
                float now_s);
+  void standOn(const Pose2D& pose, float now_s);  // the footprint's cells at pose: driven-over floor
   void castShadows(const GridObservation& grid);
   bool inShadow(double dx_m, double dy_m) const;
   FloorClass classOf(const Cell& cell, long gx, long gy, float now_s, float* evidence) const;

@@ -28,6 +28,13 @@ std::string fromGridMapMessage(const GridMap& msg, const std::string& frame_id, 
 /// OccupancyGrid with the map's x along base x and y along base y, origin at the (min x, min y) corner.
 nav_msgs::OccupancyGridPtr toOccupancyGrid(const LayeredGrid& grid, const std_msgs::Header& header,
                                            const CostmapValues& costs = CostmapValues());
+/// The same, of the cells of `layout` (mapper/costmap.h's toOccupancyGrid with a window).
+nav_msgs::OccupancyGridPtr toOccupancyGrid(const LayeredGrid& grid, const OccupancyLayout& layout,
+                                           const std_msgs::Header& header,
+                                           const CostmapValues& costs = CostmapValues());
+/// An OccupancyGrid of `layout` holding `data` (OccupancyGrid order, width x height cells).
+nav_msgs::OccupancyGridPtr occupancyGridOf(const OccupancyLayout& layout, const std_msgs::Header& header,
+                                           const std::vector<std::int8_t>& data);
 
 /// rgb8 image of the classes seen from above, in the thesis's colours: row 0 = far edge (+x),
 /// column 0 = left edge (+y), so the robot is at the bottom.
