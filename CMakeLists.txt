@@ -57,77 +57,85 @@ target_compile_options(floor_sim PRIVATE ${FLOOR_FEATURES_WARNINGS})
 target_link_libraries(floor_sim PRIVATE floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES})
 
 # ---------------------------------------------------------------------------------------------
-# Unit tests of the ROS-free libraries, no ROS master: one gtest binary per test/<part>/*_test.cpp.
-find_package(GTest REQUIRED)
-set(FLOOR_FEATURES_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/data)
-set(FLOOR_FEATURES_CORE_TESTS "")
-foreach(part common imu calibration classifier mapper io sim tools)
-  file(GLOB part_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${part}/*_test.cpp)
-  list(APPEND FLOOR_FEATURES_CORE_TESTS ${part_tests})
-endforeach()
-file(GLOB FLOOR_FEATURES_CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
-if(FLOOR_FEATURES_CORE_TEST_SUPPORT)
-  add_library(floor_features_test_support STATIC ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
-  target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
-  target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} GTest::gtest)
-  target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
-  set(FLOOR_FEATURES_TEST_SUPPORT_LIB floor_features_test_support)
-endif()
-
+# Unit tests of the ROS-free libraries, no ROS master: one gtest binary per test/<part>/*_test.cpp. Off unless asked
+# for: in the catkin build with catkin's testing (built by `make tests` only), in the core-only build with
+# FLOOR_FEATURES_TESTS (the sanitizer run of `make test` turns it on).
+option(FLOOR_FEATURES_TESTS "core-only build: build the core's gtests" OFF)
+set(FLOOR_FEATURES_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/data)  # the tests' and the benchmarks' frames
 if(FLOOR_FEATURES_CORE_ONLY)
-  enable_testing()
-elseif(NOT CATKIN_ENABLE_TESTING)
-  set(FLOOR_FEATURES_CORE_TESTS "")  # catkin_add_gtest needs catkin's testing
+  set(FLOOR_FEATURES_WITH_TESTS ${FLOOR_FEATURES_TESTS})
+else()
+  set(FLOOR_FEATURES_WITH_TESTS ${CATKIN_ENABLE_TESTING})
 endif()
-set(FLOOR_FEATURES_LONG_TESTS simulator_test simulator_sensors_test classification_gravity_test simulator_drive_test
-    calibration_mounts_test floor_map_drive_test calibration_test classification_scenes_test classification_cords_test
-    calibration_gravity_test)
-foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
-  # scene-library evaluation (17 scenes x 3 frames x 2 resolutions) takes ~4 min under ASan, the calibration's
-  # mount sweep (~200 rendered frames, 1280x720 among them) over 7, the golden table (23 scenes x 2 frames x 2
-  # resolutions and the real frames) as long as the scene library, the floor map's four simulated drives (~420
-  # frames) over 7: they run unsanitized in the catkin build; the classifier, the calibration and the floor map
-  # run sanitized in their unit, real-frame and fuzz tests.
-  if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES
-     "(_alloc_test|classification_scenes_test|classification_golden_test|calibration_mounts_test|floor_map_drive_test)$")
-    continue()
+if(FLOOR_FEATURES_WITH_TESTS)
+  include(cmake/floor_features_gtest.cmake)
+  set(FLOOR_FEATURES_CORE_TESTS "")
+  foreach(part common imu calibration classifier mapper io sim tools)
+    file(GLOB part_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${part}/*_test.cpp)
+    list(APPEND FLOOR_FEATURES_CORE_TESTS ${part_tests})
+  endforeach()
+  file(GLOB FLOOR_FEATURES_CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
+  if(FLOOR_FEATURES_CORE_TEST_SUPPORT)
+    add_library(floor_features_test_support STATIC ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
+    target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
+    target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_GTEST})
+    target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    set(FLOOR_FEATURES_TEST_SUPPORT_LIB floor_features_test_support)
   endif()
-  if(FLOOR_FEATURES_CORE_ONLY)
-    add_executable(${test_name} ${test_source})
-    add_test(NAME ${test_name} COMMAND ${test_name} --gtest_output=xml:${CMAKE_BINARY_DIR}/test_results/${test_name}.xml
-             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  else()
-    catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  endif()
-  # ctest -j2 (scripts/run_tests.sh) starts the long tests first, so they run beside the short ones instead of
-  # alone at the end (under ASan: simulator_test and simulator_sensors_test 165 s together, classification_gravity_test
-  # 135 s, 20 s or less for most).
-  list(FIND FLOOR_FEATURES_LONG_TESTS ${test_name} long_test_index)
-  if(long_test_index GREATER -1)
-    if(FLOOR_FEATURES_CORE_ONLY)
-      set_tests_properties(${test_name} PROPERTIES COST 100)
-    else()
-      set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES COST 100)
-    endif()
-  endif()
-  target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
-  target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
-                             FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(${test_name} floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_TEST_SUPPORT_LIB}
-                        GTest::gtest GTest::gtest_main)
-endforeach()
-# floor_tool_test runs the built tool on files.
-if(TARGET floor_tool_test)
-  target_compile_definitions(floor_tool_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>")
-  add_dependencies(floor_tool_test floor_tool)
-endif()
 
-# simulator_drive_test runs floor_sim drive.
-if(TARGET simulator_drive_test)
-  target_compile_definitions(simulator_drive_test PRIVATE FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>")
-  add_dependencies(simulator_drive_test floor_sim)
+  if(FLOOR_FEATURES_CORE_ONLY)
+    enable_testing()
+  endif()
+  set(FLOOR_FEATURES_LONG_TESTS simulator_test simulator_sensors_test classification_gravity_test simulator_drive_test
+      calibration_mounts_test floor_map_drive_test calibration_test classification_scenes_test classification_cords_test
+      calibration_gravity_test)
+  foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
+    # scene-library evaluation (17 scenes x 3 frames x 2 resolutions) takes ~4 min under ASan, the calibration's
+    # mount sweep (~200 rendered frames, 1280x720 among them) over 7, the golden table (23 scenes x 2 frames x 2
+    # resolutions and the real frames) as long as the scene library, the floor map's four simulated drives (~420
+    # frames) over 7: they run unsanitized in the catkin build; the classifier, the calibration and the floor map
+    # run sanitized in their unit, real-frame and fuzz tests.
+    if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES
+       "(_alloc_test|classification_scenes_test|classification_golden_test|calibration_mounts_test|floor_map_drive_test)$")
+      continue()
+    endif()
+    if(FLOOR_FEATURES_CORE_ONLY)
+      add_executable(${test_name} ${test_source})
+      add_test(NAME ${test_name} COMMAND ${test_name} --gtest_output=xml:${CMAKE_BINARY_DIR}/test_results/${test_name}.xml
+               WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    else()
+      catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    endif()
+    # ctest -j2 (scripts/run_tests.sh) starts the long tests first, so they run beside the short ones instead of
+    # alone at the end (under ASan: simulator_test and simulator_sensors_test 165 s together, classification_gravity_test
+    # 135 s, 20 s or less for most).
+    list(FIND FLOOR_FEATURES_LONG_TESTS ${test_name} long_test_index)
+    if(long_test_index GREATER -1)
+      if(FLOOR_FEATURES_CORE_ONLY)
+        set_tests_properties(${test_name} PROPERTIES COST 100)
+      else()
+        set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES COST 100)
+      endif()
+    endif()
+    target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
+    target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
+                               FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(${test_name} floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_TEST_SUPPORT_LIB}
+                          ${FLOOR_FEATURES_GTEST} ${FLOOR_FEATURES_GTEST_MAIN})
+  endforeach()
+  # floor_tool_test runs the built tool on files.
+  if(TARGET floor_tool_test)
+    target_compile_definitions(floor_tool_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>")
+    add_dependencies(floor_tool_test floor_tool)
+  endif()
+
+  # simulator_drive_test runs floor_sim drive.
+  if(TARGET simulator_drive_test)
+    target_compile_definitions(simulator_drive_test PRIVATE FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>")
+    add_dependencies(simulator_drive_test floor_sim)
+  endif()
 endif()
 
 # Benchmarks (Google Benchmark): built, not run by the tests; see README.

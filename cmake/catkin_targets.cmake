@@ -53,6 +53,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_run_tests_target("pyunit" summary_test pyunit-summary_test.xml
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/summary/summary_test.py --gtest_output=xml:${FLOOR_FEATURES_SUMMARY_RESULT}")
 
+  # The build's CMake with FindGTest as before CMake 3.20 and without GoogleTest (Noetic's machines: CMake 3.16).
+  set(FLOOR_FEATURES_CMAKE_COMPAT_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-cmake_compat_test.xml)
+  catkin_run_tests_target("pyunit" cmake_compat_test pyunit-cmake_compat_test.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/cmake/cmake_compat_test.py --gtest_output=xml:${FLOOR_FEATURES_CMAKE_COMPAT_RESULT}")
+
   # Unit tests of the ROS glue and the OpenNI2 wrapper, no master: one gtest binary per test/{ros,openni2}/*_test.cpp.
   file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/test/openni2/*_test.cpp)
@@ -60,7 +65,7 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
-    target_link_libraries(${test_name} floor_features_ros floor_features_openni2 ${catkin_LIBRARIES} GTest::gtest_main)
+    target_link_libraries(${test_name} floor_features_ros floor_features_openni2 ${catkin_LIBRARIES} ${FLOOR_FEATURES_GTEST_MAIN})
     target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(${test_name} ${PROJECT_NAME}_generate_messages_cpp)
   endforeach()

@@ -41,7 +41,7 @@ done
 
 # The core's unit tests again, under ASan + UBSan (plain CMake, no ROS).
 sanitize_ok=1
-cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON \
+cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON -DFLOOR_FEATURES_TESTS=ON \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo >build/sanitize-configure.log 2>&1 || { cat build/sanitize-configure.log; sanitize_ok=0; }
 if [ $sanitize_ok = 1 ]; then
   cmake --build build/sanitize -j"${JOBS:-2}" || sanitize_ok=0

@@ -1,0 +1,11 @@
+# What FindGTest defines before CMake 3.20 (Ubuntu 20.04 and Noetic: 3.16): GTest::GTest and GTest::Main only.
+find_path(GTEST_INCLUDE_DIR gtest/gtest.h)
+find_library(GTEST_LIBRARY gtest)
+find_library(GTEST_MAIN_LIBRARY gtest_main)
+find_package(Threads REQUIRED)
+set(GTEST_FOUND TRUE)
+set(GTest_FOUND TRUE)
+add_library(GTest::GTest UNKNOWN IMPORTED)
+set_target_properties(GTest::GTest PROPERTIES IMPORTED_LOCATION ${GTEST_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${GTEST_INCLUDE_DIR} INTERFACE_LINK_LIBRARIES Threads::Threads)
+add_library(GTest::Main UNKNOWN IMPORTED)
+set_target_properties(GTest::Main PROPERTIES IMPORTED_LOCATION ${GTEST_MAIN_LIBRARY} INTERFACE_LINK_LIBRARIES GTest::GTest)
