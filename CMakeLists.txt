@@ -3,8 +3,8 @@ project(floor_features CXX)
 
 # Two ways to build:
 #  - as a catkin package (default): the core, the nodelets, floor_tool, gtests and rostests;
-#  - FLOOR_FEATURES_CORE_ONLY=ON: plain CMake, the ROS-free core, its gtests and floor_tool only
-#    (used for the sanitizer build of the core tests, and for quick work on the core).
+#  - FLOOR_FEATURES_CORE_ONLY=ON: plain CMake, the ROS-free core and floor_tool only, its gtests with
+#    FLOOR_FEATURES_TESTS=ON (the sanitizer build of the core tests; quick work on the core).
 option(FLOOR_FEATURES_CORE_ONLY "Build only the ROS-free core, its tests and tools (no catkin)" OFF)
 option(FLOOR_FEATURES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
