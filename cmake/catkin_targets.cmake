@@ -29,10 +29,12 @@ install(TARGETS ${FLOOR_FEATURES_CORE_LIBRARIES} floor_features_sim floor_featur
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS floor_tool floor_sim RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS floor_tool floor_sim floor_demo_report RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelets.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch rviz cfg src/sim/scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+install(DIRECTORY launch rviz cfg DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The launch files find the scenes at $(find floor_features)/src/sim/scenes, in the source tree as installed.
+install(DIRECTORY src/sim/scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/src/sim)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -57,6 +59,11 @@ if(CATKIN_ENABLE_TESTING)
   set(FLOOR_FEATURES_CMAKE_COMPAT_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-cmake_compat_test.xml)
   catkin_run_tests_target("pyunit" cmake_compat_test pyunit-cmake_compat_test.xml
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/cmake/cmake_compat_test.py --gtest_output=xml:${FLOOR_FEATURES_CMAKE_COMPAT_RESULT}")
+
+  # The package installed into a temporary prefix (cmake --install), and the demo run from there alone.
+  set(FLOOR_FEATURES_INSTALL_DEMO_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-install_demo_test.xml)
+  catkin_run_tests_target("pyunit" install_demo_test pyunit-install_demo_test.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/cmake/install_demo_test.py --build ${CMAKE_BINARY_DIR} --gtest_output=xml:${FLOOR_FEATURES_INSTALL_DEMO_RESULT}")
 
   # Unit tests of the ROS glue and the OpenNI2 wrapper, no master: one gtest binary per test/{ros,openni2}/*_test.cpp.
   file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp
