@@ -181,7 +181,9 @@ TEST_F(FloorMapperTest, MapInOdomRemembersClearsAndHolds)
   EXPECT_GE(std::stod(diagnostic("rate [Hz]")), 20.0);
 
   // dynamic_reconfigure: floor needs 20 frames of evidence now, more than evidence_decay 0.8 can ever sum (5):
-  // the floor fades from the map as it is seen again; back to 1.5, it returns.
+  // the floor fades from the map as it is seen again, but under the chair, which stands on it (the default
+  // footprint, 1.1 m x 0.7 m: 55 x 35 cells of 2 cm, a row and a column more on the cell borders); back to 1.5, it
+  // returns.
   auto setMinEvidence = [&](double value)
   {
     dynamic_reconfigure::Reconfigure srv;
@@ -192,7 +194,8 @@ TEST_F(FloorMapperTest, MapInOdomRemembersClearsAndHolds)
     return ros::service::call("/camera/floor_mapper/set_parameters", srv);
   };
   ASSERT_TRUE(setMinEvidence(20.0));
-  EXPECT_TRUE(waitFor([&] { return count(FloorClass::kFloor) == 0; }, 10.0)) << count(FloorClass::kFloor);
+  constexpr int kFootprintCells = 56 * 36;
+  EXPECT_TRUE(waitFor([&] { return count(FloorClass::kFloor) <= kFootprintCells; }, 10.0)) << count(FloorClass::kFloor);
   ASSERT_TRUE(setMinEvidence(1.5));
   EXPECT_TRUE(waitFor([&] { return count(FloorClass::kFloor) > 5000; }, 10.0));
 
