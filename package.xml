@@ -38,6 +38,7 @@
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
   <depend>libpng-dev</depend>
   <depend>libtiff-dev</depend>
   <depend>libopenni2-dev</depend>

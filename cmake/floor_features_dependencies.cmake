@@ -5,6 +5,8 @@ find_package(Eigen3 REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common)
 find_library(FLOOR_FEATURES_PCL_IO_LIBRARY NAMES pcl_io REQUIRED)
 find_package(yaml-cpp REQUIRED)
+# Every JSON file the package writes (header-only).
+find_package(nlohmann_json 3.2.0 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(TIFF REQUIRED)
 find_package(Threads REQUIRED)

@@ -32,7 +32,7 @@ PACKAGES=(
   libcamera-info-manager-dev librosbag-dev librostest-dev
   # point clouds, camera, maths, files
   libpcl-dev libpcl-conversions-dev libopenni2-dev libeigen3-dev libyaml-cpp-dev
-  libpng-dev libtiff-dev
+  libpng-dev libtiff-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # rviz headless for the screenshot tests

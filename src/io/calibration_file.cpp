@@ -3,6 +3,7 @@
 #include "floor_features/common/angles.h"
 
 #include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -26,34 +27,6 @@ void setError(std::string* error, const std::string& what)
 {
   if (error)
     *error = what;
-}
-
-std::string number(double value)
-{
-  if (!std::isfinite(value))
-    return "null";
-  std::ostringstream out;
-  out << std::setprecision(std::numeric_limits<double>::max_digits10) << value;
-  return out.str();
-}
-
-std::string jsonString(const std::string& text)
-{
-  std::string out = "\"";
-  for (char c : text)
-  {
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (static_cast<unsigned char>(c) < 0x20)
-    {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += escaped;
-    }
-    else
-      out += c;
-  }
-  return out + "\"";
 }
 
 // Fills `result` from a parsed document (YAML, or JSON, which is YAML too; its mm/deg keys are understood).
@@ -287,43 +260,44 @@ bool loadCalibrationYaml(const std::string& path, CalibrationResult& result, std
 
 std::string calibrationToJson(const CalibrationResult& result)
 {
-  std::ostringstream out;
-  out << "{\n";
-  out << "  \"version\": " << kCalibrationFileVersion << ",\n";
-  out << "  \"ok\": " << (result.ok ? "true" : "false") << ",\n";
+  // Non-finite numbers are written as null (nlohmann's choice), which reads back as "not set".
+  nlohmann::ordered_json json;
+  json["version"] = kCalibrationFileVersion;
+  json["ok"] = result.ok;
   if (!result.reason.empty())
-    out << "  \"reason\": " << jsonString(result.reason) << ",\n";
-  out << "  \"plane\": [" << number(result.plane.normal.x()) << ", " << number(result.plane.normal.y()) << ", "
-      << number(result.plane.normal.z()) << ", " << number(result.plane.d) << "],\n";
-  out << "  \"pitch_deg\": " << number(result.pitch_rad * kRadToDeg) << ",\n";
-  out << "  \"roll_deg\": " << number(result.roll_rad * kRadToDeg) << ",\n";
-  out << "  \"height_m\": " << number(result.height_m) << ",\n";
-  out << "  \"rms_mm\": " << number(result.rms_m * 1000.0) << ",\n";
-  out << "  \"inlier_fraction\": " << number(result.inlier_fraction) << ",\n";
-  out << "  \"floor_points\": " << result.floor_points << ",\n";
-  out << "  \"roi_points\": " << result.roi_points << ",\n";
-  out << "  \"frames\": " << result.frames << ",\n";
-  out << "  \"angle_estimate_deg\": " << number(result.angle_estimate_rad * kRadToDeg) << ",\n";
-  out << "  \"height_estimate_m\": " << number(result.height_estimate_m) << ",\n";
+    json["reason"] = result.reason;
+  json["plane"] = { result.plane.normal.x(), result.plane.normal.y(), result.plane.normal.z(), result.plane.d };
+  json["pitch_deg"] = result.pitch_rad * kRadToDeg;
+  json["roll_deg"] = result.roll_rad * kRadToDeg;
+  json["height_m"] = result.height_m;
+  json["rms_mm"] = result.rms_m * 1000.0;
+  json["inlier_fraction"] = result.inlier_fraction;
+  json["floor_points"] = result.floor_points;
+  json["roi_points"] = result.roi_points;
+  json["frames"] = result.frames;
+  json["angle_estimate_deg"] = result.angle_estimate_rad * kRadToDeg;
+  json["height_estimate_m"] = result.height_estimate_m;
   if (result.noise.measured)  // sigma_z(z) = a_m + b_per_m * z^2 [m], measured on the floor
-    out << "  \"noise\": {\"a_m\": " << number(result.noise.a_m) << ", \"b_per_m\": " << number(result.noise.b_per_m)
-        << ", \"quantisation_per_m\": " << number(result.noise.quantisation_per_m)
-        << ", \"min_range_m\": " << number(result.noise.min_range_m)
-        << ", \"max_range_m\": " << number(result.noise.max_range_m) << ", \"samples\": " << result.noise.samples
-        << ", \"correlation_px\": " << number(result.noise.correlation_px) << "},\n";
+    json["noise"] = { { "a_m", result.noise.a_m },
+                      { "b_per_m", result.noise.b_per_m },
+                      { "quantisation_per_m", result.noise.quantisation_per_m },
+                      { "min_range_m", result.noise.min_range_m },
+                      { "max_range_m", result.noise.max_range_m },
+                      { "samples", result.noise.samples },
+                      { "correlation_px", result.noise.correlation_px } };
   if (result.nearest_floor_m > 0.0)
-    out << "  \"nearest_floor_m\": " << number(result.nearest_floor_m)
-        << ",\n  \"below_fraction\": " << number(result.below_fraction) << ",\n";
+  {
+    json["nearest_floor_m"] = result.nearest_floor_m;
+    json["below_fraction"] = result.below_fraction;
+  }
   if (result.gravity_used)  // the plane is normal to gravity; the floor as fitted, and the angle between them
   {
     const Plane& fit = result.floor_fit_plane;
-    out << "  \"gravity_angle_deg\": " << number(result.gravity_angle_rad * kRadToDeg) << ",\n";
-    out << "  \"floor_fit_plane\": [" << number(fit.normal.x()) << ", " << number(fit.normal.y()) << ", "
-        << number(fit.normal.z()) << ", " << number(fit.d) << "],\n";
+    json["gravity_angle_deg"] = result.gravity_angle_rad * kRadToDeg;
+    json["floor_fit_plane"] = { fit.normal.x(), fit.normal.y(), fit.normal.z(), fit.d };
   }
-  out << "  \"stamp_s\": " << number(result.stamp_s) << "\n";
-  out << "}\n";
-  return out.str();
+  json["stamp_s"] = result.stamp_s;
+  return json.dump(2) + "\n";
 }
 
 bool loadCalibrationFile(const std::string& path, CalibrationResult& result, std::string* error)

@@ -595,9 +595,11 @@ TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
     EXPECT_TRUE(fs::exists(dir_ / "snapshots" / name)) << name;
   }
 
-  // The mapper's parameters by their ROS names, beside the classifier's: min_evidence 20 shows no floor in 6 frames.
-  const ToolRun strict = run("fuse " + (dir_ / "SEQUENCE.csv").string() + " " + intrinsics + " --plane " + plane_text +
-                             " --map " + out.string() + " --set min_evidence=20 --set obstacle_gradient=0.035");
+  // The mapper's parameters by their ROS names, beside the classifier's: min_evidence 20 shows no floor in 6 frames
+  // (no footprint either: the cells the chair stands on are floor whatever the evidence).
+  const ToolRun strict =
+      run("fuse " + (dir_ / "SEQUENCE.csv").string() + " " + intrinsics + " --plane " + plane_text + " --map " +
+          out.string() + " --set min_evidence=20 --set footprint_width=0 --set obstacle_gradient=0.035");
   ASSERT_EQ(strict.exit_code, 0) << strict.err;
   EXPECT_EQ(jsonNumber(strict.out, "floor"), 0);
   EXPECT_NE(strict.err.find("min_evidence=20"), std::string::npos) << strict.err;
