@@ -19,7 +19,6 @@
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
-#include <geometry_msgs/TransformStamped.h>
 #include <nodelet/nodelet.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -27,7 +26,7 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
-#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_msgs/TFMessage.h>
 #include <tf2_ros/transform_listener.h>
 #include <pluginlib/class_list_macros.hpp>
 
@@ -44,10 +43,14 @@ namespace floor_features
 {
 namespace
 {
-// A driver's camera_link -> optical frame transform may reach the tf listener after our first frame; publishing
-// base_footprint -> optical frame before it arrives would give the optical frame two parents, and a static
-// transform cannot be taken back. So without a known parent, wait this long after start-up before assuming none.
+// A driver's camera_link -> optical frame transform may reach the tf listener after our first frame. Attaching the
+// optical frame itself first means moving the calibration's link to camera_link when it comes, and a listener that
+// joins in between may keep the optical frame's stale parent. So without a known parent, wait this long after
+// start-up before attaching the camera frame itself.
 constexpr double kParentFrameWaitS = 1.5;
+// The camera's chain in tf is checked on every frame, and this often without frames (a driver's tf may change the
+// tree while the camera is off) [s].
+constexpr double kMountCheckPeriodS = 0.5;
 bool fileExists(const std::string& path)
 {
   struct stat info;
@@ -74,6 +77,7 @@ public:
     }
     done_.notify_all();
     diagnostics_timer_.stop();
+    mount_timer_.stop();
     imu_.shutdown();
     calibrate_service_.shutdown();
     if (service_spinner_)
@@ -110,6 +114,9 @@ private:
     parent_wait_until_ = ros::WallTime::now() + ros::WallDuration(kParentFrameWaitS);
     tf_buffer_.reset(new tf2_ros::Buffer);
     tf_listener_.reset(new tf2_ros::TransformListener(*tf_buffer_, nh));
+    // Not a tf2_ros::StaticTransformBroadcaster: it latches every child it was ever given, and a link this nodelet
+    // moved to another frame must stop being latched. Global, as that broadcaster's.
+    tf_static_pub_ = ros::NodeHandle().advertise<tf2_msgs::TFMessage>("/tf_static", 10, true);
     plane_pub_ = pnh.advertise<FloorPlane>("plane", 1, true);
     GravityEstimatorParams imu_params;
     pnh.param("imu_timeout", imu_params.imu_timeout_s, imu_params.imu_timeout_s);
@@ -120,6 +127,13 @@ private:
     diagnostics_->setHardwareID("floor calibration");
     diagnostics_->add("calibration", this, &FloorCalibrationNodelet::diagnose);
     diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    mount_timer_ = nh.createTimer(ros::Duration(kMountCheckPeriodS),
+                                  [this](const ros::TimerEvent&)
+                                  {
+                                    std::lock_guard<std::mutex> lock(mutex_);
+                                    if (calibration_.calibrated() && !camera_frame_.empty())
+                                      updateMountLocked();
+                                  });
 
     reconfigure_.reset(new dynamic_reconfigure::Server<CalibrationConfig>(reconfigure_mutex_, pnh));
     reconfigure_->setCallback([this](CalibrationConfig& config, uint32_t level) { reconfigure(config, level); });
@@ -243,8 +257,8 @@ private:
     if (camera_frame_.empty())
       camera_frame_ = header.frame_id;
     imu_.setCameraFrame(camera_frame_);
-    if (calibration_.needsTransform())
-      publishLocked();
+    if (calibration_.calibrated())
+      updateMountLocked();  // also when published: the driver's tf may have grown the camera's chain since
     const ImuInput::State imu = imu_.state(header.stamp);
     if (calibration_.collecting())
     {
@@ -289,7 +303,7 @@ private:
               ? (", gravity " + std::to_string(result.gravity_angle_rad * kRadToDeg) + " deg off the floor").c_str()
               : "");
       if (!camera_frame_.empty())
-        publishLocked();
+        updateMountLocked();
       std::string error;
       if (save_calibration_ && !calibration_file_.empty() && !saveCalibrationYaml(calibration_file_, result, &error))
         NODELET_ERROR("calibration not saved to %s: %s", calibration_file_.c_str(), error.c_str());
@@ -316,29 +330,43 @@ private:
   {
     calibration_.use(result, source);
     if (!camera_frame_.empty())
-      publishLocked();
+      updateMountLocked();
   }
 
-  // base_footprint -> camera frame, or -> the camera frame's parent when the tree already has one.
-  void publishLocked()
+  // base_footprint -> the top of the camera frame's chain in tf (README, Frames), moved when that chain grows.
+  void updateMountLocked()
   {
-    geometry_msgs::TransformStamped transform;
-    std::string why;
-    const MountTransform made =
-        mountTransform(*tf_buffer_, calibration_.current().baseFromCamera(offsets_), base_frame_, camera_frame_,
-                       camera_parent_frame_, ros::WallTime::now() < parent_wait_until_, transform, &why);
-    if (made == MountTransform::kWait)
+    const CameraChain chain = readCameraChain(*tf_buffer_, camera_frame_, base_frame_);
+    const MountDecision decision = decideMount(chain, calibration_.current().baseFromCamera(offsets_), base_frame_,
+                                               camera_parent_frame_, mount_, ros::WallTime::now() < parent_wait_until_);
+    mount_problem_ = decision.why;
+    mount_error_ = decision.action == MountAction::kError;
+    if (decision.action == MountAction::kWait)
       return;  // the next frame tries again (the transform stays needed)
-    if (made == MountTransform::kError)
+    if (decision.action == MountAction::kError)
     {
       if (log_throttle_.pass("parent", 5.0))
-        NODELET_ERROR("%s; not publishing", why.c_str());
+        NODELET_ERROR("%s; not publishing the calibration's tf", decision.why.c_str());
       return;
     }
-    transform.header.stamp = ros::Time::now();
-    tf_broadcaster_.sendTransform(transform);
-    publishPlaneLocked();
-    calibration_.transformPublished();
+    if (decision.action == MountAction::kPublish)
+    {
+      if (decision.link.child != mount_.child)
+      {
+        NODELET_INFO("calibration attached to tf as %s -> %s%s (%s)", base_frame_.c_str(), decision.link.child.c_str(),
+                     mount_.child.empty() ? "" : (", was -> " + mount_.child).c_str(), decision.tree.c_str());
+        if (!decision.note.empty())
+          NODELET_WARN("%s", decision.note.c_str());
+      }
+      tf_static_pub_.publish(mountMessage(decision.link, base_frame_, ros::Time::now()));
+      mount_ = decision.link;
+    }
+    mount_tree_ = decision.tree;
+    if (calibration_.needsTransform())
+    {
+      publishPlaneLocked();
+      calibration_.transformPublished();
+    }
   }
 
   void publishPlaneLocked()
@@ -351,14 +379,24 @@ private:
   {
     const ros::Time now = ros::Time::now();
     CalibrationSnapshot snapshot;
+    std::string mount_tree, mount_problem;
+    bool mount_error = false;
     snapshot.now_s = now.toSec();
     snapshot.imu = imu_.state(now);  // its own lock
     snapshot.imu_topic = imu_.topic();
     {
       std::lock_guard<std::mutex> lock(mutex_);
       calibration_.fill(snapshot);
+      mount_tree = mount_tree_;
+      mount_problem = mount_problem_;
+      mount_error = mount_error_;
     }
     diagnoseCalibration(snapshot, status);  // outside the lock: the frames need not wait for the text
+    status.add("tf attached", mount_tree.empty() ? "no" : mount_tree);
+    if (!mount_problem.empty())
+      status.add("tf problem", mount_problem);
+    if (mount_error)
+      status.mergeSummary(diagnostic_msgs::DiagnosticStatus::ERROR, mount_problem);
   }
 
   // Parameters.
@@ -378,6 +416,10 @@ private:
   bool shutting_down_ = false;
   ImuInput imu_;  // its own lock
   ros::WallTime parent_wait_until_;
+  MountLink mount_;         // the calibration's link as latched on /tf_static (child empty: none yet)
+  std::string mount_tree_;  // base_frame -> ... -> camera frame, for the diagnostics
+  std::string mount_problem_;
+  bool mount_error_ = false;
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
   StartupWait camera_info_wait_;
@@ -386,7 +428,7 @@ private:
   // ROS.
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  tf2_ros::StaticTransformBroadcaster tf_broadcaster_;
+  ros::Publisher tf_static_pub_;
   ros::Publisher plane_pub_;
   ros::CallbackQueue service_queue_;
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
@@ -395,6 +437,7 @@ private:
   ros::Subscriber info_sub_;
   ros::Subscriber cloud_sub_;
   ros::Timer diagnostics_timer_;
+  ros::Timer mount_timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   boost::recursive_mutex reconfigure_mutex_;
   std::unique_ptr<dynamic_reconfigure::Server<CalibrationConfig>> reconfigure_;

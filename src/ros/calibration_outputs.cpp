@@ -24,44 +24,177 @@ std::string cameraRoot(const tf2_ros::Buffer& tf, const std::string& camera_fram
 }
 }  // namespace
 
-MountTransform mountTransform(const tf2_ros::Buffer& tf, const Eigen::Isometry3d& base_from_camera,
-                              const std::string& base_frame, const std::string& camera_frame,
-                              const std::string& parent_frame, bool may_wait,
-                              geometry_msgs::TransformStamped& transform, std::string* why)
+const std::string& CameraChain::top() const
 {
-  std::string parent = parent_frame;
-  if (parent.empty())
+  if (links.empty())
+    return camera_frame;
+  return reaches_base ? links.back().child : links.back().parent;
+}
+
+std::string CameraChain::describe() const
+{
+  std::string text;
+  for (auto link = links.rbegin(); link != links.rend(); ++link)
+    text += link->parent + " -> ";
+  return text + camera_frame;
+}
+
+CameraChain readCameraChain(const tf2_ros::Buffer& tf, const std::string& camera_frame, const std::string& base_frame)
+{
+  CameraChain chain;
+  chain.camera_frame = camera_frame;
+  std::string child = camera_frame;
+  for (int depth = 0; depth < kMaxTreeDepth; ++depth)
   {
-    std::string found;
-    const bool known = tf._getParent(camera_frame, ros::Time(0), found);
-    if (known && found != base_frame)
-      parent = found;
-    if (!known && may_wait)
-      return MountTransform::kWait;
-  }
-  if (parent.empty())
-  {
-    transform = tf2::eigenToTransform(base_from_camera);
-    transform.child_frame_id = camera_frame;
-  }
-  else
-  {
+    FrameLink link;
+    if (!tf._getParent(child, ros::Time(0), link.parent))
+      return chain;
+    link.child = child;
     try
     {
-      const Eigen::Isometry3d parent_from_camera =
-          tf2::transformToEigen(tf.lookupTransform(parent, camera_frame, ros::Time(0)));
-      transform = tf2::eigenToTransform(base_from_camera * parent_from_camera.inverse());
-      transform.child_frame_id = parent;
+      link.parent_from_child = tf2::transformToEigen(tf.lookupTransform(link.parent, child, ros::Time(0)));
     }
     catch (const tf2::TransformException& e)
     {
-      if (why)
-        *why = "camera frame " + camera_frame + " has parent " + parent + " but no transform to it (" + e.what() + ")";
-      return MountTransform::kError;
+      chain.why = "tf has " + link.parent + " as the parent of " + child + " but no transform to it (" + e.what() + ")";
+      return chain;
+    }
+    chain.links.push_back(link);
+    if (link.parent == base_frame)
+    {
+      chain.reaches_base = true;
+      return chain;
+    }
+    child = link.parent;
+  }
+  chain.why = "the chain of parents of " + camera_frame + " loops: " + chain.describe();
+  return chain;
+}
+
+namespace
+{
+// The published link is still right within these: tf's doubles, composed the same way each time, repeat exactly;
+// a new calibration or a driver's changed link moves it by far more.
+constexpr double kSameLinkM = 1e-6;
+constexpr double kSameLinkRad = 1e-6;
+
+bool sameLink(const MountLink& a, const MountLink& b)
+{
+  if (a.child != b.child)
+    return false;
+  const Eigen::Isometry3d delta = a.base_from_child.inverse() * b.base_from_child;
+  return delta.translation().norm() <= kSameLinkM && Eigen::AngleAxisd(delta.linear()).angle() <= kSameLinkRad;
+}
+
+/// Where in the chain a frame is: its pose of the camera frame and its parent in tf ("" none, or base_frame).
+struct ChainPlace
+{
+  bool found = false;
+  Eigen::Isometry3d frame_from_camera = Eigen::Isometry3d::Identity();
+  std::string parent;
+};
+
+/// `frame` among the camera frame and its ancestors below base_frame.
+ChainPlace placeInChain(const CameraChain& chain, const std::string& frame, const std::string& base_frame)
+{
+  ChainPlace place;
+  if (frame == chain.camera_frame)
+  {
+    place.found = true;
+    place.parent = chain.links.empty() ? std::string() : chain.links.front().parent;
+    return place;
+  }
+  for (std::size_t i = 0; i < chain.links.size() && chain.links[i].parent != base_frame; ++i)
+  {
+    place.frame_from_camera = chain.links[i].parent_from_child * place.frame_from_camera;
+    if (chain.links[i].parent == frame)
+    {
+      place.found = true;
+      place.parent = i + 1 < chain.links.size() ? chain.links[i + 1].parent : std::string();
+      return place;
     }
   }
+  place.found = false;
+  return place;
+}
+}  // namespace
+
+MountDecision decideMount(const CameraChain& chain, const Eigen::Isometry3d& base_from_camera,
+                          const std::string& base_frame, const std::string& parent_frame, const MountLink& published,
+                          bool may_wait)
+{
+  MountDecision decision;
+  std::string attach;
+  if (!parent_frame.empty())
+  {
+    if (parent_frame == base_frame)
+    {
+      decision.action = MountAction::kError;
+      decision.why = "camera_parent_frame is the base frame " + base_frame +
+                     " itself: name a frame of the camera's tf (e.g. camera_link), or leave it empty";
+      return decision;
+    }
+    if (!placeInChain(chain, parent_frame, base_frame).found)
+    {
+      decision.action = may_wait ? MountAction::kWait : MountAction::kError;
+      decision.why = "camera_parent_frame " + parent_frame + " is not an ancestor of the camera frame " +
+                     chain.camera_frame + " in tf (" +
+                     (chain.links.empty() ? chain.camera_frame + " has no parent" : "its chain: " + chain.describe()) +
+                     (chain.why.empty() ? "" : "; " + chain.why) + ")";
+      return decision;
+    }
+    attach = parent_frame;
+  }
+  else
+  {
+    if (!chain.why.empty())
+    {
+      decision.action = MountAction::kError;
+      decision.why = chain.why;
+      return decision;
+    }
+    if (chain.links.empty() && (may_wait || !published.child.empty()))
+    {
+      // Published but not even the calibration's own link is back from tf yet: nothing to decide on.
+      decision.why = "tf knows no parent of the camera frame " + chain.camera_frame + " yet";
+      return decision;
+    }
+    if (!published.child.empty() && !placeInChain(chain, published.child, base_frame).found)
+    {
+      decision.why = "the camera frame's chain in tf (" + chain.describe() + ") no longer holds " + published.child +
+                     ", where the calibration is attached: keeping that";
+      return decision;
+    }
+    attach = chain.top();
+  }
+  const ChainPlace place = placeInChain(chain, attach, base_frame);
+  decision.link.child = attach;
+  decision.link.base_from_child = base_from_camera * place.frame_from_camera.inverse();
+  decision.action = sameLink(decision.link, published) ? MountAction::kKeep : MountAction::kPublish;
+  decision.tree = base_frame;
+  for (auto link = chain.links.rbegin(); link != chain.links.rend(); ++link)
+  {
+    if (link->parent != base_frame && (link->parent == attach || decision.tree != base_frame))
+      decision.tree += " -> " + link->parent;
+  }
+  decision.tree += " -> " + chain.camera_frame;
+  const bool own_link = place.parent == base_frame && published.child == attach;
+  if (decision.action == MountAction::kPublish && !place.parent.empty() && !own_link)
+    decision.note = "tf already has " + place.parent + " -> " + attach + " from another publisher" +
+                    (place.parent == base_frame ? " (a robot description?)" : "") + "; the calibration's " +
+                    base_frame + " -> " + attach + " replaces it: publish only one of them";
+  return decision;
+}
+
+tf2_msgs::TFMessagePtr mountMessage(const MountLink& link, const std::string& base_frame, const ros::Time& stamp)
+{
+  tf2_msgs::TFMessagePtr message(new tf2_msgs::TFMessage);
+  geometry_msgs::TransformStamped transform = tf2::eigenToTransform(link.base_from_child);
   transform.header.frame_id = base_frame;
-  return MountTransform::kReady;
+  transform.header.stamp = stamp;
+  transform.child_frame_id = link.child;
+  message->transforms.push_back(transform);
+  return message;
 }
 
 bool frameOnCamera(const tf2_ros::Buffer& tf, const std::string& frame, const std::string& camera_frame,
