@@ -8,6 +8,7 @@
 
 #include <floor_features/FloorPlane.h>
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/NodeletLoad.h>
@@ -82,6 +83,15 @@ public:
     tf_static_sub_ = nh.subscribe("/tf_static", 20, &Observer::onTfStatic, this);
     plane_sub_ = nh.subscribe("/camera/floor_calibration/plane", 5, &Observer::onPlane, this);
     costmap_sub_ = nh.subscribe("/camera/floor_classifier/costmap", 5, &Observer::onCostmap, this);
+    diagnostics_sub_ = nh.subscribe("/diagnostics", 50, &Observer::onDiagnostics, this);
+  }
+
+  /// The calibration's latest diagnostics value for `key` ("" none yet).
+  std::string diagnosticsValue(const std::string& key)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto value = diagnostics_.find(key);
+    return value == diagnostics_.end() ? std::string() : value->second;
   }
 
   /// Every publisher's parent for `child` in what it latches now.
@@ -135,6 +145,19 @@ private:
         calibration_children_.push_back(transform.child_frame_id);
     }
   }
+  void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& array)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& status : array->status)
+    {
+      // diagnostic_updater names a status "<node name without the leading slash>: <task>".
+      if (status.name.find("camera/floor_calibration: ") != 0)
+        continue;
+      diagnostics_.clear();
+      for (const auto& kv : status.values)
+        diagnostics_[kv.key] = kv.value;
+    }
+  }
   void onPlane(const floor_features::FloorPlane::ConstPtr& plane)
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -151,10 +174,12 @@ private:
   std::vector<std::string> calibration_children_;
   floor_features::FloorPlane::ConstPtr plane_;
   nav_msgs::OccupancyGrid::ConstPtr costmap_;
+  std::map<std::string, std::string> diagnostics_;
   // Declared last, so destroyed first: no callback runs on members already destroyed.
   ros::Subscriber tf_static_sub_;
   ros::Subscriber plane_sub_;
   ros::Subscriber costmap_sub_;
+  ros::Subscriber diagnostics_sub_;
 };
 
 std::string parentIn(const tf2_ros::Buffer& buffer, const std::string& frame)
@@ -237,6 +262,10 @@ protected:
     EXPECT_TRUE(link_from_optical.isApprox(linkFromDepth() * depthFromOptical(), 1e-9))
         << when << ": the driver's links changed";
     expectCalibrationPose(tf2::transformToEigen(buffer.lookupTransform(kBase, kOptical, ros::Time(0))), when);
+    // The diagnostics say where the calibration is attached.
+    const std::string tree = kBase + " -> " + kLink + " -> " + kDepth + " -> " + kOptical;
+    EXPECT_TRUE(waitFor([&] { return observer_.diagnosticsValue("tf attached") == tree; }, 10.0))
+        << when << ": tf attached = '" << observer_.diagnosticsValue("tf attached") << "'";
   }
 
   /// base_footprint -> optical frame is the calibration's ~plane, and the scene's truth.
@@ -321,6 +350,8 @@ TEST_F(DriverTf, OneTreeWhicheverComesFirst)
     std::printf("[driver_tf] before the driver's tf: camera_depth_optical_frame <- %s\n",
                 parentIn(buffer, kOptical).c_str());
     EXPECT_EQ(parentIn(buffer, kOptical), kBase);
+    EXPECT_TRUE(waitFor([&] { return observer_.diagnosticsValue("tf attached") == kBase + " -> " + kOptical; }, 10.0))
+        << "tf attached = '" << observer_.diagnosticsValue("tf attached") << "'";
     expectCalibrationPose(tf2::transformToEigen(buffer.lookupTransform(kBase, kOptical, ros::Time(0))),
                           "before the driver's tf");
   }
