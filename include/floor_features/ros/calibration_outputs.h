@@ -37,7 +37,8 @@ struct CameraChain
 
   /// The highest frame of the camera's own part: the frame below base_frame, or the one with no parent.
   const std::string& top() const;
-  /// "camera_depth_optical_frame -> camera_depth_frame -> camera_link [-> base_footprint]", for people.
+  /// "[base_footprint -> ]camera_link -> camera_depth_frame -> camera_depth_optical_frame" (parent -> child), for
+  /// people.
   std::string describe() const;
 };
 
