@@ -24,6 +24,15 @@ if(FLOOR_SIM_BAG_SOURCES)
   target_link_libraries(floor_sim PRIVATE floor_features_ros ${catkin_LIBRARIES})
 endif()
 
+# floor_tool's bag INPUT (rosbag, tf2 and the message conversions), likewise in the catkin build only: the core-only
+# floor_tool answers a .bag saying it was built without ROS.
+file(GLOB FLOOR_TOOL_BAG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_tool_bag/*.cpp)
+if(FLOOR_TOOL_BAG_SOURCES)
+  target_sources(floor_tool PRIVATE ${FLOOR_TOOL_BAG_SOURCES})
+  target_include_directories(floor_tool SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(floor_tool PRIVATE floor_features_ros ${catkin_LIBRARIES})
+endif()
+
 install(TARGETS ${FLOOR_FEATURES_CORE_LIBRARIES} floor_features_sim floor_features_ros floor_features_openni2
                 floor_features_nodelets floor_features_sim_nodelets
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -52,6 +61,19 @@ if(CATKIN_ENABLE_TESTING)
   set(FLOOR_FEATURES_SUMMARY_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-summary_test.xml)
   catkin_run_tests_target("pyunit" summary_test pyunit-summary_test.xml
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/summary/summary_test.py --gtest_output=xml:${FLOOR_FEATURES_SUMMARY_RESULT}")
+
+  # floor_tool_test knows this floor_tool reads bags; floor_tool_bag_test runs it on bags floor_sim writes.
+  if(TARGET floor_tool_test)
+    target_compile_definitions(floor_tool_test PRIVATE FLOOR_TOOL_READS_BAGS=1)
+  endif()
+  catkin_add_gtest(floor_tool_bag_test test/tools/bag/floor_tool_bag_test.cpp WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  if(TARGET floor_tool_bag_test)
+    target_compile_options(floor_tool_bag_test PRIVATE ${FLOOR_FEATURES_WARNINGS})
+    target_link_libraries(floor_tool_bag_test floor_features_ros ${catkin_LIBRARIES} GTest::gtest_main)
+    target_compile_definitions(floor_tool_bag_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>"
+                               FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>" FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    add_dependencies(floor_tool_bag_test floor_tool floor_sim ${PROJECT_NAME}_generate_messages_cpp)
+  endif()
 
   # Unit tests of the ROS glue and the OpenNI2 wrapper, no master: one gtest binary per test/{ros,openni2}/*_test.cpp.
   file(GLOB FLOOR_FEATURES_ROS_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/*_test.cpp

@@ -179,6 +179,25 @@ TEST_F(FloorToolTest, CalibrateRefusesWithAReason)
   EXPECT_NE(run("calibrate " + kFrame + " --intrinsics 525,525").exit_code, 0);
 }
 
+// A .bag INPUT: read in the catkin build (floor_tool_bag_test runs it on bags), a clear error in the core-only one.
+TEST_F(FloorToolTest, BagInputNeedsTheCatkinBuild)
+{
+  const std::string bag = (dir_ / "missing.bag").string();
+  const ToolRun calibrate = run("calibrate " + bag);
+  const ToolRun classify = run("classify " + bag + " --plane 0,-0.7071,-0.7071,1 --map " + (dir_ / "m.yaml").string());
+#ifdef FLOOR_TOOL_READS_BAGS
+  const std::string why = "cannot read bag '" + bag + "'";
+#else
+  const std::string why = "INPUT '" + bag +
+                          "' is a ROS bag, but this floor_tool was built without ROS (FLOOR_FEATURES_CORE_ONLY): bags "
+                          "need the catkin build of the package\n";
+#endif
+  EXPECT_EQ(calibrate.exit_code, 2);
+  EXPECT_EQ(calibrate.err.rfind("floor_tool calibrate: " + why, 0), 0u) << calibrate.err;
+  EXPECT_EQ(classify.exit_code, 1);
+  EXPECT_EQ(classify.err.rfind("floor_tool classify: " + why, 0), 0u) << classify.err;
+}
+
 TEST_F(FloorToolTest, ClassifyWritesTheMapAndASummary)
 {
   const fs::path calib = dir_ / "calib.json";

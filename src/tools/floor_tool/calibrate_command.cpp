@@ -33,6 +33,9 @@ std::vector<OptionSpec> calibrateOptions()
     { "--gravity", true, "X,Y,Z",
       "'up' as an accelerometer at rest reads it, in the optical frame, any scale: pitch and roll from it, the "
       "height from the floor; refused when the floor is more than max_gravity_disagreement off it" },
+    { "--frames", true, "K",
+      "bag INPUT: accumulate K frames from --frame on (default 10, as the nodelet's `frames`; fewer at the bag's "
+      "end)" },
   };
   for (const OptionSpec& spec : inputOptionSpecs())
     specs.push_back(spec);
@@ -49,7 +52,9 @@ void printHelp(std::FILE* out)
       "[--depth-scale M]\n"
       "       [--gravity X,Y,Z] [--params FILE.yaml] [--set NAME=VALUE ...]\n\n"
       "Finds the floor (thesis appendix B, refined) in INPUT: an organized .pcd in the optical frame, or a\n"
-      "16-bit depth .png/.tif/.tiff with --intrinsics. Several INPUTs of one camera pose are accumulated.\n"
+      "16-bit depth .png/.tif/.tiff with --intrinsics, or a ROS bag (--topic, --frame N, --frames K: frames "
+      "N..N+K-1).\n"
+      "Several INPUTs of one camera pose are accumulated.\n"
       "Writes JSON with plane [a,b,c,d] (n.p + d = 0, n toward the camera, d = height), pitch_deg, roll_deg,\n"
       "height_m, rms_mm, inlier_fraction (and params: those changed from the defaults). Exit 1 with the reason\n"
       "on stderr when the calibration is refused. --params and --set take floor_calibration's parameters by their\n"
@@ -132,8 +137,52 @@ int runCalibrate(const std::vector<std::string>& args)
     }
     calibrator.setGravity(up_optical);
   }
+  int bag_frames = 10;
+  if (!parsed.integer("--frames", bag_frames, &error) || bag_frames < 1)
+  {
+    std::fprintf(stderr, "floor_tool calibrate: %s\n", error.empty() ? "--frames must be at least 1" : error.c_str());
+    return kExitUsage;
+  }
   for (const std::string& path : parsed.positional)
   {
+    if (isBagPath(path))
+    {
+      BagQuery query;
+      if (!bagQueryOf(parsed, bag_frames, query, &error))
+      {
+        std::fprintf(stderr, "floor_tool calibrate: %s\n", error.c_str());
+        return kExitUsage;
+      }
+      int used = 0;
+      std::string topic;
+      const bool read = readBagFrames(
+          path, query,
+          [&](BagFrame& frame)
+          {
+            std::string why;
+            if (!calibrator.addFrame(frame.input.cloud, &why))
+              std::fprintf(stderr, "floor_tool calibrate: %s: frame not used: %s\n", frame.input.path.c_str(),
+                           why.c_str());
+            topic = frame.topic;
+            ++used;
+            return true;
+          },
+          &error);
+      if (!read)
+      {
+        std::fprintf(stderr, "floor_tool calibrate: %s\n", error.c_str());
+        return kExitUsage;
+      }
+      if (used < bag_frames)
+        std::fprintf(stderr, "floor_tool calibrate: %s: %d frames of '%s' from frame %d (the topic ends there)\n",
+                     path.c_str(), used, topic.c_str(), query.first_frame);
+      continue;
+    }
+    if (parsed.has("--frames"))
+    {
+      std::fprintf(stderr, "floor_tool calibrate: --frames is for .bag inputs, not '%s'\n", path.c_str());
+      return kExitUsage;
+    }
     ToolInput input;
     if (!loadToolInput(path, parsed, input, &error))
     {

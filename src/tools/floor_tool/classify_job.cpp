@@ -181,7 +181,7 @@ const ClassifiedGrid& classifyInput(FloorClassifier& classifier, const ToolInput
                                     const Eigen::Isometry3d& base_from_camera, const RobotTilt* tilt)
 {
   if (input.from_depth_image)
-    return classifier.classify(input.depth.view(), input.intrinsics, base_from_camera, tilt);
+    return classifier.classify(input.depthView(), input.intrinsics, base_from_camera, tilt);
   return classifier.classify(input.cloud, base_from_camera, tilt);
 }
 

@@ -1,8 +1,11 @@
 // floor_tool fuse: a drive's frames fused into the floor map in odom.
 //   fuse SEQUENCE.csv --calibration CALIB.json --map OUT.yaml [--snapshots DIR]
+//   fuse X.bag [--topic T] --calibration CALIB.json --map OUT.yaml [--snapshots DIR]
 // SEQUENCE.csv: a header line "file,stamp,x,y,yaw", then one frame a line: an INPUT as classify reads it (path
-// relative to the CSV), its stamp [s] and the pose of base_footprint in odom [m, m, rad]. The map at the last
-// pose is written as a map_server map in odom (origin = the map's (min x, min y) corner).
+// relative to the CSV), its stamp [s] and the pose of base_footprint in odom [m, m, rad]. A bag: every frame of
+// its depth (or organized cloud) topic, the pose from its /tf at the frame's stamp (a frame without one is skipped
+// and counted). The map at the last pose is written as a map_server map in odom (origin = the map's (min x, min y)
+// corner).
 #include "classify_job.h"
 #include "commands.h"
 
@@ -135,15 +138,17 @@ int runFuse(const std::vector<std::string>& args)
   specs.push_back(
       { "--map", true, "OUT.yaml", "write the fused map at the last pose: OUT.yaml + OUT.png + OUT_colour.png" });
   specs.push_back({ "--snapshots", true, "DIR", "also write DIR/frame_NNNN.yaml (+ PNGs) after every frame" });
+  specs.push_back({ "--odom-frame", true, "F", "bag INPUT: the fixed frame of its /tf (default odom)" });
+  specs.push_back({ "--base-frame", true, "F", "bag INPUT: the robot's frame in its /tf (default base_footprint)" });
   ParsedArgs parsed;
   Job job;
   int exit_code = 0;
-  if (!prepareJob("fuse", "SEQUENCE.csv --calibration CALIB --map OUT.yaml [--snapshots DIR] [options]", args, specs,
-                  false, parsed, job, exit_code, true))
+  if (!prepareJob("fuse", "SEQUENCE.csv|X.bag --calibration CALIB --map OUT.yaml [--snapshots DIR] [options]", args,
+                  specs, false, parsed, job, exit_code, true))
     return exit_code;
   if (parsed.positional.size() != 1)
   {
-    std::fprintf(stderr, "floor_tool fuse: exactly one SEQUENCE.csv expected\n");
+    std::fprintf(stderr, "floor_tool fuse: exactly one SEQUENCE.csv or X.bag expected\n");
     return kExitUsage;
   }
   if (!parsed.has("--map"))
@@ -151,9 +156,34 @@ int runFuse(const std::vector<std::string>& args)
     std::fprintf(stderr, "floor_tool fuse: --map OUT.yaml is required\n");
     return kExitUsage;
   }
+  const std::string& source = parsed.positional[0];
+  const bool from_bag = isBagPath(source);
+  if (parsed.has("--frame"))
+  {
+    std::fprintf(stderr, "floor_tool fuse: --frame is for calibrate, classify and benchmark: fuse takes every frame\n");
+    return kExitUsage;
+  }
+  if (!from_bag && (parsed.has("--topic") || parsed.has("--odom-frame") || parsed.has("--base-frame")))
+  {
+    std::fprintf(stderr, "floor_tool fuse: --topic, --odom-frame and --base-frame are for a .bag, not '%s'\n",
+                 source.c_str());
+    return kExitUsage;
+  }
   std::string error;
   std::vector<SequenceRow> rows;
-  if (!readSequence(parsed.positional[0], rows, &error))
+  BagQuery query;
+  if (from_bag)
+  {
+    if (!bagQueryOf(parsed, -1, query, &error))
+    {
+      std::fprintf(stderr, "floor_tool fuse: %s\n", error.c_str());
+      return kExitUsage;
+    }
+    query.with_odometry = true;
+    query.odom_frame = parsed.value("--odom-frame", query.odom_frame);
+    query.base_frame = parsed.value("--base-frame", query.base_frame);
+  }
+  else if (!readSequence(source, rows, &error))
   {
     std::fprintf(stderr, "floor_tool fuse: %s\n", error.c_str());
     return kExitFailed;
@@ -171,37 +201,88 @@ int runFuse(const std::vector<std::string>& args)
   FusedGrid fused;
   std::vector<double> fuse_ms;
   int clears = 0;
-  for (std::size_t i = 0; i < rows.size(); ++i)
+  double last_stamp_s = 0.0;
+  // One frame into the map; `where` names it in messages, `index` numbers its snapshot.
+  const auto fuseFrame =
+      [&](const ToolInput& input, const Pose2D& pose, double stamp_s, std::size_t index, const std::string& where)
   {
-    const SequenceRow& row = rows[i];
-    ToolInput input;
-    if (!loadToolInput(row.file, parsed, input, &error))
-    {
-      std::fprintf(stderr, "floor_tool fuse: %s:%d: %s\n", parsed.positional[0].c_str(), row.line, error.c_str());
-      return kExitFailed;
-    }
     GridObservation observation = observationOf(classifyInput(classifier, input, base_from_camera));
     observation.camera_xy_m = base_from_camera.translation().head<2>();
-    const FuseResult result = map.fuse(observation, row.pose, row.stamp_s);
+    const FuseResult result = map.fuse(observation, pose, stamp_s);
     fuse_ms.push_back(result.fuse_ms);
+    last_stamp_s = stamp_s;
     if (result.cleared)
     {
       ++clears;
-      std::fprintf(stderr, "floor_tool fuse: frame %zu (line %d): %s\n", i, row.line, result.clear_reason.c_str());
+      std::fprintf(stderr, "floor_tool fuse: frame %zu (%s): %s\n", index, where.c_str(), result.clear_reason.c_str());
     }
     if (!snapshots.empty())
     {
       char name[48];  // room for any size_t
-      std::snprintf(name, sizeof(name), "/frame_%04zu.yaml", i);
-      map.snapshot(row.stamp_s, fused);
+      std::snprintf(name, sizeof(name), "/frame_%04zu.yaml", index);
+      map.snapshot(stamp_s, fused);
       if (!writeClassMap(snapshots + name, fused.classes, fused.geometry, "odom", &error))
+        return false;
+    }
+    return true;
+  };
+
+  int without_pose = 0;
+  std::string topic;
+  if (from_bag)
+  {
+    bool written = true;
+    const bool read = readBagFrames(
+        source, query,
+        [&](BagFrame& frame)
+        {
+          topic = frame.topic;
+          if (!frame.has_pose)
+          {
+            if (without_pose++ == 0)
+              std::fprintf(stderr, "floor_tool fuse: %s: skipped, no pose: %s\n", frame.input.path.c_str(),
+                           frame.pose_error.c_str());
+            return true;
+          }
+          written = fuseFrame(frame.input, frame.pose, frame.stamp_s, static_cast<std::size_t>(frame.index),
+                              frame.input.path);
+          return written;
+        },
+        &error);
+    if (!read || !written)
+    {
+      std::fprintf(stderr, "floor_tool fuse: %s\n", error.c_str());
+      return kExitFailed;
+    }
+    if (without_pose > 0)
+      std::fprintf(stderr, "floor_tool fuse: %d frames of '%s' skipped: no %s -> %s in /tf at their stamps\n",
+                   without_pose, topic.c_str(), query.odom_frame.c_str(), query.base_frame.c_str());
+    if (fuse_ms.empty())
+    {
+      std::fprintf(stderr, "floor_tool fuse: %s: no frame of '%s' has a pose (%s -> %s in /tf)\n", source.c_str(),
+                   topic.c_str(), query.odom_frame.c_str(), query.base_frame.c_str());
+      return kExitFailed;
+    }
+  }
+  else
+  {
+    for (std::size_t i = 0; i < rows.size(); ++i)
+    {
+      const SequenceRow& row = rows[i];
+      ToolInput input;
+      if (!loadToolInput(row.file, parsed, input, &error))
+      {
+        std::fprintf(stderr, "floor_tool fuse: %s:%d: %s\n", source.c_str(), row.line, error.c_str());
+        return kExitFailed;
+      }
+      if (!fuseFrame(input, row.pose, row.stamp_s, i, "line " + std::to_string(row.line)))
       {
         std::fprintf(stderr, "floor_tool fuse: %s\n", error.c_str());
         return kExitFailed;
       }
     }
   }
-  map.snapshot(rows.back().stamp_s, fused);
+  map.snapshot(last_stamp_s, fused);
   const std::string yaml_path = parsed.value("--map");
   if (!writeClassMap(yaml_path, fused.classes, fused.geometry, "odom", &error))
   {
@@ -209,8 +290,10 @@ int runFuse(const std::vector<std::string>& args)
     return kExitFailed;
   }
   std::sort(fuse_ms.begin(), fuse_ms.end());
-  std::printf("{\n  \"sequence\": \"%s\",\n  \"map\": \"%s\",\n  \"frames\": %zu,\n  \"clears\": %d,\n",
-              parsed.positional[0].c_str(), yaml_path.c_str(), rows.size(), clears);
+  std::printf("{\n  \"%s\": \"%s\",\n", from_bag ? "bag" : "sequence", source.c_str());
+  if (from_bag)
+    std::printf("  \"topic\": \"%s\",\n  \"skipped_no_pose\": %d,\n", topic.c_str(), without_pose);
+  std::printf("  \"map\": \"%s\",\n  \"frames\": %zu,\n  \"clears\": %d,\n", yaml_path.c_str(), fuse_ms.size(), clears);
   std::printf("  \"grid\": {\"rows\": %d, \"cols\": %d, \"resolution_m\": %g, \"center_m\": [%.3f, %.3f]},\n",
               fused.geometry.rows(), fused.geometry.cols(), fused.geometry.resolution_m, fused.geometry.center_m.x(),
               fused.geometry.center_m.y());
@@ -223,9 +306,10 @@ int runFuse(const std::vector<std::string>& args)
 
 const bool registered_fuse = registerCommand(
     { "fuse",
-      "SEQUENCE.csv --calibration CALIB.json --map OUT.yaml [--snapshots DIR] [--intrinsics ...] [--params F] "
-      "[--set N=V]",
-      "fuse a drive's frames (file,stamp,x,y,yaw) into the floor map in odom: map_server map at the last pose",
+      "SEQUENCE.csv|X.bag --calibration CALIB.json --map OUT.yaml [--snapshots DIR] [--intrinsics ...] [--topic T] "
+      "[--params F] [--set N=V]",
+      "fuse a drive's frames (file,stamp,x,y,yaw, or a bag with /tf) into the floor map in odom: map_server map at "
+      "the last pose",
       runFuse });
 
 }  // namespace

@@ -176,7 +176,12 @@ std::vector<OptionSpec> inputOptionSpecs()
 {
   return { { "--intrinsics", true, "FX,FY,CX,CY",
              "depth-image INPUT: pinhole intrinsics [px], or an intrinsics .xml (<depth><focal_length_x>...)" },
-           { "--depth-scale", true, "M", "depth-image INPUT: metres per depth unit (default 0.001)" } };
+           { "--depth-scale", true, "M", "depth-image INPUT: metres per depth unit (default 0.001)" },
+           { "--topic", true, "TOPIC",
+             "bag INPUT: a depth image (16UC1 mm, 32FC1 m; camera_info from the sibling topic camera_info) or an "
+             "organized PointCloud2 topic (default: the bag's one depth image topic)" },
+           { "--frame", true, "N",
+             "bag INPUT: the frame of the topic, counted from 0 in the bag's order (default 0)" } };
 }
 
 bool parseNumberList(const std::string& option, const std::string& text, std::vector<double>& numbers,
@@ -262,12 +267,99 @@ bool parseIntrinsics(const std::string& text, CameraIntrinsics& intrinsics, std:
   return true;
 }
 
+bool isBagPath(const std::string& path)
+{
+  return lowerExtension(path) == "bag";
+}
+
+namespace
+{
+BagReader& registeredBagReader()
+{
+  static BagReader reader = nullptr;
+  return reader;
+}
+}  // namespace
+
+bool registerBagReader(BagReader reader)
+{
+  registeredBagReader() = reader;
+  return true;
+}
+
+bool readBagFrames(const std::string& path, const BagQuery& query, const BagFrameUse& use, std::string* error)
+{
+  if (!registeredBagReader())
+  {
+    setError(error, "INPUT '" + path +
+                        "' is a ROS bag, but this floor_tool was built without ROS (FLOOR_FEATURES_CORE_ONLY): "
+                        "bags need the catkin build of the package");
+    return false;
+  }
+  return registeredBagReader()(path, query, use, error);
+}
+
+bool bagQueryOf(const ParsedArgs& args, int frame_count, BagQuery& query, std::string* error)
+{
+  query = BagQuery();
+  if (args.has("--intrinsics") || args.has("--depth-scale"))
+  {
+    setError(error,
+             "--intrinsics/--depth-scale are for depth-image files: a bag's camera_info gives the "
+             "intrinsics, and REP 118 the depth unit");
+    return false;
+  }
+  query.topic = args.value("--topic");
+  if (args.has("--topic") && query.topic.empty())
+  {
+    setError(error, "--topic needs a topic name");
+    return false;
+  }
+  if (!args.integer("--frame", query.first_frame, error))
+    return false;
+  if (query.first_frame < 0)
+  {
+    setError(error, "--frame " + args.value("--frame") + ": frames are counted from 0");
+    return false;
+  }
+  query.frame_count = frame_count;
+  return true;
+}
+
 bool loadToolInput(const std::string& path, const ParsedArgs& args, ToolInput& input, std::string* error)
 {
   input = ToolInput();
   input.path = path;
   const std::string ext = lowerExtension(path);
   std::string why;
+  if (ext == "bag")
+  {
+    BagQuery query;
+    if (!bagQueryOf(args, 1, query, error))
+      return false;
+    bool got = false;
+    if (!readBagFrames(
+            path, query,
+            [&](BagFrame& frame)
+            {
+              input = std::move(frame.input);
+              got = true;
+              return false;
+            },
+            error))
+      return false;
+    if (!got)  // the reader checks the range; this is its contract, not a user's error
+    {
+      setError(error, path + ": no frame " + std::to_string(query.first_frame));
+      return false;
+    }
+    return true;
+  }
+  if (args.has("--topic") || args.has("--frame"))
+  {
+    setError(error, "--topic/--frame are for .bag inputs, not '" + path + "'");
+    return false;
+  }
   if (ext == "pcd")
   {
     if (args.has("--intrinsics") || args.has("--depth-scale"))
@@ -324,7 +416,7 @@ bool loadToolInput(const std::string& path, const ParsedArgs& args, ToolInput& i
     depthToCloud(input.depth.view(), input.intrinsics, input.cloud);
     return true;
   }
-  setError(error, "INPUT '" + path + "' must be a .pcd, .png, .tif or .tiff file");
+  setError(error, "INPUT '" + path + "' must be a .pcd, .png, .tif, .tiff or .bag file");
   return false;
 }
 
