@@ -6,6 +6,7 @@
   <arg name="base_frame" default="base_footprint" doc="robot frame: z up, origin on the floor"/>
   <arg name="calibration_file" default="$(env HOME)/.ros/floor_features/calibration.yaml" doc="saved calibration: loaded at start-up, written after each calibration"/>
   <arg name="ignore_saved" default="false" doc="calibrate at start-up even when calibration_file exists"/>
+  <arg name="save_calibration" default="true" doc="write each new calibration to calibration_file (false: read only)"/>
   <arg name="calibration_frames" default="10" doc="frames accumulated per calibration"/>
   <arg name="camera_x" default="0.0" doc="optical centre ahead of base_footprint's origin [m]"/>
   <arg name="camera_y" default="0.0" doc="optical centre left of base_footprint's origin [m]"/>
@@ -20,6 +21,7 @@
     <param name="base_frame" value="$(arg base_frame)"/>
     <param name="calibration_file" value="$(arg calibration_file)"/>
     <param name="ignore_saved" value="$(arg ignore_saved)"/>
+    <param name="save_calibration" value="$(arg save_calibration)"/>
     <param name="frames" value="$(arg calibration_frames)"/>
     <param name="camera_x" value="$(arg camera_x)"/>
     <param name="camera_y" value="$(arg camera_y)"/>

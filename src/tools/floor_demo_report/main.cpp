@@ -1,13 +1,17 @@
-// floor_demo_report: watches the running pipeline for ~duration seconds, then writes what it saw and exits:
-// the calibration (JSON), the last class map (map_server YAML + class-id PNG + colour PNG), the last fused map of
-// the floor mapper when it runs (fused_map.yaml, in odom) and a summary (cells per class, map rates, latency from
-// depth stamp to map and to fused map). The demo launch ends when it exits.
+// floor_demo_report: watches the running pipeline for ~duration seconds (the demo) or to a replayed bag's last frame
+// (replay.launch: ~bag), then writes what it saw and exits: the calibration (JSON), the last class map (map_server
+// YAML + class-id PNG + colour PNG), the last fused map of the floor mapper when it runs (fused_map.yaml, in odom)
+// and a summary (cells per class, map rates, latency from depth stamp to map and to fused map). The launch ends when
+// it exits.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/GridMap.h"
 #include "floor_features/common/types.h"
 #include "floor_features/io/class_map.h"
 
 #include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Image.h>
 
 #include <sys/stat.h>
 #include <algorithm>
@@ -120,6 +124,50 @@ struct MapWatch
   }
 };
 
+/// The replayed bag's depth topic: how many frames, the last one's stamp, and when the player reaches it.
+struct BagEnd
+{
+  long frames = 0;
+  ros::Time last_stamp;  ///< the last image's header stamp: its maps carry it
+  ros::Time end_time;    ///< its bag time: the player's clock passes it at the end
+};
+
+bool readBagEnd(const std::string& path, const std::string& topic, BagEnd& end, std::string& error)
+{
+  try
+  {
+    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    // A topic recorded with a relative name is played from the root namespace: "depth/image_raw" is /depth/image_raw.
+    const std::string relative = topic.empty() || topic[0] != '/' ? topic : topic.substr(1);
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string> { "/" + relative, relative }));
+    rosbag::View::iterator last = view.end();
+    for (auto it = view.begin(); it != view.end(); ++it)
+    {
+      last = it;
+      ++end.frames;
+    }
+    if (end.frames == 0)
+    {
+      error = path + " has no messages on '" + topic + "' (replay.launch's depth_topic)";
+      return false;
+    }
+    const sensor_msgs::Image::ConstPtr image = last->instantiate<sensor_msgs::Image>();
+    if (!image)
+    {
+      error = "'" + topic + "' in " + path + " is a " + last->getDataType() + ", not a sensor_msgs/Image";
+      return false;
+    }
+    end.end_time = last->getTime();
+    end.last_stamp = image->header.stamp.isZero() ? end.end_time : image->header.stamp;
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    error = "cannot read the bag " + path + ": " + e.what();
+    return false;
+  }
+}
+
 bool makeDirectories(const std::string& path)
 {
   std::string partial;
@@ -149,6 +197,26 @@ int main(int argc, char** argv)
   pnh.param<std::string>("out_dir", out_dir, "floor_features_demo");
   pnh.param("duration", duration_s, 10.0);
   pnh.param("timeout", timeout_s, 120.0);
+  // Replay: stop at the bag's last frame (its classified map, and with ~wait_for_fused its fused map) instead of
+  // after `duration`; `grace` wall seconds after the player's clock passed the bag's end, write what came.
+  std::string bag_path, depth_topic;
+  bool wait_for_fused = false;
+  double grace_s = 10.0;
+  pnh.param<std::string>("bag", bag_path, "");
+  pnh.param<std::string>("depth_topic", depth_topic, "/camera/depth/image_raw");
+  pnh.param("wait_for_fused", wait_for_fused, false);
+  pnh.param("grace", grace_s, 10.0);
+  BagEnd bag_end;
+  const bool replay = !bag_path.empty();
+  if (replay)
+  {
+    std::string error;
+    if (!readBagEnd(bag_path, depth_topic, bag_end, error))
+    {
+      ROS_FATAL("floor_demo_report: %s", error.c_str());
+      return 1;
+    }
+  }
   if (!makeDirectories(out_dir))
   {
     ROS_FATAL("floor_demo_report: cannot create the output directory %s", out_dir.c_str());
@@ -162,20 +230,28 @@ int main(int argc, char** argv)
   MapWatch all, classified, startup;
   // The floor mapper's fused maps (when it runs): steady state only.
   MapWatch fused;
-  ros::Subscriber map_sub = nh.subscribe<floor_features::GridMap>("floor_classifier/grid_map", 5,
-                                                                  [&](const floor_features::GridMap::ConstPtr& msg)
-                                                                  {
-                                                                    std::lock_guard<std::mutex> lock(mutex);
-                                                                    all.add(msg);
-                                                                    (plane ? classified : startup).add(msg);
-                                                                  });
-  ros::Subscriber fused_sub = nh.subscribe<floor_features::GridMap>("floor_mapper/grid_map", 5,
-                                                                    [&](const floor_features::GridMap::ConstPtr& msg)
-                                                                    {
-                                                                      std::lock_guard<std::mutex> lock(mutex);
-                                                                      if (plane)
-                                                                        fused.add(msg);
-                                                                    });
+  // Replay: the maps of the bag's last frame arrived.
+  bool last_mapped = false, last_fused = false;
+  ros::Subscriber map_sub =
+      nh.subscribe<floor_features::GridMap>("floor_classifier/grid_map", 5,
+                                            [&](const floor_features::GridMap::ConstPtr& msg)
+                                            {
+                                              std::lock_guard<std::mutex> lock(mutex);
+                                              all.add(msg);
+                                              (plane ? classified : startup).add(msg);
+                                              if (replay && msg->info.header.stamp >= bag_end.last_stamp)
+                                                last_mapped = true;
+                                            });
+  ros::Subscriber fused_sub =
+      nh.subscribe<floor_features::GridMap>("floor_mapper/grid_map", 5,
+                                            [&](const floor_features::GridMap::ConstPtr& msg)
+                                            {
+                                              std::lock_guard<std::mutex> lock(mutex);
+                                              if (plane)
+                                                fused.add(msg);
+                                              if (replay && msg->info.header.stamp >= bag_end.last_stamp)
+                                                last_fused = true;
+                                            });
   ros::Subscriber plane_sub =
       nh.subscribe<floor_features::FloorPlane>("floor_calibration/plane", 1,
                                                [&](const floor_features::FloorPlane::ConstPtr& msg)
@@ -187,19 +263,50 @@ int main(int argc, char** argv)
   ros::AsyncSpinner spinner(2);
   spinner.start();
   const ros::WallTime started = ros::WallTime::now();
-  ROS_INFO("floor_demo_report: watching the pipeline for %.0f s after the first map", duration_s);
+  if (replay)
+    ROS_INFO("floor_demo_report: watching the pipeline to the last of the %ld frames of %s in %s", bag_end.frames,
+             depth_topic.c_str(), bag_path.c_str());
+  else
+    ROS_INFO("floor_demo_report: watching the pipeline for %.0f s after the first map", duration_s);
+  ros::WallTime bag_played;  // when the player's clock passed the bag's end
+  ros::WallTime last_map_at = started;
+  unsigned long maps_seen = 0;
   while (ros::ok())
   {
+    const ros::WallTime now = ros::WallTime::now();
     {
       std::lock_guard<std::mutex> lock(mutex);
-      if (all.maps > 0 && (ros::WallTime::now() - all.first).toSec() >= duration_s)
+      if (all.maps != maps_seen)
+      {
+        maps_seen = all.maps;
+        last_map_at = now;
+      }
+      if (!replay && all.maps > 0 && (now - all.first).toSec() >= duration_s)
         break;
+      if (replay && last_mapped && (last_fused || !wait_for_fused))
+        break;
+      if (replay && all.maps > 0 && ros::Time::now() >= bag_end.end_time)
+      {
+        if (bag_played.isZero())
+          bag_played = now;
+        else if ((now - bag_played).toSec() > grace_s)
+        {
+          ROS_WARN("floor_demo_report: the bag ended %.0f s ago without the %s of its last frame: writing what came",
+                   grace_s, last_mapped ? "fused map" : "class map");
+          break;
+        }
+      }
     }
-    if ((ros::WallTime::now() - started).toSec() > timeout_s)
+    // The demo: no map at all within the timeout. A replay: no new map for that long (the player stopped).
+    if ((now - (replay ? last_map_at : started)).toSec() > timeout_s && (replay || all.maps == 0))
     {
       std::lock_guard<std::mutex> lock(mutex);
-      ROS_FATAL("floor_demo_report: %s within %.0f s", plane ? "no class map" : "no calibration and no class map",
-                timeout_s);
+      if (all.maps > 0)
+        ROS_FATAL("floor_demo_report: no new class map for %.0f s before the bag's last frame (%lu maps so far)",
+                  timeout_s, all.maps);
+      else
+        ROS_FATAL("floor_demo_report: %s within %.0f s", plane ? "no class map" : "no calibration and no class map",
+                  timeout_s);
       return 1;
     }
     ros::WallDuration(0.05).sleep();
@@ -238,9 +345,13 @@ int main(int argc, char** argv)
     json << "{\n  \"maps\": " << all.maps << ",\n  \"map_rate_hz\": " << rate_hz
          << ",\n  \"latency_ms\": " << latencyJson(classified.latencies_ms)
          << ",\n  \"startup_latency_ms\": " << latencyJson(startup.latencies_ms)
-         << ",\n  \"cells\": " << cellsJson(counts) << ",\n  \"calibration\": \""
-         << (plane ? calibration_path : std::string("none")) << "\",\n  \"map\": \"" << map_path
-         << "\",\n  \"fused\": ";
+         << ",\n  \"cells\": " << cellsJson(counts);
+    if (replay)
+      json << ",\n  \"bag\": {\"path\": \"" << bag_path << "\", \"topic\": \"" << depth_topic
+           << "\", \"frames\": " << bag_end.frames << ", \"last_frame_mapped\": " << (last_mapped ? "true" : "false")
+           << ", \"last_frame_fused\": " << (last_fused ? "true" : "false") << "}";
+    json << ",\n  \"calibration\": \"" << (plane ? calibration_path : std::string("none")) << "\",\n  \"map\": \""
+         << map_path << "\",\n  \"fused\": ";
     if (fused.last_map)
       json << "{\"maps\": " << fused.maps << ", \"map_rate_hz\": " << fused.rateHz()
            << ", \"latency_ms\": " << latencyJson(fused.latencies_ms) << ", \"cells\": " << cellsJson(fused_counts)

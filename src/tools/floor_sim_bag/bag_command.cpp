@@ -14,6 +14,7 @@
 #include <sensor_msgs/image_encodings.h>
 #include <tf2_msgs/TFMessage.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -41,10 +42,12 @@ int runBag(const std::vector<std::string>& args_in)
   {
     std::printf(
         "floor_sim bag SCENE.yaml --out X.bag [--seconds N (5)] [--rate HZ (30)] [--ideal] [--seed N]\n"
-        "              [--frame-id ID (camera_depth_optical_frame)] [--prefix NS/] [--start-time EPOCH_S] [--lz4]\n"
+        "              [--frame-id ID (camera_depth_optical_frame)] [--prefix NS/ (/camera/)] [--start-time EPOCH_S] "
+        "[--lz4]\n"
         "              [--odom-frame F (odom)] [--base-frame F (base_footprint)]\n"
         "Writes NS/depth/image_raw (sensor_msgs/Image 16UC1 [mm], 0 = no return) and NS/depth/camera_info,\n"
-        "one pair per frame, stamps 1/rate apart; frame i uses noise frame index i.\n"
+        "one pair per frame, stamps 1/rate apart; frame i uses noise frame index i. The default NS is /camera/, as\n"
+        "rosbag record names the camera's topics and replay.launch plays them.\n"
         "A scene with a trajectory or moving objects is a drive: frame i shows it at t = i / rate, --seconds\n"
         "defaults to the trajectory's length, and /tf carries --odom-frame (odom) -> --base-frame (base_footprint)\n"
         "at every stamp, the scene's odometry (drift and noise as its `odometry:` block says).\n");
@@ -57,7 +60,9 @@ int runBag(const std::vector<std::string>& args_in)
   const std::string seconds_text = takeOption(args, "--seconds");
   const std::string rate_text = takeOption(args, "--rate");
   const std::string frame_id_text = takeOption(args, "--frame-id");
-  const std::string prefix = takeOption(args, "--prefix");
+  const bool has_prefix = std::find(args.begin(), args.end(), "--prefix") != args.end();
+  const std::string prefix_text = takeOption(args, "--prefix");
+  const std::string prefix = has_prefix ? prefix_text : "/camera/";
   const std::string start_text = takeOption(args, "--start-time");
   const std::string odom_frame_text = takeOption(args, "--odom-frame");
   const std::string base_frame_text = takeOption(args, "--base-frame");
@@ -161,7 +166,7 @@ int runBag(const std::vector<std::string>& args_in)
 
 const bool registered = registerCommand(
     { "bag",
-      "SCENE.yaml --out X.bag [--seconds N] [--rate HZ] [--ideal] [--seed N] [--frame-id ID] [--prefix NS/] "
+      "SCENE.yaml --out X.bag [--seconds N] [--rate HZ] [--ideal] [--seed N] [--frame-id ID] [--prefix NS/ (/camera/)] "
       "[--odom-frame F] [--base-frame F]",
       "a rosbag of depth/image_raw (16UC1) + depth/camera_info at 30 Hz, noise re-seeded per frame; a drive adds /tf "
       "odom -> base_footprint",

@@ -131,8 +131,7 @@ protected:
     ASSERT_EQ(shell(kSim + " drive " + kScene + " --out " + dir_.string() + " --rate 10 --no-truth > " + log + " 2>&1"),
               0)
         << readText(log);
-    ASSERT_EQ(shell(kSim + " bag " + kScene + " --out " + bag() + " --rate 10 --start-time 1000 --prefix /camera/ >> " +
-                    log + " 2>&1"),
+    ASSERT_EQ(shell(kSim + " bag " + kScene + " --out " + bag() + " --rate 10 --start-time 1000 >> " + log + " 2>&1"),
               0)
         << readText(log);
     const std::string text = readText(dir_ / "intrinsics.txt");
@@ -291,7 +290,8 @@ TEST_F(FloorToolBagTest, CalibrateOnABagEqualsCalibrateOnTheSameFramesAsFiles)
   // Past the end: the frames there are, said so (the still scene's bag has 3).
   const ToolRun tail = run("calibrate " + stillBag() + " --json " + (dir_ / "tail.json").string());
   ASSERT_EQ(tail.exit_code, 0) << tail.err;
-  EXPECT_NE(tail.err.find("3 frames of '/depth/image_raw' from frame 0 (the topic ends there)"), std::string::npos)
+  EXPECT_NE(tail.err.find("3 frames of '/camera/depth/image_raw' from frame 0 (the topic ends there)"),
+            std::string::npos)
       << tail.err;
   EXPECT_NE(readText(dir_ / "tail.json").find("\"frames\": 3"), std::string::npos);
 }
