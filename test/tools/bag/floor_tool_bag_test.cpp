@@ -159,7 +159,7 @@ protected:
   /// mixed.bag: the drive's first 5 frames as 32FC1 on /cam/depth/image_rect_raw (+ /cam/depth/camera_info), as
   /// 16UC1 on /cam2/depth/image_raw (+ camera_info), as an organized cloud on /cam/points; an rgb8 image on
   /// /color/image_raw (+ camera_info), a 16UC1 image without camera_info on /lonely/image_raw, and /tf odom ->
-  /// base_footprint from frame 2 on only.
+  /// base_footprint at frames 2 and 4 only.
   static void writeMixedBag()
   {
     rosbag::Bag in(bag(), rosbag::bagmode::Read);
@@ -178,7 +178,7 @@ protected:
       {
         const tf2_msgs::TFMessage::ConstPtr tf = m.instantiate<tf2_msgs::TFMessage>();
         const double t_s = tf->transforms[0].header.stamp.toSec() - 1000.0;
-        if (t_s > 0.15 && t_s < 0.45)  // frames 2, 3, 4
+        if ((t_s > 0.15 && t_s < 0.25) || (t_s > 0.35 && t_s < 0.45))  // frames 2 and 4: frame 3 interpolated
           out.write("/tf", m.getTime(), *tf);
         continue;
       }
@@ -381,9 +381,11 @@ TEST_F(FloorToolBagTest, FuseSkipsAndCountsFramesWithoutAPose)
   EXPECT_NE(r.err.find("2 frames of '/cam2/depth/image_raw' skipped: no odom -> base_footprint in /tf at their stamps"),
             std::string::npos)
       << r.err;
-  // Snapshots are numbered by the frame of the topic: the skipped frames have none.
+  // Frame 3, between two poses, is interpolated. Snapshots are numbered by the frame of the topic: the skipped frames
+  // have none.
   EXPECT_FALSE(fs::exists(dir_ / "snaps" / "frame_0001.yaml"));
   EXPECT_TRUE(fs::exists(dir_ / "snaps" / "frame_0002.yaml"));
+  EXPECT_TRUE(fs::exists(dir_ / "snaps" / "frame_0003.yaml"));
   EXPECT_TRUE(fs::exists(dir_ / "snaps" / "frame_0004.yaml"));
   // A frame the bag's tf does not name at all: every frame skipped, an error.
   const ToolRun none =
