@@ -47,7 +47,7 @@ file(GLOB FLOOR_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/t
      ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/common/*.cpp)
 add_executable(floor_tool ${FLOOR_TOOL_SOURCES})
 target_compile_options(floor_tool PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_link_libraries(floor_tool PRIVATE ${FLOOR_FEATURES_CORE_LIBRARIES})
+target_link_libraries(floor_tool PRIVATE ${FLOOR_FEATURES_CORE_LIBRARIES} nlohmann_json::nlohmann_json)
 
 # floor_sim: renders simulator scenes to files; the catkin build adds its rosbag command.
 file(GLOB FLOOR_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/tools/floor_sim/*.cpp

@@ -13,7 +13,7 @@ add_subdirectory(src/nodelets)
 # floor_demo_report: the demo's report from its bag and outputs (needs rosbag).
 add_executable(floor_demo_report src/tools/floor_demo_report/main.cpp)
 target_compile_options(floor_demo_report PRIVATE ${FLOOR_FEATURES_WARNINGS})
-target_link_libraries(floor_demo_report floor_features_ros ${catkin_LIBRARIES})
+target_link_libraries(floor_demo_report floor_features_ros ${catkin_LIBRARIES} nlohmann_json::nlohmann_json)
 add_dependencies(floor_demo_report ${PROJECT_NAME}_generate_messages_cpp)
 
 # floor_sim's rosbag command needs rosbag and sensor_msgs, so it exists in the catkin build only.

@@ -242,6 +242,27 @@ FloorPlanePtr floorPlaneMessage(const CalibrationResult& calibration, const std:
   return plane;
 }
 
+CalibrationResult calibrationFromMessage(const FloorPlane& plane)
+{
+  CalibrationResult calibration;
+  calibration.ok = plane.fault.empty();
+  calibration.reason = plane.fault;
+  calibration.plane.normal = Eigen::Vector3d(plane.plane[0], plane.plane[1], plane.plane[2]);
+  calibration.plane.d = plane.plane[3];
+  calibration.pitch_rad = plane.pitch;
+  calibration.roll_rad = plane.roll;
+  calibration.height_m = plane.height;
+  calibration.rms_m = plane.rms;
+  calibration.inlier_fraction = plane.inlier_fraction;
+  calibration.floor_points = plane.floor_points;
+  calibration.frames = plane.frames;
+  calibration.stamp_s = plane.calibrated.toSec();
+  calibration.noise = noiseFromMessage(plane);
+  calibration.gravity_used = plane.gravity_used;
+  calibration.gravity_angle_rad = plane.gravity_angle;
+  return calibration;
+}
+
 namespace
 {
 // The fields ~plane carries of a noise model, in one order on both sides (const or not).

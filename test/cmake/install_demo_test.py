@@ -17,6 +17,7 @@ import tempfile
 import unittest
 
 BUILD = None
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def free_port():
@@ -50,8 +51,16 @@ class InstallSpace(unittest.TestCase):
                 summary = json.load(f)
             self.assertGreater(summary['maps'], 0, summary)
             self.assertNotEqual(summary['calibration'], 'none', summary)
-            for name in ('map.yaml', 'map.png', 'calibration.yaml'):
+            for name in ('map.yaml', 'map.png', 'calibration.yaml', 'calibration.json'):
                 self.assertTrue(os.path.exists(os.path.join(out_dir, name)), name + ' in ' + str(os.listdir(out_dir)))
+            # The demo's calibration is one the installed file tool reads.
+            frame = os.path.join(ROOT, 'test', 'data', 'real', 'pcl_grabber_frame_20121214T142255.814212_depth.tiff')
+            tool = subprocess.run([os.path.join(prefix, 'lib', 'floor_features', 'floor_tool'), 'classify', frame,
+                                   '--intrinsics', '525,525,320,240', '--calibration',
+                                   os.path.join(out_dir, 'calibration.json'), '--map',
+                                   os.path.join(prefix, 'tool_map.yaml')],
+                                  env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+            self.assertEqual(tool.returncode, 0, tool.stdout[-3000:])
 
 
 if __name__ == '__main__':

@@ -12,6 +12,7 @@
 #include "floor_features/sim/simulator.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 #include <array>
@@ -316,7 +317,7 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
                                " --map " + (dir_ / "m.yaml").string();
   const ToolRun defaults = run(classify);
   ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
-  EXPECT_NE(defaults.out.find("\"params\": {}"), std::string::npos) << defaults.out;
+  EXPECT_EQ(nlohmann::json::parse(defaults.out)["params"], nlohmann::json::object()) << defaults.out;
   const double obstacles = jsonNumber(defaults.out, "obstacle");
   ASSERT_GT(obstacles, 50.0) << defaults.out;
 
@@ -361,7 +362,8 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheCalibration)
   EXPECT_EQ(run(calibrate + " --params " + params.string()).exit_code, 1);
   const ToolRun restored = run(calibrate + " --params " + params.string() + " --set max_rms=0.012");
   ASSERT_EQ(restored.exit_code, 0) << restored.err;
-  EXPECT_NE(restored.out.find("\"params\": {\"max_rms\": 0.012}"), std::string::npos) << restored.out;
+  const nlohmann::json restored_json = nlohmann::json::parse(restored.out);
+  EXPECT_EQ(restored_json["params"], nlohmann::json::parse("{\"max_rms\": 0.012}")) << restored.out;
   // The JSON with its params is still a calibration file.
   const fs::path calib = dir_ / "calib.json";
   std::ofstream(calib) << restored.out;

@@ -99,6 +99,9 @@ bool frameOnCamera(const tf2_ros::Buffer& tf, const std::string& frame, const st
 FloorPlanePtr floorPlaneMessage(const CalibrationResult& calibration, const std::string& source,
                                 const Eigen::Vector3d& gravity_up, const std::string& fault,
                                 const std::string& camera_frame, const ros::Time& stamp);
+/// The other way: the calibration a ~plane carries (a fault: not ok, the fault as its reason). What the message
+/// does not carry (the region's points, the estimates, the fit's nearest floor) stays at its default.
+CalibrationResult calibrationFromMessage(const FloorPlane& plane);
 
 /// The depth noise model ~plane carries, in both directions (the classifier reads what the calibration wrote).
 void noiseToMessage(const DepthNoiseModel& noise, FloorPlane& plane);

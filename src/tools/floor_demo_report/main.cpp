@@ -6,12 +6,15 @@
 #include "floor_features/FloorPlane.h"
 #include "floor_features/GridMap.h"
 #include "floor_features/common/types.h"
+#include "floor_features/io/calibration_file.h"
 #include "floor_features/io/class_map.h"
+#include "floor_features/ros/calibration_outputs.h"
 
 #include <ros/ros.h>
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
 #include <algorithm>
@@ -34,16 +37,6 @@ double percentile(std::vector<double> values, double fraction)
   std::sort(values.begin(), values.end());
   const std::size_t index = std::min(values.size() - 1, static_cast<std::size_t>(fraction * (values.size() - 1) + 0.5));
   return values[index];
-}
-
-// A number for JSON: null where there is none (no map in that phase).
-std::string jsonNumber(double value)
-{
-  if (!std::isfinite(value))
-    return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
 }
 
 /// The class layer of a received grid map written as a map_server map; the cells per class in `counts`.
@@ -81,22 +74,22 @@ bool writeMap(const floor_features::GridMap& map, const std::string& path,
   return true;
 }
 
-std::string latencyJson(const std::vector<double>& latencies_ms)
+// Latency percentiles of one phase (null where it had no map).
+nlohmann::ordered_json latencyJson(const std::vector<double>& latencies_ms)
 {
-  return "{\"median\": " + jsonNumber(percentile(latencies_ms, 0.5)) +
-         ", \"p95\": " + jsonNumber(percentile(latencies_ms, 0.95)) +
-         ", \"p99\": " + jsonNumber(percentile(latencies_ms, 0.99)) +
-         ", \"max\": " + jsonNumber(percentile(latencies_ms, 1.0)) +
-         ", \"maps\": " + std::to_string(latencies_ms.size()) + "}";
+  return { { "median", percentile(latencies_ms, 0.5) },
+           { "p95", percentile(latencies_ms, 0.95) },
+           { "p99", percentile(latencies_ms, 0.99) },
+           { "max", percentile(latencies_ms, 1.0) },
+           { "maps", latencies_ms.size() } };
 }
 
-std::string cellsJson(const std::array<long, floor_features::kNumFloorClasses>& counts)
+nlohmann::ordered_json cellsJson(const std::array<long, floor_features::kNumFloorClasses>& counts)
 {
-  std::string out = "{";
+  nlohmann::ordered_json json;
   for (int c = 0; c < floor_features::kNumFloorClasses; ++c)
-    out += std::string(c ? ", " : "") + "\"" + floor_features::floorClassName(static_cast<FloorClass>(c)) +
-           "\": " + std::to_string(counts[c]);
-  return out + "}";
+    json[floor_features::floorClassName(static_cast<FloorClass>(c))] = counts[c];
+  return json;
 }
 
 /// The maps of one topic: how many, when, their latency from the depth stamp.
@@ -325,40 +318,40 @@ int main(int argc, char** argv)
   if (fused.last_map && !writeMap(*fused.last_map, fused_path, fused_counts))
     return 1;
 
+  // The calibration as the file tool reads it (floor_tool classify --calibration).
   const std::string calibration_path = out_dir + "/calibration.json";
   if (plane)
   {
     std::ofstream json(calibration_path);
-    json.precision(9);
-    json << "{\n  \"plane\": [" << plane->plane[0] << ", " << plane->plane[1] << ", " << plane->plane[2] << ", "
-         << plane->plane[3] << "],\n  \"pitch_deg\": " << plane->pitch * 180.0 / M_PI
-         << ",\n  \"roll_deg\": " << plane->roll * 180.0 / M_PI << ",\n  \"height_m\": " << plane->height
-         << ",\n  \"rms_mm\": " << plane->rms * 1000.0 << ",\n  \"inlier_fraction\": " << plane->inlier_fraction
-         << ",\n  \"frames\": " << plane->frames << ",\n  \"frame_id\": \"" << plane->header.frame_id << "\"\n}\n";
+    json << floor_features::calibrationToJson(floor_features::calibrationFromMessage(*plane));
   }
 
   const double rate_hz = all.rateHz();
   const std::string summary_path = out_dir + "/summary.json";
   {
-    std::ofstream json(summary_path);
-    json.precision(6);
-    json << "{\n  \"maps\": " << all.maps << ",\n  \"map_rate_hz\": " << rate_hz
-         << ",\n  \"latency_ms\": " << latencyJson(classified.latencies_ms)
-         << ",\n  \"startup_latency_ms\": " << latencyJson(startup.latencies_ms)
-         << ",\n  \"cells\": " << cellsJson(counts);
+    nlohmann::ordered_json summary;
+    summary["maps"] = all.maps;
+    summary["map_rate_hz"] = rate_hz;
+    summary["latency_ms"] = latencyJson(classified.latencies_ms);
+    summary["startup_latency_ms"] = latencyJson(startup.latencies_ms);
+    summary["cells"] = cellsJson(counts);
     if (replay)
-      json << ",\n  \"bag\": {\"path\": \"" << bag_path << "\", \"topic\": \"" << depth_topic
-           << "\", \"frames\": " << bag_end.frames << ", \"last_frame_mapped\": " << (last_mapped ? "true" : "false")
-           << ", \"last_frame_fused\": " << (last_fused ? "true" : "false") << "}";
-    json << ",\n  \"calibration\": \"" << (plane ? calibration_path : std::string("none")) << "\",\n  \"map\": \""
-         << map_path << "\",\n  \"fused\": ";
+      summary["bag"] = { { "path", bag_path },
+                         { "topic", depth_topic },
+                         { "frames", bag_end.frames },
+                         { "last_frame_mapped", last_mapped },
+                         { "last_frame_fused", last_fused } };
+    summary["calibration"] = plane ? calibration_path : std::string("none");
+    summary["map"] = map_path;
     if (fused.last_map)
-      json << "{\"maps\": " << fused.maps << ", \"map_rate_hz\": " << fused.rateHz()
-           << ", \"latency_ms\": " << latencyJson(fused.latencies_ms) << ", \"cells\": " << cellsJson(fused_counts)
-           << ", \"map\": \"" << fused_path << "\"}";
+      summary["fused"] = { { "maps", fused.maps },
+                           { "map_rate_hz", fused.rateHz() },
+                           { "latency_ms", latencyJson(fused.latencies_ms) },
+                           { "cells", cellsJson(fused_counts) },
+                           { "map", fused_path } };
     else
-      json << "null";
-    json << "\n}\n";
+      summary["fused"] = nullptr;
+    std::ofstream(summary_path) << summary.dump(2) << "\n";
   }
 
   std::printf(

@@ -197,9 +197,12 @@ int runCalibrate(const std::vector<std::string>& args)
   result.stamp_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 
   std::string json = calibrationToJson(result);
-  const std::size_t last_brace = json.rfind("\n}");
-  if (!changes.empty() && last_brace != std::string::npos)  // what it was made with, for a reproduction
-    json.insert(last_brace, ",\n  \"params\": " + changedParamsJson(changes));
+  if (!changes.empty())  // what it was made with, for a reproduction
+  {
+    nlohmann::ordered_json with_params = nlohmann::ordered_json::parse(json);
+    with_params["params"] = changedParamsJson(changes);
+    json = with_params.dump(2) + "\n";
+  }
   if (parsed.has("--json"))
   {
     std::ofstream out(parsed.value("--json"), std::ios::trunc);

@@ -64,21 +64,26 @@ int runClassify(const std::vector<std::string>& args)
     return kExitFailed;
   }
   const StageTimes& t = grid.times;
-  std::printf(
-      "{\n  \"input\": \"%s\",\n  \"map\": \"%s\",\n  \"grid\": {\"rows\": %d, \"cols\": %d, \"resolution_m\": %g},\n",
-      job.input.path.c_str(), yaml_path.c_str(), grid.geometry.rows(), grid.geometry.cols(),
-      grid.geometry.resolution_m);
-  std::printf("  \"cells\": {");
-  for (int k = 0; k < kNumFloorClasses; ++k)
-    std::printf("%s\"%s\": %d", k ? ", " : "", floorClassName(static_cast<FloorClass>(k)), grid.class_counts[k]);
-  std::printf("},\n  \"params\": %s", changedParamsJson(changedParams(job.params)).c_str());
+  nlohmann::ordered_json summary;
+  summary["input"] = job.input.path;
+  summary["map"] = yaml_path;
+  summary["grid"] = { { "rows", grid.geometry.rows() },
+                      { "cols", grid.geometry.cols() },
+                      { "resolution_m", grid.geometry.resolution_m } };
+  summary["cells"] = classCountsJson(grid.class_counts);
+  summary["params"] = changedParamsJson(changedParams(job.params));
   if (with_gravity)  // the robot's tilt against the calibration: nose up, left side up positive
-    std::printf(",\n  \"tilt_deg\": {\"pitch\": %.4f, \"roll\": %.4f, \"angle\": %.4f}", tilt.pitch_rad * kRadToDeg,
-                tilt.roll_rad * kRadToDeg, tilt.angle_rad * kRadToDeg);
-  std::printf(
-      ",\n  \"times_ms\": {\"height_map\": %.3f, \"fill\": %.3f, \"gradient\": %.3f, \"smooth\": %.3f, "
-      "\"classify\": %.3f, \"hazards\": %.3f, \"total\": %.3f}\n}\n",
-      t.height_map_ms, t.fill_ms, t.gradient_ms, t.smooth_ms, t.classify_ms, t.hazards_ms, t.total_ms);
+    summary["tilt_deg"] = { { "pitch", tilt.pitch_rad * kRadToDeg },
+                            { "roll", tilt.roll_rad * kRadToDeg },
+                            { "angle", tilt.angle_rad * kRadToDeg } };
+  summary["times_ms"] = { { "height_map", t.height_map_ms },
+                          { "fill", t.fill_ms },
+                          { "gradient", t.gradient_ms },
+                          { "smooth", t.smooth_ms },
+                          { "classify", t.classify_ms },
+                          { "hazards", t.hazards_ms },
+                          { "total", t.total_ms } };
+  std::printf("%s\n", summary.dump(2).c_str());
   return 0;
 }
 

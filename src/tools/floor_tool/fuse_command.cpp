@@ -8,6 +8,7 @@
 // corner).
 #include "classify_job.h"
 #include "commands.h"
+#include "tool_params.h"
 
 #include "floor_features/io/class_map.h"
 #include "floor_features/mapper/floor_map.h"
@@ -290,17 +291,23 @@ int runFuse(const std::vector<std::string>& args)
     return kExitFailed;
   }
   std::sort(fuse_ms.begin(), fuse_ms.end());
-  std::printf("{\n  \"%s\": \"%s\",\n", from_bag ? "bag" : "sequence", source.c_str());
+  nlohmann::ordered_json summary;
+  summary[from_bag ? "bag" : "sequence"] = source;
   if (from_bag)
-    std::printf("  \"topic\": \"%s\",\n  \"skipped_no_pose\": %d,\n", topic.c_str(), without_pose);
-  std::printf("  \"map\": \"%s\",\n  \"frames\": %zu,\n  \"clears\": %d,\n", yaml_path.c_str(), fuse_ms.size(), clears);
-  std::printf("  \"grid\": {\"rows\": %d, \"cols\": %d, \"resolution_m\": %g, \"center_m\": [%.3f, %.3f]},\n",
-              fused.geometry.rows(), fused.geometry.cols(), fused.geometry.resolution_m, fused.geometry.center_m.x(),
-              fused.geometry.center_m.y());
-  std::printf("  \"cells\": {");
-  for (int k = 0; k < kNumFloorClasses; ++k)
-    std::printf("%s\"%s\": %d", k ? ", " : "", floorClassName(static_cast<FloorClass>(k)), fused.class_counts[k]);
-  std::printf("},\n  \"fuse_ms_median\": %.3f\n}\n", fuse_ms[fuse_ms.size() / 2]);
+  {
+    summary["topic"] = topic;
+    summary["skipped_no_pose"] = without_pose;
+  }
+  summary["map"] = yaml_path;
+  summary["frames"] = fuse_ms.size();
+  summary["clears"] = clears;
+  summary["grid"] = { { "rows", fused.geometry.rows() },
+                      { "cols", fused.geometry.cols() },
+                      { "resolution_m", fused.geometry.resolution_m },
+                      { "center_m", { fused.geometry.center_m.x(), fused.geometry.center_m.y() } } };
+  summary["cells"] = classCountsJson(fused.class_counts);
+  summary["fuse_ms_median"] = fuse_ms[fuse_ms.size() / 2];
+  std::printf("%s\n", summary.dump(2).c_str());
   return 0;
 }
 

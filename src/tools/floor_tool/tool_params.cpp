@@ -92,12 +92,27 @@ bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierPara
   return true;
 }
 
-std::string changedParamsJson(const std::vector<ParamChange>& changes)
+nlohmann::ordered_json changedParamsJson(const std::vector<ParamChange>& changes)
 {
-  std::string out = "{";
-  for (std::size_t i = 0; i < changes.size(); ++i)
-    out += (i ? ", \"" : "\"") + changes[i].name + "\": " + formatParamValue(changes[i].type, changes[i].value);
-  return out + "}";
+  nlohmann::ordered_json json = nlohmann::ordered_json::object();
+  for (const ParamChange& change : changes)
+  {
+    if (change.type == ParamType::kBool)
+      json[change.name] = change.value != 0.0;
+    else if (change.type == ParamType::kInt)
+      json[change.name] = static_cast<long>(std::lround(change.value));
+    else
+      json[change.name] = change.value;
+  }
+  return json;
+}
+
+nlohmann::ordered_json classCountsJson(const std::array<int, kNumFloorClasses>& counts)
+{
+  nlohmann::ordered_json json;
+  for (int k = 0; k < kNumFloorClasses; ++k)
+    json[floorClassName(static_cast<FloorClass>(k))] = counts[k];
+  return json;
 }
 
 void reportChangedParams(const char* command, const std::vector<ParamChange>& changes)

@@ -9,6 +9,9 @@
 #include "floor_features/io/param_table.h"
 #include "floor_features/mapper/floor_map.h"
 
+#include <nlohmann/json.hpp>
+
+#include <array>
 #include <string>
 #include <vector>
 
@@ -29,8 +32,10 @@ bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierPara
 bool applyToolParams(const char* command, const ParsedArgs& args, ClassifierParams& classifier, FloorMapParams& mapper,
                      std::string* error);
 
-/// The parameters that differ from the defaults, as a JSON object: {"max_rms": 0.002, ...} ("{}" when none).
-std::string changedParamsJson(const std::vector<ParamChange>& changes);
+/// The parameters that differ from the defaults, as a JSON object: {"max_rms": 0.002, ...} ({} when none).
+nlohmann::ordered_json changedParamsJson(const std::vector<ParamChange>& changes);
+/// Cells per class by name: {"unknown": n, "floor": n, ...}.
+nlohmann::ordered_json classCountsJson(const std::array<int, kNumFloorClasses>& counts);
 /// Prints "floor_tool COMMAND: parameters changed from the defaults: ..." to stderr when any are.
 void reportChangedParams(const char* command, const std::vector<ParamChange>& changes);
 
