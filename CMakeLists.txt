@@ -26,7 +26,7 @@ if(NOT FLOOR_FEATURES_CORE_ONLY)
   set(FLOOR_FEATURES_CATKIN_COMPONENTS
     roscpp nodelet pluginlib std_msgs std_srvs sensor_msgs nav_msgs map_msgs geometry_msgs visualization_msgs
     diagnostic_msgs diagnostic_updater dynamic_reconfigure tf2 tf2_ros tf2_eigen camera_info_manager
-    rosbag message_generation)
+    image_transport rosbag message_generation)
   find_package(catkin REQUIRED COMPONENTS ${FLOOR_FEATURES_CATKIN_COMPONENTS})
   include(cmake/catkin_parts.cmake)
 endif()

@@ -34,6 +34,7 @@
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
   <depend>camera_info_manager</depend>
+  <depend>image_transport</depend>
   <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>libpcl-all-dev</depend>

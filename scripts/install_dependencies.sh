@@ -29,7 +29,7 @@ PACKAGES=(
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev python3-tf2-ros
   libsensor-msgs-dev libnav-msgs-dev libvisualization-msgs-dev libgeometry-msgs-dev libstd-msgs-dev
   libmap-msgs-dev ros-map-msgs
-  libcamera-info-manager-dev librosbag-dev librostest-dev
+  libcamera-info-manager-dev libimage-transport-dev librosbag-dev librostest-dev
   # point clouds, camera, maths, files
   libpcl-dev libpcl-conversions-dev libopenni2-dev libeigen3-dev libyaml-cpp-dev
   libpng-dev libtiff-dev

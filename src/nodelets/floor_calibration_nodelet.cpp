@@ -11,11 +11,13 @@
 #include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/calibration_state.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/depth_image_input.h"
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
 #include "floor_features/ros/startup_wait.h"
+#include "floor_features/ros/topic_wait.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -73,6 +75,7 @@ public:
       shutting_down_ = true;
     }
     done_.notify_all();
+    input_wait_timer_.stop();
     diagnostics_timer_.stop();
     imu_.shutdown();
     calibrate_service_.shutdown();
@@ -86,6 +89,7 @@ private:
     ros::NodeHandle& nh = getMTNodeHandle();
     ros::NodeHandle& pnh = getMTPrivateNodeHandle();
     pnh.param<std::string>("input", input_, "depth");
+    pnh.param<std::string>("image_transport", image_transport_, "raw");
     pnh.param<std::string>("calibration_file", calibration_file_, defaultCalibrationFile());
     CalibrationState::Policy policy;
     pnh.param("auto_calibrate", policy.auto_calibrate, true);
@@ -158,16 +162,40 @@ private:
     calibrate_service_ = service_nh.advertiseService("calibrate", &FloorCalibrationNodelet::onCalibrate, this);
     service_spinner_.reset(new ros::AsyncSpinner(1, &service_queue_));
     service_spinner_->start();
+    const double now_s = ros::WallTime::now().toSec();
     if (input_ == "depth")
     {
       info_sub_ = nh.subscribe("depth/camera_info", 2, &FloorCalibrationNodelet::onCameraInfo, this);
       intrinsics_.setTopic(info_sub_.getTopic());
-      depth_sub_ = nh.subscribe("depth/image_raw", 2, &FloorCalibrationNodelet::onDepth, this);
+      std::string error;
+      depth_sub_.subscribe(nh, pnh, "depth/image_raw", image_transport_, 2,
+                           boost::bind(&FloorCalibrationNodelet::onDepth, this, boost::placeholders::_1), &error);
+      if (!error.empty())
+        NODELET_ERROR("%s", error.c_str());
+      input_wait_.subscribed(depth_sub_.topic(),
+                             "no calibration until frames come; is the camera driver running and publishing there? "
+                             "(launch args driver, depth_topic, image_transport)",
+                             now_s);
     }
     else
     {
       cloud_sub_ = nh.subscribe("points", 2, &FloorCalibrationNodelet::onCloud, this);
+      input_wait_.subscribed(cloud_sub_.getTopic(),
+                             "no calibration until clouds come; is something publishing organized clouds there? "
+                             "(launch args input, points_topic)",
+                             now_s);
     }
+    input_wait_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &FloorCalibrationNodelet::checkInputWait, this);
+  }
+
+  // An input topic nothing arrives on is said with its name (TopicWait), not left as a quiet blind pipeline.
+  void checkInputWait(const ros::WallTimerEvent&)
+  {
+    const int publishers =
+        input_ == "depth" ? depth_sub_.publishers() : static_cast<int>(cloud_sub_.getNumPublishers());
+    const std::string warning = input_wait_.check(ros::WallTime::now().toSec(), publishers);
+    if (!warning.empty())
+      NODELET_WARN("%s", warning.c_str());
   }
 
   void reconfigure(CalibrationConfig& config, uint32_t /*level*/)
@@ -187,6 +215,7 @@ private:
 
   void onDepth(const sensor_msgs::Image::ConstPtr& image)
   {
+    input_wait_.received();
     std::string why;
     DepthImageView view;
     CameraIntrinsics intrinsics;
@@ -210,6 +239,7 @@ private:
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
+    input_wait_.received();
     std::string why;
     if (!cloudFromPointCloud2(*msg, cloud_, &why))
     {
@@ -363,6 +393,7 @@ private:
 
   // Parameters.
   std::string input_;
+  std::string image_transport_;  // ~image_transport: the depth images' transport (raw: zero copy)
   std::string calibration_file_;
   std::string base_frame_;
   std::string camera_frame_;
@@ -391,9 +422,11 @@ private:
   ros::CallbackQueue service_queue_;
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
   ros::ServiceServer calibrate_service_;
-  ros::Subscriber depth_sub_;
+  TopicWait input_wait_;  // its own lock
+  DepthImageInput depth_sub_;
   ros::Subscriber info_sub_;
   ros::Subscriber cloud_sub_;
+  ros::WallTimer input_wait_timer_;
   ros::Timer diagnostics_timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   boost::recursive_mutex reconfigure_mutex_;

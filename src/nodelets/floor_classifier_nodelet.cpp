@@ -13,12 +13,14 @@
 #include "floor_features/ros/calibration_outputs.h"
 #include "floor_features/ros/classifier_input_state.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/depth_image_input.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
 #include "floor_features/ros/startup_wait.h"
+#include "floor_features/ros/topic_wait.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -55,6 +57,7 @@ public:
       shutting_down_ = true;  // a connect callback in flight must not subscribe again
     }
     stale_timer_.stop();
+    input_wait_timer_.stop();
     diagnostics_timer_.stop();
     grid_map_pub_.shutdown();
     costmap_pub_.shutdown();
@@ -77,6 +80,7 @@ private:
     pnh.param<std::string>("input", input_, "depth");
     pnh.param<std::string>("base_frame", base_frame_, "base_footprint");
     pnh.param("tf_timeout", tf_timeout_s_, 0.1);
+    pnh.param<std::string>("image_transport", image_transport_, "raw");
     if (input_ != "depth" && input_ != "cloud")
     {
       NODELET_ERROR("~input must be 'depth' or 'cloud', not '%s'; using 'depth'", input_.c_str());
@@ -111,6 +115,7 @@ private:
     cloud_pub_ = pnh.advertise<sensor_msgs::PointCloud2>("cloud", 1, connection, connection);
     // Wall time: with /use_sim_time a paused or stopped clock must not stop the check that the camera stopped.
     stale_timer_ = nh.createWallTimer(ros::WallDuration(0.05), &FloorClassifierNodelet::checkStale, this);
+    input_wait_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &FloorClassifierNodelet::checkInputWait, this);
   }
 
   bool anySubscriber() const
@@ -131,18 +136,43 @@ private:
       depth_sub_.shutdown();
       info_sub_.shutdown();
       cloud_sub_.shutdown();
+      input_wait_.unsubscribed();
       return;
     }
-    if (input_ == "depth" && !depth_sub_)
+    const double now_s = ros::WallTime::now().toSec();
+    if (input_ == "depth" && !depth_sub_.subscribed())
     {
       info_sub_ = nh.subscribe("depth/camera_info", 2, &FloorClassifierNodelet::onCameraInfo, this);
       intrinsics_.setTopic(info_sub_.getTopic());
-      depth_sub_ = nh.subscribe("depth/image_raw", 2, &FloorClassifierNodelet::onDepth, this);
+      std::string error;
+      depth_sub_.subscribe(nh, getPrivateNodeHandle(), "depth/image_raw", image_transport_, 2,
+                           boost::bind(&FloorClassifierNodelet::onDepth, this, boost::placeholders::_1), &error);
+      if (!error.empty())
+        NODELET_ERROR("%s", error.c_str());
+      input_wait_.subscribed(depth_sub_.topic(),
+                             "all cells unknown until frames come; is the camera driver running and publishing "
+                             "there? (launch args driver, depth_topic, image_transport)",
+                             now_s);
     }
     else if (input_ == "cloud" && !cloud_sub_)
     {
       cloud_sub_ = nh.subscribe("points", 2, &FloorClassifierNodelet::onCloud, this);
+      input_wait_.subscribed(cloud_sub_.getTopic(),
+                             "all cells unknown until clouds come; is something publishing organized clouds there? "
+                             "(launch args input, points_topic)",
+                             now_s);
     }
+  }
+
+  // An input topic nothing arrives on is said with its name (TopicWait), not left as a quiet blind pipeline.
+  void checkInputWait(const ros::WallTimerEvent&)
+  {
+    std::lock_guard<std::mutex> lock(connect_mutex_);
+    const int publishers =
+        input_ == "depth" ? depth_sub_.publishers() : static_cast<int>(cloud_sub_.getNumPublishers());
+    const std::string warning = input_wait_.check(ros::WallTime::now().toSec(), publishers);
+    if (!warning.empty())
+      NODELET_WARN("%s", warning.c_str());
   }
 
   // Builds a whole new parameter set and swaps it in: a frame sees one configuration, never half of one.
@@ -189,6 +219,7 @@ private:
 
   void onDepth(const sensor_msgs::Image::ConstPtr& image)
   {
+    input_wait_.received();
     std::lock_guard<std::mutex> lock(frame_mutex_);
     std::string why = countFrameLocked(image->header);
     last_input_address_ = reinterpret_cast<std::uintptr_t>(image.get());
@@ -224,6 +255,7 @@ private:
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
+    input_wait_.received();
     std::lock_guard<std::mutex> lock(frame_mutex_);
     std::string why = countFrameLocked(msg->header);
     last_input_address_ = reinterpret_cast<std::uintptr_t>(msg.get());
@@ -437,6 +469,9 @@ private:
     else
       status.add("gravity", imu_lost_ ? "IMU lost" : "no IMU on " + imu_.topic());
     const ClassifierInputState::Counts& counts = input_state_.counts();
+    status.add("input topic", input_wait_.topic().empty()
+                                  ? std::string("none (no subscribers)")
+                                  : input_wait_.topic() + (input_wait_.waiting() ? " (nothing yet)" : ""));
     status.add("frames received", counts.received);
     status.add("frames classified", counts.classified);
     status.add("frames refused", counts.refused);
@@ -458,6 +493,7 @@ private:
   }
 
   std::string input_;
+  std::string image_transport_;  // ~image_transport: the depth images' transport (raw: zero copy)
   std::string base_frame_;
   double tf_timeout_s_ = 0.1;
   std::atomic<double> stale_timeout_s_ { 0.5 };
@@ -493,13 +529,15 @@ private:
   ros::Publisher costmap_pub_;
   ros::Publisher class_image_pub_;
   ros::Publisher cloud_pub_;
-  ros::Subscriber depth_sub_;
+  TopicWait input_wait_;  // its own lock
+  DepthImageInput depth_sub_;
   ros::Subscriber info_sub_;
   ros::Subscriber cloud_sub_;
   ros::Subscriber plane_sub_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::WallTimer stale_timer_;
+  ros::WallTimer input_wait_timer_;
   ros::Timer diagnostics_timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 };
