@@ -1,7 +1,7 @@
 <!-- An Intel RealSense D4xx through realsense2_camera: the pipeline with driver:=none on the topics and frames that
      realsense2_camera's rs_camera.launch uses by default (namespace camera, depth/image_rect_raw 16UC1 mm and
      depth/camera_info, frame camera_depth_optical_frame under camera_link -> camera_depth_frame), the D4xx noise
-     model, and the calibration's transform to camera_link, the top of the driver's tf chain.
+     model, and the calibration's transform to the top of the driver's tf chain (camera_link).
      With the driver started elsewhere:  roslaunch realsense2_camera rs_camera.launch  then
        roslaunch floor_features realsense.launch
      or both in one manager (zero copy; needs realsense2_camera installed):
@@ -14,7 +14,7 @@
   <arg name="info_topic" default="depth/camera_info" doc="their camera_info"/>
   <arg name="image_transport" default="raw" doc="depth images' transport: raw (zero copy) or an installed plugin, e.g. compressedDepth"/>
   <arg name="sensor_profile" default="realsense_d4xx" doc="depth noise model: realsense_d4xx, or measured (the calibration's), kinect_v1, tof, custom"/>
-  <arg name="camera_parent_frame" default="$(arg camera)_link" doc="the calibration publishes base_frame -> this frame, the top of realsense2_camera's tf chain"/>
+  <arg name="camera_parent_frame" default="" doc="'' = the calibration attaches base_frame to the top of the camera frame's tf chain (camera_link with realsense2_camera), whichever comes first; or a frame of that chain"/>
   <arg name="base_frame" default="base_footprint" doc="robot frame: z up, origin on the floor"/>
   <arg name="calibration_file" default="$(env HOME)/.ros/floor_features/calibration.yaml" doc="saved floor calibration"/>
   <arg name="ignore_saved" default="false" doc="calibrate at start-up even when calibration_file exists"/>

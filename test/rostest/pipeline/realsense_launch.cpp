@@ -1,7 +1,7 @@
 // launch/realsense.launch on a simulated realsense2_camera (realsense_launch.test): the calibration finds the
 // scene's mount from depth/image_rect_raw and publishes ~plane; the classifier maps known cells (floor and the box,
-// an obstacle) from the same topics, with the D4xx noise model the launch file sets. The full tf tree's shape is
-// not asserted here.
+// an obstacle) from the same topics, with the D4xx noise model the launch file sets; the calibration's transform
+// joins realsense2_camera's tf chain at its top: one tree, the driver's links kept.
 #include "floor_features/FloorPlane.h"
 #include "floor_features/sim/simulator.h"
 #include "support/rostest_main.h"
@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <algorithm>
 #include <cmath>
@@ -83,6 +85,8 @@ protected:
 
   Scene scene_;
   ros::NodeHandle nh_;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_ { tf_ };
   std::mutex mutex_;
   FloorPlane::ConstPtr plane_;
   nav_msgs::OccupancyGrid::ConstPtr classified_;
@@ -126,6 +130,27 @@ TEST_F(RealsenseLaunchTest, ClassifiesFromTheRealsenseTopicsWithTheD4xxProfile)
   ASSERT_TRUE(waitFor([this] { return !classifierValue("input topic").empty(); }, 10.0)) << "no classifier diagnostics";
   EXPECT_EQ(classifierValue("input topic"), "/camera/depth/image_rect_raw");
   EXPECT_EQ(classifierValue("noise model").rfind("realsense_d4xx", 0), 0u) << classifierValue("noise model");
+}
+
+TEST_F(RealsenseLaunchTest, TheCalibrationJoinsTheDriversTfChainAtItsTop)
+{
+  ASSERT_TRUE(waitFor([this] { return plane() && plane()->fault.empty() && plane()->height > 0.0; }, 60.0));
+  // The driver's links kept, the calibration's above them: base_footprint -> camera_link -> camera_depth_frame ->
+  // camera_depth_optical_frame.
+  const auto parentOf = [this](const std::string& frame)
+  {
+    std::string parent;
+    return tf_._getParent(frame, ros::Time(0), parent) ? parent : std::string("(none)");
+  };
+  ASSERT_TRUE(waitFor([&] { return parentOf("camera_link") == "base_footprint"; }, 10.0)) << parentOf("camera_link");
+  EXPECT_EQ(parentOf("camera_depth_frame"), "camera_link");
+  EXPECT_EQ(parentOf("camera_depth_optical_frame"), "camera_depth_frame");
+  // Through the chain, base_footprint -> optical frame is the calibration's pose: the camera at the scene's height.
+  const Eigen::Isometry3d base_from_camera = tf2::transformToEigen(
+      tf_.lookupTransform("base_footprint", "camera_depth_optical_frame", ros::Time(0), ros::Duration(1.0)));
+  EXPECT_NEAR(base_from_camera.translation().z(), plane()->height, 1e-3) << "camera height through tf [m]";
+  std::printf("tf: camera_link <- %s, camera height through the chain %.4f m (~plane %.4f m)\n",
+              parentOf("camera_link").c_str(), base_from_camera.translation().z(), plane()->height);
 }
 
 TEST_F(RealsenseLaunchTest, NothingIsLeftOnTheDefaultTopic)
