@@ -10,6 +10,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <algorithm>
 #include <cmath>
@@ -111,6 +112,8 @@ protected:
   }
 
   ros::NodeHandle nh_;
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener tf_listener_ { tf_ };
   std::mutex mutex_;
   std::vector<ros::Time> stamps_;
   std::map<ros::Time, MapperMap> maps_;
@@ -177,14 +180,32 @@ TEST_F(CostmapUpdatesTest, FullMapPlusUpdatesIsTheMappersMapAtEveryGrid)
       }
     ++compared;
   }
+  // Under the chair (the mapper's default footprint, 0.3 m ahead, 0.8 m behind, 0.7 m wide; a cell in from its
+  // border) the static layer sees driven-over floor, never unknown: a planner takes the footprint as free.
+  const geometry_msgs::TransformStamped robot =
+      tf_.lookupTransform("odom", "base_footprint", maps_.rbegin()->first, ros::Duration(1.0));
+  int footprint_cells = 0, footprint_not_floor = 0;
+  for (double bx = -0.78; bx <= 0.28; bx += 0.02)
+    for (double by = -0.33; by <= 0.33; by += 0.02)
+    {
+      // The drive goes straight along odom x (yaw 0).
+      const double x = robot.transform.translation.x + bx, y = robot.transform.translation.y + by;
+      const long ix = static_cast<long>(std::floor((x - layer.info.origin.position.x) / layer.info.resolution));
+      const long iy = static_cast<long>(std::floor((y - layer.info.origin.position.y) / layer.info.resolution));
+      ASSERT_TRUE(ix >= 0 && iy >= 0 && ix < layer.info.width && iy < layer.info.height);
+      ++footprint_cells;
+      footprint_not_floor += layer.data[static_cast<std::size_t>(iy * layer.info.width + ix)] != 0 ? 1 : 0;
+    }
+  EXPECT_EQ(footprint_not_floor, 0) << "of " << footprint_cells << " cells under the chair";
   const double duration_s = (maps_.rbegin()->first - maps_.begin()->first).toSec();
   const std::size_t cells = layer.data.size();
   std::printf(
       "costmap_updates: %d grids compared, %zu full maps (%d window moves), %d updates; %.1f s of drive; "
-      "costmap %.0f bytes/s, every grid in full %.0f bytes/s; window moved %.2f m\n",
+      "costmap %.0f bytes/s, every grid in full %.0f bytes/s; window moved %.2f m; %d of %d cells under the chair "
+      "not floor\n",
       compared, fulls_.size(), window_moves, updates_applied, duration_s,
       (full_bytes + update_bytes) / std::max(duration_s, 1e-3), maps_.size() * cells / std::max(duration_s, 1e-3),
-      last_origin_x - first_origin_x);
+      last_origin_x - first_origin_x, footprint_not_floor, footprint_cells);
   EXPECT_EQ(differ, 0) << "cells that differ over " << compared << " grids";
   EXPECT_GE(compared, kFrames - 5);
   EXPECT_GT(known / std::max(compared, 1), 10000) << "the costmap is nearly empty";
