@@ -9,6 +9,7 @@
 #include "support/rostest_main.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -170,8 +171,10 @@ TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
   ASSERT_TRUE(loadCalibrationYaml((out / "calibration.yaml").string(), calibration, &error)) << error;
   EXPECT_NEAR(calibration.height_m, 1.0, 0.02);
   const std::string summary = readText(out / "summary.json");
-  EXPECT_NE(summary.find("\"frames\": 49, \"last_frame_mapped\": true, \"last_frame_fused\": true"), std::string::npos)
-      << summary;
+  const nlohmann::json bag = nlohmann::json::parse(summary)["bag"];
+  EXPECT_EQ(bag["frames"], 49) << summary;
+  EXPECT_EQ(bag["last_frame_mapped"], true) << summary;
+  EXPECT_EQ(bag["last_frame_fused"], true) << summary;
 
   // The fused map against the truth in odom at the last frame: the cells both know, and the truth's obstacle cores
   // (every 8-neighbour an obstacle too) reachable from the robot's last pose through cells the map calls drivable.
@@ -284,14 +287,16 @@ TEST_F(ReplayTest, ASavedCalibrationIsUsedReadOnly)
   std::string error;
   ASSERT_TRUE(loadCalibrationYaml(saved.string(), loaded, &error)) << error;
   const std::string used = readText(out / "calibration.json");
-  double a = 0.0, b = 0.0, c = 0.0, d = 0.0;
-  ASSERT_EQ(std::sscanf(used.c_str() + used.find("\"plane\""), "\"plane\": [%lf, %lf, %lf, %lf", &a, &b, &c, &d), 4)
-      << used;
+  const std::vector<double> used_plane = nlohmann::json::parse(used)["plane"].get<std::vector<double>>();
+  ASSERT_EQ(used_plane.size(), 4u) << used;
+  const double a = used_plane[0], b = used_plane[1], c = used_plane[2], d = used_plane[3];
   EXPECT_LT((Eigen::Vector3d(a, b, c) - loaded.plane.normal).norm(), 1e-6) << used;
   EXPECT_NEAR(d, loaded.plane.d, 1e-6) << used;
   const std::string summary = readText(out / "summary.json");
-  EXPECT_NE(summary.find("\"frames\": 49, \"last_frame_mapped\": true, \"last_frame_fused\": false"), std::string::npos)
-      << summary;
+  const nlohmann::json bag = nlohmann::json::parse(summary)["bag"];
+  EXPECT_EQ(bag["frames"], 49) << summary;
+  EXPECT_EQ(bag["last_frame_mapped"], true) << summary;
+  EXPECT_EQ(bag["last_frame_fused"], false) << summary;
 }
 
 }  // namespace
