@@ -301,12 +301,14 @@ TEST(FloorMap, ObstaclesInTheFootprintAreTheRobotsOwnBody)
   FloorMap map;
   HandGrid g;
   g.grid.geometry.center_m = Eigen::Vector2d(0.0, 0.0);  // a grid under the robot
-  g.set(0.1, 0.0, FloorClass::kObstacle);                // inside the footprint (front 0.3 m)
-  g.set(0.451, 0.01, FloorClass::kObstacle);             // ahead of it
+  // Set and read at cell centres, so both name the same cell (a point on a border names either).
+  g.set(0.11, 0.01, FloorClass::kObstacle);  // inside the footprint (front 0.3 m)
+  g.set(0.45, 0.01, FloorClass::kObstacle);  // ahead of it
   map.fuse(g.grid, Pose2D(), 0.0);
   map.fuse(g.grid, Pose2D(), 0.1);
+  // Floor, and not from the driven-over floor under the footprint (standOn): that keeps a hazard the map took in.
   EXPECT_EQ(map.classAt(0.11, 0.01, 0.1), FloorClass::kFloor);
-  EXPECT_EQ(map.classAt(0.451, 0.01, 0.1), FloorClass::kObstacle);
+  EXPECT_EQ(map.classAt(0.45, 0.01, 0.1), FloorClass::kObstacle);
 }
 
 TEST(FloorMap, TheCellsUnderTheRobotAreDrivenOverFloor)
