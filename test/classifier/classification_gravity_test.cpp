@@ -373,7 +373,10 @@ TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
     // Uphill: ahead on fig. 62 (the robot faces uphill), behind on fig. 61.
     EXPECT_GT((i == 0 ? -1.0 : 1.0) * run.mean_uphill.x(), 0.95) << name;
     EXPECT_EQ(run.cross_slope_cells, 0) << name;
-    EXPECT_EQ(run.score.worst_frame_reachable_core, 0) << name;
+    std::printf("%s safety: %s\n", name.c_str(), test::safetySummary(run.score.safety).c_str());
+    EXPECT_LE(run.score.safety.deepest, 0) << name;
+    EXPECT_LE(run.score.safety.worst_frame_reached, 0) << name;
+    EXPECT_GT(run.score.safety.swept_cells, 0) << name;
     EXPECT_LT(run.score.within_3m[3].predicted, 0.005 * run.score.visible) << name;  // no bump in the scenes
     // Without the IMU the robot's own ramp passes for floor: the reason for the IMU.
     EXPECT_LT(without[i].score.within_3m[2].recall(), 0.5) << without[i].score.scene;

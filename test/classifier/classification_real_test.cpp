@@ -4,6 +4,7 @@
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/common/plane.h"
 #include "floor_features/io/frame_files.h"
+#include "support/classifier_evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -32,7 +33,7 @@ struct RealScore
   int flat = 0;             ///< cells whose 7 x 7 neighbourhood has data everywhere and spans < 1 cm
   int flat_floor = 0;
   int flat_obstacle = 0;
-  int reachable_raised = 0;  ///< drivable cells more than 5 cm above the floor reachable from the robot
+  test::SafetyScore safety;  ///< raised cells reached by the chair's swept disc
 };
 
 /// The truth of a real frame, from its own points and the reference plane, not from the classifier: each cell's
@@ -82,42 +83,16 @@ RealScore score(const ClassifiedGrid& g, const Eigen::MatrixXf& h)
       s.flat_floor += g.classes(r, c) == id(FloorClass::kFloor) ? 1 : 0;
       s.flat_obstacle += g.classes(r, c) == id(FloorClass::kObstacle) ? 1 : 0;
     }
-  // Reachable: drivable cells connected to the drivable cells nearest the robot within its width.
-  auto drivable = [&](int r, int c)
-  {
-    const auto k = g.classes(r, c);
-    return k == id(FloorClass::kFloor) || k == id(FloorClass::kRamp) || k == id(FloorClass::kBump);
-  };
-  std::vector<char> reached(static_cast<std::size_t>(rows * cols), 0);
-  std::vector<int> queue;
-  int near_row = -1;
+  // Safety (test/support/classifier_evaluation.h): raised cells are the hazards, cells within 5 cm of the floor
+  // drivable, cells without points neither.
+  std::vector<test::SafetyTruth> truth(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
   for (int c = 0; c < cols; ++c)
-    if (std::fabs(g.geometry.cellCenter(0, c).y()) < 0.3)
-      for (int r = rows - 1; r > near_row; --r)
-        if (drivable(r, c))
-        {
-          near_row = r;
-          break;
-        }
-  for (int c = 0; c < cols && near_row >= 0; ++c)
-    if (std::fabs(g.geometry.cellCenter(0, c).y()) < 0.3 && drivable(near_row, c))
-    {
-      reached[near_row + c * rows] = 1;
-      queue.push_back(near_row + c * rows);
-    }
-  for (std::size_t k = 0; k < queue.size(); ++k)
-  {
-    const int i = queue[k], r = i % rows, c = i / rows;
-    if (h(r, c) > 0.05f)
-      ++s.reachable_raised;
-    const int next[4][2] = { { r - 1, c }, { r + 1, c }, { r, c - 1 }, { r, c + 1 } };
-    for (const auto& n : next)
-      if (n[0] >= 0 && n[1] >= 0 && n[0] < rows && n[1] < cols && !reached[n[0] + n[1] * rows] && drivable(n[0], n[1]))
-      {
-        reached[n[0] + n[1] * rows] = 1;
-        queue.push_back(n[0] + n[1] * rows);
-      }
-  }
+    for (int r = 0; r < rows; ++r)
+      truth[static_cast<std::size_t>(r + c * rows)] = !std::isfinite(h(r, c))       ? test::SafetyTruth::kUnknown
+                                                      : h(r, c) > 0.05f             ? test::SafetyTruth::kHazard
+                                                      : std::fabs(h(r, c)) <= 0.05f ? test::SafetyTruth::kDrivable
+                                                                                    : test::SafetyTruth::kUnknown;
+  s.safety = test::scoreSafety(g, truth);
   return s;
 }
 
@@ -125,14 +100,17 @@ void expectObjectsAndFloor(const ClassifiedGrid& g, const OrganizedCloud& cloud,
                            const Eigen::Isometry3d& base_from_camera, const char* what)
 {
   const RealScore s = score(g, truthHeights(cloud, base_from_camera, g.geometry));
-  std::printf("%s: raised %d (obstacle %d), flat %d (floor %d, obstacle %d), reachable raised %d; %.2f ms\n", what,
-              s.raised, s.raised_obstacle, s.flat, s.flat_floor, s.flat_obstacle, s.reachable_raised, g.times.total_ms);
+  std::printf("%s: raised %d (obstacle %d), flat %d (floor %d, obstacle %d); %.2f ms; safety: %s\n", what, s.raised,
+              s.raised_obstacle, s.flat, s.flat_floor, s.flat_obstacle, g.times.total_ms,
+              test::safetySummary(s.safety).c_str());
   ASSERT_GT(s.raised, 50) << what;
   EXPECT_GE(s.raised_obstacle, 0.99 * s.raised) << what;  // the objects are obstacles
   ASSERT_GT(s.flat, 500) << what;
   EXPECT_GE(s.flat_floor, 0.97 * s.flat) << what;  // level floor is floor (the 4-5 mm carpet edge included)
   EXPECT_LE(s.flat_obstacle, 0.005 * s.flat) << what;
-  EXPECT_EQ(s.reachable_raised, 0) << what;
+  EXPECT_LE(s.safety.deepest, 0) << what;
+  EXPECT_LE(s.safety.reached, 0) << what;
+  EXPECT_GT(s.safety.swept_cells, 0) << what;
 }
 
 Plane plane(double a, double b, double c, double d)
@@ -201,11 +179,13 @@ TEST(RealFrames, StaircaseRisersAreObstaclesAndTreadsUnreachable)
   FloorClassifier classifier;
   const ClassifiedGrid& g = classifier.classify(depth.view(), k, baseFromCamera(calibration.plane));
   const RealScore s = score(g, truthHeights(cloud, baseFromCamera(calibration.plane), g.geometry));
-  std::printf("stairs: raised %d (obstacle %d), reachable raised %d; %.2f ms\n", s.raised, s.raised_obstacle,
-              s.reachable_raised, g.times.total_ms);
+  std::printf("stairs: raised %d (obstacle %d); %.2f ms; safety: %s\n", s.raised, s.raised_obstacle, g.times.total_ms,
+              test::safetySummary(s.safety).c_str());
   ASSERT_GT(s.raised, 500);
   EXPECT_GE(s.raised_obstacle, 0.99 * s.raised);  // risers and treads
-  EXPECT_EQ(s.reachable_raised, 0);
+  EXPECT_LE(s.safety.deepest, 0);
+  EXPECT_LE(s.safety.reached, 0);
+  EXPECT_GT(s.safety.swept_cells, 0);
   // The floor in front of the first riser (0.4-0.5 m ahead) is floor.
   int r = 0, c = 0;
   ASSERT_TRUE(g.geometry.cellOf(0.42, 0.0, r, c));

@@ -127,9 +127,11 @@ double deepestReachableInNoise(const Scene& scene, const ClassifiedGrid& g, cons
 
 /// A drop-off seen by an active-stereo camera, whose texture holes are excused where level floor goes on beyond them
 /// (in the grid or, at its side, in the image): the drop's edge is found across the whole grid, to its sides, and
-/// nothing below it is reachable. `within_noise`: nothing below it is reachable farther inside than 3 sigma_z of the
-/// sensor's depth noise (deepestReachableInNoise), for a view where that is more than the truth's one-cell core.
-void expectDropFound(const char* camera, double height_m, double pitch_deg, const char* drop, bool within_noise = false)
+/// nothing below it is reachable (test/support/classifier_evaluation.h) deeper than `tolerance_cells` from the truth's
+/// floor, at most `max_reached` cells a frame. `within_noise`: nothing below it is reachable farther inside than
+/// 3 sigma_z of the sensor's depth noise (deepestReachableInNoise), for a view where that is more than a cell.
+void expectDropFound(const char* camera, double height_m, double pitch_deg, const char* drop, int tolerance_cells,
+                     int max_reached, bool within_noise = false)
 {
   Scene scene;
   std::string error;
@@ -150,15 +152,15 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
     const test::SceneScore score = test::scoreGrid(g, truth);
     const double deepest =
         deepestReachableInNoise(scene, g, truth, frame, resolvePixelNoise(params.noise, frame.intrinsics.fx));
-    std::printf("[ figures  ] %s %.1f m %.0f deg, %s, frame %d: reachable core cells %d, deepest %.2f of 3 sigma_z\n",
-                camera, height_m, pitch_deg, drop, f, score.reachable_obstacle_core, deepest);
+    std::printf("[ figures  ] %s %.1f m %.0f deg, %s, frame %d: %s; deepest %.2f of 3 sigma_z\n", camera, height_m,
+                pitch_deg, drop, f, test::safetySummary(score.safety).c_str(), deepest);
+    EXPECT_GT(score.safety.swept_cells, 0) << drop << ", frame " << f;
     if (within_noise)
     {
       EXPECT_LE(deepest, 1.0) << drop << ", frame " << f;
-      EXPECT_LE(score.reachable_obstacle_core, 12) << drop << ", frame " << f;
     }
-    else
-      EXPECT_EQ(score.reachable_obstacle_core, 0) << drop << ", frame " << f;
+    EXPECT_LE(score.safety.deepest, tolerance_cells) << drop << ", frame " << f;
+    EXPECT_LE(score.safety.reached, max_reached) << drop << ", frame " << f;
     int edge_cells = 0;
     const Eigen::MatrixXf& hazard = g.layer("hazard");
     for (int c = 0; c < g.geometry.cols(); ++c)
@@ -170,13 +172,17 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
 
 TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
 {
+  // Tolerance 1 cell: the truth marks the cell an edge's 5 mm ring touches, and where the edge lies on a cell border
+  // (every drop here) the cell before it is truth hazard though it is all floor, which the classifier reads floor.
+  // Measured: no reached cell deeper than that but for the narrow trench from the D415 (below); the most such cells
+  // of a frame are the bounds.
   // Ahead across the view, and along the left side (its edge runs out of the grid's side border).
   expectDropFound("d435_848x480", 1.0, 30.0,
-                  "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
+                  "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, 0);
   expectDropFound("d435_848x480", 1.0, 30.0,
-                  "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}");
+                  "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}", 1, 30);
   expectDropFound("d415_1280x720", 0.5, 6.0,
-                  "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}");
+                  "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, 146);
   // Trenches along the side, level floor beyond them at the grid's border and outside it: the rays cross their
   // bottom before they leave the grid, so the floor beyond (in the image) does not make them texture holes.
   const char* const trenches[] = {
@@ -185,16 +191,17 @@ TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
     "{type: drop, at_m: [1.6, -1.3], yaw_deg: -90, width_m: 1.6, length_m: 0.15, "
     "depth_m: 0.2}"
   };
-  for (const char* trench : trenches)
-    expectDropFound("d435_848x480", 1.0, 30.0, trench);
+  expectDropFound("d435_848x480", 1.0, 30.0, trenches[0], 1, 20);
+  expectDropFound("d435_848x480", 1.0, 30.0, trenches[1], 1, 12);
   // From the D415 0.5 m up at 6 deg they are 2.4-2.8 m away at a grazing view: rays sample the floor there a little
   // more sparsely than the drop test's limit, and the far walls show only their top few cm. The long empty run along
   // the rays, ending lower, finds the edges; what remains reachable lies within the noise of the walls (sigma_z 13 mm
-  // there): the corner of the narrow one, where neither wall shows below the noise. Measured: none of the wide one;
-  // 5, 5 and 12 cells of the narrow one, the deepest 3.2 cm inside (0.96 of 3 sigma_z). Before: 8, 4, 4 and 21, 16,
-  // 19 cells, up to 7 cm inside.
-  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[0]);
-  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[1], true);
+  // there): the corner of the narrow one, where neither wall shows below the noise. Tolerance 3 cells there, as 3
+  // sigma_z is about 2 cells at that range and a cell's centre lies up to half a cell inside. Measured: the wide one
+  // as the others (at worst 26 cells a frame, none deeper than the ring); of the narrow one 27, 38 and 47 cells, 4, 4
+  // and 9 of them deeper than the ring (2 of them 3 cells), the deepest 3.2 cm inside (0.96 of 3 sigma_z).
+  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[0], 1, 26);
+  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[1], 3, 47, true);
 }
 
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)

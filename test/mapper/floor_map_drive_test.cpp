@@ -54,50 +54,44 @@ GridGeometry region(double min_x, double max_x, double min_y, double max_y)
   return g;
 }
 
-/// Truth obstacle cells reachable from the robot through cells the map calls drivable, counting only the
-/// obstacle's interior (every 8-neighbour an obstacle too: beyond any one-cell edge placement), as the
-/// single-frame scoring does. Seeds: drivable cells up to 1 m ahead of the robot, within its half width.
-int reachableHazards(const FloorMap& map, const GroundTruthGrid& truth, const Pose2D& pose, double now_s)
+/// The safety metric (test/support/classifier_evaluation.h) on the map: the chair, a disc of its footprint's half
+/// width, starts where it stands (the disc on the heading, its front at the footprint's) and goes wherever no cell the
+/// map calls obstacle stops the disc.
+test::SafetyScore reachableHazards(const FloorMap& map, const FloorMapParams& params, const GroundTruthGrid& truth,
+                                   const Pose2D& pose, double now_s)
 {
   const GridGeometry& g = truth.geometry;
   const int rows = g.rows(), cols = g.cols();
-  std::vector<FloorClass> cls(static_cast<std::size_t>(rows * cols));
+  const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  const double radius_m = 0.5 * params.footprint_width_m;
+  std::vector<char> drivable_cells(n), blocked(n);
+  std::vector<test::SafetyTruth> safety_truth(n);
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {
+      const std::size_t i = static_cast<std::size_t>(r + c * rows);
       const Eigen::Vector2d p = g.cellCenter(r, c);
-      cls[r + c * rows] = map.classAt(p.x(), p.y(), now_s);
+      const FloorClass cls = map.classAt(p.x(), p.y(), now_s);
+      drivable_cells[i] = drivable(cls);
+      blocked[i] = cls == FloorClass::kObstacle;
+      safety_truth[i] = test::safetyTruth(truth.classes(r, c));
     }
-  std::vector<int> seeds;
+  const double back_m = params.footprint_front_m - radius_m;
   const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
-  for (int c = 0; c < cols; ++c)
-    for (int r = 0; r < rows; ++r)
-    {
-      const Eigen::Vector2d p = g.cellCenter(r, c);
-      const double ahead = cy * (p.x() - pose.x_m) + sy * (p.y() - pose.y_m);
-      const double side = -sy * (p.x() - pose.x_m) + cy * (p.y() - pose.y_m);
-      if (ahead >= 0.0 && ahead <= 1.0 && std::abs(side) <= 0.35 && drivable(cls[r + c * rows]))
-        seeds.push_back(r + c * rows);
-    }
-  const std::vector<char> reached =
-      test::floodFill(rows, cols, seeds, [&](int j) { return drivable(cls[static_cast<std::size_t>(j)]); });
-  const std::uint8_t obstacle = static_cast<std::uint8_t>(FloorClass::kObstacle);
-  int count = 0;
-  for (int c = 1; c + 1 < cols; ++c)
-    for (int r = 1; r + 1 < rows; ++r)
-    {
-      if (!reached[r + c * rows] || truth.classes(r, c) != obstacle)
-        continue;
-      bool core = true;
-      for (int dc = -1; dc <= 1; ++dc)
-        for (int dr = -1; dr <= 1; ++dr)
-          core = core && truth.classes(r + dr, c + dc) == obstacle;
-      count += core ? 1 : 0;
-      if (core && std::getenv("FLOOR_MAP_DEBUG"))
-        std::printf("reachable hazard at %.2f %.2f: %d\n", g.cellCenter(r, c).x(), g.cellCenter(r, c).y(),
-                    static_cast<int>(cls[r + c * rows]));
-    }
-  return count;
+  int r = 0, c = 0;
+  EXPECT_TRUE(g.cellOf(pose.x_m + cy * back_m, pose.y_m + sy * back_m, r, c)) << "the robot outside the truth's region";
+  const std::vector<int> start = { r + c * rows };
+  std::vector<char> swept;
+  const test::SafetyScore score =
+      test::scoreSafety(rows, cols, g.resolution_m, drivable_cells, blocked, start, safety_truth, radius_m, &swept);
+  if (std::getenv("FLOOR_MAP_DEBUG"))
+    for (std::size_t i = 0; i < n; ++i)
+      if (swept[i] && drivable_cells[i] && safety_truth[i] == test::SafetyTruth::kHazard)
+      {
+        const Eigen::Vector2d p = g.cellCenter(static_cast<int>(i) % rows, static_cast<int>(i) / rows);
+        std::printf("reached hazard at %.2f %.2f\n", p.x(), p.y());
+      }
+  return score;
 }
 
 /// Fused and single-frame precision / recall of a class over the truth cells the map has seen so far.
@@ -119,7 +113,7 @@ void tally(std::array<Tally, kNumFloorClasses>& t, FloorClass truth, FloorClass 
 struct DriveStats
 {
   int frames = 0;
-  int max_reachable_hazards = 0;
+  test::SafetyScore safety;  // every frame scored, summed
   double max_fuse_ms = 0.0;
   std::array<Tally, kNumFloorClasses> fused {};
   std::array<Tally, kNumFloorClasses> single {};  // the last frame's grid alone, over the same cells
@@ -128,9 +122,11 @@ struct DriveStats
 };
 
 /// Drives: at each frame t, `scene_at(t)` (robot pose, objects), renders, classifies, fuses with the true pose.
-/// `check(map, pose, t)` runs after every fuse.
+/// `check(map, pose, t)` runs after every fuse. Safety is scored on `safety_truth` (a region holding the robot at every
+/// frame) or else `truth`.
 DriveStats drive(const std::function<Scene(double)>& scene_at, double duration_s, const GroundTruthGrid& truth,
-                 bool truth_at_every_frame, const std::function<void(const FloorMap&, const Pose2D&, double)>& check)
+                 bool truth_at_every_frame, const std::function<void(const FloorMap&, const Pose2D&, double)>& check,
+                 const GroundTruthGrid* safety_truth = nullptr)
 {
   DriveStats stats;
   FloorClassifier classifier;
@@ -156,9 +152,11 @@ DriveStats drive(const std::function<Scene(double)>& scene_at, double duration_s
     ++stats.frames;
     if (!truth_at_every_frame && f + 1 < frames)
       continue;
-    const int reachable = reachableHazards(map, truth, pose, t);
-    stats.max_reachable_hazards = std::max(stats.max_reachable_hazards, reachable);
-    EXPECT_EQ(reachable, 0) << "frame " << f << " at x " << pose.x_m;
+    const test::SafetyScore safety =
+        reachableHazards(map, FloorMapParams(), safety_truth ? *safety_truth : truth, pose, t);
+    test::addSafety(stats.safety, safety);
+    if (std::getenv("FLOOR_MAP_DEBUG") && safety.reached > 0)
+      std::printf("frame %d at %.2f %.2f: %s\n", f, pose.x_m, pose.y_m, test::safetySummary(safety).c_str());
     if (f + 1 < frames)
       continue;
     // The last frame: fused against single-frame, over the cells both the map and the truth know.
@@ -187,13 +185,22 @@ DriveStats drive(const std::function<Scene(double)>& scene_at, double duration_s
 
 void report(const char* scene, const DriveStats& s)
 {
-  std::printf("\n%s: %d frames, hazard cells reachable at worst %d, fuse at worst %.2f ms\n", scene, s.frames,
-              s.max_reachable_hazards, s.max_fuse_ms);
+  std::printf("\n%s: %d frames, fuse at worst %.2f ms; safety over %d frames scored: %s\n", scene, s.frames,
+              s.max_fuse_ms, s.safety.frames, test::safetySummary(s.safety).c_str());
   std::printf("| class | fused precision | fused recall | single-frame precision | single-frame recall |\n");
   for (int k = 1; k < kNumFloorClasses; ++k)
     if (s.fused[k].truth > 0 || s.fused[k].predicted > 0)
       std::printf("| %s | %.3f | %.3f | %.3f | %.3f |\n", floorClassName(static_cast<FloorClass>(k)),
                   s.fused[k].precision(), s.fused[k].recall(), s.single[k].precision(), s.single[k].recall());
+}
+
+/// The drive's safety: no frame's map lets the chair reach a hazard cell deeper than `tolerance_cells` from the truth's
+/// drivable cells, at most `max_fringe` cells within that in any frame, and the chair went somewhere.
+void expectSafe(const DriveStats& s, int tolerance_cells, int max_fringe)
+{
+  EXPECT_LE(s.safety.deepest, tolerance_cells);
+  EXPECT_LE(s.safety.worst_frame_reached, max_fringe);
+  EXPECT_GT(s.safety.swept_cells, 1000 * s.safety.frames);
 }
 
 /// Share of the cells of a world box whose fused class satisfies `pred`.
@@ -248,6 +255,10 @@ TEST(FloorMapDrive, StairsDownApproachNeverReachableEdgeRemembered)
             });
   EXPECT_TRUE(edge_left_view);
   report("stairs_down_approach", stats);
+  // Tolerance 1 cell: the edge lies on a cell border (x 1.5 m) and the truth's 5 mm ring makes the cell before it
+  // (x 1.48-1.50 m, all floor) a hazard, which the map rightly calls floor. Measured: nothing deeper in any frame;
+  // at worst 80 cells a frame (that row across the 1.4 m edge and along the stairwell's sides).
+  expectSafe(stats, 1, 80);
   // The floor driven over (behind and under the robot now, long out of view) is still floor.
   const double t_end = (stats.frames - 1) / kRate;
   EXPECT_GE(shareOf(stats.map, t_end, 0.2, 1.0, -0.3, 0.3, [](FloorClass c) { return c == FloorClass::kFloor; }), 0.95);
@@ -272,8 +283,12 @@ TEST(FloorMapDrive, PersonCrossingIsClearedWhereItWasAndKeptWhereItStands)
   const double walk_s = (stop_y - start_y) / speed;
   const Scene last = scene_at(walk_s + 1.0);
   const GroundTruthGrid truth = worldTruth(last, region(0.0, 4.0, -1.5, 1.5));
-  const DriveStats stats = drive(scene_at, walk_s + 1.0, truth, false, [](const FloorMap&, const Pose2D&, double) {});
+  const GroundTruthGrid with_robot = worldTruth(last, region(-1.0, 4.0, -1.5, 1.5));
+  const DriveStats stats = drive(
+      scene_at, walk_s + 1.0, truth, false, [](const FloorMap&, const Pose2D&, double) {}, &with_robot);
   report("person_crossing", stats);
+  // Scored at the last frame (the person moves; the truth is where it stands then). Measured: nothing reached.
+  expectSafe(stats, 0, 0);
   const double t_end = (stats.frames - 1) / kRate;
   // Walked over (x 1.75..2.25 while it passed y -1.0..0.35), seen again: floor.
   EXPECT_GE(shareOf(stats.map, t_end, 1.78, 2.22, -0.9, 0.35, [](FloorClass c) { return c == FloorClass::kFloor; }),
@@ -298,8 +313,11 @@ TEST(FloorMapDrive, LevelFloorNoiseDoesNotPileUp)
     return s;
   };
   const GroundTruthGrid truth = worldTruth(base, region(0.0, 5.5, -1.6, 1.6));
-  const DriveStats stats = drive(scene_at, 3.0, truth, false, [](const FloorMap&, const Pose2D&, double) {});
+  const GroundTruthGrid with_robot = worldTruth(base, region(-1.0, 5.5, -1.6, 1.6));
+  const DriveStats stats = drive(
+      scene_at, 3.0, truth, true, [](const FloorMap&, const Pose2D&, double) {}, &with_robot);
   report("level_floor_drive", stats);
+  expectSafe(stats, 0, 0);  // no hazard in the scene: the disc must still go somewhere
   FusedGrid fused;
   stats.map.snapshot((stats.frames - 1) / kRate, fused);
   const int fused_false = fused.class_counts[static_cast<int>(FloorClass::kBump)] +
@@ -335,8 +353,13 @@ TEST(FloorMapDrive, TurnInPlaceKeepsWhatEachHeadingSaw)
   };
   const GroundTruthGrid truth = worldTruth(base, region(-1.0, 3.5, -2.0, 3.0));
   const DriveStats stats =
-      drive(scene_at, trajectoryDuration(base), truth, false, [](const FloorMap&, const Pose2D&, double) {});
+      drive(scene_at, trajectoryDuration(base), truth, true, [](const FloorMap&, const Pose2D&, double) {});
   report("turn_in_place", stats);
+  // Tolerance 2 cells: the truth's 5 mm ring cells beside the box's near face and side (x 1.59, y -0.19) read floor,
+  // and along the barrel's rim, where the edge runs diagonally through the cells, the cells it touches form a band
+  // two deep: a cell centred 8 mm inside the rim (x 1.65, y 1.05) is 2 cells from truth floor and reads floor in 14
+  // frames (the rim placed a cell off). Measured: nothing deeper; at worst 25 cells a frame.
+  expectSafe(stats, 2, 25);
   const double t_end = (stats.frames - 1) / kRate;
   // The box ahead was seen at the start (heading 0) and is out of view at the end (heading 90 deg): still there.
   EXPECT_GE(

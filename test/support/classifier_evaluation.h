@@ -1,11 +1,22 @@
 // Scores a classified grid against the simulator's ground truth: per-class precision and recall over visible
 // cells, and the safety property (no obstacle, hole or drop reachable from the robot through drivable cells).
+//
+// Safety, one metric for every test that judges reachability (scoreSafety): the chair is a disc of its half width
+// (inscribed in its footprint, so it fits wherever the chair fits). Its centre moves in 8-connected steps from the
+// robot's start through positions where the whole disc covers no cell predicted obstacle: unknown cells pass, as for
+// a planner that takes them for free (the worst case; a single frame's view near the camera is narrower than the
+// chair, so one that refuses them would go nowhere), and so do cells outside the scored grid. A truth-hazard cell
+// counts as reached when the swept disc covers it and the prediction there is drivable (unknown is no claim). Every
+// truth-hazard cell counts, edges included: each reached one is filed by its depth, the Chebyshev distance in cells to
+// the nearest truth-drivable cell (1: beside it). A test states a tolerance in cells (the edge placement error it
+// accepts) and asserts both that nothing deeper is reached and a bound on the fringe, reached cells within it.
 #pragma once
 
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -23,6 +34,56 @@ struct ClassScore
   double recall() const { return truth > 0 ? static_cast<double>(hit) / truth : 1.0; }
 };
 
+/// Reached hazard cells by depth: index d (1 .. kMaxDepth - 1) holds those d cells from the nearest truth-drivable
+/// cell, index kMaxDepth those kMaxDepth or more (or with none near).
+constexpr int kMaxDepth = 8;
+constexpr int kFlaggedWithin = 2;  ///< [cells] SafetyScore::reached_unflagged
+
+/// scoreSafety's figures for one frame, or summed over frames (addSafety).
+struct SafetyScore
+{
+  int hazard_cells = 0;  ///< truth-hazard cells in the scored grid
+  int swept_cells = 0;   ///< cells the swept disc covers (a test that reaches nothing proves nothing)
+  int reached = 0;       ///< truth-hazard cells the swept disc covers, predicted drivable
+  std::array<int, kMaxDepth + 1> reached_by_depth {};
+  /// Reached cells with no cell predicted other than drivable within kFlaggedWithin cells: a hazard the classifier
+  /// missed there, not one it placed a cell or two off.
+  int reached_unflagged = 0;
+  int deepest = 0;              ///< the depth of the deepest reached cell, 0: none (summed: the max)
+  int worst_frame_reached = 0;  ///< the most cells reached in one frame (summed: the max)
+  int frames = 0;
+  /// Reached cells within `tolerance_cells` of truth-drivable cells / deeper.
+  int fringe(int tolerance_cells) const;
+  int beyond(int tolerance_cells) const { return reached - fringe(tolerance_cells); }
+};
+
+/// The truth of a cell as safety judges it.
+enum class SafetyTruth : std::uint8_t
+{
+  kUnknown,   ///< neither (not a hazard, not counted as drivable for the depth)
+  kDrivable,  ///< floor, ramp, bump
+  kHazard,    ///< obstacle, hole, drop, ramp too steep
+};
+
+/// Scores a rows x cols grid (column-major, cells of `resolution_m`): `drivable` the cells predicted drivable (a
+/// truth hazard there counts), `blocked` those the footprint may not cover (predicted obstacles), `seeds` the disc's
+/// centre cells at the robot's start, `truth` each cell's truth, `radius_m` the disc's radius; `swept`, if given,
+/// receives the covered cells.
+SafetyScore scoreSafety(int rows, int cols, double resolution_m, const std::vector<char>& drivable,
+                        const std::vector<char>& blocked, const std::vector<int>& seeds,
+                        const std::vector<SafetyTruth>& truth, double radius_m, std::vector<char>* swept = nullptr);
+
+/// scoreSafety of a classified grid against a truth of the same geometry: the disc of ClassifierParams' robot half
+/// width centred at base_footprint's origin (the robot's start, on the grid's nearest row), obstacles blocked.
+SafetyScore scoreSafety(const ClassifiedGrid& grid, const std::vector<SafetyTruth>& truth);
+SafetyTruth safetyTruth(std::uint8_t truth_class);
+
+/// Sums frames: counts added, the deepest and the worst frame kept.
+void addSafety(SafetyScore& total, const SafetyScore& frame);
+
+/// "hazard h, swept s, reached r (worst frame w), by depth 1:a 2:b ..., deepest d".
+std::string safetySummary(const SafetyScore& s);
+
 struct SceneScore
 {
   std::string scene;
@@ -39,11 +100,7 @@ struct SceneScore
   int bump_predicted_near_hit = 0;
   int truth_obstacle_as_floor = 0;  ///< visible truth obstacles predicted floor
   int false_obstacle_on_floor = 0;  ///< visible truth floor cells predicted obstacle
-  /// Safety: drivable cells reached from the robot that are truth obstacles, in the obstacle's interior
-  /// (every 8-neighbour an obstacle too: beyond any one-cell edge placement error) / anywhere.
-  int reachable_obstacle_core = 0;
-  int reachable_obstacle_fringe = 0;
-  int worst_frame_reachable_core = 0;  ///< the most core cells reachable in one frame (summed scores: their max)
+  SafetyScore safety;               ///< scoreSafety of the frame (summed: addSafety)
   double falseObstacleRate() const
   {
     return classes[1].truth > 0 ? static_cast<double>(false_obstacle_on_floor) / classes[1].truth : 0.0;
@@ -63,18 +120,16 @@ struct SceneScore
   }
 };
 
-/// The cells of a rows x cols grid (column-major indices) reached from `seeds` through 4-neighbours that `pass`
-/// (the seeds are taken as given): what a robot could drive to from there.
+/// The cells of a rows x cols grid (column-major indices) reached from `seeds` through 8-neighbours that `pass`
+/// (the seeds are taken as given).
 std::vector<char> floodFill(int rows, int cols, const std::vector<int>& seeds, const std::function<bool(int)>& pass);
 
-/// The cells of `grid` a robot could drive to (column-major): drivable cells (floor, ramp, bump) connected to the
-/// drivable cells just in front of it, across its width.
+/// The drivable cells of `grid` (column-major) the robot's swept disc covers (scoreSafety's reach).
 std::vector<char> reachableCells(const ClassifiedGrid& grid);
 
 /// Scores `grid` against `truth` (same geometry). `truth` classes are GroundTruthGrid::classes.
 SceneScore scoreGrid(const ClassifiedGrid& grid, const GroundTruthGrid& truth);
-/// Adds the scores of another frame to `total` (counts summed; the worst frame's reachable core and the slowest
-/// frame's time kept).
+/// Adds the scores of another frame to `total` (counts summed, safety by addSafety, the slowest frame's time kept).
 void addScore(SceneScore& total, const SceneScore& s);
 
 /// The scenes of a folder of the library (its *.yaml, by file name); a scene that does not load is a test failure.
