@@ -357,8 +357,9 @@ TEST(FloorMapDrive, TurnInPlaceKeepsWhatEachHeadingSaw)
   report("turn_in_place", stats);
   // Tolerance 2 cells: the truth's 5 mm ring cells beside the box's near face and side (x 1.59, y -0.19) read floor,
   // and along the barrel's rim, where the edge runs diagonally through the cells, the cells it touches form a band
-  // two deep: a cell centred 8 mm inside the rim (x 1.65, y 1.05) is 2 cells from truth floor and reads floor in 14
-  // frames (the rim placed a cell off). Measured: nothing deeper; at worst 25 cells a frame.
+  // two deep: cells centred 8-15 mm inside the rim (x 1.39-1.41, y 1.03; x 1.65, y 1.05) are 2 cells from truth
+  // floor and read floor, 16 of them in 14 frames (the rim placed a cell off). Measured: nothing deeper; at worst 25
+  // cells a frame.
   expectSafe(stats, 2, 25);
   const double t_end = (stats.frames - 1) / kRate;
   // The box ahead was seen at the start (heading 0) and is out of view at the end (heading 90 deg): still there.
