@@ -176,8 +176,9 @@ TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
   EXPECT_EQ(bag["last_frame_mapped"], true) << summary;
   EXPECT_EQ(bag["last_frame_fused"], true) << summary;
 
-  // The fused map against the truth in odom at the last frame: the cells both know, and the truth's obstacle cores
-  // (every 8-neighbour an obstacle too) reachable from the robot's last pose through cells the map calls drivable.
+  // The fused map against the truth in odom at the last frame: the cells both know, and the truth's obstacle cells
+  // (edges included) reachable from the robot's last pose through cells the map calls drivable, in 8-connected
+  // moves.
   ClassMapFile fused, truth;
   ASSERT_TRUE(fused.load(out / "fused_map.yaml", error)) << error;
   ASSERT_TRUE(truth.load(dir_ / "drive" / "truth_odom.yaml", error)) << error;
@@ -216,7 +217,8 @@ TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
     const int at = stack.back();
     stack.pop_back();
     const int row = at / fused.width, col = at % fused.width;
-    const int next[4][2] = { { row - 1, col }, { row + 1, col }, { row, col - 1 }, { row, col + 1 } };
+    const int next[8][2] = { { row - 1, col },     { row + 1, col },     { row, col - 1 },     { row, col + 1 },
+                             { row - 1, col - 1 }, { row - 1, col + 1 }, { row + 1, col - 1 }, { row + 1, col + 1 } };
     for (const auto& n : next)
     {
       if (n[0] < 0 || n[1] < 0 || n[0] >= fused.height || n[1] >= fused.width)
@@ -256,7 +258,7 @@ TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
   EXPECT_GT(known, 15000);
   EXPECT_GT(seeds, 100);
   EXPECT_GT(static_cast<double>(agree) / known, 0.95);
-  EXPECT_EQ(reachable_core, 0);
+  EXPECT_EQ(reachable_any, 0) << reachable_core << " of them in an obstacle's core";
 }
 
 TEST_F(ReplayTest, ASavedCalibrationIsUsedReadOnly)
