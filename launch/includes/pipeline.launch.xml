@@ -8,7 +8,7 @@
   <arg name="info_topic" default="depth/camera_info" doc="the depth images' camera_info"/>
   <arg name="points_topic" default="points" doc="organized PointCloud2 in the optical frame (input:=cloud)"/>
   <arg name="image_transport" default="raw" doc="depth images' transport: raw (zero copy in the manager) or an installed plugin, e.g. compressedDepth"/>
-  <arg name="sensor_profile" default="kinect_v1" doc="the classifier's depth noise model: kinect_v1, realsense_d4xx, tof, measured (the calibration's) or custom"/>
+  <arg name="sensor_profile" default="auto" doc="the classifier's depth noise model: auto (the calibration's measured one, else kinect_v1), kinect_v1, realsense_d4xx, tof, measured or custom"/>
   <arg name="base_frame" default="base_footprint" doc="robot frame: z up, origin on the floor"/>
   <arg name="camera_parent_frame" default="" doc="the calibration publishes base_frame -> this frame (a parent of the optical frame in the driver's tf); '' = the parent tf knows, else the optical frame"/>
   <arg name="calibration_file" default="$(env HOME)/.ros/floor_features/calibration.yaml" doc="saved calibration: loaded at start-up, written after each calibration"/>
@@ -28,8 +28,8 @@
   <arg name="input_error" value="input:=$(arg input) is unknown; the inputs are: depth, cloud"/>
   <arg if="$(eval input not in inputs.split())" name="input_check" value="$(eval dict()[input_error])"/>
   <!-- in the order of cfg/Classifier.cfg's sensor_profile enum: the parameter is its number -->
-  <arg name="sensor_profiles" value="kinect_v1 realsense_d4xx tof measured custom"/>
-  <arg name="sensor_profile_error" value="sensor_profile:=$(arg sensor_profile) is unknown; the profiles are: kinect_v1, realsense_d4xx, tof, measured, custom"/>
+  <arg name="sensor_profiles" value="kinect_v1 realsense_d4xx tof measured custom auto"/>
+  <arg name="sensor_profile_error" value="sensor_profile:=$(arg sensor_profile) is unknown; the profiles are: kinect_v1, realsense_d4xx, tof, measured, custom, auto"/>
   <arg if="$(eval sensor_profile not in sensor_profiles.split())" name="sensor_profile_check" value="$(eval dict()[sensor_profile_error])"/>
   <arg name="sensor_profile_number" value="$(eval sensor_profiles.split().index(sensor_profile))"/>
 
@@ -59,7 +59,7 @@
     <remap from="depth/image_raw" to="$(arg depth_topic)"/>
     <remap from="depth/camera_info" to="$(arg info_topic)"/>
     <remap from="points" to="$(arg points_topic)"/>
-    <!-- the calibration's latched plane with its measured noise model (sensor_profile measured) -->
+    <!-- the calibration's latched plane with its measured noise model (sensor_profile auto and measured) -->
     <remap from="plane" to="floor_calibration/plane"/>
   </node>
   <node if="$(eval classify and mapper)" pkg="nodelet" type="nodelet" name="floor_mapper"

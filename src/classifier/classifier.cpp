@@ -110,13 +110,15 @@ std::string NoiseParams::validate() const
   why.notNegative(custom.texture_hole_max_m, "texture_hole_max_m");
   if (sensor_profile < 0 || sensor_profile >= kSensorProfileCount)
     why.add() << "sensor_profile must be 0 .. " << kSensorProfileCount - 1
-              << " (kinect_v1, realsense_d4xx, tof, measured, custom)";
+              << " (kinect_v1, realsense_d4xx, tof, measured, custom, auto)";
   const DepthNoiseModel& m = measured_noise;
-  if (sensor_profile == kSensorMeasured && m.measured)
+  // The measured model is checked wherever it is used: measured, and auto (which uses it when it is measured).
+  const bool uses_measured = (sensor_profile == kSensorMeasured || sensor_profile == kSensorAuto) && m.measured;
+  if (uses_measured)
     why.check(std::isfinite(m.a_m) && m.a_m >= 0.0 && std::isfinite(m.b_per_m) && m.b_per_m >= 0.0 &&
                   std::isfinite(m.quantisation_per_m) && m.quantisation_per_m >= 0.0 && m.a_m + m.b_per_m > 0.0,
               "the measured noise model must have finite a, b, q >= 0 and a + b > 0");
-  if (sensor_profile == kSensorMeasured && m.measured)
+  if (uses_measured)
     why.check(m.correlationValid(), "the measured noise's correlation_px must be 0 (not measured) or 1 .. 32");
   return why.str();
 }

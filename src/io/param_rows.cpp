@@ -57,7 +57,7 @@ const Row<Cal> kCalibrationRows[] = {
 const char* const kCalibrationNodeletOnly[] = { "frames", "drift_warn_angle", "drift_warn_height" };
 
 // cfg/Classifier.cfg
-const char* const kSensorProfiles[] = { "kinect_v1", "realsense_d4xx", "tof", "measured", "custom", nullptr };
+const char* const kSensorProfiles[] = { "kinect_v1", "realsense_d4xx", "tof", "measured", "custom", "auto", nullptr };
 const Row<Cls> kClassifierRows[] = {
   { "resolution", 0.005, 0.2, [](Cls& p) -> FieldRef { return &p.grid.resolution_m; } },
   { "length_x", 0.5, 10.0, [](Cls& p) -> FieldRef { return &p.grid.length_x_m; } },
@@ -77,7 +77,7 @@ const Row<Cls> kClassifierRows[] = {
   { "max_height", 0.1, 5.0, field<&Cls::height_map, &HeightMapParams::max_height_m> },
   { "bump_max_height", 0.005, 0.3, field<&Cls::regions, &RegionParams::bump_max_height_m> },
   { "bump_min_height", 0.001, 0.05, field<&Cls::bumps, &BumpTestParams::bump_min_height_m> },
-  { "sensor_profile", 0, 4, field<&Cls::noise, &NoiseParams::sensor_profile>, kSensorProfiles },
+  { "sensor_profile", 0, 5, field<&Cls::noise, &NoiseParams::sensor_profile>, kSensorProfiles },
   { "depth_noise_a_m", 0.0, 0.05, field<&Cls::noise, &NoiseParams::custom, &DepthNoiseModel::a_m> },
   { "depth_noise_per_m", 0.0, 0.02, field<&Cls::noise, &NoiseParams::custom, &DepthNoiseModel::b_per_m> },
   { "depth_step_per_m", 0.0, 0.02, field<&Cls::noise, &NoiseParams::custom, &DepthNoiseModel::quantisation_per_m> },

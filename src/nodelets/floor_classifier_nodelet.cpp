@@ -95,7 +95,7 @@ private:
     reconfigure_->setCallback([this](ClassifierConfig& config, uint32_t level) { reconfigure(config, level); });
     classifier_.reset(new FloorClassifier(*std::atomic_load(&params_)));
     // The calibration's latched ~plane carries the noise model it measured on the floor (sensor_profile
-    // measured uses it). Not lazy: one small latched message. The launch files remap plane to
+    // auto and measured use it). Not lazy: one small latched message. The launch files remap plane to
     // floor_calibration/plane.
     plane_sub_ = nh.subscribe("plane", 1, &FloorClassifierNodelet::onPlane, this);
     GravityEstimatorParams imu_params;
@@ -211,10 +211,10 @@ private:
       NODELET_ERROR("the calibration's noise model is unusable, keeping the previous one: %s", why.c_str());
       return;
     }
-    if (params.noise.sensor_profile == kSensorMeasured)
-      NODELET_INFO("noise model from the calibration: %s",
-                   plane->noise_measured ? "measured" : "not measured (default)");
+    NODELET_INFO("noise model %s (%s)", sensorProfileName(resolvedSensorProfile(params.noise)),
+                 sensorProfileWhy(params.noise, "~plane").c_str());
     std::atomic_store(&params_, std::make_shared<const ClassifierParams>(params));
+    plane_received_ = true;
   }
 
   void onDepth(const sensor_msgs::Image::ConstPtr& image)
@@ -453,11 +453,10 @@ private:
       const std::shared_ptr<const ClassifierParams> params = std::atomic_load(&params_);
       const DepthNoiseModel noise = resolvePixelNoise(params->noise, last_fx_px_);
       std::ostringstream model;
-      model << sensorProfileName(params->noise.sensor_profile) << ": sigma_z = " << noise.a_m * 1000.0 << " mm + "
-            << noise.b_per_m << " z^2, patch " << noise.correlation_px << " px"
-            << (params->noise.sensor_profile == kSensorMeasured && !params->noise.measured_noise.measured
-                    ? " (no measured model yet: the custom fields)"
-                    : "");
+      // The profile in use first, then its numbers and why it is the one (auto: whether ~plane carries a model).
+      model << sensorProfileName(resolvedSensorProfile(params->noise)) << ": sigma_z = " << noise.a_m * 1000.0
+            << " mm + " << noise.b_per_m << " z^2, patch " << noise.correlation_px << " px ("
+            << sensorProfileWhy(params->noise, plane_received_ ? "~plane" : "~plane (none yet)") << ")";
       status.add("noise model", model.str());
     }
     if (imu_in_use_)
@@ -517,6 +516,7 @@ private:
   std::vector<double> latencies_ms_;
   // From the calibration's ~plane and the IMU (frame_mutex_).
   std::string calibration_fault_;
+  std::atomic<bool> plane_received_ { false };  ///< a ~plane arrived (its noise model is in params_)
   Eigen::Vector3d gravity_reference_ = Eigen::Vector3d::Zero();
   ImuInput imu_;  // its own lock
   bool imu_in_use_ = false;

@@ -1,7 +1,9 @@
 // The cord sweep. Cords of 8, 12 and 20 mm lying on level floor at 0, 10, 30, 45 and 90 deg to the
 // robot's x axis, 1.0-2.5 m ahead, each shifted by 0, 1/4, 1/2 and 3/4 of a cell; the default Kinect v1 scene
-// camera (1 m up, 40 deg down, 640x480), 2 cm cells, kinect_v1 profile. Bump recall over the cord's visible
-// bump cells (the simulator's truth), and obstacles anywhere on them.
+// camera (1 m up, 40 deg down, 640x480), 2 cm cells, the default profile (auto) without a measured noise model
+// (kinect_v1) and with the one the calibration measures on that camera's level floor (measured). Bump recall over
+// the cord's visible bump cells (the simulator's truth), and obstacles anywhere on them.
+#include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 
@@ -25,9 +27,33 @@ struct CordResult
   double nearRecall() const { return truth ? static_cast<double>(near) / truth : 0.0; }
 };
 
+/// The noise model the package's calibration measures on the default scene camera's level floor (3 frames), as the
+/// calibration nodelet and floor_tool calibrate give it to the classifier.
+const DepthNoiseModel& levelFloorNoise()
+{
+  static const DepthNoiseModel noise = []
+  {
+    Scene level;
+    std::string error;
+    EXPECT_TRUE(loadSceneString("name: level\n", level, &error)) << error;
+    FloorCalibrator calibrator;
+    SimulatedFrame frame;
+    for (int f = 0; f < 3; ++f)
+    {
+      renderFrame(level, frame, 100 + f);
+      calibrator.addFrame(frame.cloud);
+    }
+    const CalibrationResult result = calibrator.solve();
+    EXPECT_TRUE(result.ok && result.noise.measured) << result.reason;
+    return result.noise;
+  }();
+  return noise;
+}
+
 /// Bump recall over the scene's bump cells (the simulator's truth; with `below_truth`, the visible cells its
-/// objects rise in by more than 4 mm, for objects the truth counts as floor), and obstacles on them.
-CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_truth)
+/// objects rise in by more than 4 mm, for objects the truth counts as floor), and obstacles on them. With
+/// `measured_noise` the classifier has the calibration's noise model (auto: measured), else none (auto: kinect_v1).
+CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_truth, bool measured_noise)
 {
   Scene scene;
   std::string error;
@@ -36,6 +62,8 @@ CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_t
   renderFrame(scene, frame, 0);
   ClassifierParams params;
   params.grid.resolution_m = resolution_m;
+  if (measured_noise)
+    params.noise.measured_noise = levelFloorNoise();
   FloorClassifier classifier(params);
   const ClassifiedGrid& g = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
   const GroundTruthGrid truth = groundTruthGrid(scene, g.geometry, frame);
@@ -64,7 +92,8 @@ CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_t
   return result;
 }
 
-CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells, double resolution_m)
+CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells, double resolution_m,
+                        bool measured_noise)
 {
   const double a = angle_deg * M_PI / 180.0;
   // From 1.0 to 2.5 m ahead: along x for 0 deg; across the path (1.5 m long, centred on x = 1.75) for 90 deg.
@@ -77,11 +106,25 @@ CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells
   yaml << "name: cord\nobjects:\n  - {type: cable, from_m: [" << x0 << ", " << y0 << "], to_m: [" << x1 << ", " << y1
        << "], radius_m: " << 0.5 * diameter_m << "}\n";
   // An 8 mm cord is floor to the truth (objects up to 8 mm are): its cells are where it rises more than 4 mm.
-  return scoreBumps(yaml.str(), resolution_m, diameter_m < 0.0085);
+  return scoreBumps(yaml.str(), resolution_m, diameter_m < 0.0085, measured_noise);
 }
 
-TEST(CordSweep, TwoCentimetreCells)
+/// The parameter: whether the classifier has the calibration's measured noise model.
+class CordSweep : public ::testing::TestWithParam<bool>
 {
+};
+
+TEST_P(CordSweep, TwoCentimetreCells)
+{
+  if (GetParam())
+    std::printf("[ figures  ] %s\n",
+                []
+                {
+                  ClassifierParams p;
+                  p.noise.measured_noise = levelFloorNoise();
+                  return sensorProfileWhy(p.noise, "the calibration");
+                }()
+                    .c_str());
   const double diameters[] = { 0.008, 0.012, 0.020 };
   const double angles[] = { 0.0, 10.0, 30.0, 45.0, 90.0 };
   const double offsets[] = { 0.0, 0.25, 0.5, 0.75 };
@@ -97,7 +140,7 @@ TEST(CordSweep, TwoCentimetreCells)
       std::printf("[ figures  ] %2.0f mm %2.0f deg:", d * 1000.0, angle);
       for (double offset : offsets)
       {
-        const CordResult r = classifyCord(d, angle, offset, 0.02);
+        const CordResult r = classifyCord(d, angle, offset, 0.02, GetParam());
         std::printf("  %.2f/%.2f (%d, %d obst)", r.recall(), r.nearRecall(), r.truth, r.obstacle);
         EXPECT_GT(r.truth, 10) << d << " " << angle << " " << offset;
         if (d >= 0.012)
@@ -134,7 +177,7 @@ TEST(CordSweep, TwoCentimetreCells)
 
 // The sweep's boxes: 2 cm tall, 16 x 16 cm, at 1.2, 1.7 and 2.2 m ahead (and 0.4 m to either side), their edges on
 // the cell borders and 1/4, 1/2 and 3/4 of a cell off them.
-TEST(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
+TEST_P(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
 {
   const double res = 0.02;
   std::printf(
@@ -150,7 +193,7 @@ TEST(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
       for (double y : { -0.4, 0.0, 0.4 })
         yaml << "  - {type: box, at_m: [" << x + offset * res << ", " << y + offset * res
              << "], size_m: [0.16, 0.16, 0.02]}\n";
-    const CordResult r = scoreBumps(yaml.str(), res, false);
+    const CordResult r = scoreBumps(yaml.str(), res, false, GetParam());
     std::printf("  %.2f/%.2f (%d, %d obst)", r.recall(), r.nearRecall(), r.truth, r.obstacle);
     EXPECT_GT(r.truth, 100) << offset;
     worst = std::min(worst, r.recall());
@@ -160,6 +203,10 @@ TEST(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
   EXPECT_GE(worst, 0.8);    // the sweep's target
   EXPECT_EQ(obstacles, 0);  // a 2 cm box is drivable
 }
+
+INSTANTIATE_TEST_SUITE_P(Noise, CordSweep, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& info)
+                         { return std::string(info.param ? "measured_noise" : "kinect_v1"); });
 
 }  // namespace
 }  // namespace floor_features

@@ -32,6 +32,10 @@ struct RealScore
   int flat = 0;             ///< cells whose 7 x 7 neighbourhood has data everywhere and spans < 1 cm
   int flat_floor = 0;
   int flat_obstacle = 0;
+  /// Flat cells at the floor's level (within 2 cm of the plane: not a tread or a box top), by class, and the hazard
+  /// codes (HazardCode) of those that read obstacle.
+  int level = 0, level_floor = 0, level_bump = 0, level_obstacle = 0, level_unknown = 0;
+  int level_obstacle_hazard[8] = {};
   int reachable_raised = 0;  ///< drivable cells more than 5 cm above the floor reachable from the robot
 };
 
@@ -81,6 +85,17 @@ RealScore score(const ClassifiedGrid& g, const Eigen::MatrixXf& h)
       ++s.flat;
       s.flat_floor += g.classes(r, c) == id(FloorClass::kFloor) ? 1 : 0;
       s.flat_obstacle += g.classes(r, c) == id(FloorClass::kObstacle) ? 1 : 0;
+      if (std::fabs(h(r, c)) >= 0.02f)
+        continue;
+      ++s.level;
+      s.level_floor += g.classes(r, c) == id(FloorClass::kFloor) ? 1 : 0;
+      s.level_bump += g.classes(r, c) == id(FloorClass::kBump) ? 1 : 0;
+      s.level_unknown += g.classes(r, c) == id(FloorClass::kUnknown) ? 1 : 0;
+      if (g.classes(r, c) == id(FloorClass::kObstacle))
+      {
+        ++s.level_obstacle;
+        ++s.level_obstacle_hazard[std::clamp(static_cast<int>(g.layer("hazard")(r, c)), 0, 7)];
+      }
     }
   // Reachable: drivable cells connected to the drivable cells nearest the robot within its width.
   auto drivable = [&](int r, int c)
@@ -391,6 +406,165 @@ TEST(RealFrames, WheelchairRealSenseSidewalkByItsLabels)
   measured.noise.measured_noise.correlation_px = 0.0;
   const LabelScore uncorrelated = scoreGmrpd(measured, "measured without its correlation, reference plane");
   EXPECT_LT(uncorrelated.floorFraction(), m.floorFraction() - 0.05);
+}
+
+/// A frame of test/data/real as floor_tool takes it: a depth image with its intrinsics, or an organized cloud.
+struct RealFrame
+{
+  std::string name;
+  std::string file;
+  bool depth = false;  ///< a 16-bit depth image in mm (else a PCD cloud)
+  double fx = 0.0, cx = 0.0, cy = 0.0, fy = 0.0;
+};
+
+/// Fractions of a frame's floor in each class: the labelled floor (gmrpd, within 3.5 m) or the flat cells (the
+/// frame's own points above the calibration's plane spanning < 1 cm over 7 x 7 cells), with the raised cells.
+struct FloorShares
+{
+  double floor = 0.0, bump = 0.0, obstacle = 0.0, unknown = 0.0;
+  int cells = 0;  ///< labelled floor pixels, or flat cells
+  int raised = 0, raised_obstacle = 0, reachable_raised = 0;
+  int obstacle_hazard[8] = {};  ///< the obstacle cells among them by HazardCode (flat cells only)
+};
+
+FloorShares sharesOf(const RealScore& s)
+{
+  FloorShares out;
+  const double n = std::max(1, s.level);
+  out = { s.level_floor / n, s.level_bump / n, s.level_obstacle / n, s.level_unknown / n, s.level };
+  for (int k = 0; k < 8; ++k)
+    out.obstacle_hazard[k] = s.level_obstacle_hazard[k];
+  out.raised = s.raised;
+  out.raised_obstacle = s.raised_obstacle;
+  out.reachable_raised = s.reachable_raised;
+  return out;
+}
+
+FloorShares sharesOf(const LabelScore& s)
+{
+  const double n = std::max(1, s.floor);
+  FloorShares out = { s.floor_floor / n, s.floor_bump / n, s.floor_obstacle / n, s.floor_unknown / n, s.floor };
+  out.raised = s.obstacle;  // the labelled obstacles' pixels, found as bump or obstacle
+  out.raised_obstacle = s.obstacle_hazard;
+  return out;
+}
+
+// Every real frame, calibrated by the package itself (as floor_tool calibrate does), classified as floor_tool
+// classify --calibration does: before, with the kinect_v1 profile (the default of the previous version); after, with
+// the default auto, which takes the noise model the calibration measured. The README's table of real frames.
+TEST(RealFrames, EveryFrameWithTheDefaultProfileBeforeAndAfter)
+{
+  const std::vector<RealFrame> frames = {
+    { "milk carton (Kinect v1, cloud)", "pcl_milk_cartoon_all_small_clorox.pcd" },
+    { "grabber (Kinect v1, depth)", "pcl_grabber_frame_20121214T142255.814212_depth.tiff", true, 525.0, 320.0, 240.0 },
+    { "stairs (Kinect v2, depth)", "stairperc_0001_depth.png", true, 365.0, 256.0, 212.0 },
+    { "gmrpd sidewalk (D415, labels)", "gmrpd_sample2_depth_u16.png", true, 920.0, 640.0, 360.0 },
+    { "basement 2 (D4xx)", "polylidar_basement/depth/00000002_1580908154239.png", true, 307.853, 204.473, 121.658,
+      307.864 },
+    { "basement 3 (D4xx)", "polylidar_basement/depth/00000003_1580908154939.png", true, 307.853, 204.473, 121.658,
+      307.864 },
+    { "basement 4 (D4xx)", "polylidar_basement/depth/00000004_1580908166279.png", true, 307.853, 204.473, 121.658,
+      307.864 },
+    { "basement 5 (D4xx)", "polylidar_basement/depth/00000005_1580908170414.png", true, 307.853, 204.473, 121.658,
+      307.864 },
+    { "stairs close-up (OpenNI, cloud)", "cityu_stairs_1347691665.301914845.pcd" },
+  };
+  std::printf(
+      "[ figures  ] real frames, own calibration; floor / bump / obstacle / unknown of the labelled floor "
+      "(gmrpd) or of the flat cells at the floor's level, before (kinect_v1) -> after (auto)\n");
+  int classified = 0;
+  for (const RealFrame& f : frames)
+  {
+    std::string error;
+    DepthImage16 depth;
+    CameraIntrinsics k;
+    OrganizedCloud cloud;
+    if (f.depth)
+    {
+      ASSERT_TRUE(readDepthImage(kData + f.file, depth, &error)) << error;
+      for (auto& d : depth.data)
+        d = d == 65535 ? 0 : d;  // the D415's no return (MANIFEST.md)
+      k.fx = f.fx;
+      k.fy = f.fy > 0.0 ? f.fy : f.fx;
+      k.cx = f.cx;
+      k.cy = f.cy;
+      k.width = depth.width;
+      k.height = depth.height;
+      depthToCloud(depth.view(), k, cloud);
+    }
+    else
+      ASSERT_TRUE(readPcdCloud(kData + f.file, cloud, &error)) << error;
+    const CalibrationResult calibration = calibrate(cloud);
+    if (!calibration.ok)
+    {
+      std::printf("[ figures  ] %-32s calibration refused (%s): nothing classified\n", f.name.c_str(),
+                  calibration.reason.c_str());
+      continue;
+    }
+    ++classified;
+    const Eigen::Isometry3d pose = calibration.baseFromCamera();
+    ClassifierParams after;
+    after.noise.measured_noise = calibration.noise;
+    ClassifierParams before = after;
+    before.noise.sensor_profile = kSensorKinectV1;
+    FloorShares shares[2];
+    int profile[2] = { 0, 0 };
+    for (int i = 0; i < 2; ++i)
+    {
+      const ClassifierParams& params = i == 0 ? before : after;
+      profile[i] = resolvedSensorProfile(params.noise);
+      if (f.file.rfind("gmrpd", 0) == 0)
+        shares[i] =
+            sharesOf(scoreGmrpd(params, i == 0 ? "own calibration, kinect_v1" : "own calibration, auto", &pose));
+      else
+      {
+        FloorClassifier classifier(params);
+        const ClassifiedGrid& g =
+            f.depth ? classifier.classify(depth.view(), k, pose) : classifier.classify(cloud, pose);
+        shares[i] = sharesOf(score(g, truthHeights(cloud, pose, g.geometry)));
+      }
+    }
+    std::printf(
+        "[ figures  ] %-32s noise %.2f mm + %.2f mm/m2 z^2, patch %.0f px; %d %s: %s -> %s: floor %.3f -> "
+        "%.3f, bump %.3f -> %.3f, obstacle %.3f -> %.3f, unknown %.3f -> %.3f; raised %d found %d -> %d, "
+        "reachable raised %d -> %d\n",
+        f.name.c_str(), calibration.noise.a_m * 1000.0, calibration.noise.b_per_m * 1000.0,
+        calibration.noise.correlation_px, shares[1].cells,
+        f.file.rfind("gmrpd", 0) == 0 ? "labelled floor px" : "flat level cells", sensorProfileName(profile[0]),
+        sensorProfileName(profile[1]), shares[0].floor, shares[1].floor, shares[0].bump, shares[1].bump,
+        shares[0].obstacle, shares[1].obstacle, shares[0].unknown, shares[1].unknown, shares[1].raised,
+        shares[0].raised_obstacle, shares[1].raised_obstacle, shares[0].reachable_raised, shares[1].reachable_raised);
+    for (int i = 0; i < 2; ++i)
+    {
+      std::printf("[ figures  ]   %s obstacles by hazard code:", i ? "after" : "before");
+      for (int h = 0; h < 8; ++h)
+        std::printf(" %d", shares[i].obstacle_hazard[h]);
+      std::printf("\n");
+    }
+    // Every calibration carries a measured model: auto uses it.
+    EXPECT_EQ(profile[1], kSensorMeasured) << f.name;
+    // The targets that hold after: the objects are found (the labelled ones >= 0.9, the raised cells >= 0.99) and
+    // no raised cell is reachable but one of basement 4 (167 and 12 of basements 3 and 5 were before); the Kinect v1
+    // frames (their measured model near the preset's) keep their floor; the D415's labelled floor is >= 0.9 floor,
+    // <= 0.02 obstacle. Not asserted, printed and in the README: the level floor of the Kinect v2 stairs and the
+    // basement's, which the larger measured noise turns partly ramp and steep ramp.
+    const bool kinect_v1 = f.name.find("Kinect v1") != std::string::npos || f.name.find("OpenNI") != std::string::npos;
+    if (f.file.rfind("gmrpd", 0) == 0)
+    {
+      EXPECT_GE(shares[1].floor, 0.9) << f.name;
+      EXPECT_LE(shares[1].obstacle, 0.02) << f.name;
+      EXPECT_GE(shares[1].raised_obstacle, 0.9 * shares[1].raised) << f.name;
+    }
+    else
+      EXPECT_GE(shares[1].raised_obstacle, 0.99 * shares[1].raised) << f.name;
+    EXPECT_LE(shares[1].reachable_raised, f.file.find("00000004") != std::string::npos ? 1 : 0) << f.name;
+    if (kinect_v1)
+    {
+      EXPECT_GE(shares[1].floor, shares[0].floor) << f.name;
+      EXPECT_LE(shares[1].obstacle, shares[0].obstacle) << f.name;
+    }
+  }
+  EXPECT_GE(classified, 7);
 }
 
 }  // namespace

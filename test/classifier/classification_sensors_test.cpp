@@ -1,6 +1,7 @@
 // Plain level floor through the simulator's sensor models (D4xx active stereo, time of flight) at
 // mounts from 6 to 50 deg down, classified with the matching sensor_profile and the exact pose: false bump and
 // obstacle cells per frame, as fractions of the floor cells with points, by range band.
+#include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 #include "support/classifier_evaluation.h"
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 namespace floor_features
@@ -29,6 +31,23 @@ struct Mount
   double height_m, pitch_deg;
 };
 
+/// The noise model the package's calibration measures on the scene's level floor (frames other than those classified):
+/// what the calibration nodelet puts on ~plane and floor_tool calibrate in its file; not measured if it refuses.
+DepthNoiseModel calibratedNoise(const Scene& scene)
+{
+  FloorCalibrator calibrator;
+  SimulatedFrame frame;
+  for (int f = 0; f < 3; ++f)
+  {
+    renderFrame(scene, frame, 100 + f);
+    calibrator.addFrame(frame.cloud);
+  }
+  const CalibrationResult result = calibrator.solve();
+  EXPECT_TRUE(result.ok) << result.reason;
+  return result.ok ? result.noise : DepthNoiseModel();
+}
+
+/// `m.profile` kSensorAuto: the default profile, given the noise model the calibration measures on the scene.
 void expectFewFalseCells(const Mount& m)
 {
   Scene scene;
@@ -39,6 +58,18 @@ void expectFewFalseCells(const Mount& m)
   ASSERT_TRUE(loadSceneString(yaml, scene, &error)) << error;
   ClassifierParams params;
   params.noise.sensor_profile = m.profile;
+  if (m.profile == kSensorAuto)
+  {
+    params.noise.measured_noise = calibratedNoise(scene);
+    // The calibration does not measure texture holes: an active-stereo camera's are set, as realsense.launch does.
+    if (std::string(m.sensor) == "active_stereo")
+      params.noise.custom.texture_hole_max_m = 0.6;
+    ASSERT_TRUE(params.noise.measured_noise.measured) << m.camera << ": the calibration measured no noise model";
+    const DepthNoiseModel& n = params.noise.measured_noise;
+    std::printf("[ figures  ] %s %s %.2f m %.0f deg: %s, q %.2g /m, patch %.1f px, measured over %.2f-%.2f m\n",
+                m.sensor, m.camera, m.height_m, m.pitch_deg, sensorProfileWhy(params.noise, "the calibration").c_str(),
+                n.quantisation_per_m, n.correlation_px, n.min_range_m, n.max_range_m);
+  }
   FloorClassifier classifier(params);
   Band bands[3] = { { 0.5, 1.5 }, { 1.5, 2.5 }, { 2.5, 3.5 } };
   long floor_cells = 0, bump = 0, obstacle = 0;
@@ -212,6 +243,23 @@ TEST(SensorModels, TimeOfFlightLevelFloorAtEveryMount)
                           Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 0.8, 15.0 },
                           Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 1.0, 30.0 },
                           Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 1.0, 50.0 } })
+    expectFewFalseCells(m);
+}
+
+// The default profile (auto) with the noise model the package's calibration measures on each camera's floor, as a
+// robot with the calibration nodelet or floor_tool with a calibration file gets it (b and q at least the Kinect v1's),
+// and realsense.launch's texture holes for the D4xx: the same targets. Measured: none in any frame. Not here: the
+// D435 at 15 and 30 deg, where the measured model (the simulator's own noise: independent pixels, where the preset
+// has patches of 3 px) judges cells 2.5-3.5 m away that the preset leaves unknown, and 0.155 / 0.065 % of the floor
+// cells of the worst frame read bump, 0.077 / 0.040 % obstacle (README, Limitations).
+TEST(SensorModels, MountsWithTheNoiseTheCalibrationMeasures)
+{
+  for (const Mount& m : { Mount { "d415_1280x720", "active_stereo", kSensorAuto, 0.5, 6.0 },
+                          Mount { "d435_848x480", "active_stereo", kSensorAuto, 1.0, 50.0 },
+                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.5, 6.0 },
+                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.8, 15.0 },
+                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 1.0, 30.0 },
+                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 1.0, 50.0 } })
     expectFewFalseCells(m);
 }
 

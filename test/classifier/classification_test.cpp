@@ -481,6 +481,63 @@ TEST(ClassifierNoise, ProfilesResolveToTheirDocumentedModels)
   EXPECT_FALSE(parseSensorProfile("kinect", profile));
 }
 
+// auto, the default: the calibration's measured model wherever it carries one (with its patch; the custom texture
+// holes), its b and q at least the Kinect v1's, else the kinect_v1 preset whatever the custom fields say; and why.
+TEST(ClassifierNoise, AutoIsTheMeasuredModelWhenTheCalibrationCarriesOneElseKinectV1)
+{
+  ClassifierParams p;
+  ASSERT_EQ(p.noise.sensor_profile, kSensorAuto);
+  p.noise.custom.b_per_m = 9e-3;  // not the fallback: auto never reads the custom model's noise
+  EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorKinectV1);
+  const DepthNoiseModel fallback = resolvePixelNoise(p.noise, 920.0);
+  EXPECT_DOUBLE_EQ(fallback.b_per_m, DepthNoiseModel::kinectV1().b_per_m);
+  EXPECT_DOUBLE_EQ(fallback.quantisation_per_m, DepthNoiseModel::kinectV1().quantisation_per_m);
+  EXPECT_EQ(sensorProfileWhy(p.noise, "the calibration file"),
+            "auto: the calibration file carries no measured model: the kinect_v1 preset");
+
+  p.noise.measured_noise.measured = true;
+  p.noise.measured_noise.a_m = 0.0012;
+  p.noise.measured_noise.b_per_m = 3.1e-3;
+  p.noise.measured_noise.quantisation_per_m = 0.0;
+  p.noise.measured_noise.correlation_px = 9.0;
+  p.noise.custom.texture_hole_max_m = 0.6;
+  EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorMeasured);
+  const DepthNoiseModel measured = resolvePixelNoise(p.noise, 920.0);
+  EXPECT_DOUBLE_EQ(measured.a_m, 0.0012);
+  EXPECT_DOUBLE_EQ(measured.b_per_m, 3.1e-3);
+  EXPECT_DOUBLE_EQ(measured.quantisation_per_m, DepthNoiseModel::kinectV1().quantisation_per_m);  // at least
+  EXPECT_DOUBLE_EQ(measured.correlation_px, 9.0);
+  EXPECT_DOUBLE_EQ(measured.texture_hole_max_m, 0.6);
+  p.noise.sensor_profile = kSensorMeasured;  // the measured model as it is
+  const DepthNoiseModel explicit_measured = resolvePixelNoise(p.noise, 920.0);
+  EXPECT_DOUBLE_EQ(explicit_measured.b_per_m, measured.b_per_m);
+  EXPECT_DOUBLE_EQ(explicit_measured.quantisation_per_m, 0.0);
+  EXPECT_DOUBLE_EQ(explicit_measured.correlation_px, measured.correlation_px);
+  p.noise.sensor_profile = kSensorAuto;
+  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"),
+            "auto: ~plane carries a measured model (a 1.20 mm, b 0.0031 /m); b and q at least kinect_v1's");
+  // A camera measured less noisy than the Kinect v1 model: auto keeps the Kinect's b.
+  p.noise.measured_noise.b_per_m = 1.0e-3;
+  EXPECT_DOUBLE_EQ(resolvePixelNoise(p.noise, 920.0).b_per_m, DepthNoiseModel::kinectV1().b_per_m);
+  EXPECT_DOUBLE_EQ(resolvePixelNoise(p.noise, 920.0).a_m, 0.0012);
+  p.noise.measured_noise.b_per_m = 3.1e-3;
+  EXPECT_TRUE(p.validate().empty()) << p.validate();
+  // A preset set by name stays that preset, measured model or not.
+  p.noise.sensor_profile = kSensorRealSenseD4xx;
+  EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorRealSenseD4xx);
+  EXPECT_NEAR(resolvePixelNoise(p.noise, 920.0).b_per_m, 1.74e-3, 0.01e-3);
+  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"), "set to realsense_d4xx");
+  // auto checks the model it would use, as measured does.
+  p.noise.sensor_profile = kSensorAuto;
+  p.noise.measured_noise.b_per_m = -1.0;
+  EXPECT_NE(p.validate().find("measured noise model"), std::string::npos) << p.validate();
+  int profile = -1;
+  EXPECT_TRUE(parseSensorProfile("auto", profile));
+  EXPECT_EQ(profile, kSensorAuto);
+  EXPECT_TRUE(parseSensorProfile("5", profile));
+  EXPECT_EQ(profile, kSensorAuto);
+}
+
 TEST(ClassifierNoise, TooNoisyCellsAreUnknownButAFarTallStepStaysObstacle)
 {
   // A 10 cm step 3.0-3.5 m ahead seen by a QVGA camera (few points a cell) through depth noise of 3.5e-3 z^2

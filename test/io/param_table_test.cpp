@@ -197,6 +197,45 @@ TEST(ParamTable, SetsFieldsInTheCfgUnits)
   EXPECT_TRUE(changedParams(CalibrationParams()).empty());
 }
 
+// sensor_profile by name: the cfg enum's numbers, the table's names and the launch files' list (which turns the name
+// into the number) are one order, with auto, the default, last so the older numbers stay.
+TEST(ParamTable, SensorProfileNamesAreTheCfgEnumsNumbersAndTheLaunchFilesOrder)
+{
+  std::ifstream in(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/cfg/Classifier.cfg");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string cfg = text.str();
+  const std::regex constant(R"re(gen\.const\("(\w+)",\s*int_t,\s*(\d+),)re");
+  int count = 0;
+  for (auto it = std::sregex_iterator(cfg.begin(), cfg.end(), constant); it != std::sregex_iterator(); ++it, ++count)
+  {
+    const int number = std::stoi((*it)[2]);
+    EXPECT_EQ((*it)[1].str(), sensorProfileName(number)) << "cfg enum value " << number;
+    ClassifierParams c;
+    std::string error;
+    ASSERT_TRUE(setParamText(c, "sensor_profile", (*it)[1].str(), &error)) << error;
+    EXPECT_EQ(c.noise.sensor_profile, number) << (*it)[1].str();
+  }
+  EXPECT_EQ(count, kSensorProfileCount);
+  EXPECT_EQ(ClassifierParams().noise.sensor_profile, kSensorAuto);
+  EXPECT_STREQ(sensorProfileName(kSensorAuto), "auto");
+
+  std::ifstream launch_in(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/launch/includes/pipeline.launch.xml");
+  std::stringstream launch;
+  launch << launch_in.rdbuf();
+  std::smatch m;
+  const std::string xml = launch.str();
+  ASSERT_TRUE(std::regex_search(xml, m, std::regex(R"re(name="sensor_profiles" value="([^"]*)")re")));
+  std::stringstream names(m[1].str());
+  std::string name;
+  int number = 0;
+  for (; names >> name; ++number)
+    EXPECT_EQ(name, sensorProfileName(number)) << "pipeline.launch.xml's sensor_profiles, position " << number;
+  EXPECT_EQ(number, kSensorProfileCount);
+  ASSERT_TRUE(std::regex_search(xml, m, std::regex(R"re(name="sensor_profile" default="(\w+)")re")));
+  EXPECT_EQ(m[1].str(), "auto");
+}
+
 TEST(ParamTable, RefusesUnknownNamesAndBadValuesWithAMessage)
 {
   ClassifierParams c;

@@ -19,9 +19,14 @@ enum SensorProfile : int
   kSensorTimeOfFlight = 2,   ///< Kinect v2 / Azure Kinect: a 3.2 mm, b 0.33e-3 /m, q 0, c 1
   kSensorMeasured = 3,       ///< the calibration's measured model (measured_noise); without one, the custom fields
   kSensorCustom = 4,         ///< NoiseParams::custom (depth_noise_a_m, depth_noise_per_m, depth_step_per_m, ...)
+  /// The default: the camera's own model, measured, wherever the calibration in use carries one (measured_noise),
+  /// with b and q at least the Kinect v1's (the model the thresholds are tuned on); else kinect_v1 (a calibration
+  /// file of an older version, a plane given by hand). Last, so the numbers of the others stay what they were.
+  kSensorAuto = 5,
   kSensorProfileCount
 };
-const char* sensorProfileName(int profile);  ///< "kinect_v1", "realsense_d4xx", "tof", "measured", "custom"
+/// "kinect_v1", "realsense_d4xx", "tof", "measured", "custom", "auto"
+const char* sensorProfileName(int profile);
 /// The profile of that name (or its number as text); false when there is none.
 bool parseSensorProfile(const std::string& name, int& profile);
 
@@ -63,19 +68,20 @@ struct HeightMapParams
 /// The sensor's noise model (resolvePixelNoise): the cell noise, raised pixels and drop edges; the confidence.
 struct NoiseParams
 {
-  /// Which noise model predicts the cells' height noise (SensorProfile): kinect_v1 by default, the sensor the
-  /// scene library's thresholds were tuned on. With the camera pose it predicts the height noise of every
-  /// cell, so far, sparse cells need a larger gradient to be a bump, and cells whose noise cannot tell level
-  /// floor from obstacle_gradient_m are unknown (unjudgeable_sigmas).
-  int sensor_profile = kSensorKinectV1;
+  /// Which noise model predicts the cells' height noise (SensorProfile): auto by default, the noise the calibration
+  /// measured on this camera's floor when it carries one, else kinect_v1 (the sensor the scene library's thresholds
+  /// were tuned on). With the camera pose it predicts the height noise of every cell, so far, sparse cells need a
+  /// larger gradient to be a bump, and cells whose noise cannot tell level floor from obstacle_gradient_m are
+  /// unknown (unjudgeable_sigmas).
+  int sensor_profile = kSensorAuto;
   /// The custom model (sensor_profile custom, and measured before a measured model arrives), the Kinect v1's by
   /// default; ROS names depth_noise_a_m (a), depth_noise_per_m (b), depth_step_per_m (q), depth_noise_patch_px (c)
   /// and texture_hole_max (also the measured profile's: the calibration does not measure it). A cell of n points
   /// averages n / c^2 independent samples (at least 1), and neighbouring pixels share a depth step, so its mean keeps
   /// step / sqrt(12) of it. a = b = 0 disables the adaptation.
   DepthNoiseModel custom = DepthNoiseModel::kinectV1();
-  /// sensor_profile measured: the calibration's model (CalibrationResult::noise, ~plane's noise fields), set by
-  /// the nodelet and floor_tool; used when its `measured` is true. Not a ROS parameter.
+  /// sensor_profile measured and auto: the calibration's model (CalibrationResult::noise, ~plane's noise fields),
+  /// set by the nodelet and floor_tool; used when its `measured` is true. Not a ROS parameter.
   DepthNoiseModel measured_noise;
   /// Confidence: a cell where this many predicted cell sigmas (layer height_sigma) exceed obstacle_gradient_m
   /// cannot tell level floor from an obstacle: pure noise passes both obstacle tests, the thesis gradient and the
@@ -214,5 +220,14 @@ struct ClassifierParams
 /// The pixel noise model of params.sensor_profile for a depth image of focal length fx_px (the D4xx's b depends
 /// on it: b = sigma_d / (f B)).
 DepthNoiseModel resolvePixelNoise(const NoiseParams& params, double fx_px);
+
+/// The profile whose model resolvePixelNoise uses: sensor_profile, but auto is measured when measured_noise is
+/// measured (its b and q at least kinect_v1's), else kinect_v1.
+int resolvedSensorProfile(const NoiseParams& params);
+
+/// Why resolvedSensorProfile chose its profile, for people (floor_tool's summary, the classifier's diagnostics):
+/// e.g. "auto: the calibration file carries a measured model (a 1.20 mm, b 0.0031 /m)". `calibration` names where
+/// measured_noise came from ("the calibration file", "~plane", "--plane").
+std::string sensorProfileWhy(const NoiseParams& params, const std::string& calibration);
 
 }  // namespace floor_features

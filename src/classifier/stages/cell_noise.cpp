@@ -3,14 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace floor_features
 {
 namespace
 {
-const char* const kSensorProfileNames[kSensorProfileCount] = { "kinect_v1", "realsense_d4xx", "tof", "measured",
-                                                               "custom" };
+const char* const kSensorProfileNames[kSensorProfileCount] = { "kinect_v1", "realsense_d4xx", "tof",
+                                                               "measured",  "custom",         "auto" };
 // The presets (README, Parameters: sensor profiles).
 // D4xx: sigma_z = z^2 sigma_d / (f B) with Intel's subpixel RMS sigma_d = 0.08 px and the shorter common
 // baseline B = 50 mm (D435; the D415's 55 mm is a little better): 3.8e-3 /m at 848x480 (fx 420 px),
@@ -46,13 +47,52 @@ bool parseSensorProfile(const std::string& name, int& profile)
   return false;
 }
 
+int resolvedSensorProfile(const NoiseParams& params)
+{
+  if (params.sensor_profile != kSensorAuto)
+    return params.sensor_profile;
+  return params.measured_noise.measured ? kSensorMeasured : kSensorKinectV1;
+}
+
+std::string sensorProfileWhy(const NoiseParams& params, const std::string& calibration)
+{
+  const DepthNoiseModel& m = params.measured_noise;
+  char model[96];
+  std::snprintf(model, sizeof model, "a measured model (a %.2f mm, b %.2g /m)", m.a_m * 1000.0, m.b_per_m);
+  switch (params.sensor_profile)
+  {
+    case kSensorAuto:
+      return m.measured ? "auto: " + calibration + " carries " + model + "; b and q at least kinect_v1's"
+                        : "auto: " + calibration + " carries no measured model: the kinect_v1 preset";
+    case kSensorMeasured:
+      return m.measured ? "set to measured: " + calibration + " carries " + model
+                        : "set to measured, but " + calibration + " carries no measured model: the custom fields";
+    default:
+      return std::string("set to ") + sensorProfileName(params.sensor_profile);
+  }
+}
+
 DepthNoiseModel resolvePixelNoise(const NoiseParams& params, double fx_px)
 {
+  if (params.sensor_profile == kSensorAuto)
+  {
+    // The measured model, but never less noise than the Kinect v1's, the model the thresholds and the scene library
+    // are tuned on: a camera measured below it (or an estimate a few % low) is not known to keep their targets.
+    const DepthNoiseModel kinect = DepthNoiseModel::kinectV1();
+    if (!params.measured_noise.measured)
+      return kinect;
+    NoiseParams measured = params;
+    measured.sensor_profile = kSensorMeasured;
+    DepthNoiseModel noise = resolvePixelNoise(measured, fx_px);
+    noise.b_per_m = std::max(noise.b_per_m, kinect.b_per_m);
+    noise.quantisation_per_m = std::max(noise.quantisation_per_m, kinect.quantisation_per_m);
+    return noise;
+  }
   // A profile's model: no noise but what it names, independent pixels.
   DepthNoiseModel noise;
   noise.b_per_m = 0.0;
   noise.correlation_px = 1.0;
-  switch (params.sensor_profile)
+  switch (resolvedSensorProfile(params))
   {
     case kSensorKinectV1:
       return DepthNoiseModel::kinectV1();

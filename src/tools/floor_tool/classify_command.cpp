@@ -72,6 +72,7 @@ int runClassify(const std::vector<std::string>& args)
                       { "resolution_m", grid.geometry.resolution_m } };
   summary["cells"] = classCountsJson(grid.class_counts);
   summary["params"] = changedParamsJson(changedParams(job.params));
+  summary["noise"] = noiseSummaryJson(job);
   if (with_gravity)  // the robot's tilt against the calibration: nose up, left side up positive
     summary["tilt_deg"] = { { "pitch", tilt.pitch_rad * kRadToDeg },
                             { "roll", tilt.roll_rad * kRadToDeg },

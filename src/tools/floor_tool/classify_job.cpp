@@ -109,8 +109,9 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
     if (calibration.gravity_used)
       job.gravity_reference = calibration.plane.normal;
     // The file's noise model (measured by the calibration, or the Kinect v1 default of a file without one):
-    // what sensor_profile measured predicts the cells' noise from.
+    // what sensor_profile auto (the default) and measured predict the cells' noise from when it is measured.
     job.params.noise.measured_noise = calibration.noise;
+    job.noise_source = "the calibration file";
   }
   // --params, then --set, then --resolution (the same as --set resolution=M).
   const bool params_ok = with_mapper ? applyToolParams(command, parsed, job.params, job.map_params, &error)
@@ -132,26 +133,35 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
   reportChangedParams(command, changedParams(job.params));
   if (with_mapper)
     reportChangedParams(command, changedParams(job.map_params));
-  if (job.params.noise.sensor_profile == kSensorMeasured)
-  {
-    const DepthNoiseModel& noise = job.params.noise.measured_noise;
-    if (noise.measured)
-      std::fprintf(stderr, "floor_tool %s: noise model measured by the calibration: sigma_z = %.2f mm + %.3g z^2\n",
-                   command, noise.a_m * 1000.0, noise.b_per_m);
-    else
-      std::fprintf(stderr,
-                   "floor_tool %s: sensor_profile measured, but %s holds no measured noise model: the custom "
-                   "depth_noise_* parameters are used\n",
-                   command, parsed.has("--calibration") ? "the calibration" : "--plane");
-  }
   if (load_input && !loadToolInput(parsed.positional[0], parsed, job.input, &error))
   {
     std::fprintf(stderr, "floor_tool %s: %s\n", command, error.c_str());
     exit_code = kExitFailed;
     return false;
   }
+  // Once the job is ready (fuse reads its frames later: there a bad input's error comes first, without it).
+  if (load_input)
+    std::fprintf(stderr, "floor_tool %s: noise model %s (%s)\n", command,
+                 sensorProfileName(resolvedSensorProfile(job.params.noise)),
+                 sensorProfileWhy(job.params.noise, job.noise_source).c_str());
   exit_code = 0;
   return true;
+}
+
+nlohmann::ordered_json noiseSummaryJson(const Job& job)
+{
+  const NoiseParams& noise = job.params.noise;
+  const DepthNoiseModel model = resolvePixelNoise(noise, job.input.from_depth_image ? job.input.intrinsics.fx : 0.0);
+  nlohmann::ordered_json out;
+  out["profile"] = sensorProfileName(resolvedSensorProfile(noise));
+  out["sensor_profile"] = sensorProfileName(noise.sensor_profile);
+  out["why"] = sensorProfileWhy(noise, job.noise_source);
+  out["model"] = { { "a_m", model.a_m },
+                   { "b_per_m", model.b_per_m },
+                   { "quantisation_per_m", model.quantisation_per_m },
+                   { "patch_px", model.correlation_px },
+                   { "texture_hole_max_m", model.texture_hole_max_m } };
+  return out;
 }
 
 OptionSpec gravityOption()

@@ -9,6 +9,8 @@
 #include "floor_features/common/robot_tilt.h"
 #include "floor_features/mapper/floor_map.h"
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 #include <vector>
 
@@ -32,7 +34,13 @@ struct Job
   /// "Up" at calibration time in the optical frame: a calibration made with gravity has its plane normal to it;
   /// zero for one without gravity and for --plane (robotTilt then takes base z as up at calibration).
   Eigen::Vector3d gravity_reference = Eigen::Vector3d::Zero();
+  /// Where params.noise.measured_noise came from, for sensorProfileWhy: "the calibration file" or "--plane".
+  std::string noise_source = "--plane";
 };
+
+/// The noise model the classifier uses on `job`'s frames, for classify's JSON summary: the profile in use (auto
+/// resolved), the one set, why, and the model's numbers at the input's focal length.
+nlohmann::ordered_json noiseSummaryJson(const Job& job);
 
 /// --gravity X,Y,Z for classify and benchmark: classify against gravity.
 OptionSpec gravityOption();
