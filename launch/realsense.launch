@@ -1,8 +1,7 @@
 <!-- An Intel RealSense D4xx through realsense2_camera: the pipeline with driver:=none on the topics and frames that
      realsense2_camera's rs_camera.launch uses by default (namespace camera, depth/image_rect_raw 16UC1 mm and
-     depth/camera_info, frame camera_depth_optical_frame under camera_link -> camera_depth_frame), the noise model
-     the calibration measures on the camera's floor (sensor_profile auto) with the D4xx's texture holes, and the
-     calibration's transform to the top of the driver's tf chain (camera_link).
+     depth/camera_info, frame camera_depth_optical_frame under camera_link -> camera_depth_frame), the D4xx noise
+     model, and the calibration's transform to the top of the driver's tf chain (camera_link).
      With the driver started elsewhere:  roslaunch realsense2_camera rs_camera.launch  then
        roslaunch floor_features realsense.launch
      or both in one manager (zero copy; needs realsense2_camera installed):
@@ -14,8 +13,7 @@
   <arg name="depth_topic" default="depth/image_rect_raw" doc="realsense2_camera's depth images (16UC1 mm), in the camera namespace"/>
   <arg name="info_topic" default="depth/camera_info" doc="their camera_info"/>
   <arg name="image_transport" default="raw" doc="depth images' transport: raw (zero copy) or an installed plugin, e.g. compressedDepth"/>
-  <arg name="sensor_profile" default="auto" doc="depth noise model: auto (the noise the calibration measured on this camera's floor; kinect_v1 for a calibration file without it), or the realsense_d4xx preset, measured, kinect_v1, tof, custom"/>
-  <arg name="texture_hole_max" default="0.6" doc="the D4xx's texture holes, which the calibration does not measure: an empty gap up to this long with level floor beyond is a hole, not a drop [m] (the realsense_d4xx preset's; the classifier's texture_hole_max)"/>
+  <arg name="sensor_profile" default="realsense_d4xx" doc="depth noise model: realsense_d4xx, or auto (the calibration's measured one, else kinect_v1), measured, kinect_v1, tof, custom"/>
   <arg name="camera_parent_frame" default="" doc="'' = the calibration attaches base_frame to the top of the camera frame's tf chain (camera_link with realsense2_camera), whichever comes first; or a frame of that chain"/>
   <arg name="base_frame" default="base_footprint" doc="robot frame: z up, origin on the floor"/>
   <arg name="calibration_file" default="$(env HOME)/.ros/floor_features/calibration.yaml" doc="saved floor calibration"/>
@@ -45,8 +43,6 @@
     <arg name="odom_frame" value="$(arg odom_frame)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
-  <!-- auto takes the texture holes from the classifier's texture_hole_max, as measured and custom do -->
-  <param name="$(arg camera)/floor_classifier/texture_hole_max" value="$(arg texture_hole_max)"/>
   <!-- rs_camera.launch makes its own namespace $(arg camera); its nodelet joins floor_features.launch's manager there -->
   <include if="$(arg start_driver)" file="$(find realsense2_camera)/launch/rs_camera.launch">
     <arg name="camera" value="$(arg camera)"/>

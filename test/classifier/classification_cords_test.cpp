@@ -1,8 +1,8 @@
 // The cord sweep. Cords of 8, 12 and 20 mm lying on level floor at 0, 10, 30, 45 and 90 deg to the
 // robot's x axis, 1.0-2.5 m ahead, each shifted by 0, 1/4, 1/2 and 3/4 of a cell; the default Kinect v1 scene
-// camera (1 m up, 40 deg down, 640x480), 2 cm cells, the default profile (auto) without a measured noise model
-// (kinect_v1) and with the one the calibration measures on that camera's level floor (measured). Bump recall over
-// the cord's visible bump cells (the simulator's truth), and obstacles anywhere on them.
+// camera (1 m up, 40 deg down, 640x480), 2 cm cells, the default kinect_v1 profile and sensor_profile auto with the
+// noise model the calibration measures on that camera's level floor (auto: measured). Bump recall over the cord's
+// visible bump cells (the simulator's truth), and obstacles anywhere on them.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
@@ -52,7 +52,8 @@ const DepthNoiseModel& levelFloorNoise()
 
 /// Bump recall over the scene's bump cells (the simulator's truth; with `below_truth`, the visible cells its
 /// objects rise in by more than 4 mm, for objects the truth counts as floor), and obstacles on them. With
-/// `measured_noise` the classifier has the calibration's noise model (auto: measured), else none (auto: kinect_v1).
+/// `measured_noise` the classifier has sensor_profile auto and the calibration's noise model (auto: measured), else
+/// the default kinect_v1.
 CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_truth, bool measured_noise)
 {
   Scene scene;
@@ -63,7 +64,10 @@ CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_t
   ClassifierParams params;
   params.grid.resolution_m = resolution_m;
   if (measured_noise)
+  {
+    params.noise.sensor_profile = kSensorAuto;
     params.noise.measured_noise = levelFloorNoise();
+  }
   FloorClassifier classifier(params);
   const ClassifiedGrid& g = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
   const GroundTruthGrid truth = groundTruthGrid(scene, g.geometry, frame);
@@ -109,7 +113,7 @@ CordResult classifyCord(double diameter_m, double angle_deg, double offset_cells
   return scoreBumps(yaml.str(), resolution_m, diameter_m < 0.0085, measured_noise);
 }
 
-/// The parameter: whether the classifier has the calibration's measured noise model.
+/// The parameter: whether the classifier has sensor_profile auto with the calibration's measured noise model.
 class CordSweep : public ::testing::TestWithParam<bool>
 {
 };
@@ -121,6 +125,7 @@ TEST_P(CordSweep, TwoCentimetreCells)
                 []
                 {
                   ClassifierParams p;
+                  p.noise.sensor_profile = kSensorAuto;
                   p.noise.measured_noise = levelFloorNoise();
                   return sensorProfileWhy(p.noise, "the calibration");
                 }()
@@ -206,7 +211,7 @@ TEST_P(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
 
 INSTANTIATE_TEST_SUITE_P(Noise, CordSweep, ::testing::Values(false, true),
                          [](const ::testing::TestParamInfo<bool>& info)
-                         { return std::string(info.param ? "measured_noise" : "kinect_v1"); });
+                         { return std::string(info.param ? "auto_measured_noise" : "kinect_v1"); });
 
 }  // namespace
 }  // namespace floor_features

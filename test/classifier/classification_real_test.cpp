@@ -450,9 +450,9 @@ FloorShares sharesOf(const LabelScore& s)
 }
 
 // Every real frame, calibrated by the package itself (as floor_tool calibrate does), classified as floor_tool
-// classify --calibration does: before, with the kinect_v1 profile (the default of the previous version); after, with
-// the default auto, which takes the noise model the calibration measured. The README's table of real frames.
-TEST(RealFrames, EveryFrameWithTheDefaultProfileBeforeAndAfter)
+// classify --calibration does: with the default kinect_v1 profile, then with sensor_profile auto, which takes the noise
+// model the calibration measured. The README's table of real frames.
+TEST(RealFrames, EveryFrameWithKinectV1AndWithAuto)
 {
   const std::vector<RealFrame> frames = {
     { "milk carton (Kinect v1, cloud)", "pcl_milk_cartoon_all_small_clorox.pcd" },
@@ -471,7 +471,7 @@ TEST(RealFrames, EveryFrameWithTheDefaultProfileBeforeAndAfter)
   };
   std::printf(
       "[ figures  ] real frames, own calibration; floor / bump / obstacle / unknown of the labelled floor "
-      "(gmrpd) or of the flat cells at the floor's level, before (kinect_v1) -> after (auto)\n");
+      "(gmrpd) or of the flat cells at the floor's level, kinect_v1 (the default) -> auto\n");
   int classified = 0;
   for (const RealFrame& f : frames)
   {
@@ -503,10 +503,10 @@ TEST(RealFrames, EveryFrameWithTheDefaultProfileBeforeAndAfter)
     }
     ++classified;
     const Eigen::Isometry3d pose = calibration.baseFromCamera();
-    ClassifierParams after;
-    after.noise.measured_noise = calibration.noise;
-    ClassifierParams before = after;
-    before.noise.sensor_profile = kSensorKinectV1;
+    ClassifierParams before;  // the default profile, kinect_v1
+    before.noise.measured_noise = calibration.noise;
+    ClassifierParams after = before;
+    after.noise.sensor_profile = kSensorAuto;
     FloorShares shares[2];
     int profile[2] = { 0, 0 };
     for (int i = 0; i < 2; ++i)
@@ -536,15 +536,16 @@ TEST(RealFrames, EveryFrameWithTheDefaultProfileBeforeAndAfter)
         shares[0].raised_obstacle, shares[1].raised_obstacle, shares[0].reachable_raised, shares[1].reachable_raised);
     for (int i = 0; i < 2; ++i)
     {
-      std::printf("[ figures  ]   %s obstacles by hazard code:", i ? "after" : "before");
+      std::printf("[ figures  ]   %s obstacles by hazard code:", i ? "auto" : "kinect_v1");
       for (int h = 0; h < 8; ++h)
         std::printf(" %d", shares[i].obstacle_hazard[h]);
       std::printf("\n");
     }
-    // Every calibration carries a measured model: auto uses it.
+    // Every calibration carries a measured model: auto uses it; the default kinect_v1 does not.
+    EXPECT_EQ(profile[0], kSensorKinectV1) << f.name;
     EXPECT_EQ(profile[1], kSensorMeasured) << f.name;
-    // The targets that hold after: the objects are found (the labelled ones >= 0.9, the raised cells >= 0.99) and
-    // no raised cell is reachable but one of basement 4 (167 and 12 of basements 3 and 5 were before); the Kinect v1
+    // The targets that hold with auto: the objects are found (the labelled ones >= 0.9, the raised cells >= 0.99) and
+    // no raised cell is reachable but one of basement 4 (167 and 12 of basements 3 and 5 with kinect_v1); the Kinect v1
     // frames (their measured model near the preset's) keep their floor; the D415's labelled floor is >= 0.9 floor,
     // <= 0.02 obstacle. Not asserted, printed and in the README: the level floor of the Kinect v2 stairs and the
     // basement's, which the larger measured noise turns partly ramp and steep ramp.

@@ -1,6 +1,5 @@
 // Accuracy of the classifier on the simulator's scene library: per-class precision and recall over
 // visible cells, the targets, and the safety property. Prints the table the README quotes.
-#include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 #include "support/classifier_evaluation.h"
@@ -19,33 +18,8 @@ namespace
 {
 constexpr int kFramesPerScene = 3;
 
-/// The noise model the package's own calibration measures with the scene's camera and sensor on level floor, where a
-/// robot is calibrated (the scene's objects and cuts gone, the robot on the floor; other noise than the frames
-/// classified), as the calibration nodelet puts it on ~plane and floor_tool calibrate in its file; not measured where
-/// the calibration refuses (the classifier's auto then takes kinect_v1, as it would on the robot).
-DepthNoiseModel calibratedNoise(const Scene& scene)
-{
-  Scene level = scene;
-  level.solids.clear();
-  level.cuts.clear();
-  level.robot = RobotPose();
-  std::string error;
-  EXPECT_TRUE(level.finalize(&error)) << error;
-  FloorCalibrator calibrator;
-  SimulatedFrame frame;
-  for (int f = 0; f < kFramesPerScene; ++f)
-  {
-    renderFrame(level, frame, 100 + f);
-    calibrator.addFrame(frame.cloud);
-  }
-  const CalibrationResult result = calibrator.solve();
-  return result.ok ? result.noise : DepthNoiseModel();
-}
-
-/// Scores of every library scene at one resolution, frames 0..kFramesPerScene-1 summed. The classifier's default
-/// sensor_profile (auto) with the exact pose; with calibrated_noise it is given the noise model the calibration
-/// measures on the scene (auto: measured), else none (auto: kinect_v1, the model the library was tuned on).
-std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m, bool calibrated_noise)
+/// Scores of every library scene at one resolution, frames 0..kFramesPerScene-1 summed.
+std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m)
 {
   std::map<std::string, test::SceneScore> scores;
   ClassifierParams params;
@@ -53,13 +27,6 @@ std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m, bool c
   FloorClassifier classifier(params);
   for (Scene& scene : test::loadSceneLibrary(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes"))
   {
-    if (calibrated_noise)
-    {
-      ClassifierParams with_noise = params;
-      with_noise.noise.measured_noise = calibratedNoise(scene);
-      classifier.setParams(with_noise);
-      std::printf("%s: %s\n", scene.name.c_str(), sensorProfileWhy(with_noise.noise, "the calibration").c_str());
-    }
     // Without an IMU the classifier measures slopes against the floor it stands on (thesis figs. 61, 62).
     scene.truth.slope_relative_to_robot = true;
     test::SceneScore total;
@@ -85,26 +52,17 @@ void printTable(const char* title, const std::map<std::string, test::SceneScore>
   std::fflush(stdout);
 }
 
-/// A run of the library: the cells' size, and whether the classifier has the calibration's measured noise model.
-struct LibraryRun
-{
-  double resolution_m;
-  bool calibrated_noise;
-};
-
-class SceneLibrary : public ::testing::TestWithParam<LibraryRun>
+class SceneLibrary : public ::testing::TestWithParam<double>
 {
 };
 
 TEST_P(SceneLibrary, MeetsTheTargets)
 {
-  const double resolution = GetParam().resolution_m;
-  const auto scores = scoreLibrary(resolution, GetParam().calibrated_noise);
-  char title[160];
-  std::snprintf(title, sizeof title,
-                "Scene library, %.0f cm cells, %d frames each (cells summed), %s:", resolution * 100, kFramesPerScene,
-                GetParam().calibrated_noise ? "the noise model the calibration measures (auto: measured)"
-                                            : "no measured noise model (auto: kinect_v1)");
+  const double resolution = GetParam();
+  const auto scores = scoreLibrary(resolution);
+  char title[96];
+  std::snprintf(title, sizeof title, "Scene library, %.0f cm cells, %d frames each (cells summed):", resolution * 100,
+                kFramesPerScene);
   printTable(title, scores);
   ASSERT_GE(scores.size(), 18u);
   const bool coarse = resolution == 0.02;
@@ -192,16 +150,7 @@ TEST_P(SceneLibrary, MeetsTheTargets)
   EXPECT_GE(scores.at("ramp_too_steep").classes[4].recall(), 0.95);       // a 12 deg ramp is an obstacle
 }
 
-// Each resolution with the library's own Kinect v1 model (a calibration without a measured model) and with the model
-// the calibration measures on the scene, which the default sensor_profile auto uses on the robot and in floor_tool.
-INSTANTIATE_TEST_SUITE_P(Resolutions, SceneLibrary,
-                         ::testing::Values(LibraryRun { 0.02, false }, LibraryRun { 0.01, false },
-                                           LibraryRun { 0.02, true }, LibraryRun { 0.01, true }),
-                         [](const ::testing::TestParamInfo<LibraryRun>& info)
-                         {
-                           return std::string(info.param.resolution_m == 0.02 ? "cells_2cm" : "cells_1cm") +
-                                  (info.param.calibrated_noise ? "_measured_noise" : "_kinect_v1");
-                         });
+INSTANTIATE_TEST_SUITE_P(Resolutions, SceneLibrary, ::testing::Values(0.02, 0.01));
 
 // The sill itself, cell by cell: 5 mm is floor.
 TEST(SceneLibraryCells, DoorSillStaysFloor)

@@ -47,7 +47,7 @@ DepthNoiseModel calibratedNoise(const Scene& scene)
   return result.ok ? result.noise : DepthNoiseModel();
 }
 
-/// `m.profile` kSensorAuto: the default profile, given the noise model the calibration measures on the scene.
+/// `m.profile` kSensorAuto: auto, given the noise model the calibration measures on the scene.
 void expectFewFalseCells(const Mount& m)
 {
   Scene scene;
@@ -61,7 +61,7 @@ void expectFewFalseCells(const Mount& m)
   if (m.profile == kSensorAuto)
   {
     params.noise.measured_noise = calibratedNoise(scene);
-    // The calibration does not measure texture holes: an active-stereo camera's are set, as realsense.launch does.
+    // The calibration does not measure texture holes: an active-stereo camera's are set (texture_hole_max 0.6 m).
     if (std::string(m.sensor) == "active_stereo")
       params.noise.custom.texture_hole_max_m = 0.6;
     ASSERT_TRUE(params.noise.measured_noise.measured) << m.camera << ": the calibration measured no noise model";
@@ -246,12 +246,12 @@ TEST(SensorModels, TimeOfFlightLevelFloorAtEveryMount)
     expectFewFalseCells(m);
 }
 
-// The default profile (auto) with the noise model the package's calibration measures on each camera's floor, as a
-// robot with the calibration nodelet or floor_tool with a calibration file gets it (b and q at least the Kinect v1's),
-// and realsense.launch's texture holes for the D4xx: the same targets. Measured: none in any frame. Not here: the
-// D435 at 15 and 30 deg, where the measured model (the simulator's own noise: independent pixels, where the preset
-// has patches of 3 px) judges cells 2.5-3.5 m away that the preset leaves unknown, and 0.155 / 0.065 % of the floor
-// cells of the worst frame read bump, 0.077 / 0.040 % obstacle (README, Limitations).
+// sensor_profile auto with the noise model the package's calibration measures on each camera's floor, as a robot with
+// the calibration nodelet or floor_tool with a calibration file gets it (b and q at least the Kinect v1's), and the
+// D4xx preset's texture holes (texture_hole_max 0.6 m) for the D4xx: the same targets. Measured: none in any frame. Not
+// here: the D435 at 15 and 30 deg, where the measured model (the simulator's own noise: independent pixels, where the
+// preset has patches of 3 px) judges cells 2.5-3.5 m away that the preset leaves unknown, and 0.155 / 0.065 % of the
+// floor cells of the worst frame read bump, 0.077 / 0.040 % obstacle (README, Sensor profiles).
 TEST(SensorModels, MountsWithTheNoiseTheCalibrationMeasures)
 {
   for (const Mount& m : { Mount { "d415_1280x720", "active_stereo", kSensorAuto, 0.5, 6.0 },

@@ -481,12 +481,22 @@ TEST(ClassifierNoise, ProfilesResolveToTheirDocumentedModels)
   EXPECT_FALSE(parseSensorProfile("kinect", profile));
 }
 
-// auto, the default: the calibration's measured model wherever it carries one (with its patch; the custom texture
-// holes), its b and q at least the Kinect v1's, else the kinect_v1 preset whatever the custom fields say; and why.
+// The default stays kinect_v1, and says so. auto, set by name: the calibration's measured model wherever it carries
+// one (with its patch; the custom texture holes), its b and q at least the Kinect v1's, else the kinect_v1 preset
+// whatever the custom fields say; and why.
 TEST(ClassifierNoise, AutoIsTheMeasuredModelWhenTheCalibrationCarriesOneElseKinectV1)
 {
   ClassifierParams p;
-  ASSERT_EQ(p.noise.sensor_profile, kSensorAuto);
+  ASSERT_EQ(p.noise.sensor_profile, kSensorKinectV1);
+  EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorKinectV1);
+  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"), "kinect_v1: the default");
+  p.noise.measured_noise.measured = true;  // a calibration's model does not change the default's
+  p.noise.measured_noise.b_per_m = 9e-3;
+  EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorKinectV1);
+  EXPECT_DOUBLE_EQ(resolvePixelNoise(p.noise, 920.0).b_per_m, DepthNoiseModel::kinectV1().b_per_m);
+  p.noise.measured_noise = DepthNoiseModel();
+
+  p.noise.sensor_profile = kSensorAuto;
   p.noise.custom.b_per_m = 9e-3;  // not the fallback: auto never reads the custom model's noise
   EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorKinectV1);
   const DepthNoiseModel fallback = resolvePixelNoise(p.noise, 920.0);
@@ -526,7 +536,10 @@ TEST(ClassifierNoise, AutoIsTheMeasuredModelWhenTheCalibrationCarriesOneElseKine
   p.noise.sensor_profile = kSensorRealSenseD4xx;
   EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorRealSenseD4xx);
   EXPECT_NEAR(resolvePixelNoise(p.noise, 920.0).b_per_m, 1.74e-3, 0.01e-3);
-  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"), "set to realsense_d4xx");
+  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"), "realsense_d4xx: set by sensor_profile");
+  p.noise.sensor_profile = kSensorMeasured;
+  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"),
+            "measured: set by sensor_profile; ~plane carries a measured model (a 1.20 mm, b 0.0031 /m)");
   // auto checks the model it would use, as measured does.
   p.noise.sensor_profile = kSensorAuto;
   p.noise.measured_noise.b_per_m = -1.0;

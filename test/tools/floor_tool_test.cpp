@@ -315,31 +315,39 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
   ASSERT_EQ(run("calibrate " + kFrame + " " + kIntrinsics + " --json " + calib.string()).exit_code, 0);
   const std::string classify = "classify " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() +
                                " --map " + (dir_ / "m.yaml").string();
-  // No --set: no parameter reported changed, and the noise model the file carries (sensor_profile auto).
-  const ToolRun plain = run(classify);
-  ASSERT_EQ(plain.exit_code, 0) << plain.err;
-  const nlohmann::json summary = nlohmann::json::parse(plain.out);
-  EXPECT_EQ(summary["params"], nlohmann::json::object()) << plain.out;
-  EXPECT_EQ(summary["noise"]["profile"], "measured") << plain.out;
-  EXPECT_EQ(summary["noise"]["sensor_profile"], "auto") << plain.out;
-  EXPECT_EQ(summary["noise"]["why"].get<std::string>().rfind("auto: the calibration file carries a measured model", 0),
-            0u)
-      << plain.out;
-  EXPECT_NE(plain.err.find("floor_tool classify: noise model measured (auto: the calibration file carries"),
-            std::string::npos)
-      << plain.err;
-
-  // The figures below are the Kinect v1 model's: the frame's measured model (2.9e-3 z^2, patches of 9 px) makes far
-  // fewer bumps to turn into obstacles.
-  const ToolRun defaults = run(classify + " --set sensor_profile=kinect_v1");
+  const ToolRun defaults = run(classify);
   ASSERT_EQ(defaults.exit_code, 0) << defaults.err;
-  EXPECT_EQ(nlohmann::json::parse(defaults.out)["noise"]["why"], "set to kinect_v1") << defaults.out;
+  EXPECT_EQ(nlohmann::json::parse(defaults.out)["params"], nlohmann::json::object()) << defaults.out;
   const double obstacles = jsonNumber(defaults.out, "obstacle");
   ASSERT_GT(obstacles, 50.0) << defaults.out;
+  // The noise model used and why: the default kinect_v1, though the file carries a measured model.
+  const nlohmann::json noise = nlohmann::json::parse(defaults.out)["noise"];
+  EXPECT_EQ(noise["profile"], "kinect_v1") << defaults.out;
+  EXPECT_EQ(noise["sensor_profile"], "kinect_v1") << defaults.out;
+  EXPECT_EQ(noise["why"], "kinect_v1: the default") << defaults.out;
+  EXPECT_NE(defaults.err.find("floor_tool classify: noise model kinect_v1 (kinect_v1: the default)"), std::string::npos)
+      << defaults.err;
+  // sensor_profile auto: the file's measured model (2.9e-3 z^2, patches of 9 px), which finds fewer bumps to turn
+  // into obstacles.
+  const ToolRun with_auto = run(classify + " --set sensor_profile=auto");
+  ASSERT_EQ(with_auto.exit_code, 0) << with_auto.err;
+  const nlohmann::json auto_summary = nlohmann::json::parse(with_auto.out);
+  EXPECT_TRUE(auto_summary["params"].contains("sensor_profile")) << with_auto.out;
+  EXPECT_EQ(auto_summary["noise"]["profile"], "measured") << with_auto.out;
+  EXPECT_EQ(auto_summary["noise"]["sensor_profile"], "auto") << with_auto.out;
+  EXPECT_EQ(
+      auto_summary["noise"]["why"].get<std::string>().rfind("auto: the calibration file carries a measured model", 0),
+      0u)
+      << with_auto.out;
+  EXPECT_GT(auto_summary["noise"]["model"]["patch_px"].get<double>(), 1.0) << with_auto.out;
+  EXPECT_NE(with_auto.err.find("floor_tool classify: noise model measured (auto: the calibration file carries"),
+            std::string::npos)
+      << with_auto.err;
+  EXPECT_LT(jsonNumber(with_auto.out, "obstacle"), obstacles) << with_auto.out;
 
   // An obstacle threshold just above the bump threshold: most bump edges become obstacle edges (today
   // 516 -> 650 obstacle cells, 318 -> 119 bump cells).
-  const ToolRun raised = run(classify + " --set sensor_profile=kinect_v1 --set obstacle_gradient=0.012");
+  const ToolRun raised = run(classify + " --set obstacle_gradient=0.012");
   ASSERT_EQ(raised.exit_code, 0) << raised.err;
   EXPECT_GT(jsonNumber(raised.out, "obstacle"), 1.1 * obstacles) << raised.out;
   EXPECT_LT(jsonNumber(raised.out, "bump"), 0.7 * jsonNumber(defaults.out, "bump")) << raised.out;
@@ -350,11 +358,10 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
   const fs::path params = dir_ / "tuned.yaml";
   std::ofstream(params) << "camera:\n  floor_classifier:\n    obstacle_gradient: 0.012\n    input: depth\n"
                            "  floor_calibration:\n    obstacle_gradient_is_not_here: 1\n    max_rms: 0.001\n";
-  const ToolRun from_file = run(classify + " --params " + params.string() + " --set sensor_profile=kinect_v1");
+  const ToolRun from_file = run(classify + " --params " + params.string());
   ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
   EXPECT_EQ(jsonNumber(from_file.out, "obstacle"), jsonNumber(raised.out, "obstacle"));
-  const ToolRun overridden =
-      run(classify + " --params " + params.string() + " --set sensor_profile=kinect_v1 --set obstacle_gradient=0.035");
+  const ToolRun overridden = run(classify + " --params " + params.string() + " --set obstacle_gradient=0.035");
   ASSERT_EQ(overridden.exit_code, 0) << overridden.err;
   EXPECT_EQ(jsonNumber(overridden.out, "obstacle"), obstacles);
   // benchmark takes them too.
@@ -468,7 +475,6 @@ TEST_F(FloorToolTest, ClassifyAgainstGravity)
   const Eigen::Isometry3d base_from_camera = calibration.baseFromCamera();
   const RobotTilt tilt = robotTilt(base_from_camera, frame.imu_up_optical, calibration.plane.normal);
   ClassifierParams params;
-  params.noise.measured_noise = calibration.noise;  // the file's model, which sensor_profile auto uses as the tool does
   FloorClassifier classifier(params);
   const ClassifiedGrid& expected = classifier.classify(frame.depth.view(), frame.intrinsics, base_from_camera, &tilt);
   EXPECT_TRUE(expected.against_gravity);

@@ -19,9 +19,10 @@ enum SensorProfile : int
   kSensorTimeOfFlight = 2,   ///< Kinect v2 / Azure Kinect: a 3.2 mm, b 0.33e-3 /m, q 0, c 1
   kSensorMeasured = 3,       ///< the calibration's measured model (measured_noise); without one, the custom fields
   kSensorCustom = 4,         ///< NoiseParams::custom (depth_noise_a_m, depth_noise_per_m, depth_step_per_m, ...)
-  /// The default: the camera's own model, measured, wherever the calibration in use carries one (measured_noise),
-  /// with b and q at least the Kinect v1's (the model the thresholds are tuned on); else kinect_v1 (a calibration
-  /// file of an older version, a plane given by hand). Last, so the numbers of the others stay what they were.
+  /// The camera's own model, measured, wherever the calibration in use carries one (measured_noise), with b and q at
+  /// least the Kinect v1's (the model the thresholds are tuned on); else kinect_v1 (a calibration file of an older
+  /// version, a plane given by hand). Not the default (README, Sensor profiles). Last, so the numbers of the others
+  /// stay what they were.
   kSensorAuto = 5,
   kSensorProfileCount
 };
@@ -68,12 +69,11 @@ struct HeightMapParams
 /// The sensor's noise model (resolvePixelNoise): the cell noise, raised pixels and drop edges; the confidence.
 struct NoiseParams
 {
-  /// Which noise model predicts the cells' height noise (SensorProfile): auto by default, the noise the calibration
-  /// measured on this camera's floor when it carries one, else kinect_v1 (the sensor the scene library's thresholds
-  /// were tuned on). With the camera pose it predicts the height noise of every cell, so far, sparse cells need a
-  /// larger gradient to be a bump, and cells whose noise cannot tell level floor from obstacle_gradient_m are
-  /// unknown (unjudgeable_sigmas).
-  int sensor_profile = kSensorAuto;
+  /// Which noise model predicts the cells' height noise (SensorProfile): kinect_v1 by default, the sensor the
+  /// scene library's thresholds were tuned on. With the camera pose it predicts the height noise of every
+  /// cell, so far, sparse cells need a larger gradient to be a bump, and cells whose noise cannot tell level
+  /// floor from obstacle_gradient_m are unknown (unjudgeable_sigmas).
+  int sensor_profile = kSensorKinectV1;
   /// The custom model (sensor_profile custom, and measured before a measured model arrives), the Kinect v1's by
   /// default; ROS names depth_noise_a_m (a), depth_noise_per_m (b), depth_step_per_m (q), depth_noise_patch_px (c)
   /// and texture_hole_max (also the measured profile's: the calibration does not measure it). A cell of n points
@@ -226,8 +226,9 @@ DepthNoiseModel resolvePixelNoise(const NoiseParams& params, double fx_px);
 int resolvedSensorProfile(const NoiseParams& params);
 
 /// Why resolvedSensorProfile chose its profile, for people (floor_tool's summary, the classifier's diagnostics):
-/// e.g. "auto: the calibration file carries a measured model (a 1.20 mm, b 0.0031 /m)". `calibration` names where
-/// measured_noise came from ("the calibration file", "~plane", "--plane").
+/// "kinect_v1: the default", "realsense_d4xx: set by sensor_profile", "auto: the calibration file carries a measured
+/// model (a 1.20 mm, b 0.0031 /m); ...". `calibration` names where measured_noise came from ("the calibration file",
+/// "~plane", "--plane").
 std::string sensorProfileWhy(const NoiseParams& params, const std::string& calibration);
 
 }  // namespace floor_features

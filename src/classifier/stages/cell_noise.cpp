@@ -65,10 +65,12 @@ std::string sensorProfileWhy(const NoiseParams& params, const std::string& calib
       return m.measured ? "auto: " + calibration + " carries " + model + "; b and q at least kinect_v1's"
                         : "auto: " + calibration + " carries no measured model: the kinect_v1 preset";
     case kSensorMeasured:
-      return m.measured ? "set to measured: " + calibration + " carries " + model
-                        : "set to measured, but " + calibration + " carries no measured model: the custom fields";
+      return m.measured ? "measured: set by sensor_profile; " + calibration + " carries " + model
+                        : "measured: set by sensor_profile, but " + calibration +
+                              " carries no measured model: the custom fields";
     default:
-      return std::string("set to ") + sensorProfileName(params.sensor_profile);
+      return std::string(sensorProfileName(params.sensor_profile)) +
+             (params.sensor_profile == NoiseParams().sensor_profile ? ": the default" : ": set by sensor_profile");
   }
 }
 

@@ -111,7 +111,7 @@ TEST_F(RealsenseLaunchTest, CalibratesFromTheRealsenseTopics)
               p->roll * kRadToDeg, p->rms * 1000.0);
 }
 
-TEST_F(RealsenseLaunchTest, ClassifiesFromTheRealsenseTopicsWithTheMeasuredNoise)
+TEST_F(RealsenseLaunchTest, ClassifiesFromTheRealsenseTopicsWithTheD4xxProfile)
 {
   ASSERT_TRUE(waitFor([this] { return classified() != nullptr; }, 60.0))
       << "no costmap with a known cell on /camera/floor_classifier/costmap";
@@ -129,13 +129,9 @@ TEST_F(RealsenseLaunchTest, ClassifiesFromTheRealsenseTopicsWithTheMeasuredNoise
 
   ASSERT_TRUE(waitFor([this] { return !classifierValue("input topic").empty(); }, 10.0)) << "no classifier diagnostics";
   EXPECT_EQ(classifierValue("input topic"), "/camera/depth/image_rect_raw");
-  // sensor_profile auto: the noise model the calibration measured on ~plane (and realsense.launch's texture holes).
-  EXPECT_EQ(classifierValue("noise model").rfind("measured: ", 0), 0u) << classifierValue("noise model");
-  EXPECT_NE(classifierValue("noise model").find("(auto: ~plane carries a measured model"), std::string::npos)
+  EXPECT_EQ(classifierValue("noise model").rfind("realsense_d4xx", 0), 0u) << classifierValue("noise model");
+  EXPECT_NE(classifierValue("noise model").find("(realsense_d4xx: set by sensor_profile)"), std::string::npos)
       << classifierValue("noise model");
-  double texture_hole_max_m = 0.0;
-  EXPECT_TRUE(ros::param::get("/camera/floor_classifier/texture_hole_max", texture_hole_max_m));
-  EXPECT_DOUBLE_EQ(texture_hole_max_m, 0.6) << "the D4xx's texture holes, which the calibration does not measure";
 }
 
 TEST_F(RealsenseLaunchTest, TheCalibrationJoinsTheDriversTfChainAtItsTop)
