@@ -109,7 +109,7 @@ bool prepareJob(const char* command, const char* usage, const std::vector<std::s
     if (calibration.gravity_used)
       job.gravity_reference = calibration.plane.normal;
     // The file's noise model (measured by the calibration, or the Kinect v1 default of a file without one):
-    // what sensor_profile auto (the default) and measured predict the cells' noise from when it is measured.
+    // what sensor_profile auto and measured predict the cells' noise from when it is measured.
     job.params.noise.measured_noise = calibration.noise;
     job.noise_source = "the calibration file";
   }
