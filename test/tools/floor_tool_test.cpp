@@ -320,6 +320,30 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
   EXPECT_EQ(nlohmann::json::parse(defaults.out)["params"], nlohmann::json::object()) << defaults.out;
   const double obstacles = jsonNumber(defaults.out, "obstacle");
   ASSERT_GT(obstacles, 50.0) << defaults.out;
+  // The noise model used and why: the default kinect_v1, though the file carries a measured model.
+  const nlohmann::json noise = nlohmann::json::parse(defaults.out)["noise"];
+  EXPECT_EQ(noise["profile"], "kinect_v1") << defaults.out;
+  EXPECT_EQ(noise["sensor_profile"], "kinect_v1") << defaults.out;
+  EXPECT_EQ(noise["why"], "kinect_v1: the default") << defaults.out;
+  EXPECT_NE(defaults.err.find("floor_tool classify: noise model kinect_v1 (kinect_v1: the default)"), std::string::npos)
+      << defaults.err;
+  // sensor_profile auto: the file's measured model (2.9e-3 z^2, patches of 9 px), which finds fewer bumps to turn
+  // into obstacles.
+  const ToolRun with_auto = run(classify + " --set sensor_profile=auto");
+  ASSERT_EQ(with_auto.exit_code, 0) << with_auto.err;
+  const nlohmann::json auto_summary = nlohmann::json::parse(with_auto.out);
+  EXPECT_TRUE(auto_summary["params"].contains("sensor_profile")) << with_auto.out;
+  EXPECT_EQ(auto_summary["noise"]["profile"], "measured") << with_auto.out;
+  EXPECT_EQ(auto_summary["noise"]["sensor_profile"], "auto") << with_auto.out;
+  EXPECT_EQ(
+      auto_summary["noise"]["why"].get<std::string>().rfind("auto: the calibration file carries a measured model", 0),
+      0u)
+      << with_auto.out;
+  EXPECT_GT(auto_summary["noise"]["model"]["patch_px"].get<double>(), 1.0) << with_auto.out;
+  EXPECT_NE(with_auto.err.find("floor_tool classify: noise model measured (auto: the calibration file carries"),
+            std::string::npos)
+      << with_auto.err;
+  EXPECT_LT(jsonNumber(with_auto.out, "obstacle"), obstacles) << with_auto.out;
 
   // An obstacle threshold just above the bump threshold: most bump edges become obstacle edges (today
   // 516 -> 650 obstacle cells, 318 -> 119 bump cells).
