@@ -34,6 +34,10 @@ namespace fs = std::filesystem;
 const std::string kTool = FLOOR_TOOL_PATH;
 const std::string kFrame = FLOOR_FEATURES_TEST_DATA_DIR "/real/pcl_grabber_frame_20121214T142255.814212_depth.tiff";
 const std::string kIntrinsics = "--intrinsics 525,525,320,240";
+// floor_tool's exit codes (README, Files): a refusal or an input it cannot use, and a wrong command line (calibrate:
+// any input error). Error paths expect the exact code: a crash or a sanitizer's abort is none of them.
+constexpr int kExitFailed = 1;
+constexpr int kExitUsage = 2;
 
 struct ToolRun
 {
@@ -74,6 +78,10 @@ protected:
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     result.out = readText(out);
     result.err = readText(err);
+    // The tool's stderr goes to a file, not to this test's log: a sanitizer's report there fails here or nowhere
+    // (UBSan may carry on, ASan's own exit code is 1).
+    for (const char* report : { "ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:" })
+      EXPECT_EQ(result.err.find(report), std::string::npos) << "floor_tool " << args << ":\n" << result.err;
     return result;
   }
 
@@ -170,14 +178,14 @@ TEST_F(FloorToolTest, CalibrateRefusesWithAReason)
   {
     const std::string input = writeConstantDepth(dir_ / ("depth_" + std::to_string(depth_mm) + ".png"), depth_mm);
     const ToolRun r = run("calibrate " + input + " " + kIntrinsics);
-    EXPECT_NE(r.exit_code, 0) << depth_mm << " mm: accepted\n" << r.out;
+    EXPECT_EQ(r.exit_code, kExitFailed) << depth_mm << " mm\n" << r.out << r.err;
     EXPECT_NE(r.err.find("calibrate"), std::string::npos) << r.err;
     // The reason is said, not just the failure: something beyond the program's name.
     EXPECT_GT(r.err.size(), std::string("floor_tool calibrate: refused: \n").size()) << r.err;
   }
   // Usage errors are refused too.
-  EXPECT_NE(run("calibrate").exit_code, 0);
-  EXPECT_NE(run("calibrate " + kFrame + " --intrinsics 525,525").exit_code, 0);
+  EXPECT_EQ(run("calibrate").exit_code, kExitUsage);
+  EXPECT_EQ(run("calibrate " + kFrame + " --intrinsics 525,525").exit_code, kExitUsage);
 }
 
 // A .bag INPUT: read in the catkin build (floor_tool_bag_test runs it on bags), a clear error in the core-only one.
@@ -193,9 +201,9 @@ TEST_F(FloorToolTest, BagInputNeedsTheCatkinBuild)
                           "' is a ROS bag, but this floor_tool was built without ROS (FLOOR_FEATURES_CORE_ONLY): bags "
                           "need the catkin build of the package\n";
 #endif
-  EXPECT_EQ(calibrate.exit_code, 2);
+  EXPECT_EQ(calibrate.exit_code, kExitUsage);
   EXPECT_EQ(calibrate.err.rfind("floor_tool calibrate: " + why, 0), 0u) << calibrate.err;
-  EXPECT_EQ(classify.exit_code, 1);
+  EXPECT_EQ(classify.exit_code, kExitFailed);
   EXPECT_EQ(classify.err.rfind("floor_tool classify: " + why, 0), 0u) << classify.err;
 }
 
@@ -265,8 +273,8 @@ TEST_F(FloorToolTest, ClassifyWritesTheMapAndASummary)
   EXPECT_NE(r.out.find("ms"), std::string::npos) << r.out;
 
   // Refusals: no --map, no calibration.
-  EXPECT_NE(run("classify " + kFrame + " " + kIntrinsics + " --calibration " + calib.string()).exit_code, 0);
-  EXPECT_NE(run("classify " + kFrame + " " + kIntrinsics + " --map " + map.string()).exit_code, 0);
+  EXPECT_EQ(run("classify " + kFrame + " " + kIntrinsics + " --calibration " + calib.string()).exit_code, kExitUsage);
+  EXPECT_EQ(run("classify " + kFrame + " " + kIntrinsics + " --map " + map.string()).exit_code, kExitUsage);
 }
 
 TEST_F(FloorToolTest, BenchmarkPrintsMedianAndP95)
@@ -304,8 +312,9 @@ TEST_F(FloorToolTest, BenchmarkPrintsMedianAndP95)
   }
   EXPECT_GE(rows, 6) << r.out;  // the thesis's five steps and the hazards
   EXPECT_TRUE(frame_row) << r.out;
-  EXPECT_NE(
-      run("benchmark " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --repeat 0").exit_code, 0);
+  EXPECT_EQ(
+      run("benchmark " + kFrame + " " + kIntrinsics + " --calibration " + calib.string() + " --repeat 0").exit_code,
+      kExitUsage);
 }
 
 // --params FILE.yaml and --set NAME=VALUE: the nodelets' parameter names change what the tool does.
@@ -352,14 +361,14 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheCalibration)
   const std::string calibrate = "calibrate " + kFrame + " " + kIntrinsics;
   // This frame's floor has an rms of a few mm: a 1 mm limit refuses it, saying so.
   const ToolRun tiny = run(calibrate + " --set max_rms=0.001");
-  EXPECT_EQ(tiny.exit_code, 1) << tiny.out;
+  EXPECT_EQ(tiny.exit_code, kExitFailed) << tiny.out;
   EXPECT_NE(tiny.err.find("refused"), std::string::npos) << tiny.err;
   EXPECT_NE(tiny.err.find("rms"), std::string::npos) << tiny.err;
 
   // A flat file (as `rosparam dump` of the node) with that limit, and --set after it restoring the default.
   const fs::path params = dir_ / "calibration.yaml";
   std::ofstream(params) << "max_rms: 0.001\ncalibration_file: /tmp/none.yaml\nauto_calibrate: true\ncamera_x: 0.2\n";
-  EXPECT_EQ(run(calibrate + " --params " + params.string()).exit_code, 1);
+  EXPECT_EQ(run(calibrate + " --params " + params.string()).exit_code, kExitFailed);
   const ToolRun restored = run(calibrate + " --params " + params.string() + " --set max_rms=0.012");
   ASSERT_EQ(restored.exit_code, 0) << restored.err;
   const nlohmann::json restored_json = nlohmann::json::parse(restored.out);
@@ -399,7 +408,7 @@ TEST_F(FloorToolTest, ParamsRefusedWithAMessage)
        })
   {
     const ToolRun r = run(c.args);
-    EXPECT_NE(r.exit_code, 0) << c.args;
+    EXPECT_EQ(r.exit_code, kExitUsage) << c.args << "\n" << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
   }
 }
@@ -473,7 +482,7 @@ TEST_F(FloorToolTest, ClassifyAgainstGravity)
   EXPECT_GT(jsonNumber(r.out, "floor"), jsonNumber(plain.out, "floor") + 5000.0);
   EXPECT_GT(jsonNumber(r.out, "ramp"), 2000.0);
   // A malformed vector is a usage error, benchmark takes it too.
-  EXPECT_EQ(run(classify + " --gravity 0,0").exit_code, 2);
+  EXPECT_EQ(run(classify + " --gravity 0,0").exit_code, kExitUsage);
   const ToolRun bench = run("benchmark " + ramp_png.string() + " " + intrinsics + " --calibration " + calib.string() +
                             " --repeat 1 --gravity " + gravityText(frame.imu_up_optical));
   EXPECT_EQ(bench.exit_code, 0) << bench.err;
@@ -513,7 +522,7 @@ TEST_F(FloorToolTest, CalibrateWithGravity)
     }
     else
     {
-      EXPECT_EQ(r.exit_code, 1) << r.out;
+      EXPECT_EQ(r.exit_code, kExitFailed) << r.out;
       EXPECT_NEAR(angle_deg, 6.0, 0.5) << r.out;
       EXPECT_NE(r.err.find("off gravity"), std::string::npos) << r.err;
     }
@@ -524,7 +533,7 @@ TEST_F(FloorToolTest, CalibrateWithGravity)
   char gravity[96];
   std::snprintf(gravity, sizeof(gravity), "--gravity %.9g,%.9g,%.9g", up.x(), up.y(), up.z());
   const ToolRun refused = run("calibrate " + stairs + " " + gravity);
-  EXPECT_EQ(refused.exit_code, 1) << refused.err;
+  EXPECT_EQ(refused.exit_code, kExitFailed) << refused.err;
   EXPECT_GT(jsonNumber(refused.out, "gravity_angle_deg"), 2.0) << refused.out;
   EXPECT_NE(refused.err.find("not level"), std::string::npos) << refused.err;
   const ToolRun trusted = run("calibrate " + stairs + " " + gravity + " --set max_gravity_disagreement=0.087");
@@ -534,7 +543,7 @@ TEST_F(FloorToolTest, CalibrateWithGravity)
   EXPECT_EQ(without.exit_code, 0) << without.err;
   EXPECT_TRUE(std::isnan(jsonNumber(without.out, "gravity_angle_deg"))) << without.out;
   for (const char* bad : { "--gravity 0,0,0", "--gravity 1,2", "--gravity a,b,c" })
-    EXPECT_EQ(run("calibrate " + stairs + " " + bad).exit_code, 2) << bad;
+    EXPECT_EQ(run("calibrate " + stairs + " " + bad).exit_code, kExitUsage) << bad;
 }
 
 TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
@@ -626,20 +635,21 @@ TEST_F(FloorToolTest, FuseGivesTheMapTheCoreBuildsFromTheSameFrames)
   EXPECT_NE(strict.err.find("min_evidence=20"), std::string::npos) << strict.err;
   const ToolRun refused = run("fuse " + (dir_ / "SEQUENCE.csv").string() + " " + intrinsics + " --plane " + plane_text +
                               " --map " + out.string() + " --set memory_time=0");
-  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_EQ(refused.exit_code, kExitUsage);
   EXPECT_NE(refused.err.find("memory_time"), std::string::npos) << refused.err;
 
   // A bad sequence says where and why.
   std::ofstream(dir_ / "bad.csv") << "file,stamp,x,y\nframe_0.png,0,0,0\n";
   const ToolRun bad = run("fuse " + (dir_ / "bad.csv").string() + " " + intrinsics + " --plane " + plane_text +
                           " --map " + out.string());
-  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.exit_code, kExitFailed);
   EXPECT_NE(bad.err.find("no column 'yaw'"), std::string::npos) << bad.err;
   std::ofstream(dir_ / "bad2.csv") << "file,stamp,x,y,yaw\nframe_0.png,zero,0,0,0\n";
   const ToolRun bad2 = run("fuse " + (dir_ / "bad2.csv").string() + " " + intrinsics + " --plane " + plane_text +
                            " --map " + out.string());
   EXPECT_NE(bad2.err.find("bad2.csv:2"), std::string::npos) << bad2.err;
-  EXPECT_NE(run("fuse " + (dir_ / "SEQUENCE.csv").string() + " --plane " + plane_text).exit_code, 0) << "no --map";
+  EXPECT_EQ(run("fuse " + (dir_ / "SEQUENCE.csv").string() + " --plane " + plane_text).exit_code, kExitUsage)
+      << "no --map";
 }
 
 }  // namespace

@@ -35,6 +35,10 @@ const std::string kTool = FLOOR_TOOL_PATH;
 const std::string kSim = FLOOR_SIM_PATH;
 const std::string kScene = FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/drives/stairs_down_approach.yaml";
 constexpr int kFrames = 49;  // 4.8 s at 10 Hz, both ends included
+// floor_tool's exit codes (README, Files): an input it cannot use (classify, fuse), a wrong command line (calibrate:
+// any input error). Error paths expect the exact code: a crash or a sanitizer's abort is none of them.
+constexpr int kExitFailed = 1;
+constexpr int kExitUsage = 2;
 
 struct ToolRun
 {
@@ -391,7 +395,7 @@ TEST_F(FloorToolBagTest, FuseSkipsAndCountsFramesWithoutAPose)
   const ToolRun none =
       run("fuse " + mixedBag() + " --topic /cam2/depth/image_raw --base-frame base_link --calibration " +
           calibration() + " --map " + (dir_ / "none.yaml").string());
-  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_EQ(none.exit_code, kExitFailed) << none.err;
   EXPECT_NE(none.err.find(": no frame of '/cam2/depth/image_raw' has a pose (odom -> base_link in /tf)"),
             std::string::npos)
       << none.err;
@@ -407,44 +411,44 @@ TEST_F(FloorToolBagTest, ErrorsNameTheTopicOrTheFrame)
     std::string message;
   };
   const std::vector<Case> cases = {
-    { "classify " + bag() + " --topic /camera/depth/nope" + classify_tail, 1,
+    { "classify " + bag() + " --topic /camera/depth/nope" + classify_tail, kExitFailed,
       "floor_tool classify: " + bag() +
           " has no topic '/camera/depth/nope' (its topics: /camera/depth/camera_info (sensor_msgs/CameraInfo), "
           "/camera/depth/image_raw (sensor_msgs/Image), /tf (tf2_msgs/TFMessage))\n" },
-    { "classify " + bag() + " --frame 49" + classify_tail, 1,
+    { "classify " + bag() + " --frame 49" + classify_tail, kExitFailed,
       "floor_tool classify: frame 49 is out of range: '/camera/depth/image_raw' in " + bag() +
           " has 49 frames (0..48)\n" },
-    { "classify " + bag() + " --frame -1" + classify_tail, 1,
+    { "classify " + bag() + " --frame -1" + classify_tail, kExitFailed,
       "floor_tool classify: --frame -1: frames are counted from 0\n" },
-    { "classify " + bag() + " --topic /tf" + classify_tail, 1,
+    { "classify " + bag() + " --topic /tf" + classify_tail, kExitFailed,
       "floor_tool classify: '/tf' in " + bag() +
           " is a tf2_msgs/TFMessage, not a sensor_msgs/Image depth image or a sensor_msgs/PointCloud2\n" },
-    { "classify " + mixedBag() + " --topic /lonely/image_raw" + classify_tail, 1,
+    { "classify " + mixedBag() + " --topic /lonely/image_raw" + classify_tail, kExitFailed,
       "floor_tool classify: no camera_info for '/lonely/image_raw': " + mixedBag() +
           " has no sensor_msgs/CameraInfo topic '/lonely/camera_info' beside it\n" },
-    { "classify " + mixedBag() + " --topic /color/image_raw --frame 2" + classify_tail, 1,
+    { "classify " + mixedBag() + " --topic /color/image_raw --frame 2" + classify_tail, kExitFailed,
       "floor_tool classify: '/color/image_raw' frame 2 in " + mixedBag() +
           ": depth encoding 'rgb8' is not 16UC1 (mm) or 32FC1 (m)\n" },
-    { "classify " + mixedBag() + classify_tail, 1,
+    { "classify " + mixedBag() + classify_tail, kExitFailed,
       "floor_tool classify: " + mixedBag() +
           " has 3 depth image topics (/cam/depth/image_rect_raw, /cam2/depth/image_raw, /lonely/image_raw): pick "
           "one with --topic\n" },
-    { "classify " + bag() + " --intrinsics " + intrinsics_ + classify_tail, 1,
+    { "classify " + bag() + " --intrinsics " + intrinsics_ + classify_tail, kExitFailed,
       "floor_tool classify: --intrinsics/--depth-scale are for depth-image files: a bag's camera_info gives the "
       "intrinsics, and REP 118 the depth unit\n" },
-    { "calibrate " + bag() + " --topic /nope", 2,
+    { "calibrate " + bag() + " --topic /nope", kExitUsage,
       "floor_tool calibrate: " + bag() +
           " has no topic '/nope' (its topics: /camera/depth/camera_info (sensor_msgs/CameraInfo), "
           "/camera/depth/image_raw (sensor_msgs/Image), /tf (tf2_msgs/TFMessage))\n" },
-    { "calibrate " + frameFile(0) + " --intrinsics " + intrinsics_ + " --frames 3", 2,
+    { "calibrate " + frameFile(0) + " --intrinsics " + intrinsics_ + " --frames 3", kExitUsage,
       "floor_tool calibrate: --frames is for .bag inputs, not '" + frameFile(0) + "'\n" },
-    { "classify " + frameFile(0) + " --intrinsics " + intrinsics_ + " --frame 3" + classify_tail, 1,
+    { "classify " + frameFile(0) + " --intrinsics " + intrinsics_ + " --frame 3" + classify_tail, kExitFailed,
       "floor_tool classify: --topic/--frame are for .bag inputs, not '" + frameFile(0) + "'\n" },
-    { "fuse " + bag() + " --frame 3" + classify_tail, 2,
+    { "fuse " + bag() + " --frame 3" + classify_tail, kExitUsage,
       "floor_tool fuse: --frame is for calibrate, classify and benchmark: fuse takes every frame\n" },
-    { "fuse " + stillBag() + classify_tail, 1,
+    { "fuse " + stillBag() + classify_tail, kExitFailed,
       "floor_tool fuse: " + stillBag() + " has no /tf: fuse needs odom -> base_footprint at each frame's stamp\n" },
-    { "fuse " + (dir_ / "nothing.bag").string() + classify_tail, 1,
+    { "fuse " + (dir_ / "nothing.bag").string() + classify_tail, kExitFailed,
       "floor_tool fuse: cannot read bag '" + (dir_ / "nothing.bag").string() },
   };
   for (const Case& c : cases)
