@@ -89,6 +89,15 @@ if(FLOOR_FEATURES_WITH_TESTS)
   set(FLOOR_FEATURES_LONG_TESTS simulator_test simulator_sensors_test classification_gravity_test simulator_drive_test
       calibration_mounts_test floor_map_drive_test calibration_test classification_scenes_test classification_cords_test
       calibration_gravity_test)
+  # ctest TIMEOUT of each test, s: a few times its duration in a full run (README, Tests), so that only a hang
+  # reaches it; the sanitizers slow the tests several fold.
+  if(FLOOR_FEATURES_SANITIZE)
+    set(FLOOR_FEATURES_TEST_TIMEOUT 180)
+    set(FLOOR_FEATURES_LONG_TEST_TIMEOUT 600)
+  else()
+    set(FLOOR_FEATURES_TEST_TIMEOUT 60)
+    set(FLOOR_FEATURES_LONG_TEST_TIMEOUT 180)
+  endif()
   foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
     get_filename_component(test_name ${test_source} NAME_WE)
     # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
@@ -118,6 +127,14 @@ if(FLOOR_FEATURES_WITH_TESTS)
       else()
         set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES COST 100)
       endif()
+      set(test_timeout ${FLOOR_FEATURES_LONG_TEST_TIMEOUT})
+    else()
+      set(test_timeout ${FLOOR_FEATURES_TEST_TIMEOUT})
+    endif()
+    if(FLOOR_FEATURES_CORE_ONLY)
+      set_tests_properties(${test_name} PROPERTIES TIMEOUT ${test_timeout})
+    else()
+      set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES TIMEOUT ${test_timeout})
     endif()
     target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
     target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"

@@ -73,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
   set(FLOOR_FEATURES_INSTALL_DEMO_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-install_demo_test.xml)
   catkin_run_tests_target("pyunit" install_demo_test pyunit-install_demo_test.xml
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/cmake/install_demo_test.py --build ${CMAKE_BINARY_DIR} --gtest_output=xml:${FLOOR_FEATURES_INSTALL_DEMO_RESULT}")
+  set_tests_properties(_ctest_floor_features_pyunit_install_demo_test PROPERTIES TIMEOUT 180)
 
   # floor_tool_test knows this floor_tool reads bags; floor_tool_bag_test runs it on bags floor_sim writes.
   if(TARGET floor_tool_test)
@@ -85,6 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(floor_tool_bag_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>"
                                FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>" FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(floor_tool_bag_test floor_tool floor_sim ${PROJECT_NAME}_generate_messages_cpp)
+    set_tests_properties(_ctest_floor_features_gtest_floor_tool_bag_test PROPERTIES TIMEOUT 180)
   endif()
 
   # Unit tests of the ROS glue and the OpenNI2 wrapper, no master: one gtest binary per test/{ros,openni2}/*_test.cpp.
@@ -122,6 +124,33 @@ if(CATKIN_ENABLE_TESTING)
                        floor_sim)
     else()
       add_rostest(${rostest_path} DEPENDENCIES floor_features_nodelets floor_features_sim_nodelets)
+    endif()
+    # ctest TIMEOUT: the file's <test> time-limits and a minute to start and stop the nodes, so that rostest's own
+    # time-out (which names the test node) comes first; 600 s for a time-limit this cannot read (an $(eval ...)).
+    file(READ ${rostest_file} rostest_text)
+    string(REGEX MATCHALL "time-limit=\"[^\"]*\"" rostest_limits "${rostest_text}")
+    set(rostest_timeout 60)
+    foreach(limit ${rostest_limits})
+      if(limit MATCHES "^time-limit=\"([0-9]+)(\\.[0-9]*)?\"$")
+        math(EXPR rostest_timeout "${rostest_timeout} + ${CMAKE_MATCH_1}")
+      else()
+        set(rostest_timeout 600)
+        break()
+      endif()
+    endforeach()
+    if(NOT rostest_limits)
+      math(EXPR rostest_timeout "${rostest_timeout} + 60")  # rostest's default time-limit
+    endif()
+    string(REPLACE "/" "_" rostest_ctest_name ${rostest_path})
+    set_tests_properties(_ctest_floor_features_rostest_${rostest_ctest_name} PROPERTIES TIMEOUT ${rostest_timeout})
+  endforeach()
+
+  # Every other test of the package (the ROS gtests, the launch checks, the Python tests): the unit tests' TIMEOUT.
+  get_property(FLOOR_FEATURES_ALL_TESTS DIRECTORY PROPERTY TESTS)
+  foreach(test_name ${FLOOR_FEATURES_ALL_TESTS})
+    get_test_property(${test_name} TIMEOUT test_timeout)
+    if(NOT test_timeout)
+      set_tests_properties(${test_name} PROPERTIES TIMEOUT ${FLOOR_FEATURES_TEST_TIMEOUT})
     endif()
   endforeach()
 endif()

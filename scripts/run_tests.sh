@@ -12,7 +12,7 @@ bash scripts/install_dependencies.sh || exit 1
 bash scripts/build.sh || exit 1
 
 results="$FLOOR_FEATURES_BUILD/test_results"
-rm -rf "$results" build/sanitize/test_results build/fuzz/test_results
+rm -rf "$results" build/sanitize/test_results build/fuzz/test_results build/catkin-ctest-*.xml
 cmake --build "$FLOOR_FEATURES_BUILD" -j"${JOBS:-2}" --target tests || exit 1
 # catkin's setup scripts read unset variables.
 set +u
@@ -22,25 +22,26 @@ set -u
 # The tests catkin registers, through ctest (the same run_tests.py commands as the run_tests target). The ones
 # without a ROS master (gtests, launch checks, the summary's own test) two at a time, one per core; then the
 # rostests one at a time and alone: they start their own master, share its port, and measure rates.
+# Each run writes ctest's verdict on every test (--output-junit, with the whole output of each test: the summary
+# looks for sanitizer reports in it) beside its console log (build/run_tests.log: "The following tests FAILED:"
+# says how each failed, e.g. Timeout); the summary weighs them and ctest's exit status against the result files.
 JOBS_TESTS=${JOBS:-2}
-: >build/tests_started.stamp  # the crash report below reads the logs written after it
-(cd "$FLOOR_FEATURES_BUILD" && ctest -j"$JOBS_TESTS" -E '_rostest_' --output-on-failure) 2>&1 | tee build/run_tests.log |
-  grep -E "Test +#|tests passed|tests failed|Total Test time"
+ctest_output=(--output-on-failure --test-output-size-passed 4194304 --test-output-size-failed 4194304)
+: >build/tests_started.stamp  # the summary reads the ROS logs written after it
+(cd "$FLOOR_FEATURES_BUILD" && ctest -j"$JOBS_TESTS" -E '_rostest_' "${ctest_output[@]}" \
+  --output-junit "$FLOOR_FEATURES_ROOT/build/catkin-ctest-unit.xml") 2>&1 | tee build/run_tests.log |
+  grep -E "Test +#|tests passed|tests failed|Total Test time|^\s+[0-9]+ - "
 unit_status=${PIPESTATUS[0]}
-(cd "$FLOOR_FEATURES_BUILD" && ctest -j1 -R '_rostest_' --output-on-failure) 2>&1 | tee -a build/run_tests.log |
-  grep -E "Test +#|tests passed|tests failed|Total Test time"
+(cd "$FLOOR_FEATURES_BUILD" && ctest -j1 -R '_rostest_' "${ctest_output[@]}" \
+  --output-junit "$FLOOR_FEATURES_ROOT/build/catkin-ctest-rostest.xml") 2>&1 | tee -a build/run_tests.log |
+  grep -E "Test +#|tests passed|tests failed|Total Test time|^\s+[0-9]+ - "
 rostest_status=${PIPESTATUS[0]}
-# ctest's own verdict counts only when it could not run at all (a failing test is in its result file already;
-# 8 = some test failed).
-run_tests_status=0
-for status in $unit_status $rostest_status; do
-  if [ "$status" != 0 ] && [ "$status" != 8 ]; then run_tests_status=$status; fi
-done
 # The result files to expect: catkin registers every gtest, rostest, launch check and Python test with ctest.
 (cd "$FLOOR_FEATURES_BUILD" && ctest --show-only=json-v1) >build/catkin-tests.json 2>build/catkin-tests.err
 
 # The core's unit tests again, under ASan + UBSan (plain CMake, no ROS).
 sanitize_ok=1
+sanitize_status=0
 cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON -DFLOOR_FEATURES_TESTS=ON \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo >build/sanitize-configure.log 2>&1 || { cat build/sanitize-configure.log; sanitize_ok=0; }
 if [ $sanitize_ok = 1 ]; then
@@ -49,7 +50,9 @@ fi
 if [ $sanitize_ok = 1 ]; then
   mkdir -p build/sanitize/test_results
   (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest --output-on-failure --output-junit test_results/ctest-junit.xml -j"${JOBS:-2}") 2>&1 | tee build/sanitize-tests.log | tail -n 15
+    ctest "${ctest_output[@]}" --output-junit test_results/ctest-junit.xml -j"${JOBS:-2}") 2>&1 |
+    tee build/sanitize-tests.log | tail -n 15
+  sanitize_status=${PIPESTATUS[0]}
 fi
 (cd build/sanitize && ctest --show-only=json-v1) >build/sanitize-tests.json 2>build/sanitize-tests.err
 
@@ -58,18 +61,16 @@ bash scripts/fuzz.sh run "${FUZZ_SECONDS:-15}" 2>&1 | tee build/fuzz-tests.log |
 
 # Every fuzz target (fuzz/<target>_fuzzer.cpp) must have a result.
 fuzz_targets=$(for f in fuzz/*_fuzzer.cpp; do basename "$f" _fuzzer.cpp; done)
-# A node that crashed (killed by a signal: a negative exit code) during this run: what makes a rostest write no
-# results. Said here, near the summary, because CI shows only the end of the log.
-crashes=$(find "$ROS_LOG_DIR" -newer build/tests_started.stamp -name '*.log' -exec grep -h 'process has died' {} + 2>/dev/null |
-  grep -E 'exit code -[0-9]+' | sed -E 's/ cmd .*//' | sort -u | head -n 20)
-if [ -n "$crashes" ]; then
-  echo "Crashed nodes during the tests:"
-  echo "$crashes"
-fi
+# The summary also fails each node killed by a signal in the rostests' ROS logs (written after the stamp), said
+# near the end because CI shows only the end of the log.
 # shellcheck disable=SC2086
 /usr/bin/python3 scripts/test_summary.py \
-  --catkin "$results" --catkin-tests build/catkin-tests.json --run-tests-status "$run_tests_status" \
+  --catkin "$results" --catkin-tests build/catkin-tests.json \
+  --catkin-ctest build/catkin-ctest-unit.xml "$unit_status" --catkin-ctest build/catkin-ctest-rostest.xml "$rostest_status" \
+  --catkin-log build/run_tests.log \
   --sanitize build/sanitize/test_results --sanitize-tests build/sanitize-tests.json --sanitize-built $sanitize_ok \
+  --sanitize-status "$sanitize_status" --sanitize-log build/sanitize-tests.log \
+  --ros-log "$ROS_LOG_DIR" --ros-log-since build/tests_started.stamp \
   --fuzz build/fuzz/test_results --fuzz-targets $fuzz_targets
 status=$?
 echo "test time: $(( $(date +%s) - start )) s"
