@@ -48,8 +48,9 @@ SANITIZER_REPORT = re.compile(r'ERROR: (?:AddressSanitizer|LeakSanitizer)|WARNIN
 CTEST_FAILED_HEADER = 'The following tests FAILED:'
 CTEST_LISTED = re.compile(r'^\s*\d+ - (\S+) \(([^()]*)\)\s*$')
 CTEST_TIMEOUT = 'Timeout'
-# roslaunch's log: a process that died while the launch ran, and one roslaunch stopped at the end.
-NODE_DIED = re.compile(r'\[([^\]\s]+)\] process has died \[pid \d+, exit code (-?\d+)')
+# roslaunch's log: a process that died while the launch ran (a required one: "REQUIRED process [name] has died!",
+# then the same words), one roslaunch stopped at the end, and one that did not stop on SIGINT.
+NODE_DIED = re.compile(r'\[([^\]\s]+)\] (?:has died!\s*)?process has died \[pid \d+, exit code (-?\d+)')
 NODE_STOPPED = re.compile(r'process\[([^\]\s]+)\]: (SIGINT|SIGTERM) killed with return value (-?\d+)')
 NODE_ESCALATED = re.compile(r'\[([^\]\s]+)\] escalating to (SIGTERM|SIGKILL)')
 ROSTEST_RESULTS = re.compile(r"'results_filename': '([^']+)'")

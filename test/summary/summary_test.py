@@ -14,6 +14,7 @@ pass/ the case does not have), and each case fails once:
   rostest_timeout       the node wrote passing results, then the rostest timed out (RLTestTimeoutException)
   rostest_no_results    a rostest whose node wrote no results (rostest's AssertionError and its message)
   crashed_node          a node killed by SIGSEGV while the rostest ran (roslaunch: "process has died")
+  crashed_required_node a required node killed by SIGABRT (roslaunch: "REQUIRED process [...] has died!")
   crash_at_shutdown     a node that aborted when roslaunch stopped it with SIGINT
   hang_at_shutdown      a node that did not stop on SIGINT (roslaunch escalated to SIGTERM)
   sanitizer_report      UBSan's "runtime error:" in the output of a sanitizer test that passed
@@ -142,6 +143,11 @@ class Summary(unittest.TestCase):
         self.assert_fails('crashed_node', PASSED,
                           r'^FAILED: rostest test_rostest_soak \(rostest-vm-10133\.log\): node camera/manager-1 was '
                           r'killed by SIGSEGV \(exit code -11\) during the test$')
+
+    def test_required_node_killed_by_a_signal(self):
+        self.assert_fails('crashed_required_node', PASSED,
+                          r'^FAILED: rostest test_rostest_soak \(rostest-vm-10133\.log\): node camera/manager-1 was '
+                          r'killed by SIGABRT \(exit code -6\) during the test$')
 
     def test_node_crashed_when_stopped(self):
         self.assert_fails('crash_at_shutdown', PASSED,
