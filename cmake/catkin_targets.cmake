@@ -125,11 +125,11 @@ if(CATKIN_ENABLE_TESTING)
     else()
       add_rostest(${rostest_path} DEPENDENCIES floor_features_nodelets floor_features_sim_nodelets)
     endif()
-    # ctest TIMEOUT: the file's <test> time-limits and a minute to start and stop the nodes, so that rostest's own
+    # ctest TIMEOUT: the file's <test> time-limits and 90 s to start and stop the nodes, so that rostest's own
     # time-out (which names the test node) comes first; 600 s for a time-limit this cannot read (an $(eval ...)).
     file(READ ${rostest_file} rostest_text)
     string(REGEX MATCHALL "time-limit=\"[^\"]*\"" rostest_limits "${rostest_text}")
-    set(rostest_timeout 60)
+    set(rostest_timeout 90)
     foreach(limit ${rostest_limits})
       if(limit MATCHES "^time-limit=\"([0-9]+)(\\.[0-9]*)?\"$")
         math(EXPR rostest_timeout "${rostest_timeout} + ${CMAKE_MATCH_1}")
