@@ -48,6 +48,10 @@ SANITIZER_REPORT = re.compile(r'ERROR: (?:AddressSanitizer|LeakSanitizer)|WARNIN
 CTEST_FAILED_HEADER = 'The following tests FAILED:'
 CTEST_LISTED = re.compile(r'^\s*\d+ - (\S+) \(([^()]*)\)\s*$')
 CTEST_TIMEOUT = 'Timeout'
+# What a shell or the C++ runtime prints when a process dies (catkin runs each test through a shell, so ctest sees an
+# exit code, "Failed", where the process died from a signal).
+PROCESS_DIED = re.compile(r'Segmentation fault|Aborted|core dumped|terminate called|Bus error|Illegal instruction|'
+                          r'Floating point exception|^Killed')
 # roslaunch's log: a process that died while the launch ran (a required one: "REQUIRED process [name] has died!",
 # then the same words), one roslaunch stopped at the end, and one that did not stop on SIGINT.
 NODE_DIED = re.compile(r'\[([^\]\s]+)\] (?:has died!\s*)?process has died \[pid \d+, exit code (-?\d+)')
@@ -231,9 +235,11 @@ def check_ctest(runs, expected, failed_in_file, timeouts, tally, prefix):
             elif name in counted:
                 continue  # its sanitizer report says why
             elif path is None or (path in failed_in_file and not failed_in_file[path]):
+                died = next((line.strip() for line in output.splitlines() if PROCESS_DIED.search(line)), None)
                 tally.fail(prefix + '%s: ctest says %s, but its results%s passed: the test process failed outside '
-                           'its test cases (a crash or an error at exit)' % (
-                               name, word, ' (%s)' % os.path.basename(path) if path else ''))
+                           'its test cases (a crash or an error at exit)%s' % (
+                               name, word, ' (%s)' % os.path.basename(path) if path else '',
+                               '; its output: ' + shorten(died) if died else ''))
                 counted.add(name)
             # else: its result file is missing or failed, which is counted there
         if run.status == 8 and not failed_tests:

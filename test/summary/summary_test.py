@@ -8,7 +8,8 @@ nodes at the end), the sanitizer build's gtest and ctest JUnit files with its ct
 JUnit file. Each other directory holds only the files of one case, laid over pass/ (REMOVED lists the files of
 pass/ the case does not have), and each case fails once:
   failure               a gtest case that failed (ctest: Failed)
-  crash_at_exit         ctest says SEGFAULT, the gtest's result file passed (a crash after writing it)
+  crash_at_exit         ctest says Failed, the gtest's result file passed: it crashed after writing it (catkin's
+                        run_tests.py runs it through a shell, which says "Segmentation fault")
   timeout               a gtest that hung after writing passing results, stopped by its ctest TIMEOUT
   rostest_ctest_timeout a rostest stopped by its ctest TIMEOUT: no rostest-*.xml, the node's passing cases
   rostest_timeout       the node wrote passing results, then the rostest timed out (RLTestTimeoutException)
@@ -104,9 +105,9 @@ class Summary(unittest.TestCase):
 
     def test_crash_after_passing_results(self):
         self.assert_fails('crash_at_exit', PASSED,
-                          r'^FAILED: _ctest_floor_features_gtest_grid_types_test: ctest says SEGFAULT, but its '
+                          r'^FAILED: _ctest_floor_features_gtest_grid_types_test: ctest says Failed, but its '
                           r'results \(gtest-grid_types_test\.xml\) passed: the test process failed outside its test '
-                          r'cases \(a crash or an error at exit\)$', unit=CTEST_FAILED)
+                          r'cases \(a crash or an error at exit\); its output: Segmentation fault$', unit=CTEST_FAILED)
 
     def test_ctest_timeout_after_passing_results(self):
         self.assert_fails('timeout', PASSED,

@@ -25,6 +25,7 @@ Running main() from ./googletest/src/gtest_main.cc
 [----------] Global test environment tear-down
 [==========] 2 tests from 1 test suite ran. (0 ms total)
 [  PASSED  ] 2 tests.
+Segmentation fault
 -- run_tests.py: verify result "/work/main/build/catkin/test_results/floor_features/gtest-grid_types_test.xml"
 </system-out>
 	</testcase>
