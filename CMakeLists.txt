@@ -92,8 +92,8 @@ if(FLOOR_FEATURES_WITH_TESTS)
   # ctest TIMEOUT of each test, s: a few times its duration in a full run (README, Tests), so that only a hang
   # reaches it; the sanitizers slow the tests several fold.
   if(FLOOR_FEATURES_SANITIZE)
-    set(FLOOR_FEATURES_TEST_TIMEOUT 180)
-    set(FLOOR_FEATURES_LONG_TEST_TIMEOUT 600)
+    set(FLOOR_FEATURES_TEST_TIMEOUT 300)
+    set(FLOOR_FEATURES_LONG_TEST_TIMEOUT 900)
   else()
     set(FLOOR_FEATURES_TEST_TIMEOUT 60)
     set(FLOOR_FEATURES_LONG_TEST_TIMEOUT 180)
