@@ -6,6 +6,7 @@
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
+#include "support/classifier_evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -36,14 +37,7 @@ const DepthNoiseModel& levelFloorNoise()
     Scene level;
     std::string error;
     EXPECT_TRUE(loadSceneString("name: level\n", level, &error)) << error;
-    FloorCalibrator calibrator;
-    SimulatedFrame frame;
-    for (int f = 0; f < 3; ++f)
-    {
-      renderFrame(level, frame, 100 + f);
-      calibrator.addFrame(frame.cloud);
-    }
-    const CalibrationResult result = calibrator.solve();
+    const CalibrationResult result = test::calibrateScene(level);
     EXPECT_TRUE(result.ok && result.noise.measured) << result.reason;
     return result.noise;
   }();

@@ -35,14 +35,7 @@ struct Mount
 /// what the calibration nodelet puts on ~plane and floor_tool calibrate in its file; not measured if it refuses.
 DepthNoiseModel calibratedNoise(const Scene& scene)
 {
-  FloorCalibrator calibrator;
-  SimulatedFrame frame;
-  for (int f = 0; f < 3; ++f)
-  {
-    renderFrame(scene, frame, 100 + f);
-    calibrator.addFrame(frame.cloud);
-  }
-  const CalibrationResult result = calibrator.solve();
+  const CalibrationResult result = test::calibrateScene(scene);
   EXPECT_TRUE(result.ok) << result.reason;
   return result.ok ? result.noise : DepthNoiseModel();
 }

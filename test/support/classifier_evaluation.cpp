@@ -234,6 +234,18 @@ SafetyScore scoreSafety(const ClassifiedGrid& grid, const std::vector<SafetyTrut
                      seeds, truth, ClassifierParams().regions.robot_half_width_m);
 }
 
+CalibrationResult calibrateScene(const Scene& scene, int frames)
+{
+  FloorCalibrator calibrator;
+  SimulatedFrame frame;
+  for (int f = 0; f < frames; ++f)
+  {
+    renderFrame(scene, frame, 100 + f);
+    calibrator.addFrame(frame.cloud);
+  }
+  return calibrator.solve();
+}
+
 void addSafety(SafetyScore& total, const SafetyScore& frame)
 {
   total.hazard_cells += frame.hazard_cells;

@@ -12,6 +12,7 @@
 // accepts) and asserts both that nothing deeper is reached and a bound on the fringe, reached cells within it.
 #pragma once
 
+#include "floor_features/calibration/calibration.h"
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 
@@ -77,6 +78,11 @@ SafetyScore scoreSafety(int rows, int cols, double resolution_m, const std::vect
 /// width centred at base_footprint's origin (the robot's start, on the grid's nearest row), obstacles blocked.
 SafetyScore scoreSafety(const ClassifiedGrid& grid, const std::vector<SafetyTruth>& truth);
 SafetyTruth safetyTruth(std::uint8_t truth_class);
+
+/// The calibration the package makes of `frames` frames of `scene` (seeds 100, 101, ...: other frames than those a
+/// test classifies), as the calibration nodelet and floor_tool calibrate make it: its measured noise model is what
+/// sensor_profile auto and measured use.
+CalibrationResult calibrateScene(const Scene& scene, int frames = 3);
 
 /// Sums frames: counts added, the deepest and the worst frame kept.
 void addSafety(SafetyScore& total, const SafetyScore& frame);
