@@ -203,9 +203,7 @@ void FloorMap::observe(Cell& cell, FloorClass c, float weight, float elevation_m
   // The camera may see the robot's own body (footrest, bumper): never an obstacle of the map.
   if (c == FloorClass::kObstacle && in_footprint)
     return;
-  if (cell.last_seen_s >= 0.0f && !cell.hazard && now_s - cell.last_seen_s > params_.memory_s)
-    cell = Cell();  // faded: what it was is no longer evidence
-  cell.last_seen_s = std::max(cell.last_seen_s, now_s);
+  markSeen(cell, now_s);
 
   if (std::isfinite(elevation_m))
   {
@@ -480,6 +478,13 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   return result;
 }
 
+void FloorMap::markSeen(Cell& cell, float now_s) const
+{
+  if (cell.last_seen_s >= 0.0f && !cell.hazard && now_s - cell.last_seen_s > params_.memory_s)
+    cell = Cell();  // faded: what it was is no longer evidence
+  cell.last_seen_s = std::max(cell.last_seen_s, now_s);
+}
+
 void FloorMap::standOn(const Pose2D& pose, float now_s)
 {
   const double half_width = 0.5 * params_.footprint_width_m;
@@ -505,9 +510,7 @@ void FloorMap::standOn(const Pose2D& pose, float now_s)
       // A remembered hazard stays: odometry drift can put a real edge under the footprint's border.
       if (cell.hazard)
         continue;
-      if (cell.last_seen_s >= 0.0f && now_s - cell.last_seen_s > params_.memory_s)
-        cell = Cell();
-      cell.last_seen_s = std::max(cell.last_seen_s, now_s);
+      markSeen(cell, now_s);
       cell.floor = std::max(cell.floor, floor_evidence);  // a ramp or bump seen here keeps its own evidence
     }
 }

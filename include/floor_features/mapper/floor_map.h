@@ -186,6 +186,7 @@ private:
   void moveTo(const Pose2D& pose);
   void observe(Cell& cell, FloorClass c, float weight, float elevation_m, float sigma_m, bool in_footprint,
                float now_s);
+  void markSeen(Cell& cell, float now_s) const;   // seen at now_s; a drivable cell faded since starts anew
   void standOn(const Pose2D& pose, float now_s);  // the footprint's cells at pose: driven-over floor
   void castShadows(const GridObservation& grid);
   bool inShadow(double dx_m, double dy_m) const;
