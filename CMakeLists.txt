@@ -80,6 +80,7 @@ if(FLOOR_FEATURES_WITH_TESTS)
     target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
     target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_GTEST})
     target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+    target_compile_definitions(floor_features_test_support PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}")
     set(FLOOR_FEATURES_TEST_SUPPORT_LIB floor_features_test_support)
   endif()
 

@@ -7,13 +7,24 @@ source "$(dirname "$0")/env.sh"
 cd "$FLOOR_FEATURES_ROOT"
 mkdir -p build
 start=$(date +%s)
+# The wall time of each phase, printed beside the total: where the test time goes.
+phases=""
+phase_start=$start
+phase() {
+  local now
+  now=$(date +%s)
+  phases="$phases, $1 $((now - phase_start)) s"
+  phase_start=$now
+}
 
 bash scripts/install_dependencies.sh || exit 1
 bash scripts/build.sh || exit 1
+phase build
 
 results="$FLOOR_FEATURES_BUILD/test_results"
 rm -rf "$results" build/sanitize/test_results build/fuzz/test_results build/catkin-ctest-*.xml
 cmake --build "$FLOOR_FEATURES_BUILD" -j"${JOBS:-2}" --target tests || exit 1
+phase "test build"
 # catkin's setup scripts read unset variables.
 set +u
 # shellcheck disable=SC1091
@@ -32,10 +43,12 @@ ctest_output=(--output-on-failure --test-output-size-passed 4194304 --test-outpu
   --output-junit "$FLOOR_FEATURES_ROOT/build/catkin-ctest-unit.xml") 2>&1 | tee build/run_tests.log |
   grep -E "Test +#|tests passed|tests failed|Total Test time|^\s+[0-9]+ - "
 unit_status=${PIPESTATUS[0]}
+phase "unit tests"
 (cd "$FLOOR_FEATURES_BUILD" && ctest -j1 -R '_rostest_' "${ctest_output[@]}" \
   --output-junit "$FLOOR_FEATURES_ROOT/build/catkin-ctest-rostest.xml") 2>&1 | tee -a build/run_tests.log |
   grep -E "Test +#|tests passed|tests failed|Total Test time|^\s+[0-9]+ - "
 rostest_status=${PIPESTATUS[0]}
+phase rostests
 # The result files to expect: catkin registers every gtest, rostest, launch check and Python test with ctest.
 (cd "$FLOOR_FEATURES_BUILD" && ctest --show-only=json-v1) >build/catkin-tests.json 2>build/catkin-tests.err
 
@@ -47,6 +60,7 @@ cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANI
 if [ $sanitize_ok = 1 ]; then
   cmake --build build/sanitize -j"${JOBS:-2}" || sanitize_ok=0
 fi
+phase "sanitizer build"
 if [ $sanitize_ok = 1 ]; then
   mkdir -p build/sanitize/test_results
   (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
@@ -55,9 +69,11 @@ if [ $sanitize_ok = 1 ]; then
   sanitize_status=${PIPESTATUS[0]}
 fi
 (cd build/sanitize && ctest --show-only=json-v1) >build/sanitize-tests.json 2>build/sanitize-tests.err
+phase "sanitizer tests"
 
 # The libFuzzer targets (fuzz/), FUZZ_SECONDS each; a crash or sanitizer report fails the suite.
 bash scripts/fuzz.sh run "${FUZZ_SECONDS:-15}" 2>&1 | tee build/fuzz-tests.log | grep -E "^fuzz |ERROR|SUMMARY" || true
+phase fuzz
 
 # Every fuzz target (fuzz/<target>_fuzzer.cpp) must have a result.
 fuzz_targets=$(for f in fuzz/*_fuzzer.cpp; do basename "$f" _fuzzer.cpp; done)
@@ -73,5 +89,5 @@ fuzz_targets=$(for f in fuzz/*_fuzzer.cpp; do basename "$f" _fuzzer.cpp; done)
   --ros-log "$ROS_LOG_DIR" --ros-log-since build/tests_started.stamp \
   --fuzz build/fuzz/test_results --fuzz-targets $fuzz_targets
 status=$?
-echo "test time: $(( $(date +%s) - start )) s"
+echo "test time: $(( $(date +%s) - start )) s (${phases#, })"
 exit $status

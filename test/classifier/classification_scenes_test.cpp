@@ -1,8 +1,11 @@
 // Accuracy of the classifier on the simulator's scene library: per-class precision and recall over
-// visible cells, the targets, and the safety property. Prints the table the README quotes.
+// visible cells, the targets, and the safety property. Prints the table the README quotes. The same frames' classes,
+// cell for cell, are the library scenes' lines of the golden table (support/golden_table.h).
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 #include "support/classifier_evaluation.h"
+#include "support/golden_table.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -18,14 +21,16 @@ namespace
 {
 constexpr int kFramesPerScene = 3;
 
-/// Scores of every library scene at one resolution, frames 0..kFramesPerScene-1 summed.
-std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m)
+/// Scores of every library scene at one resolution, frames 0..kFramesPerScene-1 summed; the golden table's lines of
+/// the first frames into `golden`.
+std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m, test::GoldenTable& golden)
 {
   std::map<std::string, test::SceneScore> scores;
   ClassifierParams params;
   params.grid.resolution_m = resolution_m;
   FloorClassifier classifier(params);
-  for (Scene& scene : test::loadSceneLibrary(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes"))
+  const std::string sweep = "scene library at " + test::goldenResolutionTag(resolution_m);
+  for (Scene& scene : test::sweepCases(sweep, test::loadSceneLibrary(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes")))
   {
     // Without an IMU the classifier measures slopes against the floor it stands on (thesis figs. 61, 62).
     scene.truth.slope_relative_to_robot = true;
@@ -38,6 +43,8 @@ std::map<std::string, test::SceneScore> scoreLibrary(double resolution_m)
       const GroundTruthGrid truth = groundTruthGrid(scene, params.grid, frame);
       const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
       test::addScore(total, test::scoreGrid(grid, truth));
+      if (f < test::kGoldenFramesPerScene)
+        golden[test::goldenSceneKey(scene.name, f, resolution_m)] = test::goldenFingerprint(grid);
     }
     scores[scene.name] = total;
   }
@@ -93,12 +100,23 @@ class SceneLibrary : public ::testing::TestWithParam<double>
 TEST_P(SceneLibrary, MeetsTheTargets)
 {
   const double resolution = GetParam();
-  const auto scores = scoreLibrary(resolution);
+  test::GoldenTable golden;
+  const auto scores = scoreLibrary(resolution, golden);
   char title[96];
   std::snprintf(title, sizeof title, "Scene library, %.0f cm cells, %d frames each (cells summed):", resolution * 100,
                 kFramesPerScene);
   printTable(title, scores);
-  ASSERT_GE(scores.size(), 18u);
+  test::checkGolden(golden);
+  if (!test::oneCasePerSweep())
+  {
+    ASSERT_GE(scores.size(), 18u);
+  }
+  // The named scenes' checks below hold for those in this run (one, under FLOOR_FEATURES_SWEEP_SEED).
+  const auto scoreOf = [&](const char* name) -> const test::SceneScore*
+  {
+    const auto it = scores.find(name);
+    return it == scores.end() ? nullptr : &it->second;
+  };
   const bool coarse = resolution == 0.02;
   for (const auto& entry : scores)
   {
@@ -132,7 +150,9 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     if (name != "cable_at_drop")
     {
       if (coarse)
+      {
         EXPECT_EQ(s.truth_bump_as_obstacle, 0) << name;
+      }
       else
         EXPECT_LE(s.truth_bump_as_obstacle, 0.01 * s.classes[3].truth) << name;
     }
@@ -151,11 +171,17 @@ TEST_P(SceneLibrary, MeetsTheTargets)
     // The bump targets hold for the default cells. At 1 cm far cells hold a point or none, so bump recall is
     // lower (README: 0.2-0.7; measured fig54 0.71, fig55 0.42, cables_and_bumps 0.21, mats 0.68).
     for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps", "mats" })
-      EXPECT_GE(scores.at(name).classes[3].recall(), 0.2) << name;
+      if (const test::SceneScore* s = scoreOf(name))
+      {
+        EXPECT_GE(s->classes[3].recall(), 0.2) << name;
+      }
     // The 20 mm cable before the drop: its pixels were most of the raised ones in the bands beyond 1.5 m (the drop
     // leaves little floor there), and raised the noise rate they were held against (recall 0.62); measured without
     // the cells dense with raised pixels: 0.97.
-    EXPECT_GE(scores.at("cable_at_drop").classes[3].recall(), 0.9);
+    if (const test::SceneScore* s = scoreOf("cable_at_drop"))
+    {
+      EXPECT_GE(s->classes[3].recall(), 0.9);
+    }
     return;
   }
   for (const auto& entry : scores)
@@ -178,22 +204,29 @@ TEST_P(SceneLibrary, MeetsTheTargets)
   // cables and a 2 cm mat at 2.3-2.9 m) 1.00 and mats (15 and 22 mm mats turned against the rays, from a
   // lower camera) 1.00, since a mat's far edge, in its own shadow, no longer lets its top join the floor.
   for (const char* name : { "fig54_box_cord", "fig55_four_objects", "cables_and_bumps", "mats" })
-  {
-    const test::SceneScore& s = scores.at(name);
-    EXPECT_GE(s.classes[3].recall(), 0.80) << name;
-    EXPECT_GE(s.classes[3].precision(), 0.5) << name;  // measured 0.62-0.91 (the margin around each bump)
-  }
+    if (const test::SceneScore* s = scoreOf(name))
+    {
+      EXPECT_GE(s->classes[3].recall(), 0.80) << name;
+      EXPECT_GE(s->classes[3].precision(), 0.5) << name;  // measured 0.62-0.91 (the margin around each bump)
+    }
   // And no bumps where there is nothing: under 1 % of the cells of plain floor and of the 5 mm sill's scene.
+  // And no false obstacles there: under 0.5 %.
   for (const char* name : { "level_floor", "door_sill_5mm" })
-    EXPECT_LT(scores.at(name).classes[3].predicted, 0.01 * scores.at(name).visible) << name;
-  const test::SceneScore& level = scores.at("level_floor");
-  EXPECT_LE(level.classes[4].predicted, 0.005 * level.visible);  // false obstacles on plain floor
-  const test::SceneScore& sill = scores.at("door_sill_5mm");
-  EXPECT_LE(sill.classes[4].predicted, 0.005 * sill.visible);
-  const test::SceneScore& foot = scores.at("foot_30mm");
-  EXPECT_GE(foot.classes[4].recall(), 0.95);                              // found ...
-  EXPECT_LE(foot.truth_obstacle_as_floor, 0.01 * foot.classes[4].truth);  // ... and (but for a rim cell) never floor
-  EXPECT_GE(scores.at("ramp_too_steep").classes[4].recall(), 0.95);       // a 12 deg ramp is an obstacle
+    if (const test::SceneScore* s = scoreOf(name))
+    {
+      EXPECT_LT(s->classes[3].predicted, 0.01 * s->visible) << name;
+      EXPECT_LE(s->classes[4].predicted, 0.005 * s->visible) << name;
+    }
+  if (const test::SceneScore* foot = scoreOf("foot_30mm"))
+  {
+    EXPECT_GE(foot->classes[4].recall(), 0.95);  // found ...
+    // ... and (but for a rim cell) never floor
+    EXPECT_LE(foot->truth_obstacle_as_floor, 0.01 * foot->classes[4].truth);
+  }
+  if (const test::SceneScore* steep = scoreOf("ramp_too_steep"))
+  {
+    EXPECT_GE(steep->classes[4].recall(), 0.95);  // a 12 deg ramp is an obstacle
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Resolutions, SceneLibrary, ::testing::Values(0.02, 0.01));
