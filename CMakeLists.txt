@@ -101,14 +101,12 @@ if(FLOOR_FEATURES_WITH_TESTS)
   endif()
   foreach(test_source ${FLOOR_FEATURES_CORE_TESTS})
     get_filename_component(test_name ${test_source} NAME_WE)
-    # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The
-    # scene-library evaluation (17 scenes x 3 frames x 2 resolutions) takes ~4 min under ASan, the calibration's
-    # mount sweep (~200 rendered frames, 1280x720 among them) over 7, the golden table (23 scenes x 2 frames x 2
-    # resolutions and the real frames) as long as the scene library, the floor map's four simulated drives (~420
-    # frames) over 7: they run unsanitized in the catkin build; the classifier, the calibration and the floor map
-    # run sanitized in their unit, real-frame and fuzz tests.
-    if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES
-       "(_alloc_test|classification_scenes_test|classification_golden_test|calibration_mounts_test|floor_map_drive_test)$")
+    # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The sweeps
+    # (scenes, mounts, drives, sensors: test/support/sweep.h) run one case each under the sanitizers, picked by the
+    # seed run_tests.sh sets, so the sanitized run reaches all their code in a fraction of the normal run's time. The
+    # floor map's drives (~420 frames a drive) run unsanitized in the catkin build; the floor map runs sanitized in
+    # its unit and fuzz tests.
+    if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES "(_alloc_test|floor_map_drive_test)$")
       continue()
     endif()
     if(FLOOR_FEATURES_CORE_ONLY)

@@ -63,7 +63,10 @@ fi
 phase "sanitizer build"
 if [ $sanitize_ok = 1 ]; then
   mkdir -p build/sanitize/test_results
-  (cd build/sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  # One case of each sweep (test/support/sweep.h), another each run: the seed is printed so a run can be repeated.
+  sweep_seed=${FLOOR_FEATURES_SWEEP_SEED:-$(( $(date +%s) / 60 ))}
+  echo "sanitizer tests: one case a sweep, FLOOR_FEATURES_SWEEP_SEED=$sweep_seed"
+  (cd build/sanitize && FLOOR_FEATURES_SWEEP_SEED=$sweep_seed ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest "${ctest_output[@]}" --output-junit test_results/ctest-junit.xml -j"${JOBS:-2}") 2>&1 |
     tee build/sanitize-tests.log | tail -n 15
   sanitize_status=${PIPESTATUS[0]}

@@ -3,12 +3,15 @@
 // frame, and the figures go to the log as a table ("[ table ]" lines) for the report.
 #include "floor_features/calibration/calibration.h"
 #include "floor_features/sim/simulator.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -97,6 +100,25 @@ std::string camera(double height_m, double pitch_deg, double roll_deg)
   return out.str();
 }
 
+/// A camera pose of a mount sweep.
+struct Mount
+{
+  double pitch_deg, height_m, roll_deg;
+};
+
+/// Pitch 0-70 deg, height 0.3-1.5 m, roll -10..10 deg, but for the steep low ones that see the floor nearer than the
+/// cameras do (0.3-0.5 m).
+std::vector<Mount> everyMount()
+{
+  std::vector<Mount> mounts;
+  for (double pitch : { 0.0, 6.0, 15.0, 30.0, 50.0, 70.0 })
+    for (double height : { 0.3, 0.8, 1.5 })
+      for (double roll : { -10.0, 0.0, 10.0 })
+        if (!(pitch >= 70.0 && height < 0.5))
+          mounts.push_back({ pitch, height, roll });
+  return mounts;
+}
+
 std::string label(const char* what, double height_m, double pitch_deg, double roll_deg)
 {
   std::ostringstream out;
@@ -148,19 +170,15 @@ void expectRightOrRefused(const Case& c, double max_angle_deg, double max_height
 
 TEST(CalibrationMounts, LevelFloorEveryMount)
 {
-  for (double pitch : { 0.0, 6.0, 15.0, 30.0, 50.0, 70.0 })
-    for (double height : { 0.3, 0.8, 1.5 })
-      for (double roll : { -10.0, 0.0, 10.0 })
-      {
-        if (pitch >= 70.0 && height < 0.5)
-          continue;  // the floor is nearer than the Kinect's 0.5 m
-        const std::string what = label("level floor", height, pitch, roll);
-        const Case c = run("name: level\ndescription: level floor\n" + camera(height, pitch, roll), what);
-        if (pitch >= 30.0)
-          expectRight(c, 0.2, 3.0, what);
-        else
-          expectRight(c, 0.3, 10.0, what);
-      }
+  for (const Mount& m : test::sweepCases("level floor mounts", everyMount()))
+  {
+    const std::string what = label("level floor", m.height_m, m.pitch_deg, m.roll_deg);
+    const Case c = run("name: level\ndescription: level floor\n" + camera(m.height_m, m.pitch_deg, m.roll_deg), what);
+    if (m.pitch_deg >= 30.0)
+      expectRight(c, 0.2, 3.0, what);
+    else
+      expectRight(c, 0.3, 10.0, what);
+  }
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -170,27 +188,32 @@ TEST(CalibrationMounts, LevelFloorEveryMount)
 
 TEST(CalibrationMounts, EverySensorModel)
 {
+  struct SensorMount
+  {
+    Sensor sensor;
+    Mount mount;
+  };
+  std::vector<SensorMount> cases;
   for (const Sensor& sensor : kSensors)
-    for (double pitch : { 0.0, 6.0, 15.0, 30.0, 50.0, 70.0 })
-      for (double height : { 0.3, 0.8, 1.5 })
-        for (double roll : { -10.0, 0.0, 10.0 })
-        {
-          if (pitch >= 70.0 && height < 0.5)
-            continue;  // the floor is nearer than these cameras see (0.3-0.5 m)
-          const std::string what = label(sensor.name, height, pitch, roll);
-          const Case c = run(sensorFloorScene(sensor, height, pitch, roll), what);
-          // Nearest floor in view: the bottom row's ray. Beyond 2.5 m a structured-light camera's disparity steps
-          // (4.6 cm at 4 m) terrace the floor: there it is right to within 0.5 deg / 30 mm, or refused.
-          const double bottom_ray_deg =
-              pitch + std::atan(0.5 * c.frame.intrinsics.height / c.frame.intrinsics.fy) / kDeg;
-          const double nearest_floor_m = height / std::tan(bottom_ray_deg * kDeg);
-          if (nearest_floor_m > 2.5)
-            expectRightOrRefused(c, 0.5, 30.0, what);
-          else if (pitch >= 30.0)
-            expectRight(c, 0.2, 3.0, what);
-          else
-            expectRight(c, 0.3, 10.0, what);
-        }
+    for (const Mount& m : everyMount())
+      cases.push_back({ sensor, m });
+  for (const SensorMount& sm : test::sweepCases("sensor mounts", cases))
+  {
+    const Mount& m = sm.mount;
+    const std::string what = label(sm.sensor.name, m.height_m, m.pitch_deg, m.roll_deg);
+    const Case c = run(sensorFloorScene(sm.sensor, m.height_m, m.pitch_deg, m.roll_deg), what);
+    // Nearest floor in view: the bottom row's ray. Beyond 2.5 m a structured-light camera's disparity steps
+    // (4.6 cm at 4 m) terrace the floor: there it is right to within 0.5 deg / 30 mm, or refused.
+    const double bottom_ray_deg =
+        m.pitch_deg + std::atan(0.5 * c.frame.intrinsics.height / c.frame.intrinsics.fy) / kDeg;
+    const double nearest_floor_m = m.height_m / std::tan(bottom_ray_deg * kDeg);
+    if (nearest_floor_m > 2.5)
+      expectRightOrRefused(c, 0.5, 30.0, what);
+    else if (m.pitch_deg >= 30.0)
+      expectRight(c, 0.2, 3.0, what);
+    else
+      expectRight(c, 0.3, 10.0, what);
+  }
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -199,7 +222,8 @@ TEST(CalibrationMounts, EverySensorModel)
 
 TEST(CalibrationMounts, NoiseModelMeasuredPerSensor)
 {
-  for (const Sensor& sensor : kSensors)
+  for (const Sensor& sensor :
+       test::sweepCases("noise per sensor", std::vector<Sensor>(std::begin(kSensors), std::end(kSensors))))
   {
     const std::string yaml = sensorFloorScene(sensor, 1.0, 30.0, 0.0);
     Scene scene;
@@ -234,7 +258,7 @@ TEST(CalibrationMounts, NoiseModelMeasuredPerSensor)
 
 TEST(CalibrationMounts, RampInTheFarHalfDoesNotTiltTheFloor)
 {
-  for (double pitch : { 30.0, 40.0, 50.0 })
+  for (double pitch : test::sweepCases("RampInTheFarHalfDoesNotTiltTheFloor", std::vector<double> { 30.0, 40.0, 50.0 }))
   {
     const double height = 1.0;
     // The far half of the view starts where the optical axis meets the floor.
@@ -251,7 +275,7 @@ TEST(CalibrationMounts, RampInTheFarHalfDoesNotTiltTheFloor)
 
 TEST(CalibrationMounts, LowerLevelInTheFarHalfIsNotTheFloor)
 {
-  for (double pitch : { 30.0, 40.0, 50.0 })
+  for (double pitch : test::sweepCases("LowerLevelInTheFarHalfIsNotTheFloor", std::vector<double> { 30.0, 40.0, 50.0 }))
   {
     const double height = 1.0;
     const double start = height / std::tan(pitch * kDeg);
@@ -266,7 +290,7 @@ TEST(CalibrationMounts, LowerLevelInTheFarHalfIsNotTheFloor)
 
 TEST(CalibrationMounts, StairsGoingDownAtStartUpAreNeverTheFloor)
 {
-  for (double distance : { 0.8, 1.2, 1.6 })
+  for (double distance : test::sweepCases("stairs down at start-up", std::vector<double> { 0.8, 1.2, 1.6 }))
   {
     std::ostringstream yaml;
     yaml << "name: stairs_down\ndescription: stairs going down ahead\n"
@@ -283,22 +307,26 @@ TEST(CalibrationMounts, StairsGoingDownAtStartUpAreNeverTheFloor)
 
 TEST(CalibrationMounts, BoxFrontsFacingTheCameraAreNeverTheFloor)
 {
+  std::vector<std::pair<double, double>> poses;  // pitch [deg], distance [m]
   for (double pitch : { 0.0, 5.0, 15.0, 25.0 })
     for (double distance : { 1.0, 1.5, 2.5 })
-    {
-      const double height = 0.8;
-      std::ostringstream yaml;
-      yaml << "name: fronts\ndescription: box fronts and a wall facing the camera\n"
-           << camera(height, pitch, 0.0) << "objects:\n"
-           << "  - {type: box, at_m: [" << distance << ", -0.6], size_m: [0.5, 0.8, 0.9]}\n"
-           << "  - {type: box, at_m: [" << distance + 0.15 << ", 0.3], size_m: [0.5, 1.0, 1.2]}\n"
-           << "  - {type: box, at_m: [" << distance - 0.1 << ", 1.2], size_m: [0.4, 0.8, 0.6]}\n"
-           << "  - {type: wall, from_m: [" << distance + 0.8 << ", -4], to_m: [" << distance + 0.8
-           << ", 4], height_m: 2.5}\n";
-      const std::string what =
-          label(("box fronts at " + std::to_string(distance).substr(0, 3) + " m").c_str(), height, pitch, 0.0);
-      expectRightOrRefused(run(yaml.str(), what), 0.3, 10.0, what);
-    }
+      poses.emplace_back(pitch, distance);
+  for (const auto& pose : test::sweepCases("box fronts", poses))
+  {
+    const double pitch = pose.first, distance = pose.second;
+    const double height = 0.8;
+    std::ostringstream yaml;
+    yaml << "name: fronts\ndescription: box fronts and a wall facing the camera\n"
+         << camera(height, pitch, 0.0) << "objects:\n"
+         << "  - {type: box, at_m: [" << distance << ", -0.6], size_m: [0.5, 0.8, 0.9]}\n"
+         << "  - {type: box, at_m: [" << distance + 0.15 << ", 0.3], size_m: [0.5, 1.0, 1.2]}\n"
+         << "  - {type: box, at_m: [" << distance - 0.1 << ", 1.2], size_m: [0.4, 0.8, 0.6]}\n"
+         << "  - {type: wall, from_m: [" << distance + 0.8 << ", -4], to_m: [" << distance + 0.8
+         << ", 4], height_m: 2.5}\n";
+    const std::string what =
+        label(("box fronts at " + std::to_string(distance).substr(0, 3) + " m").c_str(), height, pitch, 0.0);
+    expectRightOrRefused(run(yaml.str(), what), 0.3, 10.0, what);
+  }
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -329,14 +357,17 @@ TEST(CalibrationMounts, SensorScenes)
 TEST(CalibrationMounts, SceneLibrary)
 {
   const std::string dir = std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes";
-  int scenes = 0;
+  std::vector<std::string> files;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().extension() == ".yaml")
+      files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_GE(files.size(), 19u);
+  for (const std::string& file : test::sweepCases("calibration scene library", files))
   {
-    if (entry.path().extension() != ".yaml")
-      continue;
     Scene scene;
     std::string error;
-    ASSERT_TRUE(loadSceneFile(entry.path().string(), scene, &error)) << error;
+    ASSERT_TRUE(loadSceneFile(file, scene, &error)) << error;
     SimulatedFrame frame;
     renderFrame(scene, frame);
     const Outcome now = judge(calibrate(frame.cloud), scene.floorPlane());
@@ -355,9 +386,7 @@ TEST(CalibrationMounts, SceneLibrary)
       std::printf("[ refused  ] %s: %s\n", scene.name.c_str(), now.reason.c_str());
       EXPECT_FALSE(now.reason.empty());
     }
-    ++scenes;
   }
-  EXPECT_GE(scenes, 19);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "floor_features/io/calibration_file.h"
 #include "floor_features/io/frame_files.h"
 #include "support/real_frames.h"
+#include "support/sweep.h"
 #include "support/synthetic_floor.h"
 
 #include <gtest/gtest.h>
@@ -94,7 +95,8 @@ std::vector<FloorCase> floorCases()
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(PitchRollHeight, AnalyticFloorTest, ::testing::ValuesIn(floorCases()));
+INSTANTIATE_TEST_SUITE_P(PitchRollHeight, AnalyticFloorTest,
+                         ::testing::ValuesIn(test::sweepCases("analytic floors", floorCases())));
 
 // The noise's correlation (DepthNoiseModel::correlation_px) from neighbouring pixels: independent pixels read 1,
 // noise shared over patches of 6 x 6 pixels (what a stereo matcher's window and a depth filter do) reads 6.
@@ -248,7 +250,7 @@ std::vector<ClutterCase> clutterCases()
   return cases;
 }
 
-INSTANTIATE_TEST_SUITE_P(BoxChairWall, ClutterTest, ::testing::ValuesIn(clutterCases()));
+INSTANTIATE_TEST_SUITE_P(BoxChairWall, ClutterTest, ::testing::ValuesIn(test::sweepCases("clutter", clutterCases())));
 
 // A low table filling 72% of the ROI is the fullest height bin: the thesis's choice takes its top for the
 // floor; the lowest well-populated mode takes the floor.
