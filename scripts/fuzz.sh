@@ -28,7 +28,9 @@ junit_case() {  # name, seconds, failure message (empty = pass), output file
 }
 
 build_targets() {
-  CXX=clang++-14 cmake -S fuzz -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >"$build/configure.log" 2>&1 &&
+  # Line tables only: all a sanitizer's report needs, and a faster build than full debug information.
+  CXX=clang++-14 cmake -S fuzz -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" >"$build/configure.log" 2>&1 &&
     cmake --build "$build" -j"${JOBS:-2}" >"$build/build.log" 2>&1
 }
 

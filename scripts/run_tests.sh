@@ -25,6 +25,22 @@ results="$FLOOR_FEATURES_BUILD/test_results"
 rm -rf "$results" build/sanitize/test_results build/fuzz/test_results build/catkin-ctest-*.xml
 cmake --build "$FLOOR_FEATURES_BUILD" -j"${JOBS:-2}" --target tests || exit 1
 phase "test build"
+
+# The sanitizer build (the core's unit tests again under ASan + UBSan, plain CMake, no ROS) and the fuzz build need
+# nothing of the catkin build: they build in the background, at the lowest priority, while the catkin tests run. The
+# rostests mostly wait on their frames' timers, and the kernel gives them the CPU first whenever they want it. Line
+# tables only (-g1) are all a sanitizer's report needs, and build a third faster than full debug information.
+background_builds() {
+  cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON -DFLOOR_FEATURES_TESTS=ON \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
+    >build/sanitize-configure.log 2>&1 &&
+    cmake --build build/sanitize -j"${JOBS:-2}" >build/sanitize-build.log 2>&1
+  echo $? >build/sanitize-build.status
+  bash scripts/fuzz.sh build >build/fuzz-build.log 2>&1
+}
+rm -f build/sanitize-build.status
+nice -n 19 bash -c "$(declare -f background_builds); background_builds" &
+background_pid=$!
 # catkin's setup scripts read unset variables.
 set +u
 # shellcheck disable=SC1091
@@ -52,15 +68,15 @@ phase rostests
 # The result files to expect: catkin registers every gtest, rostest, launch check and Python test with ctest.
 (cd "$FLOOR_FEATURES_BUILD" && ctest --show-only=json-v1) >build/catkin-tests.json 2>build/catkin-tests.err
 
-# The core's unit tests again, under ASan + UBSan (plain CMake, no ROS).
+# The core's unit tests under the sanitizers, once their background build is done.
+wait "$background_pid"
 sanitize_ok=1
 sanitize_status=0
-cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON -DFLOOR_FEATURES_TESTS=ON \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo >build/sanitize-configure.log 2>&1 || { cat build/sanitize-configure.log; sanitize_ok=0; }
-if [ $sanitize_ok = 1 ]; then
-  cmake --build build/sanitize -j"${JOBS:-2}" || sanitize_ok=0
+if [ "$(cat build/sanitize-build.status 2>/dev/null)" != 0 ]; then
+  sanitize_ok=0
+  tail -n 40 build/sanitize-configure.log build/sanitize-build.log
 fi
-phase "sanitizer build"
+phase "sanitizer and fuzz builds (after the catkin tests)"
 if [ $sanitize_ok = 1 ]; then
   mkdir -p build/sanitize/test_results
   # One case of each sweep (test/support/sweep.h), another each run: the seed is printed so a run can be repeated.
