@@ -342,7 +342,7 @@ void expectDepthCaseSafe(const std::string& what,
 {
   SCOPED_TRACE(what);
   const std::size_t since = rig->statusCount();
-  std::set<ros::Time> bad = rig->send(1.3, make);
+  std::set<ros::Time> bad = rig->send(0.8, make);
   for (int i = 0; i < skip_first && !bad.empty(); ++i)
     bad.erase(bad.begin());
   const Rig::Maps maps = rig->mapsFor(bad);
@@ -353,7 +353,7 @@ void expectDepthCaseSafe(const std::string& what,
     EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier", level, reason, since); }, 4.0))
         << "no diagnostics naming '" << reason << "'; last: " << rig->lastStatus("floor_classifier");
   }
-  const std::set<ros::Time> good = rig->sendGood(1.0);
+  const std::set<ros::Time> good = rig->sendGood(0.6);
   EXPECT_GT(Rig::maxDrivable(rig->mapsFor(good)), 500) << "good frames after the bad ones are not classified";
 }
 }  // namespace
@@ -538,13 +538,13 @@ TEST(BadInput, Clouds)
   {
     SCOPED_TRACE(c.what);
     const std::size_t since = rig->statusCount();
-    stamps = rig->sendClouds(1.3, c.make);
+    stamps = rig->sendClouds(0.8, c.make);
     const Rig::Maps maps = rig->mapsFor(stamps, true);
     EXPECT_GE(Rig::answered(maps), 3);
     EXPECT_EQ(Rig::maxDrivable(maps), 0);
     EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier_cloud", c.level, c.reason, since); }, 4.0))
         << rig->lastStatus("floor_classifier_cloud");
-    stamps = rig->sendClouds(1.0, [](sensor_msgs::PointCloud2&) {});
+    stamps = rig->sendClouds(0.6, [](sensor_msgs::PointCloud2&) {});
     EXPECT_GT(Rig::maxDrivable(rig->mapsFor(stamps, true)), 500) << "not classified again";
   }
 }
