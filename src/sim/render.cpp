@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace floor_features
 {
@@ -171,6 +172,42 @@ void renderFrame(const Scene& scene, const SensorModel& sensor, SimulatedFrame& 
   const double cos_max_incidence = std::cos(sensor.max_incidence_rad);
   const std::uint64_t stream = mix(sensor.seed ^ mix(frame_index + 0x5851F42D4C957F2Dull));
   const bool disparity_sensor = sensor.type != SensorModel::Type::kTimeOfFlight;
+  // Disparity noise shared over patches: every pixel's draw, then each pixel the mean over the c x c pixels around
+  // it times c (so its sigma stays one draw's), by integral image.
+  const int patch = disparity_sensor && sensor.noise ? static_cast<int>(std::lround(sensor.noise_patch_px)) : 1;
+  std::vector<float> shared_noise;
+  if (patch > 1)
+  {
+    std::vector<double> integral(static_cast<std::size_t>(w + 1) * static_cast<std::size_t>(h + 1), 0.0);
+    for (int v = 0; v < h; ++v)
+    {
+      double row = 0.0;
+      for (int u = 0; u < w; ++u)
+      {
+        const std::size_t i = static_cast<std::size_t>(v) * static_cast<std::size_t>(w) + static_cast<std::size_t>(u);
+        const std::uint64_t r0 = mix(stream ^ (i * 0xD1B54A32D192ED03ull));
+        row += gaussian(r0, mix(r0));
+        integral[static_cast<std::size_t>(v + 1) * (w + 1) + u + 1] =
+            integral[static_cast<std::size_t>(v) * (w + 1) + u + 1] + row;
+      }
+    }
+    // The window [u - lo, u + hi] of c pixels, clipped at the image's border (fewer draws there: scaled by their
+    // count).
+    const int lo = (patch - 1) / 2, hi = patch / 2;
+    shared_noise.assign(n, 0.0f);
+    for (int v = 0; v < h; ++v)
+    {
+      const int v0 = std::max(0, v - lo), v1 = std::min(h, v + hi + 1);
+      for (int u = 0; u < w; ++u)
+      {
+        const int u0 = std::max(0, u - lo), u1 = std::min(w, u + hi + 1);
+        const auto at = [&](int uu, int vv) { return integral[static_cast<std::size_t>(vv) * (w + 1) + uu]; };
+        const double sum = at(u1, v1) - at(u0, v1) - at(u1, v0) + at(u0, v0);
+        shared_noise[static_cast<std::size_t>(v) * w + u] =
+            static_cast<float>(sum / std::sqrt(static_cast<double>((u1 - u0) * (v1 - v0))));
+      }
+    }
+  }
   const auto rayOf = [&k](int u, int v) { return Eigen::Vector3d((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0); };
 
   // The scene: what the ray through pixel (u, v) hits; its depth (NaN: nothing), and whether at a grazing angle.
@@ -204,7 +241,7 @@ void renderFrame(const Scene& scene, const SensorModel& sensor, SimulatedFrame& 
       {
         double disparity = fb / z_true;
         if (sensor.noise)
-          disparity += sensor.disparity_sigma_px * gaussian(r0, r1);
+          disparity += sensor.disparity_sigma_px * (patch > 1 ? shared_noise[i] : gaussian(r0, r1));
         if (sensor.quantise)
           disparity = std::round(disparity / sensor.disparity_step_px) * sensor.disparity_step_px;
         if (!(disparity > 0.0))

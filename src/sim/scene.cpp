@@ -234,7 +234,7 @@ void loadSensor(const YAML::Node& node, const SimCamera& camera, SensorModel& s)
   // The noise keys of the other kind of sensor would be ignored: refused instead.
   const bool tof = s.type == SensorModel::Type::kTimeOfFlight;
   for (const char* key : { "disparity_focal_px", "baseline_m", "quantise", "disparity_step_px", "disparity_sigma_px",
-                           "tof_sigma_a_m", "tof_sigma_b" })
+                           "noise_patch_px", "tof_sigma_a_m", "tof_sigma_b" })
     if (f.has(key) && (key[0] == 't') != tof)  // tof_* keys: time of flight only
       throw SceneError(std::string("sensor: '") + key + "' does not apply to type " + type);
   s.disparity_focal_px = f.number("disparity_focal_px", s.disparity_focal_px);
@@ -247,6 +247,7 @@ void loadSensor(const YAML::Node& node, const SimCamera& camera, SensorModel& s)
   s.disparity_step_px = f.number("disparity_step_px", s.disparity_step_px);
   s.noise = f.flag("noise", s.noise);
   s.disparity_sigma_px = f.number("disparity_sigma_px", s.disparity_sigma_px);
+  s.noise_patch_px = f.number("noise_patch_px", s.noise_patch_px);
   s.tof_sigma_a_m = f.number("tof_sigma_a_m", s.tof_sigma_a_m);
   s.tof_sigma_b = f.number("tof_sigma_b", s.tof_sigma_b);
   s.limit_range = f.flag("limit_range", s.limit_range);
@@ -389,6 +390,7 @@ SensorModel SensorModel::realsenseD4xx(double disparity_focal_px)
   s.projector_offset_m = Eigen::Vector3d(s.baseline_m, 0.0, 0.0);  // the right imager
   s.disparity_step_px = 1.0 / 32.0;
   s.disparity_sigma_px = 0.08;
+  s.noise_patch_px = 3.0;
   s.min_range_m = 0.3;
   s.max_range_m = 6.0;
   s.floor_holes = true;
@@ -441,6 +443,8 @@ std::string SensorModel::validate() const
     why.add() << "disparity step must be positive";
   if (!(disparity_sigma_px >= 0.0))
     why.add() << "disparity sigma must not be negative";
+  if (!(noise_patch_px >= 1.0 && noise_patch_px <= 32.0))
+    why.add() << "noise patch must be within 1..32 px (" << noise_patch_px << ")";
   if (!(min_range_m >= 0.0 && max_range_m > min_range_m))
     why.add() << "range must satisfy 0 <= min < max (" << min_range_m << ", " << max_range_m << " m)";
   if (!(max_incidence_rad > 0.0 && max_incidence_rad <= M_PI_2))

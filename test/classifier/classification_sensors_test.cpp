@@ -155,7 +155,7 @@ double deepestReachableInNoise(const Scene& scene, const ClassifiedGrid& g, cons
 /// floor, at most `max_reached` cells a frame. `within_noise`: nothing below it is reachable farther inside than
 /// 3 sigma_z of the sensor's depth noise (deepestReachableInNoise), for a view where that is more than a cell.
 void expectDropFound(const char* camera, double height_m, double pitch_deg, const char* drop, int tolerance_cells,
-                     int max_reached, bool within_noise = false)
+                     int max_reached, bool within_noise = false, int profile = kSensorRealSenseD4xx)
 {
   Scene scene;
   std::string error;
@@ -165,7 +165,13 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
   ASSERT_TRUE(loadSceneString(yaml, scene, &error)) << error;
   scene.truth.slope_relative_to_robot = true;
   ClassifierParams params;
-  params.noise.sensor_profile = kSensorRealSenseD4xx;
+  params.noise.sensor_profile = profile;
+  if (profile == kSensorAuto)
+  {
+    params.noise.measured_noise = calibratedNoise(scene);
+    params.noise.custom.texture_hole_max_m = 0.6;  // the calibration does not measure texture holes
+    ASSERT_TRUE(params.noise.measured_noise.measured) << camera << ": the calibration measured no noise model";
+  }
   FloorClassifier classifier(params);
   SimulatedFrame frame;
   for (int f = 0; f < 3; ++f)
@@ -176,8 +182,9 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
     const test::SceneScore score = test::scoreGrid(g, truth);
     const double deepest =
         deepestReachableInNoise(scene, g, truth, frame, resolvePixelNoise(params.noise, frame.intrinsics.fx));
-    std::printf("[ figures  ] %s %.1f m %.0f deg, %s, frame %d: %s; deepest %.2f of 3 sigma_z\n", camera, height_m,
-                pitch_deg, drop, f, test::safetySummary(score.safety).c_str(), deepest);
+    std::printf("[ figures  ] %s %s %.1f m %.0f deg, %s, frame %d: %s; deepest %.2f of 3 sigma_z\n",
+                sensorProfileName(profile), camera, height_m, pitch_deg, drop, f,
+                test::safetySummary(score.safety).c_str(), deepest);
     EXPECT_GT(score.safety.swept_cells, 0) << drop << ", frame " << f;
     if (within_noise)
     {
@@ -194,7 +201,8 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
   }
 }
 
-TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
+/// The drops below, each with its most reached cells a frame (`max_reached`, in their order): all within the tolerance.
+void expectDropsFound(int profile, const int (&max_reached)[7])
 {
   // Tolerance 1 cell: the truth marks the cell an edge's 5 mm ring touches, and where the edge lies on a cell border
   // (every drop here) the cell before it is truth hazard though it is all floor, which the classifier reads floor.
@@ -202,11 +210,14 @@ TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
   // of a frame are the bounds.
   // Ahead across the view, and along the left side (its edge runs out of the grid's side border).
   expectDropFound("d435_848x480", 1.0, 30.0,
-                  "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, 0);
+                  "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, max_reached[0], false,
+                  profile);
   expectDropFound("d435_848x480", 1.0, 30.0,
-                  "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}", 1, 30);
+                  "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}", 1,
+                  max_reached[1], false, profile);
   expectDropFound("d415_1280x720", 0.5, 6.0,
-                  "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, 146);
+                  "{type: drop, at_m: [2.2, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, max_reached[2],
+                  false, profile);
   // Trenches along the side, level floor beyond them at the grid's border and outside it: the rays cross their
   // bottom before they leave the grid, so the floor beyond (in the image) does not make them texture holes.
   const char* const trenches[] = {
@@ -215,8 +226,8 @@ TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
     "{type: drop, at_m: [1.6, -1.3], yaw_deg: -90, width_m: 1.6, length_m: 0.15, "
     "depth_m: 0.2}"
   };
-  expectDropFound("d435_848x480", 1.0, 30.0, trenches[0], 1, 20);
-  expectDropFound("d435_848x480", 1.0, 30.0, trenches[1], 1, 12);
+  expectDropFound("d435_848x480", 1.0, 30.0, trenches[0], 1, max_reached[3], false, profile);
+  expectDropFound("d435_848x480", 1.0, 30.0, trenches[1], 1, max_reached[4], false, profile);
   // From the D415 0.5 m up at 6 deg they are 2.4-2.8 m away at a grazing view: rays sample the floor there a little
   // more sparsely than the drop test's limit, and the far walls show only their top few cm. The long empty run along
   // the rays, ending lower, finds the edges; what remains reachable lies within the noise of the walls (sigma_z 13 mm
@@ -224,8 +235,23 @@ TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
   // sigma_z is about 2 cells at that range and a cell's centre lies up to half a cell inside. Measured: the wide one
   // as the others (at worst 26 cells a frame, none deeper than the ring); of the narrow one 27, 38 and 47 cells, 4, 4
   // and 9 of them deeper than the ring (2 of them 3 cells), the deepest 3.2 cm inside (0.96 of 3 sigma_z).
-  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[0], 1, 26);
-  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[1], 3, 47, true);
+  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[0], 1, max_reached[5], false, profile);
+  expectDropFound("d415_1280x720", 0.5, 6.0, trenches[1], 3, max_reached[6], true, profile);
+}
+
+TEST(SensorModels, ActiveStereoFindsADropToTheGridsSide)
+{
+  expectDropsFound(kSensorRealSenseD4xx, { 0, 30, 146, 20, 12, 26, 47 });
+}
+
+// The same drops with sensor_profile auto: the noise model the package's calibration measures on each scene's floor
+// (the simulator's D4xx shares its noise over 3 px patches, as the census window does: measured 2.8-2.9 px) and the
+// D4xx preset's texture holes. The same tolerances; the reached cells within them (the truth's edge ring), at most so
+// many a frame, measured: 2, 29, 138, 26, 13, 17 and 28 (the narrow trench's deepest 0.69 of 3 sigma_z; the preset's
+// 0.96).
+TEST(SensorModels, ActiveStereoFindsADropWithTheNoiseTheCalibrationMeasures)
+{
+  expectDropsFound(kSensorAuto, { 2, 30, 146, 26, 13, 26, 47 });
 }
 
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)
@@ -248,13 +274,14 @@ TEST(SensorModels, TimeOfFlightLevelFloorAtEveryMount)
 
 // sensor_profile auto with the noise model the package's calibration measures on each camera's floor, as a robot with
 // the calibration nodelet or floor_tool with a calibration file gets it (b and q at least the Kinect v1's), and the
-// D4xx preset's texture holes (texture_hole_max 0.6 m) for the D4xx: the same targets. Measured: none in any frame. Not
-// here: the D435 at 15 and 30 deg, where the measured model (the simulator's own noise: independent pixels, where the
-// preset has patches of 3 px) judges cells 2.5-3.5 m away that the preset leaves unknown, and 0.155 / 0.065 % of the
-// floor cells of the worst frame read bump, 0.077 / 0.040 % obstacle (README, Sensor profiles).
+// D4xx preset's texture holes (texture_hole_max 0.6 m) for the D4xx: the same targets. Measured: none in any frame
+// (the D435 at 15 and 30 deg too, since the simulator's D4xx shares its noise over patches of 3 px, as a real one does:
+// with independent pixels the calibration measured 1 px, and 0.155 / 0.065 % of their floor cells read bump).
 TEST(SensorModels, MountsWithTheNoiseTheCalibrationMeasures)
 {
   for (const Mount& m : { Mount { "d415_1280x720", "active_stereo", kSensorAuto, 0.5, 6.0 },
+                          Mount { "d435_848x480", "active_stereo", kSensorAuto, 0.8, 15.0 },
+                          Mount { "d435_848x480", "active_stereo", kSensorAuto, 1.0, 30.0 },
                           Mount { "d435_848x480", "active_stereo", kSensorAuto, 1.0, 50.0 },
                           Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.5, 6.0 },
                           Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.8, 15.0 },

@@ -57,6 +57,10 @@ struct SensorModel
 
   bool noise = true;
   double disparity_sigma_px = 0.07;  ///< gives σ_z = z²·σ_d/(f·b) ≈ 1.61e-3·z² [m]
+  /// The matcher's window shares the disparity noise of neighbouring pixels: each pixel's is the mean of the
+  /// independent draws of the c x c pixels around it (c this, rounded), scaled back to disparity_sigma_px, so pixels
+  /// d apart share 1 - d/c of it (the calibration's correlation patch, the classifier's c). 1: independent pixels.
+  double noise_patch_px = 1.0;
 
   // ---- Time of flight: Gaussian depth noise σ_z = a + b·z (no disparity, no quantisation). The phase noise
   // grows as the returned light falls off with range; a is the electronics' floor.
@@ -106,7 +110,8 @@ struct SensorModel
   /// RealSense D415-like active stereo. disparity_focal_px = the depth image's fx (920 px at 1280x720).
   /// - baseline 55 mm (D415; D435: 50 mm); the right imager's occlusion shadow and the invalid left band;
   /// - subpixel disparity noise σ_d = 0.08 px (Intel's RMS-error figure for a well-textured scene), reported
-  ///   in 1/32 px steps (the D4xx's subpixel resolution), so σ_z = z²·0.08/(f·b) ≈ 1.58e-3·z² at 920 px;
+  ///   in 1/32 px steps (the D4xx's subpixel resolution), so σ_z = z²·0.08/(f·b) ≈ 1.58e-3·z² at 920 px, shared
+  ///   over patches of 3 px (noise_patch_px: the census window; real D4xx frames measure 5-32 px);
   /// - range 0.3-6 m (0.3 m: the D4xx's minimum depth at its lower resolutions; its 126-disparity search
   ///   window ends at f·b/126, ~0.4 m at 1280x720, so raise min_range_m there for realism; beyond 6 m σ_z
   ///   exceeds 5 cm), grazing loss beyond 80 deg (the projected texture vanishes);
