@@ -394,9 +394,7 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   dismissOneCellNoise(g, p.grid, p.ramps, filled, noise.bump_threshold_m, noise.gradient_sigma_m, spread, hazard,
                       classes, s.scratch);
   t.gradient_ms = clock.lap();
-  // 4. Floor-only mean.
-  classification::floorOnlyMean(filled, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps, smooth,
-                                s.scratch.smoothing);
+  // 4. Floor-only mean; again without the cells it shows too high to be floor.
   // Against gravity, a second mean for the slopes: of the heights above a gravity-level plane through the
   // origin (level floor: constant), the plane then put back (classification::levelSlopes says why). The plane in
   // base_footprint: up . p = const, up = the level frame's z in base (R's third row).
@@ -407,16 +405,25 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   const float res = static_cast<float>(p.grid.resolution_m);
   auto plane_below = [&](int r, int c) { return per_x * (top_x - r * res) + per_y * (left_y - c * res); };
   if (level)
-  {
     for (int c = 0; c < g.cols; ++c)
       for (int r = 0; r < g.rows; ++r)
         s.level_heights_m(r, c) = filled(r, c) + plane_below(r, c);
-    classification::floorOnlyMean(s.level_heights_m, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps,
-                                  s.level_smooth_m, s.scratch.smoothing);
-    for (int c = 0; c < g.cols; ++c)
-      for (int r = 0; r < g.rows; ++r)
-        s.level_smooth_m(r, c) -= plane_below(r, c);
-  }
+  auto floor_means = [&]
+  {
+    classification::floorOnlyMean(filled, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps, smooth,
+                                  s.scratch.smoothing);
+    if (level)
+    {
+      classification::floorOnlyMean(s.level_heights_m, classes, s.half_window_cells, p.thesis.smoothing_cuts_at_bumps,
+                                    s.level_smooth_m, s.scratch.smoothing);
+      for (int c = 0; c < g.cols; ++c)
+        for (int r = 0; r < g.rows; ++r)
+          s.level_smooth_m(r, c) -= plane_below(r, c);
+    }
+  };
+  floor_means();
+  if (keepRaisedCellsOutOfMean(g, p, filled, smooth, sigma, classes, hazard) > 0)
+    floor_means();
   t.smooth_ms = clock.lap();
   // 5. Long-range slope (against gravity: in the gravity-level frame): ramps.
   if (level)

@@ -83,6 +83,33 @@ void peelRampBorders(GridShape g, const RampParams& ramps, const ClassMatrix& cl
 }
 }  // namespace
 
+int keepRaisedCellsOutOfMean(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
+                             const Eigen::MatrixXf& smooth_m, const Eigen::MatrixXf& sigma_m, ClassMatrix& classes,
+                             Eigen::MatrixXf& hazard_codes)
+{
+  // A floor cell above the floor-only mean by more than the residual test's obstacle limit (bump_max_height_m and
+  // residual_noise_sigmas of its noise) is the residual test's obstacle (markResiduals) already: the top of an object
+  // whose edge the sensor smeared into a slope too gentle, against its noise, for the gradient. Left in the mean, it
+  // lifts the level floor beside it into ramp.
+  const int n = g.cells();
+  const float* h = filled_m.data();
+  const float* smooth = smooth_m.data();
+  const float* sigma = sigma_m.data();
+  std::uint8_t* cls = classes.data();
+  float* hazard = hazard_codes.data();
+  const float bump_max = static_cast<float>(params.regions.bump_max_height_m);
+  const float sigmas = static_cast<float>(params.bumps.residual_noise_sigmas);
+  int marked = 0;
+  for (int i = 0; i < n; ++i)
+    if (cls[i] == kFloorId && h[i] - smooth[i] > bump_max + sigmas * sigma[i])  // NaN: false
+    {
+      cls[i] = kObstacleId;
+      hazard[i] = static_cast<float>(HazardCode::kRaisedRegion);
+      ++marked;
+    }
+  return marked;
+}
+
 int rampOpeningRadius(const GridGeometry& grid, const RampParams& ramps)
 {
   return std::max(0, static_cast<int>((ramps.ramp_min_width_m / grid.resolution_m - 1.0) / 2.0));

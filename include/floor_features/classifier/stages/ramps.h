@@ -47,5 +47,12 @@ int rampOpeningRadius(const GridGeometry& grid, const RampParams& ramps);
 void openMask(GridShape g, int radius, std::vector<std::uint8_t>& mask_flags,
               classification::BoxSumsOf<int>& mask_counts);
 
+/// After the floor-only mean: floor cells above it by more than the residual test's obstacle limit (bump_max_height_m +
+/// residual_noise_sigmas sigma) are obstacles (kRaisedRegion), as markResiduals would find them, so that a second mean
+/// leaves them out. Returns how many.
+int keepRaisedCellsOutOfMean(GridShape g, const ClassifierParams& params, const Eigen::MatrixXf& filled_m,
+                             const Eigen::MatrixXf& smooth_m, const Eigen::MatrixXf& sigma_m, ClassMatrix& classes,
+                             Eigen::MatrixXf& hazard_codes);
+
 }  // namespace classifier
 }  // namespace floor_features
