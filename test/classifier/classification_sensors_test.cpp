@@ -210,8 +210,8 @@ void expectDropsFound(int profile, const int (&max_reached)[7])
   // of a frame are the bounds.
   // Ahead across the view, and along the left side (its edge runs out of the grid's side border).
   expectDropFound("d435_848x480", 1.0, 30.0,
-                  "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, max_reached[0], false,
-                  profile);
+                  "{type: drop, at_m: [1.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}", 1, max_reached[0],
+                  false, profile);
   expectDropFound("d435_848x480", 1.0, 30.0,
                   "{type: drop, at_m: [0.0, 0.9], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}", 1,
                   max_reached[1], false, profile);
@@ -232,9 +232,10 @@ void expectDropsFound(int profile, const int (&max_reached)[7])
   // more sparsely than the drop test's limit, and the far walls show only their top few cm. The long empty run along
   // the rays, ending lower, finds the edges; what remains reachable lies within the noise of the walls (sigma_z 13 mm
   // there): the corner of the narrow one, where neither wall shows below the noise. Tolerance 3 cells there, as 3
-  // sigma_z is about 2 cells at that range and a cell's centre lies up to half a cell inside. Measured: the wide one
-  // as the others (at worst 26 cells a frame, none deeper than the ring); of the narrow one 27, 38 and 47 cells, 4, 4
-  // and 9 of them deeper than the ring (2 of them 3 cells), the deepest 3.2 cm inside (0.96 of 3 sigma_z).
+  // sigma_z is about 2 cells at that range and a cell's centre lies up to half a cell inside. Measured (realsense_d4xx,
+  // noise shared over 3 px patches): the wide one as the others (at worst 17 cells a frame, none deeper than the
+  // ring); of the narrow one 28, 24 and 16 cells, 4, 2 and 3 of them 2 cells deep, the deepest 0.56 of 3 sigma_z
+  // (with independent pixels: 47 cells, 2 of them 3 cells deep, 0.96).
   expectDropFound("d415_1280x720", 0.5, 6.0, trenches[0], 1, max_reached[5], false, profile);
   expectDropFound("d415_1280x720", 0.5, 6.0, trenches[1], 3, max_reached[6], true, profile);
 }
