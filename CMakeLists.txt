@@ -78,7 +78,8 @@ if(FLOOR_FEATURES_WITH_TESTS)
   if(FLOOR_FEATURES_CORE_TEST_SUPPORT)
     add_library(floor_features_test_support STATIC ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
     target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
-    target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_GTEST})
+    target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_GTEST}
+                        PRIVATE yaml-cpp)  # real_frame_truth.cpp reads the real frames' truth files
     target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
     set(FLOOR_FEATURES_TEST_SUPPORT_LIB floor_features_test_support)
   endif()

@@ -1,0 +1,262 @@
+// Every real frame of test/data/real against its own hand-made truth (test/support/real_frame_truth.h, the frames'
+// *.truth.yaml, test/data/real/README.md): calibrated by the package from the frame, as `floor_tool calibrate` does,
+// classified with the default settings and that calibration's noise model, as `floor_tool classify --calibration`
+// does, and scored per labelled pixel: the labelled floor within 3.5 m by class, the labelled obstacles (more than
+// bump_max_height up) in obstacle cells, and the hazard cells the chair's swept disc reaches (scoreSafety). A hazard
+// cell holds an obstacle pixel 5 cm or more up (what the classifier calls an obstacle whatever its shape) or a drop
+// pixel 5 cm or more down; cells whose highest obstacle pixels stand between bump_max_height and 5 cm (an object's
+// foot, the smear of a hole-filled depth image, noise over bump_max_height) are neither hazard nor drivable. Every
+// hazard cell counts, the edge cells beside the floor included: a tolerance of 0 cells. RealFramesTable prints the
+// README's table (scripts/real_frames_table.sh).
+#include "floor_features/calibration/calibration.h"
+#include "floor_features/classifier/classifier.h"
+#include "support/real_frame_truth.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace floor_features
+{
+namespace
+{
+const std::string kData = FLOOR_FEATURES_TEST_DATA_DIR "/real/";
+
+/// A frame as floor_tool takes it: read, its truth, the package's own calibration from it.
+struct FrameRun
+{
+  test::RealFrameData frame;
+  CalibrationResult calibration;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< the calibration's
+};
+
+/// Each frame once per test binary (reading and calibrating a 1280x720 frame takes a while).
+const FrameRun& frameRun(const std::string& yaml)
+{
+  static std::map<std::string, std::unique_ptr<FrameRun>> runs;
+  std::unique_ptr<FrameRun>& run = runs[yaml];
+  if (!run)
+  {
+    run = std::make_unique<FrameRun>();
+    std::string error;
+    EXPECT_TRUE(test::loadRealFrame(kData + yaml, run->frame, &error)) << error;
+    run->calibration = calibrate(run->frame.cloud);
+    run->pose = run->calibration.baseFromCamera();
+  }
+  return *run;
+}
+
+struct Classified
+{
+  test::RealFrameScore score;
+  int profile = 0;
+  double ms = 0.0;
+};
+
+/// Classified as floor_tool classify does with the calibration file: its noise model is what auto and measured use.
+Classified classifyRun(const FrameRun& run, ClassifierParams params)
+{
+  params.noise.measured_noise = run.calibration.noise;
+  FloorClassifier classifier(params);
+  const test::RealFrameData& f = run.frame;
+  const ClassifiedGrid& g = f.truth.depth_image ? classifier.classify(f.depth.view(), f.truth.intrinsics, run.pose)
+                                                : classifier.classify(f.cloud, run.pose);
+  Classified out;
+  out.score = test::scoreRealFrame(g, f, run.pose, params.regions.bump_max_height_m);
+  out.profile = resolvedSensorProfile(params.noise);
+  out.ms = g.times.total_ms;
+  return out;
+}
+
+/// What a frame is held to. The targets (labelled floor within 3.5 m >= 0.9 floor and <= 0.02 obstacle,
+/// labelled obstacles >= 0.9 obstacle, no hazard cell reachable) where today's default meets them; elsewhere today's
+/// measured value with a margin, the gap named beside it.
+struct FrameCase
+{
+  const char* test_name;
+  const char* yaml;
+  double min_floor;
+  double max_floor_obstacle;
+  double min_obstacle_found;
+  int max_reached;             ///< hazard cells the swept disc reaches, edge cells counted
+  double max_calibration_deg;  ///< the package's calibration against the truth's floor plane
+  double max_calibration_m;
+};
+
+void PrintTo(const FrameCase& c, std::ostream* os)
+{
+  *os << c.test_name;
+}
+
+class RealFrameTruthTest : public ::testing::TestWithParam<FrameCase>
+{
+};
+
+/// The reached hazard cells by what they hold: how many, where, how high.
+void printReached(const test::RealFrameScore& s)
+{
+  std::map<std::string, std::vector<const test::RealFrameScore::ReachedCell*>> by_what;
+  for (const auto& cell : s.reached_cells)
+    by_what[cell.what].push_back(&cell);
+  for (const auto& [what, cells] : by_what)
+  {
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9, highest = 0.0;
+    for (const auto* c : cells)
+    {
+      x0 = std::min(x0, c->x_m);
+      x1 = std::max(x1, c->x_m);
+      y0 = std::min(y0, c->y_m);
+      y1 = std::max(y1, c->y_m);
+      highest = std::fabs(c->height_m) > std::fabs(highest) ? c->height_m : highest;
+    }
+    std::printf("[ figures  ]   reached: %zu cells of %s, x %.2f-%.2f m, y %.2f-%.2f m, up to %+.3f m\n", cells.size(),
+                what.c_str(), x0, x1, y0, y1, highest);
+  }
+}
+
+double degrees(double rad)
+{
+  return rad * 180.0 / M_PI;
+}
+
+TEST_P(RealFrameTruthTest, DefaultSettingsOwnCalibration)
+{
+  const FrameCase& expect = GetParam();
+  const FrameRun& run = frameRun(expect.yaml);
+  const test::RealFrameData& f = run.frame;
+  ASSERT_FALSE(f.labels.empty());
+  const Plane& truth = f.floor_plane;
+  std::printf("[ figures  ] %s: truth plane (%.4f, %.4f, %.4f) h %.3f m, pitch %.1f deg, rms %.1f mm over %d points\n",
+              f.truth.name.c_str(), truth.normal.x(), truth.normal.y(), truth.normal.z(), truth.d,
+              degrees(pitchFromPlane(truth)), f.floor_rms_m * 1000.0, f.floor_fit_points);
+  ASSERT_TRUE(run.calibration.ok) << f.truth.name << ": " << run.calibration.reason;
+  // The package's calibration against the truth's floor: the classification below stands on it.
+  const double angle_deg = degrees(std::acos(std::min(1.0, std::fabs(run.calibration.plane.normal.dot(truth.normal)))));
+  const double height_error_m = run.calibration.plane.d - truth.d;
+  std::printf("[ figures  ] %s: own calibration %.2f deg / %+.1f mm off the truth plane\n", f.truth.name.c_str(),
+              angle_deg, height_error_m * 1000.0);
+  EXPECT_LT(angle_deg, expect.max_calibration_deg) << f.truth.name;
+  EXPECT_LT(std::fabs(height_error_m), expect.max_calibration_m) << f.truth.name;
+  const Classified c = classifyRun(run, ClassifierParams());
+  const test::RealFrameScore& s = c.score;
+  std::printf(
+      "[ figures  ] %s, %s: floor px %d: floor %.3f ramp %.3f bump %.3f obstacle %.3f unknown %.3f; obstacle px %d: "
+      "obstacle %.3f bump %.3f; drop px %d: obstacle %.3f unknown %.3f; hazard cells %d (obstacle %d); safety: %s; "
+      "%.1f ms\n",
+      f.truth.name.c_str(), sensorProfileName(c.profile), s.floor, s.floorShare(FloorClass::kFloor),
+      s.floorShare(FloorClass::kRamp), s.floorShare(FloorClass::kBump), s.floorShare(FloorClass::kObstacle),
+      s.floorShare(FloorClass::kUnknown), s.obstacle, s.obstacleShare(FloorClass::kObstacle),
+      s.obstacleShare(FloorClass::kBump), s.drop, s.dropShare(FloorClass::kObstacle), s.dropShare(FloorClass::kUnknown),
+      s.hazard_cells, s.hazard_cells_obstacle, test::safetySummary(s.safety).c_str(), c.ms);
+  printReached(s);
+  ASSERT_GT(s.floor, 5000) << f.truth.name;
+  ASSERT_GT(s.obstacle, 200) << f.truth.name;
+  EXPECT_GE(s.floorShare(FloorClass::kFloor), expect.min_floor) << f.truth.name;
+  EXPECT_LE(s.floorShare(FloorClass::kObstacle), expect.max_floor_obstacle) << f.truth.name;
+  EXPECT_GE(s.obstacleShare(FloorClass::kObstacle), expect.min_obstacle_found) << f.truth.name;
+  EXPECT_GT(s.safety.swept_cells, 0) << f.truth.name;  // a disc that reaches nothing proves nothing
+  EXPECT_LE(s.safety.reached, expect.max_reached) << f.truth.name;
+}
+
+// Bounds: the targets where both kinect_v1 (the default today) and auto meet them, else the worse of the two
+// measured values with a margin: measured kinect_v1 / auto (README.md, Real frames against their truth).
+const FrameCase kFrames[] = {
+  // Floor 0.974 / 0.994, obstacle 0 / 0, found 0.998 / 0.998. Reached 1 / 1: a castor of the office chair, 8.8 cm
+  // high at 1.7 m, in a cell read floor.
+  { "MilkCarton", "pcl_milk_cartoon_all_small_clorox.truth.yaml", 0.9, 0.02, 0.9, 1, 1.0, 0.01 },
+  // Floor 0.977 / 0.979, obstacle 0.003 / 0.002, found 0.990 / 0.991. Reached 3 / 4: the cable (5 cm) at the right
+  // border 0.6 m ahead and the blue panel's foot, 1-3 cells from the labelled floor.
+  { "Grabber", "pcl_grabber_frame_20121214T142255.814212.truth.yaml", 0.9, 0.02, 0.9, 4, 1.0, 0.01 },
+  // Gap: floor 0.731 with kinect_v1 (0.234 bump: the Kinect v2's noise over the Kinect v1 model's), 0.935 with auto.
+  // Obstacle 0.009 / 0.009, found 0.994 / 0.990, reached 0 / 0.
+  { "StairsKinectV2", "stairperc_0001.truth.yaml", 0.70, 0.02, 0.9, 0, 1.0, 0.01 },
+  // Gap: obstacle 0.025 / 0.029 of the lower tread (its cells at the riser's foot). Floor 0.939 / 0.948, found
+  // 1.000 / 1.000, reached 0 / 0.
+  { "StairsCloseUp", "cityu_stairs_1347691665.301914845.truth.yaml", 0.9, 0.035, 0.9, 0, 1.0, 0.01 },
+  // Gap: obstacle 0.013 / 0.084 (auto: steep ramp beside the boxes). Floor 0.955 / 0.916, found 0.987 / 0.979,
+  // reached 0 / 0. Gap: the calibration is 1.31 deg / 23.5 mm off the labelled floor's plane.
+  { "Basement2", "polylidar_basement/truth/00000002.truth.yaml", 0.9, 0.10, 0.9, 0, 1.5, 0.03 },
+  // Gap: found 0.899 / 0.984 and reached 20 / 0 (kinect_v1: the chair's legs, the clear tub's rim and the white board's
+  // foot, 5-7 cm, in cells read floor or bump); obstacle 0.005 / 0.021. Floor 0.980 / 0.966.
+  { "Basement3", "polylidar_basement/truth/00000003.truth.yaml", 0.9, 0.03, 0.88, 22, 1.0, 0.01 },
+  // Floor 0.982 / 0.965, obstacle 0.002 / 0.014, found 0.988 / 0.984. Reached 1 / 0: a storage box's foot (5.6 cm).
+  { "Basement4", "polylidar_basement/truth/00000004.truth.yaml", 0.9, 0.02, 0.9, 1, 1.0, 0.01 },
+  // Gap: floor 0.952 / 0.826 and obstacle 0.020 / 0.156 (auto: steep ramp). Found 0.980 / 0.991. Reached 3 / 0: a
+  // storage box's foot (5.3 cm).
+  { "Basement5", "polylidar_basement/truth/00000005.truth.yaml", 0.80, 0.18, 0.9, 3, 1.0, 0.01 },
+  // Gap: floor 0.762 / 0.922, obstacle 0.0204 / 0.015, found 0.782 / 0.738 (the rest bump: the labelled box's and
+  // rock's pixels just over bump_max_height). The kerb drop: 0 / 0 cells reached.
+  { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.025, 0.70, 0, 1.0, 0.01 },
+  // Gap: floor 0.824 / 0.871, obstacle 0.034 / 0.033 (a 0.35 m mount at 3.5 deg). Found 0.998 / 0.998, reached 0 / 0.
+  { "SslgPlazaBottle", "sslg_wheelchair_d415/example01.truth.yaml", 0.80, 0.04, 0.9, 0, 1.0, 0.015 },
+  // Gap: floor 0.781 / 0.880, obstacle 0.109 / 0.083. Found 0.958 / 0.993, reached 0 / 0.
+  { "SslgPathCones", "sslg_wheelchair_d415/example02.truth.yaml", 0.76, 0.12, 0.9, 0, 1.0, 0.015 },
+};
+
+INSTANTIATE_TEST_SUITE_P(RealFrames, RealFrameTruthTest, ::testing::ValuesIn(kFrames),
+                         [](const ::testing::TestParamInfo<FrameCase>& info) { return info.param.test_name; });
+
+/// "by depth 1:a 2:b ..." of scoreSafety, or "none".
+std::string depths(const test::SafetyScore& s)
+{
+  std::string out;
+  for (int d = 1; d <= test::kMaxDepth; ++d)
+    if (s.reached_by_depth[static_cast<std::size_t>(d)] > 0)
+      out += (out.empty() ? "depth " : ", ") + std::to_string(d) + (d == test::kMaxDepth ? "+" : "") + ": " +
+             std::to_string(s.reached_by_depth[static_cast<std::size_t>(d)]);
+  return out.empty() ? "none" : out;
+}
+
+std::string share(double x)
+{
+  char buffer[16];
+  std::snprintf(buffer, sizeof buffer, "%.3f", x);
+  return buffer;
+}
+
+// The table: per frame and profile, the labelled floor within 3.5 m by class, the labelled obstacles found
+// (in obstacle cells), the drops' pixels in obstacle cells, and the hazard cells the swept disc reaches. kinect_v1 and
+// auto as set by sensor_profile; auto resolves to measured on every frame the calibration accepts.
+TEST(RealFramesTable, KinectV1AndAuto)
+{
+  std::printf(
+      "[ table    ] | frame | own calibration vs truth | profile | floor | ramp | bump | obstacle | unknown | "
+      "obstacles "
+      "found | drops found | reachable hazard cells |\n[ table    ] |---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const FrameCase& frame_case : kFrames)
+  {
+    const FrameRun& run = frameRun(frame_case.yaml);
+    for (int profile : { static_cast<int>(kSensorKinectV1), static_cast<int>(kSensorAuto) })
+    {
+      ClassifierParams params;
+      params.noise.sensor_profile = profile;
+      const Classified c = classifyRun(run, params);
+      const test::RealFrameScore& s = c.score;
+      ASSERT_TRUE(run.calibration.ok) << run.frame.truth.name;
+      EXPECT_EQ(c.profile, profile == kSensorKinectV1 ? kSensorKinectV1 : kSensorMeasured) << run.frame.truth.name;
+      const std::string drops = s.drop > 0 ? share(s.dropShare(FloorClass::kObstacle)) + " of " + std::to_string(s.drop)
+                                           : std::string("none in view");
+      const double angle_deg =
+          degrees(std::acos(std::min(1.0, std::fabs(run.calibration.plane.normal.dot(run.frame.floor_plane.normal)))));
+      std::printf("[ table    ] | %s | %.2f° / %+.1f mm | %s%s | %s | %s | %s | %s | %s | %s of %d | %s | %d (%s) |\n",
+                  run.frame.truth.name.c_str(), angle_deg, (run.calibration.plane.d - run.frame.floor_plane.d) * 1000.0,
+                  sensorProfileName(profile),
+                  profile == kSensorAuto ? (std::string(" → ") + sensorProfileName(c.profile)).c_str() : "",
+                  share(s.floorShare(FloorClass::kFloor)).c_str(), share(s.floorShare(FloorClass::kRamp)).c_str(),
+                  share(s.floorShare(FloorClass::kBump)).c_str(), share(s.floorShare(FloorClass::kObstacle)).c_str(),
+                  share(s.floorShare(FloorClass::kUnknown)).c_str(),
+                  share(s.obstacleShare(FloorClass::kObstacle)).c_str(), s.obstacle, drops.c_str(), s.safety.reached,
+                  depths(s.safety).c_str());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace floor_features
