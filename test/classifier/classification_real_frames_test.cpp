@@ -156,6 +156,14 @@ TEST_P(RealFrameTruthTest, DefaultSettingsOwnCalibration)
       s.obstacleShare(FloorClass::kBump), s.drop, s.dropShare(FloorClass::kObstacle), s.dropShare(FloorClass::kUnknown),
       s.hazard_cells, s.hazard_cells_obstacle, test::safetySummary(s.safety).c_str(), c.ms);
   printReached(s);
+  const int false_obstacles = s.floor_as[static_cast<std::size_t>(FloorClass::kObstacle)];
+  std::printf(
+      "[ figures  ]   labelled floor read obstacle: %d px, %d beyond 2 m, %d beside something off the floor's "
+      "level; by hazard code:",
+      false_obstacles, s.floor_obstacle_beyond_2m, s.floor_obstacle_beside_off_level);
+  for (int h = 0; h < 8; ++h)
+    std::printf(" %d", s.floor_obstacle_by_hazard[static_cast<std::size_t>(h)]);
+  std::printf("\n");
   ASSERT_GT(s.floor, 5000) << f.truth.name;
   ASSERT_GT(s.obstacle, 200) << f.truth.name;
   EXPECT_GE(s.floorShare(FloorClass::kFloor), expect.min_floor) << f.truth.name;
@@ -230,6 +238,7 @@ TEST(RealFramesTable, KinectV1AndAuto)
       "[ table    ] | frame | own calibration vs truth | profile | floor | ramp | bump | obstacle | unknown | "
       "obstacles "
       "found | drops found | reachable hazard cells |\n[ table    ] |---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<std::string> causes;
   for (const FrameCase& frame_case : kFrames)
   {
     const FrameRun& run = frameRun(frame_case.yaml);
@@ -254,8 +263,22 @@ TEST(RealFramesTable, KinectV1AndAuto)
                   share(s.floorShare(FloorClass::kUnknown)).c_str(),
                   share(s.obstacleShare(FloorClass::kObstacle)).c_str(), s.obstacle, drops.c_str(), s.safety.reached,
                   depths(s.safety).c_str());
+      const auto& h = s.floor_obstacle_by_hazard;
+      char cause[256];
+      std::snprintf(cause, sizeof cause, "| %s | %s | %d | %d | %d | %d | %d | %d | %d | %d |",
+                    run.frame.truth.name.c_str(), sensorProfileName(c.profile),
+                    s.floor_as[static_cast<std::size_t>(FloorClass::kObstacle)], s.floor_obstacle_beyond_2m,
+                    s.floor_obstacle_beside_off_level, h[0], h[1], h[2], h[3], h[4]);
+      causes.push_back(cause);
     }
   }
+  std::printf(
+      "[ table    ]\n[ table    ] Labelled floor within 3.5 m read obstacle, in pixels: beyond 2 m, within 2 cells of "
+      "something off the floor's level (a kerb, a wall, an object), and by the cell's hazard code\n[ table    ]\n"
+      "[ table    ] | frame | profile | pixels | beyond 2 m | beside off-level | gradient (0) | below floor (1) | drop "
+      "edge (2) | steep ramp (3) | raised region (4) |\n[ table    ] |---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& line : causes)
+    std::printf("[ table    ] %s\n", line.c_str());
 }
 
 }  // namespace

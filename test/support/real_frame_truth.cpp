@@ -212,7 +212,8 @@ RealFrameScore scoreRealFrame(const ClassifiedGrid& grid, const RealFrameData& f
   RealFrameScore s;
   const int rows = grid.geometry.rows(), cols = grid.geometry.cols();
   const std::size_t cells = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
-  std::vector<char> holds_floor(cells, 0), holds_hazard(cells, 0), holds_foot(cells, 0);
+  std::vector<char> holds_floor(cells, 0), holds_hazard(cells, 0), holds_foot(cells, 0), holds_off_level(cells, 0);
+  std::vector<std::pair<std::size_t, double>> floor_pixel_cells;  // labelled floor in range: cell, distance [m]
   std::vector<double> hazard_height(cells, 0.0);
   std::vector<std::string> hazard_what(cells);
   const int width = frame.cloud.width;
@@ -227,7 +228,7 @@ RealFrameScore scoreRealFrame(const ClassifiedGrid& grid, const RealFrameData& f
   {
     const PixelLabel label = frame.labels[i];
     const Eigen::Vector3f& p = frame.cloud.points[i];
-    if (label == PixelLabel::kNone || !p.allFinite() || p.z() <= 0.0f)
+    if (!p.allFinite() || p.z() <= 0.0f)
       continue;
     const double height_m = frame.floor_plane.signedDistance(p.cast<double>());
     const Eigen::Vector3d b = base_from_camera * p.cast<double>();
@@ -235,14 +236,18 @@ RealFrameScore scoreRealFrame(const ClassifiedGrid& grid, const RealFrameData& f
     if (!grid.geometry.cellOf(b.x(), b.y(), r, c))
       continue;
     const std::size_t cell = static_cast<std::size_t>(r) + static_cast<std::size_t>(c) * static_cast<std::size_t>(rows);
+    if (label != PixelLabel::kFloor && std::fabs(height_m) > bump_max_height_m)
+      holds_off_level[cell] = 1;  // labelled or not: a kerb, a wall, an object
     const int k = std::clamp(static_cast<int>(grid.classes(r, c)), 0, kNumFloorClasses - 1);
     if (label == PixelLabel::kFloor)
     {
       holds_floor[cell] = 1;
-      if (std::hypot(b.x(), b.y()) <= range_m)
+      const double distance_m = std::hypot(b.x(), b.y());
+      if (distance_m <= range_m)
       {
         ++s.floor;
         ++s.floor_as[static_cast<std::size_t>(k)];
+        floor_pixel_cells.emplace_back(cell, distance_m);
       }
     }
     else if (label == PixelLabel::kObstacle && height_m > bump_max_height_m)
@@ -268,6 +273,26 @@ RealFrameScore scoreRealFrame(const ClassifiedGrid& grid, const RealFrameData& f
       ++s.drop;
       ++s.drop_as[static_cast<std::size_t>(k)];
     }
+  }
+  // The labelled floor read obstacle: by hazard code, by range, and beside something off the floor's level.
+  const Eigen::MatrixXf& hazard = grid.layer("hazard");
+  for (const auto& [cell, distance_m] : floor_pixel_cells)
+  {
+    if (grid.classes.data()[cell] != static_cast<std::uint8_t>(FloorClass::kObstacle))
+      continue;
+    const int r = static_cast<int>(cell % static_cast<std::size_t>(rows)),
+              c = static_cast<int>(cell / static_cast<std::size_t>(rows));
+    ++s.floor_obstacle_by_hazard[static_cast<std::size_t>(std::clamp(static_cast<int>(hazard(r, c)), 0, 7))];
+    s.floor_obstacle_beyond_2m += distance_m > 2.0 ? 1 : 0;
+    bool beside = false;
+    for (int dc = -2; dc <= 2 && !beside; ++dc)
+      for (int dr = -2; dr <= 2 && !beside; ++dr)
+      {
+        const int rr = r + dr, cc = c + dc;
+        beside =
+            rr >= 0 && cc >= 0 && rr < rows && cc < cols && holds_off_level[static_cast<std::size_t>(rr + cc * rows)];
+      }
+    s.floor_obstacle_beside_off_level += beside ? 1 : 0;
   }
   std::vector<SafetyTruth> truth(cells, SafetyTruth::kUnknown);
   for (std::size_t i = 0; i < cells; ++i)
