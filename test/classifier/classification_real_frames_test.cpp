@@ -199,7 +199,7 @@ const FrameCase kFrames[] = {
   // Gap: floor 0.952 / 0.826 and obstacle 0.020 / 0.156 (auto: steep ramp). Found 0.980 / 0.991. Reached 3 / 0: a
   // storage box's foot (5.3 cm).
   { "Basement5", "polylidar_basement/truth/00000005.truth.yaml", 0.80, 0.18, 0.9, 3, 1.0, 0.01 },
-  // Gap: floor 0.762 / 0.922, obstacle 0.0204 / 0.015, found 0.782 / 0.738 (the rest bump: the labelled box's and
+  // Gap: floor 0.762 / 0.922, obstacle 0.0204 / 0.015, found 0.779 / 0.737 (the rest bump: the labelled box's and
   // rock's pixels just over bump_max_height). The kerb drop: 0 / 0 cells reached.
   { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.025, 0.70, 0, 1.0, 0.01 },
   // Gap: floor 0.824 / 0.871, obstacle 0.034 / 0.033 (a 0.35 m mount at 3.5 deg). Found 0.998 / 0.998, reached 0 / 0.
@@ -227,6 +227,50 @@ std::string share(double x)
   char buffer[16];
   std::snprintf(buffer, sizeof buffer, "%.3f", x);
   return buffer;
+}
+
+// The truth's plane fit: a plane 0.6 m below a camera pitched 30 deg down, 2 mm of noise, and a fifth of the points
+// on a box 10 cm up, which the refits drop.
+TEST(RealFrameTruth, FloorFitDropsWhatStandsOnTheFloor)
+{
+  const Plane floor = Plane::fromCoefficients(0.0, -std::cos(M_PI / 6.0), -std::sin(M_PI / 6.0), 0.6);
+  std::vector<Eigen::Vector3d> points;
+  std::uint32_t state = 12345u;
+  auto uniform = [&state]
+  {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / static_cast<double>(1u << 24);
+  };
+  for (int i = 0; i < 5000; ++i)
+  {
+    const Eigen::Vector3d ray((uniform() - 0.5) * 0.8, 0.1 + uniform() * 0.4, 1.0);
+    const bool on_box = i % 5 == 0;
+    const double lift_m = (on_box ? 0.10 : 0.0) + (uniform() - 0.5) * 0.007;  // +-3.5 mm: ~2 mm rms
+    // The point of the ray on the plane lifted by lift_m: n.(t ray) + d = lift_m.
+    const double t = (lift_m - floor.d) / floor.normal.dot(ray);
+    points.push_back(t * ray);
+  }
+  int kept = 0;
+  double rms_m = 0.0;
+  const Plane fit = test::fitFloorPlane(points, &kept, &rms_m);
+  EXPECT_NEAR(fit.d, 0.6, 0.002);
+  EXPECT_GT(fit.normal.dot(floor.normal), std::cos(0.2 * M_PI / 180.0));
+  EXPECT_EQ(kept, 4000);
+  EXPECT_LT(rms_m, 0.003);
+}
+
+TEST(RealFrameTruth, AFileWithoutFloorIsRefusedWithTheReason)
+{
+  const std::string path = ::testing::TempDir() + "no_floor.truth.yaml";
+  std::FILE* out = std::fopen(path.c_str(), "w");
+  ASSERT_NE(out, nullptr);
+  std::fputs("name: x\nframe: x.pcd\nobstacles:\n  - {name: box, box: [0, 0, 10, 10]}\n", out);
+  std::fclose(out);
+  test::RealFrameTruth truth;
+  std::string error;
+  EXPECT_FALSE(test::loadRealFrameTruth(path, truth, &error));
+  EXPECT_NE(error.find("neither labels nor floor boxes"), std::string::npos) << error;
+  std::remove(path.c_str());
 }
 
 // The table: per frame and profile, the labelled floor within 3.5 m by class, the labelled obstacles found

@@ -104,10 +104,12 @@ bool loadRealFrameTruth(const std::string& yaml_path, RealFrameTruth& truth, std
 
 Plane fitFloorPlane(const std::vector<Eigen::Vector3d>& points, int* kept, double* rms_m)
 {
+  // Each pass fits the points within its band of the previous fit: 5 cm and 2 cm drop what stands on the floor even
+  // where it pulled the first fit, the last band the floor's own noise.
   std::vector<Eigen::Vector3d> use = points;
   Plane plane;
   double rms = 0.0;
-  for (int pass = 0; pass < 3 && use.size() >= 3; ++pass)
+  for (int pass = 0; pass < 4 && use.size() >= 3; ++pass)
   {
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (const Eigen::Vector3d& p : use)
@@ -130,12 +132,12 @@ Plane fitFloorPlane(const std::vector<Eigen::Vector3d>& points, int* kept, doubl
     for (const Eigen::Vector3d& p : use)
       sum += plane.signedDistance(p) * plane.signedDistance(p);
     rms = std::sqrt(sum / static_cast<double>(use.size()));
-    if (pass == 2)
+    if (pass == 3)
       break;
-    const double keep_m = std::max(3.0 * rms, 0.01);
+    const double band_m = pass == 0 ? 0.05 : pass == 1 ? 0.02 : std::max(3.0 * rms, 0.01);
     std::vector<Eigen::Vector3d> next;
     for (const Eigen::Vector3d& p : points)
-      if (std::fabs(plane.signedDistance(p)) <= keep_m)
+      if (std::fabs(plane.signedDistance(p)) <= band_m)
         next.push_back(p);
     use.swap(next);
   }

@@ -67,8 +67,8 @@ struct RealFrameData
 /// Reads the frame, its labels, and fits the floor plane; false and why when it cannot.
 bool loadRealFrame(const std::string& yaml_path, RealFrameData& frame, std::string* error);
 
-/// A least-squares plane through `points` (optical frame), refitted twice without the points farther than
-/// max(3 rms, 1 cm) from it; its normal points toward the camera (d > 0). `kept`/`rms_m`: the final fit's points.
+/// A least-squares plane through `points` (optical frame), refitted to the points within 5 cm, then 2 cm, then
+/// max(3 rms, 1 cm) of the previous fit; its normal points toward the camera (d > 0). `kept`/`rms_m`: the final fit's.
 Plane fitFloorPlane(const std::vector<Eigen::Vector3d>& points, int* kept = nullptr, double* rms_m = nullptr);
 
 /// A classified frame against its truth, per labelled pixel with a return: each goes to base_footprint with the pose
