@@ -483,7 +483,8 @@ TEST(RealFrames, EveryFrameWithKinectV1AndWithAuto)
     }
     ++classified;
     const Eigen::Isometry3d pose = calibration.baseFromCamera();
-    ClassifierParams before;  // the default profile, kinect_v1
+    ClassifierParams before;  // kinect_v1, named: the comparison holds whatever the default
+    before.noise.sensor_profile = kSensorKinectV1;
     before.noise.measured_noise = calibration.noise;
     ClassifierParams after = before;
     after.noise.sensor_profile = kSensorAuto;
