@@ -574,4 +574,43 @@ FloorClass FloorMap::classAt(double x_m, double y_m, double now_s) const
                  &evidence);
 }
 
+int FloorMap::forgetDrivable(double x_m, double y_m, double radius_m)
+{
+  if (!has_pose_ || !(radius_m >= 0.0) || !std::isfinite(x_m) || !std::isfinite(y_m))
+    return 0;
+  const double res = params_.resolution_m;
+  const long gx_begin = std::max(origin_gx_, floorIndex(x_m - radius_m, res));
+  const long gx_end = std::min(origin_gx_ + side_, floorIndex(x_m + radius_m, res) + 1);
+  const long gy_begin = std::max(origin_gy_, floorIndex(y_m - radius_m, res));
+  const long gy_end = std::min(origin_gy_ + side_, floorIndex(y_m + radius_m, res) + 1);
+  const double radius2 = radius_m * radius_m;
+  int forgotten = 0;
+  for (long gx = gx_begin; gx < gx_end; ++gx)
+    for (long gy = gy_begin; gy < gy_end; ++gy)
+    {
+      const double dx = (gx + 0.5) * res - x_m, dy = (gy + 0.5) * res - y_m;
+      if (dx * dx + dy * dy > radius2)
+        continue;
+      Cell& cell = cells_[static_cast<std::size_t>(slotOf(gx, gy))];
+      if (cell.floor > 0.0f || cell.ramp > 0.0f || cell.bump > 0.0f)
+      {
+        cell.floor = cell.ramp = cell.bump = 0.0f;
+        ++forgotten;
+      }
+    }
+  return forgotten;
+}
+
+int FloorMap::forgetDrivable()
+{
+  int forgotten = 0;
+  for (Cell& cell : cells_)
+    if (cell.floor > 0.0f || cell.ramp > 0.0f || cell.bump > 0.0f)
+    {
+      cell.floor = cell.ramp = cell.bump = 0.0f;
+      ++forgotten;
+    }
+  return forgotten;
+}
+
 }  // namespace floor_features

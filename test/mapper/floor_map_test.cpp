@@ -449,5 +449,57 @@ TEST(FloorMap, ObservationFromBareLayers)
   EXPECT_THROW(map.fuse(none, Pose2D(), 0.1), std::invalid_argument);
 }
 
+TEST(FloorMap, ForgetDrivableNearTheRobotLeavesHazardsAndFartherFloor)
+{
+  FloorMap map;  // the default footprint: the cells under the robot are driven-over floor
+  HandGrid g;
+  g.set(0.81, kY, FloorClass::kObstacle);
+  map.fuse(g.grid, Pose2D(), 0.0);
+  map.fuse(g.grid, Pose2D(), 0.1);
+  ASSERT_EQ(map.classAt(0.61, kY, 0.1), FloorClass::kFloor);
+  ASSERT_EQ(map.classAt(0.01, kY, 0.1), FloorClass::kFloor);  // under the robot
+  ASSERT_EQ(map.classAt(0.81, kY, 0.1), FloorClass::kObstacle);
+  ASSERT_EQ(map.classAt(1.41, kY, 0.1), FloorClass::kFloor);
+
+  EXPECT_GT(map.forgetDrivable(0.0, 0.0, 1.0), 0);
+  EXPECT_EQ(map.classAt(0.61, kY, 0.1), FloorClass::kUnknown);
+  EXPECT_EQ(map.classAt(0.99, kY, 0.1), FloorClass::kUnknown);  // centre 0.99 m away: within
+  EXPECT_EQ(map.classAt(0.01, kY, 0.1), FloorClass::kUnknown);
+  EXPECT_EQ(map.classAt(0.81, kY, 0.1), FloorClass::kObstacle) << "a hazard is never forgotten";
+  EXPECT_EQ(map.classAt(1.41, kY, 0.1), FloorClass::kFloor) << "beyond the radius";
+  EXPECT_EQ(map.forgetDrivable(0.0, 0.0, 1.0), 0) << "nothing left to forget";
+
+  // Seen again, a forgotten cell needs its evidence anew: one confident frame is not two.
+  g.set(0.81, kY, FloorClass::kFloor);
+  map.fuse(g.grid, Pose2D(), 0.2);
+  EXPECT_EQ(map.classAt(0.61, kY, 0.2), FloorClass::kUnknown);
+  EXPECT_EQ(map.classAt(0.81, kY, 0.2), FloorClass::kObstacle) << "one floor frame does not clear a hazard";
+  map.fuse(g.grid, Pose2D(), 0.3);
+  EXPECT_EQ(map.classAt(0.61, kY, 0.3), FloorClass::kFloor);
+}
+
+TEST(FloorMap, ForgetDrivableEverywhereKeepsHazardsAndRampsGoToo)
+{
+  FloorMap map(withoutFootprint());
+  HandGrid g;
+  g.fill(FloorClass::kRamp);
+  g.set(kX, kY, FloorClass::kObstacle);
+  g.set(1.31, kY, FloorClass::kBump);
+  for (int i = 0; i < 3; ++i)
+    map.fuse(g.grid, Pose2D(), 0.1 * i);
+  ASSERT_EQ(map.classAt(0.61, kY, 0.2), FloorClass::kRamp);
+  ASSERT_EQ(map.classAt(1.31, kY, 0.2), FloorClass::kBump);
+  EXPECT_GT(map.forgetDrivable(), 0);
+  FusedGrid out;
+  map.snapshot(0.2, out);
+  EXPECT_EQ(out.class_counts[static_cast<int>(FloorClass::kFloor)], 0);
+  EXPECT_EQ(out.class_counts[static_cast<int>(FloorClass::kRamp)], 0);
+  EXPECT_EQ(out.class_counts[static_cast<int>(FloorClass::kBump)], 0);
+  EXPECT_EQ(out.class_counts[static_cast<int>(FloorClass::kObstacle)], 1);
+  EXPECT_EQ(map.classAt(kX, kY, 0.2), FloorClass::kObstacle);
+  FloorMap empty;
+  EXPECT_EQ(empty.forgetDrivable(0.0, 0.0, 5.0), 0);
+}
+
 }  // namespace
 }  // namespace floor_features

@@ -156,6 +156,13 @@ public:
   /// Forgets everything (the ~clear service; an odometry reset).
   void clear();
 
+  /// Forgets the drivable evidence (floor, ramp, bump) of every cell whose centre lies within `radius_m` of odom
+  /// point (x_m, y_m): those cells read unknown until seen again (a degraded input, mapper/input_health.h). Hazards
+  /// and obstacle evidence stay: forgetting never makes a cell drivable. Returns the cells that lost evidence.
+  int forgetDrivable(double x_m, double y_m, double radius_m);
+  /// The same for every cell of the map.
+  int forgetDrivable();
+
   /// The map as a grid in odom at `now_s`: geometry (centre in odom), classes and the map_layers, cells ordered as
   /// any LayeredGrid's (cell (0,0) at the +x,+y corner). Reuses `out`'s storage.
   void snapshot(double now_s, FusedGrid& out) const;
