@@ -125,7 +125,9 @@ const Row<Map> kMapperRows[] = {
   { "footprint_rear", -5.0, 5.0, field<&Map::footprint_rear_m> },
   { "footprint_width", 0.0, 5.0, field<&Map::footprint_width_m> },
 };
-const char* const kMapperNodeletOnly[] = { "odom_frame", "publish_rate", "full_rate", "window_step" };
+const char* const kMapperNodeletOnly[] = {
+  "odom_frame", "publish_rate", "full_rate", "window_step", "stale_timeout", "tf_lost_timeout", "degraded_forget_radius"
+};
 
 /// Each node's table, found by its parameters' type.
 constexpr std::tuple<Table<Cal>, Table<Cls>, Table<Map>> kTables {

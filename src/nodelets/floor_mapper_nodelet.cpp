@@ -5,8 +5,13 @@
 // Inputs: ~grids, a list of grid_map topics of floor_classifier nodelets (default [floor_classifier/grid_map]),
 // each in base_footprint, and tf odom -> base_footprint at each grid's stamp. The inputs are always subscribed:
 // the map must be built while nobody looks, so it knows the hazards when somebody does.
+// Degraded input (mapper/input_health.h): no grid for stale_timeout, no tf for tf_lost_timeout, or a fault on a
+// calibration's ~plane (~planes) turns the remembered drivable floor near the robot unknown, published at once,
+// and the diagnostics say why until the input is back.
+#include "floor_features/FloorPlane.h"
 #include "floor_features/GridMap.h"
 #include "floor_features/mapper/floor_map.h"
+#include "floor_features/mapper/input_health.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
@@ -35,6 +40,10 @@ namespace floor_features
 {
 namespace
 {
+// The input's health is checked this often; degraded input turns the floor unknown within its timeout plus this
+// period [s].
+constexpr double kHealthCheckPeriodS = 0.1;
+
 double yawOf(const geometry_msgs::Quaternion& q)
 {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
@@ -48,7 +57,10 @@ public:
   {
     // Stop every source of callbacks before the members they use go (see the classifier nodelet).
     diagnostics_timer_.stop();
+    health_timer_.stop();
     for (ros::Subscriber& sub : grid_subs_)
+      sub.shutdown();
+    for (ros::Subscriber& sub : plane_subs_)
       sub.shutdown();
     clear_service_.shutdown();
     grid_map_pub_.shutdown();
@@ -74,6 +86,10 @@ private:
     // parallel to ~grids); without it the camera's foot is base_footprint's origin.
     pnh.param("camera_frames", camera_frames_, std::vector<std::string>());
     camera_frames_.resize(grids.size());
+    // The calibrations' latched ~plane topics: a fault there (a knocked camera) makes the remembered floor unknown.
+    std::vector<std::string> planes;
+    pnh.param("planes", planes, std::vector<std::string> { "floor_calibration/plane" });
+    health_.setTransformName("tf " + odomFrame() + " -> " + base_frame_);
 
     tf_buffer_.reset(new tf2_ros::Buffer);
     tf_listener_.reset(new tf2_ros::TransformListener(*tf_buffer_, nh));
@@ -96,6 +112,14 @@ private:
           nh.subscribe<GridMap>(grids[i], 2, [this, i](const GridMap::ConstPtr& msg) { onGrid(msg, i); }));
       NODELET_INFO("fusing %s into the floor map in %s", grid_subs_.back().getTopic().c_str(), odomFrame().c_str());
     }
+    for (const std::string& plane : planes)
+    {
+      const std::string topic = nh.resolveName(plane);
+      plane_subs_.push_back(
+          nh.subscribe<FloorPlane>(topic, 1, [this, topic](const FloorPlane::ConstPtr& msg) { onPlane(topic, *msg); }));
+    }
+    health_timer_ =
+        nh.createTimer(ros::Duration(kHealthCheckPeriodS), [this](const ros::TimerEvent&) { checkHealth(); });
   }
 
   std::string odomFrame()
@@ -114,6 +138,17 @@ private:
       NODELET_ERROR("reconfigure refused, keeping the previous parameters: %s", why.c_str());
       return;
     }
+    MapperInputHealthParams health = health_.params();
+    health.stale_s = config.stale_timeout;
+    health.tf_lost_s = config.tf_lost_timeout;
+    health.forget_radius_m = config.degraded_forget_radius;
+    const std::string health_why = health.validate();
+    if (!health_why.empty())
+    {
+      NODELET_ERROR("reconfigure refused, keeping the previous parameters: %s", health_why.c_str());
+      return;
+    }
+    health_.setParams(health);
     params_ = params;
     if (map_)
       map_->setParams(params_);  // a new size clears the map
@@ -121,6 +156,7 @@ private:
     if (!config.odom_frame.empty() && config.odom_frame != odom_frame_)
     {
       odom_frame_ = config.odom_frame;
+      health_.setTransformName("tf " + odom_frame_ + " -> " + base_frame_);
       if (map_)
         map_->clear();  // the map's cells are in the old frame
     }
@@ -156,6 +192,8 @@ private:
     {
       why = lookupPose(odom_frame, msg->info.header, pose);
       no_odometry = !why.empty();
+      if (!no_odometry)
+        health_.transformFound(msg->info.header.stamp.toSec());
     }
     if (why.empty() && !camera_frames_[source].empty())
       cameraFoot(camera_frames_[source], msg->info.header.frame_id, obs);
@@ -195,6 +233,7 @@ private:
       }
       const FuseResult result = map_->fuse(obs, pose, msg->info.header.stamp.toSec());
       ++grids_fused_;
+      health_.gridFused(ros::Time::now().toSec());
       last_fuse_ms_ = result.fuse_ms;
       last_fused_wall_ = ros::WallTime::now();
       if (result.cleared)
@@ -212,7 +251,74 @@ private:
         NODELET_ERROR("%s", last_error_.c_str());
       return;
     }
-    publishLocked(msg->info.header.stamp, odom_frame);
+    // Still degraded (a faulted calibration): what this grid added near the robot is not to be trusted either.
+    applyHealthLocked(health_.check(ros::Time::now().toSec()), pose);
+    publishLocked(msg->info.header.stamp, odom_frame, true);
+  }
+
+  void onPlane(const std::string& topic, const FloorPlane& plane)
+  {
+    std::lock_guard<std::mutex> lock(map_mutex_);
+    health_.calibrationFault(topic, plane.fault);
+  }
+
+  /// The health timer: the latest odometry (it runs whether grids come or not), the verdict, the forgetting, and
+  /// the map published when that changed it.
+  void checkHealth()
+  {
+    const std::string odom_frame = odomFrame();
+    bool have_pose = false;
+    Pose2D robot;
+    ros::Time transform_stamp;
+    try
+    {
+      const geometry_msgs::TransformStamped t =
+          tf_buffer_->lookupTransform(odom_frame, base_frame_, ros::Time(0), ros::Duration(0.0));
+      robot.x_m = t.transform.translation.x;
+      robot.y_m = t.transform.translation.y;
+      robot.yaw_rad = yawOf(t.transform.rotation);
+      transform_stamp = t.header.stamp;
+      have_pose = true;
+    }
+    catch (const tf2::TransformException&)
+    {
+      // none yet, or not connected: the verdict says so once there was one
+    }
+    bool changed = false;
+    {
+      std::lock_guard<std::mutex> lock(map_mutex_);
+      const ros::Time now = ros::Time::now();
+      if (have_pose)
+        health_.transformFound(transform_stamp.isZero() ? now.toSec() : transform_stamp.toSec());  // zero: static
+      const MapperInputHealth::Verdict verdict = health_.check(now.toSec());
+      changed = applyHealthLocked(verdict, have_pose ? robot : (map_ ? map_->lastPose() : Pose2D())) > 0;
+      if (changed && map_)
+        publishLocked(std::max(now, ros::Time(map_->lastStamp())), odom_frame, false);
+    }
+  }
+
+  /// Forgets what the verdict says (hazards stay), near `robot`; says when the input degrades and when it is back.
+  /// Returns the cells that lost their drivable evidence.
+  int applyHealthLocked(const MapperInputHealth::Verdict& verdict, const Pose2D& robot)
+  {
+    if (verdict.degraded != health_verdict_.degraded || verdict.level != health_verdict_.level ||
+        verdict.forget != health_verdict_.forget)
+    {
+      if (verdict.degraded && verdict.level == MapperInputHealth::Level::kError)
+        NODELET_ERROR("input degraded: %s", verdict.reason.c_str());
+      else if (verdict.degraded)
+        NODELET_WARN("input degraded: %s", verdict.reason.c_str());
+      else
+        NODELET_INFO("input back (was: %s)", health_verdict_.reason.c_str());
+    }
+    health_verdict_ = verdict;
+    if (!map_ || map_->empty() || verdict.forget == MapperInputHealth::Forget::kNothing)
+      return 0;
+    const int forgotten = verdict.forget == MapperInputHealth::Forget::kAll || verdict.forget_radius_m <= 0.0
+                              ? map_->forgetDrivable()
+                              : map_->forgetDrivable(robot.x_m, robot.y_m, verdict.forget_radius_m);
+    cells_forgotten_ += static_cast<unsigned long>(forgotten);
+    return forgotten;
   }
 
   std::string lookupPose(const std::string& odom_frame, const std_msgs::Header& header, Pose2D& pose)
@@ -246,7 +352,8 @@ private:
     }
   }
 
-  void publishLocked(const ros::Time& stamp, const std::string& odom_frame)
+  /// `from_grid`: the map of a grid just fused (its latency is measured), else the health timer's.
+  void publishLocked(const ros::Time& stamp, const std::string& odom_frame, bool from_grid)
   {
     const bool any = grid_map_pub_.getNumSubscribers() > 0 || costmap_pub_.getNumSubscribers() > 0 ||
                      updates_pub_.getNumSubscribers() > 0 || class_image_pub_.getNumSubscribers() > 0;
@@ -264,6 +371,8 @@ private:
       class_image_pub_.publish(toClassImage(snapshot_, header));
     if (costmap_pub_.getNumSubscribers() > 0 || updates_pub_.getNumSubscribers() > 0)
       publishCostmapLocked(header);
+    if (!from_grid)
+      return;
     latencies_ms_.push_back((ros::Time::now() - stamp).toSec() * 1000.0);
     if (latencies_ms_.size() > 300)
       latencies_ms_.erase(latencies_ms_.begin(), latencies_ms_.begin() + 150);
@@ -302,17 +411,22 @@ private:
     std::lock_guard<std::mutex> lock(map_mutex_);
     using diagnostic_msgs::DiagnosticStatus;
     const double since_s = grids_fused_ ? (ros::WallTime::now() - last_fused_wall_).toSec() : -1.0;
-    if (!last_error_.empty())
+    // The verdict the timer last applied: a reason said here has been acted on (the map published).
+    if (health_verdict_.degraded)
+      status.summary(health_verdict_.level == MapperInputHealth::Level::kError || !last_error_.empty()
+                         ? DiagnosticStatus::ERROR
+                         : DiagnosticStatus::WARN,
+                     health_verdict_.reason + (last_error_.empty() ? std::string() : "; " + last_error_));
+    else if (!last_error_.empty())
       status.summary(DiagnosticStatus::ERROR, last_error_);
     else if (waiting_for_odometry_)
       status.summary(DiagnosticStatus::OK, "waiting for the odometry (tf odom -> base_footprint)");
     else if (grids_fused_ == 0)
       status.summary(DiagnosticStatus::OK, "waiting for grids");
-    else if (since_s > 1.0)
-      status.summary(DiagnosticStatus::WARN, "no grid fused for " + std::to_string(since_s) +
-                                                 " s: the map holds what it knew, unseen cells fade");
     else
       status.summary(DiagnosticStatus::OK, "mapping");
+    status.add("input", health_verdict_.degraded ? health_verdict_.reason : std::string("fresh"));
+    status.add("cells forgotten (degraded input)", cells_forgotten_);
     status.add("grids received", grids_received_);
     status.add("grids fused", grids_fused_);
     status.add("grids refused", grids_refused_);
@@ -369,13 +483,18 @@ private:
   ros::WallTime last_fused_wall_, last_publish_wall_;
   std::uintptr_t last_input_address_ = 0;
   std::vector<double> latencies_ms_;
+  MapperInputHealth health_;
+  MapperInputHealth::Verdict health_verdict_;  // the last one applied
+  unsigned long cells_forgotten_ = 0;
 
   std::vector<ros::Subscriber> grid_subs_;
+  std::vector<ros::Subscriber> plane_subs_;
   ros::ServiceServer clear_service_;
   ros::Publisher grid_map_pub_, costmap_pub_, updates_pub_, class_image_pub_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Timer diagnostics_timer_;
+  ros::Timer health_timer_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
 };
 
