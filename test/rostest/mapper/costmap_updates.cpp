@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -129,6 +130,10 @@ TEST_F(CostmapUpdatesTest, FullMapPlusUpdatesIsTheMappersMapAtEveryGrid)
   ros::WallDuration(0.5).sleep();  // the last costmap messages, published with the last map
   std::lock_guard<std::mutex> lock(mutex_);
   ASSERT_FALSE(fulls_.empty());
+  // The grids' maps: once the drive has ended, the mapper's health check makes the floor near the robot unknown
+  // (stale grids, mapper_stale_grids.test) in a map of its own stamp, not a grid's.
+  for (auto it = maps_.begin(); it != maps_.end();)
+    it = std::find(stamps_.begin(), stamps_.end(), it->first) == stamps_.end() ? maps_.erase(it) : std::next(it);
 
   // The static layer's copy, replayed in stamp order: a full map replaces it, an update writes its box.
   nav_msgs::OccupancyGrid layer;

@@ -215,14 +215,17 @@ TEST_F(FloorMapperTest, MapInOdomRemembersClearsAndHolds)
       << diagnostic("odometry");
   EXPECT_TRUE(waitFor([&] { return map() && std::abs(map()->info.pose.position.x - 3.0) < 0.05; }, 5.0));
 
-  // Odometry lost: grids are not fused, the diagnostics say why (ERROR), no new map is published; the map holds.
+  // Odometry lost: grids are not fused, the diagnostics say why (ERROR); after tf_lost_timeout the remembered floor
+  // turns unknown (one map, published then: mapper_tf_lost.test), and no map is published from the grids.
   publish_odometry_ = false;
   ros::WallDuration(0.5).sleep();  // tf's buffer still interpolates the last transforms for a moment
   EXPECT_TRUE(waitFor(
       [&]
       {
         unsigned char l = 0;
-        return diagnostic("message", &l).find("no transform odom") != std::string::npos &&
+        const std::string message = diagnostic("message", &l);
+        return message.find("no transform odom") != std::string::npos &&
+               message.find("tf odom -> base_footprint lost") != std::string::npos &&
                l == diagnostic_msgs::DiagnosticStatus::ERROR;
       },
       10.0))
