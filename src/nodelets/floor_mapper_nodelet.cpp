@@ -16,6 +16,7 @@
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
 #include "floor_features/ros/startup_wait.h"
+#include "floor_features/ros/topic_wait.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <dynamic_reconfigure/server.h>
@@ -115,8 +116,19 @@ private:
     for (const std::string& plane : planes)
     {
       const std::string topic = nh.resolveName(plane);
-      plane_subs_.push_back(
-          nh.subscribe<FloorPlane>(topic, 1, [this, topic](const FloorPlane::ConstPtr& msg) { onPlane(topic, *msg); }));
+      plane_waits_.emplace_back(new TopicWait(15.0, 60.0));  // a calibration from scratch may take its timeout, 15 s
+      plane_waits_.back()->subscribed(topic,
+                                      "the calibration has not published one (still calibrating, refused?) or ~planes "
+                                      "does not name the calibrations' ~plane topics; until one comes the mapper "
+                                      "cannot tell a knocked camera",
+                                      ros::WallTime::now().toSec());
+      TopicWait* wait = plane_waits_.back().get();
+      plane_subs_.push_back(nh.subscribe<FloorPlane>(topic, 1,
+                                                     [this, topic, wait](const FloorPlane::ConstPtr& msg)
+                                                     {
+                                                       wait->received();
+                                                       onPlane(topic, *msg);
+                                                     }));
     }
     health_timer_ =
         nh.createTimer(ros::Duration(kHealthCheckPeriodS), [this](const ros::TimerEvent&) { checkHealth(); });
@@ -266,6 +278,13 @@ private:
   /// the map published when that changed it.
   void checkHealth()
   {
+    for (std::size_t i = 0; i < plane_waits_.size(); ++i)
+    {
+      const std::string warning =
+          plane_waits_[i]->check(ros::WallTime::now().toSec(), static_cast<int>(plane_subs_[i].getNumPublishers()));
+      if (!warning.empty())
+        NODELET_WARN("%s", warning.c_str());
+    }
     const std::string odom_frame = odomFrame();
     bool have_pose = false;
     Pose2D robot;
@@ -488,6 +507,7 @@ private:
   unsigned long cells_forgotten_ = 0;
 
   std::vector<ros::Subscriber> grid_subs_;
+  std::vector<std::unique_ptr<TopicWait>> plane_waits_;  // parallel to plane_subs_
   std::vector<ros::Subscriber> plane_subs_;
   ros::ServiceServer clear_service_;
   ros::Publisher grid_map_pub_, costmap_pub_, updates_pub_, class_image_pub_;
