@@ -217,7 +217,16 @@ class RosTools(unittest.TestCase):
 
     def test_rosservice_clear(self):
         known = lambda counts: counts[FLOOR] + counts[BUMP] + counts[OBSTACLE]
+        # A steady map first: a stall of the demo's one manager (a calibration's solve beside the scene player that
+        # also plays the odometry) makes the mapper's remembered floor unknown (degraded input) until it is seen again.
+        deadline = time.time() + 20.0
         before = known(self.mapper_costmaps.after(time.time() - 1.0, 1)[0])
+        while time.time() < deadline:
+            now = known(self.mapper_costmaps.after(time.time() + 1.0, 1)[0])
+            steady = abs(now - before) <= 0.05 * max(now, 1)
+            before = now
+            if steady:
+                break
         self.assertGreater(before, 1000)
         called = time.time()
         code, output = run(['rosservice', 'call', MAPPER + '/clear'])
