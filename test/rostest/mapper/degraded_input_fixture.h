@@ -22,10 +22,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace floor_features
 {
@@ -47,6 +49,57 @@ struct Counts
   int drivable_near = 0, drivable_far = 0, obstacle = 0;
   bool valid = false;
 };
+
+inline void countCell(double x_m, double y_m, bool drivable, bool obstacle, Counts& counts)
+{
+  const double distance = std::hypot(x_m, y_m);  // the robot stands at odom's origin
+  if (drivable && distance < kNearM)
+    ++counts.drivable_near;
+  // Far, straight ahead: clear of the obstacle's shadow (the occlusion rule).
+  if (drivable && distance > kFarM && std::abs(y_m) < 0.3)
+    ++counts.drivable_far;
+  if (obstacle)
+    ++counts.obstacle;
+}
+
+/// A mapper's ~grid_map (class layer: 1..3 drivable, 4 obstacle), counted.
+inline Counts countMap(const GridMap& map)
+{
+  Counts counts;
+  const auto it = std::find(map.layers.begin(), map.layers.end(), "class");
+  if (it == map.layers.end())
+    return counts;
+  const std::vector<float>& data = map.data[static_cast<std::size_t>(it - map.layers.begin())].data;
+  const double res = map.info.resolution;
+  const int rows = static_cast<int>(std::lround(map.info.length_x / res));
+  const int cols = static_cast<int>(std::lround(map.info.length_y / res));
+  const double top_x = map.info.pose.position.x + 0.5 * map.info.length_x;
+  const double left_y = map.info.pose.position.y + 0.5 * map.info.length_y;
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      const int id = static_cast<int>(std::lround(data[static_cast<std::size_t>(r + c * rows)]));
+      countCell(top_x - (r + 0.5) * res, left_y - (c + 0.5) * res, id >= 1 && id <= 3, id == 4, counts);
+    }
+  counts.valid = true;
+  return counts;
+}
+
+/// A mapper's ~costmap (0..99 drivable, 100 obstacle, -1 unknown), counted.
+inline Counts countCostmap(const nav_msgs::OccupancyGrid& costmap)
+{
+  Counts counts;
+  const double res = costmap.info.resolution;
+  for (std::uint32_t iy = 0; iy < costmap.info.height; ++iy)
+    for (std::uint32_t ix = 0; ix < costmap.info.width; ++ix)
+    {
+      const int cost = costmap.data[iy * costmap.info.width + ix];
+      countCell(costmap.info.origin.position.x + (ix + 0.5) * res, costmap.info.origin.position.y + (iy + 0.5) * res,
+                cost >= 0 && cost < 100, cost == 100, counts);
+    }
+  counts.valid = true;
+  return counts;
+}
 
 class DegradedInputTest : public testing::Test
 {
@@ -147,61 +200,18 @@ protected:
   Counts mapCounts(ros::Time* stamp = nullptr)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    Counts counts;
-    if (!map_)
-      return counts;
-    const auto it = std::find(map_->layers.begin(), map_->layers.end(), "class");
-    if (it == map_->layers.end())
-      return counts;
-    const std::vector<float>& data = map_->data[static_cast<std::size_t>(it - map_->layers.begin())].data;
-    const double res = map_->info.resolution;
-    const int rows = static_cast<int>(std::lround(map_->info.length_x / res));
-    const int cols = static_cast<int>(std::lround(map_->info.length_y / res));
-    const double top_x = map_->info.pose.position.x + 0.5 * map_->info.length_x;
-    const double left_y = map_->info.pose.position.y + 0.5 * map_->info.length_y;
-    for (int c = 0; c < cols; ++c)
-      for (int r = 0; r < rows; ++r)
-      {
-        const int id = static_cast<int>(std::lround(data[static_cast<std::size_t>(r + c * rows)]));
-        count(top_x - (r + 0.5) * res, left_y - (c + 0.5) * res, id >= 1 && id <= 3, id == 4, counts);
-      }
-    counts.valid = true;
-    if (stamp)
+    if (map_ && stamp)
       *stamp = map_->info.header.stamp;
-    return counts;
+    return map_ ? countMap(*map_) : Counts();
   }
 
-  /// The mapper's latest ~costmap, counted (0..99 drivable, 100 obstacle, -1 unknown).
+  /// The mapper's latest ~costmap, counted.
   Counts costmapCounts(ros::Time* stamp = nullptr)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    Counts counts;
-    if (!costmap_)
-      return counts;
-    const double res = costmap_->info.resolution;
-    for (std::uint32_t iy = 0; iy < costmap_->info.height; ++iy)
-      for (std::uint32_t ix = 0; ix < costmap_->info.width; ++ix)
-      {
-        const int cost = costmap_->data[iy * costmap_->info.width + ix];
-        count(costmap_->info.origin.position.x + (ix + 0.5) * res, costmap_->info.origin.position.y + (iy + 0.5) * res,
-              cost >= 0 && cost < 100, cost == 100, counts);
-      }
-    counts.valid = true;
-    if (stamp)
+    if (costmap_ && stamp)
       *stamp = costmap_->header.stamp;
-    return counts;
-  }
-
-  static void count(double x_m, double y_m, bool drivable, bool obstacle, Counts& counts)
-  {
-    const double distance = std::hypot(x_m, y_m);  // the robot stands at odom's origin
-    if (drivable && distance < kNearM)
-      ++counts.drivable_near;
-    // Far, straight ahead: clear of the obstacle's shadow (the occlusion rule).
-    if (drivable && distance > kFarM && std::abs(y_m) < 0.3)
-      ++counts.drivable_far;
-    if (obstacle)
-      ++counts.obstacle;
+    return costmap_ ? countCostmap(*costmap_) : Counts();
   }
 
   /// The latest diagnostics of the mapper: their message and level.
