@@ -14,7 +14,8 @@ namespace floor_features
 {
 namespace
 {
-constexpr int kBearingBins = 2048;  // <= 0.25 deg: 1.5 cm at 3.5 m, finer than a cell at the grid's range
+constexpr int kBearingBins = 2048;           // <= 0.25 deg: 1.5 cm at 3.5 m, finer than a cell at the grid's range
+constexpr std::size_t kMaxDrivenLog = 4096;  // path length samples kept; thinned to half when full
 
 /// Bin of the bearing of (x, y) by its "diamond angle" in [0, 4): monotonic in the true angle, no atan2.
 int bearingBin(double x, double y)
@@ -59,6 +60,9 @@ std::string FloorMapParams::validate() const
   if (!isWithin(hazard_memory_s, memory_s, 1e6))
     why.add() << "hazard_memory_s must be within memory_s..1e6 s: hazards last longest (" << hazard_memory_s << ")";
   why.within(hazard_keep_radius_m, 0.0, 1000.0, "hazard_keep_radius_m", "m");
+  why.within(odometry_scale_uncertainty, 0.0, 0.5, "odometry_scale_uncertainty");
+  why.within(odometry_yaw_uncertainty_rad_per_m, 0.0, 1.0, "odometry_yaw_uncertainty_rad_per_m", "rad/m");
+  why.within(max_hazard_growth_m, 0.0, 5.0, "max_hazard_growth_m", "m");
   if (!isWithin(max_speed_m_s, 0.0, 100.0) || max_speed_m_s <= 0.0)
     why.add() << "max_speed_m_s must be within (0, 100] m/s (" << max_speed_m_s << ")";
   if (!isWithin(max_yaw_rate_rad_s, 0.0, 100.0) || max_yaw_rate_rad_s <= 0.0)
@@ -109,6 +113,7 @@ const char* name(int index)
 
 FloorMap::FloorMap(const FloorMapParams& params) : nearest_obstacle_m_(kBearingBins, 0.0f)
 {
+  driven_log_.reserve(kMaxDrivenLog);
   setParams(params);
 }
 
@@ -124,6 +129,7 @@ void FloorMap::setParams(const FloorMapParams& params)
   {
     side_ = side;
     cells_.assign(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_), Cell());
+    grown_.assign(cells_.size(), 0);
     has_pose_ = false;
   }
 }
@@ -317,6 +323,11 @@ bool FloorMap::inShadow(double dx_m, double dy_m) const
 FloorClass FloorMap::classOf(const Cell& cell, long gx, long gy, float now_s, float* evidence) const
 {
   *evidence = 0.0f;
+  if (inGrownHazard(cell, gx, gy))
+  {
+    *evidence = static_cast<float>(params_.hazard_enter_evidence);
+    return FloorClass::kObstacle;
+  }
   if (cell.last_seen_s < 0.0f)
     return FloorClass::kUnknown;
   const double age = now_s - cell.last_seen_s;
@@ -379,6 +390,7 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   const bool newest = !has_pose_ || stamp_s >= last_stamp_s_;
   if (newest)
   {
+    recordOdometry(odom_from_base, static_cast<float>(stamp_s - epoch_s_));
     moveTo(odom_from_base);
     last_pose_ = odom_from_base;
     last_stamp_s_ = stamp_s;
@@ -474,6 +486,8 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   }
   if (newest)
     standOn(odom_from_base, now_s);
+  if (newest)
+    growHazards(now_s);
   result.fuse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -513,6 +527,107 @@ void FloorMap::standOn(const Pose2D& pose, float now_s)
       markSeen(cell, now_s);
       cell.floor = std::max(cell.floor, floor_evidence);  // a ramp or bump seen here keeps its own evidence
     }
+}
+
+void FloorMap::recordOdometry(const Pose2D& pose, float now_s)
+{
+  if (!has_pose_)
+  {
+    driven_m_ = 0.0;
+    driven_log_.clear();
+    driven_log_.emplace_back(now_s, 0.0f);
+    return;
+  }
+  driven_m_ += std::hypot(pose.x_m - last_pose_.x_m, pose.y_m - last_pose_.y_m);
+  if (driven_m_ - driven_log_.back().y() < 0.25 * params_.resolution_m)
+    return;
+  if (driven_log_.size() >= kMaxDrivenLog)
+  {
+    // Every other sample goes, the first kept: a sample older than a cell's sighting still bounds the path since.
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < driven_log_.size(); i += 2)
+      driven_log_[kept++] = driven_log_[i];
+    driven_log_.resize(kept);
+  }
+  driven_log_.emplace_back(now_s, static_cast<float>(driven_m_));
+}
+
+double FloorMap::drivenSince(float seen_s) const
+{
+  // The newest sample taken no later than the sighting: the path length then is at most what it was at seen_s.
+  const auto after = std::upper_bound(driven_log_.begin(), driven_log_.end(), seen_s,
+                                      [](float t, const Eigen::Vector2f& sample) { return t < sample.x(); });
+  if (after == driven_log_.begin())
+    return driven_m_;
+  return std::max(0.0, driven_m_ - static_cast<double>(std::prev(after)->y()));
+}
+
+double FloorMap::hazardGrowthM(double driven_m, double range_m) const
+{
+  // Position error from the distance scale and the heading error swinging the path (d / 2 on average) and the
+  // hazard's distance from the robot.
+  const double growth = params_.odometry_scale_uncertainty * driven_m +
+                        params_.odometry_yaw_uncertainty_rad_per_m * driven_m * (0.5 * driven_m + range_m);
+  return std::min(growth, params_.max_hazard_growth_m);
+}
+
+void FloorMap::growHazards(float now_s)
+{
+  std::fill(grown_.begin(), grown_.end(), 0);
+  grown_at_s_ = now_s;
+  const double res = params_.resolution_m;
+  if (params_.max_hazard_growth_m < 0.5 * res ||
+      (params_.odometry_scale_uncertainty <= 0.0 && params_.odometry_yaw_uncertainty_rad_per_m <= 0.0))
+    return;
+  const long n = side_;
+  auto hazardAt = [this, n](long gx, long gy)
+  {
+    return gx < origin_gx_ || gy < origin_gy_ || gx >= origin_gx_ + n || gy >= origin_gy_ + n ||
+           cells_[static_cast<std::size_t>(slotOf(gx, gy))].hazard;
+  };
+  for (long gx = origin_gx_; gx < origin_gx_ + n; ++gx)
+  {
+    const Cell* const slot_row = cells_.data() + wrap(gx) * n;
+    for (long gy = origin_gy_; gy < origin_gy_ + n; ++gy)
+    {
+      const Cell& cell = slot_row[wrap(gy)];
+      if (!cell.hazard || !(cell.last_seen_s < now_s))
+        continue;  // no hazard, or seen now: where it is is known
+      const double range = std::hypot((gx + 0.5) * res - last_pose_.x_m, (gy + 0.5) * res - last_pose_.y_m);
+      if (now_s - cell.last_seen_s > params_.hazard_memory_s && range > params_.hazard_keep_radius_m)
+        continue;  // faded
+      // A hazard's inside grows nothing its border does not (up to the cells' differences in range and age).
+      if (hazardAt(gx - 1, gy) && hazardAt(gx + 1, gy) && hazardAt(gx, gy - 1) && hazardAt(gx, gy + 1))
+        continue;
+      const double growth = hazardGrowthM(drivenSince(cell.last_seen_s), range);
+      if (growth < 0.5 * res)
+        continue;
+      // The cells whose centres lie within `growth` of this cell's square.
+      const long reach = static_cast<long>(growth / res + 0.5);
+      const double limit = (growth / res) * (growth / res);
+      for (long i = -reach; i <= reach; ++i)
+      {
+        const long x = gx + i;
+        if (x < origin_gx_ || x >= origin_gx_ + n)
+          continue;
+        const double ex = std::max(0.0, std::abs(static_cast<double>(i)) - 0.5);
+        for (long j = -reach; j <= reach; ++j)
+        {
+          const long y = gy + j;
+          const double ey = std::max(0.0, std::abs(static_cast<double>(j)) - 0.5);
+          if (y < origin_gy_ || y >= origin_gy_ + n || ex * ex + ey * ey > limit)
+            continue;
+          grown_[static_cast<std::size_t>(slotOf(x, y))] = 1;
+        }
+      }
+    }
+  }
+}
+
+bool FloorMap::inGrownHazard(const Cell& cell, long gx, long gy) const
+{
+  // A cell seen in the newest frame is what it was seen as: the hazard would be in view there.
+  return !cell.hazard && grown_[static_cast<std::size_t>(slotOf(gx, gy))] && !(cell.last_seen_s >= grown_at_s_);
 }
 
 void FloorMap::snapshot(double now_s, FusedGrid& out) const

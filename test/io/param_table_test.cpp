@@ -94,7 +94,7 @@ TEST(ParamTable, EveryCfgParameterIsInTheTableWithItsTypeRangeAndDefault)
 {
   expectTableMatchesCfg<CalibrationParams>(ParamNode::kCalibration, "Calibration.cfg", 21);
   expectTableMatchesCfg<ClassifierParams>(ParamNode::kClassifier, "Classifier.cfg", 39);
-  expectTableMatchesCfg<FloorMapParams>(ParamNode::kMapper, "Mapper.cfg", 26);
+  expectTableMatchesCfg<FloorMapParams>(ParamNode::kMapper, "Mapper.cfg", 29);
 }
 
 /// The parameter ends (name, "min" or "max") that validate() refuses alone, from defaults, and the parameter of the

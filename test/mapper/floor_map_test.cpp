@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -215,6 +216,106 @@ TEST(FloorMap, MovingRobotKeepsCellsWhereTheyAreInOdom)
     map.fuse(g.grid, pose, 9.0 + 0.1 * i);
   }
   EXPECT_EQ(map.classAt(kX, kY, 12.0), FloorClass::kUnknown) << "a cell that left the map comes back empty";
+}
+
+/// Distance from a point to the square of the map cell holding (kX, kY) (x 1.00-1.02, y 0.00-0.02) [m].
+double toHazardCell(double x_m, double y_m)
+{
+  return std::hypot(std::max(0.0, std::abs(x_m - kX) - 0.01), std::max(0.0, std::abs(y_m - kY) - 0.01));
+}
+
+/// A hazard at (kX, kY) seen at the start (all else floor), then `steps` blind frames backing away 0.2 m each in
+/// 0.1 s (2 m/s): the robot at (-0.2 steps, 0) without seeing the hazard again.
+FloorMap backAwayFromHazard(const FloorMapParams& params, int steps)
+{
+  FloorMap map(params);
+  HandGrid g;
+  g.set(kX, kY, FloorClass::kObstacle);
+  map.fuse(g.grid, Pose2D(), 0.0);
+  map.fuse(g.grid, Pose2D(), 0.05);
+  HandGrid blind;
+  blind.fill(FloorClass::kUnknown);
+  Pose2D pose;
+  for (int i = 1; i <= steps; ++i)
+  {
+    pose.x_m = -0.2 * i;
+    map.fuse(blind.grid, pose, 0.05 + 0.1 * i);
+  }
+  return map;
+}
+
+TEST(FloorMap, ARememberedHazardGrowsByTheOdometryUncertaintySinceItWasSeen)
+{
+  FloorMapParams p = withoutFootprint();
+  p.odometry_scale_uncertainty = 0.02;
+  p.odometry_yaw_uncertainty_rad_per_m = 1.0 * M_PI / 180.0;
+  p.max_hazard_growth_m = 0.5;
+  // Seen, not yet driven: the hazard is one cell, its neighbours floor.
+  const FloorMap seen = backAwayFromHazard(p, 0);
+  EXPECT_EQ(seen.classAt(kX, kY, 0.05), FloorClass::kObstacle);
+  EXPECT_EQ(seen.classAt(kX + 0.02, kY, 0.05), FloorClass::kFloor);
+  EXPECT_EQ(seen.classAt(kX - 0.02, kY + 0.02, 0.05), FloorClass::kFloor);
+
+  // 2 m driven since, 3.01 m from it: 0.02 * 2 + 0.01745 * 2 * (1 + 3.01) = 0.180 m.
+  const FloorMap map = backAwayFromHazard(p, 10);
+  const double now = 1.05;
+  const double driven = 2.0, range = std::hypot(kX + 2.0, kY);
+  const double growth = 0.02 * driven + p.odometry_yaw_uncertainty_rad_per_m * driven * (0.5 * driven + range);
+  ASSERT_NEAR(growth, 0.180, 0.001);
+  int inside = 0, outside = 0;
+  for (double x = kX - 0.3; x < kX + 0.3; x += 0.02)
+    for (double y = kY - 0.3; y < kY + 0.3; y += 0.02)
+    {
+      const double d = toHazardCell(x, y);
+      if (d <= growth - 0.005)
+      {
+        ++inside;
+        EXPECT_EQ(map.classAt(x, y, now), FloorClass::kObstacle) << "within the grown radius: " << x << " " << y;
+      }
+      else if (d > growth + 0.005 && std::abs(x - 1.0) < 0.49 && std::abs(y) < 0.49)
+      {
+        ++outside;
+        EXPECT_EQ(map.classAt(x, y, now), FloorClass::kFloor) << "beyond it, the floor seen: " << x << " " << y;
+      }
+    }
+  EXPECT_GT(inside, 250);  // a disc of 18 cm around a 2 cm cell: 285 cells of 2 cm
+  EXPECT_GT(outside, 500);
+  // The evidence is kept: a grown cell is no hazard of its own, and without growth it is floor as seen.
+  FloorMap exact = map;
+  FloorMapParams off = p;
+  off.odometry_scale_uncertainty = 0.0;
+  off.odometry_yaw_uncertainty_rad_per_m = 0.0;
+  exact.setParams(off);
+  HandGrid blind;
+  blind.fill(FloorClass::kUnknown);
+  Pose2D pose;
+  pose.x_m = -2.0;
+  exact.fuse(blind.grid, pose, now + 0.1);
+  EXPECT_EQ(exact.classAt(kX, kY, now + 0.1), FloorClass::kObstacle);
+  EXPECT_EQ(exact.classAt(kX + 0.1, kY, now + 0.1), FloorClass::kFloor) << "no uncertainty, no growth";
+}
+
+TEST(FloorMap, HazardGrowthStopsAtItsLimitAndNotInTheNewestView)
+{
+  FloorMapParams p = withoutFootprint();
+  p.max_hazard_growth_m = 0.1;
+  const FloorMap map = backAwayFromHazard(p, 10);  // 0.180 m unbounded (above)
+  EXPECT_EQ(map.classAt(kX + 0.09, kY, 1.05), FloorClass::kObstacle);
+  EXPECT_EQ(map.classAt(kX - 0.09, kY, 1.05), FloorClass::kObstacle);
+  EXPECT_EQ(map.classAt(kX + 0.13, kY, 1.05), FloorClass::kFloor) << "max_hazard_growth_m";
+  EXPECT_EQ(map.classAt(kX, kY + 0.13, 1.05), FloorClass::kFloor) << "max_hazard_growth_m";
+
+  // Seen again where it is, the hazard's own cell is known: its neighbours, seen floor in this frame, are floor.
+  FloorMap again = map;
+  HandGrid g;
+  g.set(kX, kY, FloorClass::kObstacle);
+  Pose2D pose;
+  pose.x_m = -2.0;
+  g.grid.geometry.center_m = Eigen::Vector2d(3.0, 0.0);  // the same cells in odom, seen from 2 m farther back
+  again.fuse(g.grid, pose, 1.15);
+  EXPECT_EQ(again.classAt(kX, kY, 1.15), FloorClass::kObstacle);
+  EXPECT_EQ(again.classAt(kX + 0.04, kY, 1.15), FloorClass::kFloor);
+  EXPECT_EQ(again.classAt(kX, kY - 0.06, 1.15), FloorClass::kFloor);
 }
 
 TEST(FloorMap, RotatedGridLandsRotatedWithoutHoles)

@@ -14,6 +14,10 @@
 //   most evidence is shown once it holds min_evidence. One frame's bump among floor frames loses at once.
 // - A cell out of view keeps its state. Unseen for memory_s, a drivable cell fades to unknown; a hazard fades
 //   only after hazard_memory_s and only farther than hazard_keep_radius_m from the robot.
+// - A remembered hazard grows by the odometry's uncertainty since it was last seen: after d metres driven, its
+//   position relative to the robot is off by up to odometry_scale_uncertainty * d plus the heading error
+//   odometry_yaw_uncertainty_rad_per_m * d times (d / 2 + its distance from the robot), at most
+//   max_hazard_growth_m. Cells that near it, not seen in the newest frame, read obstacle (their evidence is kept).
 // - An odometry jump (a pose step the robot cannot drive in the time between frames) or time going backwards
 //   by more than max_time_backwards_s (a bag looping) clears the map, and fuse() says why.
 // - A cell hidden this frame behind an obstacle in view (within occlusion_shadow_m behind it, along the rays from
@@ -71,6 +75,11 @@ struct FloorMapParams
   double memory_s = 30.0;             ///< a drivable cell unseen this long fades to unknown [s]
   double hazard_memory_s = 300.0;     ///< a hazard unseen this long fades to unknown ... [s]
   double hazard_keep_radius_m = 3.0;  ///< ... but never while it is this near the robot [m]
+
+  // Odometry uncertainty: a hazard out of view grows by it (0 and 0: no growth).
+  double odometry_scale_uncertainty = 0.02;  ///< distance error per distance driven (wheel odometry: 2 %)
+  double odometry_yaw_uncertainty_rad_per_m = 0.017453292519943295;  ///< heading error per metre driven (1 deg/m)
+  double max_hazard_growth_m = 0.3;  ///< a hazard grows at most this much (its memory is no worse) [m]
 
   // Odometry checks.
   double max_speed_m_s = 2.5;         ///< faster than this between two frames is an odometry jump [m/s]
@@ -192,6 +201,12 @@ private:
   bool inShadow(double dx_m, double dy_m) const;
   FloorClass classOf(const Cell& cell, long gx, long gy, float now_s, float* evidence) const;
   std::string checkOdometry(const Pose2D& pose, double stamp_s) const;
+  // Hazard growth by the odometry uncertainty.
+  void recordOdometry(const Pose2D& pose, float now_s);  // path length driven, sampled by time
+  double drivenSince(float seen_s) const;                // path length driven since seen_s, at least [m]
+  double hazardGrowthM(double driven_m, double range_m) const;
+  void growHazards(float now_s);  // marks the cells near remembered hazards (grown_)
+  bool inGrownHazard(const Cell& cell, long gx, long gy) const;
 
   FloorMapParams params_;
   int side_ = 0;  // cells per side
@@ -202,7 +217,11 @@ private:
   bool has_pose_ = false;
   Pose2D last_pose_;
   double last_stamp_s_ = 0.0;
-  double epoch_s_ = 0.0;  // stamps are kept as float seconds since this
+  double epoch_s_ = 0.0;                     // stamps are kept as float seconds since this
+  std::vector<std::uint8_t> grown_;          // per slot: near a remembered hazard, by growHazards
+  float grown_at_s_ = -1.0f;                 // the newest frame's time when grown_ was made
+  double driven_m_ = 0.0;                    // path length of base_footprint since the map started [m]
+  std::vector<Eigen::Vector2f> driven_log_;  // (time since epoch [s], driven_m_ then [m]), sparse, ascending
 };
 
 }  // namespace floor_features
