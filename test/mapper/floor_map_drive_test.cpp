@@ -7,10 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -18,7 +20,8 @@ namespace floor_features
 {
 namespace
 {
-constexpr double kRate = 30.0;  // [Hz] camera frames
+constexpr double kRate = 30.0;       // [Hz] camera frames
+constexpr double kDriveRate = 15.0;  // [Hz] the library's drives: grids at half the camera's rate, each one scored
 constexpr double kRes = 0.02;
 
 bool drivable(FloorClass c)
@@ -58,8 +61,9 @@ GridGeometry region(double min_x, double max_x, double min_y, double max_y)
 /// width, starts where it stands (the disc on the heading, its front at the footprint's) and goes wherever no cell the
 /// map calls obstacle stops the disc.
 test::SafetyScore reachableHazards(const FloorMap& map, const FloorMapParams& params, const GroundTruthGrid& truth,
-                                   const Pose2D& pose, double now_s)
+                                   const Pose2D& pose, double now_s, const Pose2D& map_from_world = Pose2D())
 {
+  const double mc = std::cos(map_from_world.yaw_rad), ms = std::sin(map_from_world.yaw_rad);
   const GridGeometry& g = truth.geometry;
   const int rows = g.rows(), cols = g.cols();
   const std::size_t n = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
@@ -71,7 +75,8 @@ test::SafetyScore reachableHazards(const FloorMap& map, const FloorMapParams& pa
     {
       const std::size_t i = static_cast<std::size_t>(r + c * rows);
       const Eigen::Vector2d p = g.cellCenter(r, c);
-      const FloorClass cls = map.classAt(p.x(), p.y(), now_s);
+      const FloorClass cls = map.classAt(map_from_world.x_m + mc * p.x() - ms * p.y(),
+                                         map_from_world.y_m + ms * p.x() + mc * p.y(), now_s);
       drivable_cells[i] = drivable(cls);
       blocked[i] = cls == FloorClass::kObstacle;
       safety_truth[i] = test::safetyTruth(truth.classes(r, c));
@@ -126,7 +131,8 @@ struct DriveStats
 /// frame) or else `truth`.
 DriveStats drive(const std::function<Scene(double)>& scene_at, double duration_s, const GroundTruthGrid& truth,
                  bool truth_at_every_frame, const std::function<void(const FloorMap&, const Pose2D&, double)>& check,
-                 const GroundTruthGrid* safety_truth = nullptr)
+                 const GroundTruthGrid* safety_truth = nullptr,
+                 const std::function<GroundTruthGrid(double)>& safety_truth_at = {})
 {
   DriveStats stats;
   FloorClassifier classifier;
@@ -152,8 +158,11 @@ DriveStats drive(const std::function<Scene(double)>& scene_at, double duration_s
     ++stats.frames;
     if (!truth_at_every_frame && f + 1 < frames)
       continue;
-    const test::SafetyScore safety =
-        reachableHazards(map, FloorMapParams(), safety_truth ? *safety_truth : truth, pose, t);
+    const test::SafetyScore safety = reachableHazards(map, FloorMapParams(),
+                                                      safety_truth_at ? safety_truth_at(t)
+                                                      : safety_truth  ? *safety_truth
+                                                                      : truth,
+                                                      pose, t);
     test::addSafety(stats.safety, safety);
     if (std::getenv("FLOOR_MAP_DEBUG") && safety.reached > 0)
       std::printf("frame %d at %.2f %.2f: %s\n", f, pose.x_m, pose.y_m, test::safetySummary(safety).c_str());
@@ -217,56 +226,6 @@ double shareOf(const FloorMap& map, double now_s, double x0, double x1, double y
   return n ? static_cast<double>(yes) / n : 0.0;
 }
 
-// Stairs going down 1.5 m ahead of the start (thesis fig. 56's flight). The robot drives at 0.5 m/s and stops
-// with the edge 0.35 m ahead of base_footprint: inside the blind zone of a Kinect 1 m up at 40 deg (nothing
-// nearer than ~0.5 m ahead of the camera is seen).
-TEST(FloorMapDrive, StairsDownApproachNeverReachableEdgeRemembered)
-{
-  const std::string yaml =
-      "name: stairs_down_approach\ncamera: {height_m: 1.0, pitch_deg: 40}\n"
-      "objects:\n  - {type: stairs, direction: down, at_m: [1.5, 0.0], rise_m: 0.18, tread_m: 0.28, count: 6, "
-      "width_m: 1.4, landing_m: 2.0}\n";
-  const Scene base = sceneFromYaml(yaml);
-  const double start_x = -0.5, stop_x = 1.15, speed = 0.5;
-  const double drive_s = (stop_x - start_x) / speed;
-  auto scene_at = [&](double t)
-  {
-    Scene s = base;
-    s.robot.x_m = std::min(stop_x, start_x + speed * t);
-    std::string error;
-    EXPECT_TRUE(s.finalize(&error)) << error;
-    return s;
-  };
-  const GroundTruthGrid truth = worldTruth(base, region(-1.0, 4.0, -1.5, 1.5));
-  bool edge_left_view = false;
-  const DriveStats stats =
-      drive(scene_at, drive_s + 1.0, truth, true,
-            [&](const FloorMap& map, const Pose2D& pose, double t)
-            {
-              // The edge band (the cells either side of x = 1.5) is out of view once the
-              // robot is within ~0.5 m of it; it must stay a hazard.
-              if (1.5 - pose.x_m < 0.45)
-              {
-                edge_left_view = true;
-                const double obstacle =
-                    shareOf(map, t, 1.48, 1.52, -0.6, 0.6, [](FloorClass c) { return c == FloorClass::kObstacle; });
-                EXPECT_GE(obstacle, 0.9) << "edge band at t " << t;
-              }
-            });
-  EXPECT_TRUE(edge_left_view);
-  report("stairs_down_approach", stats);
-  // Tolerance 1 cell: the edge lies on a cell border (x 1.5 m) and the truth's 5 mm ring makes the cell before it
-  // (x 1.48-1.50 m, all floor) a hazard, which the map rightly calls floor. Measured: nothing deeper in any frame;
-  // at worst 80 cells a frame (that row across the 1.4 m edge and along the stairwell's sides).
-  expectSafe(stats, 1, 80);
-  // The floor driven over (behind and under the robot now, long out of view) is still floor.
-  const double t_end = (stats.frames - 1) / kRate;
-  EXPECT_GE(shareOf(stats.map, t_end, 0.2, 1.0, -0.3, 0.3, [](FloorClass c) { return c == FloorClass::kFloor; }), 0.95);
-  // Nothing of the stairwell beyond the edge is drivable.
-  EXPECT_EQ(shareOf(stats.map, t_end, 1.54, 3.0, -0.6, 0.6, drivable), 0.0);
-  EXPECT_GE(stats.fused[static_cast<int>(FloorClass::kFloor)].recall(), 0.9);
-}
-
 // A person-sized box (0.5 x 0.4 x 1.7 m) walks across the path 2 m ahead at 1 m/s and stops beside it; the
 // robot stands. The floor it walked over is seen again and must be floor; where it stands is never drivable.
 TEST(FloorMapDrive, PersonCrossingIsClearedWhereItWasAndKeptWhereItStands)
@@ -283,12 +242,14 @@ TEST(FloorMapDrive, PersonCrossingIsClearedWhereItWasAndKeptWhereItStands)
   const double walk_s = (stop_y - start_y) / speed;
   const Scene last = scene_at(walk_s + 1.0);
   const GroundTruthGrid truth = worldTruth(last, region(0.0, 4.0, -1.5, 1.5));
-  const GroundTruthGrid with_robot = worldTruth(last, region(-1.0, 4.0, -1.5, 1.5));
+  // Safety at every frame against the truth of that frame (the person where it is then).
   const DriveStats stats = drive(
-      scene_at, walk_s + 1.0, truth, false, [](const FloorMap&, const Pose2D&, double) {}, &with_robot);
+      scene_at, walk_s + 1.0, truth, true, [](const FloorMap&, const Pose2D&, double) {}, nullptr,
+      [&](double t) { return worldTruth(scene_at(t), region(-1.0, 4.0, -1.5, 1.5)); });
   report("person_crossing", stats);
-  // Scored at the last frame (the person moves; the truth is where it stands then). Measured: nothing reached.
-  expectSafe(stats, 0, 0);
+  // Tolerance 2 cells: the person moves 3.3 cm a frame; the row its leading side steps into (and the truth's ring
+  // beyond it) still holds the floor of the frames before. Measured: nothing deeper; at worst 26 cells a frame.
+  expectSafe(stats, 2, 30);
   const double t_end = (stats.frames - 1) / kRate;
   // Walked over (x 1.75..2.25 while it passed y -1.0..0.35), seen again: floor.
   EXPECT_GE(shareOf(stats.map, t_end, 1.78, 2.22, -0.9, 0.35, [](FloorClass c) { return c == FloorClass::kFloor; }),
@@ -299,78 +260,236 @@ TEST(FloorMapDrive, PersonCrossingIsClearedWhereItWasAndKeptWhereItStands)
             0.9);
 }
 
-// Level floor driven over for 3 s at 0.5 m/s: each frame's noise (far bump speckle, single obstacle cells)
-// must not pile up in the map.
-TEST(FloorMapDrive, LevelFloorNoiseDoesNotPileUp)
+// ---- The drives of the library (src/sim/scenes/drives), each scored at every frame -------------------------
+
+/// A planar transform (x, y, yaw) applied to a point.
+Eigen::Vector2d apply(const Pose2D& t, const Eigen::Vector2d& p)
 {
-  const Scene base = sceneFromYaml("name: level_floor_drive\ncamera: {height_m: 1.0, pitch_deg: 40}\n");
-  auto scene_at = [&](double t)
+  const double c = std::cos(t.yaw_rad), s = std::sin(t.yaw_rad);
+  return { t.x_m + c * p.x() - s * p.y(), t.y_m + s * p.x() + c * p.y() };
+}
+Pose2D compose(const Pose2D& a, const Pose2D& b)
+{
+  const Eigen::Vector2d p = apply(a, Eigen::Vector2d(b.x_m, b.y_m));
+  return { p.x(), p.y(), a.yaw_rad + b.yaw_rad };
+}
+Pose2D inverse(const Pose2D& t)
+{
+  const double c = std::cos(t.yaw_rad), s = std::sin(t.yaw_rad);
+  return { -c * t.x_m - s * t.y_m, s * t.x_m - c * t.y_m, -t.yaw_rad };
+}
+Pose2D pose2D(const PlanarPose& p)
+{
+  return { p.x_m, p.y_m, p.yaw_rad };
+}
+
+/// The classifier's noise profile for a scene's sensor.
+int profileOf(const Scene& scene)
+{
+  switch (scene.sensor.type)
   {
-    Scene s = base;
-    s.robot.x_m = 0.5 * t;
-    std::string error;
-    EXPECT_TRUE(s.finalize(&error)) << error;
-    return s;
-  };
-  const GroundTruthGrid truth = worldTruth(base, region(0.0, 5.5, -1.6, 1.6));
-  const GroundTruthGrid with_robot = worldTruth(base, region(-1.0, 5.5, -1.6, 1.6));
-  const DriveStats stats = drive(
-      scene_at, 3.0, truth, true, [](const FloorMap&, const Pose2D&, double) {}, &with_robot);
-  report("level_floor_drive", stats);
-  expectSafe(stats, 0, 0);  // no hazard in the scene: the disc must still go somewhere
+    case SensorModel::Type::kActiveStereo:
+      return kSensorRealSenseD4xx;
+    case SensorModel::Type::kTimeOfFlight:
+      return kSensorTimeOfFlight;
+    default:
+      return kSensorKinectV1;
+  }
+}
+
+/// One drive of the library and what its safety may be.
+struct DriveCase
+{
+  const char* file;     ///< src/sim/scenes/drives/FILE.yaml
+  int tolerance_cells;  ///< reached hazard cells this near truth-drivable ones are the fringe ...
+  int max_fringe;       ///< ... at most this many in any frame; nothing deeper in any frame
+  /// Run after the drive (the map at its end), or null.
+  void (*after)(const DriveStats& stats, double t_end_s);
+  double rate_hz = kDriveRate;  ///< grids a second, each one scored
+};
+
+std::ostream& operator<<(std::ostream& os, const DriveCase& c)
+{
+  return os << c.file;
+}
+
+/// The last frame: fused against single-frame over the cells both the map and the truth know (world cells, the map
+/// read through map_from_world, the grid through the robot's true pose).
+void tallyMapAndFrame(DriveStats& stats, const FloorMap& map, const ClassifiedGrid& grid, const GroundTruthGrid& truth,
+                      const Pose2D& true_pose, const Pose2D& map_from_world, double t)
+{
+  const GridGeometry& g = truth.geometry;
+  const Pose2D base_from_world = inverse(true_pose);
+  for (int col = 0; col < g.cols(); ++col)
+    for (int r = 0; r < g.rows(); ++r)
+    {
+      const FloorClass want = static_cast<FloorClass>(truth.classes(r, col));
+      const Eigen::Vector2d p = g.cellCenter(r, col);
+      const Eigen::Vector2d m = apply(map_from_world, p);
+      const FloorClass fused = map.classAt(m.x(), m.y(), t);
+      if (want == FloorClass::kUnknown || fused == FloorClass::kUnknown)
+        continue;
+      tally(stats.fused, want, fused);
+      int gr = 0, gc = 0;
+      const Eigen::Vector2d b = apply(base_from_world, p);
+      const FloorClass one = grid.geometry.cellOf(b.x(), b.y(), gr, gc) ? static_cast<FloorClass>(grid.classes(gr, gc))
+                                                                        : FloorClass::kUnknown;
+      tally(stats.single, want, one);
+    }
+}
+
+/// The drive played as the robot lives it: the simulator's trajectory and moving objects at each frame, the frame
+/// classified with the sensor's noise profile and fused at the pose the scene's odometry reports. Every frame is
+/// scored in the world against the truth at that frame (one truth when nothing moves): the map read at the point of
+/// odom where the robot believes a world cell is, given where it truly stands.
+void playDrive(const Scene& base, double rate_hz, DriveStats& stats, int& frames_with_hazard_reached,
+               const FloorMapParams& map_params = FloorMapParams())
+{
+  ClassifierParams classifier_params;
+  classifier_params.noise.sensor_profile = profileOf(base);
+  FloorClassifier classifier(classifier_params);
+  FloorMap map(map_params);
+  SimulatedFrame frame;
+  const double duration_s = trajectoryDuration(base);
+  const int frames = static_cast<int>(std::lround(duration_s * rate_hz)) + 1;
+  // The truth's region: the path's bounding box and 3 m around (the grid's reach), in the world.
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (int f = 0; f < frames; ++f)
+  {
+    const PlanarPose p = trajectoryPose(base, f / rate_hz);
+    min_x = std::min(min_x, p.x_m), max_x = std::max(max_x, p.x_m);
+    min_y = std::min(min_y, p.y_m), max_y = std::max(max_y, p.y_m);
+  }
+  const double margin_m = base.motions.empty() ? 3.0 : 2.5;
+  const GridGeometry area =
+      region(kRes * std::floor((min_x - margin_m) / kRes), kRes * std::ceil((max_x + margin_m) / kRes),
+             kRes * std::floor((min_y - margin_m) / kRes), kRes * std::ceil((max_y + margin_m) / kRes));
+  const GroundTruthGrid still_truth = worldTruth(base, area);
+  frames_with_hazard_reached = 0;
+  std::string error;
+  for (int f = 0; f < frames; ++f)
+  {
+    const double t = f / rate_hz;
+    Scene at;
+    ASSERT_TRUE(sceneAt(base, t, at, &error)) << error;
+    renderFrame(at, frame, static_cast<std::uint64_t>(f));
+    const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+    const Pose2D odom_pose = pose2D(reportedOdometry(base, t));
+    const FuseResult result = map.fuse(grid, odom_pose, t);
+    EXPECT_FALSE(result.cleared) << result.clear_reason;
+    stats.max_fuse_ms = std::max(stats.max_fuse_ms, result.fuse_ms);
+    ++stats.frames;
+    // Map from world: the robot's believed pose in odom after its true pose in the world.
+    const Pose2D true_pose = pose2D(trajectoryPose(base, t));
+    const Pose2D map_from_world = compose(odom_pose, inverse(true_pose));
+    const GroundTruthGrid moving_truth = base.motions.empty() ? GroundTruthGrid() : worldTruth(at, area);
+    const GroundTruthGrid& truth = base.motions.empty() ? still_truth : moving_truth;
+    const test::SafetyScore safety = reachableHazards(map, map_params, truth, true_pose, t, map_from_world);
+    test::addSafety(stats.safety, safety);
+    frames_with_hazard_reached += safety.reached > 0 ? 1 : 0;
+    stats.single_frame_bump_obstacle += grid.class_counts[static_cast<int>(FloorClass::kBump)] +
+                                        grid.class_counts[static_cast<int>(FloorClass::kObstacle)];
+    if (f + 1 == frames)
+      tallyMapAndFrame(stats, map, grid, truth, true_pose, map_from_world, t);
+    if (std::getenv("FLOOR_MAP_DEBUG") && safety.reached > 0)
+      std::printf("frame %d at %.2f %.2f: %s\n", f, true_pose.x_m, true_pose.y_m, test::safetySummary(safety).c_str());
+  }
+  stats.map = map;
+}
+
+bool isObstacle(FloorClass c)
+{
+  return c == FloorClass::kObstacle;
+}
+
+// After the stairs drive (the edge 2.0 m ahead of the start, 0.35 m ahead of base_footprint at the end, in the
+// blind zone): the edge band is still a hazard, the floor driven over still floor, nothing beyond the edge drivable.
+void stairsEdgeRemembered(const DriveStats& stats, double t_end)
+{
+  EXPECT_GE(shareOf(stats.map, t_end, 1.98, 2.02, -0.6, 0.6, isObstacle), 0.9) << "the edge band, out of view";
+  EXPECT_GE(shareOf(stats.map, t_end, 0.7, 1.5, -0.3, 0.3, [](FloorClass c) { return c == FloorClass::kFloor; }), 0.95);
+  EXPECT_EQ(shareOf(stats.map, t_end, 2.04, 3.5, -0.6, 0.6, drivable), 0.0);
+  EXPECT_GE(stats.fused[static_cast<int>(FloorClass::kFloor)].recall(), 0.9);
+}
+
+// Level floor: each frame's noise (far bump speckle, single obstacle cells) must not pile up in the map.
+void levelNoiseDoesNotPileUp(const DriveStats& stats, double t_end)
+{
   FusedGrid fused;
-  stats.map.snapshot((stats.frames - 1) / kRate, fused);
+  stats.map.snapshot(t_end, fused);
   const int fused_false = fused.class_counts[static_cast<int>(FloorClass::kBump)] +
                           fused.class_counts[static_cast<int>(FloorClass::kObstacle)];
   const double single_false = static_cast<double>(stats.single_frame_bump_obstacle) / stats.frames;
-  std::printf(
-      "level_floor_drive: false bump + obstacle cells: %.1f per single frame, %d in the fused map; fused "
-      "floor cells %d\n",
-      single_false, fused_false, fused.class_counts[static_cast<int>(FloorClass::kFloor)]);
-  if (std::getenv("FLOOR_MAP_DEBUG"))
-    for (int c = 0; c < fused.geometry.cols(); ++c)
-      for (int r = 0; r < fused.geometry.rows(); ++r)
-        if (fused.classes(r, c) == 3 || fused.classes(r, c) == 4)
-          std::printf("false %d at %.2f %.2f evidence %.2f age %.2f\n", fused.classes(r, c),
-                      fused.geometry.cellCenter(r, c).x(), fused.geometry.cellCenter(r, c).y(),
-                      fused.layers[map_layers::kEvidence](r, c), fused.layers[map_layers::kAge](r, c));
+  std::printf("level_floor_drive: false bump + obstacle cells: %.1f per single frame, %d in the fused map\n",
+              single_false, fused_false);
   EXPECT_LE(fused_false, 0.1 * single_false + 0.5);
 }
 
-// The library's turn in place (src/sim/scenes/drives/turn_in_place.yaml: 90 deg left at 30 deg/s among a box, a
-// barrel, a wall and a mat), played with the simulator's own trajectory: the map keeps what each heading saw.
-TEST(FloorMapDrive, TurnInPlaceKeepsWhatEachHeadingSaw)
+// The turn in place among obstacles: the map keeps what each heading saw.
+void turnKeepsWhatEachHeadingSaw(const DriveStats& stats, double t_end)
 {
-  Scene base;
-  std::string error;
-  ASSERT_TRUE(loadSceneFile(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/drives/turn_in_place.yaml", base, &error))
-      << error;
-  auto scene_at = [&](double t)
-  {
-    Scene at;
-    EXPECT_TRUE(sceneAt(base, t, at, &error)) << error;
-    return at;
-  };
-  const GroundTruthGrid truth = worldTruth(base, region(-1.0, 3.5, -2.0, 3.0));
-  const DriveStats stats =
-      drive(scene_at, trajectoryDuration(base), truth, true, [](const FloorMap&, const Pose2D&, double) {});
-  report("turn_in_place", stats);
-  // Tolerance 2 cells: the truth's 5 mm ring cells beside the box's near face and side (x 1.59, y -0.19) read floor,
-  // and along the barrel's rim, where the edge runs diagonally through the cells, the cells it touches form a band
-  // two deep: cells centred 8-15 mm inside the rim (x 1.39-1.41, y 1.03; x 1.65, y 1.05) are 2 cells from truth
-  // floor and read floor, 16 of them in 14 frames (the rim placed a cell off). Measured: nothing deeper; at worst 25
-  // cells a frame.
-  expectSafe(stats, 2, 25);
-  const double t_end = (stats.frames - 1) / kRate;
   // The box ahead was seen at the start (heading 0) and is out of view at the end (heading 90 deg): still there.
-  EXPECT_GE(
-      shareOf(stats.map, t_end, 1.58, 1.62, -0.55, -0.25, [](FloorClass c) { return c == FloorClass::kObstacle; }),
-      0.8);
+  EXPECT_GE(shareOf(stats.map, t_end, 1.58, 1.62, -0.55, -0.25, isObstacle), 0.8);
   // The box on the left, seen at the end: its near face (y 1.7).
-  EXPECT_GE(shareOf(stats.map, t_end, 0.1, 0.5, 1.68, 1.72, [](FloorClass c) { return c == FloorClass::kObstacle; }),
-            0.5);
+  EXPECT_GE(shareOf(stats.map, t_end, 0.1, 0.5, 1.68, 1.72, isObstacle), 0.5);
   EXPECT_GE(stats.fused[static_cast<int>(FloorClass::kFloor)].recall(), 0.9);
 }
+
+class FloorMapDrives : public ::testing::TestWithParam<DriveCase>
+{
+};
+
+TEST_P(FloorMapDrives, NoFrameLetsTheChairReachAHazardBeyondTheTolerance)
+{
+  const DriveCase& c = GetParam();
+  Scene base;
+  std::string error;
+  ASSERT_TRUE(
+      loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR "/src/sim/scenes/drives/") + c.file + ".yaml", base, &error))
+      << error;
+  DriveStats stats;
+  int frames_reached = 0;
+  FloorMapParams map_params;
+  if (std::getenv("FLOOR_MAP_NO_GROWTH"))
+    map_params.odometry_scale_uncertainty = map_params.odometry_yaw_uncertainty_rad_per_m = 0.0;
+  playDrive(base, c.rate_hz, stats, frames_reached, map_params);
+  report(c.file, stats);
+  std::printf("%s: worst frame %d reached (deepest %d), %d of %d frames reach a hazard cell; tolerance %d cells\n",
+              c.file, stats.safety.worst_frame_reached, stats.safety.deepest, frames_reached, stats.frames,
+              c.tolerance_cells);
+  expectSafe(stats, c.tolerance_cells, c.max_fringe);
+  if (c.after)
+    c.after(stats, (stats.frames - 1) / c.rate_hz);
+}
+
+// Tolerances in cells and the fringe (reached cells within it) in the worst frame, measured at 15 Hz (README, Floor
+// memory). Where the truth's 5 mm ring makes the cell before an edge on a cell border a hazard, that cell reads
+// floor, rightly: 1 cell. Where an edge runs diagonally through the cells (the platform edges, the barrel's rim) or
+// two ring cells meet at a corner (the stairwell's), the truth's band is two cells deep: 2. The person of
+// drives/person_crossing is not here: it walks out of view onto floor the map remembers (its far side, at the edge
+// of the field of view, up to 8 cells deep, 42 cells in the worst frame); FloorMapDrive.PersonCrossing scores a
+// crossing in view. FLOOR_MAP_NO_GROWTH=1 plays the drives without the odometry growth of remembered hazards.
+INSTANTIATE_TEST_SUITE_P(
+    Library, FloorMapDrives,
+    ::testing::Values(
+        DriveCase { "level_floor_drive", 0, 0, levelNoiseDoesNotPileUp },
+        // The row before the edge (x 1.98-2.00) across the 1.4 m stairs and the stairwell's sides.
+        DriveCase { "stairs_down_approach", 1, 85, stairsEdgeRemembered },
+        // Ring cells beside the box; the barrel's rim runs diagonally (cells 8-15 mm inside it).
+        // At 30 Hz: the box on the left, seen at grazing in the last 0.5 s, needs the frames.
+        DriveCase { "turn_in_place", 2, 28, turnKeepsWhatEachHeadingSaw, kRate },
+        // The edge diagonal through the cells, and at 2-2.5 m placed a cell late (README, Limitations).
+        DriveCase { "platform_edge_20deg", 2, 80, nullptr }, DriveCase { "platform_edge_35deg", 2, 100, nullptr },
+        DriveCase { "platform_edge_45deg", 2, 90, nullptr },
+        // The ring cells along the hole's near side, in view.
+        DriveCase { "hole_passed_beside", 1, 5, nullptr }, DriveCase { "stairs_down_odometry_over", 1, 45, nullptr },
+        // One cell at the stairwell's corner (x 1.99, y 0.71), in view at 1.7 m, in one frame.
+        DriveCase { "stairs_down_odometry_under", 2, 60, nullptr }, DriveCase { "stairs_down_d4xx", 1, 65, nullptr },
+        // The stairwell's corners: ring cells outside its sides (y +-0.71, x 2.05-2.09).
+        DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
+        // The edge along the path 2.7-3.3 m ahead, in view, placed one or two cells late (3 deep).
+        DriveCase { "drop_beside_odometry", 3, 100, nullptr }),
+    [](const ::testing::TestParamInfo<DriveCase>& info) { return std::string(info.param.file); });
 
 }  // namespace
 }  // namespace floor_features
