@@ -425,6 +425,7 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   const float default_sigma = static_cast<float>(params_.default_height_sigma_m);
   const double half_width = 0.5 * params_.footprint_width_m;
   castShadows(grid);
+  noteHazardBounds(grid, odom_from_base);
   // Grid cell coordinates of a map cell's centre, (top_x - bx) / resolution and (left_y - by) / resolution, are
   // linear in gx and gy: stepped, not recomputed.
   const double inv_grid_res = 1.0 / g.resolution_m;
@@ -536,6 +537,8 @@ void FloorMap::recordOdometry(const Pose2D& pose, float now_s)
     driven_m_ = 0.0;
     driven_log_.clear();
     driven_log_.emplace_back(now_s, 0.0f);
+    hazard_bounds_[0] = hazard_bounds_[2] = 0;  // empty: no hazard yet
+    hazard_bounds_[1] = hazard_bounds_[3] = -1;
     return;
   }
   driven_m_ += std::hypot(pose.x_m - last_pose_.x_m, pose.y_m - last_pose_.y_m);
@@ -571,6 +574,42 @@ double FloorMap::hazardGrowthM(double driven_m, double range_m) const
   return std::min(growth, params_.max_hazard_growth_m);
 }
 
+void FloorMap::noteHazardBounds(const GridObservation& grid, const Pose2D& pose)
+{
+  // Hazards enter only from a grid's obstacle cells: their bounding box in odom, a cell wider, joins the bounds.
+  const GridGeometry& g = grid.geometry;
+  const int rows = g.rows(), cols = g.cols();
+  int r_min = rows, r_max = -1, c_min = cols, c_max = -1;
+  for (int c = 0; c < cols; ++c)
+  {
+    const float* column = grid.classes + static_cast<std::size_t>(c) * static_cast<std::size_t>(rows);
+    for (int r = 0; r < rows; ++r)
+      if (column[r] == 4.0f)
+      {
+        r_min = std::min(r_min, r);
+        r_max = std::max(r_max, r);
+        c_min = std::min(c_min, c);
+        c_max = std::max(c_max, c);
+      }
+  }
+  if (r_max < 0)
+    return;
+  const double cy = std::cos(pose.yaw_rad), sy = std::sin(pose.yaw_rad);
+  const double res = params_.resolution_m;
+  const long margin = static_cast<long>(std::ceil(g.resolution_m / res)) + 1;
+  for (int corner = 0; corner < 4; ++corner)
+  {
+    const Eigen::Vector2d b = g.cellCenter((corner & 1) ? r_max : r_min, (corner & 2) ? c_max : c_min);
+    const long gx = floorIndex(pose.x_m + cy * b.x() - sy * b.y(), res);
+    const long gy = floorIndex(pose.y_m + sy * b.x() + cy * b.y(), res);
+    const bool empty = hazard_bounds_[1] < hazard_bounds_[0];
+    hazard_bounds_[0] = empty ? gx - margin : std::min(hazard_bounds_[0], gx - margin);
+    hazard_bounds_[1] = empty ? gx + margin : std::max(hazard_bounds_[1], gx + margin);
+    hazard_bounds_[2] = empty ? gy - margin : std::min(hazard_bounds_[2], gy - margin);
+    hazard_bounds_[3] = empty ? gy + margin : std::max(hazard_bounds_[3], gy + margin);
+  }
+}
+
 void FloorMap::growHazards(float now_s)
 {
   std::fill(grown_.begin(), grown_.end(), 0);
@@ -585,12 +624,18 @@ void FloorMap::growHazards(float now_s)
     return gx < origin_gx_ || gy < origin_gy_ || gx >= origin_gx_ + n || gy >= origin_gy_ + n ||
            cells_[static_cast<std::size_t>(slotOf(gx, gy))].hazard;
   };
-  for (long gx = origin_gx_; gx < origin_gx_ + n; ++gx)
+  // Only where hazards may be, within the window; the slots stepped along a row, not wrapped per cell.
+  const long gx_begin = std::max(origin_gx_, hazard_bounds_[0]);
+  const long gx_end = std::min(origin_gx_ + n, hazard_bounds_[1] + 1);
+  const long gy_begin = std::max(origin_gy_, hazard_bounds_[2]);
+  const long gy_end = std::min(origin_gy_ + n, hazard_bounds_[3] + 1);
+  for (long gx = gx_begin; gx < gx_end; ++gx)
   {
     const Cell* const slot_row = cells_.data() + wrap(gx) * n;
-    for (long gy = origin_gy_; gy < origin_gy_ + n; ++gy)
+    long slot_y = wrap(gy_begin);
+    for (long gy = gy_begin; gy < gy_end; ++gy, slot_y = slot_y + 1 == n ? 0 : slot_y + 1)
     {
-      const Cell& cell = slot_row[wrap(gy)];
+      const Cell& cell = slot_row[slot_y];
       if (!cell.hazard || !(cell.last_seen_s < now_s))
         continue;  // no hazard, or seen now: where it is is known
       const double range = std::hypot((gx + 0.5) * res - last_pose_.x_m, (gy + 0.5) * res - last_pose_.y_m);

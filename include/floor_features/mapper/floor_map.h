@@ -205,6 +205,7 @@ private:
   void recordOdometry(const Pose2D& pose, float now_s);  // path length driven, sampled by time
   double drivenSince(float seen_s) const;                // path length driven since seen_s, at least [m]
   double hazardGrowthM(double driven_m, double range_m) const;
+  void noteHazardBounds(const GridObservation& grid, const Pose2D& pose);  // widens hazard_bounds_ by its obstacles
   void growHazards(float now_s);  // marks the cells near remembered hazards (grown_)
   bool inGrownHazard(const Cell& cell, long gx, long gy) const;
 
@@ -217,11 +218,12 @@ private:
   bool has_pose_ = false;
   Pose2D last_pose_;
   double last_stamp_s_ = 0.0;
-  double epoch_s_ = 0.0;                     // stamps are kept as float seconds since this
-  std::vector<std::uint8_t> grown_;          // per slot: near a remembered hazard, by growHazards
-  float grown_at_s_ = -1.0f;                 // the newest frame's time when grown_ was made
-  double driven_m_ = 0.0;                    // path length of base_footprint since the map started [m]
-  std::vector<Eigen::Vector2f> driven_log_;  // (time since epoch [s], driven_m_ then [m]), sparse, ascending
+  double epoch_s_ = 0.0;                      // stamps are kept as float seconds since this
+  std::vector<std::uint8_t> grown_;           // per slot: near a remembered hazard, by growHazards
+  float grown_at_s_ = -1.0f;                  // the newest frame's time when grown_ was made
+  double driven_m_ = 0.0;                     // path length of base_footprint since the map started [m]
+  std::vector<Eigen::Vector2f> driven_log_;   // (time since epoch [s], driven_m_ then [m]), sparse, ascending
+  long hazard_bounds_[4] = { 0, -1, 0, -1 };  // odom grid indices gx, gy (first, last) every hazard lies within
 };
 
 }  // namespace floor_features
