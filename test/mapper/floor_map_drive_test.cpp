@@ -487,8 +487,9 @@ INSTANTIATE_TEST_SUITE_P(
         DriveCase { "stairs_down_odometry_under", 2, 60, nullptr }, DriveCase { "stairs_down_d4xx", 1, 65, nullptr },
         // The stairwell's corners: ring cells outside its sides (y +-0.71, x 2.05-2.09).
         DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
-        // The edge along the path 2.7-3.3 m ahead, in view, placed one or two cells late (3 deep).
-        DriveCase { "drop_beside_odometry", 3, 100, nullptr }),
+        // The truth's ring cells along the edge (y -0.60 on a cell border). Without the growth of remembered hazards
+        // (FLOOR_MAP_NO_GROWTH=1): 2 deep, 123 cells in the worst frame, the edge behind the chair.
+        DriveCase { "drop_beside_odometry", 1, 70, nullptr }),
     [](const ::testing::TestParamInfo<DriveCase>& info) { return std::string(info.param.file); });
 
 }  // namespace
