@@ -218,7 +218,9 @@ private:
   bool has_pose_ = false;
   Pose2D last_pose_;
   double last_stamp_s_ = 0.0;
-  double epoch_s_ = 0.0;                      // stamps are kept as float seconds since this
+  double epoch_s_ = 0.0;  // stamps are kept as float seconds since this
+
+  // Hazard growth.
   std::vector<std::uint8_t> grown_;           // per slot: near a remembered hazard, by growHazards
   float grown_at_s_ = -1.0f;                  // the newest frame's time when grown_ was made
   double driven_m_ = 0.0;                     // path length of base_footprint since the map started [m]
