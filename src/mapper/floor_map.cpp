@@ -14,7 +14,8 @@ namespace floor_features
 {
 namespace
 {
-constexpr int kBearingBins = 2048;           // <= 0.25 deg: 1.5 cm at 3.5 m, finer than a cell at the grid's range
+constexpr int kBearingBins = 2048;  // <= 0.25 deg: 1.5 cm at 3.5 m, finer than a cell at the grid's range
+
 constexpr std::size_t kMaxDrivenLog = 4096;  // path length samples kept; thinned to half when full
 
 /// Bin of the bearing of (x, y) by its "diamond angle" in [0, 4): monotonic in the true angle, no atan2.
