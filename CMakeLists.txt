@@ -104,10 +104,8 @@ if(FLOOR_FEATURES_WITH_TESTS)
     get_filename_component(test_name ${test_source} NAME_WE)
     # Counting heap allocations means replacing operator new, which the sanitizers' own allocator owns. The sweeps
     # (scenes, mounts, drives, sensors: test/support/sweep.h) run one case each under the sanitizers, picked by the
-    # seed run_tests.sh sets, so the sanitized run reaches all their code in a fraction of the normal run's time. The
-    # floor map's drives (~420 frames a drive) run unsanitized in the catkin build; the floor map runs sanitized in
-    # its unit and fuzz tests.
-    if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES "(_alloc_test|floor_map_drive_test)$")
+    # seed run_tests.sh sets, so the sanitized run reaches all their code in a fraction of the normal run's time.
+    if(FLOOR_FEATURES_SANITIZE AND test_name MATCHES "_alloc_test$")
       continue()
     endif()
     if(FLOOR_FEATURES_CORE_ONLY)

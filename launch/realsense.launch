@@ -13,7 +13,7 @@
   <arg name="depth_topic" default="depth/image_rect_raw" doc="realsense2_camera's depth images (16UC1 mm), in the camera namespace"/>
   <arg name="info_topic" default="depth/camera_info" doc="their camera_info"/>
   <arg name="image_transport" default="raw" doc="depth images' transport: raw (zero copy) or an installed plugin, e.g. compressedDepth"/>
-  <arg name="sensor_profile" default="realsense_d4xx" doc="depth noise model: realsense_d4xx, or auto (the calibration's measured one, else kinect_v1), measured, kinect_v1, tof, custom"/>
+  <arg name="sensor_profile" default="auto" doc="depth noise model: auto (the calibration's measured one, else kinect_v1), realsense_d4xx, measured, kinect_v1, tof, custom"/>
   <arg name="camera_parent_frame" default="" doc="'' = the calibration attaches base_frame to the top of the camera frame's tf chain (camera_link with realsense2_camera), whichever comes first; or a frame of that chain"/>
   <arg name="base_frame" default="base_footprint" doc="robot frame: z up, origin on the floor"/>
   <arg name="calibration_file" default="$(env HOME)/.ros/floor_features/calibration.yaml" doc="saved floor calibration"/>

@@ -8,7 +8,7 @@
   <arg name="info_topic" default="depth/camera_info" doc="the depth images' camera_info"/>
   <arg name="points_topic" default="points" doc="organized PointCloud2 in the optical frame (input:=cloud)"/>
   <arg name="image_transport" default="raw" doc="depth images' transport: raw (zero copy in the manager) or an installed plugin, e.g. compressedDepth"/>
-  <arg name="sensor_profile" default="kinect_v1" doc="the classifier's depth noise model: kinect_v1, realsense_d4xx, tof, measured (the calibration's), custom or auto (the calibration's measured one, else kinect_v1)"/>
+  <arg name="sensor_profile" default="auto" doc="the classifier's depth noise model: auto (the calibration's measured one, else kinect_v1), kinect_v1, realsense_d4xx, tof, measured (the calibration's), custom"/>
   <arg name="base_frame" default="base_footprint" doc="robot frame: z up, origin on the floor"/>
   <arg name="camera_parent_frame" default="" doc="the calibration publishes base_frame -> this frame (a parent of the optical frame in the driver's tf); '' = the parent tf knows, else the optical frame"/>
   <arg name="calibration_file" default="$(env HOME)/.ros/floor_features/calibration.yaml" doc="saved calibration: loaded at start-up, written after each calibration"/>

@@ -481,16 +481,19 @@ TEST(ClassifierNoise, ProfilesResolveToTheirDocumentedModels)
   EXPECT_FALSE(parseSensorProfile("kinect", profile));
 }
 
-// The default stays kinect_v1, and says so. auto, set by name: the calibration's measured model wherever it carries
-// one (with its patch; the custom texture holes), its b and q at least the Kinect v1's, else the kinect_v1 preset
-// whatever the custom fields say; and why.
+// The default is auto, and says so: the calibration's measured model wherever it carries one (with its patch; the
+// custom texture holes), its b and q at least the Kinect v1's, else the kinect_v1 preset whatever the custom fields
+// say; and why.
 TEST(ClassifierNoise, AutoIsTheMeasuredModelWhenTheCalibrationCarriesOneElseKinectV1)
 {
   ClassifierParams p;
-  ASSERT_EQ(p.noise.sensor_profile, kSensorKinectV1);
+  ASSERT_EQ(p.noise.sensor_profile, kSensorAuto);
   EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorKinectV1);
-  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"), "kinect_v1: the default");
-  p.noise.measured_noise.measured = true;  // a calibration's model does not change the default's
+  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"),
+            "auto (the default): ~plane carries no measured model: the kinect_v1 preset");
+  p.noise.sensor_profile = kSensorKinectV1;  // a preset set by name ignores the calibration's model
+  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"), "kinect_v1: set by sensor_profile");
+  p.noise.measured_noise.measured = true;
   p.noise.measured_noise.b_per_m = 9e-3;
   EXPECT_EQ(resolvedSensorProfile(p.noise), kSensorKinectV1);
   EXPECT_DOUBLE_EQ(resolvePixelNoise(p.noise, 920.0).b_per_m, DepthNoiseModel::kinectV1().b_per_m);
@@ -503,7 +506,7 @@ TEST(ClassifierNoise, AutoIsTheMeasuredModelWhenTheCalibrationCarriesOneElseKine
   EXPECT_DOUBLE_EQ(fallback.b_per_m, DepthNoiseModel::kinectV1().b_per_m);
   EXPECT_DOUBLE_EQ(fallback.quantisation_per_m, DepthNoiseModel::kinectV1().quantisation_per_m);
   EXPECT_EQ(sensorProfileWhy(p.noise, "the calibration file"),
-            "auto: the calibration file carries no measured model: the kinect_v1 preset");
+            "auto (the default): the calibration file carries no measured model: the kinect_v1 preset");
 
   p.noise.measured_noise.measured = true;
   p.noise.measured_noise.a_m = 0.0012;
@@ -524,8 +527,9 @@ TEST(ClassifierNoise, AutoIsTheMeasuredModelWhenTheCalibrationCarriesOneElseKine
   EXPECT_DOUBLE_EQ(explicit_measured.quantisation_per_m, 0.0);
   EXPECT_DOUBLE_EQ(explicit_measured.correlation_px, measured.correlation_px);
   p.noise.sensor_profile = kSensorAuto;
-  EXPECT_EQ(sensorProfileWhy(p.noise, "~plane"),
-            "auto: ~plane carries a measured model (a 1.20 mm, b 0.0031 /m); b and q at least kinect_v1's");
+  EXPECT_EQ(
+      sensorProfileWhy(p.noise, "~plane"),
+      "auto (the default): ~plane carries a measured model (a 1.20 mm, b 0.0031 /m); b and q at least kinect_v1's");
   // A camera measured less noisy than the Kinect v1 model: auto keeps the Kinect's b.
   p.noise.measured_noise.b_per_m = 1.0e-3;
   EXPECT_DOUBLE_EQ(resolvePixelNoise(p.noise, 920.0).b_per_m, DepthNoiseModel::kinectV1().b_per_m);

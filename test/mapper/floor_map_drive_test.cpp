@@ -4,6 +4,7 @@
 #include "floor_features/sim/simulator.h"
 
 #include "support/classifier_evaluation.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -471,25 +472,29 @@ TEST_P(FloorMapDrives, NoFrameLetsTheChairReachAHazardBeyondTheTolerance)
 // crossing in view. FLOOR_MAP_NO_GROWTH=1 plays the drives without the odometry growth of remembered hazards.
 INSTANTIATE_TEST_SUITE_P(
     Library, FloorMapDrives,
-    ::testing::Values(
-        DriveCase { "level_floor_drive", 0, 0, levelNoiseDoesNotPileUp },
-        // The row before the edge (x 1.98-2.00) across the 1.4 m stairs and the stairwell's sides.
-        DriveCase { "stairs_down_approach", 1, 85, stairsEdgeRemembered },
-        // Ring cells beside the box; the barrel's rim runs diagonally (cells 8-15 mm inside it).
-        // At 30 Hz: the box on the left, seen at grazing in the last 0.5 s, needs the frames.
-        DriveCase { "turn_in_place", 2, 28, turnKeepsWhatEachHeadingSaw, kRate },
-        // The edge diagonal through the cells, and at 2-2.5 m placed a cell late (README, Limitations).
-        DriveCase { "platform_edge_20deg", 2, 80, nullptr }, DriveCase { "platform_edge_35deg", 2, 100, nullptr },
-        DriveCase { "platform_edge_45deg", 2, 90, nullptr },
-        // The ring cells along the hole's near side, in view.
-        DriveCase { "hole_passed_beside", 1, 5, nullptr }, DriveCase { "stairs_down_odometry_over", 1, 45, nullptr },
-        // One cell at the stairwell's corner (x 1.99, y 0.71), in view at 1.7 m, in one frame.
-        DriveCase { "stairs_down_odometry_under", 2, 60, nullptr }, DriveCase { "stairs_down_d4xx", 1, 65, nullptr },
-        // The stairwell's corners: ring cells outside its sides (y +-0.71, x 2.05-2.09).
-        DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
-        // The truth's ring cells along the edge (y -0.60 on a cell border). Without the growth of remembered hazards
-        // (FLOOR_MAP_NO_GROWTH=1): 2 deep, 123 cells in the worst frame, the edge behind the chair.
-        DriveCase { "drop_beside_odometry", 1, 70, nullptr }),
+    ::testing::ValuesIn(test::sweepCases(
+        "drives",
+        std::vector<DriveCase> {
+            DriveCase { "level_floor_drive", 0, 0, levelNoiseDoesNotPileUp },
+            // The row before the edge (x 1.98-2.00) across the 1.4 m stairs and the stairwell's sides.
+            DriveCase { "stairs_down_approach", 1, 85, stairsEdgeRemembered },
+            // Ring cells beside the box; the barrel's rim runs diagonally (cells 8-15 mm inside it).
+            // At 30 Hz: the box on the left, seen at grazing in the last 0.5 s, needs the frames.
+            DriveCase { "turn_in_place", 2, 28, turnKeepsWhatEachHeadingSaw, kRate },
+            // The edge diagonal through the cells, and at 2-2.5 m placed a cell late (README, Limitations).
+            DriveCase { "platform_edge_20deg", 2, 80, nullptr }, DriveCase { "platform_edge_35deg", 2, 100, nullptr },
+            DriveCase { "platform_edge_45deg", 2, 90, nullptr },
+            // The ring cells along the hole's near side, in view.
+            DriveCase { "hole_passed_beside", 1, 5, nullptr },
+            DriveCase { "stairs_down_odometry_over", 1, 45, nullptr },
+            // One cell at the stairwell's corner (x 1.99, y 0.71), in view at 1.7 m, in one frame.
+            DriveCase { "stairs_down_odometry_under", 2, 60, nullptr },
+            DriveCase { "stairs_down_d4xx", 1, 65, nullptr },
+            // The stairwell's corners: ring cells outside its sides (y +-0.71, x 2.05-2.09).
+            DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
+            // The truth's ring cells along the edge (y -0.60 on a cell border). Without the growth of remembered
+            // hazards (FLOOR_MAP_NO_GROWTH=1): 2 deep, 123 cells in the worst frame, the edge behind the chair.
+            DriveCase { "drop_beside_odometry", 1, 70, nullptr } })),
     [](const ::testing::TestParamInfo<DriveCase>& info) { return std::string(info.param.file); });
 
 }  // namespace

@@ -329,37 +329,37 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
   EXPECT_EQ(nlohmann::json::parse(defaults.out)["params"], nlohmann::json::object()) << defaults.out;
   const double obstacles = jsonNumber(defaults.out, "obstacle");
   ASSERT_GT(obstacles, 50.0) << defaults.out;
-  // The noise model used and why: the default kinect_v1, though the file carries a measured model.
+  // The noise model used and why: by default auto, the file's measured model (2.9e-3 z^2, patches of 9 px).
   const nlohmann::json noise = nlohmann::json::parse(defaults.out)["noise"];
-  EXPECT_EQ(noise["profile"], "kinect_v1") << defaults.out;
-  EXPECT_EQ(noise["sensor_profile"], "kinect_v1") << defaults.out;
-  EXPECT_EQ(noise["why"], "kinect_v1: the default") << defaults.out;
-  EXPECT_NE(defaults.err.find("floor_tool classify: noise model kinect_v1 (kinect_v1: the default)"), std::string::npos)
-      << defaults.err;
-  // sensor_profile auto: the file's measured model (2.9e-3 z^2, patches of 9 px), which finds fewer bumps to turn
-  // into obstacles.
-  const ToolRun with_auto = run(classify + " --set sensor_profile=auto");
-  ASSERT_EQ(with_auto.exit_code, 0) << with_auto.err;
-  const nlohmann::json auto_summary = nlohmann::json::parse(with_auto.out);
-  EXPECT_TRUE(auto_summary["params"].contains("sensor_profile")) << with_auto.out;
-  EXPECT_EQ(auto_summary["noise"]["profile"], "measured") << with_auto.out;
-  EXPECT_EQ(auto_summary["noise"]["sensor_profile"], "auto") << with_auto.out;
+  EXPECT_EQ(noise["profile"], "measured") << defaults.out;
+  EXPECT_EQ(noise["sensor_profile"], "auto") << defaults.out;
   EXPECT_EQ(
-      auto_summary["noise"]["why"].get<std::string>().rfind("auto: the calibration file carries a measured model", 0),
-      0u)
-      << with_auto.out;
-  EXPECT_GT(auto_summary["noise"]["model"]["patch_px"].get<double>(), 1.0) << with_auto.out;
-  EXPECT_NE(with_auto.err.find("floor_tool classify: noise model measured (auto: the calibration file carries"),
+      noise["why"].get<std::string>().rfind("auto (the default): the calibration file carries a measured model", 0), 0u)
+      << defaults.out;
+  EXPECT_GT(noise["model"]["patch_px"].get<double>(), 1.0) << defaults.out;
+  EXPECT_NE(
+      defaults.err.find("floor_tool classify: noise model measured (auto (the default): the calibration file carries"),
+      std::string::npos)
+      << defaults.err;
+  // sensor_profile kinect_v1: the preset, whatever the file carries, which finds more bumps to turn into obstacles.
+  const ToolRun kinect = run(classify + " --set sensor_profile=kinect_v1");
+  ASSERT_EQ(kinect.exit_code, 0) << kinect.err;
+  const nlohmann::json kinect_summary = nlohmann::json::parse(kinect.out);
+  EXPECT_TRUE(kinect_summary["params"].contains("sensor_profile")) << kinect.out;
+  EXPECT_EQ(kinect_summary["noise"]["profile"], "kinect_v1") << kinect.out;
+  EXPECT_EQ(kinect_summary["noise"]["why"], "kinect_v1: set by sensor_profile") << kinect.out;
+  EXPECT_NE(kinect.err.find("floor_tool classify: noise model kinect_v1 (kinect_v1: set by sensor_profile)"),
             std::string::npos)
-      << with_auto.err;
-  EXPECT_LT(jsonNumber(with_auto.out, "obstacle"), obstacles) << with_auto.out;
+      << kinect.err;
+  EXPECT_GT(jsonNumber(kinect.out, "obstacle"), obstacles) << kinect.out;
 
-  // An obstacle threshold just above the bump threshold: most bump edges become obstacle edges (today
-  // 516 -> 650 obstacle cells, 318 -> 119 bump cells).
-  const ToolRun raised = run(classify + " --set obstacle_gradient=0.012");
+  // With the Kinect preset, an obstacle threshold just above the bump threshold: most bump edges become obstacle
+  // edges (today 516 -> 650 obstacle cells, 318 -> 119 bump cells). (With the file's noisier measured model the same
+  // threshold makes far cells that cannot tell it from noise unknown instead.)
+  const ToolRun raised = run(classify + " --set sensor_profile=kinect_v1 --set obstacle_gradient=0.012");
   ASSERT_EQ(raised.exit_code, 0) << raised.err;
-  EXPECT_GT(jsonNumber(raised.out, "obstacle"), 1.1 * obstacles) << raised.out;
-  EXPECT_LT(jsonNumber(raised.out, "bump"), 0.7 * jsonNumber(defaults.out, "bump")) << raised.out;
+  EXPECT_GT(jsonNumber(raised.out, "obstacle"), 1.1 * jsonNumber(kinect.out, "obstacle")) << raised.out;
+  EXPECT_LT(jsonNumber(raised.out, "bump"), 0.7 * jsonNumber(kinect.out, "bump")) << raised.out;
   EXPECT_NE(raised.out.find("\"obstacle_gradient\": 0.012"), std::string::npos) << raised.out;
   EXPECT_NE(raised.err.find("obstacle_gradient=0.012 (default 0.035)"), std::string::npos) << raised.err;
 
@@ -367,7 +367,7 @@ TEST_F(FloorToolTest, ParamsAndSetChangeTheClassification)
   const fs::path params = dir_ / "tuned.yaml";
   std::ofstream(params) << "camera:\n  floor_classifier:\n    obstacle_gradient: 0.012\n    input: depth\n"
                            "  floor_calibration:\n    obstacle_gradient_is_not_here: 1\n    max_rms: 0.001\n";
-  const ToolRun from_file = run(classify + " --params " + params.string());
+  const ToolRun from_file = run(classify + " --params " + params.string() + " --set sensor_profile=kinect_v1");
   ASSERT_EQ(from_file.exit_code, 0) << from_file.err;
   EXPECT_EQ(jsonNumber(from_file.out, "obstacle"), jsonNumber(raised.out, "obstacle"));
   const ToolRun overridden = run(classify + " --params " + params.string() + " --set obstacle_gradient=0.035");
@@ -484,6 +484,7 @@ TEST_F(FloorToolTest, ClassifyAgainstGravity)
   const Eigen::Isometry3d base_from_camera = calibration.baseFromCamera();
   const RobotTilt tilt = robotTilt(base_from_camera, frame.imu_up_optical, calibration.plane.normal);
   ClassifierParams params;
+  params.noise.measured_noise = calibration.noise;  // as the tool does with the file's model
   FloorClassifier classifier(params);
   const ClassifiedGrid& expected = classifier.classify(frame.depth.view(), frame.intrinsics, base_from_camera, &tilt);
   EXPECT_TRUE(expected.against_gravity);

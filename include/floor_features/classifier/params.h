@@ -69,11 +69,12 @@ struct HeightMapParams
 /// The sensor's noise model (resolvePixelNoise): the cell noise, raised pixels and drop edges; the confidence.
 struct NoiseParams
 {
-  /// Which noise model predicts the cells' height noise (SensorProfile): kinect_v1 by default, the sensor the
-  /// scene library's thresholds were tuned on. With the camera pose it predicts the height noise of every
+  /// Which noise model predicts the cells' height noise (SensorProfile): auto by default, the model the calibration
+  /// measured on this camera's floor where it carries one (its b and q at least the Kinect v1's, the sensor the scene
+  /// library's thresholds were tuned on), else kinect_v1. With the camera pose it predicts the height noise of every
   /// cell, so far, sparse cells need a larger gradient to be a bump, and cells whose noise cannot tell level
   /// floor from obstacle_gradient_m are unknown (unjudgeable_sigmas).
-  int sensor_profile = kSensorKinectV1;
+  int sensor_profile = kSensorAuto;
   /// The custom model (sensor_profile custom, and measured before a measured model arrives), the Kinect v1's by
   /// default; ROS names depth_noise_a_m (a), depth_noise_per_m (b), depth_step_per_m (q), depth_noise_patch_px (c)
   /// and texture_hole_max (also the measured profile's: the calibration does not measure it). A cell of n points

@@ -62,8 +62,11 @@ std::string sensorProfileWhy(const NoiseParams& params, const std::string& calib
   switch (params.sensor_profile)
   {
     case kSensorAuto:
-      return m.measured ? "auto: " + calibration + " carries " + model + "; b and q at least kinect_v1's"
-                        : "auto: " + calibration + " carries no measured model: the kinect_v1 preset";
+    {
+      const std::string set = params.sensor_profile == NoiseParams().sensor_profile ? "auto (the default): " : "auto: ";
+      return m.measured ? set + calibration + " carries " + model + "; b and q at least kinect_v1's"
+                        : set + calibration + " carries no measured model: the kinect_v1 preset";
+    }
     case kSensorMeasured:
       return m.measured ? "measured: set by sensor_profile; " + calibration + " carries " + model
                         : "measured: set by sensor_profile, but " + calibration +

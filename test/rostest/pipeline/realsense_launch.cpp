@@ -129,8 +129,10 @@ TEST_F(RealsenseLaunchTest, ClassifiesFromTheRealsenseTopicsWithTheD4xxProfile)
 
   ASSERT_TRUE(waitFor([this] { return !classifierValue("input topic").empty(); }, 10.0)) << "no classifier diagnostics";
   EXPECT_EQ(classifierValue("input topic"), "/camera/depth/image_rect_raw");
-  EXPECT_EQ(classifierValue("noise model").rfind("realsense_d4xx", 0), 0u) << classifierValue("noise model");
-  EXPECT_NE(classifierValue("noise model").find("(realsense_d4xx: set by sensor_profile)"), std::string::npos)
+  // By default the model the calibration measured on this camera's floor.
+  EXPECT_EQ(classifierValue("noise model").rfind("measured", 0), 0u) << classifierValue("noise model");
+  EXPECT_NE(classifierValue("noise model").find("(auto (the default): ~plane carries a measured model"),
+            std::string::npos)
       << classifierValue("noise model");
 }
 
