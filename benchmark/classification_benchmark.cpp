@@ -7,8 +7,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace floor_features
 {
@@ -89,25 +93,41 @@ BENCHMARK_CAPTURE(BM_ClassifyDepthVga, fig55_cloud_2cm, std::string("fig55_four_
     ->Unit(benchmark::kMillisecond);
 
 /// The real RealSense D415 frame (1280 x 720, test/data/real/MANIFEST.md: gmrpd sample 2) with its reference
-/// calibration and the realsense_d4xx profile: the README's 1280 x 720 figure.
-void BM_ClassifyDepthD415(benchmark::State& state, double resolution_m)
+/// calibration.
+struct D415Frame
 {
   DepthImage16 depth;
-  std::string error;
-  if (!readDepthImage(std::string(FLOOR_FEATURES_TEST_DATA_DIR) + "/real/gmrpd_sample2_depth_u16.png", depth, &error))
-  {
-    state.SkipWithError(error.c_str());
-    return;
-  }
-  for (auto& d : depth.data)
+  CameraIntrinsics intrinsics;
+  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
+  std::string error;  ///< not empty: the file did not load
+};
+D415Frame loadD415Frame()
+{
+  D415Frame frame;
+  if (!readDepthImage(std::string(FLOOR_FEATURES_TEST_DATA_DIR) + "/real/gmrpd_sample2_depth_u16.png", frame.depth,
+                      &frame.error))
+    return frame;
+  for (auto& d : frame.depth.data)
     d = d == 65535 ? 0 : d;  // MANIFEST: 0 and 65535 = no return
-  CameraIntrinsics k;
+  CameraIntrinsics& k = frame.intrinsics;
   k.fx = k.fy = 920.0;  // nominal (MANIFEST.md)
   k.cx = 640.0;
   k.cy = 360.0;
-  k.width = depth.width;
-  k.height = depth.height;
-  const Eigen::Isometry3d base_from_camera = baseFromCamera(Plane::fromCoefficients(0.0030, -0.9947, -0.1024, 0.517));
+  k.width = frame.depth.width;
+  k.height = frame.depth.height;
+  frame.base_from_camera = baseFromCamera(Plane::fromCoefficients(0.0030, -0.9947, -0.1024, 0.517));
+  return frame;
+}
+
+/// The D415 frame with the realsense_d4xx profile: the README's 1280 x 720 figure.
+void BM_ClassifyDepthD415(benchmark::State& state, double resolution_m)
+{
+  const D415Frame frame = loadD415Frame();
+  if (!frame.error.empty())
+  {
+    state.SkipWithError(frame.error.c_str());
+    return;
+  }
   ClassifierParams params;
   params.grid.resolution_m = resolution_m;
   params.noise.sensor_profile = kSensorRealSenseD4xx;
@@ -116,7 +136,7 @@ void BM_ClassifyDepthD415(benchmark::State& state, double resolution_m)
   int n = 0;
   for (auto _ : state)
   {
-    const ClassifiedGrid& grid = classifier.classify(depth.view(), k, base_from_camera);
+    const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
     benchmark::DoNotOptimize(grid.classes.data());
     pixel_ms += grid.times.pixel_bumps_ms;
     ++n;
@@ -126,6 +146,109 @@ void BM_ClassifyDepthD415(benchmark::State& state, double resolution_m)
 }
 BENCHMARK_CAPTURE(BM_ClassifyDepthD415, 2cm, 0.02)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClassifyDepthD415, 1cm, 0.01)->Unit(benchmark::kMillisecond);
+
+/// The bare pass, what a height map cannot do without: every pixel with a return into base_footprint with the
+/// calibration and its height averaged into its cell (no range or height limits, no per-pixel record, no point
+/// sums beyond the mean). The classifier's cost is read against it: classify / bare from one run.
+class BarePass
+{
+public:
+  BarePass(const GridGeometry& grid, const CameraIntrinsics& k, const Eigen::Isometry3d& base_from_camera)
+    : rows_(grid.rows()),
+      cols_(grid.cols()),
+      top_x_(static_cast<float>(grid.center_m.x() + 0.5 * grid.length_x_m)),
+      left_y_(static_cast<float>(grid.center_m.y() + 0.5 * grid.length_y_m)),
+      inv_resolution_(static_cast<float>(1.0 / grid.resolution_m)),
+      translation_(base_from_camera.translation().cast<float>()),
+      sums_(static_cast<std::size_t>(rows_) * cols_),
+      counts_(sums_.size()),
+      mean_(sums_.size())
+  {
+    // A pixel's point: z (ray_u + ray_v) + t, the rotated ray split into its column and row parts.
+    const Eigen::Matrix3f rotation = base_from_camera.linear().cast<float>();
+    for (int u = 0; u < k.width; ++u)
+      column_rays_.push_back(rotation.col(0) * static_cast<float>((u - k.cx) / k.fx));
+    for (int v = 0; v < k.height; ++v)
+      row_rays_.push_back(rotation.col(1) * static_cast<float>((v - k.cy) / k.fy) + rotation.col(2));
+  }
+
+  /// The mean height of every cell [m] (NaN: no points), column-major like the layers.
+  const std::vector<float>& run(const DepthImageView& depth)
+  {
+    std::fill(sums_.begin(), sums_.end(), 0.0f);
+    std::fill(counts_.begin(), counts_.end(), 0);
+    const auto scale = static_cast<float>(depth.depth_scale_m);
+    for (int v = 0; v < depth.height; ++v)
+    {
+      const auto* row =
+          reinterpret_cast<const std::uint16_t*>(depth.data + static_cast<std::size_t>(v) * depth.step_bytes);
+      const Eigen::Vector3f ray_v = row_rays_[static_cast<std::size_t>(v)];
+      for (int u = 0; u < depth.width; ++u)
+      {
+        if (row[u] == 0)
+          continue;
+        const Eigen::Vector3f p =
+            (static_cast<float>(row[u]) * scale) * (column_rays_[static_cast<std::size_t>(u)] + ray_v) + translation_;
+        const float fr = (top_x_ - p.x()) * inv_resolution_;
+        const float fc = (left_y_ - p.y()) * inv_resolution_;
+        if (!(fr >= 0.0f) || !(fc >= 0.0f))
+          continue;
+        const int r = static_cast<int>(fr), c = static_cast<int>(fc);
+        if (r >= rows_ || c >= cols_)
+          continue;
+        const std::size_t i = static_cast<std::size_t>(r) + static_cast<std::size_t>(c) * rows_;
+        sums_[i] += p.z();
+        ++counts_[i];
+      }
+    }
+    for (std::size_t i = 0; i < mean_.size(); ++i)
+      mean_[i] = counts_[i] > 0 ? sums_[i] / static_cast<float>(counts_[i]) : std::numeric_limits<float>::quiet_NaN();
+    return mean_;
+  }
+
+private:
+  int rows_, cols_;
+  float top_x_, left_y_, inv_resolution_;
+  Eigen::Vector3f translation_;
+  std::vector<Eigen::Vector3f> column_rays_, row_rays_;
+  std::vector<float> sums_;
+  std::vector<int> counts_;
+  std::vector<float> mean_;
+};
+
+void runBarePass(benchmark::State& state, const DepthImageView& depth, const CameraIntrinsics& k,
+                 const Eigen::Isometry3d& base_from_camera, double resolution_m)
+{
+  GridGeometry grid;
+  grid.resolution_m = resolution_m;
+  BarePass bare(grid, k, base_from_camera);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(bare.run(depth).data());
+  state.counters["cells"] = grid.rows() * grid.cols();
+}
+
+/// The bare pass on the VGA frame of BM_ClassifyDepthVga (a library scene).
+void BM_BarePassVga(benchmark::State& state, const std::string& scene_name, double resolution_m)
+{
+  const SimulatedFrame frame = renderLibraryFrame(scene_name);
+  runBarePass(state, frame.depth.view(), frame.intrinsics, frame.base_from_camera, resolution_m);
+}
+BENCHMARK_CAPTURE(BM_BarePassVga, fig55_2cm, std::string("fig55_four_objects"), 0.02)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BarePassVga, fig55_1cm, std::string("fig55_four_objects"), 0.01)->Unit(benchmark::kMillisecond);
+
+/// The bare pass on the D415 frame of BM_ClassifyDepthD415.
+void BM_BarePassD415(benchmark::State& state, double resolution_m)
+{
+  const D415Frame frame = loadD415Frame();
+  if (!frame.error.empty())
+  {
+    state.SkipWithError(frame.error.c_str());
+    return;
+  }
+  runBarePass(state, frame.depth.view(), frame.intrinsics, frame.base_from_camera, resolution_m);
+}
+BENCHMARK_CAPTURE(BM_BarePassD415, 2cm, 0.02)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BarePassD415, 1cm, 0.01)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace floor_features
