@@ -1,6 +1,7 @@
 // One VGA frame to classes (the target: <= 5 ms at 2 cm cells, <= 10 ms at 1 cm, one core), with the time of
 // every stage as counters. Run with --benchmark_repetitions=N to get medians of the frame and of each stage.
 #include "floor_features/classifier/classifier.h"
+#include "floor_features/classifier/stages/height_map.h"
 #include "floor_features/common/plane.h"
 #include "floor_features/io/frame_files.h"
 #include "floor_features/sim/simulator.h"
@@ -235,6 +236,27 @@ void BM_BarePassVga(benchmark::State& state, const std::string& scene_name, doub
 }
 BENCHMARK_CAPTURE(BM_BarePassVga, fig55_2cm, std::string("fig55_four_objects"), 0.02)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BarePassVga, fig55_1cm, std::string("fig55_four_objects"), 0.01)->Unit(benchmark::kMillisecond);
+
+/// The classifier's height map stage alone on the same VGA frame: what it costs beyond the bare pass.
+void BM_HeightMapVga(benchmark::State& state, const std::string& scene_name, double resolution_m)
+{
+  const SimulatedFrame frame = renderLibraryFrame(scene_name);
+  ClassifierParams params;
+  params.grid.resolution_m = resolution_m;
+  const classifier::GridShape shape { params.grid.rows(), params.grid.cols() };
+  classifier::HeightMap height_map;
+  height_map.allocate(shape);
+  Eigen::MatrixXf elevation(shape.rows, shape.cols), point_count(shape.rows, shape.cols);
+  ViewModel view;
+  for (auto _ : state)
+  {
+    height_map.fromDepth(params.grid, params.height_map, frame.depth.view(), frame.intrinsics, frame.base_from_camera,
+                         elevation, point_count, view);
+    benchmark::DoNotOptimize(elevation.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_HeightMapVga, fig55_2cm, std::string("fig55_four_objects"), 0.02)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_HeightMapVga, fig55_1cm, std::string("fig55_four_objects"), 0.01)->Unit(benchmark::kMillisecond);
 
 /// The bare pass on the D415 frame of BM_ClassifyDepthD415.
 void BM_BarePassD415(benchmark::State& state, double resolution_m)

@@ -85,80 +85,55 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
     column_rays_[static_cast<std::size_t>(u)] = { rotation.col(0) * xu, xu * xu };
   }
   const ColumnRay* columns = column_rays_.data();
-  // A pixel's base point is z * (ray_u + ray_v) + t, with the column and row parts of the rotated ray.
-  struct Row
-  {
-    const std::uint8_t* data;
-    Eigen::Vector3f ray_v;
-    float q_v;
-    std::size_t first_pixel;  // v * width
-    bool any;                 // the sensor covers a pixel of this row, whatever the range
-  };
-  auto row_at = [&](int v)
-  {
-    const float yv = (static_cast<float>(v) - cy) * inv_fy;
-    return Row { depth.data + static_cast<std::size_t>(v) * depth.step_bytes, rotation.col(1) * yv + rotation.col(2),
-                 1.0f + yv * yv, static_cast<std::size_t>(v) * depth.width, false };
-  };
   // Per pixel its cell (-1: none) and height, for the stages that go back to the pixels (pixel_bumps.h).
   pixel_cells_.resize(static_cast<std::size_t>(depth.width) * depth.height);  // allocates only on a new size
   pixel_heights_.resize(pixel_cells_.size());
-  int* pixel_cells = pixel_cells_.data();
-  float* pixel_heights = pixel_heights_.data();
-  auto pixel = [&](Row& row, int u)
+  CellSums* sums = sums_.data();
+  const int width = depth.width;
+  // The rows in order, each pixel once: a pixel's base point is z (ray_u + ray_v) + t, the rotated ray's column part
+  // from the table above and its row part once a row.
+  for (int v = 0; v < depth.height; ++v)
   {
-    int& cell = pixel_cells[row.first_pixel + u];
-    cell = -1;
-    const float z = depthAt<DepthT>(row.data, u, scale);
-    if (!(z > 0.0f))
-      return;
-    row.any = true;
-    col_begin = std::min(col_begin, u);
-    col_end = std::max(col_end, u + 1);
-    const ColumnRay& column = columns[u];
-    const float range2 = z * z * (row.q_v + column.xu2);
-    if (range2 < min_range2 || range2 > max_range2)
-      return;
-    const Eigen::Vector3f p = z * (column.ray_u + row.ray_v) + translation;
-    if (p.z() > max_height)
-      return;
-    const int i = locate.index(p.x(), p.y());
-    if (i >= 0)
+    const std::uint8_t* data = depth.data + static_cast<std::size_t>(v) * depth.step_bytes;
+    const float yv = (static_cast<float>(v) - cy) * inv_fy;
+    const Eigen::Vector3f ray_v = rotation.col(1) * yv + rotation.col(2);
+    const float q_v = 1.0f + yv * yv;
+    int* cells = pixel_cells_.data() + static_cast<std::size_t>(v) * width;
+    float* heights = pixel_heights_.data() + static_cast<std::size_t>(v) * width;
+    int first = -1, last = -1;            // the row's first and last pixel the sensor covers, whatever the range
+    std::fill(cells, cells + width, -1);  // no cell, until a pixel's point falls in one
+    for (int u = 0; u < width; ++u)
     {
-      addPoint(i, p.z());
-      cell = i;
-      pixel_heights[row.first_pixel + u] = p.z();
+      const float z = depthAt<DepthT>(data, u, scale);
+      if (!(z > 0.0f))
+        continue;
+      if (first < 0)
+        first = u;
+      last = u;
+      const ColumnRay& column = columns[u];
+      const float range2 = z * z * (q_v + column.xu2);
+      if (range2 < min_range2 || range2 > max_range2)
+        continue;
+      const Eigen::Vector3f p = z * (column.ray_u + ray_v) + translation;
+      if (p.z() > max_height)
+        continue;
+      const int i = locate.index(p.x(), p.y());
+      if (i < 0)
+        continue;
+      CellSums& cell_sums = sums[i];
+      cell_sums.z += p.z();
+      cell_sums.z2 += p.z() * p.z();
+      ++cell_sums.count;
+      cells[u] = i;
+      heights[u] = p.z();
     }
-  };
-  auto finish_row = [&](const Row& row, int v)
-  {
-    if (row.any)
+    if (first >= 0)
     {
+      col_begin = std::min(col_begin, first);
+      col_end = std::max(col_end, last + 1);
       row_begin = std::min(row_begin, v);
-      row_end = std::max(row_end, v + 1);
+      row_end = v + 1;
     }
-  };
-  // Two rows half an image apart in step: neighbouring pixels of one row mostly fall in the same cell, and
-  // each sum would wait for the previous pixel's store; the other row's pixel, in another cell, fills that wait.
-  const int half = (depth.height + 1) / 2;
-  for (int v = 0; v < half; ++v)
-  {
-    Row upper = row_at(v);
-    const int v_lower = v + half;
-    if (v_lower < depth.height)
-    {
-      Row lower = row_at(v_lower);
-      for (int u = 0; u < depth.width; ++u)
-      {
-        pixel(upper, u);
-        pixel(lower, u);
-      }
-      finish_row(lower, v_lower);
-    }
-    else
-      for (int u = 0; u < depth.width; ++u)
-        pixel(upper, u);
-    finish_row(upper, v);
   }
   view.base_from_camera = base_from_camera;
   view.intrinsics = intrinsics;
