@@ -224,9 +224,12 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
       points += point_count[j];
       out.var_m2 += static_cast<double>(sigma[j]) * sigma[j];
       ++out.cells;
+      // Fewer than 2 points or min_cells cells never end the pool: the expected count is wanted only past them.
+      if (points < 2.0 || out.cells < min_cells)
+        continue;
       const double range = std::hypot(s_m, eye_height);
       const double expected = resolution * resolution * k.fx * k.fy * eye_height / (range * range * range);
-      if (points >= std::max(2.0, 0.5 * expected) && out.cells >= min_cells)
+      if (points >= std::max(2.0, 0.5 * expected))
       {
         out.mean_m = sum / points;
         out.s_m = s_m;
@@ -431,6 +434,11 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
   // floor beyond is a texture hole or a shadow (judged as before), and a run that reaches the grid's end, max_range_m,
   // the view's end or kMaxRayGapM has no measured length.
   const double max_range = params.height_map.max_range_m;
+  // Beyond max_range (as hypot rounds it): within a margin far above hypot's rounding the squares decide, hypot only
+  // near the limit.
+  const double surely_within2 = (1.0 - 1e-9) * (1.0 - 1e-9) * max_range * max_range;
+  auto beyond_max_range = [&](double s_m)
+  { return s_m * s_m + camera_height * camera_height > surely_within2 && std::hypot(s_m, camera_height) > max_range; };
   auto ray_gap_limit = [&](const Eigen::Vector2d& cell)
   {
     Ray ray;
@@ -444,7 +452,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
         const double s_m = ray.distance + direction * step;
         const Eigen::Vector2d q = ray.from + s_m * ray.unit;
         const int j = locate.index(static_cast<float>(q.x()), static_cast<float>(q.y()));
-        if (s_m <= 0.0 || j < 0 || std::hypot(s_m, camera_height) > max_range || bounds.place(q) == ViewPlace::kOutside)
+        if (s_m <= 0.0 || j < 0 || beyond_max_range(s_m) || bounds.place(q) == ViewPlace::kOutside)
           return false;
         if (point_count[j] > 0 && std::isfinite(h[j]))
         {

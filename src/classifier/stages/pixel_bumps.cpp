@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace floor_features
@@ -312,7 +313,9 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
   // Without the cells whose 3 x 3 neighbourhood holds an object's evidence (kTrimFractions times the fraction a window
   // needs, in at least kMinRaisedSamples samples): where a drop or the view's edge leaves a band little floor, a
   // cable's pixels would otherwise be most of its raised ones, and raise the rate it is held against.
-  std::array<double, kRangeBands> band_seen {}, band_raised {};
+  // Pixel counts: integers, so in the order of the cells or not the sums are the same.
+  std::array<std::int64_t, kRangeBands> band_seen {}, band_raised {};
+  std::array<int, kRangeBands + 1> begin {};  // per band + 1, then from it: where the band's clump ratios start
   const std::uint8_t* band = counts.band.data();
   const float object_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
   const float object_pixels = static_cast<float>(kMinRaisedSamples) * counts.patch_area_px;
@@ -345,11 +348,14 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
       const int b = band[i];
       band_seen[b] += seen[i];
       band_raised[b] += raised[i];
+      if (raised[i] > 0)
+        ++begin[b + 1];
     }
   const double normal_tail = 0.5 * std::erfc(params.pixel_bump_sigmas / std::sqrt(2.0));
   std::array<float, kRangeBands> band_rate {};
   for (int b = 0; b < kRangeBands; ++b)
-    band_rate[b] = static_cast<float>(std::max(normal_tail, band_seen[b] > 0.0 ? band_raised[b] / band_seen[b] : 0.0));
+    band_rate[b] = static_cast<float>(std::max(
+        normal_tail, band_seen[b] > 0 ? static_cast<double>(band_raised[b]) / static_cast<double>(band_seen[b]) : 0.0));
   const float inv_patch = 1.0f / counts.patch_area_px;
   // How the noise clusters its raised pixels, measured too: a real sensor's errors are correlated over more than
   // its matching patch (the D415's low-frequency ripple), so its raised pixels come in clumps that a Poisson count
@@ -360,11 +366,6 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
   std::array<float, kRangeBands> band_clump {};
   band_clump.fill(1.0f);
   {
-    std::array<int, kRangeBands + 1> begin {};
-    for (int c = 0; c < cols; ++c)
-      for (int r = 0; r < rows; ++r)
-        if (raised[r + c * rows] > 0 && noise_only[r + c * rows])
-          ++begin[band[r + c * rows] + 1];
     for (int b = 0; b < kRangeBands; ++b)
       begin[b + 1] += begin[b];
     std::array<int, kRangeBands> fill = {};
