@@ -112,13 +112,10 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
       last = u;
       const ColumnRay& column = columns[u];
       const float range2 = z * z * (q_v + column.xu2);
-      if (range2 < min_range2 || range2 > max_range2)
-        continue;
       const Eigen::Vector3f p = z * (column.ray_u + ray_v) + translation;
-      if (p.z() > max_height)
-        continue;
       const int i = locate.index(p.x(), p.y());
-      if (i < 0)
+      // One branch for the range, height and grid tests together.
+      if (!((range2 >= min_range2) & (range2 <= max_range2) & !(p.z() > max_height) & (i >= 0)))
         continue;
       CellSums& cell_sums = sums[i];
       cell_sums.z += p.z();
