@@ -75,8 +75,11 @@ void extremum3(GridShape g, const float* in, float* out, bool along_columns)
 }
 
 /// Morphological opening of the cell means by 3 x 3 cells, separably: erosion then dilation. A cell without data
-/// takes the extremum of the cells with data around it; NaN where there are none.
-void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scratch, Eigen::MatrixXf& opened)
+/// takes the extremum of the cells with data around it; NaN where there are none. on_cell(i, opened_i) is called
+/// for every cell as its value is final (the caller's per-cell work in the same walk).
+template <typename OnCell>
+void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scratch, Eigen::MatrixXf& opened,
+               OnCell on_cell)
 {
   const int n = g.cells();
   constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -92,7 +95,10 @@ void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scrat
   extremum3<true>(g, b, a, false);
   extremum3<true>(g, a, b, true);
   for (int i = 0; i < n; ++i)
+  {
     b[i] = b[i] == -kInf ? kNaN : b[i];
+    on_cell(i, b[i]);
+  }
 }
 
 /// P(X >= k) for X ~ Poisson(lambda).
@@ -252,15 +258,14 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   // is raised when it stands above the plateau under it (or the floor and its kink, where higher) by its noise.
   auto count_raised = [&](const Eigen::MatrixXf& means, std::uint16_t* raised, float* raised_sum_m)
   {
-    openCells(g, means, counts.opening_scratch_m, counts.plateau_m);
-    const float* plateau = counts.plateau_m.data();
-    for (int i = 0; i < g.cells(); ++i)
-    {
-      reference[i] = floor_reference[i];
-      if (std::isfinite(plateau[i]) && plateau[i] > reference[i])
-        reference[i] = plateau[i];
-    }
-    std::fill(raised, raised + g.cells(), 0);
+    openCells(g, means, counts.opening_scratch_m, counts.plateau_m,
+              [&](int i, float plateau)
+              {
+                reference[i] = floor_reference[i];
+                if (std::isfinite(plateau) && plateau > reference[i])
+                  reference[i] = plateau;
+                raised[i] = 0;
+              });
     for (int j = 0; j < candidate_count; ++j)
     {
       const int k = candidates[j], cell = cells[k];
