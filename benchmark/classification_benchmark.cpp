@@ -269,6 +269,31 @@ void BM_BarePassD415(benchmark::State& state, double resolution_m)
   }
   runBarePass(state, frame.depth.view(), frame.intrinsics, frame.base_from_camera, resolution_m);
 }
+/// The height map stage alone on the D415 frame.
+void BM_HeightMapD415(benchmark::State& state, double resolution_m)
+{
+  const D415Frame frame = loadD415Frame();
+  if (!frame.error.empty())
+  {
+    state.SkipWithError(frame.error.c_str());
+    return;
+  }
+  ClassifierParams params;
+  params.grid.resolution_m = resolution_m;
+  const classifier::GridShape shape { params.grid.rows(), params.grid.cols() };
+  classifier::HeightMap height_map;
+  height_map.allocate(shape);
+  Eigen::MatrixXf elevation(shape.rows, shape.cols), point_count(shape.rows, shape.cols);
+  ViewModel view;
+  for (auto _ : state)
+  {
+    height_map.fromDepth(params.grid, params.height_map, frame.depth.view(), frame.intrinsics, frame.base_from_camera,
+                         elevation, point_count, view);
+    benchmark::DoNotOptimize(elevation.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_HeightMapD415, 2cm, 0.02)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(BM_BarePassD415, 2cm, 0.02)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BarePassD415, 1cm, 0.01)->Unit(benchmark::kMillisecond);
 

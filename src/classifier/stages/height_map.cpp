@@ -112,10 +112,13 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
       last = u;
       const ColumnRay& column = columns[u];
       const float range2 = z * z * (q_v + column.xu2);
+      // Out of range comes in whole regions of the image (the far floor): a branch that is seldom mispredicted.
+      if (range2 < min_range2 || range2 > max_range2)
+        continue;
       const Eigen::Vector3f p = z * (column.ray_u + ray_v) + translation;
       const int i = locate.index(p.x(), p.y());
-      // One branch for the range, height and grid tests together.
-      if (!((range2 >= min_range2) & (range2 <= max_range2) & !(p.z() > max_height) & (i >= 0)))
+      // One branch for the height and grid tests together (they change at every object's edge).
+      if (!(!(p.z() > max_height) & (i >= 0)))
         continue;
       CellSums& cell_sums = sums[i];
       cell_sums.z += p.z();
