@@ -21,14 +21,15 @@ void markOcclusionShadows(GridShape g, const GridGeometry& grid, const RegionPar
   // Along each camera ray: well-sampled cells, a sparse band no longer than the shadow their step casts,
   // then well-sampled cells lower by more than the noise. The reachable floor does not go through such a
   // band (judgeRegions), so the top is judged as a region. Bit 0 of shadow: in a shadow; bit 1: sparse.
-  std::fill(shadow_flags.begin(), shadow_flags.end(), 0);
-  if (!view_or_null)
-    return;
-  const ViewModel& view = *view_or_null;
-  const Eigen::Vector3d camera = view.base_from_camera.translation();
+  const Eigen::Vector3d camera =
+      view_or_null ? Eigen::Vector3d(view_or_null->base_from_camera.translation()) : Eigen::Vector3d::Zero();
   const double camera_height = camera.z();
-  if (!(camera_height > 0.1))
+  if (!view_or_null || !(camera_height > 0.1))
+  {
+    std::fill(shadow_flags.begin(), shadow_flags.end(), 0);
     return;
+  }
+  const ViewModel& view = *view_or_null;
   const float* h = filled_m.data();
   const float* point_count = point_counts.data();  // dense floats: fewer cache misses
   const float* sigma = cell_sigma_m.data();
@@ -62,11 +63,10 @@ void markOcclusionShadows(GridShape g, const GridGeometry& grid, const RegionPar
         const float range2 = base2 + dx * dx;
         const int i = r + c * rows;
         const float count = point_count[i];
-        if (range2 <= max_range2 && count * count * range2 * range2 * range2 < quarter_ppc2)
-        {
-          shadow_flags[i] = kSparse;
-          any_sparse = true;
-        }
+        // Sparse cells lie among dense ones: no branch on it (each would be mispredicted).
+        const bool sparse = (range2 <= max_range2) & (count * count * range2 * range2 * range2 < quarter_ppc2);
+        shadow_flags[i] = sparse ? kSparse : 0;
+        any_sparse = any_sparse | sparse;
       }
     }
   }
