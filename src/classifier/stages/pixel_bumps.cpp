@@ -228,7 +228,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   for (int k = 0; k < pixels.count; ++k)
   {
     const int cell = cells[k];
-    if (cell >= 0 && heights[k] > raise_above[cell])
+    if ((cell >= 0) & (heights[k] > raise_above[std::max(cell, 0)]))  // one branch, seldom taken
       candidates[candidate_count++] = k;
   }
   // Each candidate's noise variance, times the sigmas asked for.
