@@ -206,25 +206,30 @@ void judgeRegions(GridShape g, const ClassifierParams& params, const ViewModel* 
 
   // The cells of a shadow band were left out of the regions; they are unseen floor between a judged top
   // and what lies behind it, and take the most severe class beside them (a tread's band is no floor).
-  for (int pass = 0; pass < 4; ++pass)
+  // Listed once, in index order: a pass only takes cells out (a band cell that takes a class is no longer floor).
+  int* band_cells = scratch.a.data();  // free until the bump blobs below
+  int num_band = 0;
+  for (int i = 0; i < n; ++i)
+    if ((shadow_flags[i] & 1) && !regions.reached[i] && isLevelCandidate(cls[i]))
+      band_cells[num_band++] = i;
+  for (int pass = 0; pass < 4 && num_band > 0; ++pass)
   {
     bool changed = false;
-    for (int c = 0; c < cols; ++c)
-      for (int r = 0; r < rows; ++r)
-      {
-        const int i = r + c * rows;
-        if (!(shadow_flags[i] & 1) || regions.reached[i] || !isLevelCandidate(cls[i]))
-          continue;
-        int worst = -1;
-        for (int j : g.neighbours4(i, r, c))
-          if (j >= 0 && (cls[j] == kObstacleId || cls[j] == kBumpId) && (worst < 0 || cls[j] > cls[worst]))
-            worst = j;
-        if (worst < 0)
-          continue;
-        cls[i] = cls[worst];
-        hazard[i] = hazard[worst];
-        changed = true;
-      }
+    for (int k = 0; k < num_band; ++k)
+    {
+      const int i = band_cells[k];
+      if (!isLevelCandidate(cls[i]))
+        continue;
+      int worst = -1;
+      for (int j : g.neighbours4(i, i % rows, i / rows))
+        if (j >= 0 && (cls[j] == kObstacleId || cls[j] == kBumpId) && (worst < 0 || cls[j] > cls[worst]))
+          worst = j;
+      if (worst < 0)
+        continue;
+      cls[i] = cls[worst];
+      hazard[i] = hazard[worst];
+      changed = true;
+    }
     if (!changed)
       break;
   }
