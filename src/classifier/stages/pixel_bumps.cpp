@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace floor_features
@@ -74,8 +75,11 @@ void extremum3(GridShape g, const float* in, float* out, bool along_columns)
 }
 
 /// Morphological opening of the cell means by 3 x 3 cells, separably: erosion then dilation. A cell without data
-/// takes the extremum of the cells with data around it; NaN where there are none.
-void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scratch, Eigen::MatrixXf& opened)
+/// takes the extremum of the cells with data around it; NaN where there are none. on_cell(i, opened_i) is called
+/// for every cell as its value is final (the caller's per-cell work in the same walk).
+template <typename OnCell>
+void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scratch, Eigen::MatrixXf& opened,
+               OnCell on_cell)
 {
   const int n = g.cells();
   constexpr float kInf = std::numeric_limits<float>::infinity();
@@ -91,7 +95,10 @@ void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scrat
   extremum3<true>(g, b, a, false);
   extremum3<true>(g, a, b, true);
   for (int i = 0; i < n; ++i)
+  {
     b[i] = b[i] == -kInf ? kNaN : b[i];
+    on_cell(i, b[i]);
+  }
 }
 
 /// P(X >= k) for X ~ Poisson(lambda).
@@ -221,7 +228,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   for (int k = 0; k < pixels.count; ++k)
   {
     const int cell = cells[k];
-    if (cell >= 0 && heights[k] > raise_above[cell])
+    if ((cell >= 0) & (heights[k] > raise_above[std::max(cell, 0)]))  // one branch, seldom taken
       candidates[candidate_count++] = k;
   }
   // Each candidate's noise variance, times the sigmas asked for.
@@ -251,15 +258,14 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   // is raised when it stands above the plateau under it (or the floor and its kink, where higher) by its noise.
   auto count_raised = [&](const Eigen::MatrixXf& means, std::uint16_t* raised, float* raised_sum_m)
   {
-    openCells(g, means, counts.opening_scratch_m, counts.plateau_m);
-    const float* plateau = counts.plateau_m.data();
-    for (int i = 0; i < g.cells(); ++i)
-    {
-      reference[i] = floor_reference[i];
-      if (std::isfinite(plateau[i]) && plateau[i] > reference[i])
-        reference[i] = plateau[i];
-    }
-    std::fill(raised, raised + g.cells(), 0);
+    openCells(g, means, counts.opening_scratch_m, counts.plateau_m,
+              [&](int i, float plateau)
+              {
+                reference[i] = floor_reference[i];
+                if (std::isfinite(plateau) && plateau > reference[i])
+                  reference[i] = plateau;
+                raised[i] = 0;
+              });
     for (int j = 0; j < candidate_count; ++j)
     {
       const int k = candidates[j], cell = cells[k];
@@ -312,7 +318,9 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
   // Without the cells whose 3 x 3 neighbourhood holds an object's evidence (kTrimFractions times the fraction a window
   // needs, in at least kMinRaisedSamples samples): where a drop or the view's edge leaves a band little floor, a
   // cable's pixels would otherwise be most of its raised ones, and raise the rate it is held against.
-  std::array<double, kRangeBands> band_seen {}, band_raised {};
+  // Pixel counts: integers, so in the order of the cells or not the sums are the same.
+  std::array<std::int64_t, kRangeBands> band_seen {}, band_raised {};
+  std::array<int, kRangeBands + 1> begin {};  // per band + 1, then from it: where the band's clump ratios start
   const std::uint8_t* band = counts.band.data();
   const float object_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
   const float object_pixels = static_cast<float>(kMinRaisedSamples) * counts.patch_area_px;
@@ -345,11 +353,14 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
       const int b = band[i];
       band_seen[b] += seen[i];
       band_raised[b] += raised[i];
+      if (raised[i] > 0)
+        ++begin[b + 1];
     }
   const double normal_tail = 0.5 * std::erfc(params.pixel_bump_sigmas / std::sqrt(2.0));
   std::array<float, kRangeBands> band_rate {};
   for (int b = 0; b < kRangeBands; ++b)
-    band_rate[b] = static_cast<float>(std::max(normal_tail, band_seen[b] > 0.0 ? band_raised[b] / band_seen[b] : 0.0));
+    band_rate[b] = static_cast<float>(std::max(
+        normal_tail, band_seen[b] > 0 ? static_cast<double>(band_raised[b]) / static_cast<double>(band_seen[b]) : 0.0));
   const float inv_patch = 1.0f / counts.patch_area_px;
   // How the noise clusters its raised pixels, measured too: a real sensor's errors are correlated over more than
   // its matching patch (the D415's low-frequency ripple), so its raised pixels come in clumps that a Poisson count
@@ -360,11 +371,6 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
   std::array<float, kRangeBands> band_clump {};
   band_clump.fill(1.0f);
   {
-    std::array<int, kRangeBands + 1> begin {};
-    for (int c = 0; c < cols; ++c)
-      for (int r = 0; r < rows; ++r)
-        if (raised[r + c * rows] > 0 && noise_only[r + c * rows])
-          ++begin[band[r + c * rows] + 1];
     for (int b = 0; b < kRangeBands; ++b)
       begin[b + 1] += begin[b];
     std::array<int, kRangeBands> fill = {};
