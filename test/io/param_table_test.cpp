@@ -217,7 +217,7 @@ TEST(ParamTable, SensorProfileNamesAreTheCfgEnumsNumbersAndTheLaunchFilesOrder)
     EXPECT_EQ(c.noise.sensor_profile, number) << (*it)[1].str();
   }
   EXPECT_EQ(count, kSensorProfileCount);
-  EXPECT_EQ(ClassifierParams().noise.sensor_profile, kSensorKinectV1);
+  EXPECT_EQ(ClassifierParams().noise.sensor_profile, kSensorAuto);
   EXPECT_STREQ(sensorProfileName(kSensorAuto), "auto");
 
   std::ifstream launch_in(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/launch/includes/pipeline.launch.xml");
@@ -233,18 +233,18 @@ TEST(ParamTable, SensorProfileNamesAreTheCfgEnumsNumbersAndTheLaunchFilesOrder)
     EXPECT_EQ(name, sensorProfileName(number)) << "pipeline.launch.xml's sensor_profiles, position " << number;
   EXPECT_EQ(number, kSensorProfileCount);
   ASSERT_TRUE(std::regex_search(xml, m, std::regex(R"re(name="sensor_profile" default="(\w+)")re")));
-  EXPECT_EQ(m[1].str(), "kinect_v1");
+  EXPECT_EQ(m[1].str(), "auto");
   // The cfg's default, the number dynamic_reconfigure starts from.
   ASSERT_TRUE(std::regex_search(
       cfg, m, std::regex(R"re(noise\.add\("sensor_profile",[^\n]*", (\d+), 0, (\d+), edit_method)re")));
-  EXPECT_EQ(std::stoi(m[1]), kSensorKinectV1);
+  EXPECT_EQ(std::stoi(m[1]), kSensorAuto);
   EXPECT_EQ(std::stoi(m[2]), kSensorProfileCount - 1);
   std::ifstream launch_top_in(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/launch/floor_features.launch");
   std::stringstream launch_top;
   launch_top << launch_top_in.rdbuf();
   const std::string top = launch_top.str();
   ASSERT_TRUE(std::regex_search(top, m, std::regex(R"re(name="sensor_profile" default="(\w+)")re")));
-  EXPECT_EQ(m[1].str(), "kinect_v1");
+  EXPECT_EQ(m[1].str(), "auto");
 }
 
 TEST(ParamTable, RefusesUnknownNamesAndBadValuesWithAMessage)
