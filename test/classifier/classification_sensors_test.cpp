@@ -5,8 +5,11 @@
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 #include "support/classifier_evaluation.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
@@ -204,6 +207,15 @@ void expectDropFound(const char* camera, double height_m, double pitch_deg, cons
 /// The drops below, each with its most reached cells a frame (`max_reached`, in their order): all within the tolerance.
 void expectDropsFound(int profile, const int (&max_reached)[7])
 {
+  // One drop of the seven under FLOOR_FEATURES_SWEEP_SEED (support/sweep.h).
+  const std::vector<std::size_t> chosen =
+      test::sweepIndices(std::string("stereo drops, ") + sensorProfileName(profile), 7);
+  std::size_t next = 0;
+  const auto expectDropFound = [&](auto&&... args)
+  {
+    if (std::find(chosen.begin(), chosen.end(), next++) != chosen.end())
+      floor_features::expectDropFound(args...);
+  };
   // Tolerance 1 cell: the truth marks the cell an edge's 5 mm ring touches, and where the edge lies on a cell border
   // (every drop here) the cell before it is truth hazard though it is all floor, which the classifier reads floor.
   // Measured: no reached cell deeper than that but for the narrow trench from the D415 (below); the most such cells
@@ -257,19 +269,23 @@ TEST(SensorModels, ActiveStereoFindsADropWithTheNoiseTheCalibrationMeasures)
 
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)
 {
-  for (const Mount& m : { Mount { "d415_1280x720", "active_stereo", kSensorRealSenseD4xx, 0.5, 6.0 },
-                          Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 0.8, 15.0 },
-                          Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 1.0, 30.0 },
-                          Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 1.0, 50.0 } })
+  for (const Mount& m : test::sweepCases(
+           "ActiveStereoLevelFloorAtEveryMount",
+           std::vector<Mount> { Mount { "d415_1280x720", "active_stereo", kSensorRealSenseD4xx, 0.5, 6.0 },
+                                Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 0.8, 15.0 },
+                                Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 1.0, 30.0 },
+                                Mount { "d435_848x480", "active_stereo", kSensorRealSenseD4xx, 1.0, 50.0 } }))
     expectFewFalseCells(m);
 }
 
 TEST(SensorModels, TimeOfFlightLevelFloorAtEveryMount)
 {
-  for (const Mount& m : { Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 0.5, 6.0 },
-                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 0.8, 15.0 },
-                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 1.0, 30.0 },
-                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 1.0, 50.0 } })
+  for (const Mount& m : test::sweepCases(
+           "TimeOfFlightLevelFloorAtEveryMount",
+           std::vector<Mount> { Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 0.5, 6.0 },
+                                Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 0.8, 15.0 },
+                                Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 1.0, 30.0 },
+                                Mount { "kinect_v2_512x424", "time_of_flight", kSensorTimeOfFlight, 1.0, 50.0 } }))
     expectFewFalseCells(m);
 }
 
@@ -280,14 +296,16 @@ TEST(SensorModels, TimeOfFlightLevelFloorAtEveryMount)
 // with independent pixels the calibration measured 1 px, and 0.155 / 0.065 % of their floor cells read bump).
 TEST(SensorModels, MountsWithTheNoiseTheCalibrationMeasures)
 {
-  for (const Mount& m : { Mount { "d415_1280x720", "active_stereo", kSensorAuto, 0.5, 6.0 },
-                          Mount { "d435_848x480", "active_stereo", kSensorAuto, 0.8, 15.0 },
-                          Mount { "d435_848x480", "active_stereo", kSensorAuto, 1.0, 30.0 },
-                          Mount { "d435_848x480", "active_stereo", kSensorAuto, 1.0, 50.0 },
-                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.5, 6.0 },
-                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.8, 15.0 },
-                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 1.0, 30.0 },
-                          Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 1.0, 50.0 } })
+  for (const Mount& m :
+       test::sweepCases("MountsWithTheNoiseTheCalibrationMeasures",
+                        std::vector<Mount> { Mount { "d415_1280x720", "active_stereo", kSensorAuto, 0.5, 6.0 },
+                                             Mount { "d435_848x480", "active_stereo", kSensorAuto, 0.8, 15.0 },
+                                             Mount { "d435_848x480", "active_stereo", kSensorAuto, 1.0, 30.0 },
+                                             Mount { "d435_848x480", "active_stereo", kSensorAuto, 1.0, 50.0 },
+                                             Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.5, 6.0 },
+                                             Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 0.8, 15.0 },
+                                             Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 1.0, 30.0 },
+                                             Mount { "kinect_v2_512x424", "time_of_flight", kSensorAuto, 1.0, 50.0 } }))
     expectFewFalseCells(m);
 }
 

@@ -2,6 +2,7 @@
 // their noise, losses and flying pixels, their YAML keys, and low and level mounts.
 #include "floor_features/sim/simulator.h"
 #include "support/simulator_scene.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -386,9 +387,13 @@ TEST(SimulatorSensorTest, LowAndLevelMountsSeeTheFloorUpToTheHorizon)
 {
   // Pitch 0-15 deg, height 0.3-1.3 m: exact floor depths below the horizon, nothing above it; with each
   // sensor the far floor ends in range or grazing losses, never in a return beyond the range.
+  std::vector<std::pair<double, double>> mounts;  // pitch [deg], height [m]
   for (const double pitch_deg : { 0.0, 6.0, 15.0 })
-  {
     for (const double height : { 0.3, 0.8, 1.3 })
+      mounts.emplace_back(pitch_deg, height);
+  for (const auto& mount : test::sweepCases("low and level mounts", mounts))
+  {
+    const double pitch_deg = mount.first, height = mount.second;
     {
       const Scene scene = presetScene(
           "d415_1280x720", "height_m: " + std::to_string(height) + ", pitch_deg: " + std::to_string(pitch_deg));

@@ -2,6 +2,7 @@
 // scene library. The sensor models beyond Kinect v1 are in simulator_sensors_test.cpp.
 #include "floor_features/sim/simulator.h"
 #include "support/simulator_scene.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +31,7 @@ objects:
 
 TEST(SimulatorTest, FlatFloorDepthMatchesThePlane)
 {
-  for (const double pitch_deg : { 30.0, 40.0, 50.0 })
+  for (const double pitch_deg : test::sweepCases("flat floor pitches", std::vector<double> { 30.0, 40.0, 50.0 }))
   {
     for (const double roll_deg : { 0.0, 7.0 })
     {
@@ -425,8 +426,10 @@ TEST(SimulatorTest, PixelTruthNeverExceedsItsCellTruth)
   // A cell is the most severe thing in it, so every returned pixel's class is at most its cell's class, and
   // every cell a return falls in is visible. (Ramps are left out: a ramp's low side faces are obstacle pixels
   // in ramp cells.)
-  for (const char* name : { "fig54_box_cord", "fig55_four_objects", "fig56_stairs_top", "fig57_stairs_bottom",
-                            "fig58_hallway_stairs_top", "hole", "drop_off", "foot_30mm", "cables_and_bumps" })
+  for (const char* name : test::sweepCases(
+           "pixel truth scenes", std::vector<const char*> { "fig54_box_cord", "fig55_four_objects", "fig56_stairs_top",
+                                                            "fig57_stairs_bottom", "fig58_hallway_stairs_top", "hole",
+                                                            "drop_off", "foot_30mm", "cables_and_bumps" }))
   {
     Scene scene;
     std::string error;
@@ -559,6 +562,12 @@ TEST(SimulatorTest, EveryLibrarySceneLoadsRendersAndShowsItsClasses)
     ASSERT_TRUE(loadSceneFile(path, scene, &error)) << error;
     EXPECT_TRUE(names.insert(scene.name).second) << "duplicate scene name " << scene.name;
     EXPECT_FALSE(scene.description.empty()) << path;
+  }
+  for (const std::string& path : test::sweepCases("library scenes rendered", files))
+  {
+    Scene scene;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(path, scene, &error)) << error;
     SimulatedFrame frame;
     renderFrame(scene, frame);
     EXPECT_GT(frame.validCount(), frame.loss.size() / 3) << path;
