@@ -36,20 +36,6 @@ namespace
 const std::string kReal = FLOOR_FEATURES_TEST_DATA_DIR "/real/";
 constexpr double kResolutions[] = { 0.02, 0.01 };
 
-/// The profile a scene's sensor calls for (the scenes of sensors/ are not Kinects).
-int profileOf(const Scene& scene)
-{
-  switch (scene.sensor.type)
-  {
-    case SensorModel::Type::kActiveStereo:
-      return kSensorRealSenseD4xx;
-    case SensorModel::Type::kTimeOfFlight:
-      return kSensorTimeOfFlight;
-    default:
-      return kSensorKinectV1;
-  }
-}
-
 /// The sensor scenes' frames, each with the profile its sensor calls for.
 void classifySensorScene(const Scene& scene, test::GoldenTable& table)
 {
@@ -57,7 +43,7 @@ void classifySensorScene(const Scene& scene, test::GoldenTable& table)
   {
     ClassifierParams params;
     params.grid.resolution_m = resolution;
-    params.noise.sensor_profile = profileOf(scene);
+    params.noise.sensor_profile = test::sensorProfileOf(scene);
     FloorClassifier classifier(params);
     SimulatedFrame frame;
     for (int f = 0; f < test::kGoldenFramesPerScene; ++f)

@@ -284,20 +284,6 @@ Pose2D pose2D(const PlanarPose& p)
   return { p.x_m, p.y_m, p.yaw_rad };
 }
 
-/// The classifier's noise profile for a scene's sensor.
-int profileOf(const Scene& scene)
-{
-  switch (scene.sensor.type)
-  {
-    case SensorModel::Type::kActiveStereo:
-      return kSensorRealSenseD4xx;
-    case SensorModel::Type::kTimeOfFlight:
-      return kSensorTimeOfFlight;
-    default:
-      return kSensorKinectV1;
-  }
-}
-
 /// One drive of the library and what its safety may be.
 struct DriveCase
 {
@@ -347,7 +333,7 @@ void playDrive(const Scene& base, double rate_hz, DriveStats& stats, int& frames
                const FloorMapParams& map_params = FloorMapParams())
 {
   ClassifierParams classifier_params;
-  classifier_params.noise.sensor_profile = profileOf(base);
+  classifier_params.noise.sensor_profile = test::sensorProfileOf(base);
   FloorClassifier classifier(classifier_params);
   FloorMap map(map_params);
   SimulatedFrame frame;

@@ -277,6 +277,19 @@ std::string safetySummary(const SafetyScore& s)
   return out + buf;
 }
 
+int sensorProfileOf(const Scene& scene)
+{
+  switch (scene.sensor.type)
+  {
+    case SensorModel::Type::kActiveStereo:
+      return kSensorRealSenseD4xx;
+    case SensorModel::Type::kTimeOfFlight:
+      return kSensorTimeOfFlight;
+    default:
+      return kSensorKinectV1;
+  }
+}
+
 std::vector<Scene> loadSceneLibrary(const std::string& dir)
 {
   std::vector<std::string> files;

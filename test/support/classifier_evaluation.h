@@ -141,6 +141,9 @@ void addScore(SceneScore& total, const SceneScore& s);
 /// The scenes of a folder of the library (its *.yaml, by file name); a scene that does not load is a test failure.
 std::vector<Scene> loadSceneLibrary(const std::string& dir);
 
+/// The classifier's noise preset for a scene's sensor (the scenes of sensors/ are not Kinects).
+int sensorProfileOf(const Scene& scene);
+
 /// One markdown table row / the header for SceneScore.
 std::string scoreTableHeader();
 std::string scoreTableRow(const SceneScore& score);
