@@ -15,6 +15,7 @@
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
+#include "floor_features/ros/low_priority_worker.h"
 #include "floor_features/ros/reconfigure.h"
 #include "floor_features/ros/startup_wait.h"
 #include "floor_features/ros/topic_wait.h"
@@ -37,6 +38,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -78,6 +80,9 @@ public:
       shutting_down_ = true;
     }
     done_.notify_all();
+    depth_sub_.shutdown();
+    cloud_sub_.shutdown();
+    worker_.reset();  // finishes a drift check in progress: it uses the members below
     input_wait_timer_.stop();
     diagnostics_timer_.stop();
     mount_timer_.stop();
@@ -247,20 +252,86 @@ private:
       rejectFrame(why, !intrinsics_.received());
       return;
     }
-    depthToCloud(view, intrinsics, cloud_);
-    handleCloud(cloud_, image->header);
+    if (collecting())
+    {
+      depthToCloud(view, intrinsics, cloud_);
+      handleCloud(cloud_, image->header);
+      return;
+    }
+    // The drift check converts the frame on the worker, holding the message (no copy, never changed).
+    liveFrame(image->header,
+              [image, intrinsics](OrganizedCloud& cloud, std::string& error)
+              {
+                DepthImageView checked_view;
+                if (!depthViewFromImage(*image, checked_view, &error))
+                  return false;
+                depthToCloud(checked_view, intrinsics, cloud);
+                return true;
+              });
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
     input_wait_.received();
     std::string why;
-    if (!cloudFromPointCloud2(*msg, cloud_, &why))
+    if (collecting())
     {
-      rejectFrame("bad cloud: " + why);
+      if (!cloudFromPointCloud2(*msg, cloud_, &why))
+      {
+        rejectFrame("bad cloud: " + why);
+        return;
+      }
+      handleCloud(cloud_, msg->header);
       return;
     }
-    handleCloud(cloud_, msg->header);
+    liveFrame(msg->header,
+              [msg](OrganizedCloud& cloud, std::string& error) { return cloudFromPointCloud2(*msg, cloud, &error); });
+  }
+
+  bool collecting()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return calibration_.collecting();
+  }
+
+  /// Fills the worker's cloud from the frame it holds; false with why when the frame cannot be converted.
+  using ToCloud = std::function<bool(OrganizedCloud&, std::string&)>;
+
+  /// A frame while no calibration is collected: the camera's tf kept up, and when due the drift (with a fresh IMU the
+  /// knock) check handed to the worker, at the lowest priority off the frame's thread. A check the worker cannot take
+  /// now (the last one still runs) is skipped: the next frame offers it again.
+  void liveFrame(const std_msgs::Header& header, ToCloud to_cloud)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    calibration_.inputGood();
+    if (camera_frame_.empty())
+      camera_frame_ = header.frame_id;
+    imu_.setCameraFrame(camera_frame_);
+    if (calibration_.calibrated())
+      updateMountLocked();  // also when published: the driver's tf may have grown the camera's chain since
+    const CalibrationState::DriftCheck check = calibration_.driftCheckDue(header.stamp, imu_.state(header.stamp));
+    if (check.due && worker_->offer([this, check, to_cloud] { checkDrift(check, to_cloud); }))
+      calibration_.driftCheckBegun(header.stamp);
+  }
+
+  // On the worker: the refinement runs without the lock; only its result is applied under it.
+  void checkDrift(const CalibrationState::DriftCheck& check, const ToCloud& to_cloud)
+  {
+    std::string why;
+    if (!to_cloud(drift_cloud_, why))
+    {
+      rejectFrame("bad frame for the drift check: " + why);
+      return;
+    }
+    const DriftReport report = floor_features::checkDrift(check.plane, drift_cloud_, check.params);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (calibration_.driftChecked(check, report))
+    {
+      // A knocked camera: a fault on ~plane, and with auto_recalibrate a new calibration (begun).
+      NODELET_ERROR("%s%s", calibration_.fault().c_str(),
+                    calibration_.policy().auto_recalibrate ? "; recalibrating when the view is clean floor" : "");
+      publishPlaneLocked();
+    }
   }
 
   /// `startup`: the first camera_info is not in yet, the normal start (INFO once, WARN if it lasts), not a fault.
@@ -297,14 +368,6 @@ private:
         NODELET_WARN("frame not usable for calibration: %s", collected.why.c_str());
       if (collected.ready)
         finishCollectingLocked(header.stamp);
-      return;
-    }
-    if (calibration_.checkLiveFloor(cloud, header.stamp, imu))
-    {
-      // A knocked camera: a fault on ~plane, and with auto_recalibrate a new calibration (begun).
-      NODELET_ERROR("%s%s", calibration_.fault().c_str(),
-                    calibration_.policy().auto_recalibrate ? "; recalibrating when the view is clean floor" : "");
-      publishPlaneLocked();
     }
   }
 
@@ -454,7 +517,9 @@ private:
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
   StartupWait camera_info_wait_;
-  OrganizedCloud cloud_;  // reused; the depth callback is not concurrent with itself
+  OrganizedCloud cloud_;        // reused; the depth callback is not concurrent with itself
+  OrganizedCloud drift_cloud_;  // the worker's: one job at a time
+  std::unique_ptr<LowPriorityWorker> worker_ { new LowPriorityWorker };
 
   // ROS.
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;

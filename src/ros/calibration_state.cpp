@@ -53,6 +53,7 @@ void CalibrationState::use(const CalibrationResult& result, const std::string& s
   current_ = result;
   source_ = source;
   calibrated_ = true;
+  ++calibration_in_use_;
   transform_published_ = false;
   drift_ = DriftReport();
   fault_.clear();
@@ -112,15 +113,37 @@ const CalibrationResult& CalibrationState::finish(double stamp_s)
 
 bool CalibrationState::checkLiveFloor(const OrganizedCloud& cloud, const ros::Time& stamp, const ImuInput::State& imu)
 {
-  if (!calibrated_)
+  const DriftCheck check = driftCheckDue(stamp, imu);
+  if (!check.due)
     return false;
+  driftCheckBegun(stamp);
+  return driftChecked(check, checkDrift(check.plane, cloud, check.params));
+}
+
+CalibrationState::DriftCheck CalibrationState::driftCheckDue(const ros::Time& stamp, const ImuInput::State& imu) const
+{
+  DriftCheck check;
+  if (!calibrated_ || collecting_)
+    return check;
   // With a fresh IMU the drift check is the knock check, and runs often; without one, every few seconds.
   const double period_s = imu.fresh ? kKnockCheckS : policy_.drift_check_period_s;
   if (!last_drift_check_.isZero() && (stamp - last_drift_check_).toSec() < period_s)
+    return check;
+  check.due = true;
+  check.plane = current_.plane;
+  check.params = params_;
+  check.imu_fresh = imu.fresh;
+  check.imu_up = imu.up;
+  check.calibration = calibration_in_use_;
+  return check;
+}
+
+bool CalibrationState::driftChecked(const DriftCheck& check, const DriftReport& report)
+{
+  if (!check.due || check.calibration != calibration_in_use_ || collecting_)
     return false;
-  last_drift_check_ = stamp;
-  drift_ = checkDrift(current_.plane, cloud, params_);
-  return imu.fresh && checkKnock(imu.up);
+  drift_ = report;
+  return check.imu_fresh && checkKnock(check.imu_up);
 }
 
 // A knocked camera (KnockDetector): the floor against the calibration, gravity against its reading then (the

@@ -303,5 +303,46 @@ TEST(CalibrationState, ARefusalAfterAKnockTriesAgainWithAutoRecalibrate)
   EXPECT_TRUE(state.collecting());  // until the view is clean floor again
   EXPECT_FALSE(state.fault().empty());
 }
+
+// The nodelet runs the check off the frame's thread: due, begun when the worker took it, its result applied later.
+TEST(CalibrationState, ADriftCheckInTwoHalvesIsDueUntilBegunAndItsResultApplied)
+{
+  CalibrationState state = calibrated();
+  const ImuInput::State no_imu;
+  const CalibrationState::DriftCheck check = state.driftCheckDue(ros::Time(100.0), no_imu);
+  ASSERT_TRUE(check.due);
+  EXPECT_TRUE(check.plane.normal.isApprox(state.current().plane.normal));
+  EXPECT_TRUE(state.driftCheckDue(ros::Time(100.05), no_imu).due);  // not taken yet: due at the next frame too
+  state.driftCheckBegun(ros::Time(100.0));
+  EXPECT_FALSE(state.driftCheckDue(ros::Time(101.0), no_imu).due);  // drift_check_period 5 s
+  EXPECT_TRUE(state.driftCheckDue(ros::Time(105.0), no_imu).due);
+  EXPECT_FALSE(state.driftChecked(check, checkDrift(check.plane, floorCloud(55.0), check.params)));
+  EXPECT_NEAR(snapshotOf(state).drift.angle_rad, 5.0 * kDeg, 0.5 * kDeg);
+  EXPECT_TRUE(state.fault().empty());  // drift without an IMU is no knock
+}
+
+TEST(CalibrationState, ADriftCheckOfACalibrationNoLongerInUseIsDropped)
+{
+  CalibrationState state = calibrated();
+  const ImuInput::State imu = freshImu(state.current().plane.normal);
+  const CalibrationState::DriftCheck check = state.driftCheckDue(ros::Time(100.0), imu);
+  ASSERT_TRUE(check.due);
+  EXPECT_TRUE(check.imu_fresh);
+  state.driftCheckBegun(ros::Time(100.0));
+  const DriftReport knocked = checkDrift(check.plane, floorCloud(55.0), check.params);
+  state.use(state.current(), "/tmp/calibration.yaml");  // loaded meanwhile
+  EXPECT_FALSE(state.driftChecked(check, knocked));
+  EXPECT_FALSE(snapshotOf(state).drift.ok);  // the new calibration's drift is not yet known
+  // Two checks of the calibration in use, each taken at its time: the knock.
+  const CalibrationState::DriftCheck first = state.driftCheckDue(ros::Time(100.2), imu);
+  ASSERT_TRUE(first.due);
+  state.driftCheckBegun(ros::Time(100.2));
+  EXPECT_FALSE(state.driftChecked(first, knocked));
+  const CalibrationState::DriftCheck second = state.driftCheckDue(ros::Time(100.35), imu);
+  ASSERT_TRUE(second.due);
+  state.driftCheckBegun(ros::Time(100.35));
+  EXPECT_TRUE(state.driftChecked(second, knocked));
+  EXPECT_NE(state.fault().find("; recalibrate (~calibrate)"), std::string::npos) << state.fault();
+}
 }  // namespace
 }  // namespace floor_features

@@ -93,6 +93,25 @@ public:
   /// fault() says why, and with auto_recalibrate collecting has begun.
   bool checkLiveFloor(const OrganizedCloud& cloud, const ros::Time& stamp, const ImuInput::State& imu);
 
+  /// checkLiveFloor in two halves, for a check off the frame's thread: what it compares the live floor with, copied
+  /// (the worker needs no lock while it runs), and which calibration in use it checks.
+  struct DriftCheck
+  {
+    bool due = false;
+    Plane plane;
+    CalibrationParams params;
+    bool imu_fresh = false;
+    Eigen::Vector3d imu_up = Eigen::Vector3d::Zero();
+    unsigned long calibration = 0;  ///< the calibration in use when it began: a newer one makes its result stale
+  };
+  /// Whether a check is due at this frame (checkLiveFloor's timing), and what it needs. Nothing changes: only
+  /// driftCheckBegun() counts it, so a check the worker could not take is due again at the next frame.
+  DriftCheck driftCheckDue(const ros::Time& stamp, const ImuInput::State& imu) const;
+  void driftCheckBegun(const ros::Time& stamp) { last_drift_check_ = stamp; }
+  /// The check's result: true when the camera was found knocked (as checkLiveFloor). A result for a calibration no
+  /// longer in use, or one that came while collecting, is dropped.
+  bool driftChecked(const DriftCheck& check, const DriftReport& report);
+
   /// ~calibrate: starts collecting; the caller waits until answered() (or its timeout), then asks answer().
   Request beginRequest();
   bool answered(const Request& request) const { return completed_ != request.completed_before; }
@@ -143,6 +162,7 @@ private:
   std::string gravity_note_;
   std::string fault_;  // a knocked camera; cleared by a new calibration
   KnockDetector knock_;
+  unsigned long calibration_in_use_ = 0;  // counts use(): a drift check's result belongs to one calibration
 };
 
 }  // namespace floor_features
