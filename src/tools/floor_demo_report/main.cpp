@@ -218,9 +218,12 @@ int main(int argc, char** argv)
 
   std::mutex mutex;
   floor_features::FloorPlane::ConstPtr plane;
-  // The classifier's maps: steady state from the first one after the calibration's plane arrived on, start-up
-  // before it (the calibration runs in the same manager then, and the classifier publishes all-unknown maps).
+  // The classifier's maps: steady state for the frames taken after the calibration's first plane was published,
+  // start-up before (the calibration runs in the same manager then, the classifier publishes all-unknown maps and
+  // its frames in flight wait for the calibration's tf).
   MapWatch all, classified, startup;
+  ros::Time first_plane_stamp;
+  const auto steady = [&](const ros::Time& stamp) { return plane && stamp >= first_plane_stamp; };
   // The floor mapper's fused maps (when it runs): steady state only.
   MapWatch fused;
   // Replay: the maps of the bag's last frame arrived.
@@ -231,7 +234,7 @@ int main(int argc, char** argv)
                                             {
                                               std::lock_guard<std::mutex> lock(mutex);
                                               all.add(msg);
-                                              (plane ? classified : startup).add(msg);
+                                              (steady(msg->info.header.stamp) ? classified : startup).add(msg);
                                               if (replay && msg->info.header.stamp >= bag_end.last_stamp)
                                                 last_mapped = true;
                                             });
@@ -240,7 +243,7 @@ int main(int argc, char** argv)
                                             [&](const floor_features::GridMap::ConstPtr& msg)
                                             {
                                               std::lock_guard<std::mutex> lock(mutex);
-                                              if (plane)
+                                              if (steady(msg->info.header.stamp))
                                                 fused.add(msg);
                                               if (replay && msg->info.header.stamp >= bag_end.last_stamp)
                                                 last_fused = true;
@@ -250,6 +253,8 @@ int main(int argc, char** argv)
                                                [&](const floor_features::FloorPlane::ConstPtr& msg)
                                                {
                                                  std::lock_guard<std::mutex> lock(mutex);
+                                                 if (!plane)
+                                                   first_plane_stamp = msg->header.stamp;
                                                  plane = msg;
                                                });
 
