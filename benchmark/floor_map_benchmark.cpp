@@ -47,6 +47,34 @@ void BM_FloorMapFuse(benchmark::State& state, double resolution_m)
 BENCHMARK_CAPTURE(BM_FloorMapFuse, 2cm, 0.02)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FloorMapFuse, 1cm, 0.01)->Unit(benchmark::kMillisecond);
 
+/// The same grid on two drives: straight ahead at 0.5 m/s (the grid's axes along the map's), and turning in place
+/// at 30 deg/s as the turn_in_place drive (every yaw, the grid's footprint a rotated rectangle in the map).
+void BM_FloorMapFuseDrive(benchmark::State& state, double speed_m_s, double yaw_rate_rad_s)
+{
+  Scene scene;
+  std::string error;
+  if (!loadSceneFile(std::string(FLOOR_FEATURES_SOURCE_DIR) + "/src/sim/scenes/fig55_four_objects.yaml", scene, &error))
+    throw std::runtime_error(error);
+  SimulatedFrame frame;
+  renderFrame(scene, frame);
+  FloorClassifier classifier { ClassifierParams() };
+  const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+  FloorMap map;
+  Pose2D pose;
+  double t = 0.0;
+  for (auto _ : state)
+  {
+    t += 1.0 / 30.0;
+    pose.x_m += speed_m_s / 30.0 * std::cos(pose.yaw_rad);
+    pose.y_m += speed_m_s / 30.0 * std::sin(pose.yaw_rad);
+    pose.yaw_rad += yaw_rate_rad_s / 30.0;
+    const FuseResult result = map.fuse(grid, pose, t);
+    benchmark::DoNotOptimize(result.cells_observed);
+  }
+}
+BENCHMARK_CAPTURE(BM_FloorMapFuseDrive, straight, 0.5, 0.0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FloorMapFuseDrive, turn_in_place, 0.0, 30.0 * M_PI / 180.0)->Unit(benchmark::kMillisecond);
+
 /// The whole 8 m x 8 m map as ordered layers (what the mapper publishes).
 void BM_FloorMapSnapshot(benchmark::State& state)
 {

@@ -197,8 +197,8 @@ void FloorMap::moveTo(const Pose2D& pose)
   origin_gy_ = new_gy;
 }
 
-void FloorMap::observe(Cell& cell, FloorClass c, float weight, float elevation_m, float sigma_m, bool in_footprint,
-                       float now_s)
+inline void FloorMap::observe(Cell& cell, FloorClass c, float weight, float elevation_m, float sigma_m,
+                              bool in_footprint, float now_s)
 {
   // The camera may see the robot's own body (footrest, bumper): never an obstacle of the map.
   if (c == FloorClass::kObstacle && in_footprint)
@@ -305,7 +305,7 @@ void FloorMap::castShadows(const GridObservation& grid)
     }
 }
 
-bool FloorMap::inShadow(double dx_m, double dy_m) const
+inline bool FloorMap::inShadow(double dx_m, double dy_m) const
 {
   const double nearest = nearest_obstacle_m_[static_cast<std::size_t>(bearingBin(dx_m, dy_m))];
   if (!std::isfinite(nearest))
@@ -433,15 +433,20 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
     const double top_step = -s * step_ratio, left_step = -c * step_ratio;
     Cell* const slot_row = cells_.data() + wrap(gx) * n;
     long slot_y = wrap(gy_begin);
-    for (long gy = gy_begin; gy < gy_end; ++gy, bx += bx_step, by += by_step, from_top += top_step,
-              from_left += left_step, slot_y = slot_y + 1 == n ? 0 : slot_y + 1)
+    // Along a map row the grid's cell coordinates move by constant steps, so the cells inside the grid are one run
+    // (at a yaw, the row crosses the grid's rotated rectangle once): the box's cells before it are only stepped over,
+    // and the row ends with it. Stepping keeps each cell's coordinates exactly as a walk over the whole row.
+    const auto inside = [&]() { return from_top >= 0.0 && from_left >= 0.0 && from_top < rows && from_left < cols; };
+    long gy = gy_begin;
+    for (; gy < gy_end && !inside(); ++gy, bx += bx_step, by += by_step, from_top += top_step, from_left += left_step,
+                                     slot_y = slot_y + 1 == n ? 0 : slot_y + 1)
     {
-      if (!(from_top >= 0.0) || !(from_left >= 0.0))
-        continue;
+    }
+    for (; gy < gy_end && inside(); ++gy, bx += bx_step, by += by_step, from_top += top_step, from_left += left_step,
+                                    slot_y = slot_y + 1 == n ? 0 : slot_y + 1)
+    {
       const int r = static_cast<int>(from_top);
       const int col = static_cast<int>(from_left);
-      if (r >= rows || col >= cols)
-        continue;
       Cell& cell = slot_row[slot_y];
       const std::size_t k =
           static_cast<std::size_t>(r) + static_cast<std::size_t>(col) * static_cast<std::size_t>(rows);
@@ -478,7 +483,7 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
   return result;
 }
 
-void FloorMap::markSeen(Cell& cell, float now_s) const
+inline void FloorMap::markSeen(Cell& cell, float now_s) const
 {
   if (cell.last_seen_s >= 0.0f && !cell.hazard && now_s - cell.last_seen_s > params_.memory_s)
     cell = Cell();  // faded: what it was is no longer evidence
