@@ -298,7 +298,7 @@ private:
   using ToCloud = std::function<bool(OrganizedCloud&, std::string&)>;
 
   /// A frame while no calibration is collected: the camera's tf kept up, and when due the drift (with a fresh IMU the
-  /// knock) check handed to the worker, at the lowest priority off the frame's thread. A check the worker cannot take
+  /// knock) check handed to the worker, at a low priority off the frame's thread. A check the worker cannot take
   /// now (the last one still runs) is skipped: the next frame offers it again.
   void liveFrame(const std_msgs::Header& header, ToCloud to_cloud)
   {

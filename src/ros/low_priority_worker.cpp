@@ -1,6 +1,8 @@
 // See low_priority_worker.h.
 #include "floor_features/ros/low_priority_worker.h"
 
+#include <algorithm>
+
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -60,7 +62,10 @@ bool LowPriorityWorker::lowered() const
 void LowPriorityWorker::run(int nice)
 {
   // Linux: a thread's niceness is its own (setpriority on its thread id), the process's other threads keep theirs.
-  const bool lowered = ::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), nice) == 0;
+  // Relative to the creator's, which the thread inherited: a manager started at nice 5 has its worker at 15.
+  const id_t thread_id = static_cast<id_t>(::syscall(SYS_gettid));
+  const int inherited = ::getpriority(PRIO_PROCESS, thread_id);
+  const bool lowered = ::setpriority(PRIO_PROCESS, thread_id, std::min(19, inherited + nice)) == 0;
   std::unique_lock<std::mutex> lock(mutex_);
   lowered_ = lowered;
   started_ = true;

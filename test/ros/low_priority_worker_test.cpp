@@ -1,4 +1,4 @@
-// LowPriorityWorker: jobs run on its own thread at the lowest priority; offer() never queues behind a job (the
+// LowPriorityWorker: jobs run on its own thread at a low priority; offer() never queues behind a job (the
 // caller skips), post() always runs; nothing taken is lost at destruction.
 #include "floor_features/ros/low_priority_worker.h"
 
@@ -8,6 +8,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <future>
 #include <thread>
@@ -22,7 +23,7 @@ int threadNice()
   return ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)));
 }
 
-TEST(LowPriorityWorker, RunsAnOfferedJobOnItsOwnThreadAtTheLowestPriority)
+TEST(LowPriorityWorker, RunsAnOfferedJobOnItsOwnThreadAtALowPriority)
 {
   const int caller_nice = threadNice();
   LowPriorityWorker worker;
@@ -37,7 +38,7 @@ TEST(LowPriorityWorker, RunsAnOfferedJobOnItsOwnThreadAtTheLowestPriority)
       }));
   worker.drain();
   EXPECT_NE(ran_on, std::this_thread::get_id());
-  EXPECT_EQ(job_nice, 19);
+  EXPECT_EQ(job_nice, std::min(19, caller_nice + LowPriorityWorker::kDefaultNice));
   EXPECT_EQ(threadNice(), caller_nice);  // the caller's thread keeps its priority
 }
 

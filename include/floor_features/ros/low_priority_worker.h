@@ -1,6 +1,6 @@
-// Periodic work beside the frames (the calibration's drift check, saving its file) on a thread of its own at the
-// lowest CPU priority, so that a frame's classification or fusion never waits for it: on two cores the frame's
-// thread preempts it, and the frame's callback only hands the job over (its data as shared pointers to const).
+// Periodic work beside the frames (the calibration's drift check) on a thread of its own at a low CPU priority, so
+// that a frame's classification or fusion never waits for it: on two cores the frame's thread preempts it, and the
+// frame's callback only hands the job over (its data as shared pointers to const).
 #pragma once
 
 #include <condition_variable>
@@ -15,8 +15,13 @@ namespace floor_features
 class LowPriorityWorker
 {
 public:
-  /// Starts the thread; `nice` is its niceness (19: the lowest priority that still always runs, unlike SCHED_IDLE).
-  explicit LowPriorityWorker(int nice = 19);
+  /// Niceness 10: a frame's thread (nice 0) has about ten times its weight and preempts it on waking, yet on a machine
+  /// loaded by other work its jobs still finish within seconds (the knock check is a safety check; at 19 or
+  /// SCHED_IDLE they could wait for minutes).
+  static constexpr int kDefaultNice = 10;
+
+  /// Starts the thread `nice` steps nicer than the caller (at most 19).
+  explicit LowPriorityWorker(int nice = kDefaultNice);
   /// Runs what was posted, then stops (a job in progress is finished, never cut).
   ~LowPriorityWorker();
   LowPriorityWorker(const LowPriorityWorker&) = delete;
