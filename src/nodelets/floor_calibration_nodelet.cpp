@@ -82,7 +82,7 @@ public:
     done_.notify_all();
     depth_sub_.shutdown();
     cloud_sub_.shutdown();
-    worker_.reset();  // finishes a drift check in progress: it uses the members below
+    drift_worker_.reset();  // finishes a drift check in progress: it uses the members below
     input_wait_timer_.stop();
     diagnostics_timer_.stop();
     mount_timer_.stop();
@@ -297,9 +297,10 @@ private:
   /// Fills the worker's cloud from the frame it holds; false with why when the frame cannot be converted.
   using ToCloud = std::function<bool(OrganizedCloud&, std::string&)>;
 
-  /// A frame while no calibration is collected: the camera's tf kept up, and when due the drift (with a fresh IMU the
-  /// knock) check handed to the worker, at a low priority off the frame's thread. A check the worker cannot take
-  /// now (the last one still runs) is skipped: the next frame offers it again.
+  /// A frame while no calibration is collected: the camera's tf kept up, and when due the drift check handed to the
+  /// worker, at a low priority off the frame's thread; a check the worker cannot take now (the last one still runs) is
+  /// skipped, the next frame offers it again. With a fresh IMU the check is the knock check, a safety check ten times
+  /// a second: on the frame's thread, at once.
   void liveFrame(const std_msgs::Header& header, ToCloud to_cloud)
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -310,8 +311,22 @@ private:
     if (calibration_.calibrated())
       updateMountLocked();  // also when published: the driver's tf may have grown the camera's chain since
     const CalibrationState::DriftCheck check = calibration_.driftCheckDue(header.stamp, imu_.state(header.stamp));
-    if (check.due && worker_->offer([this, check, to_cloud] { checkDrift(check, to_cloud); }))
-      calibration_.driftCheckBegun(header.stamp);
+    if (!check.due)
+      return;
+    if (!check.imu_fresh)
+    {
+      if (drift_worker_->offer([this, check, to_cloud] { checkDrift(check, to_cloud); }))
+        calibration_.driftCheckBegun(header.stamp);
+      return;
+    }
+    calibration_.driftCheckBegun(header.stamp);
+    std::string why;
+    if (!to_cloud(cloud_, why))
+    {
+      calibration_.inputRefused("bad frame for the knock check: " + why);
+      return;
+    }
+    driftCheckedLocked(check, floor_features::checkDrift(check.plane, cloud_, check.params));
   }
 
   // On the worker: the refinement runs without the lock; only its result is applied under it.
@@ -325,6 +340,11 @@ private:
     }
     const DriftReport report = floor_features::checkDrift(check.plane, drift_cloud_, check.params);
     std::lock_guard<std::mutex> lock(mutex_);
+    driftCheckedLocked(check, report);
+  }
+
+  void driftCheckedLocked(const CalibrationState::DriftCheck& check, const DriftReport& report)
+  {
     if (calibration_.driftChecked(check, report))
     {
       // A knocked camera: a fault on ~plane, and with auto_recalibrate a new calibration (begun).
@@ -518,8 +538,8 @@ private:
   LogThrottle log_throttle_;     // its own lock
   StartupWait camera_info_wait_;
   OrganizedCloud cloud_;        // reused; the depth callback is not concurrent with itself
-  OrganizedCloud drift_cloud_;  // the worker's: one job at a time
-  std::unique_ptr<LowPriorityWorker> worker_ { new LowPriorityWorker };
+  OrganizedCloud drift_cloud_;  // the drift worker's: one job at a time
+  std::unique_ptr<LowPriorityWorker> drift_worker_ { new LowPriorityWorker };
 
   // ROS.
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
