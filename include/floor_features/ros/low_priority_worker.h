@@ -16,8 +16,7 @@ class LowPriorityWorker
 {
 public:
   /// Niceness 10: a frame's thread (nice 0) has about ten times its weight and preempts it on waking, yet on a machine
-  /// loaded by other work its jobs still finish within seconds (the knock check is a safety check; at 19 or
-  /// SCHED_IDLE they could wait for minutes).
+  /// loaded by other work its jobs still finish within seconds (at 19 or SCHED_IDLE they could wait for minutes).
   static constexpr int kDefaultNice = 10;
 
   /// Starts the thread `nice` steps nicer than the caller (at most 19).
