@@ -90,6 +90,8 @@ public:
     calibrate_service_.shutdown();
     if (service_spinner_)
       service_spinner_->stop();  // joins the service thread, released above
+    if (periodic_spinner_)
+      periodic_spinner_->stop();  // joins the timers' thread, their timers stopped above
   }
 
 private:
@@ -135,14 +137,21 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor calibration");
     diagnostics_->add("calibration", this, &FloorCalibrationNodelet::diagnose);
-    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
-    mount_timer_ = nh.createTimer(ros::Duration(kMountCheckPeriodS),
-                                  [this](const ros::TimerEvent&)
-                                  {
-                                    std::lock_guard<std::mutex> lock(mutex_);
-                                    if (calibration_.calibrated() && !camera_frame_.empty())
-                                      updateMountLocked();
-                                  });
+    // The timers wait for the lock a frame or a solve holds: on a thread of their own, not the manager's (four
+    // threads for every nodelet's callbacks, which two blocked timers and a solving calibration would nearly fill).
+    ros::NodeHandle periodic_nh(nh);
+    periodic_nh.setCallbackQueue(&periodic_queue_);
+    periodic_spinner_.reset(new ros::AsyncSpinner(1, &periodic_queue_));
+    periodic_spinner_->start();
+    diagnostics_timer_ =
+        periodic_nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    mount_timer_ = periodic_nh.createTimer(ros::Duration(kMountCheckPeriodS),
+                                           [this](const ros::TimerEvent&)
+                                           {
+                                             std::lock_guard<std::mutex> lock(mutex_);
+                                             if (calibration_.calibrated() && !camera_frame_.empty())
+                                               updateMountLocked();
+                                           });
 
     reconfigure_.reset(new dynamic_reconfigure::Server<CalibrationConfig>(reconfigure_mutex_, pnh));
     reconfigure_->setCallback([this](CalibrationConfig& config, uint32_t level) { reconfigure(config, level); });
@@ -204,7 +213,8 @@ private:
                              "(launch args input, points_topic)",
                              now_s);
     }
-    input_wait_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &FloorCalibrationNodelet::checkInputWait, this);
+    input_wait_timer_ =
+        periodic_nh.createWallTimer(ros::WallDuration(1.0), &FloorCalibrationNodelet::checkInputWait, this);
   }
 
   // An input topic nothing arrives on is said with its name (TopicWait), not left as a quiet blind pipeline.
@@ -548,6 +558,8 @@ private:
   ros::Publisher plane_pub_;
   ros::CallbackQueue service_queue_;
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
+  ros::CallbackQueue periodic_queue_;  // the timers': diagnostics, the mount check, the input wait
+  std::unique_ptr<ros::AsyncSpinner> periodic_spinner_;
   ros::ServiceServer calibrate_service_;
   TopicWait input_wait_;  // its own lock
   DepthImageInput depth_sub_;
