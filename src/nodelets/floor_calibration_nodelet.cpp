@@ -15,6 +15,7 @@
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
+#include "floor_features/ros/low_priority_worker.h"
 #include "floor_features/ros/reconfigure.h"
 #include "floor_features/ros/startup_wait.h"
 #include "floor_features/ros/topic_wait.h"
@@ -37,6 +38,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -78,6 +80,9 @@ public:
       shutting_down_ = true;
     }
     done_.notify_all();
+    depth_sub_.shutdown();
+    cloud_sub_.shutdown();
+    drift_worker_.reset();  // finishes a drift check in progress: it uses the members below
     input_wait_timer_.stop();
     diagnostics_timer_.stop();
     mount_timer_.stop();
@@ -85,6 +90,8 @@ public:
     calibrate_service_.shutdown();
     if (service_spinner_)
       service_spinner_->stop();  // joins the service thread, released above
+    if (periodic_spinner_)
+      periodic_spinner_->stop();  // joins the timers' thread, their timers stopped above
   }
 
 private:
@@ -130,14 +137,21 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor calibration");
     diagnostics_->add("calibration", this, &FloorCalibrationNodelet::diagnose);
-    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
-    mount_timer_ = nh.createTimer(ros::Duration(kMountCheckPeriodS),
-                                  [this](const ros::TimerEvent&)
-                                  {
-                                    std::lock_guard<std::mutex> lock(mutex_);
-                                    if (calibration_.calibrated() && !camera_frame_.empty())
-                                      updateMountLocked();
-                                  });
+    // The timers wait for the lock a frame or a solve holds: on a thread of their own, not the manager's (four
+    // threads for every nodelet's callbacks, which two blocked timers and a solving calibration would nearly fill).
+    ros::NodeHandle periodic_nh(nh);
+    periodic_nh.setCallbackQueue(&periodic_queue_);
+    periodic_spinner_.reset(new ros::AsyncSpinner(1, &periodic_queue_));
+    periodic_spinner_->start();
+    diagnostics_timer_ =
+        periodic_nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    mount_timer_ = periodic_nh.createTimer(ros::Duration(kMountCheckPeriodS),
+                                           [this](const ros::TimerEvent&)
+                                           {
+                                             std::lock_guard<std::mutex> lock(mutex_);
+                                             if (calibration_.calibrated() && !camera_frame_.empty())
+                                               updateMountLocked();
+                                           });
 
     reconfigure_.reset(new dynamic_reconfigure::Server<CalibrationConfig>(reconfigure_mutex_, pnh));
     reconfigure_->setCallback([this](CalibrationConfig& config, uint32_t level) { reconfigure(config, level); });
@@ -199,7 +213,8 @@ private:
                              "(launch args input, points_topic)",
                              now_s);
     }
-    input_wait_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &FloorCalibrationNodelet::checkInputWait, this);
+    input_wait_timer_ =
+        periodic_nh.createWallTimer(ros::WallDuration(1.0), &FloorCalibrationNodelet::checkInputWait, this);
   }
 
   // An input topic nothing arrives on is said with its name (TopicWait), not left as a quiet blind pipeline.
@@ -247,20 +262,106 @@ private:
       rejectFrame(why, !intrinsics_.received());
       return;
     }
-    depthToCloud(view, intrinsics, cloud_);
-    handleCloud(cloud_, image->header);
+    if (collecting())
+    {
+      depthToCloud(view, intrinsics, cloud_);
+      handleCloud(cloud_, image->header);
+      return;
+    }
+    // The drift check converts the frame on the worker, holding the message (no copy, never changed).
+    liveFrame(image->header,
+              [image, intrinsics](OrganizedCloud& cloud, std::string& error)
+              {
+                DepthImageView checked_view;
+                if (!depthViewFromImage(*image, checked_view, &error))
+                  return false;
+                depthToCloud(checked_view, intrinsics, cloud);
+                return true;
+              });
   }
 
   void onCloud(const sensor_msgs::PointCloud2::ConstPtr& msg)
   {
     input_wait_.received();
     std::string why;
-    if (!cloudFromPointCloud2(*msg, cloud_, &why))
+    if (collecting())
     {
-      rejectFrame("bad cloud: " + why);
+      if (!cloudFromPointCloud2(*msg, cloud_, &why))
+      {
+        rejectFrame("bad cloud: " + why);
+        return;
+      }
+      handleCloud(cloud_, msg->header);
       return;
     }
-    handleCloud(cloud_, msg->header);
+    liveFrame(msg->header,
+              [msg](OrganizedCloud& cloud, std::string& error) { return cloudFromPointCloud2(*msg, cloud, &error); });
+  }
+
+  bool collecting()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return calibration_.collecting();
+  }
+
+  /// Fills the worker's cloud from the frame it holds; false with why when the frame cannot be converted.
+  using ToCloud = std::function<bool(OrganizedCloud&, std::string&)>;
+
+  /// A frame while no calibration is collected: the camera's tf kept up, and when due the drift check handed to the
+  /// worker, at a low priority off the frame's thread; a check the worker cannot take now (the last one still runs) is
+  /// skipped, the next frame offers it again. With a fresh IMU the check is the knock check, a safety check ten times
+  /// a second: on the frame's thread, at once.
+  void liveFrame(const std_msgs::Header& header, ToCloud to_cloud)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    calibration_.inputGood();
+    if (camera_frame_.empty())
+      camera_frame_ = header.frame_id;
+    imu_.setCameraFrame(camera_frame_);
+    if (calibration_.calibrated())
+      updateMountLocked();  // also when published: the driver's tf may have grown the camera's chain since
+    const CalibrationState::DriftCheck check = calibration_.driftCheckDue(header.stamp, imu_.state(header.stamp));
+    if (!check.due)
+      return;
+    if (!check.imu_fresh)
+    {
+      if (drift_worker_->offer([this, check, to_cloud] { checkDrift(check, to_cloud); }))
+        calibration_.driftCheckBegun(header.stamp);
+      return;
+    }
+    calibration_.driftCheckBegun(header.stamp);
+    std::string why;
+    if (!to_cloud(cloud_, why))
+    {
+      calibration_.inputRefused("bad frame for the knock check: " + why);
+      return;
+    }
+    driftCheckedLocked(check, floor_features::checkDrift(check.plane, cloud_, check.params));
+  }
+
+  // On the worker: the refinement runs without the lock; only its result is applied under it.
+  void checkDrift(const CalibrationState::DriftCheck& check, const ToCloud& to_cloud)
+  {
+    std::string why;
+    if (!to_cloud(drift_cloud_, why))
+    {
+      rejectFrame("bad frame for the drift check: " + why);
+      return;
+    }
+    const DriftReport report = floor_features::checkDrift(check.plane, drift_cloud_, check.params);
+    std::lock_guard<std::mutex> lock(mutex_);
+    driftCheckedLocked(check, report);
+  }
+
+  void driftCheckedLocked(const CalibrationState::DriftCheck& check, const DriftReport& report)
+  {
+    if (calibration_.driftChecked(check, report))
+    {
+      // A knocked camera: a fault on ~plane, and with auto_recalibrate a new calibration (begun).
+      NODELET_ERROR("%s%s", calibration_.fault().c_str(),
+                    calibration_.policy().auto_recalibrate ? "; recalibrating when the view is clean floor" : "");
+      publishPlaneLocked();
+    }
   }
 
   /// `startup`: the first camera_info is not in yet, the normal start (INFO once, WARN if it lasts), not a fault.
@@ -297,14 +398,6 @@ private:
         NODELET_WARN("frame not usable for calibration: %s", collected.why.c_str());
       if (collected.ready)
         finishCollectingLocked(header.stamp);
-      return;
-    }
-    if (calibration_.checkLiveFloor(cloud, header.stamp, imu))
-    {
-      // A knocked camera: a fault on ~plane, and with auto_recalibrate a new calibration (begun).
-      NODELET_ERROR("%s%s", calibration_.fault().c_str(),
-                    calibration_.policy().auto_recalibrate ? "; recalibrating when the view is clean floor" : "");
-      publishPlaneLocked();
     }
   }
 
@@ -454,7 +547,9 @@ private:
   LatestIntrinsics intrinsics_;  // its own lock
   LogThrottle log_throttle_;     // its own lock
   StartupWait camera_info_wait_;
-  OrganizedCloud cloud_;  // reused; the depth callback is not concurrent with itself
+  OrganizedCloud cloud_;        // reused; the depth callback is not concurrent with itself
+  OrganizedCloud drift_cloud_;  // the drift worker's: one job at a time
+  std::unique_ptr<LowPriorityWorker> drift_worker_ { new LowPriorityWorker };
 
   // ROS.
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
@@ -463,6 +558,8 @@ private:
   ros::Publisher plane_pub_;
   ros::CallbackQueue service_queue_;
   std::unique_ptr<ros::AsyncSpinner> service_spinner_;
+  ros::CallbackQueue periodic_queue_;  // the timers': diagnostics, the mount check, the input wait
+  std::unique_ptr<ros::AsyncSpinner> periodic_spinner_;
   ros::ServiceServer calibrate_service_;
   TopicWait input_wait_;  // its own lock
   DepthImageInput depth_sub_;
