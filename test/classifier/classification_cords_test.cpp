@@ -7,6 +7,7 @@
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 #include "support/classifier_evaluation.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ const DepthNoiseModel& levelFloorNoise()
 /// Bump recall over the scene's bump cells (the simulator's truth; with `below_truth`, the visible cells its
 /// objects rise in by more than 4 mm, for objects the truth counts as floor), and obstacles on them. With
 /// `measured_noise` the classifier has sensor_profile auto and the calibration's noise model (auto: measured), else
-/// the default kinect_v1.
+/// kinect_v1 (the default, auto, without a measured model).
 CordResult scoreBumps(const std::string& yaml, double resolution_m, bool below_truth, bool measured_noise)
 {
   Scene scene;
@@ -133,31 +134,39 @@ TEST_P(CordSweep, TwoCentimetreCells)
   double worst_12 = 1.0, worst_20 = 1.0, sum_12 = 0.0, across_border_12 = 0.0;
   int cases_12 = 0, reached_12 = 0;
   int obstacles = 0;
+  struct Cord
+  {
+    double d, angle;
+  };
+  std::vector<Cord> cords;
   for (double d : diameters)
     for (double angle : angles)
+      cords.push_back({ d, angle });
+  for (const Cord& cord : test::sweepCases(std::string("cords, ") + (GetParam() ? "auto" : "kinect_v1"), cords))
+  {
+    const double d = cord.d, angle = cord.angle;
+    std::printf("[ figures  ] %2.0f mm %2.0f deg:", d * 1000.0, angle);
+    for (double offset : offsets)
     {
-      std::printf("[ figures  ] %2.0f mm %2.0f deg:", d * 1000.0, angle);
-      for (double offset : offsets)
+      const CordResult r = classifyCord(d, angle, offset, 0.02, GetParam());
+      std::printf("  %.2f/%.2f (%d, %d obst)", r.recall(), r.nearRecall(), r.truth, r.obstacle);
+      EXPECT_GT(r.truth, 10) << d << " " << angle << " " << offset;
+      if (d >= 0.012)
+        worst_12 = std::min(worst_12, r.recall());
+      if (d == 0.012)
       {
-        const CordResult r = classifyCord(d, angle, offset, 0.02, GetParam());
-        std::printf("  %.2f/%.2f (%d, %d obst)", r.recall(), r.nearRecall(), r.truth, r.obstacle);
-        EXPECT_GT(r.truth, 10) << d << " " << angle << " " << offset;
-        if (d >= 0.012)
-          worst_12 = std::min(worst_12, r.recall());
-        if (d == 0.012)
-        {
-          sum_12 += r.recall();
-          ++cases_12;
-          reached_12 += r.recall() >= 0.8 ? 1 : 0;
-          if (angle == 90.0 && offset == 0.0)
-            across_border_12 = r.recall();
-        }
-        if (d >= 0.020)
-          worst_20 = std::min(worst_20, r.recall());
-        obstacles += r.obstacle;
+        sum_12 += r.recall();
+        ++cases_12;
+        reached_12 += r.recall() >= 0.8 ? 1 : 0;
+        if (angle == 90.0 && offset == 0.0)
+          across_border_12 = r.recall();
       }
-      std::printf("\n");
+      if (d >= 0.020)
+        worst_20 = std::min(worst_20, r.recall());
+      obstacles += r.obstacle;
     }
+    std::printf("\n");
+  }
   std::printf(
       "[ figures  ] worst recall: 12 and 20 mm cords %.2f, 20 mm %.2f; 12 mm: mean %.2f, %d of %d cases >= 0.8; "
       "obstacle cells on all cords: %d\n",
@@ -169,8 +178,15 @@ TEST_P(CordSweep, TwoCentimetreCells)
   // 3/4 of a cell off, at 0.77 (lines of 7: 0.81 and 0.86); the cord lying across on a cell border went from 0.76
   // to 0.91 when the second count opened the means without its raised pixels.
   EXPECT_GE(worst_12, 0.8);
-  EXPECT_GE(sum_12 / cases_12, 0.88);
-  EXPECT_GE(across_border_12, 0.85);
+  if (!test::oneCasePerSweep())
+  {
+    ASSERT_EQ(cases_12, 20);
+    EXPECT_GE(sum_12 / cases_12, 0.88);  // the mean over every 12 mm cord
+  }
+  if (cases_12 == 20)  // every 12 mm cord ran (not one case a sweep)
+  {
+    EXPECT_GE(across_border_12, 0.85);
+  }
   EXPECT_GE(worst_20, 0.9);
 }
 
@@ -184,7 +200,8 @@ TEST_P(CordSweep, TwoCentimetreBoxesOnAndBetweenCellBorders)
       "one cell (box cells, obstacle cells)\n[ figures  ]");
   double worst = 1.0;
   int obstacles = 0;
-  for (double offset : { 0.0, 0.25, 0.5, 0.75 })
+  for (double offset : test::sweepCases(std::string("2 cm boxes, ") + (GetParam() ? "auto" : "kinect_v1"),
+                                        std::vector<double> { 0.0, 0.25, 0.5, 0.75 }))
   {
     std::ostringstream yaml;
     yaml << "name: boxes\nobjects:\n";
