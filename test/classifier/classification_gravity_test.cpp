@@ -8,6 +8,7 @@
 #include "floor_features/common/robot_tilt.h"
 #include "floor_features/sim/simulator.h"
 #include "support/classifier_evaluation.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 
@@ -333,10 +334,18 @@ void printRuns(const char* title, const std::vector<GravityRun>& runs)
 // round (the ramp under the robot reads as level floor, the level floor ahead as a ramp).
 TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
 {
-  std::vector<GravityRun> with, without, gravity_calibrated;
-  for (const char* name : { "imu/on_ramp_down_imu.yaml", "imu/on_ramp_up_imu.yaml" })
+  struct OnRamp
   {
-    const Scene scene = loadScene(name);
+    const char* file;
+    double uphill_ahead;  ///< +1: the robot faces uphill (fig. 62), -1: downhill (fig. 61)
+  };
+  const std::vector<OnRamp> cases = test::sweepCases(
+      "on-ramp scenes",
+      std::vector<OnRamp> { { "imu/on_ramp_down_imu.yaml", -1.0 }, { "imu/on_ramp_up_imu.yaml", 1.0 } });
+  std::vector<GravityRun> with, without, gravity_calibrated;
+  for (const OnRamp& c : cases)
+  {
+    const Scene scene = loadScene(c.file);
     with.push_back(classifyOnSlope(scene, true));
     without.push_back(classifyOnSlope(scene, false));
     gravity_calibrated.push_back(classifyOnSlope(scene, true, true));
@@ -371,7 +380,7 @@ TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
     EXPECT_LT(meanAbs(run.interior_slope_error_deg), 0.5) << name;
     EXPECT_NEAR(std::fabs(run.pitch_deg), 6.0, 0.5) << name;
     // Uphill: ahead on fig. 62 (the robot faces uphill), behind on fig. 61.
-    EXPECT_GT((i == 0 ? -1.0 : 1.0) * run.mean_uphill.x(), 0.95) << name;
+    EXPECT_GT(cases[i].uphill_ahead * run.mean_uphill.x(), 0.95) << name;
     EXPECT_EQ(run.cross_slope_cells, 0) << name;
     std::printf("%s safety: %s\n", name.c_str(), test::safetySummary(run.score.safety).c_str());
     EXPECT_LE(run.score.safety.deepest, 0) << name;
@@ -380,10 +389,16 @@ TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
     EXPECT_LT(run.score.within_3m[3].predicted, 0.005 * run.score.visible) << name;  // no bump in the scenes
     // Without the IMU the robot's own ramp passes for floor: the reason for the IMU.
     EXPECT_LT(without[i].score.within_3m[2].recall(), 0.5) << without[i].score.scene;
+    if (cases[i].uphill_ahead < 0.0)
+    {
+      EXPECT_GT(run.pitch_deg, -6.5) << name;  // facing downhill: nose down
+      EXPECT_LT(run.pitch_deg, 0.0) << name;
+    }
+    else
+    {
+      EXPECT_GT(run.pitch_deg, 0.0) << name;  // facing uphill: nose up
+    }
   }
-  EXPECT_GT(with[0].pitch_deg, -6.5);  // facing downhill: nose down
-  EXPECT_LT(with[0].pitch_deg, 0.0);
-  EXPECT_GT(with[1].pitch_deg, 0.0);  // facing uphill: nose up
 }
 
 // Across the robot's heading: a 7 deg cross slope is beyond max_cross_slope (5 deg) and an obstacle; the 4 deg one
