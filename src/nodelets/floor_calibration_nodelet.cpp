@@ -304,6 +304,18 @@ private:
     return calibration_.collecting();
   }
 
+  /// A usable frame came (mutex_ held): the input is good, the camera's frame is known, and the mount kept up, also
+  /// when published, since the driver's tf may have grown the camera's chain since.
+  void frameArrivedLocked(const std_msgs::Header& header)
+  {
+    calibration_.inputGood();
+    if (camera_frame_.empty())
+      camera_frame_ = header.frame_id;
+    imu_.setCameraFrame(camera_frame_);
+    if (calibration_.calibrated())
+      updateMountLocked();
+  }
+
   /// Fills the worker's cloud from the frame it holds; false with why when the frame cannot be converted.
   using ToCloud = std::function<bool(OrganizedCloud&, std::string&)>;
 
@@ -314,12 +326,7 @@ private:
   void liveFrame(const std_msgs::Header& header, ToCloud to_cloud)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    calibration_.inputGood();
-    if (camera_frame_.empty())
-      camera_frame_ = header.frame_id;
-    imu_.setCameraFrame(camera_frame_);
-    if (calibration_.calibrated())
-      updateMountLocked();  // also when published: the driver's tf may have grown the camera's chain since
+    frameArrivedLocked(header);
     const CalibrationState::DriftCheck check = calibration_.driftCheckDue(header.stamp, imu_.state(header.stamp));
     if (!check.due)
       return;
@@ -384,12 +391,7 @@ private:
   void handleCloud(const OrganizedCloud& cloud, const std_msgs::Header& header)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    calibration_.inputGood();
-    if (camera_frame_.empty())
-      camera_frame_ = header.frame_id;
-    imu_.setCameraFrame(camera_frame_);
-    if (calibration_.calibrated())
-      updateMountLocked();  // also when published: the driver's tf may have grown the camera's chain since
+    frameArrivedLocked(header);
     const ImuInput::State imu = imu_.state(header.stamp);
     if (calibration_.collecting())
     {
