@@ -35,7 +35,7 @@ class InstallSpace(unittest.TestCase):
             out_dir = os.path.join(prefix, 'demo')
             port = free_port()
             script = ('echo "package: $(rospack find floor_features)" && '
-                      'roslaunch -p {port} floor_features demo.launch duration:=2 out_dir:="{out}"').format(
+                      'roslaunch -p {port} floor_features demo.launch duration:=6 out_dir:="{out}"').format(
                           prefix=prefix, port=port, out=out_dir)
             env = {'PATH': '/usr/bin:/bin', 'HOME': prefix, 'ROS_HOME': os.path.join(prefix, 'ros_home'),
                    'CMAKE_PREFIX_PATH': prefix, 'LD_LIBRARY_PATH': os.path.join(prefix, 'lib'),
