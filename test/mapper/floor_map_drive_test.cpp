@@ -229,7 +229,7 @@ double shareOf(const FloorMap& map, double now_s, double x0, double x1, double y
 
 // A person-sized box (0.5 x 0.4 x 1.7 m) walks across the path 2 m ahead at 1 m/s and stops beside it; the
 // robot stands. The floor it walked over is seen again and must be floor; where it stands is never drivable.
-TEST(FloorMapDrive, PersonCrossingIsClearedWhereItWasAndKeptWhereItStands)
+void personCrossingIsClearedWhereItWasAndKeptWhereItStands()
 {
   const double start_y = -1.0, stop_y = 0.75, speed = 1.0;
   auto scene_at = [&](double t)
@@ -293,6 +293,8 @@ struct DriveCase
   /// Run after the drive (the map at its end), or null.
   void (*after)(const DriveStats& stats, double t_end_s);
   double rate_hz = kDriveRate;  ///< grids a second, each one scored
+  /// A drive of its own instead of the file's (its checks inside), or null.
+  void (*own_drive)() = nullptr;
 };
 
 std::ostream& operator<<(std::ostream& os, const DriveCase& c)
@@ -429,6 +431,11 @@ class FloorMapDrives : public ::testing::TestWithParam<DriveCase>
 TEST_P(FloorMapDrives, NoFrameLetsTheChairReachAHazardBeyondTheTolerance)
 {
   const DriveCase& c = GetParam();
+  if (c.own_drive)
+  {
+    c.own_drive();
+    return;
+  }
   Scene base;
   std::string error;
   ASSERT_TRUE(
@@ -454,7 +461,7 @@ TEST_P(FloorMapDrives, NoFrameLetsTheChairReachAHazardBeyondTheTolerance)
 // floor, rightly: 1 cell. Where an edge runs diagonally through the cells (the platform edges, the barrel's rim) or
 // two ring cells meet at a corner (the stairwell's), the truth's band is two cells deep: 2. The person of
 // drives/person_crossing is not here: it walks out of view onto floor the map remembers (its far side, at the edge
-// of the field of view, up to 8 cells deep, 42 cells in the worst frame); FloorMapDrive.PersonCrossing scores a
+// of the field of view, up to 8 cells deep, 42 cells in the worst frame); person_crossing_in_view scores a
 // crossing in view. FLOOR_MAP_NO_GROWTH=1 plays the drives without the odometry growth of remembered hazards.
 INSTANTIATE_TEST_SUITE_P(
     Library, FloorMapDrives,
@@ -480,7 +487,10 @@ INSTANTIATE_TEST_SUITE_P(
             DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
             // The truth's ring cells along the edge (y -0.60 on a cell border). Without the growth of remembered
             // hazards (FLOOR_MAP_NO_GROWTH=1): 2 deep, 123 cells in the worst frame, the edge behind the chair.
-            DriveCase { "drop_beside_odometry", 1, 70, nullptr } })),
+            DriveCase { "drop_beside_odometry", 1, 70, nullptr },
+            // The person crossing in view with the robot standing (a scene of its own, not a file: see above).
+            DriveCase { "person_crossing_in_view", 2, 30, nullptr, kRate,
+                        personCrossingIsClearedWhereItWasAndKeptWhereItStands } })),
     [](const ::testing::TestParamInfo<DriveCase>& info) { return std::string(info.param.file); });
 
 }  // namespace
