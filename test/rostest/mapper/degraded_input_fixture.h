@@ -254,8 +254,17 @@ protected:
   /// radius stays.
   void expectFloorNearTheRobotUnknown(const ros::Time& degraded_at, double within_s, bool far_kept)
   {
-    ASSERT_TRUE(waitFor([&] { return mapCounts().drivable_near == 0; }, 5.0))
-        << mapCounts().drivable_near << " drivable cells near the robot in ~grid_map, remembered";
+    // With the tf lost the grids are not fused either, so the stale check (near floor only) may come a check period
+    // before the lost tf's (all floor): wait for the map that forgets what this cause forgets.
+    ASSERT_TRUE(waitFor(
+        [&]
+        {
+          const Counts now = mapCounts();
+          return now.drivable_near == 0 && (far_kept || now.drivable_far == 0);
+        },
+        5.0))
+        << mapCounts().drivable_near << " drivable cells near the robot, " << mapCounts().drivable_far
+        << " beyond, in ~grid_map, remembered";
     ros::Time map_stamp;
     const Counts m = mapCounts(&map_stamp);
     std::printf("~grid_map: the floor near the robot unknown %.3f s after the input degraded (allowed %.3f s)\n",
