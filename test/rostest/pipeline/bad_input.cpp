@@ -342,7 +342,7 @@ void expectDepthCaseSafe(const std::string& what,
 {
   SCOPED_TRACE(what);
   const std::size_t since = rig->statusCount();
-  std::set<ros::Time> bad = rig->send(0.8, make);
+  std::set<ros::Time> bad = rig->send(1.3, make);
   for (int i = 0; i < skip_first && !bad.empty(); ++i)
     bad.erase(bad.begin());
   const Rig::Maps maps = rig->mapsFor(bad);
@@ -538,7 +538,7 @@ TEST(BadInput, Clouds)
   {
     SCOPED_TRACE(c.what);
     const std::size_t since = rig->statusCount();
-    stamps = rig->sendClouds(0.8, c.make);
+    stamps = rig->sendClouds(1.3, c.make);
     const Rig::Maps maps = rig->mapsFor(stamps, true);
     EXPECT_GE(Rig::answered(maps), 3);
     EXPECT_EQ(Rig::maxDrivable(maps), 0);
