@@ -334,10 +334,7 @@ FloorClass FloorMap::classOf(const Cell& cell, long gx, long gy, float now_s, fl
   const double age = now_s - cell.last_seen_s;
   if (cell.hazard)
   {
-    const double res = params_.resolution_m;
-    const double dx = (gx + 0.5) * res - last_pose_.x_m;
-    const double dy = (gy + 0.5) * res - last_pose_.y_m;
-    if (age > params_.hazard_memory_s && std::hypot(dx, dy) > params_.hazard_keep_radius_m)
+    if (hazardFaded(age, rangeOf(gx, gy)))
       return FloorClass::kUnknown;
     *evidence = std::max(cell.obstacle, static_cast<float>(params_.hazard_enter_evidence));
     return FloorClass::kObstacle;
@@ -492,9 +489,10 @@ FuseResult FloorMap::fuse(const GridObservation& grid, const Pose2D& odom_from_b
     }
   }
   if (newest)
+  {
     standOn(odom_from_base, now_s);
-  if (newest)
     growHazards(now_s);
+  }
   result.fuse_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -580,6 +578,17 @@ double FloorMap::hazardGrowthM(double driven_m, double range_m) const
   return std::min(growth, params_.max_hazard_growth_m);
 }
 
+double FloorMap::rangeOf(long gx, long gy) const
+{
+  const double res = params_.resolution_m;
+  return std::hypot((gx + 0.5) * res - last_pose_.x_m, (gy + 0.5) * res - last_pose_.y_m);
+}
+
+bool FloorMap::hazardFaded(double age_s, double range_m) const
+{
+  return age_s > params_.hazard_memory_s && range_m > params_.hazard_keep_radius_m;
+}
+
 void FloorMap::noteHazardBounds(const GridObservation& grid, const Pose2D& pose)
 {
   // Hazards enter only from a grid's obstacle cells: their bounding box in odom, a cell wider, joins the bounds.
@@ -644,9 +653,9 @@ void FloorMap::growHazards(float now_s)
       const Cell& cell = slot_row[slot_y];
       if (!cell.hazard || !(cell.last_seen_s < now_s))
         continue;  // no hazard, or seen now: where it is is known
-      const double range = std::hypot((gx + 0.5) * res - last_pose_.x_m, (gy + 0.5) * res - last_pose_.y_m);
-      if (now_s - cell.last_seen_s > params_.hazard_memory_s && range > params_.hazard_keep_radius_m)
-        continue;  // faded
+      const double range = rangeOf(gx, gy);
+      if (hazardFaded(now_s - cell.last_seen_s, range))
+        continue;
       // A hazard's inside grows nothing its border does not (up to the cells' differences in range and age).
       if (hazardAt(gx - 1, gy) && hazardAt(gx + 1, gy) && hazardAt(gx, gy - 1) && hazardAt(gx, gy + 1))
         continue;

@@ -212,6 +212,8 @@ private:
   void recordOdometry(const Pose2D& pose, float now_s);  // path length driven, sampled by time
   double drivenSince(float seen_s) const;                // path length driven since seen_s, at least [m]
   double hazardGrowthM(double driven_m, double range_m) const;
+  double rangeOf(long gx, long gy) const;                // from the robot to the centre of map cell (gx, gy) [m]
+  bool hazardFaded(double age_s, double range_m) const;  // a remembered hazard too old and too far to keep
   void noteHazardBounds(const GridObservation& grid, const Pose2D& pose);  // widens hazard_bounds_ by its obstacles
   void growHazards(float now_s);  // marks the cells near remembered hazards (grown_)
   bool inGrownHazard(const Cell& cell, long gx, long gy) const;
