@@ -12,6 +12,21 @@ namespace classifier
 {
 namespace
 {
+/// mask[i] = 1 where too_steep(i) or cell i is a bump (the bumps on a steep surface hold it together for the opening),
+/// else 0. True when any cell is too steep.
+template <typename TooSteep>
+bool maskTooSteepWithBumps(int n, const std::uint8_t* cls, std::uint8_t* mask, TooSteep too_steep)
+{
+  bool any_steep = false;
+  for (int i = 0; i < n; ++i)
+  {
+    const bool steep = too_steep(i);
+    any_steep = any_steep || steep;
+    mask[i] = (steep || cls[i] == kBumpId) ? 1 : 0;
+  }
+  return any_steep;
+}
+
 void peelRampBorders(GridShape g, const RampParams& ramps, const ClassMatrix& classes, const Eigen::MatrixXf& slope_rad,
                      Scratch& scratch)
 {
@@ -122,13 +137,9 @@ int keepSteepCellsOutOfMean(GridShape g, const GridGeometry& grid, const ThesisP
   const float* gradient = gradient_m.data();
   const float bump_gradient = static_cast<float>(thesis.bump_gradient_m);
   std::uint8_t* mask = scratch.mask.data();
-  bool any_steep = false;
-  for (int i = 0; i < n; ++i)
-  {
-    const bool too_steep = cls[i] == kFloorId && slope[i] > steep && gradient[i] > bump_gradient;  // NaN: false
-    any_steep = any_steep || too_steep;
-    mask[i] = (too_steep || cls[i] == kBumpId) ? 1 : 0;
-  }
+  const bool any_steep = maskTooSteepWithBumps(n, cls, mask, [&](int i) {  // NaN: false
+    return cls[i] == kFloorId && slope[i] > steep && gradient[i] > bump_gradient;
+  });
   if (!any_steep)
     return 0;
   openMask(g, rampOpeningRadius(grid, ramps), scratch.mask, scratch.mask_counts);
@@ -297,14 +308,8 @@ void markSteepRamps(GridShape g, const GridGeometry& grid, const ThesisParams& t
   const std::uint8_t* cls = classes.data();
   const float* slope = slope_rad.data();
   const float steep = static_cast<float>(ramps.ramp_slope_max_rad);
-  std::uint8_t* mask = scratch.mask.data();
-  bool any_steep = false;
-  for (int i = 0; i < n; ++i)
-  {
-    const bool too_steep = cls[i] == kRampId && slope[i] > steep;
-    any_steep = any_steep || too_steep;
-    mask[i] = (too_steep || cls[i] == kBumpId) ? 1 : 0;
-  }
+  const bool any_steep =
+      maskTooSteepWithBumps(n, cls, scratch.mask.data(), [&](int i) { return cls[i] == kRampId && slope[i] > steep; });
   condemnRampSurfaces(g, grid, thesis, ramps, any_steep, HazardCode::kSteepRamp, classes, hazard_codes, scratch);
 }
 
