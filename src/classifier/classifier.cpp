@@ -64,6 +64,52 @@ classifier::FramePixels framePixels(const classifier::HeightMap& height_map, con
   pixels.base_from_camera = base_from_camera;
   return pixels;
 }
+void setFrame(classifier::FramePixels& pixels, const DepthImageView& depth)
+{
+  pixels.depth = &depth;
+}
+void setFrame(classifier::FramePixels& pixels, const OrganizedCloud& cloud)
+{
+  pixels.cloud = &cloud;
+}
+
+/// A frame with no return at some of its pixels, as the stages after the height map read it: a copy (its buffers
+/// allocate only on a new size).
+class FrameWithout
+{
+public:
+  const DepthImageView& of(const DepthImageView& depth, const std::vector<int>& left_out)
+  {
+    const std::size_t pixel_bytes = depth.encoding == DepthEncoding::kUnsigned16 ? 2u : 4u;
+    const std::size_t row_bytes = static_cast<std::size_t>(depth.width) * pixel_bytes;
+    bytes_.resize(row_bytes * static_cast<std::size_t>(depth.height));
+    for (int v = 0; v < depth.height; ++v)
+      std::copy_n(depth.data + static_cast<std::size_t>(v) * depth.step_bytes, row_bytes,
+                  bytes_.data() + static_cast<std::size_t>(v) * row_bytes);
+    for (int i : left_out)  // 0 (16 bits) and 0.0f (32 bits) are no return
+      std::fill_n(bytes_.data() + static_cast<std::size_t>(i) * pixel_bytes, pixel_bytes, std::uint8_t { 0 });
+    depth_ = depth;
+    depth_.data = bytes_.data();
+    depth_.step_bytes = row_bytes;
+    return depth_;
+  }
+  const OrganizedCloud& of(const OrganizedCloud& cloud, const std::vector<int>& left_out)
+  {
+    cloud_.width = cloud.width;
+    cloud_.height = cloud.height;
+    cloud_.points = cloud.points;
+    for (int i : left_out)
+      cloud_.points[static_cast<std::size_t>(i)] = Eigen::Vector3f::Constant(kNaN);
+    return cloud_;
+  }
+  /// Room for a depth image of `bytes`, so that the first frame with speckle allocates nothing.
+  void reserve(std::size_t bytes) { bytes_.reserve(bytes); }
+
+private:
+  std::vector<std::uint8_t> bytes_;
+  DepthImageView depth_;
+  OrganizedCloud cloud_;
+};
 }  // namespace
 
 namespace layers
@@ -227,10 +273,9 @@ struct FloorClassifier::Stages
   Eigen::MatrixXf chosen_smooth_m;  // per cell the mean the slope came from: what the residuals compare with
   classifier::RegionBuffers regions;
   classifier::PixelBumpCounts pixel_bumps;
-  // Speckle on glossy floors: its pixels, and the frame without them (sized by the first frame that has any).
+  // Speckle on glossy floors: its pixels, and the frame without them.
   std::vector<int> speckle;
-  std::vector<std::uint8_t> depth_without_speckle;
-  OrganizedCloud cloud_without_speckle;
+  FrameWithout without_speckle;
 };
 
 FloorClassifier::FloorClassifier(const ClassifierParams& params) : stages_(std::make_unique<Stages>())
@@ -316,28 +361,11 @@ const ClassifiedGrid& FloorClassifier::classify(const DepthImageView& depth, con
   classifier::FramePixels pixels = framePixels(s.height_map, base_from_camera, intrinsics.fx);
   pixels.depth = &depth;
   StageClock speckle_clock;
-  DepthImageView without_speckle = depth;
-  const std::size_t row_bytes =
-      static_cast<std::size_t>(depth.width) * (depth.encoding == DepthEncoding::kUnsigned16 ? 2u : 4u);
-  reserveSpeckleBuffers(row_bytes * static_cast<std::size_t>(depth.height));
+  reserveSpeckleBuffers(static_cast<std::size_t>(depth.width) *
+                        (depth.encoding == DepthEncoding::kUnsigned16 ? 2u : 4u) *
+                        static_cast<std::size_t>(depth.height));
   if (seen)
-    classifier::findSpeckle(params_, pixels, &intrinsics, depth.width, depth.height, s.speckle);
-  if (seen && !s.speckle.empty())
-  {
-    s.depth_without_speckle.resize(row_bytes * static_cast<std::size_t>(depth.height));
-    for (int v = 0; v < depth.height; ++v)
-      std::copy_n(depth.data + static_cast<std::size_t>(v) * depth.step_bytes, row_bytes,
-                  s.depth_without_speckle.data() + static_cast<std::size_t>(v) * row_bytes);
-    for (int i : s.speckle)  // 0 (16 bits) and 0.0f (32 bits) are no return
-      std::fill_n(s.depth_without_speckle.data() + static_cast<std::size_t>(i) * (row_bytes / depth.width),
-                  row_bytes / depth.width, std::uint8_t { 0 });
-    without_speckle.data = s.depth_without_speckle.data();
-    without_speckle.step_bytes = row_bytes;
-    seen = s.height_map.fromDepth(params_.grid, params_.height_map, without_speckle, intrinsics, base_from_camera,
-                                  L[layers::kElevation], L[layers::kPointCount], view_);
-    pixels = framePixels(s.height_map, base_from_camera, intrinsics.fx);
-    pixels.depth = &without_speckle;
-  }
+    seen = leaveOutSpeckle(depth, &intrinsics, base_from_camera, pixels);
   grid_.times.speckle_ms = speckle_clock.lap();
   grid_.times.height_map_ms = clock.lap();
   runStages(seen ? &view_ : nullptr, tilt, &pixels);
@@ -363,20 +391,7 @@ const ClassifiedGrid& FloorClassifier::classify(const OrganizedCloud& cloud, con
   StageClock speckle_clock;
   reserveSpeckleBuffers(2 * cloud.points.size());
   if (seen && cloud.isOrganized())
-    classifier::findSpeckle(params_, pixels, &view_.intrinsics, cloud.width, cloud.height, s.speckle);
-  if (seen && cloud.isOrganized() && !s.speckle.empty())
-  {
-    OrganizedCloud& without_speckle = s.cloud_without_speckle;
-    without_speckle.width = cloud.width;
-    without_speckle.height = cloud.height;
-    without_speckle.points = cloud.points;  // allocates only on a new size
-    for (int i : s.speckle)
-      without_speckle.points[static_cast<std::size_t>(i)] = Eigen::Vector3f::Constant(kNaN);
-    seen = s.height_map.fromCloud(params_.grid, params_.height_map, without_speckle, base_from_camera,
-                                  L[layers::kElevation], L[layers::kPointCount], view_);
-    pixels = framePixels(s.height_map, base_from_camera, view_.intrinsics.fx);
-    pixels.cloud = &without_speckle;
-  }
+    seen = leaveOutSpeckle(cloud, &view_.intrinsics, base_from_camera, pixels);
   grid_.times.speckle_ms = speckle_clock.lap();
   grid_.times.height_map_ms = clock.lap();
   runStages(seen ? &view_ : nullptr, tilt, &pixels);
@@ -420,8 +435,24 @@ void FloorClassifier::reserveSpeckleBuffers(std::size_t depth_bytes)
   // frames without allocates nothing; a frame with more speckle pixels than a sixteenth of its pixels, more than any
   // before, grows the list once. A cloud's copy (12 bytes a pixel) is made by the first cloud with speckle.
   Stages& s = *stages_;
-  s.depth_without_speckle.reserve(depth_bytes);
+  s.without_speckle.reserve(depth_bytes);
   s.speckle.reserve(depth_bytes / 2 / 16);
+}
+
+template <typename Frame>
+bool FloorClassifier::leaveOutSpeckle(const Frame& frame, const CameraIntrinsics* intrinsics,
+                                      const Eigen::Isometry3d& base_from_camera, classifier::FramePixels& pixels)
+{
+  Stages& s = *stages_;
+  classifier::findSpeckle(params_, pixels, intrinsics, frame.width, frame.height, s.speckle);
+  if (s.speckle.empty())
+    return true;
+  const Frame& without = s.without_speckle.of(frame, s.speckle);
+  auto& L = grid_.layers;
+  const bool seen = s.height_map.leaveOut(s.speckle, without, params_.height_map, base_from_camera,
+                                          L[layers::kElevation], L[layers::kPointCount], view_);
+  setFrame(pixels, without);  // the pixels' cells and heights: the same buffers, the speckle's now in no cell
+  return seen;
 }
 
 void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, const classifier::FramePixels* pixels)

@@ -1009,6 +1009,86 @@ struct SpeckleFrame
   }
 };
 
+/// Two height maps bit for bit: sums, layers (NaN where the other has NaN), pixels, view.
+void expectSameMaps(const HeightMap& a, const Eigen::MatrixXf& elevation_a, const Eigen::MatrixXf& points_a,
+                    const ViewModel& view_a, const HeightMap& b, const Eigen::MatrixXf& elevation_b,
+                    const Eigen::MatrixXf& points_b, const ViewModel& view_b)
+{
+  ASSERT_EQ(a.sums().size(), b.sums().size());
+  int differing = 0;
+  for (std::size_t i = 0; i < a.sums().size(); ++i)
+    differing +=
+        !(a.sums()[i].z == b.sums()[i].z && a.sums()[i].z2 == b.sums()[i].z2 && a.sums()[i].count == b.sums()[i].count);
+  EXPECT_EQ(differing, 0);
+  EXPECT_TRUE(
+      (elevation_a.array() == elevation_b.array() || (elevation_a.array().isNaN() && elevation_b.array().isNaN()))
+          .all());
+  EXPECT_TRUE(points_a == points_b);
+  EXPECT_EQ(a.highestM(), b.highestM());
+  EXPECT_TRUE(a.pixelCells() == b.pixelCells());
+  EXPECT_EQ(view_a.valid_col_begin, view_b.valid_col_begin);
+  EXPECT_EQ(view_a.valid_col_end, view_b.valid_col_end);
+  EXPECT_EQ(view_a.valid_row_begin, view_b.valid_row_begin);
+  EXPECT_EQ(view_a.valid_row_end, view_b.valid_row_end);
+  EXPECT_EQ(view_a.intrinsics.fx, view_b.intrinsics.fx);
+  EXPECT_EQ(view_a.intrinsics.fy, view_b.intrinsics.fy);
+  EXPECT_EQ(view_a.intrinsics.cx, view_b.intrinsics.cx);
+  EXPECT_EQ(view_a.intrinsics.cy, view_b.intrinsics.cy);
+}
+
+TEST(ClassifierHeightMap, LeavingPixelsOutGivesTheMapOfTheFrameWithoutThem)
+{
+  SpeckleFrame frame;
+  const ClassifierParams& params = frame.params;
+  const GridShape g = shapeOf(params);
+  const Eigen::Isometry3d base_from_camera = frame.camera.baseFromCamera();
+  // Left out: a block of floor pixels, the image's first column and its last row (the view's area shrinks).
+  std::vector<int> left_out;
+  const int width = frame.depth.width, height = frame.depth.height;
+  for (int v = 0; v < height; ++v)
+    for (int u = 0; u < width; ++u)
+      if (u == 0 || v == height - 1 || (u >= 300 && u < 340 && v >= 400 && v < 410))
+        left_out.push_back(v * width + u);
+  DepthImage16 without = frame.depth;
+  for (int k : left_out)
+    without.data[static_cast<std::size_t>(k)] = 0;
+  const DepthImageView image = frame.depth.view(), image_without = without.view();
+  auto maps = [&](auto build, auto left_out_of)
+  {
+    HeightMap a, b;
+    a.allocate(g);
+    b.allocate(g);
+    Eigen::MatrixXf elevation_a(g.rows, g.cols), points_a(g.rows, g.cols), elevation_b(g.rows, g.cols),
+        points_b(g.rows, g.cols);
+    ViewModel view_a, view_b;
+    ASSERT_TRUE(build(a, false, elevation_a, points_a, view_a));
+    ASSERT_TRUE(left_out_of(a, elevation_a, points_a, view_a));
+    ASSERT_TRUE(build(b, true, elevation_b, points_b, view_b));
+    EXPECT_LT(view_b.valid_row_end, height);  // what was left out shows in the view
+    EXPECT_GT(view_b.valid_col_begin, 0);
+    expectSameMaps(a, elevation_a, points_a, view_a, b, elevation_b, points_b, view_b);
+  };
+  maps(
+      [&](HeightMap& map, bool without_them, Eigen::MatrixXf& elevation, Eigen::MatrixXf& points, ViewModel& view)
+      {
+        return map.fromDepth(params.grid, params.height_map, without_them ? image_without : image,
+                             frame.camera.intrinsics, base_from_camera, elevation, points, view);
+      },
+      [&](HeightMap& map, Eigen::MatrixXf& elevation, Eigen::MatrixXf& points, ViewModel& view)
+      { return map.leaveOut(left_out, image_without, params.height_map, base_from_camera, elevation, points, view); });
+  OrganizedCloud cloud, cloud_without;
+  depthToCloud(image, frame.camera.intrinsics, cloud);
+  depthToCloud(image_without, frame.camera.intrinsics, cloud_without);
+  maps(
+      [&](HeightMap& map, bool without_them, Eigen::MatrixXf& elevation, Eigen::MatrixXf& points, ViewModel& view)
+      {
+        return map.fromCloud(params.grid, params.height_map, without_them ? cloud_without : cloud, base_from_camera,
+                             elevation, points, view);
+      },
+      [&](HeightMap& map, Eigen::MatrixXf& elevation, Eigen::MatrixXf& points, ViewModel& view)
+      { return map.leaveOut(left_out, cloud_without, params.height_map, base_from_camera, elevation, points, view); });
+}
+
 TEST(ClassifierSpeckle, StreaksAndSpecklesBeyondTheFloorAreFoundTallerRunsAndAboveTheFloorAreNot)
 {
   SpeckleFrame frame;

@@ -61,6 +61,12 @@ private:
   void allocate();  // sizes every buffer for params_.grid (the only allocation)
   /// The speckle test's copy of a depth image of `depth_bytes` and its pixel list.
   void reserveSpeckleBuffers(std::size_t depth_bytes);
+  /// Glossy floors' speckle in `frame` (a DepthImageView or an OrganizedCloud) just mapped: found (`intrinsics` as
+  /// classifier::findSpeckle takes them) and left out of the height map, the view and `pixels`' frame. Returns whether
+  /// the view is still usable.
+  template <typename Frame>
+  bool leaveOutSpeckle(const Frame& frame, const CameraIntrinsics* intrinsics,
+                       const Eigen::Isometry3d& base_from_camera, classifier::FramePixels& pixels);
   /// `pixels`: the frame's depth image or cloud, for the stages that go back to the pixels (null: none).
   void runStages(const ViewModel* view, const RobotTilt* tilt, const classifier::FramePixels* pixels);
 

@@ -52,6 +52,27 @@ DepthBand depthsInRange(float q_lo, float q_hi, float min_range2, float max_rang
   return { lo, hi };
 }
 
+/// Whether a cloud's point is a return (the sensor covers its pixel), whatever its range.
+inline bool returned(const Eigen::Vector3f& q)
+{
+  return q.z() > 0.0f && std::isfinite(q.x()) && std::isfinite(q.y());
+}
+
+/// The first and last column of a depth image's row with a return, from either end (mostly the image's edge pixels);
+/// false: none.
+template <typename DepthT>
+bool rowReturnEnds(const std::uint8_t* data, int width, float scale, int& first, int& last)
+{
+  first = 0;
+  while (first < width && !(depthAt<DepthT>(data, first, scale) > 0.0f))
+    ++first;
+  if (first == width)
+    return false;
+  for (last = width - 1; !(depthAt<DepthT>(data, last, scale) > 0.0f);)
+    --last;
+  return true;
+}
+
 /// The image's size and the area that returned points: columns [col_begin, col_end), rows [row_begin, row_end).
 void setImageArea(int width, int height, int col_begin, int col_end, int row_begin, int row_end, ViewModel& view)
 {
@@ -133,7 +154,6 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
     const DepthBand in_range = depthsInRange(q_v + xu2_min, q_v + xu2_max, min_range2, max_range2);
     int* cells = pixel_cells_.data() + static_cast<std::size_t>(v) * width;
     float* heights = pixel_heights_.data() + static_cast<std::size_t>(v) * width;
-    int first = -1, last = -1;            // the row's first and last pixel the sensor covers, whatever the range
     std::fill(cells, cells + width, -1);  // no cell, until a pixel's point falls in one
     for (int u = 0; u < width; ++u)
     {
@@ -160,14 +180,8 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
       cells[u] = i;
       heights[u] = p.z();
     }
-    // The row's first and last pixel with a return, from either end (mostly the image's edge pixels).
-    while (first + 1 < width && !(depthAt<DepthT>(data, first + 1, scale) > 0.0f))
-      ++first;
-    if (++first == width)
-      first = -1;
-    for (last = width - 1; first >= 0 && !(depthAt<DepthT>(data, last, scale) > 0.0f);)
-      --last;
-    if (first >= 0)
+    int first = -1, last = -1;  // the row's first and last pixel the sensor covers, whatever the range
+    if (rowReturnEnds<DepthT>(data, width, scale, first, last))
     {
       col_begin = std::min(col_begin, first);
       col_end = std::max(col_end, last + 1);
@@ -204,42 +218,19 @@ bool HeightMap::fromCloud(const GridGeometry& grid, const HeightMapParams& param
   const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
   const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
   const float max_height = static_cast<float>(params.max_height_m);
-  // For the ray-based stages an organized cloud gives its pinhole back: column = fx x/z + cx (least
-  // squares on a sparse sample), and the image area that returned points.
-  double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;
-  int samples = 0;
-  int col_begin = cloud.width, col_end = 0, row_begin = cloud.height, row_end = 0;
   pixel_cells_.assign(cloud.points.size(), -1);  // allocates only on a new size
   pixel_heights_.resize(cloud.points.size());
   for (int v = 0; v < cloud.height; ++v)
   {
     const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
-    bool any = false;
     for (int u = 0; u < cloud.width; ++u)
     {
       const Eigen::Vector3f& q = row[u];
-      if (!(q.z() > 0.0f) || !std::isfinite(q.x()) || !std::isfinite(q.y()))
+      if (!returned(q))
         continue;
-      any = true;
-      col_begin = std::min(col_begin, u);
-      col_end = std::max(col_end, u + 1);
       const float range2 = q.squaredNorm();
       if (range2 < min_range2 || range2 > max_range2)
         continue;
-      if ((u & 7) == 0 && (v & 7) == 0)
-      {
-        const double a = q.x() / q.z();
-        const double b = q.y() / q.z();
-        su += u;
-        sa += a;
-        saa += a * a;
-        sau += a * u;
-        sv += v;
-        sb += b;
-        sbb += b * b;
-        sbv += b * v;
-        ++samples;
-      }
       const Eigen::Vector3f p = rotation * q + translation;
       if (p.z() > max_height)
         continue;
@@ -251,31 +242,121 @@ bool HeightMap::fromCloud(const GridGeometry& grid, const HeightMapParams& param
       pixel_cells_[k] = i;
       pixel_heights_[k] = p.z();
     }
+  }
+  finish(elevation, point_count);
+  return cloudView(params, cloud, base_from_camera, view);
+}
+
+bool HeightMap::cloudView(const HeightMapParams& params, const OrganizedCloud& cloud,
+                          const Eigen::Isometry3d& base_from_camera, ViewModel& view) const
+{
+  if (!cloud.isOrganized())
+    return false;
+  // For the ray-based stages an organized cloud gives its pinhole back: column = fx x/z + cx (least squares on a
+  // sparse sample of the points in range), and the image area that returned points.
+  const float min_range2 = static_cast<float>(params.min_range_m * params.min_range_m);
+  const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
+  double su = 0, sa = 0, saa = 0, sau = 0, sv = 0, sb = 0, sbb = 0, sbv = 0;
+  int samples = 0;
+  for (int v = 0; v < cloud.height; v += 8)
+  {
+    const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
+    for (int u = 0; u < cloud.width; u += 8)
+    {
+      const Eigen::Vector3f& q = row[u];
+      const float range2 = q.squaredNorm();
+      if (!returned(q) || range2 < min_range2 || range2 > max_range2)
+        continue;
+      const double a = q.x() / q.z();
+      const double b = q.y() / q.z();
+      su += u;
+      sa += a;
+      saa += a * a;
+      sau += a * u;
+      sv += v;
+      sb += b;
+      sbb += b * b;
+      sbv += b * v;
+      ++samples;
+    }
+  }
+  if (samples < 20)
+    return false;
+  const double det_u = samples * saa - sa * sa;
+  const double det_v = samples * sbb - sb * sb;
+  if (!(det_u > 1e-9 && det_v > 1e-9))
+    return false;
+  int col_begin = cloud.width, col_end = 0, row_begin = cloud.height, row_end = 0;
+  for (int v = 0; v < cloud.height; ++v)
+  {
+    const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
+    int first = 0, last = cloud.width - 1;  // from either end: mostly the image's edge pixels
+    while (first < cloud.width && !returned(row[first]))
+      ++first;
+    if (first == cloud.width)
+      continue;
+    while (!returned(row[last]))
+      --last;
+    col_begin = std::min(col_begin, first);
+    col_end = std::max(col_end, last + 1);
+    row_begin = std::min(row_begin, v);
+    row_end = v + 1;
+  }
+  view.base_from_camera = base_from_camera;
+  view.intrinsics.fx = (samples * sau - sa * su) / det_u;
+  view.intrinsics.cx = (su - view.intrinsics.fx * sa) / samples;
+  view.intrinsics.fy = (samples * sbv - sb * sv) / det_v;
+  view.intrinsics.cy = (sv - view.intrinsics.fy * sb) / samples;
+  setImageArea(cloud.width, cloud.height, col_begin, col_end, row_begin, row_end, view);
+  return view.intrinsics.fx > 1.0 && view.intrinsics.fy > 1.0 && col_end > col_begin;
+}
+
+void HeightMap::sumPixelsLeavingOut(const std::vector<int>& left_out, Eigen::MatrixXf& elevation,
+                                    Eigen::MatrixXf& point_count)
+{
+  for (const int k : left_out)
+    pixel_cells_[static_cast<std::size_t>(k)] = -1;
+  // The pixels in the order they were added in: the same sums as a height map of the frame without them.
+  std::fill(sums_.begin(), sums_.end(), CellSums());
+  const std::size_t pixels = pixel_cells_.size();
+  for (std::size_t k = 0; k < pixels; ++k)
+    if (pixel_cells_[k] >= 0)
+      addPoint(pixel_cells_[k], pixel_heights_[k]);
+  finish(elevation, point_count);
+}
+
+bool HeightMap::leaveOut(const std::vector<int>& left_out, const DepthImageView& without,
+                         const HeightMapParams& /*params*/, const Eigen::Isometry3d& /*base_from_camera*/,
+                         Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count, ViewModel& view)
+{
+  sumPixelsLeavingOut(left_out, elevation, point_count);
+  const float scale = static_cast<float>(without.depth_scale_m);
+  int col_begin = without.width, col_end = 0, row_begin = without.height, row_end = 0;
+  for (int v = 0; v < without.height; ++v)
+  {
+    const std::uint8_t* data = without.data + static_cast<std::size_t>(v) * without.step_bytes;
+    int first = -1, last = -1;
+    const bool any = without.encoding == DepthEncoding::kUnsigned16
+                         ? rowReturnEnds<std::uint16_t>(data, without.width, scale, first, last)
+                         : rowReturnEnds<float>(data, without.width, scale, first, last);
     if (any)
     {
+      col_begin = std::min(col_begin, first);
+      col_end = std::max(col_end, last + 1);
       row_begin = std::min(row_begin, v);
       row_end = v + 1;
     }
   }
-  finish(elevation, point_count);
+  setImageArea(without.width, without.height, col_begin, col_end, row_begin, row_end, view);
+  return view.valid_col_end > view.valid_col_begin;
+}
 
-  if (cloud.isOrganized() && samples >= 20)
-  {
-    const double det_u = samples * saa - sa * sa;
-    const double det_v = samples * sbb - sb * sb;
-    if (det_u > 1e-9 && det_v > 1e-9)
-    {
-      view.base_from_camera = base_from_camera;
-      view.intrinsics.fx = (samples * sau - sa * su) / det_u;
-      view.intrinsics.cx = (su - view.intrinsics.fx * sa) / samples;
-      view.intrinsics.fy = (samples * sbv - sb * sv) / det_v;
-      view.intrinsics.cy = (sv - view.intrinsics.fy * sb) / samples;
-      setImageArea(cloud.width, cloud.height, col_begin, col_end, row_begin, row_end, view);
-      if (view.intrinsics.fx > 1.0 && view.intrinsics.fy > 1.0 && col_end > col_begin)
-        return true;
-    }
-  }
-  return false;
+bool HeightMap::leaveOut(const std::vector<int>& left_out, const OrganizedCloud& without, const HeightMapParams& params,
+                         const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation,
+                         Eigen::MatrixXf& point_count, ViewModel& view)
+{
+  sumPixelsLeavingOut(left_out, elevation, point_count);
+  return cloudView(params, without, base_from_camera, view);
 }
 
 void HeightMap::fromElevation(const Eigen::MatrixXf& elevation_in, Eigen::MatrixXf& elevation,

@@ -32,6 +32,15 @@ public:
   bool fromCloud(const GridGeometry& grid, const HeightMapParams& params, const OrganizedCloud& cloud,
                  const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count,
                  ViewModel& view);
+  /// The height map of the last depth image or cloud without the pixels `left_out` (v * width + u), as fromDepth() or
+  /// fromCloud() of `without` (that frame with no return at them) would build it, without mapping its pixels again:
+  /// the same sums, the view's image area (and a cloud's pinhole) from `without`. True when the view is usable.
+  bool leaveOut(const std::vector<int>& left_out, const DepthImageView& without, const HeightMapParams& params,
+                const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count,
+                ViewModel& view);
+  bool leaveOut(const std::vector<int>& left_out, const OrganizedCloud& without, const HeightMapParams& params,
+                const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count,
+                ViewModel& view);
   /// A given height map (NaN = no data): one sample a cell with data, so no spread to judge.
   void fromElevation(const Eigen::MatrixXf& elevation_in, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count);
 
@@ -49,6 +58,11 @@ private:
   void accumulateDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
                        const CameraIntrinsics& intrinsics, const Eigen::Isometry3d& base_from_camera, ViewModel& view);
   void finish(Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count);
+  /// An organized cloud's pinhole and image area into `view`; true when usable.
+  bool cloudView(const HeightMapParams& params, const OrganizedCloud& cloud, const Eigen::Isometry3d& base_from_camera,
+                 ViewModel& view) const;
+  /// The sums again from the pixels' cells and heights, `left_out` no longer in a cell.
+  void sumPixelsLeavingOut(const std::vector<int>& left_out, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count);
   void addPoint(int cell, float z_m)
   {
     CellSums& s = sums_[static_cast<std::size_t>(cell)];
