@@ -91,7 +91,6 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
   const int max_half = params.bumps.block_step_max_half_cells;
   if (max_half <= 0 || !(params.bumps.bump_noise_sigmas > 0.0))
     return;
-  const int n = rows * cols;
   std::uint8_t* cls = classes.data();
   const float* h = filled_m.data();
   const float* sigma = noise.sigma_m.data();
@@ -116,12 +115,11 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
   const double sigmas = params.bumps.bump_noise_sigmas;
   // Level floor may rise by ramp_slope_min_rad between two blocks' centres.
   const double rise_per_cell = params.grid.resolution_m * std::tan(params.ramps.ramp_slope_min_rad);
-  std::uint8_t* mark = scratch.mask.data();
+  // A cell's own class is read only at that cell (the blocks come from the sums above): its bump is written at once.
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {
       const int i = r + c * rows;
-      mark[i] = 0;
       // Only where the noise raised the cell's own threshold: elsewhere the gradient sees a bump's step.
       // And on the high side of a step only, which stands above the floor-only mean by half the step or more
       // (a mat wider than the window) less the cell's noise: most of the floor is skipped at once.
@@ -158,11 +156,9 @@ void markBlockSteps(GridShape g, const ClassifierParams& params, const Eigen::Ma
             best = step;
         }
       // Up to a bump's height: a taller step is an obstacle's, and its edge is the gradient's to find.
-      mark[i] = best > 0.0 && best <= params.regions.bump_max_height_m ? 1 : 0;
+      if (best > 0.0 && best <= params.regions.bump_max_height_m)
+        cls[i] = kBumpId;
     }
-  for (int i = 0; i < n; ++i)
-    if (mark[i])
-      cls[i] = kBumpId;
 }
 
 void dilateBumps(GridShape g, const GridGeometry& grid, const BumpTestParams& bumps, ClassMatrix& classes,
@@ -172,20 +168,39 @@ void dilateBumps(GridShape g, const GridGeometry& grid, const BumpTestParams& bu
   // An object covering part of a cell moves its mean by that part only: the cells beside a bump may hold
   // some of it. They become bump too (still drivable, but the planner sees the object's full extent).
   const int passes = std::max(0, static_cast<int>(std::lround(bumps.bump_margin_m / grid.resolution_m)));
+  if (passes == 0)
+    return;
   std::uint8_t* cls = classes.data();
   int* grow = scratch.b.data();
-  for (int pass = 0; pass < passes; ++pass)
+  int* next = scratch.c.data();
+  // The first pass walks the grid; every later one only the neighbours of the cells the pass before grew: a level
+  // cell beside an older bump grew then already.
+  int num_grow = 0;
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
+    {
+      const int i = r + c * rows;
+      if (isLevelCandidate(cls[i]) && g.anyNeighbour4(i, r, c, [&](int j) { return cls[j] == kBumpId; }))
+        grow[num_grow++] = i;
+    }
+  for (int k = 0; k < num_grow; ++k)
+    cls[grow[k]] = kBumpId;
+  // Only the cells grown are looked around, so one grown now seeds nothing before the next pass.
+  for (int pass = 1; pass < passes && num_grow > 0; ++pass)
   {
-    int num_grow = 0;
-    for (int c = 0; c < cols; ++c)
-      for (int r = 0; r < rows; ++r)
-      {
-        const int i = r + c * rows;
-        if (isLevelCandidate(cls[i]) && g.anyNeighbour4(i, r, c, [&](int j) { return cls[j] == kBumpId; }))
-          grow[num_grow++] = i;
-      }
+    int num_next = 0;
     for (int k = 0; k < num_grow; ++k)
-      cls[grow[k]] = kBumpId;
+    {
+      const int i = grow[k];
+      for (int j : g.neighbours4(i, i % rows, i / rows))
+        if (j >= 0 && isLevelCandidate(cls[j]))
+        {
+          cls[j] = kBumpId;
+          next[num_next++] = j;
+        }
+    }
+    std::swap(grow, next);
+    num_grow = num_next;
   }
 }
 

@@ -17,41 +17,43 @@ namespace
 /// window needs (countRaisedPixels says why).
 constexpr float kTrimFractions = 2.0f;
 
-/// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows). No data is held as
-/// +inf for a min and -inf for a max, so it never wins against data: no branch per neighbour.
-template <bool kMax>
-void extremum3(GridShape g, const float* in, float* out, bool along_columns)
+/// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows), each value read
+/// through `in_value` and written through `out_value` (the no-data conversions of openCells in the same walk). No data
+/// is held as +inf for a min and -inf for a max, so it never wins against data: no branch per neighbour.
+template <bool kMax, typename In, typename Out>
+void extremum3(GridShape g, const float* in, float* out, bool along_columns, In in_value, Out out_value)
 {
   auto best = [](float a, float b) { return kMax ? std::max(a, b) : std::min(a, b); };
+  auto at = [&](int i) { return in_value(in[i]); };
   if (along_columns)
   {
     const int rows = g.rows, n = g.cells();
     if (g.cols == 1)
     {
-      std::copy(in, in + n, out);
+      for (int i = 0; i < n; ++i)
+        out[i] = out_value(i, at(i));
       return;
     }
     for (int i = 0; i < rows; ++i)
-      out[i] = best(in[i], in[i + rows]);
+      out[i] = out_value(i, best(at(i), at(i + rows)));
     for (int i = rows; i < n - rows; ++i)
-      out[i] = best(best(in[i - rows], in[i]), in[i + rows]);
+      out[i] = out_value(i, best(best(at(i - rows), at(i)), at(i + rows)));
     for (int i = n - rows; i < n; ++i)
-      out[i] = best(in[i - rows], in[i]);
+      out[i] = out_value(i, best(at(i - rows), at(i)));
     return;
   }
   for (int c = 0; c < g.cols; ++c)
   {
-    const float* column_in = in + c * g.rows;
-    float* column_out = out + c * g.rows;
+    const int first = c * g.rows, last = first + g.rows - 1;
     if (g.rows == 1)
     {
-      column_out[0] = column_in[0];
+      out[first] = out_value(first, at(first));
       continue;
     }
-    column_out[0] = best(column_in[0], column_in[1]);
-    for (int r = 1; r + 1 < g.rows; ++r)
-      column_out[r] = best(best(column_in[r - 1], column_in[r]), column_in[r + 1]);
-    column_out[g.rows - 1] = best(column_in[g.rows - 2], column_in[g.rows - 1]);
+    out[first] = out_value(first, best(at(first), at(first + 1)));
+    for (int i = first + 1; i < last; ++i)
+      out[i] = out_value(i, best(best(at(i - 1), at(i)), at(i + 1)));
+    out[last] = out_value(last, best(at(last - 1), at(last)));
   }
 }
 
@@ -62,24 +64,23 @@ template <typename OnCell>
 void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scratch, Eigen::MatrixXf& opened,
                OnCell on_cell)
 {
-  const int n = g.cells();
   constexpr float kInf = std::numeric_limits<float>::infinity();
   float* a = scratch.data();
   float* b = opened.data();
-  const float* m = means.data();
-  for (int i = 0; i < n; ++i)
-    b[i] = std::isnan(m[i]) ? kInf : m[i];
-  extremum3<false>(g, b, a, false);
-  extremum3<false>(g, a, b, true);
-  for (int i = 0; i < n; ++i)
-    b[i] = b[i] == kInf ? -kInf : b[i];
-  extremum3<true>(g, b, a, false);
-  extremum3<true>(g, a, b, true);
-  for (int i = 0; i < n; ++i)
-  {
-    b[i] = b[i] == -kInf ? kNaN : b[i];
-    on_cell(i, b[i]);
-  }
+  const auto same = [](float value) { return value; };
+  const auto keep = [](int, float value) { return value; };
+  // Erosion: no data as +inf on the way in; what has no data around it as -inf on the way out, for the dilation.
+  extremum3<false>(
+      g, means.data(), a, false, [](float m) { return std::isnan(m) ? kInf : m; }, keep);
+  extremum3<false>(g, a, b, true, same, [](int, float value) { return value == kInf ? -kInf : value; });
+  extremum3<true>(g, b, a, false, same, keep);
+  extremum3<true>(g, a, b, true, same,
+                  [&](int i, float value)
+                  {
+                    value = value == -kInf ? kNaN : value;
+                    on_cell(i, value);
+                    return value;
+                  });
 }
 
 /// P(X >= k) for X ~ Poisson(lambda).
