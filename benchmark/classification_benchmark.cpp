@@ -94,6 +94,11 @@ BENCHMARK_CAPTURE(BM_ClassifyDepthVga, fig59_ramp_1cm, std::string("fig59_ramp_u
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClassifyDepthVga, fig55_cloud_2cm, std::string("fig55_four_objects"), 0.02, true)
     ->Unit(benchmark::kMillisecond);
+// A glossy floor's speckle (3 % of the far floor's returns): found and left out of the height map.
+BENCHMARK_CAPTURE(BM_ClassifyDepthVga, glossy_kinect_2cm, std::string("glossy/corridor_kinect"), 0.02, false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClassifyDepthVga, glossy_kinect_cloud_2cm, std::string("glossy/corridor_kinect"), 0.02, true)
+    ->Unit(benchmark::kMillisecond);
 
 /// The real RealSense D415 frame (1280 x 720, test/data/real/MANIFEST.md: gmrpd sample 2) with its reference
 /// calibration.
