@@ -125,6 +125,8 @@ void PixelBumpCounts::allocate(GridShape shape)
   seen.assign(static_cast<std::size_t>(shape.cells()), 0);
   raised.assign(static_cast<std::size_t>(shape.cells()), 0);
   clump_ratios.assign(static_cast<std::size_t>(shape.cells()), 0.0f);
+  box_seen.assign(static_cast<std::size_t>(shape.cells()), 0);
+  box_raised.assign(static_cast<std::size_t>(shape.cells()), 0);
   band.assign(static_cast<std::size_t>(shape.cells()), 0);
   noise_only.assign(static_cast<std::size_t>(shape.cells()), 0);
   band_camera_x_m = band_camera_y_m = std::numeric_limits<float>::quiet_NaN();  // none computed yet
@@ -293,17 +295,21 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
   const std::uint8_t* band = counts.band.data();
   const float object_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
   const float object_pixels = static_cast<float>(kMinRaisedSamples) * counts.patch_area_px;
-  auto box_sums = [&](int r, int c, int& box_seen, int& box_raised)
+  auto box_sums = [&](int r, int c, int& sum_seen, int& sum_raised)
   {
-    box_seen = box_raised = 0;
+    sum_seen = sum_raised = 0;
     for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
       for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
       {
-        box_seen += seen[rr + cc * rows];
-        box_raised += raised[rr + cc * rows];
+        sum_seen += seen[rr + cc * rows];
+        sum_raised += raised[rr + cc * rows];
       }
   };
   std::uint8_t* noise_only = counts.noise_only.data();
+  // Every cell with raised pixels is seen (they are its pixels): its neighbourhood's sums, taken here, serve the
+  // windows below too.
+  int* box_seen = counts.box_seen.data();
+  int* box_raised = counts.box_raised.data();
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {
@@ -313,9 +319,8 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
         continue;
       if (raised[i] > 0)
       {
-        int box_seen = 0, box_raised = 0;
-        box_sums(r, c, box_seen, box_raised);
-        if (box_raised >= object_fraction * box_seen && box_raised >= object_pixels)
+        box_sums(r, c, box_seen[i], box_raised[i]);
+        if (box_raised[i] >= object_fraction * box_seen[i] && box_raised[i] >= object_pixels)
           continue;
       }
       noise_only[i] = 1;
@@ -393,9 +398,7 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
           return false;
         return poissonTail(expected, clumps) < false_rate;
       };
-      int box_seen = 0, box_raised = 0;
-      box_sums(r, c, box_seen, box_raised);
-      bool bump = significant(box_seen, box_raised);
+      bool bump = significant(box_seen[i], box_raised[i]);
       for (int a = 0; a < kLineAngles && !bump; ++a)
       {
         int line_seen = 0, line_raised = 0;
