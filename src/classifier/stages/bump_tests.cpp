@@ -168,39 +168,20 @@ void dilateBumps(GridShape g, const GridGeometry& grid, const BumpTestParams& bu
   // An object covering part of a cell moves its mean by that part only: the cells beside a bump may hold
   // some of it. They become bump too (still drivable, but the planner sees the object's full extent).
   const int passes = std::max(0, static_cast<int>(std::lround(bumps.bump_margin_m / grid.resolution_m)));
-  if (passes == 0)
-    return;
   std::uint8_t* cls = classes.data();
   int* grow = scratch.b.data();
-  int* next = scratch.c.data();
-  // The first pass walks the grid; every later one only the neighbours of the cells the pass before grew: a level
-  // cell beside an older bump grew then already.
-  int num_grow = 0;
-  for (int c = 0; c < cols; ++c)
-    for (int r = 0; r < rows; ++r)
-    {
-      const int i = r + c * rows;
-      if (isLevelCandidate(cls[i]) && g.anyNeighbour4(i, r, c, [&](int j) { return cls[j] == kBumpId; }))
-        grow[num_grow++] = i;
-    }
-  for (int k = 0; k < num_grow; ++k)
-    cls[grow[k]] = kBumpId;
-  // Only the cells grown are looked around, so one grown now seeds nothing before the next pass.
-  for (int pass = 1; pass < passes && num_grow > 0; ++pass)
+  for (int pass = 0; pass < passes; ++pass)
   {
-    int num_next = 0;
+    int num_grow = 0;
+    for (int c = 0; c < cols; ++c)
+      for (int r = 0; r < rows; ++r)
+      {
+        const int i = r + c * rows;
+        if (isLevelCandidate(cls[i]) && g.anyNeighbour4(i, r, c, [&](int j) { return cls[j] == kBumpId; }))
+          grow[num_grow++] = i;
+      }
     for (int k = 0; k < num_grow; ++k)
-    {
-      const int i = grow[k];
-      for (int j : g.neighbours4(i, i % rows, i / rows))
-        if (j >= 0 && isLevelCandidate(cls[j]))
-        {
-          cls[j] = kBumpId;
-          next[num_next++] = j;
-        }
-    }
-    std::swap(grow, next);
-    num_grow = num_next;
+      cls[grow[k]] = kBumpId;
   }
 }
 

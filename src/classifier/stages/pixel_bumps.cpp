@@ -17,43 +17,41 @@ namespace
 /// window needs (countRaisedPixels says why).
 constexpr float kTrimFractions = 2.0f;
 
-/// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows), each value read
-/// through `in_value` and written through `out_value` (the no-data conversions of openCells in the same walk). No data
-/// is held as +inf for a min and -inf for a max, so it never wins against data: no branch per neighbour.
-template <bool kMax, typename In, typename Out>
-void extremum3(GridShape g, const float* in, float* out, bool along_columns, In in_value, Out out_value)
+/// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows). No data is held as
+/// +inf for a min and -inf for a max, so it never wins against data: no branch per neighbour.
+template <bool kMax>
+void extremum3(GridShape g, const float* in, float* out, bool along_columns)
 {
   auto best = [](float a, float b) { return kMax ? std::max(a, b) : std::min(a, b); };
-  auto at = [&](int i) { return in_value(in[i]); };
   if (along_columns)
   {
     const int rows = g.rows, n = g.cells();
     if (g.cols == 1)
     {
-      for (int i = 0; i < n; ++i)
-        out[i] = out_value(i, at(i));
+      std::copy(in, in + n, out);
       return;
     }
     for (int i = 0; i < rows; ++i)
-      out[i] = out_value(i, best(at(i), at(i + rows)));
+      out[i] = best(in[i], in[i + rows]);
     for (int i = rows; i < n - rows; ++i)
-      out[i] = out_value(i, best(best(at(i - rows), at(i)), at(i + rows)));
+      out[i] = best(best(in[i - rows], in[i]), in[i + rows]);
     for (int i = n - rows; i < n; ++i)
-      out[i] = out_value(i, best(at(i - rows), at(i)));
+      out[i] = best(in[i - rows], in[i]);
     return;
   }
   for (int c = 0; c < g.cols; ++c)
   {
-    const int first = c * g.rows, last = first + g.rows - 1;
+    const float* column_in = in + c * g.rows;
+    float* column_out = out + c * g.rows;
     if (g.rows == 1)
     {
-      out[first] = out_value(first, at(first));
+      column_out[0] = column_in[0];
       continue;
     }
-    out[first] = out_value(first, best(at(first), at(first + 1)));
-    for (int i = first + 1; i < last; ++i)
-      out[i] = out_value(i, best(best(at(i - 1), at(i)), at(i + 1)));
-    out[last] = out_value(last, best(at(last - 1), at(last)));
+    column_out[0] = best(column_in[0], column_in[1]);
+    for (int r = 1; r + 1 < g.rows; ++r)
+      column_out[r] = best(best(column_in[r - 1], column_in[r]), column_in[r + 1]);
+    column_out[g.rows - 1] = best(column_in[g.rows - 2], column_in[g.rows - 1]);
   }
 }
 
@@ -64,23 +62,24 @@ template <typename OnCell>
 void openCells(GridShape g, const Eigen::MatrixXf& means, Eigen::MatrixXf& scratch, Eigen::MatrixXf& opened,
                OnCell on_cell)
 {
+  const int n = g.cells();
   constexpr float kInf = std::numeric_limits<float>::infinity();
   float* a = scratch.data();
   float* b = opened.data();
-  const auto same = [](float value) { return value; };
-  const auto keep = [](int, float value) { return value; };
-  // Erosion: no data as +inf on the way in; what has no data around it as -inf on the way out, for the dilation.
-  extremum3<false>(
-      g, means.data(), a, false, [](float m) { return std::isnan(m) ? kInf : m; }, keep);
-  extremum3<false>(g, a, b, true, same, [](int, float value) { return value == kInf ? -kInf : value; });
-  extremum3<true>(g, b, a, false, same, keep);
-  extremum3<true>(g, a, b, true, same,
-                  [&](int i, float value)
-                  {
-                    value = value == -kInf ? kNaN : value;
-                    on_cell(i, value);
-                    return value;
-                  });
+  const float* m = means.data();
+  for (int i = 0; i < n; ++i)
+    b[i] = std::isnan(m[i]) ? kInf : m[i];
+  extremum3<false>(g, b, a, false);
+  extremum3<false>(g, a, b, true);
+  for (int i = 0; i < n; ++i)
+    b[i] = b[i] == kInf ? -kInf : b[i];
+  extremum3<true>(g, b, a, false);
+  extremum3<true>(g, a, b, true);
+  for (int i = 0; i < n; ++i)
+  {
+    b[i] = b[i] == -kInf ? kNaN : b[i];
+    on_cell(i, b[i]);
+  }
 }
 
 /// P(X >= k) for X ~ Poisson(lambda).
@@ -125,8 +124,6 @@ void PixelBumpCounts::allocate(GridShape shape)
   seen.assign(static_cast<std::size_t>(shape.cells()), 0);
   raised.assign(static_cast<std::size_t>(shape.cells()), 0);
   clump_ratios.assign(static_cast<std::size_t>(shape.cells()), 0.0f);
-  box_seen.assign(static_cast<std::size_t>(shape.cells()), 0);
-  box_raised.assign(static_cast<std::size_t>(shape.cells()), 0);
   band.assign(static_cast<std::size_t>(shape.cells()), 0);
   noise_only.assign(static_cast<std::size_t>(shape.cells()), 0);
   band_camera_x_m = band_camera_y_m = std::numeric_limits<float>::quiet_NaN();  // none computed yet
@@ -295,21 +292,17 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
   const std::uint8_t* band = counts.band.data();
   const float object_fraction = kTrimFractions * static_cast<float>(params.pixel_bump_min_fraction);
   const float object_pixels = static_cast<float>(kMinRaisedSamples) * counts.patch_area_px;
-  auto box_sums = [&](int r, int c, int& sum_seen, int& sum_raised)
+  auto box_sums = [&](int r, int c, int& box_seen, int& box_raised)
   {
-    sum_seen = sum_raised = 0;
+    box_seen = box_raised = 0;
     for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
       for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
       {
-        sum_seen += seen[rr + cc * rows];
-        sum_raised += raised[rr + cc * rows];
+        box_seen += seen[rr + cc * rows];
+        box_raised += raised[rr + cc * rows];
       }
   };
   std::uint8_t* noise_only = counts.noise_only.data();
-  // Every cell with raised pixels is seen (they are its pixels): its neighbourhood's sums, taken here, serve the
-  // windows below too.
-  int* box_seen = counts.box_seen.data();
-  int* box_raised = counts.box_raised.data();
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {
@@ -319,8 +312,9 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
         continue;
       if (raised[i] > 0)
       {
-        box_sums(r, c, box_seen[i], box_raised[i]);
-        if (box_raised[i] >= object_fraction * box_seen[i] && box_raised[i] >= object_pixels)
+        int box_seen = 0, box_raised = 0;
+        box_sums(r, c, box_seen, box_raised);
+        if (box_raised >= object_fraction * box_seen && box_raised >= object_pixels)
           continue;
       }
       noise_only[i] = 1;
@@ -398,7 +392,9 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
           return false;
         return poissonTail(expected, clumps) < false_rate;
       };
-      bool bump = significant(box_seen[i], box_raised[i]);
+      int box_seen = 0, box_raised = 0;
+      box_sums(r, c, box_seen, box_raised);
+      bool bump = significant(box_seen, box_raised);
       for (int a = 0; a < kLineAngles && !bump; ++a)
       {
         int line_seen = 0, line_raised = 0;

@@ -108,11 +108,9 @@ struct PixelBumpCounts
   float band_camera_x_m = 0.0f, band_camera_y_m = 0.0f;  ///< the camera's place `band` was computed for [m]
   std::vector<std::uint8_t> noise_only;  ///< 1: a seen cell whose raised pixels may be noise (they set the rates)
   std::vector<float> clump_ratios;       ///< scratch of markRaisedPixelCells (per touched cell)
-  /// Scratch of markRaisedPixelCells: per cell with raised pixels, seen and raised over its 3 x 3 neighbourhood.
-  std::vector<int> box_seen, box_raised;
-  float patch_area_px = 1.0f;      ///< pixels per independent sample (the noise's c x c patch)
-  bool counted = false;            ///< false: no pixels or no noise model this frame
-  void allocate(GridShape shape);  ///< the only allocation
+  float patch_area_px = 1.0f;            ///< pixels per independent sample (the noise's c x c patch)
+  bool counted = false;                  ///< false: no pixels or no noise model this frame
+  void allocate(GridShape shape);        ///< the only allocation
 };
 
 /// Raised independent samples a cell's neighbourhood needs at the least, however quiet the noise: fewer could be
