@@ -89,6 +89,7 @@ void HeightMap::allocate(GridShape shape)
 {
   shape_ = shape;
   sums_.assign(static_cast<std::size_t>(shape.cells()), CellSums());
+  changed_cells_.assign(sums_.size(), 0);
 }
 
 void HeightMap::finish(Eigen::MatrixXf& elevation_layer, Eigen::MatrixXf& point_count_layer)
@@ -314,14 +315,27 @@ bool HeightMap::cloudView(const HeightMapParams& params, const OrganizedCloud& c
 void HeightMap::sumPixelsLeavingOut(const std::vector<int>& left_out, Eigen::MatrixXf& elevation,
                                     Eigen::MatrixXf& point_count)
 {
+  // Only the cells the left-out pixels fell in change: their sums again from their other pixels, in the order they
+  // were added in, so the same sums as a height map of the frame without them.
+  std::uint8_t* changed = changed_cells_.data();
   for (const int k : left_out)
-    pixel_cells_[static_cast<std::size_t>(k)] = -1;
-  // The pixels in the order they were added in: the same sums as a height map of the frame without them.
-  std::fill(sums_.begin(), sums_.end(), CellSums());
+  {
+    int& cell = pixel_cells_[static_cast<std::size_t>(k)];
+    if (cell >= 0)
+    {
+      changed[cell] = 1;
+      sums_[static_cast<std::size_t>(cell)] = CellSums();
+    }
+    cell = -1;
+  }
   const std::size_t pixels = pixel_cells_.size();
   for (std::size_t k = 0; k < pixels; ++k)
-    if (pixel_cells_[k] >= 0)
-      addPoint(pixel_cells_[k], pixel_heights_[k]);
+  {
+    const int cell = pixel_cells_[k];
+    if (cell >= 0 && changed[cell])  // seldom taken
+      addPoint(cell, pixel_heights_[k]);
+  }
+  std::fill(changed_cells_.begin(), changed_cells_.end(), 0);
   finish(elevation, point_count);
 }
 

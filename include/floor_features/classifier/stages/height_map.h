@@ -72,9 +72,10 @@ private:
   }
 
   GridShape shape_;
-  std::vector<CellSums> sums_;        // per cell
-  std::vector<int> pixel_cells_;      // per pixel, sized on the first frame of a size
-  std::vector<float> pixel_heights_;  // per pixel [m]
+  std::vector<CellSums> sums_;               // per cell
+  std::vector<std::uint8_t> changed_cells_;  // per cell, 0 but within sumPixelsLeavingOut()
+  std::vector<int> pixel_cells_;             // per pixel, sized on the first frame of a size
+  std::vector<float> pixel_heights_;         // per pixel [m]
   double highest_m_ = -1.0;
   /// Per image column u: the rotated column part of the ray, xu R.col(0), and xu^2, with xu = (u - cx) / fx.
   struct ColumnRay
