@@ -205,12 +205,11 @@ const FrameCase kFrames[] = {
   // Gap: floor 0.952 / 0.826 and obstacle 0.020 / 0.156 (auto: steep ramp). Found 0.980 / 0.991. Reached 3 / 0: a
   // storage box's foot (5.3 cm).
   { "Basement5", "polylidar_basement/truth/00000005.truth.yaml", 0.80, 0.18, 0.9, 3, 1.0, 0.01 },
-  // Gap: floor 0.764 / 0.916, obstacle 0.022 / 0.016. Found 0.944 / 0.900; auto's rest (119 px): the 12 cm box's near
-  // foot in bump cells (72 px 2.8-4.7 cm over the truth's plane, cells 1-2.5 cm over the floor beside them, which reads
-  // 1.2 cm over that plane), a 3-cell floor pocket inside the box's outline (38 px, cells 5-6.4 cm up: too few cells
-  // to clear the regions' noise margin) and single pixels under 4 cm in floor cells. The kerb drop: 0 / 0 cells
-  // reached; its pixels (20 in the grid's far corner) in obstacle cells 0.45 / 0.25.
-  { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.025, 0.88, 0, 1.0, 0.01, 0.2 },
+  // Gap: floor 0.759 / 0.913, obstacle 0.031 / 0.023 (the bound auto's, not loosened when the truth's focal length
+  // went from 920 to 911.777 px; 4070 of auto's 5864 px within 2 cells of the kerb, the drain or an object, 0.015
+  // without the cells that hold such a pixel themselves). Found 0.947 / 0.923. The kerb drop: 0 / 0
+  // cells reached; its pixels (16 in the grid's far corner) in obstacle cells 1.000 / 0.375.
+  { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.025, 0.9, 0, 1.0, 0.01, 0.25 },
   // Gap: floor 0.782 / 0.896, obstacle 0.033 / 0.033 (the image's outer columns and their raised strip's feet along
   // the right border: test/data/real/README.md, Intrinsics). Found 0.998 / 0.998, reached 0 / 0.
   { "SslgPlazaBottle", "sslg_wheelchair_d415/example01.truth.yaml", 0.80, 0.04, 0.9, 0, 1.0, 0.015 },

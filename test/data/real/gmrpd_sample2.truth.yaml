@@ -6,7 +6,9 @@
 name: gmrpd sidewalk (D415)
 mount: a wheelchair, about 0.52 m up, 6 deg down (MANIFEST.md)
 frame: gmrpd_sample2_depth_u16.png
-intrinsics: [920, 920, 640, 360]
+# Intrinsics (README.md, Truth): the SSLG frames' (the same wheelchair's D415, the same paper's data set, 1280x720
+# aligned alike): 1367.665 x 2/3, cx, cy the image centre; checked on this frame's 200 x 100 mm pavers.
+intrinsics: [911.777, 911.777, 640, 360]
 labels: gmrpd_sample2_label.png
 drops:
   - {name: drain and road beyond the kerb, box: [60, 300, 470, 330]}
