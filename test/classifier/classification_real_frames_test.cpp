@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -396,6 +397,335 @@ TEST(RealFramesTable, FloorHeightByImageColumn)
       std::printf("\n");
     }
   }
+}
+
+/// One labelled floor pixel of a frame within 3.5 m of base_footprint: its column, its ray (x/z, y/z) and its depth.
+struct FloorSample
+{
+  int u = 0;
+  double xn = 0.0, yn = 0.0, z_m = 0.0;
+};
+
+std::vector<FloorSample> floorSamples(const FrameRun& run)
+{
+  const test::RealFrameData& frame = run.frame;
+  const std::size_t width = frame.cloud.width;
+  std::vector<FloorSample> out;
+  for (std::size_t i = 0; i < frame.labels.size(); ++i)
+  {
+    const Eigen::Vector3f& p = frame.cloud.points[i];
+    if (frame.labels[i] != test::PixelLabel::kFloor || !p.allFinite() || p.z() <= 0.0f)
+      continue;
+    const Eigen::Vector3d b = run.pose * p.cast<double>();
+    if (std::hypot(b.x(), b.y()) > 3.5)
+      continue;
+    out.push_back(
+        { static_cast<int>(i % width), p.x() / static_cast<double>(p.z()), p.y() / static_cast<double>(p.z()), p.z() });
+  }
+  return out;
+}
+
+/// Two camera errors that depend on the image column u only, each a piecewise-linear profile through knots every
+/// kColumnKnotPx: a disparity offset, 1/z_measured = 1/z + p(u) (z_measured = f B / (f B / z + f B p(u)): the error
+/// grows as z^2 at a column), and a depth scale, z_measured = z (1 + s(u)) (the error grows as z). A profile is its
+/// values at the knots. A constant and a linear part of the offset, and a constant scale, map a plane to a plane:
+/// the frames' own planes take those.
+enum class ColumnModel
+{
+  kDisparityOffset,
+  kDepthScale,
+};
+constexpr int kColumnKnotPx = 80;
+
+double columnHat(int u, int knot)
+{
+  return std::max(0.0, 1.0 - std::fabs(u - knot * kColumnKnotPx) / static_cast<double>(kColumnKnotPx));
+}
+
+/// The depth a sample had without the error `profile` describes.
+double correctedDepth(const FloorSample& s, ColumnModel model, const std::vector<double>& profile)
+{
+  double p = 0.0;
+  for (std::size_t k = 0; k < profile.size(); ++k)
+    p += profile[k] * columnHat(s.u, static_cast<int>(k));
+  return model == ColumnModel::kDisparityOffset ? 1.0 / (1.0 / s.z_m - p) : s.z_m / (1.0 + p);
+}
+
+/// One profile shared by `frames`, each with its own floor plane, by least squares in inverse depth (1/z of a plane
+/// is linear in the ray: a x/z + b y/z + c), weighted by depth (an inverse-depth error of e is about e z d of
+/// height), refitted to the points within 15 cm, 5 cm, then max(3 rms, 1 cm) of the previous fit's planes.
+std::vector<double> fitColumnProfile(const std::vector<const std::vector<FloorSample>*>& frames, ColumnModel model,
+                                     int knots)
+{
+  const int planes = 3 * static_cast<int>(frames.size());
+  const int n = planes + knots;
+  std::vector<std::vector<char>> keep;
+  for (const auto* f : frames)
+    keep.emplace_back(f->size(), 1);
+  std::vector<double> profile(static_cast<std::size_t>(knots), 0.0);
+  for (int pass = 0; pass < 4; ++pass)
+  {
+    Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd row(n);
+    for (std::size_t f = 0; f < frames.size(); ++f)
+      for (std::size_t i = 0; i < frames[f]->size(); ++i)
+      {
+        if (!keep[f][i])
+          continue;
+        const FloorSample& s = (*frames[f])[i];
+        const double w = 1.0 / s.z_m;
+        row.setZero();
+        row(3 * static_cast<int>(f)) = s.xn;
+        row(3 * static_cast<int>(f) + 1) = s.yn;
+        row(3 * static_cast<int>(f) + 2) = 1.0;
+        for (int k = 0; k < knots; ++k)
+          row(planes + k) = model == ColumnModel::kDisparityOffset ? columnHat(s.u, k) : -w * columnHat(s.u, k);
+        const double weight = s.z_m * s.z_m;
+        normal.selfadjointView<Eigen::Lower>().rankUpdate(row, weight);
+        rhs += weight * w * row;
+      }
+    // What the planes take is held at 0: the offset at the knots a quarter and three quarters across (its constant
+    // and linear parts), the scale at the centre knot (a constant scale).
+    for (int k : model == ColumnModel::kDisparityOffset ? std::vector<int> { knots / 4, knots * 3 / 4 }
+                                                        : std::vector<int> { knots / 2 })
+    {
+      normal.row(planes + k).setZero();
+      normal.col(planes + k).setZero();
+      normal(planes + k, planes + k) = 1.0;
+      rhs(planes + k) = 0.0;
+    }
+    const Eigen::MatrixXd full = normal.selfadjointView<Eigen::Lower>();
+    const Eigen::VectorXd x = full.completeOrthogonalDecomposition().solve(rhs);
+    for (int k = 0; k < knots; ++k)
+      profile[static_cast<std::size_t>(k)] = x(planes + k);
+    for (std::size_t f = 0; f < frames.size(); ++f)
+    {
+      const Eigen::Vector3d abc = x.segment<3>(3 * static_cast<int>(f));
+      std::vector<double> heights(frames[f]->size());
+      double sum = 0.0;
+      int used = 0;
+      for (std::size_t i = 0; i < frames[f]->size(); ++i)
+      {
+        const FloorSample& s = (*frames[f])[i];
+        const double z = correctedDepth(s, model, profile);
+        heights[i] = (1.0 - abc.dot(Eigen::Vector3d(s.xn * z, s.yn * z, z))) / abc.norm();
+        if (keep[f][i])
+        {
+          sum += heights[i] * heights[i];
+          ++used;
+        }
+      }
+      const double rms = std::sqrt(sum / std::max(used, 1));
+      const double band_m = pass == 0 ? 0.15 : pass == 1 ? 0.05 : std::max(3.0 * rms, 0.01);
+      for (std::size_t i = 0; i < heights.size(); ++i)
+        keep[f][i] = std::fabs(heights[i]) < band_m;
+    }
+  }
+  return profile;
+}
+
+/// The samples' heights above the plane fitted (as the truth's) to their points corrected by `profile`.
+std::vector<double> correctedHeights(const std::vector<FloorSample>& samples, ColumnModel model,
+                                     const std::vector<double>& profile)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (const FloorSample& s : samples)
+  {
+    const double z = correctedDepth(s, model, profile);
+    points.emplace_back(s.xn * z, s.yn * z, z);
+  }
+  const Plane plane = test::fitFloorPlane(points);
+  std::vector<double> heights;
+  for (const Eigen::Vector3d& p : points)
+    heights.push_back(plane.signedDistance(p));
+  return heights;
+}
+
+/// Per sixteenth of the image's width, the median height of the nearer and the farther half of its samples by depth
+/// (NaN under 200 samples), and over the two outer sixteenths either side the mean |median| and the rms (each
+/// height clamped at 20 cm).
+struct ColumnResidual
+{
+  std::array<std::array<double, 16>, 2> median {};
+  double outer_mean_abs_median_m = 0.0;
+  double outer_rms_m = 0.0;
+};
+
+ColumnResidual columnResidual(const std::vector<FloorSample>& samples, const std::vector<double>& heights, int width)
+{
+  ColumnResidual out;
+  std::array<std::vector<std::pair<double, double>>, 16> bands;
+  double outer_sum = 0.0;
+  int outer_n = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+  {
+    const int band = samples[i].u * 16 / width;
+    bands[static_cast<std::size_t>(band)].emplace_back(samples[i].z_m, heights[i]);
+    if (band < 2 || band >= 14)
+    {
+      const double h = std::min(std::fabs(heights[i]), 0.2);
+      outer_sum += h * h;
+      ++outer_n;
+    }
+  }
+  out.outer_rms_m = std::sqrt(outer_sum / std::max(outer_n, 1));
+  double abs_sum = 0.0;
+  int abs_n = 0;
+  for (int b = 0; b < 16; ++b)
+  {
+    auto& band = bands[static_cast<std::size_t>(b)];
+    std::sort(band.begin(), band.end());
+    for (int half = 0; half < 2; ++half)
+    {
+      double& m = out.median[static_cast<std::size_t>(half)][static_cast<std::size_t>(b)];
+      m = std::nan("");
+      if (band.size() < 200)
+        continue;
+      const std::size_t begin = half == 0 ? 0 : band.size() / 2, end = half == 0 ? band.size() / 2 : band.size();
+      std::vector<double> h;
+      for (std::size_t k = begin; k < end; ++k)
+        h.push_back(band[k].second);
+      std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
+      m = h[h.size() / 2];
+      if (b < 2 || b >= 14)
+      {
+        abs_sum += std::fabs(m);
+        ++abs_n;
+      }
+    }
+  }
+  out.outer_mean_abs_median_m = abs_sum / std::max(abs_n, 1);
+  return out;
+}
+
+// Whether the D415's outer columns are a camera error of the column alone: the two camera models above, each fitted
+// to a frame's own floor (what a calibration from that one view could learn) and, the test that matters, learned
+// from the other two D415 frames (the same camera on the same wheelchair) and applied to the third. Printed: per
+// frame and fit the outer sixteenths' error, the profiles, and per sixteenth the nearer and farther halves' medians.
+TEST(RealFramesTable, D415ColumnErrorModels)
+{
+  const char* yamls[] = { "sslg_wheelchair_d415/example01.truth.yaml", "sslg_wheelchair_d415/example02.truth.yaml",
+                          "gmrpd_sample2.truth.yaml" };
+  std::vector<const FrameRun*> runs;
+  std::vector<std::vector<FloorSample>> samples;
+  for (const char* yaml : yamls)
+  {
+    runs.push_back(&frameRun(yaml));
+    samples.push_back(floorSamples(*runs.back()));
+    ASSERT_GT(samples.back().size(), 100000u) << yaml;
+  }
+  const int width = static_cast<int>(runs[0]->frame.cloud.width);
+  const int knots = width / kColumnKnotPx + 1;
+  const ColumnModel models[] = { ColumnModel::kDisparityOffset, ColumnModel::kDepthScale };
+  const char* model_names[] = { "disparity offset", "depth scale" };
+  std::printf(
+      "[ table    ] The D415 frames' labelled floor (within 3.5 m) in the image's two outer sixteenths either side: "
+      "the mean |median height| over those sixteenths' nearer and farther halves and the rms height [cm], on the "
+      "truth's "
+      "plane and after each column model, fitted to the frame itself or learned from the other two frames\n"
+      "[ table    ]\n[ table    ] | frame | none | disparity offset, own | disparity offset, the other two | depth "
+      "scale, own | depth scale, the other two |\n[ table    ] |---|---|---|---|---|---|\n");
+  std::vector<std::string> rows;
+  std::array<std::vector<std::string>, 3> profiles;  // the two models' profiles, the medians
+  std::array<double, 2> worst_left {};  // per model, the largest share of a frame's outer error learning leaves
+  for (std::size_t f = 0; f < samples.size(); ++f)
+  {
+    const test::RealFrameData& frame = runs[f]->frame;
+    std::vector<double> truth_heights;
+    for (const FloorSample& s : samples[f])
+      truth_heights.push_back(frame.floor_plane.signedDistance(Eigen::Vector3d(s.xn * s.z_m, s.yn * s.z_m, s.z_m)));
+    const ColumnResidual before = columnResidual(samples[f], truth_heights, width);
+    std::string line = "| " + frame.truth.name + " | " + share(before.outer_mean_abs_median_m * 100.0) + " / " +
+                       share(before.outer_rms_m * 100.0) + " |";
+    std::array<ColumnResidual, 2> learned;
+    for (int m = 0; m < 2; ++m)
+    {
+      const std::vector<double> own = fitColumnProfile({ &samples[f] }, models[m], knots);
+      std::vector<const std::vector<FloorSample>*> others;
+      for (std::size_t g = 0; g < samples.size(); ++g)
+        if (g != f)
+          others.push_back(&samples[g]);
+      const std::vector<double> other = fitColumnProfile(others, models[m], knots);
+      const ColumnResidual own_r = columnResidual(samples[f], correctedHeights(samples[f], models[m], own), width);
+      learned[static_cast<std::size_t>(m)] =
+          columnResidual(samples[f], correctedHeights(samples[f], models[m], other), width);
+      const ColumnResidual& other_r = learned[static_cast<std::size_t>(m)];
+      line += " " + share(own_r.outer_mean_abs_median_m * 100.0) + " / " + share(own_r.outer_rms_m * 100.0) + " | " +
+              share(other_r.outer_mean_abs_median_m * 100.0) + " / " + share(other_r.outer_rms_m * 100.0) + " |";
+      // A profile fitted to the frame's own floor explains part of it at least.
+      EXPECT_LT(own_r.outer_mean_abs_median_m, before.outer_mean_abs_median_m) << frame.truth.name;
+      worst_left[static_cast<std::size_t>(m)] = std::max(
+          worst_left[static_cast<std::size_t>(m)], other_r.outer_mean_abs_median_m / before.outer_mean_abs_median_m);
+      // The frame's own profile: in disparity pixels at the frame's f and the D415's 55 mm baseline, or in % of
+      // depth; "–" where fewer than 200 of the frame's samples lie within half a knot spacing.
+      const double unit = models[m] == ColumnModel::kDisparityOffset ? frame.truth.intrinsics.fx * 0.055 : 100.0;
+      std::vector<int> near_knot(static_cast<std::size_t>(knots), 0);
+      for (const FloorSample& s : samples[f])
+        ++near_knot[static_cast<std::size_t>((s.u + kColumnKnotPx / 2) / kColumnKnotPx)];
+      std::vector<double> shown;
+      for (int k = 0; k < knots; ++k)
+        shown.push_back(near_knot[static_cast<std::size_t>(k)] < 200 ? std::nan("")
+                                                                     : own[static_cast<std::size_t>(k)] * unit);
+      std::string profile_line = "| " + frame.truth.name + " |";
+      for (double v : shown)
+      {
+        char buffer[16];
+        std::snprintf(buffer, sizeof buffer, std::isnan(v) ? " – |" : " %+.2f |", v);
+        profile_line += buffer;
+      }
+      profiles[static_cast<std::size_t>(m)].push_back(profile_line);
+    }
+    rows.push_back(line);
+    for (int half = 0; half < 2; ++half)
+      for (int which = 0; which < 3; ++which)
+      {
+        const ColumnResidual& r = which == 0 ? before : learned[static_cast<std::size_t>(which - 1)];
+        std::string medians = "| " + frame.truth.name + " | " + (half == 0 ? "nearer" : "farther") + " | " +
+                              (which == 0 ? "none" : std::string(model_names[which - 1]) + ", the other two") + " |";
+        for (double v : r.median[static_cast<std::size_t>(half)])
+        {
+          char buffer[16];
+          std::snprintf(buffer, sizeof buffer, std::isnan(v) ? " – |" : " %.1f |", v * 100.0);
+          medians += buffer;
+        }
+        profiles[2].push_back(medians);
+      }
+  }
+  for (const std::string& line : rows)
+    std::printf("[ table    ] %s\n", line.c_str());
+  for (int m = 0; m < 2; ++m)
+  {
+    std::printf(
+        "[ table    ]\n[ table    ] Each frame's own %s profile at the knots (every %d px), %s\n[ table    ]\n"
+        "[ table    ] | frame |",
+        model_names[m], kColumnKnotPx,
+        m == 0 ? "in disparity px (f x 55 mm), 0 at the knots a quarter and three quarters across"
+               : "in % of depth, 0 at the centre");
+    for (int k = 0; k < knots; ++k)
+      std::printf(" %d |", k * kColumnKnotPx);
+    std::printf("\n[ table    ] |---|");
+    for (int k = 0; k < knots; ++k)
+      std::printf("---|");
+    std::printf("\n");
+    for (const std::string& line : profiles[static_cast<std::size_t>(m)])
+      std::printf("[ table    ] %s\n", line.c_str());
+  }
+  std::printf(
+      "[ table    ]\n[ table    ] Median height [cm] per sixteenth, on the truth's plane and with the profile "
+      "learned from the other two frames\n[ table    ]\n[ table    ] | frame | half | model |");
+  for (int b = 0; b < 16; ++b)
+    std::printf(" %d |", b + 1);
+  std::printf("\n[ table    ] |---|---|---|");
+  for (int b = 0; b < 16; ++b)
+    std::printf("---|");
+  std::printf("\n");
+  for (const std::string& line : profiles[2])
+    std::printf("[ table    ] %s\n", line.c_str());
+  // What the README says (Limitations): neither model, learned on two of these frames, takes even half of the outer
+  // columns' error off every third one, so the package applies none. Fails when one does.
+  EXPECT_GT(worst_left[0], 0.5);
+  EXPECT_GT(worst_left[1], 0.5);
 }
 
 }  // namespace
