@@ -208,8 +208,9 @@ const FrameCase kFrames[] = {
   { "Basement5", "polylidar_basement/truth/00000005.truth.yaml", 0.80, 0.18, 0.9, 3, 1.0, 0.01 },
   // Gap: floor 0.759 / 0.913, obstacle 0.031 / 0.023 (the bound auto's, not loosened when the truth's focal length
   // went from 920 to 911.777 px; 4070 of auto's 5864 px within 2 cells of the kerb, the drain or an object, 0.015
-  // without the cells that hold such a pixel themselves). Found 0.947 / 0.923. The kerb drop: 0 / 0
-  // cells reached; its pixels (16 in the grid's far corner) in obstacle cells 1.000 / 0.375.
+  // without the cells that hold such a pixel themselves; 4554 px 1.0-1.5 m ahead, the view's near border over the
+  // depth's blank bottom rows, where the focal length's change added 1579 of its 1666). Found 0.947 / 0.923. The kerb
+  // drop: 0 / 0 cells reached; its pixels (16 in the grid's far corner) in obstacle cells 1.000 / 0.375.
   { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.025, 0.9, 0, 1.0, 0.01, 0.25 },
   // Gap: floor 0.782 / 0.896, obstacle 0.033 / 0.033 (the image's outer columns and their raised strip's feet along
   // the right border: test/data/real/README.md, Intrinsics). Found 0.998 / 0.998, reached 0 / 0.
