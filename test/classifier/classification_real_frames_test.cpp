@@ -206,16 +206,16 @@ const FrameCase kFrames[] = {
   // Gap: floor 0.952 / 0.826 and obstacle 0.020 / 0.156 (auto: steep ramp). Found 0.980 / 0.991. Reached 3 / 0: a
   // storage box's foot (5.3 cm).
   { "Basement5", "polylidar_basement/truth/00000005.truth.yaml", 0.80, 0.18, 0.9, 3, 1.0, 0.01 },
-  // Gap: floor 0.759 / 0.913, obstacle 0.031 / 0.023 (the bound auto's, not loosened when the truth's focal length
-  // went from 920 to 911.777 px; 4070 of auto's 5864 px within 2 cells of the kerb, the drain or an object, 0.015
-  // without the cells that hold such a pixel themselves; 4554 px 1.0-1.5 m ahead, the view's near border over the
-  // depth's blank bottom rows, where the focal length's change added 1579 of its 1666). Found 0.947 / 0.923. The kerb
-  // drop: 0 / 0 cells reached; its pixels (16 in the grid's far corner) in obstacle cells 1.000 / 0.375.
-  { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.025, 0.9, 0, 1.0, 0.01, 0.25 },
-  // Gap: floor 0.782 / 0.896, obstacle 0.033 / 0.033 (the image's outer columns and their raised strip's feet along
+  // Gap: floor 0.758 / 0.914, obstacle 0.026 / 0.016 (2922 of auto's 4035 px within 2 cells of the kerb, the drain or
+  // an object, 0.008 without the cells that hold such a pixel themselves). Before the drop-edge test knew the stereo
+  // band at the image's side (blank u < f b / z, widest at the near rows, with stray returns), 0.031 / 0.023: 1829 px
+  // of auto's in drop edges at the view's near-left corner, 1.0-1.5 m ahead. Found 0.947 / 0.923. The kerb drop: 0 / 0
+  // cells reached; its pixels (16 in the grid's far corner) in obstacle cells 1.000 / 0.375.
+  { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.02, 0.9, 0, 1.0, 0.01, 0.25 },
+  // Gap: floor 0.781 / 0.896, obstacle 0.031 / 0.028 (the image's outer columns and their raised strip's feet along
   // the right border: test/data/real/README.md, Intrinsics). Found 0.998 / 0.998, reached 0 / 0.
   { "SslgPlazaBottle", "sslg_wheelchair_d415/example01.truth.yaml", 0.80, 0.04, 0.9, 0, 1.0, 0.015 },
-  // Gap: floor 0.739 / 0.851 (ramp 0.049 / 0.049), obstacle 0.107 / 0.077 (the image's outer columns). Found
+  // Gap: floor 0.738 / 0.852 (ramp 0.049 / 0.049), obstacle 0.103 / 0.074 (the image's outer columns). Found
   // 0.971 / 0.996, reached 0 / 0.
   { "SslgPathCones", "sslg_wheelchair_d415/example02.truth.yaml", 0.76, 0.12, 0.9, 0, 1.0, 0.015 },
 };

@@ -267,6 +267,103 @@ TEST(SensorModels, ActiveStereoFindsADropWithTheNoiseTheCalibrationMeasures)
   expectDropsFound(kSensorAuto, { 2, 30, 146, 26, 13, 26, 47 });
 }
 
+/// The drop-edge and obstacle cells of a D415 (1280x720, 920 px) 0.52 m up, as on the real frames' wheelchair, tilted
+/// 20 deg down to see the floor from 0.6 m on, with `objects` (YAML list items, none: level floor), classified at the
+/// defaults: sensor_profile auto with the noise the calibration measures on the level floor, no texture holes
+/// (texture_hole_max 0). The simulator's invalid left band is on: blank where u < f b / z, about 75 px at the near
+/// border and 17 px at the farthest floor the rays return (3 m, where they graze it), so the frame's box of returns
+/// starts 17 px in. Texture holes off: a gap in the floor is the band's or a drop's.
+struct NearBorderRun
+{
+  int drop_edge_cells = 0, obstacle_cells = 0, floor_cells = 0;
+  test::SafetyScore safety;
+};
+NearBorderRun classifyNearBorder(const std::string& objects, int frame_index)
+{
+  Scene scene;
+  std::string error;
+  const std::string view =
+      "name: near border\ncamera: {model: d415_1280x720, height_m: 0.52, pitch_deg: 20.0}\n"
+      "sensor: {type: active_stereo, floor_holes: false}\n";
+  // Calibrated on the level floor, as the chair would be before it meets the drop.
+  static const DepthNoiseModel noise = [&]
+  {
+    Scene level;
+    EXPECT_TRUE(loadSceneString(view + "expect: [floor]\n", level, &error)) << error;
+    return calibratedNoise(level);
+  }();
+  NearBorderRun run;
+  EXPECT_TRUE(loadSceneString(view + (objects.empty() ? std::string("expect: [floor]\n")
+                                                      : "objects:\n  - " + objects + "\nexpect: [floor, obstacle]\n"),
+                              scene, &error))
+      << error;
+  scene.truth.slope_relative_to_robot = true;
+  ClassifierParams params;
+  params.noise.sensor_profile = kSensorAuto;
+  params.noise.measured_noise = noise;
+  FloorClassifier classifier(params);
+  SimulatedFrame frame;
+  renderFrame(scene, frame, static_cast<std::uint64_t>(frame_index));
+  const ClassifiedGrid& g = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+  const GroundTruthGrid truth = groundTruthGrid(scene, params.grid, frame);
+  run.safety = test::scoreGrid(g, truth).safety;
+  const Eigen::MatrixXf& hazard = g.layer("hazard");
+  const Eigen::MatrixXf& points = g.layer("point_count");
+  for (int c = 0; c < g.geometry.cols(); ++c)
+    for (int r = 0; r < g.geometry.rows(); ++r)
+    {
+      const bool obstacle = g.classes(r, c) == static_cast<std::uint8_t>(FloorClass::kObstacle);
+      run.drop_edge_cells += hazard(r, c) == static_cast<float>(HazardCode::kDropEdge) ? 1 : 0;
+      if (truth.classes(r, c) == static_cast<std::uint8_t>(FloorClass::kFloor) && points(r, c) > 0.0f)
+      {
+        ++run.floor_cells;
+        run.obstacle_cells += obstacle ? 1 : 0;
+      }
+    }
+  std::printf("[ figures  ] D415 0.52 m 20 deg, %s, frame %d: %d drop-edge cells, %d of %d floor cells obstacle; %s\n",
+              objects.empty() ? "level floor" : objects.c_str(), frame_index, run.drop_edge_cells, run.obstacle_cells,
+              run.floor_cells, test::safetySummary(run.safety).c_str());
+  return run;
+}
+
+// The empty floor cells in the band's near rows lie inside the frame's box of returns: judged as seen, they were drop
+// edges at the near-left corner, with their margins (before: 12 drop-edge cells a frame, 8 floor cells obstacle). In
+// the band their evidence counts only where an edge found inside leads.
+TEST(SensorModels, ActiveStereoLeftBandAtTheNearBorderIsNoDrop)
+{
+  for (int f = 0; f < 3; ++f)
+  {
+    const NearBorderRun run = classifyNearBorder("", f);
+    ASSERT_GT(run.floor_cells, 3000) << "frame " << f;
+    EXPECT_EQ(run.drop_edge_cells, 0) << "frame " << f;
+    EXPECT_EQ(run.obstacle_cells, 0) << "frame " << f;
+  }
+}
+
+// A drop whose edge crosses the view 0.8 m ahead, just beyond its near border, into the band, and one along the left
+// side 0.45 m out, at the near border's left end: found across the view, nothing reachable beyond the truth's edge
+// ring (the cell before an edge on a cell border is truth hazard though it is all floor), at most so many cells a frame
+// (measured: 61 and 10-11, all in the ring; the old code reached 45 of the first: 16 of those cells, floor at the
+// band's end of the edge, it had taken into the margin of the band's false edges).
+TEST(SensorModels, ActiveStereoDropAtTheNearBorderIsFound)
+{
+  const char* const drops[] = {
+    "{type: drop, at_m: [0.8, 0.0], width_m: 10.0, length_m: 5.0, depth_m: 0.3}",
+    "{type: drop, at_m: [0.0, 0.45], yaw_deg: 90, width_m: 10.0, length_m: 3.0, depth_m: 0.3}",
+  };
+  const int max_reached[] = { 61, 12 };
+  for (int d = 0; d < 2; ++d)
+    for (int f = 0; f < 3; ++f)
+    {
+      const char* const drop = drops[d];
+      const NearBorderRun run = classifyNearBorder(drop, f);
+      EXPECT_LE(run.safety.reached, max_reached[d]) << drop << ", frame " << f;
+      EXPECT_GT(run.safety.swept_cells, 0) << drop << ", frame " << f;
+      EXPECT_GT(run.drop_edge_cells, 20) << drop << ", frame " << f;
+      EXPECT_LE(run.safety.deepest, 1) << drop << ", frame " << f;
+    }
+}
+
 TEST(SensorModels, ActiveStereoLevelFloorAtEveryMount)
 {
   for (const Mount& m : test::sweepCases(

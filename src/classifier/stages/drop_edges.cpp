@@ -72,6 +72,8 @@ enum class ImageFloor
 constexpr double kWeakSamplingFactor = 1.5;
 /// The longest empty run along a ray that counts as evidence for sparser sampling [m].
 constexpr double kMaxRayGapM = 0.5;
+/// The Kinect v1's focal length, which sensor_band_max_px is the blank band of [px].
+constexpr double kKinectFocalPx = 525.0;
 
 void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel& view, const Eigen::MatrixXf& filled_m,
                    const Eigen::MatrixXf& point_counts, const Eigen::MatrixXf& sigma_m, double highest_m,
@@ -339,6 +341,27 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     return optical.allFinite() && optical.z() > 0.0 ? (view.base_from_camera * optical).z()
                                                     : std::numeric_limits<double>::quiet_NaN();
   };
+  // The side of a stereo camera's image is blank in a band as wide as the disparity at each row's range (f b / z, the
+  // near rows' the widest), with stray returns in it: the frame's box of returns does not bound it. A cell whose pixel
+  // lies in its row's blank run from the image's nearer side (at most 1 return in 4) is seen no better than the ragged
+  // border: its evidence counts where an edge found inside leads. The run is the sensor's up to sensor_band_max_px at
+  // a Kinect v1's focal length, scaled to this camera's: a band f b / z wide grows with f.
+  const double side_band_max_px = params.drops.sensor_band_max_px * k.fx / kKinectFocalPx;
+  auto in_side_band = [&](const Eigen::Vector2d& floor_point)
+  {
+    const Eigen::Vector3d q = camera_from_base * Eigen::Vector3d(floor_point.x(), floor_point.y(), 0.0);
+    if (!image_heights || !(q.z() > 0.0))
+      return false;
+    const long u = std::lround(k.fx * q.x() / q.z() + k.cx), v = std::lround(k.fy * q.y() / q.z() + k.cy);
+    const long from_side = std::min(u, image_width - 1 - u);
+    if (v < 0 || v >= image_height || from_side < 0 || from_side >= side_band_max_px)
+      return false;
+    const long side = u == from_side ? 0 : image_width - 1, step = u == from_side ? 1 : -1;
+    int returns = 0;
+    for (long x = side; x != u + step; x += step)
+      returns += std::isfinite(pixel_height(static_cast<int>(x), static_cast<int>(v))) ? 1 : 0;
+    return 4 * returns <= from_side + 1;
+  };
   // `strays`: off-level pixels let pass before 2 level ones (one pixel may be a stray where the cells beyond were
   // level already; none where the pixels alone decide).
   auto floor_in_image = [&](const Ray& ray, double from_m, double end_m, double floor_m, double floor_sigma_m,
@@ -533,7 +556,7 @@ void markDropEdges(GridShape g, const ClassifierParams& params, const ViewModel&
     const ViewPlace place = bounds.place(cell_centre);
     if (place == ViewPlace::kOutside)
       continue;
-    const bool inside_margin = place == ViewPlace::kInside;
+    const bool inside_margin = place == ViewPlace::kInside && !in_side_band(cell_centre);
     if (weak_sampling)
     {
       // Negative: weakly sampled (one step from an edge of dense rays, never a chain of them), judged below.
