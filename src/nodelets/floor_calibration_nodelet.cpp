@@ -143,8 +143,10 @@ private:
     periodic_nh.setCallbackQueue(&periodic_queue_);
     periodic_spinner_.reset(new ros::AsyncSpinner(1, &periodic_queue_));
     periodic_spinner_->start();
+    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
+    // second); the timer is the period.
     diagnostics_timer_ =
-        periodic_nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+        periodic_nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
     mount_timer_ = periodic_nh.createTimer(ros::Duration(kMountCheckPeriodS),
                                            [this](const ros::TimerEvent&)
                                            {

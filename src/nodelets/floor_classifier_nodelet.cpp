@@ -105,7 +105,10 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor classifier");
     diagnostics_->add("classifier", this, &FloorClassifierNodelet::diagnose);
-    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
+    // second); the timer is the period.
+    diagnostics_timer_ =
+        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
 
     std::lock_guard<std::mutex> lock(connect_mutex_);
     ros::SubscriberStatusCallback connection = boost::bind(&FloorClassifierNodelet::connectCallback, this);

@@ -100,7 +100,10 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor mapper");
     diagnostics_->add("mapper", this, &FloorMapperNodelet::diagnose);
-    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
+    // second); the timer is the period.
+    diagnostics_timer_ =
+        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
 
     grid_map_pub_ = pnh.advertise<GridMap>("grid_map", 1);
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);

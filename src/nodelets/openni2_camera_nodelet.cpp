@@ -76,7 +76,10 @@ private:
     info_pub_ = depth_nh.advertise<sensor_msgs::CameraInfo>("camera_info", 2, connection, connection);
     retry_timer_ =
         nh.createTimer(ros::Duration(retry_period_s_), boost::bind(&Openni2CameraNodelet::retry, this), false);
-    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
+    // second); the timer is the period.
+    diagnostics_timer_ =
+        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
   }
 
   // Opens the device when it is not open (or was unplugged), then matches the stream to the subscribers.

@@ -114,7 +114,10 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("scene " + scene_.name);
     diagnostics_->add("scene player", this, &ScenePlayerNodelet::diagnose);
-    diagnostics_timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->update(); });
+    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
+    // second); the timer is the period.
+    diagnostics_timer_ =
+        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
 
     // Rendering takes a while; onInit must not block the manager.
     renderer_ = std::thread([this] { render(); });

@@ -179,6 +179,8 @@ TEST_F(FloorMapperTest, MapInOdomRemembersClearsAndHolds)
   EXPECT_EQ(diagnostic("message", &level), "mapping");
   EXPECT_EQ(level, diagnostic_msgs::DiagnosticStatus::OK);
   EXPECT_GE(std::stod(diagnostic("rate [Hz]")), 20.0);
+  // Grids fused in a second, of a 30 Hz camera: more would be diagnostics that skip a second.
+  EXPECT_LE(std::stod(diagnostic("rate [Hz]")), 36.0);
 
   // dynamic_reconfigure: floor needs 20 frames of evidence now, more than evidence_decay 0.8 can ever sum (5):
   // the floor fades from the map as it is seen again, but under the chair, which stands on it (the default
