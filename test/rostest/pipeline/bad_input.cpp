@@ -175,14 +175,14 @@ public:
   };
   using Maps = std::map<ros::Time, MapRecord>;
 
-  // Sends frames at kFrameRateHz for `seconds`; `make` fills in each frame (stamp preset to now). Returns the
-  // stamps sent.
-  std::set<ros::Time> send(double seconds,
-                           const std::function<void(sensor_msgs::Image&, sensor_msgs::CameraInfo&)>& make,
-                           bool with_info = true)
+  // Sends frames at kFrameRateHz until `done` holds for the stamps sent so far (or `timeout_s` passes); `make`
+  // fills in each frame (stamp preset to now). Returns the stamps sent.
+  using Done = std::function<bool(const std::set<ros::Time>&)>;
+  using Make = std::function<void(sensor_msgs::Image&, sensor_msgs::CameraInfo&)>;
+  std::set<ros::Time> sendUntil(const Done& done, double timeout_s, const Make& make, bool with_info = true)
   {
     std::set<ros::Time> stamps;
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
     while (ros::ok() && ros::WallTime::now() < end)
     {
       sensor_msgs::ImagePtr image(new sensor_msgs::Image(goodImage_));
@@ -195,17 +195,24 @@ public:
       image_pub_.publish(image);
       stamps.insert(image->header.stamp);
       ros::WallDuration(1.0 / kFrameRateHz).sleep();
+      if (done(stamps))
+        break;
     }
     return stamps;
   }
-  std::set<ros::Time> sendGood(double seconds)
+  // Good frames until one of them is classified with a floor (at most `timeout_s`) and `also` holds: the maps of
+  // every frame sent before them are in then (one classifier takes its frames in order).
+  std::set<ros::Time> sendGoodUntilClassified(
+      double timeout_s = 10.0, const std::function<bool()>& also = [] { return true; })
   {
-    return send(seconds, [](sensor_msgs::Image&, sensor_msgs::CameraInfo&) {});
+    return sendUntil([&](const std::set<ros::Time>& sent) { return maxDrivable(mapsFor(sent)) > 500 && also(); },
+                     timeout_s, [](sensor_msgs::Image&, sensor_msgs::CameraInfo&) {});
   }
-  std::set<ros::Time> sendClouds(double seconds, const std::function<void(sensor_msgs::PointCloud2&)>& make)
+  using MakeCloud = std::function<void(sensor_msgs::PointCloud2&)>;
+  std::set<ros::Time> sendCloudsUntil(const Done& done, double timeout_s, const MakeCloud& make)
   {
     std::set<ros::Time> stamps;
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
     while (ros::ok() && ros::WallTime::now() < end)
     {
       sensor_msgs::PointCloud2Ptr cloud(new sensor_msgs::PointCloud2(goodCloud_));
@@ -214,14 +221,22 @@ public:
       cloud_pub_.publish(cloud);
       stamps.insert(cloud->header.stamp);
       ros::WallDuration(1.0 / kFrameRateHz).sleep();
+      if (done(stamps))
+        break;
     }
     return stamps;
   }
+  std::set<ros::Time> sendGoodCloudsUntilClassified(
+      double timeout_s = 10.0, const std::function<bool()>& also = [] { return true; })
+  {
+    return sendCloudsUntil([&](const std::set<ros::Time>& sent)
+                           { return maxDrivable(mapsFor(sent, true)) > 500 && also(); },
+                           timeout_s, [](sensor_msgs::PointCloud2&) {});
+  }
 
-  // The costmaps published for these input stamps (after giving the classifier time to finish).
+  // The costmaps received so far for these input stamps.
   Maps mapsFor(const std::set<ros::Time>& stamps, bool cloud = false)
   {
-    ros::WallDuration(0.4).sleep();
     std::lock_guard<std::mutex> lock(mutex_);
     Maps out;
     for (const auto& entry : cloud ? cloud_maps_ : maps_)
@@ -265,6 +280,22 @@ public:
         return std::to_string(it->level) + " '" + it->message + "'";
     return "none";
   }
+  // The message of the latest status of that name ("" before any).
+  std::string lastMessage(const std::string& name)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = statuses_.rbegin(); it != statuses_.rend(); ++it)
+      if (it->name.find(name + ": ") != std::string::npos)
+        return it->message;
+    return "";
+  }
+  // Both classifiers have subscribed to their inputs (they do lazily, once they see the costmap subscriptions)
+  // and the diagnostics reach this node.
+  bool connected() const
+  {
+    return image_pub_.getNumSubscribers() > 0 && info_pub_.getNumSubscribers() > 0 &&
+           cloud_pub_.getNumSubscribers() > 0 && diagnostics_sub_.getNumPublishers() > 0;
+  }
   std::size_t statusCount()
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -299,6 +330,10 @@ public:
     broadcaster_.sendTransform(transform);
   }
 
+  // Listening from the start: every transform published during the run is in it.
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_ { tf_buffer_ };
+
   const sensor_msgs::Image goodImage_ = goodImage();
   const sensor_msgs::CameraInfo goodInfo_ = goodInfo();
   const sensor_msgs::PointCloud2 goodCloud_ = cloudOf(goodImage(), kHeight);
@@ -332,8 +367,43 @@ const ros::WallTime test_start = ros::WallTime::now();
 constexpr int kError = diagnostic_msgs::DiagnosticStatus::ERROR;
 constexpr int kWarn = diagnostic_msgs::DiagnosticStatus::WARN;
 
-// Sends the bad frames, checks nothing drivable came of them and the reason was diagnosed, then that good
-// frames are classified again.
+// How long a case may take to show what it waits for: only a failing case waits that long.
+constexpr double kCaseTimeoutS = 10.0;
+// Bad frames a case sends at least (the checks need 3 answered).
+constexpr int kMinBadAnswers = 5;
+
+// The index from which the diagnostics of `node` can only speak of frames sent from now on. A status comes on
+// another connection than the maps, so one the classifier made before it took the last good frames can arrive
+// after their maps; where the case before named the same reason, that status would pass for this case's. Then the
+// line is the next "classifying": every status after it was made after a good frame, so after the case before.
+std::size_t freshStatuses(const std::string& node, const std::string& reason, bool cloud)
+{
+  static std::map<std::string, std::string> reason_before;
+  const bool same = !reason.empty() && reason_before[node] == reason;
+  reason_before[node] = reason;
+  if (!same)
+    return rig->statusCount();
+  std::size_t since = rig->statusCount();
+  bool seen = false;
+  const auto classifying = [&]
+  {
+    if (rig->lastMessage(node) != "classifying")
+      return false;
+    since = rig->statusCount();
+    seen = true;
+    return true;
+  };
+  if (cloud)
+    rig->sendGoodCloudsUntilClassified(kCaseTimeoutS, classifying);
+  else
+    rig->sendGoodUntilClassified(kCaseTimeoutS, classifying);
+  EXPECT_TRUE(seen) << "good frames, yet the diagnostics say " << rig->lastStatus(node);
+  return since;
+}
+
+// Sends the bad frames until the classifier has answered a few of them and its diagnostics named the reason,
+// then good frames until one is classified; checks nothing drivable came of the bad ones (all their maps are in
+// once a later frame's is) and that the good frames are classified again.
 // `skip_first`: camera_info and image come on separate connections, so the first images of a camera_info
 // case can still pair with the previous, good camera_info; those maps are real evidence and not checked.
 void expectDepthCaseSafe(const std::string& what,
@@ -341,48 +411,62 @@ void expectDepthCaseSafe(const std::string& what,
                          const std::string& reason, int level = kError, int skip_first = 0)
 {
   SCOPED_TRACE(what);
-  const std::size_t since = rig->statusCount();
-  std::set<ros::Time> bad = rig->send(1.3, make);
-  for (int i = 0; i < skip_first && !bad.empty(); ++i)
-    bad.erase(bad.begin());
+  const std::size_t since = freshStatuses("floor_classifier", reason, false);
+  const auto checked = [skip_first](std::set<ros::Time> stamps)
+  {
+    for (int i = 0; i < skip_first && !stamps.empty(); ++i)
+      stamps.erase(stamps.begin());
+    return stamps;
+  };
+  const auto diagnosed = [&] { return reason.empty() || rig->reported("floor_classifier", level, reason, since); };
+  const std::set<ros::Time> bad =
+      checked(rig->sendUntil([&](const std::set<ros::Time>& sent)
+                             { return Rig::answered(rig->mapsFor(checked(sent))) >= kMinBadAnswers && diagnosed(); },
+                             kCaseTimeoutS, make));
+  const std::set<ros::Time> good = rig->sendGoodUntilClassified();
   const Rig::Maps maps = rig->mapsFor(bad);
   EXPECT_GE(Rig::answered(maps), 3) << "the classifier answered too few of " << bad.size() << " bad frames";
   EXPECT_EQ(Rig::maxDrivable(maps), 0) << "drivable cells from bad data";
-  if (!reason.empty())
-  {
-    EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier", level, reason, since); }, 4.0))
-        << "no diagnostics naming '" << reason << "'; last: " << rig->lastStatus("floor_classifier");
-  }
-  const std::set<ros::Time> good = rig->sendGood(0.6);
+  EXPECT_TRUE(diagnosed()) << "no diagnostics naming '" << reason << "'; last: " << rig->lastStatus("floor_classifier");
   EXPECT_GT(Rig::maxDrivable(rig->mapsFor(good)), 500) << "good frames after the bad ones are not classified";
 }
 }  // namespace
 
 TEST(BadInput, NoCameraInfoThenNoTfThenLateTf)
 {
-  // Before any camera_info and before the calibration's tf: frames come, nothing drivable.
+  // Before any camera_info and before the calibration's tf: frames come, nothing drivable. Each step's maps are
+  // all in once the next step's are.
   const std::size_t since = rig->statusCount();
-  std::set<ros::Time> stamps = rig->send(
-      1.5, [](sensor_msgs::Image&, sensor_msgs::CameraInfo&) {}, false);
-  Rig::Maps maps = rig->mapsFor(stamps);
+  const auto answeredAndReported = [&](const std::string& reason)
+  {
+    return [&, reason](const std::set<ros::Time>& sent)
+    {
+      return Rig::answered(rig->mapsFor(sent)) >= kMinBadAnswers &&
+             rig->reported("floor_classifier", kError, reason, since);
+    };
+  };
+  const std::set<ros::Time> no_info = rig->sendUntil(
+      answeredAndReported("no camera_info"), kCaseTimeoutS, [](sensor_msgs::Image&, sensor_msgs::CameraInfo&) {},
+      false);
+  // camera_info now, but no tf yet
+  const std::set<ros::Time> no_tf = rig->sendUntil(answeredAndReported("no transform"), kCaseTimeoutS,
+                                                   [](sensor_msgs::Image&, sensor_msgs::CameraInfo&) {});
+  Rig::Maps maps = rig->mapsFor(no_info);
   EXPECT_GE(Rig::answered(maps), 3);
   EXPECT_EQ(Rig::maxDrivable(maps), 0);
-  EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier", kError, "no camera_info", since); }, 4.0))
-      << rig->lastStatus("floor_classifier");
-
-  stamps = rig->sendGood(1.5);  // camera_info now, but no tf yet
-  maps = rig->mapsFor(stamps);
-  EXPECT_GE(Rig::answered(maps), 3);
-  EXPECT_EQ(Rig::maxDrivable(maps), 0);
-  EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier", kError, "no transform", since); }, 4.0))
+  EXPECT_TRUE(rig->reported("floor_classifier", kError, "no camera_info", since))
       << rig->lastStatus("floor_classifier");
 
   // The calibration arrives late: the same frames are now evidence of a floor.
   rig->publishTf();
-  stamps = rig->sendGood(2.0);
-  EXPECT_GT(Rig::maxDrivable(rig->mapsFor(stamps)), 500);
-  EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier", 0, "classifying", since); }, 4.0))
-      << rig->lastStatus("floor_classifier");
+  const std::set<ros::Time> late_tf = rig->sendGoodUntilClassified(
+      kCaseTimeoutS, [&] { return rig->reported("floor_classifier", 0, "classifying", since); });
+  maps = rig->mapsFor(no_tf);
+  EXPECT_GE(Rig::answered(maps), 3);
+  EXPECT_EQ(Rig::maxDrivable(maps), 0);
+  EXPECT_TRUE(rig->reported("floor_classifier", kError, "no transform", since)) << rig->lastStatus("floor_classifier");
+  EXPECT_GT(Rig::maxDrivable(rig->mapsFor(late_tf)), 500);
+  EXPECT_TRUE(rig->reported("floor_classifier", 0, "classifying", since)) << rig->lastStatus("floor_classifier");
 }
 
 TEST(BadInput, EncodingsSizesAndTruncation)
@@ -470,7 +554,7 @@ TEST(BadInput, TimeStampsAndFrames)
       "backwards",
       [](sensor_msgs::Image& i, sensor_msgs::CameraInfo&)
       {
-        // Older than the last good frame (sent before mapsFor's 0.4 s wait) from the first on.
+        // Older than the last good frame (sent just before) from the first on.
         static ros::Time first = ros::Time::now() - ros::Duration(0.9);
         static int n = 0;
         i.header.stamp = first - ros::Duration(0.01 * ++n);  // each older than the one before
@@ -497,8 +581,7 @@ TEST(BadInput, TimeStampsAndFrames)
 TEST(BadInput, Clouds)
 {
   // The oracle can fail: an organized floor cloud is classified.
-  std::set<ros::Time> stamps = rig->sendClouds(2.0, [](sensor_msgs::PointCloud2&) {});
-  ASSERT_GT(Rig::maxDrivable(rig->mapsFor(stamps, true)), 500);
+  ASSERT_GT(Rig::maxDrivable(rig->mapsFor(rig->sendGoodCloudsUntilClassified(), true)), 500);
   struct Case
   {
     const char* what;
@@ -537,21 +620,24 @@ TEST(BadInput, Clouds)
   for (const Case& c : cases)
   {
     SCOPED_TRACE(c.what);
-    const std::size_t since = rig->statusCount();
-    stamps = rig->sendClouds(1.3, c.make);
-    const Rig::Maps maps = rig->mapsFor(stamps, true);
+    const std::size_t since = freshStatuses("floor_classifier_cloud", c.reason, true);
+    const auto diagnosed = [&] { return rig->reported("floor_classifier_cloud", c.level, c.reason, since); };
+    const std::set<ros::Time> bad =
+        rig->sendCloudsUntil([&](const std::set<ros::Time>& sent)
+                             { return Rig::answered(rig->mapsFor(sent, true)) >= kMinBadAnswers && diagnosed(); },
+                             kCaseTimeoutS, c.make);
+    const std::set<ros::Time> good = rig->sendGoodCloudsUntilClassified();
+    const Rig::Maps maps = rig->mapsFor(bad, true);
     EXPECT_GE(Rig::answered(maps), 3);
     EXPECT_EQ(Rig::maxDrivable(maps), 0);
-    EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier_cloud", c.level, c.reason, since); }, 4.0))
-        << rig->lastStatus("floor_classifier_cloud");
-    stamps = rig->sendClouds(0.6, [](sensor_msgs::PointCloud2&) {});
-    EXPECT_GT(Rig::maxDrivable(rig->mapsFor(stamps, true)), 500) << "not classified again";
+    EXPECT_TRUE(diagnosed()) << rig->lastStatus("floor_classifier_cloud");
+    EXPECT_GT(Rig::maxDrivable(rig->mapsFor(good, true)), 500) << "not classified again";
   }
 }
 
 TEST(Faults, CameraStopsAndComesBack)
 {
-  const std::set<ros::Time> good = rig->sendGood(1.5);
+  const std::set<ros::Time> good = rig->sendGoodUntilClassified();
   ASSERT_GT(Rig::maxDrivable(rig->mapsFor(good)), 500);
   const ros::Time last_frame = *good.rbegin();
   const std::size_t since = rig->statusCount();
@@ -573,7 +659,7 @@ TEST(Faults, CameraStopsAndComesBack)
   EXPECT_TRUE(waitFor([&] { return rig->reported("floor_classifier", kError, "stale", since); }, 4.0))
       << rig->lastStatus("floor_classifier");
   // The camera comes back: classified again.
-  const std::set<ros::Time> back = rig->sendGood(1.5);
+  const std::set<ros::Time> back = rig->sendGoodUntilClassified();
   EXPECT_GT(Rig::maxDrivable(rig->mapsFor(back)), 500);
 }
 
@@ -585,12 +671,11 @@ TEST(BadInput, CalibrationFilesMissingCorruptOtherVersion)
       << rig->lastStatus("calibration_corrupt");
   EXPECT_TRUE(waitFor([] { return rig->reported("calibration_version2", kError, "version 2", 0); }, 5.0))
       << rig->lastStatus("calibration_version2");
-  // And none of them published a camera pose.
-  tf2_ros::Buffer buffer;
-  tf2_ros::TransformListener listener(buffer);
-  ros::WallDuration(1.0).sleep();
+  // And none of them published a camera pose: the rig's tf listener has heard every transform since the start
+  // (this node's own calibration among them).
+  ASSERT_TRUE(rig->tf_buffer_.canTransform("base_footprint", "camera_depth_optical_frame", ros::Time(0)));
   for (const char* frame : { "calibration_missing_frame", "calibration_corrupt_frame", "calibration_version2_frame" })
-    EXPECT_FALSE(buffer.canTransform("base_footprint", frame, ros::Time(0))) << frame;
+    EXPECT_FALSE(rig->tf_buffer_.canTransform("base_footprint", frame, ros::Time(0))) << frame;
 }
 
 TEST(BadInput, ErrorsAreThrottledAndTheManagerIsAlive)
@@ -603,7 +688,7 @@ TEST(BadInput, ErrorsAreThrottledAndTheManagerIsAlive)
   ASSERT_TRUE(ros::master::getNodes(nodes));
   EXPECT_NE(std::find(nodes.begin(), nodes.end(), "/camera/manager"), nodes.end());
   // Still answering.
-  const std::set<ros::Time> good = rig->sendGood(1.0);
+  const std::set<ros::Time> good = rig->sendGoodUntilClassified();
   EXPECT_GT(Rig::maxDrivable(rig->mapsFor(good)), 500);
 }
 
@@ -617,7 +702,8 @@ int main(int argc, char** argv)
   spinner.start();
   floor_features::Rig rig;
   floor_features::rig = &rig;
-  // The classifiers subscribe lazily, when they see our costmap subscriptions: give the connections time.
-  ros::WallDuration(2.0).sleep();
+  // The classifiers subscribe lazily, when they see our costmap subscriptions.
+  if (!floor_features::test::waitFor([&] { return rig.connected(); }, 30.0))
+    ROS_ERROR("the classifiers have not subscribed to this node's frames after 30 s");
   return RUN_ALL_TESTS();
 }
