@@ -74,7 +74,7 @@ public:
                                                            {
                                                              std::lock_guard<std::mutex> lock(mutex_);
                                                              for (const auto& s : m->status)
-                                                               onStatus(s);
+                                                               onStatus(s, m->header.stamp);
                                                            });
   }
   // The latest value of a key of the status whose name contains `who`; NaN when not seen yet.
@@ -94,9 +94,18 @@ public:
     std::lock_guard<std::mutex> lock(mutex_);
     return p99 ? p99_ : medians_;
   }
+  // The counters as each classifier status arrived, the player's latest beside them. Both updaters tick once a
+  // second in one manager at a fixed phase to each other, so between two of these the player's and the
+  // classifier's counts cover the same time, whichever lags.
+  using Counters = std::map<std::string, double>;
+  std::vector<Counters> counters()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return counters_;
+  }
 
 private:
-  void onStatus(const diagnostic_msgs::DiagnosticStatus& s)
+  void onStatus(const diagnostic_msgs::DiagnosticStatus& s, const ros::Time& stamp)
   {
     for (const char* who : { "floor_classifier", "scene_player" })
     {
@@ -117,6 +126,20 @@ private:
         {
         }
       }
+      if (std::string(who) == "floor_classifier")
+      {
+        const auto latest = [&](const std::string& key)
+        {
+          const auto it = values_.find(key);
+          return it == values_.end() ? std::nan("") : it->second;
+        };
+        counters_.push_back({ { "published", latest("scene_player|frames published") },
+                              { "received", latest("floor_classifier|frames received") },
+                              { "classified", latest("floor_classifier|frames classified") },
+                              { "refused", latest("floor_classifier|frames refused") },
+                              { "stale", latest("floor_classifier|stale events") },
+                              { "stamp_s", stamp.toSec() } });
+      }
     }
   }
   ros::NodeHandle nh_;
@@ -124,6 +147,7 @@ private:
   std::map<std::string, double> values_;
   std::map<std::string, std::string> messages_;
   std::vector<double> medians_, p99_;
+  std::vector<Counters> counters_;
   // Declared last, so destroyed first: no callback runs on members already destroyed.
   ros::Subscriber sub_;
 };
@@ -151,19 +175,28 @@ TEST(Soak, SteadyAt30Hz)
       << "never classifying: '" << diagnostics.message("floor_classifier") << "'";
   const int pid = pidOfNode("/camera/manager");
   ASSERT_GT(pid, 0) << "no pid for /camera/manager";
-  ros::WallDuration(10.0).sleep();  // warm-up: buffers allocated, the player's frames all rendered
-
-  auto snapshot = [&](std::map<std::string, double>& out)
+  // Warm-up: what is allocated once (buffers sized by the first frames). Over as soon as the
+  // manager's memory holds still for kSteadyS (no more than kSteadyGrowthKiB), at most kWarmUpS; a leak never
+  // holds still, so its warm-up takes kWarmUpS and the run below sees it grow.
+  constexpr double kWarmUpS = 10.0, kSteadyS = 2.0, kSampleS = 0.25;
+  constexpr long kSteadyGrowthKiB = 1024;
   {
-    out["published"] = diagnostics.value("scene_player", "frames published");
-    out["received"] = diagnostics.value("floor_classifier", "frames received");
-    out["classified"] = diagnostics.value("floor_classifier", "frames classified");
-    out["refused"] = diagnostics.value("floor_classifier", "frames refused");
-    out["stale"] = diagnostics.value("floor_classifier", "stale events");
-    out["maps"] = mapCount();
-  };
-  std::map<std::string, double> start, end;
-  snapshot(start);
+    std::vector<long> warm;
+    const ros::WallTime warm_until = ros::WallTime::now() + ros::WallDuration(kWarmUpS);
+    const std::size_t window = static_cast<std::size_t>(kSteadyS / kSampleS);
+    while (ros::ok() && ros::WallTime::now() < warm_until)
+    {
+      warm.push_back(rssKiB(pid));
+      if (warm.size() > window &&
+          *std::max_element(warm.end() - window, warm.end()) - warm[warm.size() - 1 - window] <= kSteadyGrowthKiB)
+        break;
+      ros::WallDuration(kSampleS).sleep();
+    }
+    std::printf("soak warm-up: %.2f s, rss %ld KiB\n", kSampleS * (warm.size() - 1), warm.back());
+  }
+
+  const std::size_t counters_start = diagnostics.counters().size();
+  const int maps_start = mapCount();
   const std::size_t latency_start = diagnostics.latencies(false).size();
   const std::size_t p99_start = diagnostics.latencies(true).size();
   std::vector<long> rss;
@@ -173,12 +206,17 @@ TEST(Soak, SteadyAt30Hz)
     rss.push_back(rssKiB(pid));
     ros::WallDuration(1.0).sleep();
   }
-  snapshot(end);
+  const int maps_end = mapCount();
+  const std::vector<Diagnostics::Counters> counters = diagnostics.counters();
+  ASSERT_GE(counters.size(), counters_start + 2) << "classifier diagnostics during the run";
+  // The first classifier status of the run and the last: whole seconds of both counts between them.
+  Diagnostics::Counters start = counters[counters_start], end = counters.back();
   ASSERT_GE(rss.size(), 10u);
   ASSERT_GT(rss.front(), 0);
 
   // Memory: the first samples' median against the largest of the last tenth. A frame leaked per frame
-  // would be ~0.6 MB/frame, 18 MB/s; 20 MB over the whole run catches that and far slower leaks.
+  // would be ~0.6 MB/frame, 18 MB/s; 0.67 MB/s (22 KB a frame) over the run, 20 MB at most, catches that and far
+  // slower leaks (healthy: ~4 KB/s after the warm-up).
   const std::vector<double> first(rss.begin(), rss.begin() + 5);
   const long rss_start = static_cast<long>(median(first));
   const long rss_end = *std::max_element(rss.end() - std::max<std::size_t>(1, rss.size() / 10), rss.end());
@@ -198,22 +236,26 @@ TEST(Soak, SteadyAt30Hz)
       "soak %.0f s: rss %ld -> %ld KiB, published %.0f, received %.0f, classified %.0f, refused %.0f, "
       "stale %.0f, maps %.0f, latency median %.1f -> %.1f ms, p99 max %.1f ms\n",
       duration_s, rss_start, rss_end, published, received, classified, end["refused"] - start["refused"],
-      end["stale"] - start["stale"], end["maps"] - start["maps"], median_first, median_second, p99_max);
+      end["stale"] - start["stale"], static_cast<double>(maps_end - maps_start), median_first, median_second, p99_max);
   RecordProperty("rss_start_kib", std::to_string(rss_start));
   RecordProperty("rss_end_kib", std::to_string(rss_end));
   RecordProperty("frames_published", std::to_string(published));
   RecordProperty("frames_received", std::to_string(received));
 
-  EXPECT_LT(rss_end - rss_start, 20 * 1024) << "the manager grew from " << rss_start << " to " << rss_end << " KiB";
+  const double max_growth_kib = std::min(20.0 * 1024.0, 0.67 * 1024.0 * duration_s);
+  EXPECT_LT(rss_end - rss_start, max_growth_kib)
+      << "the manager grew from " << rss_start << " to " << rss_end << " KiB";
   // The player keeps its rate (a starved pipeline would show here first) ...
-  EXPECT_GT(published, 0.85 * 30.0 * duration_s);
-  // ... and every frame it published reached the classifier: the two counts are read from diagnostics up
-  // to 1 s apart, so allow 2 s of frames and 1 %.
-  EXPECT_GE(received, published - 60.0 - 0.01 * published) << "dropped frames";
-  EXPECT_GE(classified, received - 60.0 - 0.01 * received);
+  const double span_s = end["stamp_s"] - start["stamp_s"];
+  EXPECT_GE(span_s, duration_s - 3.0) << "the classifier's diagnostics stopped during the run";
+  EXPECT_GT(published, 0.85 * 30.0 * span_s);
+  // ... and every frame it published reached the classifier: the two counts cover the same seconds (their
+  // updaters' timers may fire late), so allow 1 s of frames and 1 %.
+  EXPECT_GE(received, published - 30.0 - 0.01 * published) << "dropped frames";
+  EXPECT_GE(classified, received - 30.0 - 0.01 * received);
   EXPECT_EQ(end["refused"] - start["refused"], 0.0);
   EXPECT_EQ(end["stale"] - start["stale"], 0.0);
-  EXPECT_GT(end["maps"] - start["maps"], 0.85 * published) << "costmaps did not reach a subscriber";
+  EXPECT_GT(maps_end - maps_start, 0.85 * published) << "costmaps did not reach a subscriber";
   // Steady latency: the second half no worse than twice the first (plus 10 ms for a busy machine), and no
   // p99 beyond half a second (the stale timeout: a slower map would be as good as none). Without samples
   // (no latency in the diagnostics) there is nothing to judge: that fails, not passes.
