@@ -19,9 +19,14 @@ OBSTACLE = (140, 0, 0)
 UNKNOWN = (0, 0, 110)
 
 
+def colour_counts(image):
+    """(count, (r, g, b)) for each colour on screen: a few thousand colours, not a million pixels, to test."""
+    rgb = image.convert('RGB')
+    return rgb.getcolors(maxcolors=rgb.width * rgb.height)
+
+
 def count_near(image, colour, tolerance=6):
-    pixels = image.convert('RGB').getdata()
-    return sum(1 for p in pixels if all(abs(p[i] - colour[i]) <= tolerance for i in range(3)))
+    return sum(n for n, p in colour_counts(image) if all(abs(p[i] - colour[i]) <= tolerance for i in range(3)))
 
 
 class RvizScreenshot(unittest.TestCase):
@@ -46,8 +51,15 @@ class RvizScreenshot(unittest.TestCase):
 
     def test_class_colours_on_screen(self):
         self.assertIsNotNone(shutil.which('Xvfb'), 'Xvfb is not installed')
+        started = time.time()
         self.start(['Xvfb', self.display, '-screen', '0', '1280x900x24', '-nolisten', 'tcp'])
-        time.sleep(2.0)
+        # Up once it listens on its socket (its own: made after it started, not one an earlier server left).
+        socket = '/tmp/.X11-unix/X' + self.display.lstrip(':')
+        listening = lambda: os.path.exists(socket) and os.stat(socket).st_mtime >= started - 1.0
+        deadline = time.time() + 20.0
+        while not listening() and time.time() < deadline:
+            time.sleep(0.05)
+        self.assertTrue(listening(), 'Xvfb %s did not start' % self.display)
         env = dict(os.environ, DISPLAY=self.display, LIBGL_ALWAYS_SOFTWARE='1')
         rviz = self.start(['rosrun', 'rviz', 'rviz', '-d', self.config], env=env)
         # Let rviz start, subscribe and draw a few frames (the pipeline calibrates meanwhile).
@@ -56,7 +68,7 @@ class RvizScreenshot(unittest.TestCase):
                             os.path.splitext(os.path.basename(self.config))[0])
         best = None
         while time.time() < deadline:
-            time.sleep(5.0)
+            time.sleep(1.0)
             self.assertIsNone(rviz.poll(), 'rviz exited with %s' % rviz.returncode)
             subprocess.run(['/usr/bin/import', '-display', self.display, '-window', 'root', shot], check=True,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=30)
@@ -80,7 +92,7 @@ class RvizScreenshot(unittest.TestCase):
 
     @staticmethod
     def floor_at_zero(image):
-        return sum(1 for p in image.convert('RGB').getdata() if p[0] < 40 and p[1] > 215 and 90 < p[2] < 175)
+        return sum(n for n, p in colour_counts(image) if p[0] < 40 and p[1] > 215 and 90 < p[2] < 175)
 
 
 if __name__ == '__main__':
