@@ -120,15 +120,17 @@ protected:
     dir_ = fs::temp_directory_path() / ("replay_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    const std::string log = (dir_ / "sim.log").string();
-    // The drive as files with its truth, and as a bag (/camera/depth/*, /tf), both at 10 Hz.
-    ASSERT_EQ(shell(std::string(FLOOR_SIM_PATH) + " drive " + kScene + " --out " + (dir_ / "drive").string() +
-                    " --rate 10 > " + log + " 2>&1"),
-              0)
-        << readText(log);
-    ASSERT_EQ(
-        shell(std::string(FLOOR_SIM_PATH) + " bag " + kScene + " --out " + bag() + " --rate 10 >> " + log + " 2>&1"), 0)
-        << readText(log);
+    // The drive as files with its truth, and as a bag (/camera/depth/*, /tf), both at 10 Hz: one process each, side
+    // by side.
+    const std::string sim = std::string(FLOOR_SIM_PATH) + " ";
+    const std::string drive = sim + "drive " + kScene + " --out " + (dir_ / "drive").string() + " --rate 10";
+    const std::string bag_of_drive = sim + "bag " + kScene + " --out " + bag() + " --rate 10";
+    const auto run = [](const std::string& command, const std::string& name)
+    { return "(" + command + " > " + name + ".log 2>&1; echo $? > " + name + ".status)"; };
+    const std::string at = (dir_ / "sim_").string();
+    ASSERT_EQ(shell(run(drive, at + "drive") + " & " + run(bag_of_drive, at + "bag") + " & wait"), 0);
+    for (const char* name : { "drive", "bag" })
+      ASSERT_EQ(readText(at + name + ".status"), "0\n") << readText(at + name + ".log");
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
