@@ -177,8 +177,10 @@ class RosTools(unittest.TestCase):
             return run(['rostopic', 'echo', '-n', count] + (['--noarr'] if ECHO[topic][0] else []) + [topic],
                        timeout=40.0)
 
+        # The longest first (/diagnostics waits for 12 messages), so the others run beside it.
+        topics = sorted(ECHO, key=lambda t: (t != '/diagnostics', t))
         with ThreadPoolExecutor(max_workers=4) as pool:
-            results = dict(zip(sorted(ECHO), pool.map(echo, sorted(ECHO))))
+            results = dict(zip(topics, pool.map(echo, topics)))
         for topic, (code, output) in sorted(results.items()):
             self.assertEqual(code, 0, 'rostopic echo -n 1 %s: %s' % (topic, output))
             for text in ECHO[topic][1]:
