@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <future>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -99,6 +100,13 @@ protected:
 
 TEST_F(FuseMatchesToolTest, MapperAndToolMakeTheSameMapOfADrive)
 {
+  // The same drive on files, written meanwhile at the lowest priority (the nodelets' drive must drop no frame).
+  const std::string dir = "/tmp/fuse_matches_tool_" + std::to_string(::getpid());
+  const std::string sim = "nice -n 19 " + std::string(FLOOR_SIM_PATH) + " drive " + FLOOR_FEATURES_SOURCE_DIR +
+                          "/src/sim/scenes/drives/stairs_down_approach.yaml --out " + dir + " --rate 10 --no-truth > " +
+                          dir + ".sim.log 2>&1";
+  std::future<int> sim_status = std::async(std::launch::async, [&sim] { return std::system(sim.c_str()); });
+
   ASSERT_TRUE(waitFor([&] { return lastFrameMap() != nullptr; }, 180.0))
       << "no map for the drive's last frame (frames seen: " << stamps_.size() << ")";
   const GridMap::ConstPtr nodelet_map = lastFrameMap();
@@ -108,12 +116,7 @@ TEST_F(FuseMatchesToolTest, MapperAndToolMakeTheSameMapOfADrive)
   EXPECT_EQ(value("floor_classifier", "/frames dropped (sequence gaps)"), "0");
   EXPECT_EQ(value("floor_mapper", "/grids refused"), "0");
 
-  // The same drive on files.
-  const std::string dir = "/tmp/fuse_matches_tool_" + std::to_string(::getpid());
-  const std::string sim = std::string(FLOOR_SIM_PATH) + " drive " + FLOOR_FEATURES_SOURCE_DIR +
-                          "/src/sim/scenes/drives/stairs_down_approach.yaml --out " + dir + " --rate 10 --no-truth > " +
-                          dir + ".sim.log 2>&1";
-  ASSERT_EQ(std::system(sim.c_str()), 0) << readText(dir + ".sim.log");
+  ASSERT_EQ(sim_status.get(), 0) << readText(dir + ".sim.log");
   const std::string intrinsics = readText(dir + "/intrinsics.txt");
   const std::string fuse = std::string(FLOOR_TOOL_PATH) + " fuse " + dir + "/SEQUENCE.csv --calibration " +
                            FLOOR_FEATURES_SOURCE_DIR + "/test/rostest/data/drive_calibration.json --intrinsics " +
