@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -120,19 +121,29 @@ protected:
     dir_ = fs::temp_directory_path() / ("replay_test_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // The drive as files with its truth, and as a bag (/camera/depth/*, /tf), both at 10 Hz: one process each, side
-    // by side.
+    // The drive as a bag (/camera/depth/*, /tf) and as files with its truth, both at 10 Hz. The files are read
+    // only after the first replay: written meanwhile, at the lowest priority (the replay must keep its frames).
     const std::string sim = std::string(FLOOR_SIM_PATH) + " ";
-    const std::string drive = sim + "drive " + kScene + " --out " + (dir_ / "drive").string() + " --rate 10";
-    const std::string bag_of_drive = sim + "bag " + kScene + " --out " + bag() + " --rate 10";
-    const auto run = [](const std::string& command, const std::string& name)
-    { return "(" + command + " > " + name + ".log 2>&1; echo $? > " + name + ".status)"; };
-    const std::string at = (dir_ / "sim_").string();
-    ASSERT_EQ(shell(run(drive, at + "drive") + " & " + run(bag_of_drive, at + "bag") + " & wait"), 0);
-    for (const char* name : { "drive", "bag" })
-      ASSERT_EQ(readText(at + name + ".status"), "0\n") << readText(at + name + ".log");
+    const std::string log = (dir_ / "sim").string();
+    ASSERT_EQ(shell(sim + "bag " + kScene + " --out " + bag() + " --rate 10 > " + log + "_bag.log 2>&1"), 0)
+        << readText(log + "_bag.log");
+    const std::string drive = "nice -n 19 " + sim + "drive " + kScene + " --out " + (dir_ / "drive").string() +
+                              " --rate 10 > " + log + "_drive.log 2>&1";
+    drive_status_ = std::async(std::launch::async, [drive] { return shell(drive); });
   }
-  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  /// The drive's files are written (else the test fails).
+  static void driveWritten()
+  {
+    if (drive_status_.valid())
+      drive_code_ = drive_status_.get();
+    ASSERT_EQ(drive_code_, 0) << readText(dir_ / "sim_drive.log");
+  }
+  static void TearDownTestSuite()
+  {
+    if (drive_status_.valid())
+      drive_status_.wait();
+    fs::remove_all(dir_);
+  }
 
   static std::string bag() { return (dir_ / "drive.bag").string(); }
 
@@ -145,9 +156,13 @@ protected:
   }
 
   static fs::path dir_;
+  static std::future<int> drive_status_;
+  static int drive_code_;
 };
 
 fs::path ReplayTest::dir_;
+std::future<int> ReplayTest::drive_status_;
+int ReplayTest::drive_code_ = -1;
 
 TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
 {
@@ -182,6 +197,7 @@ TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
   // (edges included) reachable from the robot's last pose through cells the map calls drivable, in 8-connected
   // moves.
   ClassMapFile fused, truth;
+  ASSERT_NO_FATAL_FAILURE(driveWritten());
   ASSERT_TRUE(fused.load(out / "fused_map.yaml", error)) << error;
   ASSERT_TRUE(truth.load(dir_ / "drive" / "truth_odom.yaml", error)) << error;
   ASSERT_NEAR(fused.resolution_m, truth.resolution_m, 1e-9);
