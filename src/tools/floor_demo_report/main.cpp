@@ -268,6 +268,8 @@ int main(int argc, char** argv)
     ROS_INFO("floor_demo_report: watching the pipeline for %.0f s after the first map", duration_s);
   ros::WallTime bag_played;  // when the player's clock passed the bag's end
   ros::WallTime last_map_at = started;
+  ros::Time last_clock;  // the player's clock, and when it last moved
+  ros::WallTime clock_moved_at = started;
   unsigned long maps_seen = 0;
   while (ros::ok())
   {
@@ -283,7 +285,16 @@ int main(int argc, char** argv)
         break;
       if (replay && last_mapped && (last_fused || !wait_for_fused))
         break;
-      if (replay && all.maps > 0 && ros::Time::now() >= bag_end.end_time)
+      const ros::Time clock = ros::Time::now();
+      if (clock != last_clock)
+      {
+        last_clock = clock;
+        clock_moved_at = now;
+      }
+      // The bag is played when the player's clock passes its last frame's time, or stops short of it: the clock runs
+      // up to a message's time, not always onto it, and stops when the player ends.
+      const bool played = clock >= bag_end.end_time || (now - clock_moved_at).toSec() > grace_s;
+      if (replay && all.maps > 0 && played)
       {
         if (bag_played.isZero())
           bag_played = now;
@@ -294,6 +305,8 @@ int main(int argc, char** argv)
           break;
         }
       }
+      else
+        bag_played = ros::WallTime();
     }
     // The demo: no map at all within the timeout. A replay: no new map for that long (the player stopped).
     if ((now - (replay ? last_map_at : started)).toSec() > timeout_s && (replay || all.maps == 0))
