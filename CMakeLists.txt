@@ -91,6 +91,26 @@ if(FLOOR_FEATURES_WITH_TESTS)
   set(FLOOR_FEATURES_LONG_TESTS simulator_test simulator_sensors_test classification_gravity_test simulator_drive_test
       calibration_mounts_test floor_map_drive_test calibration_test classification_scenes_test classification_cords_test
       calibration_gravity_test)
+  # The long gtests run as two ctest entries in the catkin build: the gtest filter of the first half (the second runs
+  # the rest), chosen so the halves take about as long (floor_map_drive_test: the five stairs drives, 45 % of it).
+  set(FLOOR_FEATURES_SPLIT_TEST_floor_map_drive_test "*/stairs_*")
+  # ctest COST of the long tests (the rest 0): their CPU seconds in the release build, so that ctest -j2 starts the
+  # longest first on a fresh clone (without the CTestCostData.txt of an earlier run), the short ones filling in.
+  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test 56)
+  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test_a 27)
+  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test_b 29)
+  set(FLOOR_FEATURES_TEST_COST_calibration_mounts_test 26)
+  set(FLOOR_FEATURES_TEST_COST_calibration_test 15)
+  set(FLOOR_FEATURES_TEST_COST_classification_scenes_test 12)
+  set(FLOOR_FEATURES_TEST_COST_classification_sensors_test 9)
+  set(FLOOR_FEATURES_TEST_COST_classification_cords_test 8)
+  set(FLOOR_FEATURES_TEST_COST_classification_glossy_test 5)
+  set(FLOOR_FEATURES_TEST_COST_floor_tool_test 4)
+  set(FLOOR_FEATURES_TEST_COST_classification_gravity_test 6)
+  set(FLOOR_FEATURES_TEST_COST_simulator_sensors_test 5)
+  set(FLOOR_FEATURES_TEST_COST_calibration_gravity_test 5)
+  set(FLOOR_FEATURES_TEST_COST_simulator_test 4)
+  set(FLOOR_FEATURES_TEST_COST_simulator_drive_test 2)
   # ctest TIMEOUT of each test, s: a few times its duration in a full run (README, Tests), so that only a hang
   # reaches it; the sanitizers slow the tests several fold.
   if(FLOOR_FEATURES_SANITIZE)
@@ -112,27 +132,41 @@ if(FLOOR_FEATURES_WITH_TESTS)
       add_executable(${test_name} ${test_source})
       add_test(NAME ${test_name} COMMAND ${test_name} --gtest_output=xml:${CMAKE_BINARY_DIR}/test_results/${test_name}.xml
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    elseif(DEFINED FLOOR_FEATURES_SPLIT_TEST_${test_name})
+      # Two ctest entries of one binary, split by gtest filter (each its own result file): ctest -j2 runs the halves
+      # on both cores. Not in the sanitizer build, where its sweep runs one case (the other half would have none).
+      catkin_add_executable_with_gtest(${test_name} ${test_source} EXCLUDE_FROM_ALL)
+      add_dependencies(tests ${test_name})
+      set(split_filters "${FLOOR_FEATURES_SPLIT_TEST_${test_name}}" "-${FLOOR_FEATURES_SPLIT_TEST_${test_name}}")
+      set(split_names ${test_name}_a ${test_name}_b)
+      foreach(split_index 0 1)
+        list(GET split_filters ${split_index} split_filter)
+        list(GET split_names ${split_index} split_name)
+        catkin_run_tests_target("gtest" ${split_name} "gtest-${split_name}.xml"
+          COMMAND "$<TARGET_FILE:${test_name}> --gtest_filter=${split_filter} --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/gtest-${split_name}.xml"
+          DEPENDENCIES ${test_name} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+        set_tests_properties(_ctest_floor_features_gtest_${split_name} PROPERTIES
+                             COST ${FLOOR_FEATURES_TEST_COST_${split_name}} TIMEOUT ${FLOOR_FEATURES_LONG_TEST_TIMEOUT})
+      endforeach()
     else()
       catkin_add_gtest(${test_name} ${test_source} WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     endif()
-    # ctest -j2 (scripts/run_tests.sh) starts the long tests first, so they run beside the short ones instead of
-    # alone at the end (under ASan: simulator_test and simulator_sensors_test 165 s together, classification_gravity_test
-    # 135 s, 20 s or less for most).
+    # ctest -j2 (scripts/run_tests.sh) starts the long tests first (COST), so they run beside the short ones instead
+    # of alone at the end.
     list(FIND FLOOR_FEATURES_LONG_TESTS ${test_name} long_test_index)
     if(long_test_index GREATER -1)
-      if(FLOOR_FEATURES_CORE_ONLY)
-        set_tests_properties(${test_name} PROPERTIES COST 100)
-      else()
-        set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES COST 100)
-      endif()
       set(test_timeout ${FLOOR_FEATURES_LONG_TEST_TIMEOUT})
     else()
       set(test_timeout ${FLOOR_FEATURES_TEST_TIMEOUT})
     endif()
+    set(test_cost 0)
+    if(DEFINED FLOOR_FEATURES_TEST_COST_${test_name})
+      set(test_cost ${FLOOR_FEATURES_TEST_COST_${test_name}})
+    endif()
     if(FLOOR_FEATURES_CORE_ONLY)
-      set_tests_properties(${test_name} PROPERTIES TIMEOUT ${test_timeout})
-    else()
-      set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES TIMEOUT ${test_timeout})
+      set_tests_properties(${test_name} PROPERTIES TIMEOUT ${test_timeout} COST ${test_cost})
+    elseif(NOT DEFINED FLOOR_FEATURES_SPLIT_TEST_${test_name})  # a split test's two entries have theirs (above)
+      set_tests_properties(_ctest_floor_features_gtest_${test_name} PROPERTIES TIMEOUT ${test_timeout} COST ${test_cost})
     endif()
     target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
     target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"

@@ -86,7 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(floor_tool_bag_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>"
                                FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>" FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(floor_tool_bag_test floor_tool floor_sim ${PROJECT_NAME}_generate_messages_cpp)
-    set_tests_properties(_ctest_floor_features_gtest_floor_tool_bag_test PROPERTIES TIMEOUT 180)
+    set_tests_properties(_ctest_floor_features_gtest_floor_tool_bag_test PROPERTIES TIMEOUT 180 COST 12)  # CPU s
   endif()
 
   # Unit tests of the ROS glue and the OpenNI2 wrapper, no master: one gtest binary per test/{ros,openni2}/*_test.cpp.
