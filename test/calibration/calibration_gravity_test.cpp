@@ -5,6 +5,7 @@
 #include "floor_features/io/frame_files.h"
 #include "floor_features/sim/simulator.h"
 #include "support/real_frames.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace floor_features
@@ -176,7 +178,9 @@ TEST(CalibrationGravityTest, GravityAnyScaleSameResult)
 
 TEST(CalibrationGravityTest, RobotOnARampIsRefusedNamingTheDisagreement)
 {
-  for (const char* name : { "fig61_on_ramp_looking_down.yaml", "fig62_on_ramp_looking_up.yaml" })
+  for (const char* name : test::sweepCases(
+           "robot on a ramp",
+           std::vector<const char*> { "fig61_on_ramp_looking_down.yaml", "fig62_on_ramp_looking_up.yaml" }))
   {
     const Scene scene = loadScene(name);
     const SimulatedFrame frame = render(scene);
@@ -263,8 +267,10 @@ TEST(CalibrationGravityTest, NoiseAndBiasWithinTheLimitAreAcceptedBeyondRefused)
 // gravity pitch and roll are exact, the height is the fit's below the camera; the floor must agree with gravity.
 TEST(CalibrationGravityTest, SimulatedMountsWithAndWithoutGravity)
 {
-  for (const char* name : { "sensors/low_mount_level_floor.yaml", "sensors/horizontal_mount_tof.yaml",
-                            "sensors/cluttered_boxes_front.yaml", "level_floor.yaml" })
+  for (const char* name : test::sweepCases(
+           "mounts with gravity",
+           std::vector<const char*> { "sensors/low_mount_level_floor.yaml", "sensors/horizontal_mount_tof.yaml",
+                                      "sensors/cluttered_boxes_front.yaml", "level_floor.yaml" }))
   {
     const Scene scene = loadScene(name);
     const SimulatedFrame frame = render(scene);
@@ -407,13 +413,14 @@ TEST(RealStairsGravityTest, DepthPngIsRefusedAgainstItsImuForTheRoll)
   EXPECT_GT(with.gravity_angle_rad, CalibrationParams().max_gravity_disagreement_rad);
   EXPECT_NE(with.reason.find("off gravity"), std::string::npos) << with.reason;
   // Not an artefact of the assumed intrinsics: the roll disagreement exceeds the limit for all of them.
-  for (double f_px : { 361.0, 367.0 })
-    for (double cx_px : { 250.0, 262.0 })
-    {
-      const CalibrationResult fit = calibrate(stairsDepthCloud(f_px, cx_px, 212.0));
-      ASSERT_TRUE(fit.ok) << fit.reason;
-      EXPECT_GT(std::fabs(fit.roll_rad / kDeg - imu.roll_deg), 2.0) << "fx " << f_px << " cx " << cx_px;
-    }
+  for (const auto& [f_px, cx_px] : test::sweepCases(
+           "stairs intrinsics", std::vector<std::pair<double, double>> {
+                                    { 361.0, 250.0 }, { 361.0, 262.0 }, { 367.0, 250.0 }, { 367.0, 262.0 } }))
+  {
+    const CalibrationResult fit = calibrate(stairsDepthCloud(f_px, cx_px, 212.0));
+    ASSERT_TRUE(fit.ok) << fit.reason;
+    EXPECT_GT(std::fabs(fit.roll_rad / kDeg - imu.roll_deg), 2.0) << "fx " << f_px << " cx " << cx_px;
+  }
   // With the limit raised the calibration takes the IMU's pitch and roll and the floor's height.
   CalibrationParams trusting;
   trusting.max_gravity_disagreement_rad = 5.0 * kDeg;

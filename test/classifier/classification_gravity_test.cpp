@@ -212,6 +212,7 @@ bool onlyRampWithin(const ClassMatrix& truth, int r, int c, int half)
 struct GravityRun
 {
   test::SceneScore score;                   ///< the frames summed
+  int frames = 0;                           ///< frames classified: kFrames, one under the sanitizers (sweep.h)
   std::vector<float> ramp_slope_error_deg;  ///< per cell: truth and prediction ramp, within 3 m
   /// ... of those, the cells whose smoothing window holds ramp only (no edge or kink within half of it)
   std::vector<float> interior_slope_error_deg;
@@ -223,8 +224,9 @@ struct GravityRun
   int ramp_as_drivable = 0, ramp_as_cross_obstacle = 0;  ///< ... predicted floor or ramp / obstacle for the cross slope
 };
 
-/// Classifies kFrames frames of `scene` at 2 cm after the level calibration, against gravity (with_imu: robotTilt of
-/// the frame's IMU reading against the calibration's) or as without an IMU, and scores them against the world's truth.
+/// Classifies kFrames frames (a sweep: one under the sanitizers) of `scene` at 2 cm after the level calibration,
+/// against gravity (with_imu: robotTilt of the frame's IMU reading against the calibration's) or as without an IMU, and
+/// scores them against the world's truth.
 GravityRun classifyOnSlope(const Scene& scene, bool with_imu, bool calibrated_with_gravity = false)
 {
   const LevelCalibration calibration = calibrateOnLevelFloor(scene, calibrated_with_gravity);
@@ -239,8 +241,9 @@ GravityRun classifyOnSlope(const Scene& scene, bool with_imu, bool calibrated_wi
                                   : calibrated_with_gravity ? " (IMU, calibrated with it)"
                                                             : " (IMU)");
   SimulatedFrame frame;
-  for (int f = 0; f < kFrames; ++f)
+  for (const std::size_t f : test::sweepIndices("classified frames", kFrames))
   {
+    ++run.frames;
     renderFrame(scene, frame, static_cast<std::uint64_t>(f));
     RobotTilt tilt;
     if (with_imu)
@@ -371,12 +374,13 @@ TEST(OnRampGravityTest, FloorAndRampAgainstGravity)
     const std::string& name = run.score.scene;
     EXPECT_GE(run.score.within_3m[1].recall(), 0.9) << name;
     EXPECT_GE(run.score.within_3m[2].recall(), 0.9) << name;
-    EXPECT_GT(run.score.within_3m[2].truth, 1000) << name;  // the ramp under the robot is in view
+    EXPECT_GT(run.score.within_3m[2].truth, 1000 * run.frames / kFrames)
+        << name;  // the ramp under the robot is in view
     // The ramp's slope against gravity: the median of its cells, and where the 0.6 m mean sees the ramp only (the
     // blurred band at the kink to the level floor reads between the two slopes, as the thesis's filter does) every
     // cell, on average.
     EXPECT_LT(std::fabs(median(run.ramp_slope_error_deg)), 0.5) << name;
-    EXPECT_GT(run.interior_slope_error_deg.size(), 500u) << name;
+    EXPECT_GT(run.interior_slope_error_deg.size(), 500u * run.frames / kFrames) << name;
     EXPECT_LT(meanAbs(run.interior_slope_error_deg), 0.5) << name;
     EXPECT_NEAR(std::fabs(run.pitch_deg), 6.0, 0.5) << name;
     // Uphill: ahead on fig. 62 (the robot faces uphill), behind on fig. 61.
@@ -412,8 +416,8 @@ TEST(CrossSlopeGravityTest, BeyondTheLimitIsAnObstacleBelowItDrivable)
     std::printf("%s: truth ramp cells within 3 m %d: drivable %.3f, obstacle for the cross slope %.3f\n",
                 run->score.scene.c_str(), run->ramp_within_3m, double(run->ramp_as_drivable) / run->ramp_within_3m,
                 double(run->ramp_as_cross_obstacle) / run->ramp_within_3m);
-  ASSERT_GT(steep.ramp_within_3m, 1000);
-  ASSERT_GT(gentle.ramp_within_3m, 1000);
+  ASSERT_GT(steep.ramp_within_3m, 1000 * steep.frames / kFrames);
+  ASSERT_GT(gentle.ramp_within_3m, 1000 * gentle.frames / kFrames);
   EXPECT_NEAR(steep.roll_deg, 7.0, 0.1);  // left side up
   EXPECT_NEAR(gentle.roll_deg, 4.0, 0.1);
   EXPECT_GE(steep.ramp_as_cross_obstacle, 0.9 * steep.ramp_within_3m);

@@ -4,6 +4,7 @@
 #include "floor_features/io/calibration_file.h"
 #include "floor_features/io/frame_files.h"
 #include "floor_features/sim/simulator.h"
+#include "support/sweep.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -306,7 +307,9 @@ TEST(SimulatorDrive, DriveScenesLoadWithTheirDurationsAndKeyPositions)
 
 TEST(SimulatorDrive, DriveScenesShowTheirClassesAtTheStartAndTheEnd)
 {
-  for (const char* name : { "stairs_down_approach", "person_crossing", "level_floor_drive", "turn_in_place" })
+  for (const char* name :
+       test::sweepCases("drive scenes' classes", std::vector<const char*> { "stairs_down_approach", "person_crossing",
+                                                                            "level_floor_drive", "turn_in_place" }))
   {
     const Scene scene = loadDrive(name);
     EXPECT_FALSE(scene.description.empty()) << name;
