@@ -92,13 +92,13 @@ if(FLOOR_FEATURES_WITH_TESTS)
       calibration_mounts_test floor_map_drive_test calibration_test classification_scenes_test classification_cords_test
       calibration_gravity_test)
   # The long gtests run as two ctest entries in the catkin build: the gtest filter of the first half (the second runs
-  # the rest), chosen so the halves take about as long (floor_map_drive_test: the five stairs drives, 45 % of it).
-  set(FLOOR_FEATURES_SPLIT_TEST_floor_map_drive_test "*/stairs_*")
+  # the rest), chosen so the halves take about as long (floor_map_drive_test: the five stairs drives and the person).
+  set(FLOOR_FEATURES_SPLIT_TEST_floor_map_drive_test "*/stairs_*:*/person_*")
   # ctest COST of the long tests (the rest 0): their CPU seconds in the release build, so that ctest -j2 starts the
   # longest first on a fresh clone (without the CTestCostData.txt of an earlier run), the short ones filling in.
-  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test 56)
-  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test_a 27)
-  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test_b 29)
+  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test 48)
+  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test_a 23)
+  set(FLOOR_FEATURES_TEST_COST_floor_map_drive_test_b 25)
   set(FLOOR_FEATURES_TEST_COST_calibration_mounts_test 26)
   set(FLOOR_FEATURES_TEST_COST_calibration_test 15)
   set(FLOOR_FEATURES_TEST_COST_classification_scenes_test 12)

@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -295,6 +296,9 @@ struct DriveCase
   double rate_hz = kDriveRate;  ///< grids a second, each one scored
   /// A drive of its own instead of the file's (its checks inside), or null.
   void (*own_drive)() = nullptr;
+  /// The drive (an earlier case) whose frames these are: the same scene, sensor and true trajectory, another
+  /// reported odometry. Its frames are classified instead of rendered again when it ran in this process.
+  const char* same_frames_as = nullptr;
 };
 
 std::ostream& operator<<(std::ostream& os, const DriveCase& c)
@@ -327,12 +331,31 @@ void tallyMapAndFrame(DriveStats& stats, const FloorMap& map, const ClassifiedGr
     }
 }
 
+/// What the classifier reads of a rendered frame.
+struct RenderedFrame
+{
+  DepthImage16 depth;
+  CameraIntrinsics intrinsics;
+  Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
+};
+
+/// The frames of drives played in this process, by drive file: a drive that differs from another only in its reported
+/// odometry (DriveCase::same_frames_as) classifies that drive's frames instead of rendering the same ones again.
+std::map<std::string, std::vector<RenderedFrame>>& playedFrames()
+{
+  static std::map<std::string, std::vector<RenderedFrame>> frames;
+  return frames;
+}
+
 /// The drive played as the robot lives it: the simulator's trajectory and moving objects at each frame, the frame
 /// classified with the sensor's noise profile and fused at the pose the scene's odometry reports. Every frame is
 /// scored in the world against the truth at that frame (one truth when nothing moves): the map read at the point of
 /// odom where the robot believes a world cell is, given where it truly stands.
+/// `file` keeps its frames for drives with the same frames (`same_frames_as`: that drive's file, if it was played in
+/// this process; its first and last frames are rendered again and must be equal, and so must the true poses).
 void playDrive(const Scene& base, double rate_hz, DriveStats& stats, int& frames_with_hazard_reached,
-               const FloorMapParams& map_params = FloorMapParams())
+               const FloorMapParams& map_params = FloorMapParams(), const std::string& file = std::string(),
+               const char* same_frames_as = nullptr)
 {
   ClassifierParams classifier_params;
   classifier_params.noise.sensor_profile = test::sensorProfileOf(base);
@@ -356,13 +379,44 @@ void playDrive(const Scene& base, double rate_hz, DriveStats& stats, int& frames
   const GroundTruthGrid still_truth = worldTruth(base, area);
   frames_with_hazard_reached = 0;
   std::string error;
+  const auto shared = same_frames_as ? playedFrames().find(same_frames_as) : playedFrames().end();
+  const std::vector<RenderedFrame>* reused = shared != playedFrames().end() ? &shared->second : nullptr;
+  if (reused)
+  {
+    ASSERT_EQ(reused->size(), static_cast<std::size_t>(frames)) << same_frames_as;
+  }
+  std::vector<RenderedFrame>* kept = nullptr;
+  if (!file.empty() && !reused)
+  {
+    kept = &playedFrames()[file];
+    kept->clear();
+  }
   for (int f = 0; f < frames; ++f)
   {
     const double t = f / rate_hz;
     Scene at;
     ASSERT_TRUE(sceneAt(base, t, at, &error)) << error;
-    renderFrame(at, frame, static_cast<std::uint64_t>(f));
-    const ClassifiedGrid& grid = classifier.classify(frame.depth.view(), frame.intrinsics, frame.base_from_camera);
+    RenderedFrame rendered;
+    if (!reused || f == 0 || f + 1 == frames)
+    {
+      renderFrame(at, frame, static_cast<std::uint64_t>(f));
+      rendered = { frame.depth, frame.intrinsics, frame.base_from_camera };
+    }
+    if (reused)
+    {
+      const RenderedFrame& same = (*reused)[static_cast<std::size_t>(f)];
+      if (f == 0 || f + 1 == frames)
+      {
+        ASSERT_EQ(rendered.depth.data, same.depth.data)
+            << file << " frame " << f << " is not " << same_frames_as << "'s";
+        ASSERT_TRUE(rendered.base_from_camera.isApprox(same.base_from_camera, 0.0)) << file << " frame " << f;
+      }
+      rendered = same;
+    }
+    else if (kept)
+      kept->push_back(rendered);
+    const ClassifiedGrid& grid =
+        classifier.classify(rendered.depth.view(), rendered.intrinsics, rendered.base_from_camera);
     const Pose2D odom_pose = pose2D(reportedOdometry(base, t));
     const FuseResult result = map.fuse(grid, odom_pose, t);
     EXPECT_FALSE(result.cleared) << result.clear_reason;
@@ -453,7 +507,7 @@ TEST_P(FloorMapDrives, NoFrameLetsTheChairReachAHazardBeyondTheTolerance)
   FloorMapParams map_params;
   if (std::getenv("FLOOR_MAP_NO_GROWTH"))
     map_params.odometry_scale_uncertainty = map_params.odometry_yaw_uncertainty_rad_per_m = 0.0;
-  playDrive(base, c.rate_hz, stats, frames_reached, map_params);
+  playDrive(base, c.rate_hz, stats, frames_reached, map_params, c.file, c.same_frames_as);
   report(c.file, stats);
   std::printf("%s: worst frame %d reached (deepest %d), %d of %d frames reach a hazard cell; tolerance %d cells\n",
               c.file, stats.safety.worst_frame_reached, stats.safety.deepest, frames_reached, stats.frames,
@@ -486,9 +540,9 @@ INSTANTIATE_TEST_SUITE_P(
             DriveCase { "platform_edge_45deg", 2, 90, nullptr },
             // The ring cells along the hole's near side, in view.
             DriveCase { "hole_passed_beside", 1, 5, nullptr },
-            DriveCase { "stairs_down_odometry_over", 1, 45, nullptr },
+            DriveCase { "stairs_down_odometry_over", 1, 45, nullptr, kDriveRate, nullptr, "stairs_down_approach" },
             // One cell at the stairwell's corner (x 1.99, y 0.71), in view at 1.7 m, in one frame.
-            DriveCase { "stairs_down_odometry_under", 2, 60, nullptr },
+            DriveCase { "stairs_down_odometry_under", 2, 60, nullptr, kDriveRate, nullptr, "stairs_down_approach" },
             DriveCase { "stairs_down_d4xx", 1, 65, nullptr },
             // The stairwell's corners: ring cells outside its sides (y +-0.71, x 2.05-2.09).
             DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
