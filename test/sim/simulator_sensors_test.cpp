@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -69,33 +70,37 @@ TEST(SimulatorSensorTest, MeasuredFloorNoiseFollowsEachModel)
 {
   // A level floor 1 m below, 30 deg down: floor at 1.5, 2.5, 3.5 m in every preset's view. The depth error of
   // the pixels within 3 % of each range, over 3 frames, against depthSigmaM there.
-  for (const ModelCase& m : modelCases())
+  for (const ModelCase& m : test::sweepCases("measured noise per model", modelCases()))
   {
     const Scene scene = presetScene(m.camera_model, "height_m: 1.0, pitch_deg: 30");
-    for (const double z : { 1.5, 2.5, 3.5 })
+    const std::array<double, 3> ranges_m { 1.5, 2.5, 3.5 };
+    std::array<double, 3> sum {}, sum2 {};
+    std::array<int, 3> count {};
+    SimulatedFrame frame;
+    for (std::uint64_t f = 0; f < 3; ++f)
     {
-      double sum = 0.0, sum2 = 0.0;
-      int count = 0;
-      SimulatedFrame frame;
-      for (std::uint64_t f = 0; f < 3; ++f)
-      {
-        renderFrame(scene, m.sensor, frame, f);
+      renderFrame(scene, m.sensor, frame, f);  // each frame serves every range
+      for (std::size_t k = 0; k < ranges_m.size(); ++k)
         for (std::size_t i = 0; i < frame.depth_m.size(); ++i)
         {
+          const double z = ranges_m[k];
           if (std::isnan(frame.depth_m[i]) || std::abs(frame.true_depth_m[i] - z) > 0.03 * z)
             continue;
           const double e = frame.depth_m[i] - frame.true_depth_m[i];
-          sum += e;
-          sum2 += e * e;
-          ++count;
+          sum[k] += e;
+          sum2[k] += e * e;
+          ++count[k];
         }
-      }
-      ASSERT_GT(count, 2000) << m.name << " z " << z;
-      const double mean = sum / count;
-      const double sigma = std::sqrt(sum2 / count - mean * mean);
+    }
+    for (std::size_t k = 0; k < ranges_m.size(); ++k)
+    {
+      const double z = ranges_m[k];
+      ASSERT_GT(count[k], 2000) << m.name << " z " << z;
+      const double mean = sum[k] / count[k];
+      const double sigma = std::sqrt(sum2[k] / count[k] - mean * mean);
       const double model = m.sensor.depthSigmaM(z);
       std::printf("%-15s sigma_z at %.1f m: model %5.2f mm, measured %5.2f mm (%d px)\n", m.name, z, 1e3 * model,
-                  1e3 * sigma, count);
+                  1e3 * sigma, count[k]);
       EXPECT_NEAR(sigma, model, 0.2 * model) << m.name << " z " << z;
       EXPECT_LT(std::abs(mean), 0.2 * model) << m.name << " z " << z;  // unbiased
     }
