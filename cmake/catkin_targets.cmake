@@ -73,7 +73,7 @@ if(CATKIN_ENABLE_TESTING)
   set(FLOOR_FEATURES_INSTALL_DEMO_RESULT ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyunit-install_demo_test.xml)
   catkin_run_tests_target("pyunit" install_demo_test pyunit-install_demo_test.xml
     COMMAND "${PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test/cmake/install_demo_test.py --build ${CMAKE_BINARY_DIR} --gtest_output=xml:${FLOOR_FEATURES_INSTALL_DEMO_RESULT}")
-  set_tests_properties(_ctest_floor_features_pyunit_install_demo_test PROPERTIES TIMEOUT 180)
+  set_tests_properties(_ctest_floor_features_pyunit_install_demo_test PROPERTIES TIMEOUT 180 COST 6)  # COST: CPU s (CMakeLists.txt)
 
   # floor_tool_test knows this floor_tool reads bags; floor_tool_bag_test runs it on bags floor_sim writes.
   if(TARGET floor_tool_test)
@@ -86,7 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(floor_tool_bag_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>"
                                FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>" FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_dependencies(floor_tool_bag_test floor_tool floor_sim ${PROJECT_NAME}_generate_messages_cpp)
-    set_tests_properties(_ctest_floor_features_gtest_floor_tool_bag_test PROPERTIES TIMEOUT 180 COST 12)  # CPU s
+    set_tests_properties(_ctest_floor_features_gtest_floor_tool_bag_test PROPERTIES TIMEOUT 180 COST 12)  # COST: CPU s (CMakeLists.txt)
   endif()
 
   # Unit tests of the ROS glue and the OpenNI2 wrapper, no master: one gtest binary per test/{ros,openni2}/*_test.cpp.
