@@ -168,3 +168,5 @@ endif()
 if(NOT FLOOR_FEATURES_CORE_ONLY)
   include(cmake/catkin_targets.cmake)
 endif()
+
+include(cmake/floor_features_test_build.cmake)
