@@ -344,62 +344,6 @@ TEST(RealFramesTable, KinectV1AndAuto)
     std::printf("[ table    ] %s\n", line.c_str());
 }
 
-// Where the labelled floor leaves its plane, by image column: per sixteenth of the image's width, the median height
-// [cm] of the labelled floor's pixels (within 3.5 m of base_footprint) above the truth's plane, for the nearer and the
-// farther half of them by depth. A camera's own error stays in its columns whatever the scene; the ground's shape
-// does not.
-TEST(RealFramesTable, FloorHeightByImageColumn)
-{
-  constexpr int kBands = 16;
-  std::printf(
-      "[ table    ] Labelled floor's median height above its plane [cm], per sixteenth of the image's width "
-      "(left to right), nearer | farther half by depth\n[ table    ]\n[ table    ] | frame | half |");
-  for (int b = 0; b < kBands; ++b)
-    std::printf(" %d |", b + 1);
-  std::printf("\n[ table    ] |---|---|");
-  for (int b = 0; b < kBands; ++b)
-    std::printf("---|");
-  std::printf("\n");
-  for (const FrameCase& frame_case : kFrames)
-  {
-    const FrameRun& run = frameRun(frame_case.yaml);
-    const test::RealFrameData& frame = run.frame;
-    const int width = frame.cloud.width;
-    std::vector<std::vector<std::pair<double, double>>> bands(kBands);  // depth [m], height [m]
-    for (std::size_t i = 0; i < frame.labels.size(); ++i)
-    {
-      const Eigen::Vector3f& p = frame.cloud.points[i];
-      if (frame.labels[i] != test::PixelLabel::kFloor || !p.allFinite() || p.z() <= 0.0f)
-        continue;
-      const Eigen::Vector3d b = run.pose * p.cast<double>();
-      if (std::hypot(b.x(), b.y()) > 3.5)
-        continue;
-      const int band = static_cast<int>(i % static_cast<std::size_t>(width)) * kBands / width;
-      bands[static_cast<std::size_t>(band)].emplace_back(p.z(), frame.floor_plane.signedDistance(p.cast<double>()));
-    }
-    for (int half = 0; half < 2; ++half)
-    {
-      std::printf("[ table    ] | %s | %s |", frame.truth.name.c_str(), half == 0 ? "nearer" : "farther");
-      for (auto& band : bands)
-      {
-        if (band.size() < 200)
-        {
-          std::printf(" – |");
-          continue;
-        }
-        std::sort(band.begin(), band.end());
-        const std::size_t begin = half == 0 ? 0 : band.size() / 2, end = half == 0 ? band.size() / 2 : band.size();
-        std::vector<double> heights;
-        for (std::size_t k = begin; k < end; ++k)
-          heights.push_back(band[k].second);
-        std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-        std::printf(" %.1f |", heights[heights.size() / 2] * 100.0);
-      }
-      std::printf("\n");
-    }
-  }
-}
-
 /// One labelled floor pixel of a frame within 3.5 m of base_footprint: its column, its ray (x/z, y/z) and its depth.
 struct FloorSample
 {
@@ -424,6 +368,56 @@ std::vector<FloorSample> floorSamples(const FrameRun& run)
         { static_cast<int>(i % width), p.x() / static_cast<double>(p.z()), p.y() / static_cast<double>(p.z()), p.z() });
   }
   return out;
+}
+
+// Where the labelled floor leaves its plane, by image column: per sixteenth of the image's width, the median height
+// [cm] of the labelled floor's pixels (within 3.5 m of base_footprint) above the truth's plane, for the nearer and the
+// farther half of them by depth. A camera's own error stays in its columns whatever the scene; the ground's shape
+// does not.
+TEST(RealFramesTable, FloorHeightByImageColumn)
+{
+  constexpr int kBands = 16;
+  std::printf(
+      "[ table    ] Labelled floor's median height above its plane [cm], per sixteenth of the image's width "
+      "(left to right), nearer | farther half by depth\n[ table    ]\n[ table    ] | frame | half |");
+  for (int b = 0; b < kBands; ++b)
+    std::printf(" %d |", b + 1);
+  std::printf("\n[ table    ] |---|---|");
+  for (int b = 0; b < kBands; ++b)
+    std::printf("---|");
+  std::printf("\n");
+  for (const FrameCase& frame_case : kFrames)
+  {
+    const FrameRun& run = frameRun(frame_case.yaml);
+    const test::RealFrameData& frame = run.frame;
+    const int width = frame.cloud.width;
+    std::vector<std::vector<std::pair<double, double>>> bands(kBands);  // depth [m], height [m]
+    for (const FloorSample& f : floorSamples(run))
+    {
+      const Eigen::Vector3d p(f.xn * f.z_m, f.yn * f.z_m, f.z_m);
+      bands[static_cast<std::size_t>(f.u * kBands / width)].emplace_back(f.z_m, frame.floor_plane.signedDistance(p));
+    }
+    for (int half = 0; half < 2; ++half)
+    {
+      std::printf("[ table    ] | %s | %s |", frame.truth.name.c_str(), half == 0 ? "nearer" : "farther");
+      for (auto& band : bands)
+      {
+        if (band.size() < 200)
+        {
+          std::printf(" – |");
+          continue;
+        }
+        std::sort(band.begin(), band.end());
+        const std::size_t begin = half == 0 ? 0 : band.size() / 2, end = half == 0 ? band.size() / 2 : band.size();
+        std::vector<double> heights;
+        for (std::size_t k = begin; k < end; ++k)
+          heights.push_back(band[k].second);
+        std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+        std::printf(" %.1f |", heights[heights.size() / 2] * 100.0);
+      }
+      std::printf("\n");
+    }
+  }
 }
 
 /// Two camera errors that depend on the image column u only, each a piecewise-linear profile through knots every
