@@ -12,6 +12,7 @@
 #include "floor_features/ros/calibration_state.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/depth_image_input.h"
+#include "floor_features/ros/diagnostics_timer.h"
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
 #include "floor_features/ros/log_throttle.h"
@@ -143,10 +144,7 @@ private:
     periodic_nh.setCallbackQueue(&periodic_queue_);
     periodic_spinner_.reset(new ros::AsyncSpinner(1, &periodic_queue_));
     periodic_spinner_->start();
-    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
-    // second); the timer is the period.
-    diagnostics_timer_ =
-        periodic_nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
+    diagnostics_timer_ = diagnosticsTimer(periodic_nh, *diagnostics_);
     mount_timer_ = periodic_nh.createTimer(ros::Duration(kMountCheckPeriodS),
                                            [this](const ros::TimerEvent&)
                                            {

@@ -14,6 +14,7 @@
 #include "floor_features/ros/classifier_input_state.h"
 #include "floor_features/ros/conversions.h"
 #include "floor_features/ros/depth_image_input.h"
+#include "floor_features/ros/diagnostics_timer.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/imu_input.h"
 #include "floor_features/ros/latest_intrinsics.h"
@@ -105,10 +106,7 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor classifier");
     diagnostics_->add("classifier", this, &FloorClassifierNodelet::diagnose);
-    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
-    // second); the timer is the period.
-    diagnostics_timer_ =
-        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
+    diagnostics_timer_ = diagnosticsTimer(nh, *diagnostics_);
 
     std::lock_guard<std::mutex> lock(connect_mutex_);
     ros::SubscriberStatusCallback connection = boost::bind(&FloorClassifierNodelet::connectCallback, this);

@@ -12,6 +12,7 @@
 #include "floor_features/GridMap.h"
 #include "floor_features/mapper/floor_map.h"
 #include "floor_features/mapper/input_health.h"
+#include "floor_features/ros/diagnostics_timer.h"
 #include "floor_features/ros/grid_conversions.h"
 #include "floor_features/ros/log_throttle.h"
 #include "floor_features/ros/reconfigure.h"
@@ -100,10 +101,7 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("floor mapper");
     diagnostics_->add("mapper", this, &FloorMapperNodelet::diagnose);
-    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
-    // second); the timer is the period.
-    diagnostics_timer_ =
-        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
+    diagnostics_timer_ = diagnosticsTimer(nh, *diagnostics_);
 
     grid_map_pub_ = pnh.advertise<GridMap>("grid_map", 1);
     costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);

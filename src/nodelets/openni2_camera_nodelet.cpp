@@ -3,6 +3,7 @@
 // throttled error and retries on a timer; the stream runs only while someone subscribes.
 #include "floor_features/openni2/depth_device.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/diagnostics_timer.h"
 #include "floor_features/ros/log_throttle.h"
 
 #include <camera_info_manager/camera_info_manager.h>
@@ -76,10 +77,7 @@ private:
     info_pub_ = depth_nh.advertise<sensor_msgs::CameraInfo>("camera_info", 2, connection, connection);
     retry_timer_ =
         nh.createTimer(ros::Duration(retry_period_s_), boost::bind(&Openni2CameraNodelet::retry, this), false);
-    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
-    // second); the timer is the period.
-    diagnostics_timer_ =
-        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
+    diagnostics_timer_ = diagnosticsTimer(nh, *diagnostics_);
   }
 
   // Opens the device when it is not open (or was unplugged), then matches the stream to the subscribers.

@@ -10,6 +10,7 @@
 // a robot-mounted one in base_footprint (the robot's tilt; the simulator's knock is the camera's alone).
 #include "floor_features/common/plane.h"
 #include "floor_features/ros/conversions.h"
+#include "floor_features/ros/diagnostics_timer.h"
 #include "floor_features/sim/simulator.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -114,10 +115,7 @@ private:
     diagnostics_.reset(new diagnostic_updater::Updater(nh, pnh, getName()));
     diagnostics_->setHardwareID("scene " + scene_.name);
     diagnostics_->add("scene player", this, &ScenePlayerNodelet::diagnose);
-    // Once a tick: update() waits a whole period from its last run, so a tick a little early skips (every other
-    // second); the timer is the period.
-    diagnostics_timer_ =
-        nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) { diagnostics_->force_update(); });
+    diagnostics_timer_ = diagnosticsTimer(nh, *diagnostics_);
 
     // Rendering takes a while; onInit must not block the manager.
     renderer_ = std::thread([this] { render(); });
