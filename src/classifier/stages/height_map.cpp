@@ -73,16 +73,48 @@ bool rowReturnEnds(const std::uint8_t* data, int width, float scale, int& first,
   return true;
 }
 
-/// The image's size and the area that returned points: columns [col_begin, col_end), rows [row_begin, row_end).
-void setImageArea(int width, int height, int col_begin, int col_end, int row_begin, int row_end, ViewModel& view)
+/// The first and last column of an organized cloud's row with a return, as rowReturnEnds; false: none.
+bool rowReturnEnds(const Eigen::Vector3f* row, int width, int& first, int& last)
 {
-  view.intrinsics.width = width;
-  view.intrinsics.height = height;
-  view.valid_col_begin = col_begin;
-  view.valid_col_end = col_end;
-  view.valid_row_begin = row_begin;
-  view.valid_row_end = row_end;
+  first = 0;
+  while (first < width && !returned(row[first]))
+    ++first;
+  if (first == width)
+    return false;
+  for (last = width - 1; !returned(row[last]);)
+    --last;
+  return true;
 }
+
+/// The area of an image that returned points, row by row: columns [col_begin, col_end), rows [row_begin, row_end).
+struct ReturnArea
+{
+  int width, height;
+  int col_begin, col_end = 0, row_begin, row_end = 0;
+
+  ReturnArea(int image_width, int image_height)
+    : width(image_width), height(image_height), col_begin(image_width), row_begin(image_height)
+  {
+  }
+  /// Row v returned points from column first to last.
+  void addRow(int v, int first, int last)
+  {
+    col_begin = std::min(col_begin, first);
+    col_end = std::max(col_end, last + 1);
+    row_begin = std::min(row_begin, v);
+    row_end = v + 1;
+  }
+  /// The image's size and this area into `view`.
+  void into(ViewModel& view) const
+  {
+    view.intrinsics.width = width;
+    view.intrinsics.height = height;
+    view.valid_col_begin = col_begin;
+    view.valid_col_end = col_end;
+    view.valid_row_begin = row_begin;
+    view.valid_row_end = row_end;
+  }
+};
 }  // namespace
 
 void HeightMap::allocate(GridShape shape)
@@ -124,7 +156,7 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
   const float max_range2 = static_cast<float>(params.max_range_m * params.max_range_m);
   const float max_height = static_cast<float>(params.max_height_m);
   const float scale = static_cast<float>(depth.depth_scale_m);
-  int col_begin = depth.width, col_end = 0, row_begin = depth.height, row_end = 0;
+  ReturnArea area(depth.width, depth.height);
   column_rays_.resize(static_cast<std::size_t>(depth.width));  // allocates only when the width changes
   for (int u = 0; u < depth.width; ++u)
   {
@@ -183,16 +215,11 @@ void HeightMap::accumulateDepth(const GridGeometry& grid, const HeightMapParams&
     }
     int first = -1, last = -1;  // the row's first and last pixel the sensor covers, whatever the range
     if (rowReturnEnds<DepthT>(data, width, scale, first, last))
-    {
-      col_begin = std::min(col_begin, first);
-      col_end = std::max(col_end, last + 1);
-      row_begin = std::min(row_begin, v);
-      row_end = v + 1;
-    }
+      area.addRow(v, first, last);
   }
   view.base_from_camera = base_from_camera;
   view.intrinsics = intrinsics;
-  setImageArea(depth.width, depth.height, col_begin, col_end, row_begin, row_end, view);
+  area.into(view);
 }
 
 bool HeightMap::fromDepth(const GridGeometry& grid, const HeightMapParams& params, const DepthImageView& depth,
@@ -287,29 +314,20 @@ bool HeightMap::cloudView(const HeightMapParams& params, const OrganizedCloud& c
   const double det_v = samples * sbb - sb * sb;
   if (!(det_u > 1e-9 && det_v > 1e-9))
     return false;
-  int col_begin = cloud.width, col_end = 0, row_begin = cloud.height, row_end = 0;
+  ReturnArea area(cloud.width, cloud.height);
   for (int v = 0; v < cloud.height; ++v)
   {
-    const Eigen::Vector3f* row = cloud.points.data() + static_cast<std::size_t>(v) * cloud.width;
-    int first = 0, last = cloud.width - 1;  // from either end: mostly the image's edge pixels
-    while (first < cloud.width && !returned(row[first]))
-      ++first;
-    if (first == cloud.width)
-      continue;
-    while (!returned(row[last]))
-      --last;
-    col_begin = std::min(col_begin, first);
-    col_end = std::max(col_end, last + 1);
-    row_begin = std::min(row_begin, v);
-    row_end = v + 1;
+    int first = -1, last = -1;
+    if (rowReturnEnds(cloud.points.data() + static_cast<std::size_t>(v) * cloud.width, cloud.width, first, last))
+      area.addRow(v, first, last);
   }
   view.base_from_camera = base_from_camera;
   view.intrinsics.fx = (samples * sau - sa * su) / det_u;
   view.intrinsics.cx = (su - view.intrinsics.fx * sa) / samples;
   view.intrinsics.fy = (samples * sbv - sb * sv) / det_v;
   view.intrinsics.cy = (sv - view.intrinsics.fy * sb) / samples;
-  setImageArea(cloud.width, cloud.height, col_begin, col_end, row_begin, row_end, view);
-  return view.intrinsics.fx > 1.0 && view.intrinsics.fy > 1.0 && col_end > col_begin;
+  area.into(view);
+  return view.intrinsics.fx > 1.0 && view.intrinsics.fy > 1.0 && area.col_end > area.col_begin;
 }
 
 void HeightMap::sumPixelsLeavingOut(const std::vector<int>& left_out, Eigen::MatrixXf& elevation,
@@ -345,7 +363,7 @@ bool HeightMap::leaveOut(const std::vector<int>& left_out, const DepthImageView&
 {
   sumPixelsLeavingOut(left_out, elevation, point_count);
   const float scale = static_cast<float>(without.depth_scale_m);
-  int col_begin = without.width, col_end = 0, row_begin = without.height, row_end = 0;
+  ReturnArea area(without.width, without.height);
   for (int v = 0; v < without.height; ++v)
   {
     const std::uint8_t* data = without.data + static_cast<std::size_t>(v) * without.step_bytes;
@@ -354,14 +372,9 @@ bool HeightMap::leaveOut(const std::vector<int>& left_out, const DepthImageView&
                          ? rowReturnEnds<std::uint16_t>(data, without.width, scale, first, last)
                          : rowReturnEnds<float>(data, without.width, scale, first, last);
     if (any)
-    {
-      col_begin = std::min(col_begin, first);
-      col_end = std::max(col_end, last + 1);
-      row_begin = std::min(row_begin, v);
-      row_end = v + 1;
-    }
+      area.addRow(v, first, last);
   }
-  setImageArea(without.width, without.height, col_begin, col_end, row_begin, row_end, view);
+  area.into(view);
   return view.valid_col_end > view.valid_col_begin;
 }
 
