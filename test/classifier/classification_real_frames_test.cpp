@@ -370,6 +370,72 @@ std::vector<FloorSample> floorSamples(const FrameRun& run)
   return out;
 }
 
+/// The samples' heights above the truth's floor plane [m].
+std::vector<double> truthHeights(const FrameRun& run, const std::vector<FloorSample>& samples)
+{
+  std::vector<double> heights;
+  for (const FloorSample& s : samples)
+    heights.push_back(run.frame.floor_plane.signedDistance(Eigen::Vector3d(s.xn * s.z_m, s.yn * s.z_m, s.z_m)));
+  return heights;
+}
+
+/// Per sixteenth of the image's width, the median height of the nearer and the farther half of its samples by depth
+/// (NaN under 200 samples), and over the two outer sixteenths either side the mean |median| and the rms (each
+/// height clamped at 20 cm).
+struct ColumnResidual
+{
+  std::array<std::array<double, 16>, 2> median {};
+  double outer_mean_abs_median_m = 0.0;
+  double outer_rms_m = 0.0;
+};
+
+ColumnResidual columnResidual(const std::vector<FloorSample>& samples, const std::vector<double>& heights, int width)
+{
+  ColumnResidual out;
+  std::array<std::vector<std::pair<double, double>>, 16> bands;
+  double outer_sum = 0.0;
+  int outer_n = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+  {
+    const int band = samples[i].u * 16 / width;
+    bands[static_cast<std::size_t>(band)].emplace_back(samples[i].z_m, heights[i]);
+    if (band < 2 || band >= 14)
+    {
+      const double h = std::min(std::fabs(heights[i]), 0.2);
+      outer_sum += h * h;
+      ++outer_n;
+    }
+  }
+  out.outer_rms_m = std::sqrt(outer_sum / std::max(outer_n, 1));
+  double abs_sum = 0.0;
+  int abs_n = 0;
+  for (int b = 0; b < 16; ++b)
+  {
+    auto& band = bands[static_cast<std::size_t>(b)];
+    std::sort(band.begin(), band.end());
+    for (int half = 0; half < 2; ++half)
+    {
+      double& m = out.median[static_cast<std::size_t>(half)][static_cast<std::size_t>(b)];
+      m = std::nan("");
+      if (band.size() < 200)
+        continue;
+      const std::size_t begin = half == 0 ? 0 : band.size() / 2, end = half == 0 ? band.size() / 2 : band.size();
+      std::vector<double> h;
+      for (std::size_t k = begin; k < end; ++k)
+        h.push_back(band[k].second);
+      std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
+      m = h[h.size() / 2];
+      if (b < 2 || b >= 14)
+      {
+        abs_sum += std::fabs(m);
+        ++abs_n;
+      }
+    }
+  }
+  out.outer_mean_abs_median_m = abs_sum / std::max(abs_n, 1);
+  return out;
+}
+
 // Where the labelled floor leaves its plane, by image column: per sixteenth of the image's width, the median height
 // [cm] of the labelled floor's pixels (within 3.5 m of base_footprint) above the truth's plane, for the nearer and the
 // farther half of them by depth. A camera's own error stays in its columns whatever the scene; the ground's shape
@@ -377,6 +443,7 @@ std::vector<FloorSample> floorSamples(const FrameRun& run)
 TEST(RealFramesTable, FloorHeightByImageColumn)
 {
   constexpr int kBands = 16;
+  static_assert(kBands == std::tuple_size<decltype(ColumnResidual::median)::value_type>::value, "columnResidual's");
   std::printf(
       "[ table    ] Labelled floor's median height above its plane [cm], per sixteenth of the image's width "
       "(left to right), nearer | farther half by depth\n[ table    ]\n[ table    ] | frame | half |");
@@ -390,31 +457,13 @@ TEST(RealFramesTable, FloorHeightByImageColumn)
   {
     const FrameRun& run = frameRun(frame_case.yaml);
     const test::RealFrameData& frame = run.frame;
-    const int width = frame.cloud.width;
-    std::vector<std::vector<std::pair<double, double>>> bands(kBands);  // depth [m], height [m]
-    for (const FloorSample& f : floorSamples(run))
-    {
-      const Eigen::Vector3d p(f.xn * f.z_m, f.yn * f.z_m, f.z_m);
-      bands[static_cast<std::size_t>(f.u * kBands / width)].emplace_back(f.z_m, frame.floor_plane.signedDistance(p));
-    }
+    const std::vector<FloorSample> samples = floorSamples(run);
+    const ColumnResidual residual = columnResidual(samples, truthHeights(run, samples), frame.cloud.width);
     for (int half = 0; half < 2; ++half)
     {
       std::printf("[ table    ] | %s | %s |", frame.truth.name.c_str(), half == 0 ? "nearer" : "farther");
-      for (auto& band : bands)
-      {
-        if (band.size() < 200)
-        {
-          std::printf(" – |");
-          continue;
-        }
-        std::sort(band.begin(), band.end());
-        const std::size_t begin = half == 0 ? 0 : band.size() / 2, end = half == 0 ? band.size() / 2 : band.size();
-        std::vector<double> heights;
-        for (std::size_t k = begin; k < end; ++k)
-          heights.push_back(band[k].second);
-        std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
-        std::printf(" %.1f |", heights[heights.size() / 2] * 100.0);
-      }
+      for (double median_m : residual.median[static_cast<std::size_t>(half)])
+        std::printf(std::isnan(median_m) ? " – |" : " %.1f |", median_m * 100.0);
       std::printf("\n");
     }
   }
@@ -537,63 +586,6 @@ std::vector<double> correctedHeights(const std::vector<FloorSample>& samples, Co
   return heights;
 }
 
-/// Per sixteenth of the image's width, the median height of the nearer and the farther half of its samples by depth
-/// (NaN under 200 samples), and over the two outer sixteenths either side the mean |median| and the rms (each
-/// height clamped at 20 cm).
-struct ColumnResidual
-{
-  std::array<std::array<double, 16>, 2> median {};
-  double outer_mean_abs_median_m = 0.0;
-  double outer_rms_m = 0.0;
-};
-
-ColumnResidual columnResidual(const std::vector<FloorSample>& samples, const std::vector<double>& heights, int width)
-{
-  ColumnResidual out;
-  std::array<std::vector<std::pair<double, double>>, 16> bands;
-  double outer_sum = 0.0;
-  int outer_n = 0;
-  for (std::size_t i = 0; i < samples.size(); ++i)
-  {
-    const int band = samples[i].u * 16 / width;
-    bands[static_cast<std::size_t>(band)].emplace_back(samples[i].z_m, heights[i]);
-    if (band < 2 || band >= 14)
-    {
-      const double h = std::min(std::fabs(heights[i]), 0.2);
-      outer_sum += h * h;
-      ++outer_n;
-    }
-  }
-  out.outer_rms_m = std::sqrt(outer_sum / std::max(outer_n, 1));
-  double abs_sum = 0.0;
-  int abs_n = 0;
-  for (int b = 0; b < 16; ++b)
-  {
-    auto& band = bands[static_cast<std::size_t>(b)];
-    std::sort(band.begin(), band.end());
-    for (int half = 0; half < 2; ++half)
-    {
-      double& m = out.median[static_cast<std::size_t>(half)][static_cast<std::size_t>(b)];
-      m = std::nan("");
-      if (band.size() < 200)
-        continue;
-      const std::size_t begin = half == 0 ? 0 : band.size() / 2, end = half == 0 ? band.size() / 2 : band.size();
-      std::vector<double> h;
-      for (std::size_t k = begin; k < end; ++k)
-        h.push_back(band[k].second);
-      std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(h.size() / 2), h.end());
-      m = h[h.size() / 2];
-      if (b < 2 || b >= 14)
-      {
-        abs_sum += std::fabs(m);
-        ++abs_n;
-      }
-    }
-  }
-  out.outer_mean_abs_median_m = abs_sum / std::max(abs_n, 1);
-  return out;
-}
-
 // Whether the D415's outer columns are a camera error of the column alone: the two camera models above, each fitted
 // to a frame's own floor (what a calibration from that one view could learn) and, the test that matters, learned
 // from the other two D415 frames (the same camera on the same wheelchair) and applied to the third. Printed: per
@@ -627,10 +619,7 @@ TEST(RealFramesTable, D415ColumnErrorModels)
   for (std::size_t f = 0; f < samples.size(); ++f)
   {
     const test::RealFrameData& frame = runs[f]->frame;
-    std::vector<double> truth_heights;
-    for (const FloorSample& s : samples[f])
-      truth_heights.push_back(frame.floor_plane.signedDistance(Eigen::Vector3d(s.xn * s.z_m, s.yn * s.z_m, s.z_m)));
-    const ColumnResidual before = columnResidual(samples[f], truth_heights, width);
+    const ColumnResidual before = columnResidual(samples[f], truthHeights(*runs[f], samples[f]), width);
     std::string line = "| " + frame.truth.name + " | " + share(before.outer_mean_abs_median_m * 100.0) + " / " +
                        share(before.outer_rms_m * 100.0) + " |";
     std::array<ColumnResidual, 2> learned;
