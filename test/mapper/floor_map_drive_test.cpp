@@ -339,6 +339,9 @@ struct RenderedFrame
   Eigen::Isometry3d base_from_camera = Eigen::Isometry3d::Identity();
 };
 
+/// Every drive of the library (defined with the test's checks, below).
+const std::vector<DriveCase>& driveCases();
+
 /// The frames of drives played in this process, by drive file: a drive that differs from another only in its reported
 /// odometry (DriveCase::same_frames_as) classifies that drive's frames instead of rendering the same ones again.
 std::map<std::string, std::vector<RenderedFrame>>& playedFrames()
@@ -351,7 +354,7 @@ std::map<std::string, std::vector<RenderedFrame>>& playedFrames()
 /// classified with the sensor's noise profile and fused at the pose the scene's odometry reports. Every frame is
 /// scored in the world against the truth at that frame (one truth when nothing moves): the map read at the point of
 /// odom where the robot believes a world cell is, given where it truly stands.
-/// `file` keeps its frames for drives with the same frames (`same_frames_as`: that drive's file, if it was played in
+/// `file` keeps its frames when a drive has the same frames (`same_frames_as`: that drive's file, if it was played in
 /// this process; its first and last frames are rendered again and must be equal, and so must the true poses).
 void playDrive(const Scene& base, double rate_hz, DriveStats& stats, int& frames_with_hazard_reached,
                const FloorMapParams& map_params = FloorMapParams(), const std::string& file = std::string(),
@@ -386,7 +389,10 @@ void playDrive(const Scene& base, double rate_hz, DriveStats& stats, int& frames
     ASSERT_EQ(reused->size(), static_cast<std::size_t>(frames)) << same_frames_as;
   }
   std::vector<RenderedFrame>* kept = nullptr;
-  if (!file.empty() && !reused)
+  const bool frames_wanted =
+      std::any_of(driveCases().begin(), driveCases().end(),
+                  [&](const DriveCase& c) { return c.same_frames_as && file == c.same_frames_as; });
+  if (frames_wanted && !reused)
   {
     kept = &playedFrames()[file];
     kept->clear();
@@ -524,35 +530,38 @@ TEST_P(FloorMapDrives, NoFrameLetsTheChairReachAHazardBeyondTheTolerance)
 // drives/person_crossing is not here: it walks out of view onto floor the map remembers (its far side, at the edge
 // of the field of view, up to 8 cells deep, 42 cells in the worst frame); person_crossing_in_view scores a
 // crossing in view. FLOOR_MAP_NO_GROWTH=1 plays the drives without the odometry growth of remembered hazards.
-INSTANTIATE_TEST_SUITE_P(
-    Library, FloorMapDrives,
-    ::testing::ValuesIn(test::sweepCases(
-        "drives",
-        std::vector<DriveCase> {
-            DriveCase { "level_floor_drive", 0, 0, levelNoiseDoesNotPileUp },
-            // The row before the edge (x 1.98-2.00) across the 1.4 m stairs and the stairwell's sides.
-            DriveCase { "stairs_down_approach", 1, 85, stairsEdgeRemembered },
-            // Ring cells beside the box; the barrel's rim runs diagonally (cells 8-15 mm inside it).
-            // At 30 Hz: the box on the left, seen at grazing in the last 0.5 s, needs the frames.
-            DriveCase { "turn_in_place", 2, 28, turnKeepsWhatEachHeadingSaw, kRate },
-            // The edge diagonal through the cells, and at 2-2.5 m placed a cell late (README, Limitations).
-            DriveCase { "platform_edge_20deg", 2, 80, nullptr }, DriveCase { "platform_edge_35deg", 2, 100, nullptr },
-            DriveCase { "platform_edge_45deg", 2, 90, nullptr },
-            // The ring cells along the hole's near side, in view.
-            DriveCase { "hole_passed_beside", 1, 5, nullptr },
-            DriveCase { "stairs_down_odometry_over", 1, 45, nullptr, kDriveRate, nullptr, "stairs_down_approach" },
-            // One cell at the stairwell's corner (x 1.99, y 0.71), in view at 1.7 m, in one frame.
-            DriveCase { "stairs_down_odometry_under", 2, 60, nullptr, kDriveRate, nullptr, "stairs_down_approach" },
-            DriveCase { "stairs_down_d4xx", 1, 65, nullptr },
-            // The stairwell's corners: ring cells outside its sides (y +-0.71, x 2.05-2.09).
-            DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
-            // The truth's ring cells along the edge (y -0.60 on a cell border). Without the growth of remembered
-            // hazards (FLOOR_MAP_NO_GROWTH=1): 2 deep, 123 cells in the worst frame, the edge behind the chair.
-            DriveCase { "drop_beside_odometry", 1, 70, nullptr },
-            // The person crossing in view with the robot standing (a scene of its own, not a file: see above).
-            DriveCase { "person_crossing_in_view", 2, 30, nullptr, kRate,
-                        personCrossingIsClearedWhereItWasAndKeptWhereItStands } })),
-    [](const ::testing::TestParamInfo<DriveCase>& info) { return std::string(info.param.file); });
+const std::vector<DriveCase>& driveCases()
+{
+  static const std::vector<DriveCase> cases {
+    DriveCase { "level_floor_drive", 0, 0, levelNoiseDoesNotPileUp },
+    // The row before the edge (x 1.98-2.00) across the 1.4 m stairs and the stairwell's sides.
+    DriveCase { "stairs_down_approach", 1, 85, stairsEdgeRemembered },
+    // Ring cells beside the box; the barrel's rim runs diagonally (cells 8-15 mm inside it).
+    // At 30 Hz: the box on the left, seen at grazing in the last 0.5 s, needs the frames.
+    DriveCase { "turn_in_place", 2, 28, turnKeepsWhatEachHeadingSaw, kRate },
+    // The edge diagonal through the cells, and at 2-2.5 m placed a cell late (README, Limitations).
+    DriveCase { "platform_edge_20deg", 2, 80, nullptr }, DriveCase { "platform_edge_35deg", 2, 100, nullptr },
+    DriveCase { "platform_edge_45deg", 2, 90, nullptr },
+    // The ring cells along the hole's near side, in view.
+    DriveCase { "hole_passed_beside", 1, 5, nullptr },
+    DriveCase { "stairs_down_odometry_over", 1, 45, nullptr, kDriveRate, nullptr, "stairs_down_approach" },
+    // One cell at the stairwell's corner (x 1.99, y 0.71), in view at 1.7 m, in one frame.
+    DriveCase { "stairs_down_odometry_under", 2, 60, nullptr, kDriveRate, nullptr, "stairs_down_approach" },
+    DriveCase { "stairs_down_d4xx", 1, 65, nullptr },
+    // The stairwell's corners: ring cells outside its sides (y +-0.71, x 2.05-2.09).
+    DriveCase { "stairs_down_tof", 2, 85, nullptr }, DriveCase { "turn_beside_drop", 1, 25, nullptr },
+    // The truth's ring cells along the edge (y -0.60 on a cell border). Without the growth of remembered
+    // hazards (FLOOR_MAP_NO_GROWTH=1): 2 deep, 123 cells in the worst frame, the edge behind the chair.
+    DriveCase { "drop_beside_odometry", 1, 70, nullptr },
+    // The person crossing in view with the robot standing (a scene of its own, not a file: see above).
+    DriveCase { "person_crossing_in_view", 2, 30, nullptr, kRate,
+                personCrossingIsClearedWhereItWasAndKeptWhereItStands }
+  };
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Library, FloorMapDrives, ::testing::ValuesIn(test::sweepCases("drives", driveCases())),
+                         [](const ::testing::TestParamInfo<DriveCase>& info) { return std::string(info.param.file); });
 
 }  // namespace
 }  // namespace floor_features
