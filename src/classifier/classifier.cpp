@@ -586,6 +586,9 @@ void FloorClassifier::runStages(const ViewModel* view, const RobotTilt* tilt, co
   judgeRegions(g, p, view, filled, sigma, s.shadow_flags, classes, hazard, s.regions, s.scratch);
   joinRimsToRaisedRegions(g, p.regions, filled, classes, hazard, s.scratch);
   enclosedBumpsToObstacles(g, classes, hazard, s.scratch);
+  // An obstacle's own pixels in the cells beside it that its mean hides (counted with the raised pixels).
+  if (pixels && view)
+    markObstaclePixelCells(g, s.pixel_bumps, classes, hazard);
   t.regions_ms = clock.lap();
   // Margins: around bumps, and obstacles going on beyond the view's border.
   dilateBumps(g, p.grid, p.bumps, classes, s.scratch);

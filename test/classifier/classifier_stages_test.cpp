@@ -735,6 +735,49 @@ TEST(ClassifierPixelBumps, AThinLineOfRaisedPixelsIsABumpWhereverItLies)
   EXPECT_EQ(countOf(markPixelBumps(g, off, frame, classes), kBumpId), 0);
 }
 
+TEST(ClassifierPixelBumps, AnObstaclesPixelsInTheCellBesideItJoinIt)
+{
+  const ClassifierParams params = smallGrid(20, 20);
+  const GridShape g = shapeOf(params);
+  PixelFrame frame(g);
+  // An obstacle cell (8, 8), 10 cm up. Beside it: a floor cell holding 2 of its 40 pixels 9 cm up (a castor's edge:
+  // the mean moves by 4.5 mm), a bump cell with 3 pixels 5 cm up, a floor cell with one pixel 9 cm up (an outlier may
+  // be one), a floor cell whose 10 raised pixels stand 2.5 cm up (a bump's height, not an obstacle's). Away from any
+  // obstacle: a floor cell with 2 pixels 9 cm up.
+  frame.raise(g, 8, 8, PixelFrame::kPixelsPerCell, 0.10f);
+  frame.raise(g, 8, 9, 2, 0.09f);
+  frame.raise(g, 7, 8, 3, 0.05f);
+  frame.raise(g, 9, 8, 1, 0.09f);
+  frame.raise(g, 8, 7, 10, 0.025f);
+  frame.raise(g, 3, 3, 2, 0.09f);
+  ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
+  classes(8, 8) = kObstacleId;
+  classes(7, 8) = kBumpId;
+  auto mark = [&](const ClassifierParams& p)
+  {
+    PixelBumpCounts counts;
+    counts.allocate(g);
+    ClassMatrix marked = classes;
+    countRaisedPixels(g, p, frame.pixels(), frame.cellMeans(g), frame.floor_m, frame.slope_rad, frame.point_count,
+                      marked, counts);
+    Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+    markObstaclePixelCells(g, counts, marked, hazard);
+    return marked;
+  };
+  const ClassMatrix marked = mark(params);
+  EXPECT_EQ(marked(8, 9), kObstacleId);
+  EXPECT_EQ(marked(7, 8), kObstacleId);
+  EXPECT_EQ(marked(9, 8), kFloorId);
+  EXPECT_EQ(marked(8, 7), kFloorId);
+  EXPECT_EQ(marked(3, 3), kFloorId);
+  EXPECT_EQ(countOf(marked, kObstacleId), 3);
+  // Without a noise model nothing is counted.
+  ClassifierParams quiet = params;
+  quiet.noise.sensor_profile = kSensorCustom;
+  quiet.noise.custom.a_m = quiet.noise.custom.b_per_m = 0.0;
+  EXPECT_EQ(countOf(mark(quiet), kObstacleId), 1);
+}
+
 TEST(ClassifierPixelBumps, NoiseAtItsOwnRateOrInClumpsIsNoBump)
 {
   const ClassifierParams params = smallGrid(20, 20);

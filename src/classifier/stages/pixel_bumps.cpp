@@ -19,10 +19,10 @@ constexpr float kTrimFractions = 2.0f;
 
 /// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows). No data is held as
 /// +inf for a min and -inf for a max, so it never wins against data: no branch per neighbour.
-template <bool kMax>
-void extremum3(GridShape g, const float* in, float* out, bool along_columns)
+template <bool kMax, typename T>
+void extremum3(GridShape g, const T* in, T* out, bool along_columns)
 {
-  auto best = [](float a, float b) { return kMax ? std::max(a, b) : std::min(a, b); };
+  auto best = [](T a, T b) { return kMax ? std::max(a, b) : std::min(a, b); };
   if (along_columns)
   {
     const int rows = g.rows, n = g.cells();
@@ -41,8 +41,8 @@ void extremum3(GridShape g, const float* in, float* out, bool along_columns)
   }
   for (int c = 0; c < g.cols; ++c)
   {
-    const float* column_in = in + c * g.rows;
-    float* column_out = out + c * g.rows;
+    const T* column_in = in + c * g.rows;
+    T* column_out = out + c * g.rows;
     if (g.rows == 1)
     {
       column_out[0] = column_in[0];
@@ -126,6 +126,10 @@ void PixelBumpCounts::allocate(GridShape shape)
   clump_ratios.assign(static_cast<std::size_t>(shape.cells()), 0.0f);
   band.assign(static_cast<std::size_t>(shape.cells()), 0);
   noise_only.assign(static_cast<std::size_t>(shape.cells()), 0);
+  beside_obstacle.assign(static_cast<std::size_t>(shape.cells()), 0);
+  obstacle_pixels.assign(static_cast<std::size_t>(shape.cells()), 0);
+  obstacle_base_m.assign(static_cast<std::size_t>(shape.cells()), kNaN);
+  obstacle_scratch.assign(static_cast<std::size_t>(shape.cells()), 0);
   band_camera_x_m = band_camera_y_m = std::numeric_limits<float>::quiet_NaN();  // none computed yet
   raise_above_m.assign(static_cast<std::size_t>(shape.cells()) + 1, kNaN);
   reference_m.setConstant(shape.rows, shape.cols, kNaN);
@@ -162,6 +166,19 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const float* floor = floor_m.data();
   const float* slope = slope_rad.data();
   const float* points = point_count.data();
+  const float* means = elevation_m.data();
+  const float obstacle_min = static_cast<float>(params.regions.bump_max_height_m);
+  std::uint8_t* beside_obstacle = counts.beside_obstacle.data();
+  float* obstacle_base = counts.obstacle_base_m.data();
+  {
+    // Whether an obstacle is among a cell's 3 x 3 (itself included): the obstacle cells dilated, separably.
+    std::uint8_t* across = counts.obstacle_scratch.data();
+    for (int i = 0; i < g.cells(); ++i)
+      across[i] = cls[i] == kObstacleId ? 1 : 0;
+    extremum3<true>(g, across, beside_obstacle, false);
+    extremum3<true>(g, beside_obstacle, across, true);
+    std::copy(across, across + g.cells(), beside_obstacle);
+  }
   float* raise_above = counts.raise_above_m.data() + 1;  // raise_above[-1]: no cell, NaN
   float* reference = counts.reference_m.data();
   float* floor_reference = counts.floor_reference_m.data();
@@ -194,6 +211,20 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       raise_above[i] = tested ? floor[i] + std::max(bump_min, rounding) : kNaN;
       floor_reference[i] = tested ? floor[i] + rounding : kNaN;  // a plateau may lift it, below
       seen[i] = tested ? static_cast<std::uint16_t>(std::min(points[i], 65535.0f)) : 0;
+      // An obstacle's pixels in the cells beside it (below), bump cells' too: held against the lowest floor around.
+      float lowest = kNaN;
+      const bool beside = beside_obstacle[i] && (tested || cls[i] == kBumpId);
+      if (beside)
+        for (int cc = std::max(0, c - 1); cc <= std::min(g.cols - 1, c + 1); ++cc)
+          for (int rr = std::max(0, r - 1); rr <= std::min(g.rows - 1, r + 1); ++rr)
+          {
+            const int j = rr + cc * g.rows;
+            if (isLevelCandidate(cls[j]) && std::isfinite(floor[j]) && !(floor[j] >= lowest))
+              lowest = floor[j];
+          }
+      obstacle_base[i] = beside ? lowest + obstacle_min : kNaN;  // NaN: not beside one, or no floor around
+      if (!tested)
+        raise_above[i] = obstacle_base[i];
     }
   // The candidates: pixels above their cell's floor by the least height that counts (NaN: not tested). Most pixels
   // are floor and leave at this first test, with no store.
@@ -255,9 +286,20 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   float* raised_sum = counts.raised_sum_m.data();
   std::fill(raised_sum, raised_sum + g.cells(), 0.0f);
   count_raised(elevation_m, raised, raised_sum);
+  // In the cells beside an obstacle, the pixels standing above the floor around by more than a bump can
+  // (bump_max_height_m) and their noise: the obstacle's own, in a cell whose mean hides them (a castor's edge in a cell
+  // of floor).
+  std::uint16_t* obstacle_pixels = counts.obstacle_pixels.data();
+  std::fill(obstacle_pixels, obstacle_pixels + g.cells(), std::uint16_t { 0 });
+  for (int j = 0; j < candidate_count; ++j)
+  {
+    const int k = candidates[j], cell = cells[k];
+    const float h = heights[k] - counts.obstacle_base_m[static_cast<std::size_t>(cell)];
+    if (h > 0.0f && h * h > limit2[j])
+      obstacle_pixels[cell] = static_cast<std::uint16_t>(std::min<int>(obstacle_pixels[cell] + 1, 65535));
+  }
   float* trimmed = counts.trimmed_m.data();
   const float trim_fraction = kTrimFractions * static_cast<float>(params.bumps.pixel_bump_min_fraction);
-  const float* means = elevation_m.data();
   bool any_trimmed = false;
   for (int i = 0; i < g.cells(); ++i)
   {
@@ -270,6 +312,21 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
     count_raised(counts.trimmed_m, raised, nullptr);
   counts.patch_area_px = static_cast<float>(noise.correlation_px * noise.correlation_px);
   counts.counted = true;
+}
+
+void markObstaclePixelCells(GridShape g, const PixelBumpCounts& counts, ClassMatrix& classes,
+                            Eigen::MatrixXf& hazard_codes)
+{
+  if (!counts.counted)
+    return;
+  std::uint8_t* cls = classes.data();
+  for (int i = 0; i < g.cells(); ++i)
+    if (counts.obstacle_pixels[static_cast<std::size_t>(i)] >= kMinObstaclePixels &&
+        (isLevelCandidate(cls[i]) || cls[i] == kBumpId))
+    {
+      cls[i] = kObstacleId;
+      hazard_codes.data()[i] = static_cast<float>(HazardCode::kNone);
+    }
 }
 
 void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes)

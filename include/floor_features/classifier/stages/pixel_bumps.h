@@ -15,7 +15,8 @@
 // noise's rate is measured on the frame itself per band of range, never below the normal tail: a sensor noisier than
 // its profile asks for more, and so does one whose raised pixels come in clumps (measured per band too). Cells whose
 // neighbourhood is dense with raised pixels (an object) are left out of both measures. Only floor and ramp become
-// bump, never an obstacle: the test can hide no hazard.
+// bump, never an obstacle: the test can hide no hazard. The same pixels extend an obstacle into the cells beside it
+// whose means hide its pixels (markObstaclePixelCells): that only adds obstacles.
 #pragma once
 
 #include "floor_features/classifier/stages/frame.h"
@@ -107,6 +108,10 @@ struct PixelBumpCounts
   std::vector<std::uint8_t> band;  ///< the cell's band of horizontal range from the camera (kRangeBandM each)
   float band_camera_x_m = 0.0f, band_camera_y_m = 0.0f;  ///< the camera's place `band` was computed for [m]
   std::vector<std::uint8_t> noise_only;  ///< 1: a seen cell whose raised pixels may be noise (they set the rates)
+  std::vector<std::uint8_t> beside_obstacle;  ///< 1: an obstacle among the cell's 3 x 3
+  std::vector<std::uint8_t> obstacle_scratch;
+  std::vector<float> obstacle_base_m;  ///< ... the lowest floor-only mean around it + bump_max_height_m [m]
+  std::vector<std::uint16_t> obstacle_pixels;  ///< ... its pixels standing above that beyond their noise
   std::vector<float> clump_ratios;       ///< scratch of markRaisedPixelCells (per touched cell)
   float patch_area_px = 1.0f;            ///< pixels per independent sample (the noise's c x c patch)
   bool counted = false;                  ///< false: no pixels or no noise model this frame
@@ -116,6 +121,8 @@ struct PixelBumpCounts
 /// Raised independent samples a cell's neighbourhood needs at the least, however quiet the noise: fewer could be
 /// one noisy patch.
 constexpr int kMinRaisedSamples = 3;
+/// Pixels above a bump's height a cell beside an obstacle must hold to join it: one could be an outlier.
+constexpr int kMinObstaclePixels = 2;
 /// The noise's own raised rate is measured per band of this much horizontal range [m], over this many bands.
 constexpr float kRangeBandM = 0.5f;
 constexpr int kRangeBands = 16;
@@ -140,6 +147,11 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
 /// Floor and ramp cells with a raised pixel whose 3 x 3 neighbourhood or line of cells holds more raised samples
 /// than the noise explains (its rate and clumping measured on the frame per range band) become bump.
 void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes);
+/// A floor, ramp or bump cell with an obstacle among its 3 x 3 cells (when countRaisedPixels ran) that holds
+/// kMinObstaclePixels pixels standing above the lowest floor-only mean of those cells by bump_max_height_m and
+/// pixel_bump_sigmas of their noise (countRaisedPixels counts them) is part of that obstacle.
+void markObstaclePixelCells(GridShape g, const PixelBumpCounts& counts, ClassMatrix& classes,
+                            Eigen::MatrixXf& hazard_codes);
 
 }  // namespace classifier
 }  // namespace floor_features
