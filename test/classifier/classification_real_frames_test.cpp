@@ -183,14 +183,14 @@ TEST_P(RealFrameTruthTest, DefaultSettingsOwnCalibration)
 // Bounds: the targets where both kinect_v1 (the default today) and auto meet them, else the worse of the two
 // measured values with a margin: measured kinect_v1 / auto (README.md, Real frames against their truth).
 const FrameCase kFrames[] = {
-  // Floor 0.974 / 0.994, obstacle 0 / 0, found 0.999 / 0.999. Reached 0 / 0 (1 / 1 before the cells beside an obstacle
-  // took its pixels: a castor's edge, 2 pixels 9.5 cm up in a cell of floor at 1.7 m).
+  // Floor 0.974 / 0.994, obstacle 0 / 0, found 0.999 / 1.000. Reached 0 / 0 (1 / 1 before an obstacle's pixels reached
+  // into the cells beside it: a castor's edge, 2 pixels 9.5 cm up in a cell of floor at 1.7 m).
   { "MilkCarton", "pcl_milk_cartoon_all_small_clorox.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
-  // Floor 0.977 / 0.980, obstacle 0.002 / 0.002, found 0.992 / 0.993. Reached 2 / 2: the cable (5.3 cm) at the right
-  // border 0.6 m ahead (3 / 3 before the blue panel's foot took its pixels).
-  { "Grabber", "pcl_grabber_frame_20121214T142255.814212.truth.yaml", 0.9, 0.02, 0.9, 2, 1.0, 0.01 },
-  // Gap: floor 0.731 with kinect_v1 (0.234 bump: the Kinect v2's noise over the Kinect v1 model's), 0.935 with auto.
-  // Obstacle 0.009 / 0.009, found 0.994 / 0.990, reached 0 / 0.
+  // Floor 0.977 / 0.980, obstacle 0.002 / 0.002, found 0.996 / 0.998. Reached 0 / 0 (3 / 3 before: the cable, 5.3 cm,
+  // at the right border 0.6 m ahead over part of its cells, and the blue panel's foot).
+  { "Grabber", "pcl_grabber_frame_20121214T142255.814212.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
+  // Gap: floor 0.731 with kinect_v1 (0.234 bump: the Kinect v2's noise over the Kinect v1 model's), 0.946 with auto.
+  // Obstacle 0.010 / 0.010, found 0.997 / 0.995, reached 0 / 0.
   { "StairsKinectV2", "stairperc_0001.truth.yaml", 0.70, 0.02, 0.9, 0, 1.0, 0.01 },
   // Gap: obstacle 0.022 / 0.030 of the lower tread (its cells at the riser's foot: 0.027 with auto before the cells
   // beside an obstacle took its pixels, there the riser's lowest rows, which the truth's boxes leave out). Floor 0.941 /

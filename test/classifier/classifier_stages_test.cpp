@@ -735,13 +735,13 @@ TEST(ClassifierPixelBumps, AThinLineOfRaisedPixelsIsABumpWhereverItLies)
   EXPECT_EQ(countOf(markPixelBumps(g, off, frame, classes), kBumpId), 0);
 }
 
-TEST(ClassifierPixelBumps, AnObstaclesPixelsInTheCellBesideItJoinIt)
+TEST(ClassifierPixelBumps, AnObstaclesPixelsInTheCellBesideItOrAThinObjectsTallPixelsMakeAnObstacle)
 {
   const ClassifierParams params = smallGrid(20, 20);
   const GridShape g = shapeOf(params);
   PixelFrame frame(g);
   // An obstacle cell (8, 8), 10 cm up. Beside it: a floor cell holding 2 of its 40 pixels 9 cm up (a castor's edge:
-  // the mean moves by 4.5 mm), a bump cell with 3 pixels 5 cm up, a floor cell with one pixel 9 cm up (an outlier may
+  // the mean moves by 4.5 mm) and one more beyond that, a bump cell with 3 pixels 5 cm up, a floor cell with one pixel 9 cm up (an outlier may
   // be one), a floor cell whose 10 raised pixels stand 2.5 cm up (a bump's height, not an obstacle's). Away from any
   // obstacle: a floor cell with 2 pixels 9 cm up.
   frame.raise(g, 8, 8, PixelFrame::kPixelsPerCell, 0.10f);
@@ -750,9 +750,18 @@ TEST(ClassifierPixelBumps, AnObstaclesPixelsInTheCellBesideItJoinIt)
   frame.raise(g, 9, 8, 1, 0.09f);
   frame.raise(g, 8, 7, 10, 0.025f);
   frame.raise(g, 3, 3, 2, 0.09f);
+  frame.raise(g, 8, 10, 3, 0.09f);  // beyond the castor's edge: joins it through that cell
+  // Thin objects' cells (the gradient an obstacle's, the step a bump's), away from any obstacle: a cable 5 cm high
+  // over a third of its cell, a 12 mm cord over all of its one; and a plain bump cell with pixels 5 cm up.
+  frame.raise(g, 14, 14, 14, 0.05f);
+  frame.raise(g, 14, 4, 40, 0.012f);
+  frame.raise(g, 4, 14, 14, 0.05f);
   ClassMatrix classes = ClassMatrix::Constant(g.rows, g.cols, kFloorId);
   classes(8, 8) = kObstacleId;
   classes(7, 8) = kBumpId;
+  classes(14, 14) = classes(14, 4) = classes(4, 14) = kBumpId;
+  Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
+  hazard(14, 14) = hazard(14, 4) = static_cast<float>(HazardCode::kThinObject);
   auto mark = [&](const ClassifierParams& p)
   {
     PixelBumpCounts counts;
@@ -760,17 +769,21 @@ TEST(ClassifierPixelBumps, AnObstaclesPixelsInTheCellBesideItJoinIt)
     ClassMatrix marked = classes;
     countRaisedPixels(g, p, frame.pixels(), frame.cellMeans(g), frame.floor_m, frame.slope_rad, frame.point_count,
                       marked, counts);
-    Eigen::MatrixXf hazard = Eigen::MatrixXf::Zero(g.rows, g.cols);
-    markObstaclePixelCells(g, counts, marked, hazard);
+    Eigen::MatrixXf codes = hazard;
+    markObstaclePixelCells(g, counts, marked, codes);
     return marked;
   };
   const ClassMatrix marked = mark(params);
   EXPECT_EQ(marked(8, 9), kObstacleId);
+  EXPECT_EQ(marked(8, 10), kObstacleId);
   EXPECT_EQ(marked(7, 8), kObstacleId);
   EXPECT_EQ(marked(9, 8), kFloorId);
   EXPECT_EQ(marked(8, 7), kFloorId);
   EXPECT_EQ(marked(3, 3), kFloorId);
-  EXPECT_EQ(countOf(marked, kObstacleId), 3);
+  EXPECT_EQ(marked(14, 14), kObstacleId);
+  EXPECT_EQ(marked(14, 4), kBumpId);
+  EXPECT_EQ(marked(4, 14), kBumpId);
+  EXPECT_EQ(countOf(marked, kObstacleId), 5);
   // Without a noise model nothing is counted.
   ClassifierParams quiet = params;
   quiet.noise.sensor_profile = kSensorCustom;

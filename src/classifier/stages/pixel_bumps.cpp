@@ -126,10 +126,9 @@ void PixelBumpCounts::allocate(GridShape shape)
   clump_ratios.assign(static_cast<std::size_t>(shape.cells()), 0.0f);
   band.assign(static_cast<std::size_t>(shape.cells()), 0);
   noise_only.assign(static_cast<std::size_t>(shape.cells()), 0);
-  beside_obstacle.assign(static_cast<std::size_t>(shape.cells()), 0);
-  obstacle_pixels.assign(static_cast<std::size_t>(shape.cells()), 0);
+  tall_pixels.assign(static_cast<std::size_t>(shape.cells()), 0);
   obstacle_base_m.assign(static_cast<std::size_t>(shape.cells()), kNaN);
-  obstacle_scratch.assign(static_cast<std::size_t>(shape.cells()), 0);
+  grown.assign(static_cast<std::size_t>(shape.cells()), 0);
   band_camera_x_m = band_camera_y_m = std::numeric_limits<float>::quiet_NaN();  // none computed yet
   raise_above_m.assign(static_cast<std::size_t>(shape.cells()) + 1, kNaN);
   reference_m.setConstant(shape.rows, shape.cols, kNaN);
@@ -168,16 +167,17 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const float* points = point_count.data();
   const float* means = elevation_m.data();
   const float obstacle_min = static_cast<float>(params.regions.bump_max_height_m);
-  std::uint8_t* beside_obstacle = counts.beside_obstacle.data();
-  float* obstacle_base = counts.obstacle_base_m.data();
+  // The lowest floor-only mean among each cell's 3 x 3 (the floor under an object's pixels there), by a separable
+  // erosion: cells without one held as +inf.
+  float* lowest_floor = counts.obstacle_base_m.data();
   {
-    // Whether an obstacle is among a cell's 3 x 3 (itself included): the obstacle cells dilated, separably.
-    std::uint8_t* across = counts.obstacle_scratch.data();
+    constexpr float kInf = std::numeric_limits<float>::infinity();
+    float* across = counts.opening_scratch_m.data();
     for (int i = 0; i < g.cells(); ++i)
-      across[i] = cls[i] == kObstacleId ? 1 : 0;
-    extremum3<true>(g, across, beside_obstacle, false);
-    extremum3<true>(g, beside_obstacle, across, true);
-    std::copy(across, across + g.cells(), beside_obstacle);
+      across[i] = isLevelCandidate(cls[i]) && std::isfinite(floor[i]) ? floor[i] : kInf;
+    extremum3<false>(g, across, lowest_floor, false);
+    extremum3<false>(g, lowest_floor, across, true);
+    std::copy(across, across + g.cells(), lowest_floor);
   }
   float* raise_above = counts.raise_above_m.data() + 1;  // raise_above[-1]: no cell, NaN
   float* reference = counts.reference_m.data();
@@ -211,20 +211,11 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       raise_above[i] = tested ? floor[i] + std::max(bump_min, rounding) : kNaN;
       floor_reference[i] = tested ? floor[i] + rounding : kNaN;  // a plateau may lift it, below
       seen[i] = tested ? static_cast<std::uint16_t>(std::min(points[i], 65535.0f)) : 0;
-      // An obstacle's pixels in the cells beside it (below), bump cells' too: held against the lowest floor around.
-      float lowest = kNaN;
-      const bool beside = beside_obstacle[i] && (tested || cls[i] == kBumpId);
-      if (beside)
-        for (int cc = std::max(0, c - 1); cc <= std::min(g.cols - 1, c + 1); ++cc)
-          for (int rr = std::max(0, r - 1); rr <= std::min(g.rows - 1, r + 1); ++rr)
-          {
-            const int j = rr + cc * g.rows;
-            if (isLevelCandidate(cls[j]) && std::isfinite(floor[j]) && !(floor[j] >= lowest))
-              lowest = floor[j];
-          }
-      obstacle_base[i] = beside ? lowest + obstacle_min : kNaN;  // NaN: not beside one, or no floor around
+      // An object's pixels above a bump's height over the floor around (below), bump cells' too.
+      const bool held = (tested || cls[i] == kBumpId) && lowest_floor[i] < std::numeric_limits<float>::infinity();
+      lowest_floor[i] = held ? lowest_floor[i] + obstacle_min : kNaN;  // now the height such a pixel must exceed
       if (!tested)
-        raise_above[i] = obstacle_base[i];
+        raise_above[i] = lowest_floor[i];
     }
   // The candidates: pixels above their cell's floor by the least height that counts (NaN: not tested). Most pixels
   // are floor and leave at this first test, with no store.
@@ -286,17 +277,16 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   float* raised_sum = counts.raised_sum_m.data();
   std::fill(raised_sum, raised_sum + g.cells(), 0.0f);
   count_raised(elevation_m, raised, raised_sum);
-  // In the cells beside an obstacle, the pixels standing above the floor around by more than a bump can
-  // (bump_max_height_m) and their noise: the obstacle's own, in a cell whose mean hides them (a castor's edge in a cell
-  // of floor).
-  std::uint16_t* obstacle_pixels = counts.obstacle_pixels.data();
-  std::fill(obstacle_pixels, obstacle_pixels + g.cells(), std::uint16_t { 0 });
+  // The pixels standing above the floor around their cell by more than a bump can (bump_max_height_m) and their
+  // noise: an object's that the cell's mean may hide (a castor's edge in a cell of floor).
+  std::uint16_t* tall = counts.tall_pixels.data();
+  std::fill(tall, tall + g.cells(), std::uint16_t { 0 });
   for (int j = 0; j < candidate_count; ++j)
   {
     const int k = candidates[j], cell = cells[k];
-    const float h = heights[k] - counts.obstacle_base_m[static_cast<std::size_t>(cell)];
+    const float h = heights[k] - lowest_floor[cell];
     if (h > 0.0f && h * h > limit2[j])
-      obstacle_pixels[cell] = static_cast<std::uint16_t>(std::min<int>(obstacle_pixels[cell] + 1, 65535));
+      tall[cell] = static_cast<std::uint16_t>(std::min<int>(tall[cell] + 1, 65535));
   }
   float* trimmed = counts.trimmed_m.data();
   const float trim_fraction = kTrimFractions * static_cast<float>(params.bumps.pixel_bump_min_fraction);
@@ -314,19 +304,53 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   counts.counted = true;
 }
 
-void markObstaclePixelCells(GridShape g, const PixelBumpCounts& counts, ClassMatrix& classes,
-                            Eigen::MatrixXf& hazard_codes)
+void markObstaclePixelCells(GridShape g, PixelBumpCounts& counts, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes)
 {
   if (!counts.counted)
     return;
+  const int rows = g.rows, cols = g.cols;
   std::uint8_t* cls = classes.data();
-  for (int i = 0; i < g.cells(); ++i)
-    if (counts.obstacle_pixels[static_cast<std::size_t>(i)] >= kMinObstaclePixels &&
-        (isLevelCandidate(cls[i]) || cls[i] == kBumpId))
+  float* hazard = hazard_codes.data();
+  const std::uint16_t* tall = counts.tall_pixels.data();
+  const float thin = static_cast<float>(HazardCode::kThinObject);
+  auto holds_object = [&](int i)
+  { return tall[i] >= kMinObstaclePixels && (isLevelCandidate(cls[i]) || cls[i] == kBumpId); };
+  // From the obstacles and the thin objects' cells through the cells that hold such pixels: an object taller than a
+  // bump, reaching over cells whose means hide it. One such cell alone is no obstacle (an outlier or two).
+  int* queue = counts.grown.data();
+  int tail = 0;
+  for (int c = 0; c < cols; ++c)
+    for (int r = 0; r < rows; ++r)
     {
-      cls[i] = kObstacleId;
-      hazard_codes.data()[i] = static_cast<float>(HazardCode::kNone);
+      const int i = r + c * rows;
+      if (!holds_object(i))
+        continue;
+      bool seed = hazard[i] == thin;
+      for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1) && !seed; ++cc)
+        for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1) && !seed; ++rr)
+          seed = cls[rr + cc * rows] == kObstacleId;
+      if (seed)
+        queue[tail++] = i;
     }
+  for (int k = 0; k < tail; ++k)
+  {
+    cls[queue[k]] = kObstacleId;
+    hazard[queue[k]] = static_cast<float>(HazardCode::kNone);
+  }
+  for (int head = 0; head < tail; ++head)
+  {
+    const int i = queue[head], r = i % rows, c = i / rows;
+    for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
+      for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
+      {
+        const int j = rr + cc * rows;
+        if (!holds_object(j))
+          continue;
+        cls[j] = kObstacleId;
+        hazard[j] = static_cast<float>(HazardCode::kNone);
+        queue[tail++] = j;
+      }
+  }
 }
 
 void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes)

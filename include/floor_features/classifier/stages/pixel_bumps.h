@@ -108,10 +108,10 @@ struct PixelBumpCounts
   std::vector<std::uint8_t> band;  ///< the cell's band of horizontal range from the camera (kRangeBandM each)
   float band_camera_x_m = 0.0f, band_camera_y_m = 0.0f;  ///< the camera's place `band` was computed for [m]
   std::vector<std::uint8_t> noise_only;  ///< 1: a seen cell whose raised pixels may be noise (they set the rates)
-  std::vector<std::uint8_t> beside_obstacle;  ///< 1: an obstacle among the cell's 3 x 3
-  std::vector<std::uint8_t> obstacle_scratch;
-  std::vector<float> obstacle_base_m;  ///< ... the lowest floor-only mean around it + bump_max_height_m [m]
-  std::vector<std::uint16_t> obstacle_pixels;  ///< ... its pixels standing above that beyond their noise
+  /// Per floor, ramp or bump cell: the lowest floor-only mean among its 3 x 3 + bump_max_height_m (NaN: none) [m] ...
+  std::vector<float> obstacle_base_m;
+  std::vector<std::uint16_t> tall_pixels;  ///< ... and its pixels standing above that beyond their noise
+  std::vector<int> grown;                  ///< scratch of markObstaclePixelCells
   std::vector<float> clump_ratios;       ///< scratch of markRaisedPixelCells (per touched cell)
   float patch_area_px = 1.0f;            ///< pixels per independent sample (the noise's c x c patch)
   bool counted = false;                  ///< false: no pixels or no noise model this frame
@@ -121,7 +121,8 @@ struct PixelBumpCounts
 /// Raised independent samples a cell's neighbourhood needs at the least, however quiet the noise: fewer could be
 /// one noisy patch.
 constexpr int kMinRaisedSamples = 3;
-/// Pixels above a bump's height a cell beside an obstacle must hold to join it: one could be an outlier.
+/// Pixels above a bump's height a cell must hold to be part of an obstacle (markObstaclePixelCells): one could be an
+/// outlier.
 constexpr int kMinObstaclePixels = 2;
 /// The noise's own raised rate is measured per band of this much horizontal range [m], over this many bands.
 constexpr float kRangeBandM = 0.5f;
@@ -138,7 +139,8 @@ constexpr int kLineAngles = 16;
 /// means in `elevation_m`, its pixels and the raised ones; `slope_rad` bounds how far the mean may round a slope's kink
 /// there, `point_count` (the height map's) gives the pixels. Pixels are filtered as the height map filters them (range,
 /// max_height_m). The noise model is the sensor profile's (resolvePixelNoise); without one (or pixel_bump_sigmas 0)
-/// nothing is counted.
+/// nothing is counted. Also counts, for markObstaclePixelCells, each floor, ramp and bump cell's pixels above a bump's
+/// height over the floor around it.
 void countRaisedPixels(GridShape g, const ClassifierParams& params, const FramePixels& pixels,
                        const Eigen::MatrixXf& elevation_m, const Eigen::MatrixXf& floor_m,
                        const Eigen::MatrixXf& slope_rad, const Eigen::MatrixXf& point_count, const ClassMatrix& classes,
@@ -147,11 +149,12 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
 /// Floor and ramp cells with a raised pixel whose 3 x 3 neighbourhood or line of cells holds more raised samples
 /// than the noise explains (its rate and clumping measured on the frame per range band) become bump.
 void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes);
-/// A floor, ramp or bump cell with an obstacle among its 3 x 3 cells (when countRaisedPixels ran) that holds
-/// kMinObstaclePixels pixels standing above the lowest floor-only mean of those cells by bump_max_height_m and
-/// pixel_bump_sigmas of their noise (countRaisedPixels counts them) is part of that obstacle.
-void markObstaclePixelCells(GridShape g, const PixelBumpCounts& counts, ClassMatrix& classes,
-                            Eigen::MatrixXf& hazard_codes);
+/// Obstacles taller than a bump that cell means hide: a floor, ramp or bump cell holding kMinObstaclePixels pixels
+/// above the lowest floor-only mean among its 3 x 3 cells by bump_max_height_m and pixel_bump_sigmas of their noise
+/// (countRaisedPixels counts them) is an obstacle when an obstacle is among its 3 x 3 cells or it is a thin object's
+/// (HazardCode::kThinObject: its gradient an obstacle's, its step a bump's), and so, from it, are such cells around it.
+/// Nothing when countRaisedPixels counted nothing.
+void markObstaclePixelCells(GridShape g, PixelBumpCounts& counts, ClassMatrix& classes, Eigen::MatrixXf& hazard_codes);
 
 }  // namespace classifier
 }  // namespace floor_features
