@@ -165,7 +165,6 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const float* floor = floor_m.data();
   const float* slope = slope_rad.data();
   const float* points = point_count.data();
-  const float* means = elevation_m.data();
   const float obstacle_min = static_cast<float>(params.regions.bump_max_height_m);
   // The lowest floor-only mean among each cell's 3 x 3 (the floor under an object's pixels there), by a separable
   // erosion: cells without one held as +inf.
@@ -290,6 +289,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   }
   float* trimmed = counts.trimmed_m.data();
   const float trim_fraction = kTrimFractions * static_cast<float>(params.bumps.pixel_bump_min_fraction);
+  const float* means = elevation_m.data();
   bool any_trimmed = false;
   for (int i = 0; i < g.cells(); ++i)
   {
