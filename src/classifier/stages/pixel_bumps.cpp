@@ -245,7 +245,9 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   // The plateaus: the cells' means opened by 3 x 3 cells (erosion, then dilation). What is wider than two cells keeps
   // its height, edges included (a sill, a mat); a cord, thinner than a cell, is gone and leaves the floor. A candidate
   // is raised when it stands above the plateau under it (or the floor and its kink, where higher) by its noise.
-  auto count_raised = [&](const Eigen::MatrixXf& means, std::uint16_t* raised, float* raised_sum_m)
+  // With `tall`, also each cell's pixels standing above the floor around it by more than a bump can (bump_max_height_m)
+  // and their noise: an object's that the cell's mean may hide (a castor's edge in a cell of floor).
+  auto count_raised = [&](const Eigen::MatrixXf& means, std::uint16_t* raised, float* raised_sum_m, std::uint16_t* tall)
   {
     openCells(g, means, counts.opening_scratch_m, counts.plateau_m,
               [&](int i, float plateau)
@@ -258,12 +260,19 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
     for (int j = 0; j < candidate_count; ++j)
     {
       const int k = candidates[j], cell = cells[k];
-      const float h = heights[k] - reference[cell];
+      const float height = heights[k];
+      const float h = height - reference[cell];
       if (h > 0.0f && h * h > limit2[j])
       {
         raised[cell] = static_cast<std::uint16_t>(std::min<int>(raised[cell] + 1, 65535));
         if (raised_sum_m)
-          raised_sum_m[cell] += heights[k];
+          raised_sum_m[cell] += height;
+      }
+      if (tall)
+      {
+        const float above = height - lowest_floor[cell];
+        if (above > 0.0f && above * above > limit2[j])
+          tall[cell] = static_cast<std::uint16_t>(std::min<int>(tall[cell] + 1, 65535));
       }
     }
   };
@@ -275,18 +284,9 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   std::uint16_t* raised = counts.raised.data();
   float* raised_sum = counts.raised_sum_m.data();
   std::fill(raised_sum, raised_sum + g.cells(), 0.0f);
-  count_raised(elevation_m, raised, raised_sum);
-  // The pixels standing above the floor around their cell by more than a bump can (bump_max_height_m) and their
-  // noise: an object's that the cell's mean may hide (a castor's edge in a cell of floor).
   std::uint16_t* tall = counts.tall_pixels.data();
   std::fill(tall, tall + g.cells(), std::uint16_t { 0 });
-  for (int j = 0; j < candidate_count; ++j)
-  {
-    const int k = candidates[j], cell = cells[k];
-    const float h = heights[k] - lowest_floor[cell];
-    if (h > 0.0f && h * h > limit2[j])
-      tall[cell] = static_cast<std::uint16_t>(std::min<int>(tall[cell] + 1, 65535));
-  }
+  count_raised(elevation_m, raised, raised_sum, tall);
   float* trimmed = counts.trimmed_m.data();
   const float trim_fraction = kTrimFractions * static_cast<float>(params.bumps.pixel_bump_min_fraction);
   const float* means = elevation_m.data();
@@ -299,7 +299,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
     any_trimmed = any_trimmed || trim;
   }
   if (any_trimmed)  // else the second count is the first
-    count_raised(counts.trimmed_m, raised, nullptr);
+    count_raised(counts.trimmed_m, raised, nullptr, nullptr);
   counts.patch_area_px = static_cast<float>(noise.correlation_px * noise.correlation_px);
   counts.counted = true;
 }
