@@ -181,57 +181,45 @@ public:
   using Make = std::function<void(sensor_msgs::Image&, sensor_msgs::CameraInfo&)>;
   std::set<ros::Time> sendUntil(const Done& done, double timeout_s, const Make& make, bool with_info = true)
   {
-    std::set<ros::Time> stamps;
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-    while (ros::ok() && ros::WallTime::now() < end)
-    {
-      sensor_msgs::ImagePtr image(new sensor_msgs::Image(goodImage_));
-      sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo(goodInfo_));
-      image->header.stamp = ros::Time::now();
-      make(*image, *info);
-      info->header.stamp = image->header.stamp;
-      if (with_info)
-        info_pub_.publish(info);
-      image_pub_.publish(image);
-      stamps.insert(image->header.stamp);
-      ros::WallDuration(1.0 / kFrameRateHz).sleep();
-      if (done(stamps))
-        break;
-    }
-    return stamps;
+    return repeatUntil(done, timeout_s,
+                       [&]
+                       {
+                         sensor_msgs::ImagePtr image(new sensor_msgs::Image(goodImage_));
+                         sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo(goodInfo_));
+                         image->header.stamp = ros::Time::now();
+                         make(*image, *info);
+                         info->header.stamp = image->header.stamp;
+                         if (with_info)
+                           info_pub_.publish(info);
+                         image_pub_.publish(image);
+                         return image->header.stamp;
+                       });
+  }
+  // The same with point clouds.
+  using MakeCloud = std::function<void(sensor_msgs::PointCloud2&)>;
+  std::set<ros::Time> sendCloudsUntil(const Done& done, double timeout_s, const MakeCloud& make)
+  {
+    return repeatUntil(done, timeout_s,
+                       [&]
+                       {
+                         sensor_msgs::PointCloud2Ptr cloud(new sensor_msgs::PointCloud2(goodCloud_));
+                         cloud->header.stamp = ros::Time::now();
+                         make(*cloud);
+                         cloud_pub_.publish(cloud);
+                         return cloud->header.stamp;
+                       });
   }
   // Good frames until one of them is classified with a floor (at most `timeout_s`) and `also` holds: the maps of
   // every frame sent before them are in then (one classifier takes its frames in order).
   std::set<ros::Time> sendGoodUntilClassified(
       double timeout_s = 10.0, const std::function<bool()>& also = [] { return true; })
   {
-    return sendUntil([&](const std::set<ros::Time>& sent) { return maxDrivable(mapsFor(sent)) > 500 && also(); },
-                     timeout_s, [](sensor_msgs::Image&, sensor_msgs::CameraInfo&) {});
-  }
-  using MakeCloud = std::function<void(sensor_msgs::PointCloud2&)>;
-  std::set<ros::Time> sendCloudsUntil(const Done& done, double timeout_s, const MakeCloud& make)
-  {
-    std::set<ros::Time> stamps;
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-    while (ros::ok() && ros::WallTime::now() < end)
-    {
-      sensor_msgs::PointCloud2Ptr cloud(new sensor_msgs::PointCloud2(goodCloud_));
-      cloud->header.stamp = ros::Time::now();
-      make(*cloud);
-      cloud_pub_.publish(cloud);
-      stamps.insert(cloud->header.stamp);
-      ros::WallDuration(1.0 / kFrameRateHz).sleep();
-      if (done(stamps))
-        break;
-    }
-    return stamps;
+    return sendUntil(classifiedWithFloor(false, also), timeout_s, [](sensor_msgs::Image&, sensor_msgs::CameraInfo&) {});
   }
   std::set<ros::Time> sendGoodCloudsUntilClassified(
       double timeout_s = 10.0, const std::function<bool()>& also = [] { return true; })
   {
-    return sendCloudsUntil([&](const std::set<ros::Time>& sent)
-                           { return maxDrivable(mapsFor(sent, true)) > 500 && also(); },
-                           timeout_s, [](sensor_msgs::PointCloud2&) {});
+    return sendCloudsUntil(classifiedWithFloor(true, also), timeout_s, [](sensor_msgs::PointCloud2&) {});
   }
 
   // The costmaps received so far for these input stamps.
@@ -339,6 +327,28 @@ public:
   const sensor_msgs::PointCloud2 goodCloud_ = cloudOf(goodImage(), kHeight);
 
 private:
+  // Calls `publish_one` (it publishes a frame stamped now and returns the stamp) at kFrameRateHz until `done` holds for
+  // the stamps sent so far or `timeout_s` passes. Returns the stamps sent.
+  template <typename PublishOne>
+  std::set<ros::Time> repeatUntil(const Done& done, double timeout_s, const PublishOne& publish_one)
+  {
+    std::set<ros::Time> stamps;
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    while (ros::ok() && ros::WallTime::now() < end)
+    {
+      stamps.insert(publish_one());
+      ros::WallDuration(1.0 / kFrameRateHz).sleep();
+      if (done(stamps))
+        break;
+    }
+    return stamps;
+  }
+  // Done when a frame sent (of the depth images, or of the clouds) is classified with a floor and `also` holds.
+  Done classifiedWithFloor(bool cloud, const std::function<bool()>& also)
+  {
+    return [this, cloud, also](const std::set<ros::Time>& sent) { return maxDrivable(mapsFor(sent, cloud)) > 500 && also(); };
+  }
+
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& map, Maps& maps)
   {
     int drivable = 0;
