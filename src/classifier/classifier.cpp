@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace floor_features
 {
@@ -449,8 +450,12 @@ bool FloorClassifier::leaveOutSpeckle(const Frame& frame, const CameraIntrinsics
     return true;
   const Frame& without = s.without_speckle.of(frame, s.speckle);
   auto& L = grid_.layers;
-  const bool seen = s.height_map.leaveOut(s.speckle, without, params_.height_map, base_from_camera,
-                                          L[layers::kElevation], L[layers::kPointCount], view_);
+  bool seen = false;
+  if constexpr (std::is_same<Frame, OrganizedCloud>::value)  // a cloud's pinhole is fitted again
+    seen = s.height_map.leaveOut(s.speckle, without, params_.height_map, base_from_camera, L[layers::kElevation],
+                                 L[layers::kPointCount], view_);
+  else
+    seen = s.height_map.leaveOut(s.speckle, without, L[layers::kElevation], L[layers::kPointCount], view_);
   setFrame(pixels, without);  // the pixels' cells and heights: the same buffers, the speckle's now in no cell
   return seen;
 }

@@ -1131,7 +1131,7 @@ TEST(ClassifierHeightMap, LeavingPixelsOutGivesTheMapOfTheFrameWithoutThem)
                              frame.camera.intrinsics, base_from_camera, elevation, points, view);
       },
       [&](HeightMap& map, Eigen::MatrixXf& elevation, Eigen::MatrixXf& points, ViewModel& view)
-      { return map.leaveOut(left_out, image_without, params.height_map, base_from_camera, elevation, points, view); });
+      { return map.leaveOut(left_out, image_without, elevation, points, view); });
   OrganizedCloud cloud, cloud_without;
   depthToCloud(image, frame.camera.intrinsics, cloud);
   depthToCloud(image_without, frame.camera.intrinsics, cloud_without);

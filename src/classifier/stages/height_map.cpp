@@ -357,9 +357,8 @@ void HeightMap::sumPixelsLeavingOut(const std::vector<int>& left_out, Eigen::Mat
   finish(elevation, point_count);
 }
 
-bool HeightMap::leaveOut(const std::vector<int>& left_out, const DepthImageView& without,
-                         const HeightMapParams& /*params*/, const Eigen::Isometry3d& /*base_from_camera*/,
-                         Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count, ViewModel& view)
+bool HeightMap::leaveOut(const std::vector<int>& left_out, const DepthImageView& without, Eigen::MatrixXf& elevation,
+                         Eigen::MatrixXf& point_count, ViewModel& view)
 {
   sumPixelsLeavingOut(left_out, elevation, point_count);
   const float scale = static_cast<float>(without.depth_scale_m);

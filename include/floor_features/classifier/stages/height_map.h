@@ -35,9 +35,9 @@ public:
   /// The height map of the last depth image or cloud without the pixels `left_out` (v * width + u), as fromDepth() or
   /// fromCloud() of `without` (that frame with no return at them) would build it, without mapping its pixels again:
   /// the same sums, the view's image area (and a cloud's pinhole) from `without`. True when the view is usable.
-  bool leaveOut(const std::vector<int>& left_out, const DepthImageView& without, const HeightMapParams& params,
-                const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count,
-                ViewModel& view);
+  bool leaveOut(const std::vector<int>& left_out, const DepthImageView& without, Eigen::MatrixXf& elevation,
+                Eigen::MatrixXf& point_count, ViewModel& view);
+  /// The same for a cloud, whose pinhole is fitted again (`params`, `base_from_camera` as fromCloud() takes them).
   bool leaveOut(const std::vector<int>& left_out, const OrganizedCloud& without, const HeightMapParams& params,
                 const Eigen::Isometry3d& base_from_camera, Eigen::MatrixXf& elevation, Eigen::MatrixXf& point_count,
                 ViewModel& view);
