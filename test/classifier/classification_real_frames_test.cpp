@@ -192,9 +192,9 @@ const FrameCase kFrames[] = {
   // Gap: floor 0.731 with kinect_v1 (0.234 bump: the Kinect v2's noise over the Kinect v1 model's), 0.946 with auto.
   // Obstacle 0.010 / 0.010, found 0.997 / 0.995, reached 0 / 0.
   { "StairsKinectV2", "stairperc_0001.truth.yaml", 0.70, 0.02, 0.9, 0, 1.0, 0.01 },
-  // Gap: obstacle 0.022 / 0.030 of the lower tread (its cells at the riser's foot: 0.027 with auto before the cells
-  // beside an obstacle took its pixels, there the riser's lowest rows, which the truth's boxes leave out). Floor 0.941 /
-  // 0.949, found 1.000 / 1.000, reached 0 / 0.
+  // Gap: obstacle 0.022 / 0.030 of the lower tread (its cells at the riser's foot: 0.027 with auto before an obstacle's
+  // pixels reached into the cells beside it, there the riser's lowest rows, which the truth's boxes leave out).
+  // Floor 0.941 / 0.949, found 1.000 / 1.000, reached 0 / 0.
   { "StairsCloseUp", "cityu_stairs_1347691665.301914845.truth.yaml", 0.9, 0.035, 0.9, 0, 1.0, 0.01 },
   // Floor 0.955 / 0.992, obstacle 0.013 / 0.007, found 0.987 / 0.977, reached 0 / 0. Gap: the calibration is 1.31 deg /
   // 23.5 mm off the labelled floor's plane.

@@ -741,9 +741,9 @@ TEST(ClassifierPixelBumps, AnObstaclesPixelsInTheCellBesideItOrAThinObjectsTallP
   const GridShape g = shapeOf(params);
   PixelFrame frame(g);
   // An obstacle cell (8, 8), 10 cm up. Beside it: a floor cell holding 2 of its 40 pixels 9 cm up (a castor's edge:
-  // the mean moves by 4.5 mm) and one more beyond that, a bump cell with 3 pixels 5 cm up, a floor cell with one pixel 9 cm up (an outlier may
-  // be one), a floor cell whose 10 raised pixels stand 2.5 cm up (a bump's height, not an obstacle's). Away from any
-  // obstacle: a floor cell with 2 pixels 9 cm up.
+  // the mean moves by 4.5 mm) and one more beyond that, a bump cell with 3 pixels 5 cm up, a floor cell with one pixel
+  // 9 cm up (an outlier may be one), a floor cell whose 10 raised pixels stand 2.5 cm up (a bump's height, not an
+  // obstacle's). Away from any obstacle: a floor cell with 2 pixels 9 cm up.
   frame.raise(g, 8, 8, PixelFrame::kPixelsPerCell, 0.10f);
   frame.raise(g, 8, 9, 2, 0.09f);
   frame.raise(g, 7, 8, 3, 0.05f);

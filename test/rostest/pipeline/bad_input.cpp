@@ -346,7 +346,8 @@ private:
   // Done when a frame sent (of the depth images, or of the clouds) is classified with a floor and `also` holds.
   Done classifiedWithFloor(bool cloud, const std::function<bool()>& also)
   {
-    return [this, cloud, also](const std::set<ros::Time>& sent) { return maxDrivable(mapsFor(sent, cloud)) > 500 && also(); };
+    return [this, cloud, also](const std::set<ros::Time>& sent)
+    { return maxDrivable(mapsFor(sent, cloud)) > 500 && also(); };
   }
 
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& map, Maps& maps)

@@ -112,10 +112,10 @@ struct PixelBumpCounts
   std::vector<float> obstacle_base_m;
   std::vector<std::uint16_t> tall_pixels;  ///< ... and its pixels standing above that beyond their noise
   std::vector<int> grown;                  ///< scratch of markObstaclePixelCells
-  std::vector<float> clump_ratios;       ///< scratch of markRaisedPixelCells (per touched cell)
-  float patch_area_px = 1.0f;            ///< pixels per independent sample (the noise's c x c patch)
-  bool counted = false;                  ///< false: no pixels or no noise model this frame
-  void allocate(GridShape shape);        ///< the only allocation
+  std::vector<float> clump_ratios;         ///< scratch of markRaisedPixelCells (per touched cell)
+  float patch_area_px = 1.0f;              ///< pixels per independent sample (the noise's c x c patch)
+  bool counted = false;                    ///< false: no pixels or no noise model this frame
+  void allocate(GridShape shape);          ///< the only allocation
 };
 
 /// Raised independent samples a cell's neighbourhood needs at the least, however quiet the noise: fewer could be
