@@ -19,10 +19,10 @@ constexpr float kTrimFractions = 2.0f;
 
 /// One pass of a 3-cell min (erode) or max (dilate) along rows (step 1) or columns (step rows). No data is held as
 /// +inf for a min and -inf for a max, so it never wins against data: no branch per neighbour.
-template <bool kMax, typename T>
-void extremum3(GridShape g, const T* in, T* out, bool along_columns)
+template <bool kMax>
+void extremum3(GridShape g, const float* in, float* out, bool along_columns)
 {
-  auto best = [](T a, T b) { return kMax ? std::max(a, b) : std::min(a, b); };
+  auto best = [](float a, float b) { return kMax ? std::max(a, b) : std::min(a, b); };
   if (along_columns)
   {
     const int rows = g.rows, n = g.cells();
@@ -41,8 +41,8 @@ void extremum3(GridShape g, const T* in, T* out, bool along_columns)
   }
   for (int c = 0; c < g.cols; ++c)
   {
-    const T* column_in = in + c * g.rows;
-    T* column_out = out + c * g.rows;
+    const float* column_in = in + c * g.rows;
+    float* column_out = out + c * g.rows;
     if (g.rows == 1)
     {
       column_out[0] = column_in[0];
