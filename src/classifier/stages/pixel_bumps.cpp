@@ -167,17 +167,15 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
   const float* points = point_count.data();
   const float obstacle_min = static_cast<float>(params.regions.bump_max_height_m);
   // The lowest floor-only mean among each cell's 3 x 3 (the floor under an object's pixels there), by a separable
-  // erosion: cells without one held as +inf.
-  float* lowest_floor = counts.obstacle_base_m.data();
-  {
-    constexpr float kInf = std::numeric_limits<float>::infinity();
-    float* across = counts.opening_scratch_m.data();
-    for (int i = 0; i < g.cells(); ++i)
-      across[i] = isLevelCandidate(cls[i]) && std::isfinite(floor[i]) ? floor[i] : kInf;
-    extremum3<false>(g, across, lowest_floor, false);
-    extremum3<false>(g, lowest_floor, across, true);
-    std::copy(across, across + g.cells(), lowest_floor);
-  }
+  // erosion into `lowest_floor` (cells without one held as +inf); obstacle_base, the erosion's scratch, is set from it
+  // below.
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  float* obstacle_base = counts.obstacle_base_m.data();
+  float* lowest_floor = counts.opening_scratch_m.data();  // free until the opening below
+  for (int i = 0; i < g.cells(); ++i)
+    lowest_floor[i] = isLevelCandidate(cls[i]) && std::isfinite(floor[i]) ? floor[i] : kInf;
+  extremum3<false>(g, lowest_floor, obstacle_base, false);
+  extremum3<false>(g, obstacle_base, lowest_floor, true);
   float* raise_above = counts.raise_above_m.data() + 1;  // raise_above[-1]: no cell, NaN
   float* reference = counts.reference_m.data();
   float* floor_reference = counts.floor_reference_m.data();
@@ -211,10 +209,10 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       floor_reference[i] = tested ? floor[i] + rounding : kNaN;  // a plateau may lift it, below
       seen[i] = tested ? static_cast<std::uint16_t>(std::min(points[i], 65535.0f)) : 0;
       // An object's pixels above a bump's height over the floor around (below), bump cells' too.
-      const bool held = (tested || cls[i] == kBumpId) && lowest_floor[i] < std::numeric_limits<float>::infinity();
-      lowest_floor[i] = held ? lowest_floor[i] + obstacle_min : kNaN;  // now the height such a pixel must exceed
+      const bool held = (tested || cls[i] == kBumpId) && lowest_floor[i] < kInf;
+      obstacle_base[i] = held ? lowest_floor[i] + obstacle_min : kNaN;
       if (!tested)
-        raise_above[i] = lowest_floor[i];
+        raise_above[i] = obstacle_base[i];
     }
   // The candidates: pixels above their cell's floor by the least height that counts (NaN: not tested). Most pixels
   // are floor and leave at this first test, with no store.
@@ -270,7 +268,7 @@ void countRaisedPixels(GridShape g, const ClassifierParams& params, const FrameP
       }
       if (tall)
       {
-        const float above = height - lowest_floor[cell];
+        const float above = height - obstacle_base[cell];
         if (above > 0.0f && above * above > limit2[j])
           tall[cell] = static_cast<std::uint16_t>(std::min<int>(tall[cell] + 1, 65535));
       }
