@@ -317,6 +317,12 @@ void markObstaclePixelCells(GridShape g, PixelBumpCounts& counts, ClassMatrix& c
   // bump, reaching over cells whose means hide it. One such cell alone is no obstacle (an outlier or two).
   int* queue = counts.grown.data();
   int tail = 0;
+  auto take = [&](int j)
+  {
+    cls[j] = kObstacleId;
+    hazard[j] = static_cast<float>(HazardCode::kNone);
+    queue[tail++] = j;
+  };
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
     {
@@ -324,31 +330,17 @@ void markObstaclePixelCells(GridShape g, PixelBumpCounts& counts, ClassMatrix& c
       if (!holds_object(i))
         continue;
       bool seed = hazard[i] == thin;
-      for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1) && !seed; ++cc)
-        for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1) && !seed; ++rr)
-          seed = cls[rr + cc * rows] == kObstacleId;
+      g.forEach3x3(r, c, [&](int j) { seed = seed || cls[j] == kObstacleId; });
       if (seed)
-        queue[tail++] = i;
+        take(i);
     }
-  for (int k = 0; k < tail; ++k)
-  {
-    cls[queue[k]] = kObstacleId;
-    hazard[queue[k]] = static_cast<float>(HazardCode::kNone);
-  }
   for (int head = 0; head < tail; ++head)
-  {
-    const int i = queue[head], r = i % rows, c = i / rows;
-    for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
-      for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
-      {
-        const int j = rr + cc * rows;
-        if (!holds_object(j))
-          continue;
-        cls[j] = kObstacleId;
-        hazard[j] = static_cast<float>(HazardCode::kNone);
-        queue[tail++] = j;
-      }
-  }
+    g.forEach3x3(queue[head] % rows, queue[head] / rows,
+                 [&](int j)
+                 {
+                   if (holds_object(j))
+                     take(j);
+                 });
 }
 
 void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCounts& counts, ClassMatrix& classes)
@@ -374,12 +366,12 @@ void markRaisedPixelCells(GridShape g, const BumpTestParams& params, PixelBumpCo
   auto box_sums = [&](int r, int c, int& box_seen, int& box_raised)
   {
     box_seen = box_raised = 0;
-    for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
-      for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
-      {
-        box_seen += seen[rr + cc * rows];
-        box_raised += raised[rr + cc * rows];
-      }
+    g.forEach3x3(r, c,
+                 [&](int j)
+                 {
+                   box_seen += seen[j];
+                   box_raised += raised[j];
+                 });
   };
   std::uint8_t* noise_only = counts.noise_only.data();
   for (int c = 0; c < cols; ++c)

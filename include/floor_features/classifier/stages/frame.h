@@ -47,6 +47,14 @@ struct GridShape
   {
     return { r > 0 ? i - 1 : -1, r + 1 < rows ? i + 1 : -1, c > 0 ? i - rows : -1, c + 1 < cols ? i + rows : -1 };
   }
+  /// Calls f(j) for every cell j of the 3 x 3 cells around (r, c), that cell included, within the grid.
+  template <typename F>
+  void forEach3x3(int r, int c, F f) const
+  {
+    for (int cc = std::max(0, c - 1); cc <= std::min(cols - 1, c + 1); ++cc)
+      for (int rr = std::max(0, r - 1); rr <= std::min(rows - 1, r + 1); ++rr)
+        f(rr + cc * rows);
+  }
   /// Whether any 4-neighbour of cell i (at r, c) satisfies pred(j).
   template <typename Pred>
   bool anyNeighbour4(int i, int r, int c, Pred pred) const
