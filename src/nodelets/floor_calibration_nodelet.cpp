@@ -248,7 +248,8 @@ private:
     std::string why;
     DepthImageView view;
     CameraIntrinsics intrinsics;
-    if (!intrinsics_.get(intrinsics, &why))
+    bool no_camera_info_yet = false;
+    if (!intrinsics_.get(intrinsics, &why, &no_camera_info_yet))
     {
       // why says which: none received, or the latest refused
     }
@@ -259,7 +260,7 @@ private:
             ", the depth image " + std::to_string(view.width) + "x" + std::to_string(view.height);
     if (!why.empty())
     {
-      rejectFrame(why, !intrinsics_.received());
+      rejectFrame(why, no_camera_info_yet);
       return;
     }
     if (collecting())

@@ -226,15 +226,16 @@ private:
     last_input_address_ = reinterpret_cast<std::uintptr_t>(image.get());
     DepthImageView view;
     CameraIntrinsics intrinsics;
+    bool no_camera_info_yet = false;
     Eigen::Isometry3d base_from_camera;
     if (!why.empty())
     {
       // the time stamp alone disqualifies the frame
     }
-    else if (!intrinsics_.get(intrinsics, &why))
+    else if (!intrinsics_.get(intrinsics, &why, &no_camera_info_yet))
     {
       // why says which: none received (the normal start-up), or the latest refused (a fault)
-      input_state_.cameraInfoMissing(!intrinsics_.received());
+      input_state_.cameraInfoMissing(no_camera_info_yet);
     }
     else if (!depthViewFromImage(*image, view, &why))
       why = "bad depth frame: " + why;

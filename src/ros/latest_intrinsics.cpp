@@ -23,9 +23,11 @@ void LatestIntrinsics::update(const sensor_msgs::CameraInfo& info)
   refusal_ = why;
 }
 
-bool LatestIntrinsics::get(CameraIntrinsics& intrinsics, std::string* why) const
+bool LatestIntrinsics::get(CameraIntrinsics& intrinsics, std::string* why, bool* none_yet) const
 {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (none_yet)
+    *none_yet = !received_;
   if (valid_)
   {
     intrinsics = intrinsics_;

@@ -118,8 +118,10 @@ TEST(LatestIntrinsics, KeepsTheLatestAndSaysWhyNot)
   LatestIntrinsics latest("/camera/depth/camera_info");
   CameraIntrinsics k;
   std::string why;
-  EXPECT_FALSE(latest.get(k, &why));
+  bool none_yet = false;
+  EXPECT_FALSE(latest.get(k, &why, &none_yet));
   EXPECT_EQ(why, "no camera_info received on /camera/depth/camera_info");
+  EXPECT_TRUE(none_yet);
   sensor_msgs::CameraInfo info;
   info.width = 640;
   info.height = 480;
@@ -133,7 +135,8 @@ TEST(LatestIntrinsics, KeepsTheLatestAndSaysWhyNot)
   zeros.width = 640;
   zeros.height = 480;
   latest.update(zeros);
-  EXPECT_FALSE(latest.get(k, &why));
+  EXPECT_FALSE(latest.get(k, &why, &none_yet));
+  EXPECT_FALSE(none_yet);  // one arrived: a refusal, not the start-up
   EXPECT_EQ(why.rfind("camera_info: ", 0), 0u) << why;
   info.K[0] = info.K[4] = 570.0;
   latest.update(info);

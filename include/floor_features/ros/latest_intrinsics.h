@@ -25,15 +25,10 @@ public:
   /// changed, and its old intrinsics no longer describe the frames).
   void update(const sensor_msgs::CameraInfo& info);
 
-  /// The latest good intrinsics; false and why when none arrived or the latest was refused.
-  bool get(CameraIntrinsics& intrinsics, std::string* why) const;
-
-  /// Whether any camera_info arrived yet (none yet is the normal start-up; one refused is a fault).
-  bool received() const
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return received_;
-  }
+  /// The latest good intrinsics; false and why when none arrived or the latest was refused. `none_yet`: whether none
+  /// had arrived (the normal start-up; one refused is a fault), read under the same lock as the answer, so a
+  /// camera_info arriving meanwhile cannot make "none received" look like a refusal.
+  bool get(CameraIntrinsics& intrinsics, std::string* why, bool* none_yet = nullptr) const;
 
 private:
   mutable std::mutex mutex_;
