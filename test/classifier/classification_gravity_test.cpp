@@ -101,6 +101,16 @@ TEST(RobotTiltTest, ZeroReferenceIsBaseZ)
   EXPECT_NEAR(none.pitch_rad, -0.1, 1e-12);  // a rotation about +y is nose down (REP 103)
 }
 
+TEST(RobotTiltTest, AReferenceOppositeToBaseZStillCancels)
+{
+  // An accelerometer mounted upside down read "down" on level floor: the reading the same later is level.
+  const Eigen::Isometry3d base_from_camera = mount(40.0, 1.0);
+  const Eigen::Vector3d level_up = upOptical(base_from_camera, Eigen::Matrix3d::Identity());
+  const RobotTilt tilt = robotTilt(base_from_camera, -level_up, -level_up);
+  EXPECT_NEAR(tilt.angle_rad, 0.0, 1e-9);
+  EXPECT_TRUE(tilt.level_from_base.isApprox(Eigen::Isometry3d::Identity(), 1e-9));
+}
+
 TEST(RobotTiltTest, ABiasCancelsWhenTheReferenceCarriesIt)
 {
   const Eigen::Isometry3d base_from_camera = mount(40.0, 0.0);
