@@ -487,12 +487,18 @@ double columnHat(int u, int knot)
   return std::max(0.0, 1.0 - std::fabs(u - knot * kColumnKnotPx) / static_cast<double>(kColumnKnotPx));
 }
 
+/// The knot at or left of column u, of `knots`: the hats of it and the next are a column's only ones above 0.
+int leftKnot(int u, int knots)
+{
+  return std::min(u / kColumnKnotPx, knots - 2);
+}
+
 /// The depth a sample had without the error `profile` describes.
 double correctedDepth(const FloorSample& s, ColumnModel model, const std::vector<double>& profile)
 {
-  double p = 0.0;
-  for (std::size_t k = 0; k < profile.size(); ++k)
-    p += profile[k] * columnHat(s.u, static_cast<int>(k));
+  const int knot = leftKnot(s.u, static_cast<int>(profile.size()));
+  const double p = profile[static_cast<std::size_t>(knot)] * columnHat(s.u, knot) +
+                   profile[static_cast<std::size_t>(knot) + 1] * columnHat(s.u, knot + 1);
   return model == ColumnModel::kDisparityOffset ? 1.0 / (1.0 / s.z_m - p) : s.z_m / (1.0 + p);
 }
 
@@ -512,7 +518,6 @@ std::vector<double> fitColumnProfile(const std::vector<const std::vector<FloorSa
   {
     Eigen::MatrixXd normal = Eigen::MatrixXd::Zero(n, n);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(n);
-    Eigen::VectorXd row(n);
     for (std::size_t f = 0; f < frames.size(); ++f)
       for (std::size_t i = 0; i < frames[f]->size(); ++i)
       {
@@ -520,15 +525,23 @@ std::vector<double> fitColumnProfile(const std::vector<const std::vector<FloorSa
           continue;
         const FloorSample& s = (*frames[f])[i];
         const double w = 1.0 / s.z_m;
-        row.setZero();
-        row(3 * static_cast<int>(f)) = s.xn;
-        row(3 * static_cast<int>(f) + 1) = s.yn;
-        row(3 * static_cast<int>(f) + 2) = 1.0;
-        for (int k = 0; k < knots; ++k)
-          row(planes + k) = model == ColumnModel::kDisparityOffset ? columnHat(s.u, k) : -w * columnHat(s.u, k);
+        // A sample's row of the design matrix holds its frame's plane terms and the two knots around its column
+        // (the hats are 0 elsewhere): the normal equations get only those entries, as a dense rank update would.
+        const int knot = leftKnot(s.u, knots);
+        const std::array<int, 5> at = { 3 * static_cast<int>(f), 3 * static_cast<int>(f) + 1,
+                                        3 * static_cast<int>(f) + 2, planes + knot, planes + knot + 1 };
+        std::array<double, 5> row = { s.xn, s.yn, 1.0, columnHat(s.u, knot), columnHat(s.u, knot + 1) };
+        if (model == ColumnModel::kDepthScale)
+          for (int k = 3; k < 5; ++k)
+            row[static_cast<std::size_t>(k)] *= -w;
         const double weight = s.z_m * s.z_m;
-        normal.selfadjointView<Eigen::Lower>().rankUpdate(row, weight);
-        rhs += weight * w * row;
+        for (std::size_t a = 0; a < at.size(); ++a)  // the lower triangle: row index >= column index
+          for (std::size_t b = 0; b < at.size(); ++b)
+            if (at[b] >= at[a])
+              normal(at[b], at[a]) += (weight * row[a]) * row[b];
+        const double rhs_weight = weight * w;
+        for (std::size_t a = 0; a < at.size(); ++a)
+          rhs(at[a]) += rhs_weight * row[a];
       }
     // What the planes take is held at 0: the offset at the knots a quarter and three quarters across (its constant
     // and linear parts), the scale at the centre knot (a constant scale).
