@@ -51,14 +51,12 @@ double noiseSigma(const CalibrationParams& params, float z)
 // ones, and the plain fit lets them dominate.
 PlaneFit fitPlaneWeightedByRange(const std::vector<Eigen::Vector3f>& points, const CalibrationParams& params)
 {
-  std::vector<double> weights;
-  weights.reserve(points.size());
-  for (const Eigen::Vector3f& p : points)
-  {
-    const double sigma = noiseSigma(params, p.z());
-    weights.push_back(1.0 / (sigma * sigma));
-  }
-  return fitPlaneWeighted(points, weights);
+  return fitPlaneWeighted(points,
+                          [&params](const Eigen::Vector3f& p)
+                          {
+                            const double sigma = noiseSigma(params, p.z());
+                            return 1.0 / (sigma * sigma);
+                          });
 }
 
 // The ROI points near the plane, then the weighted fit through them, until the selection settles.

@@ -44,24 +44,9 @@ PlaneFit fitPlaneLeastSquares(const std::vector<Eigen::Vector3f>& points)
   return planeThrough(normal, centroid.head<3>());
 }
 
-// Weighted least squares, Eigen decomposition with PCL.
-PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const std::vector<double>& weights)
+// Weighted least squares from its sums: the covariance's smallest eigenvector, with PCL.
+PlaneFit planeFromSums(double w_sum, const Eigen::Vector3d& s1, const Eigen::Matrix3d& s2, const Eigen::Vector3d& shift)
 {
-  if (points.size() < 3)
-    return PlaneFit();
-  // Shifted sums (first point as the origin) keep double precision.
-  const Eigen::Vector3d shift = points.front().cast<double>();
-  double w_sum = 0.0;
-  Eigen::Vector3d s1 = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d s2 = Eigen::Matrix3d::Zero();
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    const double w = weights.empty() ? 1.0 : weights[i];
-    const Eigen::Vector3d q = points[i].cast<double>() - shift;
-    w_sum += w;
-    s1 += w * q;
-    s2 += w * q * q.transpose();
-  }
   if (!(w_sum > 0.0))
     return PlaneFit();
   const Eigen::Vector3d mean = s1 / w_sum;

@@ -44,8 +44,32 @@ std::string degrees(double rad);
 PlaneFit planeThrough(const Eigen::Vector3d& normal, const Eigen::Vector3d& centroid);
 /// Ordinary least squares (PCL): the thesis's step 5.
 PlaneFit fitPlaneLeastSquares(const std::vector<Eigen::Vector3f>& points);
-/// Least squares with a weight per point (1/sigma²); `weights` empty = all 1.
-PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, const std::vector<double>& weights);
+/// The plane of weighted least squares from the points' sums about `shift`: the weights' sum, the weighted points'
+/// sum and the sum of their weighted outer products.
+PlaneFit planeFromSums(double w_sum, const Eigen::Vector3d& s1, const Eigen::Matrix3d& s2,
+                       const Eigen::Vector3d& shift);
+/// Least squares with a weight per point, weight(point) (1/sigma²): computed as the sums are taken, with no list of
+/// them (the calibration's refinement fits thousands of points many times).
+template <class WeightFn>
+PlaneFit fitPlaneWeighted(const std::vector<Eigen::Vector3f>& points, WeightFn weight)
+{
+  if (points.size() < 3)
+    return PlaneFit();
+  // Shifted sums (first point as the origin) keep double precision.
+  const Eigen::Vector3d shift = points.front().cast<double>();
+  double w_sum = 0.0;
+  Eigen::Vector3d s1 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d s2 = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3f& p : points)
+  {
+    const double w = weight(p);
+    const Eigen::Vector3d q = p.cast<double>() - shift;
+    w_sum += w;
+    s1 += w * q;
+    s2 += w * q * q.transpose();
+  }
+  return planeFromSums(w_sum, s1, s2, shift);
+}
 
 /// sigma of a point's distance to a plane at height d [m] from the depth noise along its ray: depth noise moves
 /// a point along its ray, so far floor seen at a grazing angle moves little off its plane (sigma_z · d / z).

@@ -356,14 +356,12 @@ std::vector<Eigen::Vector3f> selected(const DenseGrid& grid, const std::vector<s
 PlaneFit fitWithNoise(const std::vector<Eigen::Vector3f>& points, const Plane& plane, const DepthNoiseModel& noise,
                       const CalibrationParams& params)
 {
-  std::vector<double> weights;
-  weights.reserve(points.size());
-  for (const Eigen::Vector3f& p : points)
-  {
-    const double s = perpendicularSigma(noise, p.z(), plane.d, params.min_noise_sigma_m);
-    weights.push_back(1.0 / (s * s));
-  }
-  return fitPlaneWeighted(points, weights);
+  return fitPlaneWeighted(points,
+                          [&](const Eigen::Vector3f& p)
+                          {
+                            const double s = perpendicularSigma(noise, p.z(), plane.d, params.min_noise_sigma_m);
+                            return 1.0 / (s * s);
+                          });
 }
 
 /// Horizontal distance of a point from the camera's foot on `plane` [m].
@@ -503,7 +501,7 @@ bool fitFloorPoints(const std::vector<Eigen::Vector3f>& points, const Calibratio
 {
   noise = priorNoise(params);
   inliers = points;
-  PlaneFit fit = fitPlaneWeighted(points, {});
+  PlaneFit fit = fitPlaneWeighted(points, [](const Eigen::Vector3f&) { return 1.0; });
   if (!fit.ok)
     return false;
   for (int it = 0; it < 4; ++it)
