@@ -535,10 +535,9 @@ std::vector<double> fitColumnProfile(const std::vector<const std::vector<FloorSa
           for (int k = 3; k < 5; ++k)
             row[static_cast<std::size_t>(k)] *= -w;
         const double weight = s.z_m * s.z_m;
-        for (std::size_t a = 0; a < at.size(); ++a)  // the lower triangle: row index >= column index
-          for (std::size_t b = 0; b < at.size(); ++b)
-            if (at[b] >= at[a])
-              normal(at[b], at[a]) += (weight * row[a]) * row[b];
+        for (std::size_t a = 0; a < at.size(); ++a)  // the lower triangle: `at` ascends, so row at[b] >= column at[a]
+          for (std::size_t b = a; b < at.size(); ++b)
+            normal(at[b], at[a]) += (weight * row[a]) * row[b];
         const double rhs_weight = weight * w;
         for (std::size_t a = 0; a < at.size(); ++a)
           rhs(at[a]) += rhs_weight * row[a];

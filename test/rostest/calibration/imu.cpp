@@ -1,7 +1,7 @@
 // The IMU through the nodelets, on a camera knocked from 40 deg (the saved calibration) to 43 deg:
 // - without an IMU the drift is only a warning;
 // - a level IMU on the robot reveals the knock: ~plane carries the fault and the classifier's cells are all unknown
-//   within 1.5 s of the IMU's first sample (0.3-0.6 s on a quiet machine);
+//   within 1.5 s of the IMU's first sample;
 // - ~calibrate clears it (the robot's IMU is not used for the camera's pitch and roll: it reaches the camera through
 //   the calibration itself);
 // - the camera's own accelerometer (in the optical frame) gives the next calibration its pitch and roll;
@@ -217,8 +217,8 @@ TEST_F(ImuFixture, AKnockedCameraTheCalibrationWithGravityAndALostImu)
     const double unknown_s = (first_all_unknown_ - imu_start).toSec();
     std::printf("knocked camera: fault on ~plane after %.3f s, all cells unknown after %.3f s of IMU\n", fault_s,
                 unknown_s);
-    // The knock checks come ten times a second, the drift checks here once a second. Measured: 0.27-0.62 s on the
-    // quiet machine, up to 0.84 s beside a nice 19 build, 1.05 s once in the test command (its background builds).
+    // The knock checks come ten times a second (the drift checks here once a second); the bound leaves room for the
+    // test command's background builds, which slow the pipeline (README, the knocked camera).
     EXPECT_GT(unknown_s, 0.0);
     EXPECT_LT(unknown_s, 1.5);
     EXPECT_FALSE(last_known_);
