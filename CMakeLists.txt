@@ -18,6 +18,10 @@ set(FLOOR_FEATURES_WARNINGS -Wall -Wextra -Werror)
 if(FLOOR_FEATURES_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen's heap blocks as in the release build: Eigen takes malloc's 16-byte alignment for granted on glibc, but not
+  # under ASan, whose malloc aligns as much, and then offsets its blocks by hand. The gtests linked from the catkin
+  # build's objects (FLOOR_FEATURES_TEST_OBJECTS_FROM) and the sanitized libraries free each other's blocks.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 include(cmake/floor_features_dependencies.cmake)
@@ -61,6 +65,31 @@ target_link_libraries(floor_sim PRIVATE floor_features_sim ${FLOOR_FEATURES_CORE
 # for: in the catkin build with catkin's testing (built by `make tests` only), in the core-only build with
 # FLOOR_FEATURES_TESTS (the sanitizer run of `make test` turns it on).
 option(FLOOR_FEATURES_TESTS "core-only build: build the core's gtests" OFF)
+# The sanitizer run of `make test` builds the core's libraries again with the sanitizers, but not the tests' own code:
+# set to the catkin build's directory, a core-only build links each gtest (and the test support library) from the
+# object files that build compiled for it, the same sources with the same flags less the sanitizers. The
+# sanitizers then watch the package's libraries, which is their purpose, and the tests compile once. Tests that
+# run one of this build's tools (the path is compiled in) are compiled here as before.
+set(FLOOR_FEATURES_TEST_OBJECTS_FROM "" CACHE PATH
+    "core-only build: link the gtests from the object files of this build directory (the catkin build's)")
+set(FLOOR_FEATURES_TESTS_RUNNING_TOOLS floor_tool_test simulator_drive_test)
+# into `out`: what the core-only build makes `target` of: `sources`, or the object files another build compiled
+# from them for its target of that name (FLOOR_FEATURES_TEST_OBJECTS_FROM).
+function(floor_features_test_inputs out target)
+  set(inputs ${ARGN})
+  if(FLOOR_FEATURES_TEST_OBJECTS_FROM AND NOT target IN_LIST FLOOR_FEATURES_TESTS_RUNNING_TOOLS)
+    set(inputs "")
+    foreach(source ${ARGN})
+      file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+      set(object ${FLOOR_FEATURES_TEST_OBJECTS_FROM}/CMakeFiles/${target}.dir/${relative}.o)
+      if(NOT EXISTS ${object})
+        message(FATAL_ERROR "FLOOR_FEATURES_TEST_OBJECTS_FROM: no ${object}: build that directory's tests first")
+      endif()
+      list(APPEND inputs ${object})
+    endforeach()
+  endif()
+  set(${out} ${inputs} PARENT_SCOPE)
+endfunction()
 set(FLOOR_FEATURES_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/test/data)  # the tests' and the benchmarks' frames
 if(FLOOR_FEATURES_CORE_ONLY)
   set(FLOOR_FEATURES_WITH_TESTS ${FLOOR_FEATURES_TESTS})
@@ -76,7 +105,13 @@ if(FLOOR_FEATURES_WITH_TESTS)
   endforeach()
   file(GLOB FLOOR_FEATURES_CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
   if(FLOOR_FEATURES_CORE_TEST_SUPPORT)
-    add_library(floor_features_test_support STATIC ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
+    if(FLOOR_FEATURES_CORE_ONLY)
+      floor_features_test_inputs(support_inputs floor_features_test_support ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
+    else()
+      set(support_inputs ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
+    endif()
+    add_library(floor_features_test_support STATIC ${support_inputs})
+    set_target_properties(floor_features_test_support PROPERTIES LINKER_LANGUAGE CXX)
     target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
     target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_GTEST}
                         PRIVATE yaml-cpp)  # real_frame_truth.cpp reads the real frames' truth files
@@ -129,7 +164,9 @@ if(FLOOR_FEATURES_WITH_TESTS)
       continue()
     endif()
     if(FLOOR_FEATURES_CORE_ONLY)
-      add_executable(${test_name} ${test_source})
+      floor_features_test_inputs(test_inputs ${test_name} ${test_source})
+      add_executable(${test_name} ${test_inputs})
+      set_target_properties(${test_name} PROPERTIES LINKER_LANGUAGE CXX)
       add_test(NAME ${test_name} COMMAND ${test_name} --gtest_output=xml:${CMAKE_BINARY_DIR}/test_results/${test_name}.xml
                WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
     elseif(DEFINED FLOOR_FEATURES_SPLIT_TEST_${test_name})

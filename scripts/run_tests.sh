@@ -32,6 +32,7 @@ phase "test build"
 # tables only (-g1) are all a sanitizer's report needs, and build a third faster than full debug information.
 background_builds() {
   cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON -DFLOOR_FEATURES_TESTS=ON \
+    -DFLOOR_FEATURES_TEST_OBJECTS_FROM="$FLOOR_FEATURES_BUILD" \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
     >build/sanitize-configure.log 2>&1 &&
     cmake --build build/sanitize -j"${JOBS:-2}" >build/sanitize-build.log 2>&1
