@@ -174,7 +174,9 @@ TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
   const long long saved_at = modifiedNs(saved);
   const fs::path out = dir_ / "out_ignore_saved";
   const fs::path log = dir_ / "replay_ignore_saved.log";
-  const int code = replay(home, "ignore_saved:=true mapper:=true out_dir:=" + out.string(), log);
+  // The bag plays once in real time and the frames that come while the calibration computes are mapped unknown:
+  // 5 frames leave it time to calibrate on a loaded machine (10 frames took up to 5.4 s of the bag's 4.8).
+  const int code = replay(home, "ignore_saved:=true calibration_frames:=5 mapper:=true out_dir:=" + out.string(), log);
   EXPECT_EQ(code, 0) << readText(log);
 
   EXPECT_EQ(readText(saved), sentinel);
