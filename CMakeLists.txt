@@ -110,14 +110,26 @@ if(FLOOR_FEATURES_WITH_TESTS)
     else()
       set(support_inputs ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
     endif()
-    add_library(floor_features_test_support STATIC ${support_inputs})
-    set_target_properties(floor_features_test_support PROPERTIES LINKER_LANGUAGE CXX)
-    target_compile_options(floor_features_test_support PRIVATE ${FLOOR_FEATURES_WARNINGS})
-    target_link_libraries(floor_features_test_support PUBLIC floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_GTEST}
-                        PRIVATE yaml-cpp)  # real_frame_truth.cpp reads the real frames' truth files
-    target_include_directories(floor_features_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
-    target_compile_definitions(floor_features_test_support PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}")
-    set(FLOOR_FEATURES_TEST_SUPPORT_LIB floor_features_test_support)
+    # The simulator renders the tests' inputs. Under the sanitizers its ray casting took most of their time (86 % of
+    # a drive's, 70 % of the sensor sweep's): there the tests take it built without them (src/sim), and only the
+    # simulator's own, test/sim (and floor_sim, which simulator_drive_test runs), the sanitized one.
+    set(support_sims floor_features_sim)
+    if(FLOOR_FEATURES_SANITIZE)
+      set(FLOOR_FEATURES_TEST_SIM floor_features_sim_unchecked)
+      list(APPEND support_sims floor_features_sim_unchecked)
+    else()
+      set(FLOOR_FEATURES_TEST_SIM floor_features_sim)
+    endif()
+    foreach(support_sim ${support_sims})  # floor_features_test_support and, sanitized, ..._unchecked
+      string(REPLACE floor_features_sim floor_features_test_support support ${support_sim})
+      add_library(${support} STATIC ${support_inputs})
+      set_target_properties(${support} PROPERTIES LINKER_LANGUAGE CXX)
+      target_compile_options(${support} PRIVATE ${FLOOR_FEATURES_WARNINGS})
+      target_link_libraries(${support} PUBLIC ${support_sim} ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_GTEST}
+                            PRIVATE yaml-cpp)  # real_frame_truth.cpp reads the real frames' truth files
+      target_include_directories(${support} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/test)
+      target_compile_definitions(${support} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}")
+    endforeach()
   endif()
 
   if(FLOOR_FEATURES_CORE_ONLY)
@@ -208,8 +220,13 @@ if(FLOOR_FEATURES_WITH_TESTS)
     target_compile_options(${test_name} PRIVATE ${FLOOR_FEATURES_WARNINGS})
     target_compile_definitions(${test_name} PRIVATE FLOOR_FEATURES_TEST_DATA_DIR="${FLOOR_FEATURES_TEST_DATA_DIR}"
                                FLOOR_FEATURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-    target_link_libraries(${test_name} floor_features_sim ${FLOOR_FEATURES_CORE_LIBRARIES} ${FLOOR_FEATURES_TEST_SUPPORT_LIB}
-                          ${FLOOR_FEATURES_GTEST} ${FLOOR_FEATURES_GTEST_MAIN})
+    set(test_sim ${FLOOR_FEATURES_TEST_SIM})
+    if(test_source MATCHES "/test/sim/")
+      set(test_sim floor_features_sim)
+    endif()
+    string(REPLACE floor_features_sim floor_features_test_support test_support ${test_sim})
+    target_link_libraries(${test_name} ${test_sim} ${FLOOR_FEATURES_CORE_LIBRARIES} ${test_support} ${FLOOR_FEATURES_GTEST}
+                          ${FLOOR_FEATURES_GTEST_MAIN})
   endforeach()
   # floor_tool_test runs the built tool on files.
   if(TARGET floor_tool_test)

@@ -11,7 +11,7 @@ if(NOT FLOOR_FEATURES_TEST_FULL_DEBUG_INFO)
   foreach(target ${floor_features_targets})
     get_target_property(target_type ${target} TYPE)
     if((target_type STREQUAL "EXECUTABLE" OR target_type STREQUAL "STATIC_LIBRARY")
-       AND target MATCHES "(_test$|^rostest_|^floor_features_test_support$)")
+       AND target MATCHES "(_test$|^rostest_|^floor_features_test_support)")
       # After the build type's -g on the command line, so the last -g level, -g1, is the one that counts.
       target_compile_options(${target} PRIVATE $<$<CONFIG:RelWithDebInfo>:-g1>)
     endif()
