@@ -110,9 +110,9 @@ if(FLOOR_FEATURES_WITH_TESTS)
     else()
       set(support_inputs ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
     endif()
-    # The simulator renders the tests' inputs. Under the sanitizers its ray casting took most of their time (86 % of
-    # a drive's, 70 % of the sensor sweep's): there the tests take it built without them (src/sim), and only the
-    # simulator's own, test/sim (and floor_sim, which simulator_drive_test runs), the sanitized one.
+    # The simulator renders the tests' inputs. Under the sanitizers its ray casting would take most of their time
+    # (README, The two commands): there the tests take it built without them (src/sim), and only the simulator's
+    # own, test/sim (and floor_sim, which simulator_drive_test runs), the sanitized one.
     set(support_sims floor_features_sim)
     if(FLOOR_FEATURES_SANITIZE)
       set(FLOOR_FEATURES_TEST_SIM floor_features_sim_unchecked)

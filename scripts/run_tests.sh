@@ -26,10 +26,11 @@ rm -rf "$results" build/sanitize/test_results build/fuzz/test_results build/catk
 cmake --build "$FLOOR_FEATURES_BUILD" -j"${JOBS:-2}" --target tests || exit 1
 phase "test build"
 
-# The sanitizer build (the core's unit tests again under ASan + UBSan, plain CMake, no ROS) and the fuzz build need
-# nothing of the catkin build: they build in the background, at the lowest priority, while the catkin tests run. The
-# rostests mostly wait on their frames' timers, and the kernel gives them the CPU first whenever they want it. Line
-# tables only (-g1) are all a sanitizer's report needs, and build a third faster than full debug information.
+# The sanitizer build (the core's unit tests again under ASan + UBSan, plain CMake, no ROS; it links the tests from
+# the catkin build's objects, built above) and the fuzz build need nothing more of the catkin build: they build in the
+# background, at the lowest priority, while the catkin tests run. The rostests mostly wait on their frames' timers,
+# and the kernel gives them the CPU first whenever they want it. Line tables only (-g1) are all a sanitizer's report
+# needs, and build a third faster than full debug information.
 background_builds() {
   cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON -DFLOOR_FEATURES_TESTS=ON \
     -DFLOOR_FEATURES_TEST_OBJECTS_FROM="$FLOOR_FEATURES_BUILD" \
