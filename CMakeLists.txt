@@ -103,6 +103,11 @@ if(FLOOR_FEATURES_WITH_TESTS)
     file(GLOB part_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/${part}/*_test.cpp)
     list(APPEND FLOOR_FEATURES_CORE_TESTS ${part_tests})
   endforeach()
+  # The simulator renders the tests' inputs. Under the sanitizers its ray casting would take most of their time
+  # (README, The two commands): there the tests take it built without them (src/sim, the last of
+  # FLOOR_FEATURES_SIMS), and only the simulator's own, test/sim (and floor_sim, which simulator_drive_test runs),
+  # the sanitized one.
+  list(GET FLOOR_FEATURES_SIMS -1 FLOOR_FEATURES_TEST_SIM)
   file(GLOB FLOOR_FEATURES_CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/support/*.cpp)
   if(FLOOR_FEATURES_CORE_TEST_SUPPORT)
     if(FLOOR_FEATURES_CORE_ONLY)
@@ -110,17 +115,7 @@ if(FLOOR_FEATURES_WITH_TESTS)
     else()
       set(support_inputs ${FLOOR_FEATURES_CORE_TEST_SUPPORT})
     endif()
-    # The simulator renders the tests' inputs. Under the sanitizers its ray casting would take most of their time
-    # (README, The two commands): there the tests take it built without them (src/sim), and only the simulator's
-    # own, test/sim (and floor_sim, which simulator_drive_test runs), the sanitized one.
-    set(support_sims floor_features_sim)
-    if(FLOOR_FEATURES_SANITIZE)
-      set(FLOOR_FEATURES_TEST_SIM floor_features_sim_unchecked)
-      list(APPEND support_sims floor_features_sim_unchecked)
-    else()
-      set(FLOOR_FEATURES_TEST_SIM floor_features_sim)
-    endif()
-    foreach(support_sim ${support_sims})  # floor_features_test_support and, sanitized, ..._unchecked
+    foreach(support_sim ${FLOOR_FEATURES_SIMS})  # floor_features_test_support and, sanitized, ..._unchecked
       string(REPLACE floor_features_sim floor_features_test_support support ${support_sim})
       add_library(${support} STATIC ${support_inputs})
       set_target_properties(${support} PROPERTIES LINKER_LANGUAGE CXX)

@@ -175,7 +175,7 @@ TEST_F(ReplayTest, IgnoreSavedCalibratesIntoOutDirAndTheFusedMapMatchesTheTruth)
   const fs::path out = dir_ / "out_ignore_saved";
   const fs::path log = dir_ / "replay_ignore_saved.log";
   // The bag plays once in real time and the frames that come while the calibration computes are mapped unknown:
-  // 5 frames leave it time to calibrate on a loaded machine (10 frames took up to 5.4 s of the bag's 4.8).
+  // 5 frames leave it time to calibrate well before the bag's end on a loaded machine, where 10 did not.
   const int code = replay(home, "ignore_saved:=true calibration_frames:=5 mapper:=true out_dir:=" + out.string(), log);
   EXPECT_EQ(code, 0) << readText(log);
 
