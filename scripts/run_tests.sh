@@ -27,11 +27,14 @@ cmake --build "$FLOOR_FEATURES_BUILD" -j"${JOBS:-2}" --target tests || exit 1
 phase "test build"
 
 # The sanitizer build (the core's unit tests again under ASan + UBSan, plain CMake, no ROS; it links the tests from
-# the catkin build's objects, built above) and the fuzz build need nothing more of the catkin build: they build in the
-# background, at the lowest priority, while the catkin tests run. The rostests mostly wait on their frames' timers,
-# and the kernel gives them the CPU first whenever they want it. Line tables only (-g1) are all a sanitizer's report
-# needs, and build a third faster than full debug information.
-background_builds() {
+# the catkin build's objects, built above), the fuzz build, the sanitizer tests and the fuzzing need nothing more of
+# the catkin build: they run in the background, one after the other, at the lowest priority, while the catkin tests
+# run. The rostests mostly wait on their frames' timers, and the kernel gives them the CPU first whenever they want
+# it; what is left when the rostests end runs on alone. Line tables only (-g1) are all a sanitizer's report needs,
+# and build a third faster than full debug information. Each step's status and wall time go to build/background.*.
+background_work() {
+  local step_start
+  step_start=$(date +%s)
   cmake -S . -B build/sanitize -DFLOOR_FEATURES_CORE_ONLY=ON -DFLOOR_FEATURES_SANITIZE=ON -DFLOOR_FEATURES_TESTS=ON \
     -DFLOOR_FEATURES_TEST_OBJECTS_FROM="$FLOOR_FEATURES_BUILD" \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" \
@@ -39,9 +42,28 @@ background_builds() {
     cmake --build build/sanitize -j"${JOBS:-2}" >build/sanitize-build.log 2>&1
   echo $? >build/sanitize-build.status
   bash scripts/fuzz.sh build >build/fuzz-build.log 2>&1
+  echo "sanitizer and fuzz builds $(( $(date +%s) - step_start )) s" >build/background.times
+  if [ "$(cat build/sanitize-build.status)" = 0 ]; then
+    step_start=$(date +%s)
+    mkdir -p build/sanitize/test_results
+    (cd build/sanitize && FLOOR_FEATURES_SWEEP_SEED=$sweep_seed ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+      UBSAN_OPTIONS=print_stacktrace=1 ctest "${ctest_output[@]}" --output-junit test_results/ctest-junit.xml \
+      -j"${JOBS:-2}") >build/sanitize-tests.log 2>&1
+    echo $? >build/sanitize-tests.status
+    echo "sanitizer tests $(( $(date +%s) - step_start )) s" >>build/background.times
+  fi
+  step_start=$(date +%s)
+  # The libFuzzer targets (fuzz/), FUZZ_SECONDS each; a crash or sanitizer report fails the suite.
+  bash scripts/fuzz.sh run "${FUZZ_SECONDS:-15}" >build/fuzz-tests.log 2>&1
+  echo "fuzz $(( $(date +%s) - step_start )) s" >>build/background.times
 }
-rm -f build/sanitize-build.status
-nice -n 19 bash -c "$(declare -f background_builds); background_builds" &
+rm -f build/sanitize-build.status build/sanitize-tests.status build/background.times
+JOBS_TESTS=${JOBS:-2}
+ctest_output=(--output-on-failure --test-output-size-passed 4194304 --test-output-size-failed 4194304)
+# One case of each sweep (test/support/sweep.h) under the sanitizers, another each run: the seed is printed so a run
+# can be repeated.
+sweep_seed=${FLOOR_FEATURES_SWEEP_SEED:-$(( $(date +%s) / 60 ))}
+nice -n 19 bash -c "$(declare -p sweep_seed ctest_output); $(declare -f background_work); background_work" &
 background_pid=$!
 # catkin's setup scripts read unset variables.
 set +u
@@ -54,8 +76,6 @@ set -u
 # Each run writes ctest's verdict on every test (--output-junit, with the whole output of each test: the summary
 # looks for sanitizer reports in it) beside its console log (build/run_tests.log: "The following tests FAILED:"
 # says how each failed, e.g. Timeout); the summary weighs them and ctest's exit status against the result files.
-JOBS_TESTS=${JOBS:-2}
-ctest_output=(--output-on-failure --test-output-size-passed 4194304 --test-output-size-failed 4194304)
 : >build/tests_started.stamp  # the summary reads the ROS logs written after it
 (cd "$FLOOR_FEATURES_BUILD" && ctest -j"$JOBS_TESTS" -E '_rostest_' "${ctest_output[@]}" \
   --output-junit "$FLOOR_FEATURES_ROOT/build/catkin-ctest-unit.xml") 2>&1 | tee build/run_tests.log |
@@ -70,31 +90,21 @@ phase rostests
 # The result files to expect: catkin registers every gtest, rostest, launch check and Python test with ctest.
 (cd "$FLOOR_FEATURES_BUILD" && ctest --show-only=json-v1) >build/catkin-tests.json 2>build/catkin-tests.err
 
-# The core's unit tests under the sanitizers, once their background build is done.
+# The sanitizer tests and the fuzzing, once the background work is done.
 wait "$background_pid"
+phase "sanitizer builds, tests and fuzzing (after the catkin tests)"
 sanitize_ok=1
 sanitize_status=0
 if [ "$(cat build/sanitize-build.status 2>/dev/null)" != 0 ]; then
   sanitize_ok=0
   tail -n 40 build/sanitize-configure.log build/sanitize-build.log
-fi
-phase "sanitizer and fuzz builds (after the catkin tests)"
-if [ $sanitize_ok = 1 ]; then
-  mkdir -p build/sanitize/test_results
-  # One case of each sweep (test/support/sweep.h), another each run: the seed is printed so a run can be repeated.
-  sweep_seed=${FLOOR_FEATURES_SWEEP_SEED:-$(( $(date +%s) / 60 ))}
+else
   echo "sanitizer tests: one case a sweep, FLOOR_FEATURES_SWEEP_SEED=$sweep_seed"
-  (cd build/sanitize && FLOOR_FEATURES_SWEEP_SEED=$sweep_seed ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    ctest "${ctest_output[@]}" --output-junit test_results/ctest-junit.xml -j"${JOBS:-2}") 2>&1 |
-    tee build/sanitize-tests.log | tail -n 15
-  sanitize_status=${PIPESTATUS[0]}
+  tail -n 15 build/sanitize-tests.log
+  sanitize_status=$(cat build/sanitize-tests.status 2>/dev/null || echo 1)
 fi
 (cd build/sanitize && ctest --show-only=json-v1) >build/sanitize-tests.json 2>build/sanitize-tests.err
-phase "sanitizer tests"
-
-# The libFuzzer targets (fuzz/), FUZZ_SECONDS each; a crash or sanitizer report fails the suite.
-bash scripts/fuzz.sh run "${FUZZ_SECONDS:-15}" 2>&1 | tee build/fuzz-tests.log | grep -E "^fuzz |ERROR|SUMMARY" || true
-phase fuzz
+grep -E "^fuzz |ERROR|SUMMARY" build/fuzz-tests.log || true
 
 # Every fuzz target (fuzz/<target>_fuzzer.cpp) must have a result.
 fuzz_targets=$(for f in fuzz/*_fuzzer.cpp; do basename "$f" _fuzzer.cpp; done)
@@ -110,5 +120,6 @@ fuzz_targets=$(for f in fuzz/*_fuzzer.cpp; do basename "$f" _fuzzer.cpp; done)
   --ros-log "$ROS_LOG_DIR" --ros-log-since build/tests_started.stamp \
   --fuzz build/fuzz/test_results --fuzz-targets $fuzz_targets
 status=$?
-echo "test time: $(( $(date +%s) - start )) s (${phases#, })"
+background_times=$(paste -sd, build/background.times 2>/dev/null | sed 's/,/, /g')
+echo "test time: $(( $(date +%s) - start )) s (${phases#, }; in the background: ${background_times:-none})"
 exit $status
