@@ -69,15 +69,14 @@ option(FLOOR_FEATURES_TESTS "core-only build: build the core's gtests" OFF)
 # set to the catkin build's directory, a core-only build links each gtest (and the test support library) from the
 # object files that build compiled for it, the same sources with the same flags less the sanitizers. The
 # sanitizers then watch the package's libraries, which is their purpose, and the tests compile once. Tests that
-# run one of this build's tools (the path is compiled in) are compiled here as before.
+# run one of this build's tools are told its path in the environment (below), over the one compiled in.
 set(FLOOR_FEATURES_TEST_OBJECTS_FROM "" CACHE PATH
     "core-only build: link the gtests from the object files of this build directory (the catkin build's)")
-set(FLOOR_FEATURES_TESTS_RUNNING_TOOLS floor_tool_test simulator_drive_test)
 # into `out`: what the core-only build makes `target` of: `sources`, or the object files another build compiled
 # from them for its target of that name (FLOOR_FEATURES_TEST_OBJECTS_FROM).
 function(floor_features_test_inputs out target)
   set(inputs ${ARGN})
-  if(FLOOR_FEATURES_TEST_OBJECTS_FROM AND NOT target IN_LIST FLOOR_FEATURES_TESTS_RUNNING_TOOLS)
+  if(FLOOR_FEATURES_TEST_OBJECTS_FROM)
     set(inputs "")
     foreach(source ${ARGN})
       file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
@@ -235,17 +234,22 @@ if(FLOOR_FEATURES_WITH_TESTS)
     target_link_libraries(${test_name} ${test_sim} ${FLOOR_FEATURES_CORE_LIBRARIES} ${test_support} ${FLOOR_FEATURES_GTEST}
                           ${FLOOR_FEATURES_GTEST_MAIN})
   endforeach()
-  # floor_tool_test runs the built tool on files.
-  if(TARGET floor_tool_test)
-    target_compile_definitions(floor_tool_test PRIVATE FLOOR_TOOL_PATH="$<TARGET_FILE:floor_tool>")
-    add_dependencies(floor_tool_test floor_tool)
-  endif()
-
-  # simulator_drive_test runs floor_sim drive.
-  if(TARGET simulator_drive_test)
-    target_compile_definitions(simulator_drive_test PRIVATE FLOOR_SIM_PATH="$<TARGET_FILE:floor_sim>")
-    add_dependencies(simulator_drive_test floor_sim)
-  endif()
+  # floor_tool_test runs the built tool on files, simulator_drive_test floor_sim drive: this build's, whose path the
+  # environment gives too (test/support/tool_path.h), for a test linked from another build's objects.
+  foreach(tool_test floor_tool_test:floor_tool:FLOOR_TOOL_PATH simulator_drive_test:floor_sim:FLOOR_SIM_PATH)
+    string(REPLACE ":" ";" tool_test ${tool_test})
+    list(GET tool_test 0 test_name)
+    list(GET tool_test 1 tool)
+    list(GET tool_test 2 path_name)
+    if(TARGET ${test_name})
+      target_compile_definitions(${test_name} PRIVATE ${path_name}="$<TARGET_FILE:${tool}>")
+      add_dependencies(${test_name} ${tool})
+      if(FLOOR_FEATURES_CORE_ONLY)  # a core-only floor_tool reads no bags
+        set_tests_properties(${test_name} PROPERTIES ENVIRONMENT
+                             "${path_name}=$<TARGET_FILE:${tool}>;FLOOR_TOOL_READS_BAGS=0")
+      endif()
+    endif()
+  endforeach()
 endif()
 
 # Benchmarks (Google Benchmark): built, not run by the tests; see README.

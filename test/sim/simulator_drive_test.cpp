@@ -5,6 +5,7 @@
 #include "floor_features/io/frame_files.h"
 #include "floor_features/sim/simulator.h"
 #include "support/sweep.h"
+#include "support/tool_path.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -476,7 +477,7 @@ trajectory: [{stop: {seconds: 1.0}}]
 TEST(SimulatorDrive, FloorSimDriveWritesASequence)
 {
   const std::string dir = scratchDir("floor_features_floor_sim_drive");
-  const std::string tool = FLOOR_SIM_PATH;
+  const std::string tool = test::toolPath("FLOOR_SIM_PATH", FLOOR_SIM_PATH);
   const std::string log = dir + ".log";
   // level_floor_drive: 3 s at 2 Hz = 7 frames, t = 0 .. 3 s, 1.5 m.
   ASSERT_EQ(std::system((tool + " drive " + kDrives + "level_floor_drive.yaml --out " + dir +

@@ -10,6 +10,7 @@
 #include "floor_features/io/frame_files.h"
 #include "floor_features/mapper/floor_map.h"
 #include "floor_features/sim/simulator.h"
+#include "support/tool_path.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -31,7 +32,12 @@ namespace
 {
 namespace fs = std::filesystem;
 
-const std::string kTool = FLOOR_TOOL_PATH;
+const std::string kTool = test::toolPath("FLOOR_TOOL_PATH", FLOOR_TOOL_PATH);
+#ifdef FLOOR_TOOL_READS_BAGS
+const bool kToolReadsBags = test::toolFeature("FLOOR_TOOL_READS_BAGS", true);
+#else
+const bool kToolReadsBags = test::toolFeature("FLOOR_TOOL_READS_BAGS", false);
+#endif
 const std::string kFrame = FLOOR_FEATURES_TEST_DATA_DIR "/real/pcl_grabber_frame_20121214T142255.814212_depth.tiff";
 const std::string kIntrinsics = "--intrinsics 525,525,320,240";
 // floor_tool's exit codes (README, Files): a refusal or an input it cannot use, and a wrong command line (calibrate:
@@ -194,13 +200,11 @@ TEST_F(FloorToolTest, BagInputNeedsTheCatkinBuild)
   const std::string bag = (dir_ / "missing.bag").string();
   const ToolRun calibrate = run("calibrate " + bag);
   const ToolRun classify = run("classify " + bag + " --plane 0,-0.7071,-0.7071,1 --map " + (dir_ / "m.yaml").string());
-#ifdef FLOOR_TOOL_READS_BAGS
-  const std::string why = "cannot read bag '" + bag + "'";
-#else
-  const std::string why = "INPUT '" + bag +
-                          "' is a ROS bag, but this floor_tool was built without ROS (FLOOR_FEATURES_CORE_ONLY): bags "
-                          "need the catkin build of the package\n";
-#endif
+  const std::string why = kToolReadsBags
+                              ? "cannot read bag '" + bag + "'"
+                              : "INPUT '" + bag +
+                                    "' is a ROS bag, but this floor_tool was built without ROS "
+                                    "(FLOOR_FEATURES_CORE_ONLY): bags need the catkin build of the package\n";
   EXPECT_EQ(calibrate.exit_code, kExitUsage);
   EXPECT_EQ(calibrate.err.rfind("floor_tool calibrate: " + why, 0), 0u) << calibrate.err;
   EXPECT_EQ(classify.exit_code, kExitFailed);
