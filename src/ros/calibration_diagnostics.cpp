@@ -86,6 +86,9 @@ void diagnoseCalibration(const CalibrationSnapshot& s, diagnostic_updater::Diagn
   }
   else if (!s.drift.reason.empty())
     status.add("drift", "not measured: " + s.drift.reason);
+  // While collecting, how far: all in and still "calibrating" is the solve (or the IMU's rest window) under way.
+  if (s.collecting)
+    status.add("frames collected", std::to_string(s.frames_collected) + " of " + std::to_string(s.frames_wanted));
   status.add("frames rejected", s.frames_rejected);
   addImu(s, status);
 }

@@ -198,6 +198,8 @@ void CalibrationState::fill(CalibrationSnapshot& snapshot) const
 {
   snapshot.calibrated = calibrated_;
   snapshot.collecting = collecting_;
+  snapshot.frames_collected = collecting_ && calibrator_ ? calibrator_->frames() : 0;
+  snapshot.frames_wanted = frames_wanted_;
   snapshot.last_refusal = last_refusal_;
   snapshot.fault = fault_;
   snapshot.last_input_error = last_input_error_;

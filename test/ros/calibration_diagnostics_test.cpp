@@ -69,6 +69,7 @@ TEST(CalibrationDiagnostics, NotCalibrated)
   EXPECT_FALSE(has(status, "source"));
   EXPECT_FALSE(has(status, "tf published"));
   EXPECT_EQ(value(status, "frames rejected"), "0");
+  EXPECT_FALSE(has(status, "frames collected")) << "not collecting";
   s.last_refusal = "calibration file: no such file";
   status = diagnose(s);
   EXPECT_EQ(status.level, DiagnosticStatus::ERROR);
@@ -79,7 +80,10 @@ TEST(CalibrationDiagnostics, CollectingAfterARefusal)
 {
   CalibrationSnapshot s;
   s.collecting = true;
+  s.frames_collected = 4;
+  s.frames_wanted = 10;
   EXPECT_EQ(diagnose(s).message, "calibrating");
+  EXPECT_EQ(value(diagnose(s), "frames collected"), "4 of 10");
   s.last_refusal = "rms 9 mm above 5 mm";
   const auto status = diagnose(s);
   EXPECT_EQ(status.level, DiagnosticStatus::ERROR);

@@ -138,7 +138,10 @@ TEST(CalibrationState, CollectsTheFramesThenSolvesAndUsesTheResult)
   state.startCollecting();
   EXPECT_TRUE(state.collecting());
   EXPECT_TRUE(snapshotOf(state).collecting);
+  EXPECT_EQ(snapshotOf(state).frames_collected, 0);
+  EXPECT_EQ(snapshotOf(state).frames_wanted, kFrames);
   ASSERT_TRUE(collectAll(state, floorCloud(50.0)));
+  EXPECT_EQ(snapshotOf(state).frames_collected, kFrames) << "all in: the solve is next";
   const CalibrationResult& result = state.finish(123.5);
   ASSERT_TRUE(result.ok) << result.reason;
   EXPECT_DOUBLE_EQ(result.stamp_s, 123.5);
@@ -154,6 +157,7 @@ TEST(CalibrationState, CollectsTheFramesThenSolvesAndUsesTheResult)
 
   const CalibrationSnapshot snapshot = snapshotOf(state);
   EXPECT_TRUE(snapshot.calibrated);
+  EXPECT_EQ(snapshot.frames_collected, 0) << "not collecting";
   EXPECT_TRUE(snapshot.transform_published);
   EXPECT_TRUE(snapshot.last_refusal.empty());
   // No IMU: gravity is compared with the floor's normal.

@@ -15,8 +15,10 @@ namespace floor_features
 {
 struct CalibrationSnapshot
 {
-  bool calibrated = false;  ///< a calibration is in use (`current`)
-  bool collecting = false;  ///< frames are being gathered for a new one
+  bool calibrated = false;   ///< a calibration is in use (`current`)
+  bool collecting = false;   ///< frames are being gathered for a new one
+  int frames_collected = 0;  ///< while collecting: the frames in so far, of `frames_wanted`
+  int frames_wanted = 0;
   std::string last_refusal;
   std::string fault;             ///< a knocked camera (empty: none)
   std::string last_input_error;  ///< the last frame refused, while no good frame came since (empty: none)
