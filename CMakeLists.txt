@@ -244,12 +244,14 @@ if(FLOOR_FEATURES_WITH_TESTS)
     if(TARGET ${test_name})
       target_compile_definitions(${test_name} PRIVATE ${path_name}="$<TARGET_FILE:${tool}>")
       add_dependencies(${test_name} ${tool})
-      if(FLOOR_FEATURES_CORE_ONLY)  # a core-only floor_tool reads no bags
-        set_tests_properties(${test_name} PROPERTIES ENVIRONMENT
-                             "${path_name}=$<TARGET_FILE:${tool}>;FLOOR_TOOL_READS_BAGS=0")
+      if(FLOOR_FEATURES_CORE_ONLY)
+        set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${path_name}=$<TARGET_FILE:${tool}>")
       endif()
     endif()
   endforeach()
+  if(FLOOR_FEATURES_CORE_ONLY AND TARGET floor_tool_test)  # a core-only floor_tool reads no bags
+    set_property(TEST floor_tool_test APPEND PROPERTY ENVIRONMENT FLOOR_TOOL_READS_BAGS=0)
+  endif()
 endif()
 
 # Benchmarks (Google Benchmark): built, not run by the tests; see README.

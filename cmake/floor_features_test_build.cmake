@@ -6,18 +6,6 @@
 # flags.
 option(FLOOR_FEATURES_TEST_FULL_DEBUG_INFO "RelWithDebInfo: full debug information in the tests too (default -g1)" OFF)
 
-if(NOT FLOOR_FEATURES_TEST_FULL_DEBUG_INFO)
-  get_property(floor_features_targets DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
-  foreach(target ${floor_features_targets})
-    get_target_property(target_type ${target} TYPE)
-    if((target_type STREQUAL "EXECUTABLE" OR target_type STREQUAL "STATIC_LIBRARY")
-       AND target MATCHES "(_test$|^rostest_|^floor_features_test_support)")
-      # After the build type's -g on the command line, so the last -g level, -g1, is the one that counts.
-      target_compile_options(${target} PRIVATE $<$<CONFIG:RelWithDebInfo>:-g1>)
-    endif()
-  endforeach()
-endif()
-
 # Precompiled headers: each test parses GoogleTest and Eigen (the ROS tests roscpp and messages too) before a line of
 # its own, a quarter to a third of its compile time. One precompiled header per kind of test, built once by an object
 # library of its own and reused by the tests of that kind. GCC takes a precompiled header only where the flags it was
@@ -33,10 +21,7 @@ function(floor_features_test_pch target kind)
       file(WRITE ${owner_source} "// Only the precompiled header of the ${kind} tests (cmake/floor_features_test_build.cmake).\n")
     endif()
     add_library(${owner} OBJECT ${owner_source})
-    target_compile_options(${owner} PRIVATE ${FLOOR_FEATURES_WARNINGS})
-    if(NOT FLOOR_FEATURES_TEST_FULL_DEBUG_INFO)
-      target_compile_options(${owner} PRIVATE $<$<CONFIG:RelWithDebInfo>:-g1>)
-    endif()
+    target_compile_options(${owner} PRIVATE ${FLOOR_FEATURES_WARNINGS})  # -g1 below, as the tests'
     if(kind STREQUAL ros)
       target_link_libraries(${owner} PRIVATE floor_features_ros ${catkin_LIBRARIES} ${FLOOR_FEATURES_GTEST})
       target_precompile_headers(${owner} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/support/precompiled.h)
@@ -65,6 +50,20 @@ if(FLOOR_FEATURES_TEST_PCH)
     endforeach()
     if(kind)
       floor_features_test_pch(${target} ${kind})
+    endif()
+  endforeach()
+endif()
+
+if(NOT FLOOR_FEATURES_TEST_FULL_DEBUG_INFO)
+  get_property(floor_features_targets DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${floor_features_targets})
+    get_target_property(target_type ${target} TYPE)
+    # The tests, their support library (its object library in a sanitizer build without the catkin objects) and the
+    # precompiled headers' libraries, which must have the tests' -g level.
+    if(target_type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|OBJECT_LIBRARY)$"
+       AND target MATCHES "(_test$|^rostest_|^floor_features_test_(support|pch_))")
+      # After the build type's -g on the command line, so the last -g level, -g1, is the one that counts.
+      target_compile_options(${target} PRIVATE $<$<CONFIG:RelWithDebInfo>:-g1>)
     endif()
   endforeach()
 endif()

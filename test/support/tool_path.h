@@ -21,8 +21,7 @@ inline std::string toolPath(const char* name, const char* built)
 /// toolPath() was built with.
 inline bool toolFeature(const char* name, bool built)
 {
-  const char* set = std::getenv(name);
-  return set && *set ? std::string(set) == "1" : built;
+  return toolPath(name, built ? "1" : "0") == "1";
 }
 }  // namespace test
 }  // namespace floor_features
