@@ -339,9 +339,12 @@ private:
   {
     try
     {
-      // The calibration is a static transform: the latest is the one.
+      // The calibration is a static transform: the latest is the one. Before the first, a frame does not wait for it:
+      // it comes when the calibration is done, seconds away, and a callback blocked each frame until then would
+      // queue the frames behind it (the first maps after the calibration late by the wait).
+      const double timeout_s = input_state_.hadTransform() ? tf_timeout_s_ : 0.0;
       base_from_camera = tf2::transformToEigen(
-          tf_buffer_->lookupTransform(base_frame_, header.frame_id, ros::Time(0), ros::Duration(tf_timeout_s_)));
+          tf_buffer_->lookupTransform(base_frame_, header.frame_id, ros::Time(0), ros::Duration(timeout_s)));
       input_state_.transformFound();
       return true;
     }

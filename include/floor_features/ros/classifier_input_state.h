@@ -55,6 +55,8 @@ public:
   void cameraInfoMissing(bool none_received) { waiting_for_camera_info_ = none_received; }
   /// The calibration's transform was found for a frame.
   void transformFound() { had_transform_ = true; }
+  /// Whether it was ever found: before, no calibration is in use and none is on its way for a frame to wait for.
+  bool hadTransform() const { return had_transform_; }
   /// No transform for a frame: before any was seen, the start-up wait for the calibration; after, a fault.
   void transformMissing()
   {

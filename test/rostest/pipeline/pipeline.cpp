@@ -204,6 +204,49 @@ TEST_F(PipelineTest, CalibratesPublishesTheTfAndClassifiesAsTheCore)
   ASSERT_TRUE(ros::service::call("/camera/floor_classifier/set_parameters", reconfigure));
 }
 
+// A classifier whose base frame no calibration publishes (floor_classifier_uncalibrated) maps every frame all
+// unknown at the camera's rate: a frame does not wait for a transform no calibration has published yet. (Each
+// waited tf_timeout, 0.1 s: the maps came at 10 Hz, and the first frames after a calibration queued behind the
+// last wait, late by up to 0.1 s.)
+TEST(UncalibratedClassifier, UnknownMapsAtTheCameraRate)
+{
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::vector<ros::WallTime> arrivals;
+  int known = 0;
+  ros::Subscriber sub = nh.subscribe<GridMap>(
+      "/camera/floor_classifier_uncalibrated/grid_map", 2,
+      [&](const GridMap::ConstPtr& m)
+      {
+        const std_msgs::Float32MultiArray* classes = layerOf(*m, "class");
+        const bool all_unknown =
+            classes != nullptr && std::all_of(classes->data.begin(), classes->data.end(),
+                                              [](float c) { return c == static_cast<float>(FloorClass::kUnknown); });
+        std::lock_guard<std::mutex> lock(mutex);
+        arrivals.push_back(ros::WallTime::now());
+        known += all_unknown ? 0 : 1;
+      });
+  ASSERT_TRUE(waitFor(
+      [&]
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        return !arrivals.empty();
+      },
+      30.0))
+      << "no map from the uncalibrated classifier";
+  const double window_s = 3.0;
+  ros::WallDuration(0.5 + window_s).sleep();
+  sub.shutdown();
+  std::lock_guard<std::mutex> lock(mutex);
+  // From 0.5 s after the first map, over the window (the player's 30 Hz; 10 Hz when each frame waited 0.1 s).
+  const ros::WallTime from = arrivals.front() + ros::WallDuration(0.5);
+  const ros::WallTime to = from + ros::WallDuration(window_s);
+  const long in_window =
+      std::count_if(arrivals.begin(), arrivals.end(), [&](const ros::WallTime& t) { return t >= from && t < to; });
+  EXPECT_GE(static_cast<double>(in_window) / window_s, 25.0) << in_window << " maps in " << window_s << " s";
+  EXPECT_EQ(known, 0) << "maps with a known cell from a classifier without a transform";
+}
+
 }  // namespace
 }  // namespace floor_features
 
