@@ -180,45 +180,41 @@ TEST_P(RealFrameTruthTest, DefaultSettingsOwnCalibration)
   }
 }
 
-// Bounds: the targets where both kinect_v1 (the default today) and auto meet them, else the worse of the two
-// measured values with a margin: measured kinect_v1 / auto (README.md, Real frames against their truth).
+// Bounds: the targets where the default meets them (sensor_profile auto: here the calibration's measured noise
+// model), else its measured value with a margin and the gap named. Figures: auto, and the kinect_v1 preset's in
+// brackets (scripts/real_frames_table.sh prints both; README.md, Real frames against their truth).
 const FrameCase kFrames[] = {
-  // Floor 0.974 / 0.994, obstacle 0 / 0, found 0.999 / 1.000. Reached 0 / 0 (1 / 1 before an obstacle's pixels reached
-  // into the cells beside it: a castor's edge, 2 pixels 9.5 cm up in a cell of floor at 1.7 m).
+  // Floor 0.994 (0.974), obstacle 0 (0), found 1.000 (0.999), reached 0 (0).
   { "MilkCarton", "pcl_milk_cartoon_all_small_clorox.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
-  // Floor 0.977 / 0.980, obstacle 0.002 / 0.002, found 0.996 / 0.998. Reached 0 / 0 (3 / 3 before: the cable, 5.3 cm,
-  // at the right border 0.6 m ahead over part of its cells, and the blue panel's foot).
+  // Floor 0.980 (0.977), obstacle 0.002 (0.002), found 0.998 (0.996), reached 0 (0).
   { "Grabber", "pcl_grabber_frame_20121214T142255.814212.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
-  // Gap: floor 0.731 with kinect_v1 (0.234 bump: the Kinect v2's noise over the Kinect v1 model's), 0.946 with auto.
-  // Obstacle 0.010 / 0.010, found 0.997 / 0.995, reached 0 / 0.
-  { "StairsKinectV2", "stairperc_0001.truth.yaml", 0.70, 0.02, 0.9, 0, 1.0, 0.01 },
-  // Gap: obstacle 0.022 / 0.030 of the lower tread (its cells at the riser's foot: 0.027 with auto before an obstacle's
-  // pixels reached into the cells beside it, there the riser's lowest rows, which the truth's boxes leave out).
-  // Floor 0.941 / 0.949, found 1.000 / 1.000, reached 0 / 0.
+  // Floor 0.946 (0.731: the Kinect v2's noise over the Kinect v1 model's reads bump), obstacle 0.010 (0.010), found
+  // 0.995 (0.997), reached 0 (0).
+  { "StairsKinectV2", "stairperc_0001.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
+  // Gap: obstacle 0.030 (0.022) of the lower tread: its cells at the riser's foot, 0.022 in the cells that hold a
+  // riser pixel themselves (obstacle is their class; 0.008 of the tread without them). Floor 0.949 (0.941), found
+  // 1.000 (1.000), reached 0 (0).
   { "StairsCloseUp", "cityu_stairs_1347691665.301914845.truth.yaml", 0.9, 0.035, 0.9, 0, 1.0, 0.01 },
-  // Floor 0.955 / 0.992, obstacle 0.013 / 0.007, found 0.987 / 0.977, reached 0 / 0. Gap: the calibration is 1.31 deg /
-  // 23.5 mm off the labelled floor's plane.
+  // Floor 0.992 (0.956), obstacle 0.007 (0.014), found 0.977 (0.988), reached 0 (0). Gap: the calibration is 1.31 deg
+  // / 23.5 mm off the labelled floor's plane.
   { "Basement2", "polylidar_basement/truth/00000002.truth.yaml", 0.9, 0.02, 0.9, 0, 1.5, 0.03 },
-  // Gap: found 0.964 / 0.984 and reached 11 / 0 (kinect_v1: the chair's legs, the clear tub's rim and the white board's
-  // foot, 5-7 cm, in cells read floor or bump). Floor 0.980 / 0.990, obstacle 0.005 / 0.005.
-  { "Basement3", "polylidar_basement/truth/00000003.truth.yaml", 0.9, 0.02, 0.88, 22, 1.0, 0.01 },
-  // Floor 0.982 / 0.965, obstacle 0.002 / 0.014, found 0.988 / 0.984. Reached 1 / 0: a storage box's foot (5.6 cm).
-  { "Basement4", "polylidar_basement/truth/00000004.truth.yaml", 0.9, 0.02, 0.9, 1, 1.0, 0.01 },
-  // Gap: floor 0.952 / 0.826 and obstacle 0.020 / 0.156 (auto: steep ramp). Found 0.980 / 0.991. Reached 3 / 0: a
-  // storage box's foot (5.3 cm).
-  { "Basement5", "polylidar_basement/truth/00000005.truth.yaml", 0.80, 0.18, 0.9, 3, 1.0, 0.01 },
-  // Gap: floor 0.758 / 0.914, obstacle 0.026 / 0.016 (2922 of auto's 4035 px within 2 cells of the kerb, the drain or
-  // an object, 0.008 without the cells that hold such a pixel themselves). Before the drop-edge test knew the stereo
-  // band at the image's side (blank u < f b / z, widest at the near rows, with stray returns), 0.031 / 0.023: 1829 px
-  // of auto's in drop edges at the view's near-left corner, 1.0-1.5 m ahead. Found 0.947 / 0.923. The kerb drop: 0 / 0
-  // cells reached; its pixels (16 in the grid's far corner) in obstacle cells 1.000 / 0.375.
-  { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.74, 0.02, 0.9, 0, 1.0, 0.01, 0.25 },
-  // Gap: floor 0.781 / 0.896, obstacle 0.031 / 0.028 (the image's outer columns and their raised strip's feet along
-  // the right border: test/data/real/README.md, Intrinsics). Found 0.998 / 0.998, reached 0 / 0.
-  { "SslgPlazaBottle", "sslg_wheelchair_d415/example01.truth.yaml", 0.80, 0.04, 0.9, 0, 1.0, 0.015 },
-  // Gap: floor 0.738 / 0.852 (ramp 0.049 / 0.049), obstacle 0.103 / 0.074 (the image's outer columns). Found
-  // 0.971 / 0.996, reached 0 / 0.
-  { "SslgPathCones", "sslg_wheelchair_d415/example02.truth.yaml", 0.76, 0.12, 0.9, 0, 1.0, 0.015 },
+  // Floor 0.990 (0.980), obstacle 0.005 (0.005), found 0.987 (0.967), reached 0 (9 with kinect_v1: the chair's legs,
+  // the clear tub's rim and the white board's foot, 5-7 cm, in cells read floor or bump).
+  { "Basement3", "polylidar_basement/truth/00000003.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
+  // Floor 0.997 (0.982), obstacle 0.001 (0.002), found 0.986 (0.989), reached 0 (1: a storage box's foot, 5.6 cm).
+  { "Basement4", "polylidar_basement/truth/00000004.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
+  // Floor 0.983 (0.952), obstacle 0.015 (0.020), found 0.996 (0.981), reached 0 (3: a storage box's foot, 5.3 cm).
+  { "Basement5", "polylidar_basement/truth/00000005.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01 },
+  // Floor 0.914 (0.758), obstacle 0.016 (0.026; of auto's 4052 px, 2939 within 2 cells of the kerb, the drain or an
+  // object, 0.008 without the cells that hold such a pixel themselves), found 0.938 (0.947). The kerb drop: 0 (0) cells
+  // reached; its pixels (16 in the grid's far corner) in obstacle cells 0.375 (1.000).
+  { "GmrpdSidewalk", "gmrpd_sample2.truth.yaml", 0.9, 0.02, 0.9, 0, 1.0, 0.01, 0.25 },
+  // Gap: floor 0.896 (0.781), obstacle 0.030 (0.032): the image's outer columns and their raised strip's feet along
+  // the right border (test/data/real/README.md, Intrinsics). Found 0.998 (0.998), reached 0 (0).
+  { "SslgPlazaBottle", "sslg_wheelchair_d415/example01.truth.yaml", 0.88, 0.035, 0.9, 0, 1.0, 0.015 },
+  // Gap: floor 0.852 (0.738; ramp 0.049), obstacle 0.074 (0.103): the image's outer columns. Found 0.997 (0.973),
+  // reached 0 (0).
+  { "SslgPathCones", "sslg_wheelchair_d415/example02.truth.yaml", 0.835, 0.085, 0.9, 0, 1.0, 0.015 },
 };
 
 INSTANTIATE_TEST_SUITE_P(RealFrames, RealFrameTruthTest, ::testing::ValuesIn(kFrames),
