@@ -345,6 +345,12 @@ private:
   {
     try
     {
+      // Until odometry's first transform, a grid does not wait tf_timeout for it at its stamp: a robot whose
+      // odometry is not up yet would hold the callback that long on every grid. Once any is in, the wait covers
+      // odometry that runs a little behind the grids.
+      std::string why_not;
+      if (!had_odometry_ && !tf_buffer_->canTransform(odom_frame, header.frame_id, ros::Time(0), &why_not))
+        return "no transform " + odom_frame + " <- " + header.frame_id + " yet (odometry?): " + why_not;
       const geometry_msgs::TransformStamped t =
           tf_buffer_->lookupTransform(odom_frame, header.frame_id, header.stamp, ros::Duration(tf_timeout_s_));
       pose.x_m = t.transform.translation.x;

@@ -5,6 +5,7 @@
 #include "floor_features/classifier/classifier.h"
 #include "floor_features/sim/simulator.h"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
 #include <dynamic_reconfigure/Reconfigure.h>
 #include "support/wait_for.h"
 
@@ -18,6 +19,7 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace floor_features
@@ -245,6 +247,51 @@ TEST(UncalibratedClassifier, UnknownMapsAtTheCameraRate)
       std::count_if(arrivals.begin(), arrivals.end(), [&](const ros::WallTime& t) { return t >= from && t < to; });
   EXPECT_GE(static_cast<double>(in_window) / window_s, 25.0) << in_window << " maps in " << window_s << " s";
   EXPECT_EQ(known, 0) << "maps with a known cell from a classifier without a transform";
+}
+
+// A floor mapper without odometry (the player publishes none here) takes every grid as it comes, at the camera's
+// rate, and fuses none: until odometry's first transform a grid does not wait tf_timeout (0.05 s) for it. (Each
+// waited: the mapper took 20 grids a second at the most, holding a manager thread all the while.)
+TEST(MapperWithoutOdometry, TakesTheGridsAtTheCameraRate)
+{
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  // (wall time, grids received, grids fused) of each diagnostics message of the mapper
+  std::vector<std::tuple<ros::WallTime, long, long>> counts;
+  ros::Subscriber sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 20,
+      [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m)
+      {
+        for (const diagnostic_msgs::DiagnosticStatus& status : m->status)
+        {
+          if (status.name.find("floor_mapper_no_odometry") == std::string::npos)
+            continue;
+          long received = -1, fused = -1;
+          for (const diagnostic_msgs::KeyValue& kv : status.values)
+          {
+            if (kv.key == "grids received")
+              received = std::stol(kv.value);
+            if (kv.key == "grids fused")
+              fused = std::stol(kv.value);
+          }
+          std::lock_guard<std::mutex> lock(mutex);
+          if (received > 0)
+            counts.emplace_back(ros::WallTime::now(), received, fused);
+        }
+      });
+  const auto span_s = [&]
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    return counts.size() < 2 ? 0.0 : (std::get<0>(counts.back()) - std::get<0>(counts.front())).toSec();
+  };
+  ASSERT_TRUE(waitFor([&] { return span_s() >= 3.0; }, 40.0)) << "no diagnostics from floor_mapper_no_odometry";
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto& [first_s, first_received, first_fused] = counts.front();
+  const auto& [last_s, last_received, last_fused] = counts.back();
+  const double rate_hz = static_cast<double>(last_received - first_received) / (last_s - first_s).toSec();
+  EXPECT_GE(rate_hz, 25.0) << last_received - first_received << " grids in " << (last_s - first_s).toSec() << " s";
+  EXPECT_EQ(last_fused, 0) << "grids fused without odometry";
+  (void)first_fused;
 }
 
 }  // namespace
