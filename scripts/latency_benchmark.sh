@@ -2,7 +2,8 @@
 # Steady-state latency of the whole pipeline (a benchmark to run and read, not a test): launch/demo.launch at
 # 30 Hz, RUNS times for DURATION seconds each, every run with a master of its own. Per run, from the demo's
 # summary.json (floor_demo_report, another process, so serialization and TCP are in): p50 / p99 / max of depth
-# stamp -> classified grid and depth stamp -> fused map, after the calibration's plane; and the load average.
+# stamp -> classified grid and depth stamp -> fused map, after the calibration's plane; and the load average. Then,
+# for each, in how many runs p99 <= 12 ms and max <= 30 ms (issue 32's targets).
 #   scripts/latency_benchmark.sh [SCENE] [RUNS] [DURATION]     (defaults: fig55_four_objects 3 8)
 # The scene player renders in the same manager; on a machine shared with builds, read the load beside the figures.
 set -euo pipefail
@@ -26,9 +27,14 @@ for run in $(seq 1 "$runs"); do
     echo "run $run: no summary.json (see $out_dir/launch.log)" >&2
     exit 1
   fi
-  python3 - "$out_dir/summary.json" "$run" "$load_before" "$(cut -d' ' -f1 /proc/loadavg)" <<'EOF'
+  python3 - "$out_dir/summary.json" "$run" "$load_before" "$(cut -d' ' -f1 /proc/loadavg)" "$work/targets" <<'EOF'
 import json, sys
 summary = json.load(open(sys.argv[1]))
+# Issue 32's targets for a run: p99 <= 12 ms and max <= 30 ms; one line a run and map, read by the summary below.
+with open(sys.argv[5], 'a') as targets:
+    for name, latency in (('classified', summary['latency_ms']), ('fused', (summary.get('fused') or {}).get('latency_ms'))):
+        if latency and latency.get('maps', 0) > 0:
+            targets.write('%s %d\n' % (name, latency['p99'] <= 12.0 and latency['max'] <= 30.0))
 def line(name, latency):
     if not latency or latency.get('maps', 0) == 0:
         return '%-10s none' % name
@@ -38,4 +44,9 @@ fused = summary.get('fused') or {}
 print('run %s (load %s -> %s): %s | %s' % (sys.argv[2], sys.argv[3], sys.argv[4],
       line('classified', summary['latency_ms']), line('fused', fused.get('latency_ms'))))
 EOF
+done
+for name in classified fused; do
+  met="$(grep -c "^$name 1" "$work/targets" || true)"
+  of="$(grep -c "^$name " "$work/targets" || true)"
+  [ "$of" -gt 0 ] && echo "$name: p99 <= 12 ms and max <= 30 ms in $met of $of runs"
 done
