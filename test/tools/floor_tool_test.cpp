@@ -34,10 +34,11 @@ namespace fs = std::filesystem;
 
 const std::string kTool = test::toolPath("FLOOR_TOOL_PATH", FLOOR_TOOL_PATH);
 #ifdef FLOOR_TOOL_READS_BAGS
-const bool kToolReadsBags = test::toolFeature("FLOOR_TOOL_READS_BAGS", true);
+constexpr bool kBuiltToolReadsBags = true;
 #else
-const bool kToolReadsBags = test::toolFeature("FLOOR_TOOL_READS_BAGS", false);
+constexpr bool kBuiltToolReadsBags = false;
 #endif
+const bool kToolReadsBags = test::toolFeature("FLOOR_TOOL_READS_BAGS", kBuiltToolReadsBags);
 const std::string kFrame = FLOOR_FEATURES_TEST_DATA_DIR "/real/pcl_grabber_frame_20121214T142255.814212_depth.tiff";
 const std::string kIntrinsics = "--intrinsics 525,525,320,240";
 // floor_tool's exit codes (README, Files): a refusal or an input it cannot use, and a wrong command line (calibrate:

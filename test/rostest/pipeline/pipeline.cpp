@@ -19,7 +19,6 @@
 #include <functional>
 #include <mutex>
 #include <string>
-#include <tuple>
 #include <vector>
 
 namespace floor_features
@@ -256,8 +255,12 @@ TEST(MapperWithoutOdometry, TakesTheGridsAtTheCameraRate)
 {
   ros::NodeHandle nh;
   std::mutex mutex;
-  // (wall time, grids received, grids fused) of each diagnostics message of the mapper
-  std::vector<std::tuple<ros::WallTime, long, long>> counts;
+  struct Counts  // of one diagnostics message of the mapper
+  {
+    ros::WallTime at;
+    long received, fused;
+  };
+  std::vector<Counts> counts;
   ros::Subscriber sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
       "/diagnostics", 20,
       [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& m)
@@ -276,22 +279,22 @@ TEST(MapperWithoutOdometry, TakesTheGridsAtTheCameraRate)
           }
           std::lock_guard<std::mutex> lock(mutex);
           if (received > 0)
-            counts.emplace_back(ros::WallTime::now(), received, fused);
+            counts.push_back({ ros::WallTime::now(), received, fused });
         }
       });
   const auto span_s = [&]
   {
     std::lock_guard<std::mutex> lock(mutex);
-    return counts.size() < 2 ? 0.0 : (std::get<0>(counts.back()) - std::get<0>(counts.front())).toSec();
+    return counts.size() < 2 ? 0.0 : (counts.back().at - counts.front().at).toSec();
   };
   ASSERT_TRUE(waitFor([&] { return span_s() >= 3.0; }, 40.0)) << "no diagnostics from floor_mapper_no_odometry";
   std::lock_guard<std::mutex> lock(mutex);
-  const auto& [first_s, first_received, first_fused] = counts.front();
-  const auto& [last_s, last_received, last_fused] = counts.back();
-  const double rate_hz = static_cast<double>(last_received - first_received) / (last_s - first_s).toSec();
-  EXPECT_GE(rate_hz, 25.0) << last_received - first_received << " grids in " << (last_s - first_s).toSec() << " s";
-  EXPECT_EQ(last_fused, 0) << "grids fused without odometry";
-  (void)first_fused;
+  const Counts& first = counts.front();
+  const Counts& last = counts.back();
+  const double window_s = (last.at - first.at).toSec();
+  const long grids = last.received - first.received;
+  EXPECT_GE(static_cast<double>(grids) / window_s, 25.0) << grids << " grids in " << window_s << " s";
+  EXPECT_EQ(last.fused, 0) << "grids fused without odometry";
 }
 
 }  // namespace
